@@ -1,0 +1,57 @@
+"""The `certify` command line: `certify bound`, `certify verify`, `certify intersect`.
+
+Each subcommand lives in its own module (`cli_bound`, `cli_verify`, `cli_intersect`) exposing
+`add_parser(subparsers)` and `run(args) -> int`. Bad input ends with one line on stderr and exit code 2.
+"""
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+from .errors import CertifyError
+
+SUBCOMMANDS = ("bound", "verify", "intersect")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="certify",
+        description=(
+            "Certified height bounds and intersections of rational Bezier curves, and a machine-checked "
+            "ledger of the claims of Zhang & Wang (2003)."
+        ),
+    )
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for name in SUBCOMMANDS:
+        try:
+            module = importlib.import_module(f"certify.cli_{name}")
+        except ImportError:
+            continue
+        module.add_parser(sub)
+    return parser
+
+
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "command", None):
+        parser.print_help()
+        return 2
+    try:
+        return int(args.run(args) or 0)
+    except CertifyError as exc:
+        print(f"certify {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+    except (OSError, ValueError) as exc:
+        print(f"certify {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("certify: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())
