@@ -7,3 +7,10 @@ from .errors import CertifyError, InvalidClaimError, InvalidCurveError
 
 __all__ = ["CertifyError", "InvalidClaimError", "InvalidCurveError"]
 __version__ = "0.1.0"
+
+from .curve import RationalBezier  # noqa: E402
+from .height import HeightEnclosure, max_height  # noqa: E402
+from .bounds import all_bounds, bound  # noqa: E402
+from .io import load_curve  # noqa: E402
+
+__all__ += ["RationalBezier", "HeightEnclosure", "max_height", "all_bounds", "bound", "load_curve"]

@@ -1,0 +1,223 @@
+"""Rational Bezier curves with exact rational data.
+
+A curve of degree n is P(t) = sum_i B_i^n(t) w_i P_i / sum_i B_i^n(t) w_i (eq (4) of the paper), with
+control points P_i in R^2 or R^3 and weights w_i > 0, all stored exactly as python-flint ``fmpq``.
+"""
+from __future__ import annotations
+
+from collections.abc import Sequence
+from math import comb
+
+from flint import arb, fmpq, fmpq_poly
+
+from .errors import InvalidCurveError
+from .numbers import exact_root, to_fmpq
+
+Point = tuple  # a tuple of fmpq (exact) or arb (enclosure)
+
+
+class RationalBezier:
+    """A rational Bezier curve with exact rational control points and positive weights.
+
+    ``points``: a sequence of n+1 points, each a sequence of 2 or 3 numbers; ``weights``: n+1 positive
+    numbers (default all 1, a polynomial curve). Numbers are anything :func:`certify.numbers.to_fmpq` takes.
+    """
+
+    __slots__ = ("points", "weights")
+
+    def __init__(self, points: Sequence, weights: Sequence | None = None):
+        if isinstance(points, (str, bytes)) or not isinstance(points, Sequence):
+            raise InvalidCurveError("points must be a list of points, each a list of 2 or 3 numbers")
+        if len(points) < 2:
+            raise InvalidCurveError(f"a curve needs at least 2 control points, got {len(points)}")
+        dims = set()
+        pts = []
+        for i, p in enumerate(points):
+            if isinstance(p, (str, bytes)) or not isinstance(p, Sequence):
+                raise InvalidCurveError(f"control point {i} must be a list of 2 or 3 numbers, got {p!r}")
+            dims.add(len(p))
+            pts.append(tuple(to_fmpq(c, f"coordinate {j} of control point {i}") for j, c in enumerate(p)))
+        if len(dims) > 1:
+            raise InvalidCurveError(f"control points have mixed dimensions {sorted(dims)}")
+        dim = dims.pop()
+        if dim not in (2, 3):
+            raise InvalidCurveError(f"control points must be 2-D or 3-D, got dimension {dim}")
+        if weights is None:
+            ws = tuple(fmpq(1) for _ in pts)
+        else:
+            if isinstance(weights, (str, bytes)) or not isinstance(weights, Sequence):
+                raise InvalidCurveError("weights must be a list of positive numbers")
+            if len(weights) != len(pts):
+                raise InvalidCurveError(f"{len(weights)} weights given for {len(pts)} control points")
+            ws = tuple(to_fmpq(w, f"weight {i}") for i, w in enumerate(weights))
+            for i, w in enumerate(ws):
+                if w <= 0:
+                    raise InvalidCurveError(f"weight {i} must be > 0, got {w}")
+        self.points: tuple[Point, ...] = tuple(pts)
+        self.weights: tuple[fmpq, ...] = ws
+
+    # -- basic data ---------------------------------------------------------------------------------
+    @property
+    def degree(self) -> int:
+        return len(self.points) - 1
+
+    @property
+    def dimension(self) -> int:
+        return len(self.points[0])
+
+    @property
+    def is_polynomial(self) -> bool:
+        """True when all weights are equal (the curve is a polynomial Bezier curve, eq (1))."""
+        return all(w == self.weights[0] for w in self.weights)
+
+    def __repr__(self) -> str:
+        pts = ", ".join("(" + ", ".join(str(c) for c in p) + ")" for p in self.points)
+        return f"RationalBezier([{pts}], weights=[{', '.join(str(w) for w in self.weights)}])"
+
+    def __eq__(self, other) -> bool:
+        return isinstance(other, RationalBezier) and self.points == other.points and self.weights == other.weights
+
+    def __hash__(self) -> int:
+        return hash((self.points, self.weights))
+
+    def _homogeneous(self) -> list[tuple]:
+        return [tuple(w * c for c in p) + (w,) for p, w in zip(self.points, self.weights)]
+
+    # -- evaluation ---------------------------------------------------------------------------------
+    def evaluate(self, t) -> tuple[fmpq, ...]:
+        """The exact point P(t) at a rational ``t`` (homogeneous de Casteljau)."""
+        t = to_fmpq(t, "t")
+        row = _de_casteljau(self._homogeneous(), t)[0][-1]
+        return tuple(c / row[-1] for c in row[:-1])
+
+    def evaluate_arb(self, t: arb) -> tuple[arb, ...]:
+        """An enclosure of {P(t) : t in the ball ``t``} (meaningful for t within [0, 1])."""
+        t = arb(t)
+        row = _de_casteljau([tuple(arb(c) for c in h) for h in self._homogeneous()], t)[0][-1]
+        return tuple(c / row[-1] for c in row[:-1])
+
+    def subdivide(self, t=fmpq(1, 2)) -> tuple["RationalBezier", "RationalBezier"]:
+        """Exact split at rational ``t`` in (0, 1): curves on [0, t] and [t, 1], each reparametrised to [0, 1]."""
+        t = to_fmpq(t, "t")
+        if not 0 < t < 1:
+            raise InvalidCurveError(f"subdivision parameter must lie in (0, 1), got {t}")
+        left, right = _de_casteljau(self._homogeneous(), t)
+        return _from_homogeneous(left), _from_homogeneous(right)
+
+    def polynomials(self) -> tuple[list[fmpq_poly], fmpq_poly]:
+        """Exact monomial-basis polynomials (X_1(t), ..., X_d(t)), w(t) with P(t) = X(t) / w(t)."""
+        n = self.degree
+        basis = [fmpq_poly([comb(n, i)]) * fmpq_poly([0, 1]) ** i * fmpq_poly([1, -1]) ** (n - i) for i in range(n + 1)]
+        hom = self._homogeneous()
+        coords = [sum((basis[i] * hom[i][k] for i in range(n + 1)), fmpq_poly([])) for k in range(self.dimension)]
+        weight = sum((basis[i] * hom[i][-1] for i in range(n + 1)), fmpq_poly([]))
+        return coords, weight
+
+    # -- the quantities of the paper ----------------------------------------------------------------
+    def chord(self) -> tuple[fmpq, ...]:
+        """Pn - P0; raises InvalidCurveError when P0 == Pn (the chord has no direction)."""
+        v = tuple(b - a for a, b in zip(self.points[0], self.points[-1]))
+        if all(c == 0 for c in v):
+            raise InvalidCurveError("P0 == Pn: the chord P0Pn has no direction, so the height is undefined")
+        return v
+
+    def distances_squared(self) -> list[fmpq]:
+        """Exact d_i^2, i = 0..n, where d_i is the distance from P_i to the line P0Pn (eq (2))."""
+        v = self.chord()
+        vv = _dot(v, v)
+        out = []
+        for p in self.points:
+            r = tuple(a - b for a, b in zip(p, self.points[0]))
+            out.append(_cross_norm2(r, v) / vv)
+        return out
+
+    def distances(self) -> list[arb]:
+        """Balls containing d_i, i = 0..n, the distances of eq (2) to the chord line (d_0 = d_n = 0)."""
+        return [arb(q).sqrt() for q in self.distances_squared()]
+
+    def standard_weights_powers(self) -> list[fmpq]:
+        """Exact (w_i*)^n, i = 0..n: (w_i*)^n = w_i^n / (w_0^(n-i) w_n^i), from eq (10)."""
+        n, w = self.degree, self.weights
+        return [w[i] ** n / (w[0] ** (n - i) * w[-1] ** i) for i in range(n + 1)]
+
+    def standard_weights_exact(self) -> list[fmpq] | None:
+        """The standard weights w_i* of eq (10) as exact rationals when (w_0/w_n)^(1/n) is rational, else None."""
+        n, w = self.degree, self.weights
+        rho = exact_root(w[0] / w[-1], n)
+        if rho is None:
+            return None
+        return [w[i] / w[0] * rho ** i for i in range(n + 1)]
+
+    def standard_weights(self) -> list[arb]:
+        """Balls containing the standard-form weights w_i* of eqs (9)-(10), with w_0* = w_n* = 1.
+
+        The standard form is the same curve (same point set, same orientation): the Moebius
+        reparametrisation t = u / (u + (w_n/w_0)^(1/n) (1 - u)) maps [0, 1] onto [0, 1] monotonically
+        (see :meth:`standard_parameter`), so heights and the paper's bounds may be computed from it.
+        """
+        exact = self.standard_weights_exact()
+        if exact is not None:
+            return [arb(q) for q in exact]
+        n, w = self.degree, self.weights
+        rho = arb(w[0] / w[-1]).root(n)
+        inner = [arb(w[i] / w[0]) * rho ** i for i in range(1, n)]
+        return [arb(1)] + inner + [arb(1)]
+
+    def standard_parameter(self, u: arb) -> arb:
+        """The original parameter t at which the standard form's parameter is ``u`` (section 1)."""
+        n, w = self.degree, self.weights
+        c = arb(w[-1] / w[0]).root(n)
+        u = arb(u)
+        return u / (u + c * (1 - u))
+
+    def standard_form(self) -> list[arb]:
+        """Alias of :meth:`standard_weights` (the weights of the standard form (9))."""
+        return self.standard_weights()
+
+    def m(self) -> arb:
+        """A ball containing m = min_{1<=i<=n-1} w_i* (Theorems 3 and 4); needs degree >= 2."""
+        if self.degree < 2:
+            raise InvalidCurveError("m = min of the inner standard weights needs degree >= 2")
+        inner = self.standard_weights()[1:-1]
+        out = inner[0]
+        for x in inner[1:]:
+            out = out.min(x)
+        return out
+
+    def compare_m(self, q) -> int:
+        """Exact sign of m - q for rational q > 0 (m^n is compared through the rational (w_i*)^n)."""
+        q = to_fmpq(q, "q")
+        if self.degree < 2:
+            raise InvalidCurveError("m needs degree >= 2")
+        qn = q ** self.degree
+        least = min(self.standard_weights_powers()[1:-1])
+        return (least > qn) - (least < qn)
+
+
+def _dot(a, b):
+    return sum((x * y for x, y in zip(a, b)), fmpq(0))
+
+
+def _cross_norm2(a, b):
+    if len(a) == 2:
+        c = a[0] * b[1] - a[1] * b[0]
+        return c * c
+    c = (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+    return _dot(c, c)
+
+
+def _de_casteljau(hom: list[tuple], t):
+    """Left and right homogeneous control polygons of the split at t."""
+    rows = [list(hom)]
+    s = 1 - t
+    while len(rows[-1]) > 1:
+        prev = rows[-1]
+        rows.append([tuple(s * a + t * b for a, b in zip(prev[i], prev[i + 1])) for i in range(len(prev) - 1)])
+    left = [r[0] for r in rows]
+    right = [r[-1] for r in reversed(rows)]
+    return left, right
+
+
+def _from_homogeneous(hom: list[tuple]) -> RationalBezier:
+    pts = [tuple(c / h[-1] for c in h[:-1]) for h in hom]
+    return RationalBezier(pts, [h[-1] for h in hom])

@@ -1,0 +1,83 @@
+"""Exact rational input: every number certify accepts becomes a python-flint ``fmpq``.
+
+Accepted: ``int``, ``float`` (its exact binary value), ``fractions.Fraction``, ``fmpq``/``fmpz``, and strings:
+``"3/7"``, ``"0.125"`` or ``"1e-3"`` (exact decimals), C99 hex floats ``"0x1.8p-3"``. Nothing is rounded.
+"""
+from __future__ import annotations
+
+import math
+import numbers
+from fractions import Fraction
+
+from flint import arb, fmpq, fmpz
+
+from .errors import InvalidCurveError
+
+
+def to_fmpq(value, what: str = "value") -> fmpq:
+    """Return ``value`` as an exact ``fmpq``; raise :class:`InvalidCurveError` naming ``what`` otherwise."""
+    if isinstance(value, bool):
+        raise InvalidCurveError(f"{what} must be a number, got the boolean {value!r}")
+    if isinstance(value, fmpq):
+        return value
+    if isinstance(value, (int, fmpz)):
+        return fmpq(int(value))
+    if isinstance(value, Fraction):
+        return fmpq(value.numerator, value.denominator)
+    if isinstance(value, float):
+        if not math.isfinite(value):
+            raise InvalidCurveError(f"{what} must be finite, got {value!r}")
+        frac = Fraction(value)
+        return fmpq(frac.numerator, frac.denominator)
+    if isinstance(value, str):
+        return _parse_string(value, what)
+    if isinstance(value, numbers.Integral):
+        return fmpq(int(value))
+    if isinstance(value, numbers.Rational):
+        return fmpq(int(value.numerator), int(value.denominator))
+    if isinstance(value, numbers.Real):
+        return to_fmpq(float(value), what)
+    raise InvalidCurveError(f"{what} must be a number, got {type(value).__name__} {value!r}")
+
+
+def _parse_string(text: str, what: str) -> fmpq:
+    s = text.strip()
+    low = s.lower()
+    if low.lstrip("+-").startswith("0x"):
+        try:
+            x = float.fromhex(s)
+        except (ValueError, OverflowError):
+            raise InvalidCurveError(f"{what}: {text!r} is not a valid hex float") from None
+        if not math.isfinite(x):
+            raise InvalidCurveError(f"{what} must be finite, got {text!r}")
+        frac = Fraction(x)
+        return fmpq(frac.numerator, frac.denominator)
+    if any(word in low for word in ("nan", "inf")):
+        raise InvalidCurveError(f"{what} must be finite, got {text!r}")
+    try:
+        frac = Fraction(s)
+    except (ValueError, ZeroDivisionError):
+        raise InvalidCurveError(f"{what}: {text!r} is not a number (use e.g. '3/7', '0.125' or '0x1.8p-3')") from None
+    return fmpq(frac.numerator, frac.denominator)
+
+
+def fmpq_to_fraction(q: fmpq) -> Fraction:
+    return Fraction(int(q.p), int(q.q))
+
+
+def exact_root(q: fmpq, n: int) -> fmpq | None:
+    """The rational n-th root of ``q >= 0`` if it is rational, else None."""
+    if q < 0:
+        return None
+    if n == 1 or q == 0:
+        return q
+    p, d = fmpz(q.p), fmpz(q.q)
+    rp, rd = p.root(n), d.root(n)
+    if rp ** n == p and rd ** n == d:
+        return fmpq(rp, rd)
+    return None
+
+
+def arb_of(q: fmpq) -> arb:
+    """An Arb ball containing the rational ``q`` (exact when q is dyadic), at the working precision."""
+    return arb(q)
