@@ -12,19 +12,19 @@ from .intervals import interval
 from .io import load_curve
 
 EQUATIONS = {
-    "lane_riesenfeld": "(2) Lane-Riesenfeld",
-    "wang_xu": "(5) Wang-Xu, Theorem A",
-    "eq7": "(7) corollary, polynomial",
-    "eq12": "(12) Theorem 2",
-    "eq13": "(13) Theorem 3a",
-    "eq14": "(14) Theorem 3b",
-    "eq15": "(15) Theorem 3c, m <= 7/3",
-    "eq16": "(16) Theorem 3c, m >= 7/3",
-    "eq17": "(17) Theorem 4",
-    "eq18": "(18) Theorem 4",
-    "general_n": "general n (this project)",
-    "optimal": "max of (11) (this project)",
-    "best": "smallest of the above",
+    "lane_riesenfeld": "(2)",
+    "wang_xu": "(5) Thm A",
+    "eq7": "(7) corollary",
+    "eq12": "(12) Thm 2",
+    "eq13": "(13) Thm 3a",
+    "eq14": "(14) Thm 3b",
+    "eq15": "(15) Thm 3c, m<=7/3",
+    "eq16": "(16) Thm 3c, m>=7/3",
+    "eq17": "(17) Thm 4",
+    "eq18": "(18) Thm 4",
+    "general_n": "n>=2 pattern",
+    "optimal": "max of (11)",
+    "best": "smallest",
 }
 
 JSON_KEYS = list(EQUATIONS)  # the contract of --json: these keys, present exactly when they apply
@@ -104,20 +104,21 @@ def _table(curve, prec: int) -> None:
                           + ", ".join(_short(w) for w in data.w))
         console.print("distances d_i = " + ", ".join(_short(d) for d in data.d))
         console.print(f"true max height = [bold]{_short(height.value)}[/bold] at t = {_short(height.argmax)}")
-        table = Table(title="height bounds (certified intervals)")
+        table = Table(title="height bounds: h(t) <= value for all t in [0, 1]")
         table.add_column("bound")
-        table.add_column("equation")
-        table.add_column("value, certified", justify="right")
+        table.add_column("paper")
+        table.add_column("value (certified, rounded up)", justify="right")
         table.add_column("bound / max height", justify="right")
         for key in JSON_KEYS:
             if key not in bounds:
                 continue
-            lo, hi = interval(bounds[key], 12)
+            hi = interval(bounds[key], 12)[1]
             ratio = bounds[key] / height.value if height.value > 0 else None
             name = key + (" *" if key in PROJECT_BOUNDS else "")
-            table.add_row(name, EQUATIONS[key], f"[{lo}, {hi}]", _short(ratio) if ratio is not None else "-")
+            table.add_row(name, EQUATIONS[key], hi, f"{float(ratio.mid()):.6f}" if ratio is not None else "-")
         console.print(table)
-        console.print("* beyond the paper: this project's own bounds (proved in the claims ledger, beyond.toml)")
+        console.print("* beyond the paper: this project's own bounds (proved in the claims ledger, beyond.toml).")
+        console.print("Ratios are midpoints; `--json` gives every quantity as a rigorous \\[lo, hi] interval.")
 
 
 def _short(x) -> str:
