@@ -273,3 +273,33 @@ def bound(curve: RationalBezier, name: str, prec: int = 128) -> arb:
             raise InvalidCurveError(f"bound {name} does not apply to this curve (degree {c.n})")
         fn = BOUNDS[name]
         return fn(c, prec) if name == "optimal" else fn(c)
+
+
+# -- one function per bound, on a curve ---------------------------------------------------------------
+def _on_curve(name: str):
+    def fn(curve: RationalBezier, prec: int = 128) -> arb:
+        return bound(curve, name, prec)
+
+    fn.__name__ = fn.__qualname__ = f"bound_{name}"
+    source = BOUNDS.get(name)
+    fn.__doc__ = (source.__doc__ if source else f"The {name} bound.") + (
+        "\n\nOn a curve: returns a ball enclosing the bound's exact value at ``prec`` bits; raises "
+        "InvalidCurveError when the bound does not apply to the curve."
+    )
+    return fn
+
+
+bound_lane_riesenfeld = _on_curve("lane_riesenfeld")
+bound_wang_xu = _on_curve("wang_xu")
+bound_eq7 = _on_curve("eq7")
+bound_eq12 = _on_curve("eq12")
+bound_eq13 = _on_curve("eq13")
+bound_eq14 = _on_curve("eq14")
+bound_eq15 = _on_curve("eq15")
+bound_eq16 = _on_curve("eq16")
+bound_eq17 = _on_curve("eq17")
+bound_eq18 = _on_curve("eq18")
+bound_general_n = _on_curve("general_n")
+bound_optimal = _on_curve("optimal")
+bound_zhang_wang = _on_curve("zhang_wang")
+bound_best = _on_curve("best")
