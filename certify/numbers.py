@@ -6,6 +6,7 @@ Accepted: ``int``, ``float`` (its exact binary value), ``fractions.Fraction``, `
 from __future__ import annotations
 
 import math
+import re
 import numbers
 from fractions import Fraction
 
@@ -44,13 +45,9 @@ def _parse_string(text: str, what: str) -> fmpq:
     s = text.strip()
     low = s.lower()
     if low.lstrip("+-").startswith("0x"):
-        try:
-            x = float.fromhex(s)
-        except (ValueError, OverflowError):
-            raise InvalidCurveError(f"{what}: {text!r} is not a valid hex float") from None
-        if not math.isfinite(x):
-            raise InvalidCurveError(f"{what} must be finite, got {text!r}")
-        frac = Fraction(x)
+        frac = _parse_hex(low)
+        if frac is None:
+            raise InvalidCurveError(f"{what}: {text!r} is not a valid hex float")
         return fmpq(frac.numerator, frac.denominator)
     if any(word in low for word in ("nan", "inf")):
         raise InvalidCurveError(f"{what} must be finite, got {text!r}")
@@ -59,6 +56,27 @@ def _parse_string(text: str, what: str) -> fmpq:
     except (ValueError, ZeroDivisionError):
         raise InvalidCurveError(f"{what}: {text!r} is not a number (use e.g. '3/7', '0.125' or '0x1.8p-3')") from None
     return fmpq(frac.numerator, frac.denominator)
+
+
+_HEX = re.compile(r"([+-]?)0x([0-9a-f]*)(?:\.([0-9a-f]*))?(?:p([+-]?[0-9]+))?")
+
+
+def _parse_hex(low: str) -> Fraction | None:
+    """The exact value of a C99 hex float (lower case, stripped), or None if malformed. Not rounded to a
+    double: float.fromhex would round long mantissas and flush tiny values such as 0x1p-1100 to 0."""
+    match = _HEX.fullmatch(low)
+    if match is None:
+        return None
+    sign, whole, frac, exp = match.groups()
+    frac = frac or ""
+    if not whole and not frac:
+        return None
+    value = Fraction(int(whole + frac, 16), 16 ** len(frac))
+    e = int(exp or 0)
+    if abs(e) > 1_000_000:
+        return None
+    value = value * 2 ** e if e >= 0 else value / 2 ** -e
+    return -value if sign == "-" else value
 
 
 def fmpq_to_fraction(q: fmpq) -> Fraction:
