@@ -1,0 +1,680 @@
+"""An exact, resultant-based intersection oracle for two planar rational Bezier curves.
+
+This is a *reference implementation* for testing and benchmarking the subdivision intersector
+(``certify.intersect``); it shares no code with it. It is slow-ish (exact algebra) but rigorous.
+
+With a(t) = (Xa, Ya)/Wa and b(s) = (Xb, Yb)/Wb (exact fmpq polynomials, weights > 0 on [0, 1]), the
+common points with (t, s) in [0, 1]^2 are exactly the common zeros of
+
+    F1(t, s) = Xa(t) Wb(s) - Xb(s) Wa(t),     F2(t, s) = Ya(t) Wb(s) - Yb(s) Wa(t).
+
+1. R(t) = Res_s(F1, F2) (python-flint ``fmpq_mpoly.resultant``). Every common zero has R(t0) = 0 (a common
+   root of F1(t0, .) and F2(t0, .) makes the Sylvester matrix singular whatever the leading coefficients do).
+2. R is factored over Q (``fmpq_poly.factor``). Each irreducible factor f has its real roots in [0, 1]
+   isolated: linear factors give exact rationals (so roots exactly at 0 or 1 are exact); the roots of a
+   factor of degree >= 2 are irrational, isolated by ``complex_roots`` (real roots carry an exactly zero
+   imaginary part) and refined by exact bisection on rational endpoints.
+3. For each root t0 of f, the common s-roots are the roots of g = gcd(F1(t0, .), F2(t0, .)), computed
+   *exactly* in K[s], K = Q[t]/(f) = Q(t0) (Euclid with inverses from xgcd; f is irreducible so K is a
+   field). When K = Q, g is factored over Q and its roots in [0, 1] isolated exactly as in step 2. When
+   deg f >= 2 and the squarefree part of g is linear, s0 = -c0(t0) is an exact element of K (tests for
+   s0 = 0 or 1 are exact); otherwise the roots are isolated with Arb (``acb_poly.roots``) and proved real
+   by the conjugate-disjointness argument.
+4. Transversality: (t0, s0) is a simple zero of (F1, F2) iff the Jacobian det d(F1, F2)/d(t, s) does not
+   vanish there; decided exactly in K (or in Q(s0)) when possible.
+5. Degenerate case R == 0: G = gcd(F1, F2) in Q[t, s] is a common component (the curves overlap or touch
+   along a shared algebraic piece). Its bilinear irreducible factors (Moebius reparametrisations
+   a(t) = b(s(t)), which is what a shared stretch of two proper parametrisations gives) are solved exactly
+   on [0, 1]^2: positive-length pieces are overlaps, single points are touching points. Any other factor is
+   reported as unresolved (``complete=False``): the oracle says so instead of guessing. The isolated
+   solutions come from F1/G, F2/G as above.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from fractions import Fraction
+
+from flint import acb, acb_poly, arb, ctx, fmpq, fmpq_mpoly_ctx, fmpq_poly
+
+from .curve import RationalBezier
+
+_CTX = fmpq_mpoly_ctx.get(("t", "s"), "lex")
+_T, _S = _CTX.gens()
+
+
+class OracleError(Exception):
+    """The oracle cannot handle this input (e.g. a curve that is a single point, or a 3-D curve)."""
+
+
+# ---------------------------------------------------------------------------------------------------
+# exact algebraic reals
+# ---------------------------------------------------------------------------------------------------
+
+def _sign(f: fmpq_poly, x: fmpq) -> int:
+    v = f(x)
+    return (v > 0) - (v < 0)
+
+
+def _arb_between(lo: fmpq, hi: fmpq) -> arb:
+    return arb(lo).union(arb(hi))
+
+
+def _fmpq_of_arb_endpoint(x: arb) -> fmpq:
+    man, exp = x.man_exp()
+    man, exp = int(man), int(exp)
+    return fmpq(man * 2 ** exp) if exp >= 0 else fmpq(man, 2 ** -exp)
+
+
+class AlgebraicReal:
+    """A real number: either an exact rational, or the unique root of the squarefree ``poly`` in the open
+    rational interval (lo, hi) (f(lo), f(hi) nonzero of opposite signs). ``ball(bits)`` refines by exact
+    bisection until the radius is below 2^-bits."""
+
+    __slots__ = ("exact", "poly", "lo", "hi", "_slo")
+
+    def __init__(self, exact: fmpq | None = None, poly: fmpq_poly | None = None, lo: fmpq | None = None,
+                 hi: fmpq | None = None):
+        self.exact = exact
+        self.poly = poly
+        self.lo, self.hi = lo, hi
+        if exact is None:
+            slo, shi = _sign(poly, lo), _sign(poly, hi)
+            if slo == 0 or shi == 0 or slo == shi:
+                raise ValueError("not an isolating interval")
+            self._slo = slo
+
+    @classmethod
+    def rational(cls, q) -> "AlgebraicReal":
+        return cls(exact=fmpq(q))
+
+    def bisect(self) -> None:
+        if self.exact is not None:
+            return
+        mid = (self.lo + self.hi) / 2
+        sm = _sign(self.poly, mid)
+        if sm == 0:
+            self.exact = mid
+        elif sm == self._slo:
+            self.lo = mid
+        else:
+            self.hi = mid
+
+    def refine(self, bits: int) -> None:
+        eps = fmpq(1, 2 ** bits)
+        while self.exact is None and self.hi - self.lo > eps:
+            self.bisect()
+
+    def ball(self, bits: int = 200) -> arb:
+        if self.exact is not None:
+            return arb(self.exact)
+        self.refine(bits)
+        if self.exact is not None:
+            return arb(self.exact)
+        return _arb_between(self.lo, self.hi)
+
+    def compare(self, q: fmpq) -> int:
+        """Exact sign of (self - q)."""
+        q = fmpq(q)
+        if self.exact is not None:
+            return (self.exact > q) - (self.exact < q)
+        if self.poly(q) == 0:
+            # q is a root of poly; is it *our* root?
+            if self.lo < q < self.hi:
+                return 0
+        while self.lo < q < self.hi:
+            self.bisect()
+            if self.exact is not None:
+                return (self.exact > q) - (self.exact < q)
+        return 1 if q <= self.lo else -1
+
+    def __float__(self) -> float:
+        if self.exact is not None:
+            return float(Fraction(int(self.exact.p), int(self.exact.q)))
+        return float(self.ball(60).mid())
+
+    def __repr__(self) -> str:
+        if self.exact is not None:
+            return f"AlgebraicReal({self.exact})"
+        return f"AlgebraicReal(root of {self.poly} in [{float(self.lo):.17g}, {float(self.hi):.17g}])"
+
+
+def real_roots_in_unit_interval(poly: fmpq_poly, prec: int = 64) -> list[tuple[AlgebraicReal, int]]:
+    """All real roots of a nonzero rational polynomial in [0, 1], each exactly, with multiplicity."""
+    if poly.is_zero():
+        raise ValueError("zero polynomial")
+    out = []
+    _c, factors = poly.factor()
+    for f, mult in factors:
+        for r in _irreducible_roots_01(f, prec):
+            out.append((r, mult))
+    out.sort(key=lambda rm: float(rm[0]))
+    return out
+
+
+def _irreducible_roots_01(f: fmpq_poly, prec: int = 64) -> list[AlgebraicReal]:
+    """Real roots in [0, 1] of an irreducible rational polynomial f."""
+    if f.degree() < 1:
+        return []
+    if f.degree() == 1:
+        r = -f[0] / f[1]
+        return [AlgebraicReal.rational(r)] if 0 <= r <= 1 else []
+    out = []
+    with ctx.workprec(prec):
+        roots = f.numer().complex_roots()
+    for z, _m in roots:
+        if not z.imag.is_zero():
+            continue
+        x = z.real
+        lo, hi = _fmpq_of_arb_endpoint(x.lower()), _fmpq_of_arb_endpoint(x.upper())
+        if hi < 0 or lo > 1:
+            continue
+        if lo == hi:  # cannot happen for an irrational root; be safe
+            raise ArithmeticError("degenerate root ball")
+        r = AlgebraicReal(poly=f, lo=lo, hi=hi)
+        # f irreducible of degree >= 2: the root is irrational, so it is neither 0 nor 1
+        while r.lo < 0 < r.hi or r.lo < 1 < r.hi:
+            r.bisect()
+        if r.lo >= 0 and r.hi <= 1:
+            out.append(r)
+    return out
+
+
+# ---------------------------------------------------------------------------------------------------
+# polynomials over K = Q[t]/(f): lists of fmpq_poly (index = power of s)
+# ---------------------------------------------------------------------------------------------------
+
+class _Field:
+    def __init__(self, f: fmpq_poly):
+        self.f = f / f.leading_coefficient() if f.degree() > 0 else f
+
+    def red(self, a: fmpq_poly) -> fmpq_poly:
+        return a % self.f
+
+    def inv(self, a: fmpq_poly) -> fmpq_poly:
+        g, u, _v = a.xgcd(self.f)
+        if g.degree() != 0:
+            raise ArithmeticError("non-invertible element (f not irreducible?)")
+        return self.red(u / g[0])
+
+    def mul(self, a, b):
+        return self.red(a * b)
+
+    def trim(self, p: list) -> list:
+        p = [self.red(c) for c in p]
+        while p and p[-1].is_zero():
+            p.pop()
+        return p
+
+    def monic(self, p: list) -> list:
+        if not p:
+            return p
+        i = self.inv(p[-1])
+        return [self.mul(c, i) for c in p]
+
+    def divmod(self, a: list, b: list) -> tuple[list, list]:
+        a = self.trim(list(a))
+        b = self.trim(list(b))
+        if not b:
+            raise ZeroDivisionError
+        ib = self.inv(b[-1])
+        q = [fmpq_poly([]) for _ in range(max(len(a) - len(b) + 1, 0))]
+        while len(a) >= len(b) and a:
+            k = len(a) - len(b)
+            c = self.mul(a[-1], ib)
+            q[k] = c
+            for i, bc in enumerate(b):
+                a[i + k] = self.red(a[i + k] - c * bc)
+            a = self.trim(a)
+        return q, a
+
+    def gcd(self, a: list, b: list) -> list:
+        a, b = self.trim(list(a)), self.trim(list(b))
+        while b:
+            _q, r = self.divmod(a, b)
+            a, b = b, r
+        return self.monic(a)
+
+    def deriv(self, p: list) -> list:
+        return self.trim([c * i for i, c in enumerate(p)][1:])
+
+    def evaluate(self, p: list, x: fmpq_poly) -> fmpq_poly:
+        acc = fmpq_poly([])
+        for c in reversed(p):
+            acc = self.red(acc * x + c)
+        return acc
+
+
+def _s_coeffs(P) -> list[fmpq_poly]:
+    """Bivariate fmpq_mpoly in (t, s) -> list over powers of s of fmpq_poly in t."""
+    if P.is_zero():
+        return []
+    ds = P.degrees()[1]
+    rows = [[fmpq(0)] * (P.degrees()[0] + 1) for _ in range(ds + 1)]
+    for (et, es), c in P.terms():
+        rows[es][et] = c
+    return [fmpq_poly(r) for r in rows]
+
+
+def _mpoly_of_t(p: fmpq_poly):
+    return _CTX.from_dict({(i, 0): c for i, c in enumerate(p.coeffs()) if c != 0}) if not p.is_zero() else _CTX.from_dict({})
+
+
+def _mpoly_of_s(p: fmpq_poly):
+    return _CTX.from_dict({(0, i): c for i, c in enumerate(p.coeffs()) if c != 0}) if not p.is_zero() else _CTX.from_dict({})
+
+
+def _univariate_t(P) -> fmpq_poly:
+    """An fmpq_mpoly that involves only t, as an fmpq_poly."""
+    if P.is_zero():
+        return fmpq_poly([])
+    d = P.degrees()[0]
+    row = [fmpq(0)] * (d + 1)
+    for (et, es), c in P.terms():
+        if es:
+            raise ValueError("polynomial involves s")
+        row[et] = c
+    return fmpq_poly(row)
+
+
+def _arb_poly_eval(p: fmpq_poly, x: arb) -> arb:
+    acc = arb(0)
+    for c in reversed(p.coeffs()):
+        acc = acc * x + arb(c)
+    return acc
+
+
+# ---------------------------------------------------------------------------------------------------
+# results
+# ---------------------------------------------------------------------------------------------------
+
+@dataclass
+class OraclePoint:
+    """One common point a(t) = b(s) with (t, s) in [0, 1]^2.
+
+    ``t``/``s``: exact descriptions (:class:`AlgebraicReal`, or for s when t is irrational, possibly a
+    polynomial in t0, see ``s_in_t``); ``ball(bits)`` gives Arb balls (t, s). ``transversal``: True when the
+    Jacobian of (F1, F2) is proved nonzero (a simple, transversal crossing at regular points), False when
+    proved zero (tangency, or a singular point of a curve), None when undecided.
+    ``resultant_multiplicity``: multiplicity of t's minimal polynomial in Res_s(F1, F2) (sum of the
+    intersection multiplicities of all complex solutions above t0). ``on_overlap``: the point lies on a
+    common component (an overlap or a touching point of two pieces of the same algebraic curve)."""
+
+    t: AlgebraicReal
+    s: AlgebraicReal | None
+    s_in_t: fmpq_poly | None = None  # s0 = s_in_t(t0) when s is an irrational element of Q(t0)
+    s_ball_fn: object = None  # fallback: callable(bits) -> arb
+    transversal: bool | None = None
+    resultant_multiplicity: int | None = None
+    gcd_multiplicity: int = 1
+    on_overlap: bool = False
+
+    def ball(self, bits: int = 200) -> tuple[arb, arb]:
+        with ctx.workprec(bits + 40):
+            tb = self.t.ball(bits)
+            if self.s is not None:
+                sb = self.s.ball(bits)
+            elif self.s_in_t is not None:
+                b = bits
+                while True:
+                    tb = self.t.ball(b)
+                    sb = _arb_poly_eval(self.s_in_t, tb)
+                    if sb.rad() < arb(2) ** (-bits) or b > 4 * bits + 200:
+                        break
+                    b += bits // 2 + 16
+            else:
+                sb = self.s_ball_fn(bits)
+        return tb, sb
+
+    @property
+    def t_float(self) -> float:
+        return float(self.t)
+
+    @property
+    def s_float(self) -> float:
+        return float(self.ball(60)[1].mid())
+
+    def __repr__(self) -> str:
+        tr = {True: "transversal", False: "NON-transversal", None: "transversality unknown"}[self.transversal]
+        return f"OraclePoint(t={self.t_float:.17g}, s={self.s_float:.17g}, {tr}, mult={self.resultant_multiplicity}{', on overlap' if self.on_overlap else ''})"
+
+
+@dataclass
+class OracleOverlap:
+    """a(t) = b(s(t)) for t in [t_lo, t_hi], s(t) Moebius; s ranges over [s_lo, s_hi] (exact rationals)."""
+
+    t_lo: fmpq
+    t_hi: fmpq
+    s_lo: fmpq
+    s_hi: fmpq
+    reversed: bool  # s decreases as t increases
+    component: str  # the bilinear factor, as text
+
+    def __repr__(self) -> str:
+        return f"OracleOverlap(t in [{self.t_lo}, {self.t_hi}], s in [{self.s_lo}, {self.s_hi}]{', reversed' if self.reversed else ''})"
+
+
+@dataclass
+class OracleResult:
+    points: list[OraclePoint]
+    overlaps: list[OracleOverlap]
+    complete: bool  # True: points + overlaps are exactly the common set in [0, 1]^2
+    degenerate: bool  # Res_s(F1, F2) vanished identically (common component)
+    notes: list[str] = field(default_factory=list)
+    resultant: fmpq_poly | None = None
+
+    @property
+    def isolated(self) -> list[OraclePoint]:
+        """The points not lying on an overlap of positive length (touching points are kept)."""
+        out = []
+        for p in self.points:
+            inside = False
+            if p.on_overlap:
+                for v in self.overlaps:
+                    if p.t.compare(v.t_lo) >= 0 and p.t.compare(v.t_hi) <= 0:
+                        inside = True
+            if not inside:
+                out.append(p)
+        return out
+
+
+# ---------------------------------------------------------------------------------------------------
+# the oracle
+# ---------------------------------------------------------------------------------------------------
+
+def equations(a: RationalBezier, b: RationalBezier):
+    """(F1, F2) in Q[t, s] (t on a, s on b)."""
+    if a.dimension != 2 or b.dimension != 2:
+        raise OracleError("the oracle handles planar curves only")
+    (xa, ya), wa = a.polynomials()
+    (xb, yb), wb = b.polynomials()
+    Xa, Ya, Wa = _mpoly_of_t(xa), _mpoly_of_t(ya), _mpoly_of_t(wa)
+    Xb, Yb, Wb = _mpoly_of_s(xb), _mpoly_of_s(yb), _mpoly_of_s(wb)
+    return Xa * Wb - Xb * Wa, Ya * Wb - Yb * Wa
+
+
+def _is_point(c: RationalBezier) -> bool:
+    return all(p == c.points[0] for p in c.points)
+
+
+def intersect(a: RationalBezier, b: RationalBezier, prec: int = 64) -> OracleResult:
+    """All common points of a([0, 1]) and b([0, 1]), exactly (see the module docstring)."""
+    if _is_point(a) or _is_point(b):
+        raise OracleError("a curve with all control points equal is a single point; not supported")
+    F1, F2 = equations(a, b)
+    notes: list[str] = []
+    overlaps: list[OracleOverlap] = []
+    complete = True
+    degenerate = False
+    components = []
+    touch: list[OraclePoint] = []
+    R = F1.resultant(F2, "s") if (F1.degrees()[1] > 0 or F2.degrees()[1] > 0) else None
+    if R is None or R.is_zero():
+        degenerate = True
+        G = F1.gcd(F2)
+        if G.is_zero():
+            raise OracleError("F1 = F2 = 0 identically (both curves are one point)")
+        F1, F2 = F1 / G, F2 / G
+        _c, facs = G.factor()
+        for H, _m in facs:
+            dt, ds = H.degrees()
+            if dt == 0 and ds == 0:
+                continue
+            if dt == 1 and ds == 1:
+                components.append(H)
+                ov, pts = _bilinear_pieces(H)
+                overlaps.extend(ov)
+                notes.append(f"common component {H}: {len(ov)} overlap(s), {len(pts)} touching point(s)")
+                for tq, sq in pts:
+                    touch.append(OraclePoint(t=AlgebraicReal.rational(tq), s=AlgebraicReal.rational(sq),
+                                             transversal=False, on_overlap=True))
+            elif (dt, ds) in ((1, 0), (0, 1)):
+                # H = t - t0 (or s - s0): F1(t0, s) = F2(t0, s) = 0 for all s: b (or a) would be a point
+                if _has_points_in_square(H):
+                    complete = False
+                    notes.append(f"unresolved common component {H} (a straight parameter line)")
+                else:
+                    notes.append(f"common component {H} has no points in [0,1]^2")
+            else:
+                complete = False
+                components.append(H)
+                notes.append(f"unresolved common component {H} (not bilinear): the oracle cannot describe it")
+        # after removing G, F1 and F2 are coprime; if neither involves s they have no common zero
+        R = F1.resultant(F2, "s") if (F1.degrees()[1] > 0 or F2.degrees()[1] > 0) else None
+    points: list[OraclePoint] = touch
+    if R is not None:
+        if R.is_zero():
+            raise ArithmeticError("resultant still zero after removing the gcd")
+        Rt = _univariate_t(R)
+        points.extend(_solve(F1, F2, Rt, prec))
+    else:
+        Rt = None
+    # flag isolated points on a component
+    for p in points:
+        if not p.on_overlap and any(_on_component(H, p) for H in components):
+            p.on_overlap = True
+    # merge duplicates (a touching point also found as an isolated solution)
+    points = _dedupe(points)
+    points.sort(key=lambda p: (p.t_float, p.s_float))
+    return OracleResult(points=points, overlaps=overlaps, complete=complete, degenerate=degenerate, notes=notes,
+                        resultant=Rt)
+
+
+def _has_points_in_square(H) -> bool:
+    dt, ds = H.degrees()
+    if dt == 1 and ds == 0:
+        p = _univariate_t(H)
+        r = -p[0] / p[1]
+    else:
+        d = H.degrees()[1]
+        row = [fmpq(0)] * (d + 1)
+        for (et, es), c in H.terms():
+            row[es] = c
+        p = fmpq_poly(row)
+        r = -p[0] / p[1]
+    return 0 <= r <= 1
+
+
+def _bilinear_pieces(H) -> tuple[list[OracleOverlap], list[tuple[fmpq, fmpq]]]:
+    """H = A t s + B t + C s + D irreducible: s(t) = -(B t + D)/(A t + C) on [0, 1]^2."""
+    co = {k: v for k, v in H.terms()}
+    A, B, C, D = (co.get((1, 1), fmpq(0)), co.get((1, 0), fmpq(0)), co.get((0, 1), fmpq(0)), co.get((0, 0), fmpq(0)))
+
+    def den(t):
+        return A * t + C
+
+    def sval(t):
+        return -(B * t + D) / den(t)
+
+    brk = {fmpq(0), fmpq(1)}
+    if B != 0:
+        brk.add(-D / B)  # s = 0
+    if A + B != 0:
+        brk.add(-(D + C) / (A + B))  # s = 1
+    if A != 0:
+        brk.add(-C / A)  # pole
+    brk = sorted(x for x in brk if 0 <= x <= 1)
+
+    def inside(t):
+        return den(t) != 0 and 0 <= sval(t) <= 1
+
+    pieces = []
+    for u, v in zip(brk, brk[1:]):
+        if inside((u + v) / 2):
+            if pieces and pieces[-1][1] == u:
+                pieces[-1][1] = v
+            else:
+                pieces.append([u, v])
+    ovs = []
+    for u, v in pieces:
+        su, sv = sval(u), sval(v)
+        ovs.append(OracleOverlap(u, v, min(su, sv), max(su, sv), reversed=su > sv, component=str(H)))
+    pts = []
+    for x in brk:
+        if inside(x) and not any(u <= x <= v for u, v in pieces):
+            pts.append((x, sval(x)))
+    return ovs, pts
+
+
+def _on_component(H, p: OraclePoint) -> bool:
+    """Does the point lie on the component H = 0? Exact for rational points; otherwise a ball test at
+    high precision (used only as a flag)."""
+    if p.t.exact is not None and p.s is not None and p.s.exact is not None:
+        return H.subs({"t": p.t.exact, "s": p.s.exact}).is_zero()
+    tb, sb = p.ball(160)
+    val = arb(0)
+    for (et, es), c in H.terms():
+        val += arb(c) * tb ** et * sb ** es
+    return bool(val.contains(0))
+
+
+def _dedupe(points: list[OraclePoint]) -> list[OraclePoint]:
+    out: list[OraclePoint] = []
+    for p in points:
+        tb, sb = p.ball(120)
+        dup = None
+        for q in out:
+            tq, sq = q.ball(120)
+            if tb.overlaps(tq) and sb.overlaps(sq):
+                dup = q
+                break
+        if dup is None:
+            out.append(p)
+        else:
+            # keep the exact, informative one; a touching point on a component is never transversal
+            dup.on_overlap = dup.on_overlap or p.on_overlap
+            if p.on_overlap:
+                dup.transversal = False
+    return out
+
+
+def _jacobian(F1, F2):
+    return F1.derivative("t") * F2.derivative("s") - F1.derivative("s") * F2.derivative("t")
+
+
+def _solve(F1, F2, Rt: fmpq_poly, prec: int) -> list[OraclePoint]:
+    J = _jacobian(F1, F2)
+    P, Q, Jc = _s_coeffs(F1), _s_coeffs(F2), _s_coeffs(J)
+    out = []
+    _c, factors = Rt.factor()
+    for f, mult in factors:
+        troots = _irreducible_roots_01(f, prec)
+        if not troots:
+            continue
+        K = _Field(f)
+        g = K.gcd(P, Q)
+        if not K.trim(list(P)) and not K.trim(list(Q)):
+            raise OracleError("F1(t0, s) = F2(t0, s) = 0 for all s")
+        if len(g) <= 1:
+            continue  # no common root above these t0 (e.g. common root at s = infinity)
+        sqf, _r = K.divmod(g, K.gcd(g, K.deriv(g)))
+        sqf = K.monic(sqf)
+        gmult = (len(g) - 1) // (len(sqf) - 1) if len(sqf) > 1 else 1
+        Jt = K.trim(list(Jc))
+        if f.degree() == 1:
+            # K = Q: exact univariate polynomials in s
+            t0 = troots[0]
+            gs = fmpq_poly([c[0] if not c.is_zero() else fmpq(0) for c in sqf])
+            js = fmpq_poly([c[0] if not c.is_zero() else fmpq(0) for c in Jt]) if Jt else fmpq_poly([])
+            _cc, sfacs = gs.factor()
+            for q, _qm in sfacs:
+                for sr in _irreducible_roots_01(q, prec):
+                    if sr.exact is not None:
+                        tr = js(sr.exact) != 0
+                    else:
+                        tr = not (js % q).is_zero() if not js.is_zero() else False
+                    out.append(OraclePoint(t=t0, s=sr, transversal=tr, resultant_multiplicity=mult,
+                                           gcd_multiplicity=gmult))
+            continue
+        for t0 in troots:
+            if len(sqf) == 2:
+                h = K.red(-sqf[0])  # s0 = h(t0), exact in K
+                jv = K.evaluate(Jt, h) if Jt else fmpq_poly([])
+                tr = not jv.is_zero()
+                if h.degree() <= 0:
+                    s0 = h[0] if not h.is_zero() else fmpq(0)
+                    if 0 <= s0 <= 1:
+                        out.append(OraclePoint(t=t0, s=AlgebraicReal.rational(s0), transversal=tr,
+                                               resultant_multiplicity=mult, gcd_multiplicity=gmult))
+                    continue
+                # s0 irrational-or-not-0/1 element of K: h - 0 and h - 1 are nonzero in K
+                bits = 64
+                while True:
+                    sb = _arb_poly_eval(h, t0.ball(bits))
+                    if sb < 0 or sb > 1:
+                        break
+                    if sb > 0 and sb < 1:
+                        out.append(OraclePoint(t=t0, s=None, s_in_t=h, transversal=tr,
+                                               resultant_multiplicity=mult, gcd_multiplicity=gmult))
+                        break
+                    bits *= 2
+                    if bits > 1 << 16:
+                        raise ArithmeticError("cannot separate s0 from 0/1")
+                continue
+            out.extend(_general_s_roots(K, sqf, Jt, t0, mult, gmult))
+    return out
+
+
+def _general_s_roots(K: _Field, sqf: list, Jt: list, t0: AlgebraicReal, mult: int, gmult: int) -> list[OraclePoint]:
+    """Roots in [0, 1] of a squarefree monic sqf in K[s] of degree >= 2 (rare: two or more common s above
+    one irrational t0). Arb isolation + conjugate-disjointness realness proof."""
+    exact0 = K.red(sqf[0]).is_zero()
+    exact1 = K.red(sum(sqf, fmpq_poly([]))).is_zero()
+    jgcd = K.gcd(sqf, Jt) if Jt else sqf
+    all_tangent = len(jgcd) == len(sqf)
+    none_tangent = len(jgcd) <= 1
+
+    def roots_at(bits):
+        with ctx.workprec(bits + 40):
+            tb = t0.ball(bits + 20)
+            coeffs = [acb(_arb_poly_eval(c, tb)) for c in sqf]
+            return acb_poly(coeffs).roots()
+
+    bits = 128
+    while True:
+        try:
+            rts = roots_at(bits)
+        except ValueError:
+            bits *= 2
+            if bits > 1 << 14:
+                raise ArithmeticError("cannot isolate the s-roots above t0")
+            continue
+        ok = True
+        res = []
+        for i, z in enumerate(rts):
+            if not z.imag.contains(0):
+                continue
+            conj = acb(z.real, -z.imag)
+            if any(conj.overlaps(w) for j, w in enumerate(rts) if j != i):
+                ok = False
+                break
+            x = z.real
+            if x.contains(0) and not exact0 or x.contains(1) and not exact1:
+                ok = False
+                break
+            res.append(x)
+        if ok:
+            break
+        bits *= 2
+        if bits > 1 << 14:
+            raise ArithmeticError("cannot isolate the s-roots above t0")
+    out = []
+    for x in res:
+        if x.contains(0) and exact0:
+            out.append(OraclePoint(t=t0, s=AlgebraicReal.rational(0), transversal=None if not (all_tangent or none_tangent) else none_tangent,
+                                   resultant_multiplicity=mult, gcd_multiplicity=gmult))
+        elif x.contains(1) and exact1:
+            out.append(OraclePoint(t=t0, s=AlgebraicReal.rational(1), transversal=None if not (all_tangent or none_tangent) else none_tangent,
+                                   resultant_multiplicity=mult, gcd_multiplicity=gmult))
+        elif x > 0 and x < 1:
+            lo, hi = x.lower(), x.upper()
+
+            def fn(bits, lo=lo, hi=hi):
+                for z in roots_at(max(bits, 128)):
+                    if z.real.overlaps(_arb_between(_fmpq_of_arb_endpoint(lo), _fmpq_of_arb_endpoint(hi))):
+                        return z.real
+                raise ArithmeticError("lost an s-root")
+
+            out.append(OraclePoint(t=t0, s=None, s_ball_fn=fn,
+                                   transversal=None if not (all_tangent or none_tangent) else none_tangent,
+                                   resultant_multiplicity=mult, gcd_multiplicity=gmult))
+    return out
