@@ -1,0 +1,479 @@
+"""The ``bnb`` method: rigorous branch-and-bound with python-flint ``arb`` over a compact box.
+
+On each box: a domain constraint that certainly fails discards the box; constraints that certainly hold are
+dropped for the sub-boxes; the formula (an ``And``/``Or`` tree of atoms ``g op 0``) is decided per atom by
+(1) the natural Arb enclosure, (2) *monotonicity reduction*: when a partial derivative of ``g`` has a certain
+sign on the box (checked directly, or through the sign of the second derivative and the first derivative on
+the relevant face), the extremum lies on a face and ``g`` is evaluated there — symbolically specialised with
+``cancel`` so that identities such as ``g(1/2, w, d) == 0`` are exact — and (3) the mean-value form
+``g(c) + sum g_i(B) (B_i - c_i)``.  Otherwise the widest side is bisected at an exact rational midpoint.
+Midpoints where the formula certainly fails are handed to the Arb counterexample checker (``refuted``).
+The box/time budget exhausted gives ``undecided`` with the number of unresolved boxes.
+
+``compactify = {w1 = "x1/(1-x1)"}`` substitutes the variables so that the box covers the whole domain; the
+engine checks the map is monotone and continuous with an image covering the domain's bounds of ``w1``
+(otherwise the result only concerns the box).
+"""
+from __future__ import annotations
+
+import time
+from collections import deque
+
+import sympy
+from flint import arb, fmpq
+
+from .arbeval import atom_parts, compile_expr, compile_formula, interval, precision, test_sign, to_fmpq
+from .cex import PointEvaluator, point_to_strings, simple_bounds
+from .parsing import parse, real_symbol
+from .results import MethodResult
+from .resolve import Resolved, parse_box
+
+DEFAULT_BOXES = 4000
+DEFAULT_SECONDS = 3.0
+BITS = 64
+SPECIALISE_LIMIT = 400
+
+
+def _safe(fn, env):
+    try:
+        return fn(env)
+    except (ZeroDivisionError, ValueError, OverflowError):
+        return arb.nan()
+
+
+class _Expr:
+    """An expression with its compiled evaluator, derivatives and face specialisations (lazy, cached)."""
+
+    def __init__(self, expr: sympy.Basic, owner: "AtomProver"):
+        self.expr = expr
+        self.fn = compile_expr(expr)
+        self.owner = owner
+        self._d: dict[str, _Expr | None] = {}
+        self._spec: dict[tuple, _Expr] = {}
+
+    def d(self, name: str) -> "_Expr | None":
+        """Partial derivative (None when ``expr`` does not depend on ``name``)."""
+        if name not in self._d:
+            sym = real_symbol(name)
+            if sym not in self.expr.free_symbols or self.expr.has(sympy.Min, sympy.Max, sympy.Abs):
+                self._d[name] = None  # no derivative information for non-smooth expressions
+            else:
+                de = sympy.diff(self.expr, sym)
+                try:
+                    de = sympy.factor(sympy.together(de)) if sympy.count_ops(de) < 400 else de
+                except (sympy.PolynomialError, TypeError, ValueError, RecursionError):
+                    pass
+                self._d[name] = _Expr(de, self.owner)
+        return self._d[name]
+
+    def spec(self, fixed: tuple) -> "_Expr":
+        """This expression with the variables in ``fixed`` (sorted ``(name, fmpq)``) substituted and cancelled."""
+        if not fixed:
+            return self
+        got = self._spec.get(fixed)
+        if got is not None:
+            return got
+        if self.owner.specialisations >= SPECIALISE_LIMIT:
+            return self
+        self.owner.specialisations += 1
+        sub = {real_symbol(n): sympy.Rational(int(v.p), int(v.q)) for n, v in fixed}
+        e = self.expr.xreplace(sub)
+        try:
+            e2 = sympy.cancel(sympy.together(e))
+            if sympy.count_ops(e2) <= 2 * sympy.count_ops(e) + 10:
+                e = e2
+        except (sympy.PolynomialError, TypeError, ValueError, RecursionError):
+            pass
+        got = _Expr(e, self.owner)
+        self._spec[fixed] = got
+        return got
+
+    def eval(self, env: dict):
+        """Enclosure on ``env``."""
+        return _safe(self.fn, env)
+
+
+class AtomProver:
+    """Decides ``g op 0`` on boxes (True certainly on the whole box, False certainly nowhere, None)."""
+
+    def __init__(self, rel: sympy.Basic, compact: bool):
+        self.op, g = atom_parts(rel)
+        self.specialisations = 0
+        self.forms = [_Expr(g, self)]
+        if compact:
+            try:
+                g2 = sympy.cancel(sympy.together(g))
+                if g2 != g:
+                    self.forms.insert(0, _Expr(g2, self))
+            except (sympy.PolynomialError, TypeError, ValueError, RecursionError):
+                pass
+        self.main = self.forms[0]
+
+    def decide(self, box: dict) -> bool | None:
+        """Three-valued truth of the atom on ``box`` (``{name: (lo, hi)}`` with fmpq bounds)."""
+        env = {n: interval(lo, hi) for n, (lo, hi) in box.items()}
+        for f in self.forms:
+            v = test_sign(self.op, f.eval(env))
+            if v is not None:
+                return v
+        if self.op not in (">=", ">"):
+            return None
+        # (2) monotonicity reduction towards the minimiser of g
+        g = self.main
+        fixed: dict[str, fmpq] = {}
+        cur = dict(box)
+        changed = True
+        while changed:
+            changed = False
+            for name, (lo, hi) in sorted(cur.items()):
+                if lo == hi or name in fixed:
+                    continue
+                s = self._monotone(g, name, cur, fixed)
+                if s is None:
+                    continue
+                val = lo if s > 0 else hi
+                fixed[name] = val
+                cur[name] = (val, val)
+                changed = True
+        if fixed:
+            key = tuple(sorted(fixed.items(), key=lambda kv: kv[0]))
+            gs = g.spec(key)
+            env2 = {n: interval(lo, hi) for n, (lo, hi) in cur.items()}
+            v = test_sign(self.op, gs.eval(env2))
+            if v is True:
+                return True
+        # (3) mean-value form on the (possibly reduced) box
+        return self._mvf(g, cur)
+
+    def _sign_on(self, e: _Expr, box: dict, fixed: dict) -> int | None:
+        """Certain weak sign (+1: >= 0, -1: <= 0, 0: == 0) of ``e`` on ``box``, None if unknown."""
+        key = tuple(sorted(fixed.items(), key=lambda kv: kv[0]))
+        es = e.spec(key) if fixed else e
+        env = {n: interval(lo, hi) for n, (lo, hi) in box.items()}
+        v = es.eval(env)
+        if isinstance(v, fmpq):
+            return 0 if v == 0 else (1 if v > 0 else -1)
+        if v.is_nan():
+            return None
+        if v.is_zero():
+            return 0
+        if v >= 0:
+            return 1
+        if v <= 0:
+            return -1
+        return None
+
+    def _monotone(self, g: _Expr, name: str, box: dict, fixed: dict) -> int | None:
+        """+1 if g is non-decreasing in ``name`` on the box, -1 if non-increasing, else None."""
+        dg = g.d(name)
+        if dg is None:
+            return None
+        s = self._sign_on(dg, box, fixed)
+        if s is not None:
+            return s if s != 0 else 1
+        # second order: the sign of d2g decides where dg is extreme; check dg on that face
+        d2 = dg.d(name)
+        if d2 is None:
+            return None
+        s2 = self._sign_on(d2, box, fixed)
+        if s2 is None or s2 == 0:
+            return None
+        lo, hi = box[name]
+        # s2 > 0: dg increasing -> min at lo, max at hi
+        for target, at in ((1, lo if s2 > 0 else hi), (-1, hi if s2 > 0 else lo)):
+            face = dict(box)
+            face[name] = (at, at)
+            f2 = dict(fixed)
+            f2[name] = at
+            s_face = self._sign_on(dg, face, f2)
+            if s_face is not None and s_face in (target, 0):
+                return target
+        return None
+
+    def _mvf(self, g: _Expr, box: dict) -> bool | None:
+        names = [n for n, (lo, hi) in box.items() if lo != hi]
+        if not names:
+            return None
+        c = {n: (lo + hi) / 2 for n, (lo, hi) in box.items()}
+        val = g.eval(dict(c))
+        if isinstance(val, arb) and val.is_nan():
+            return None
+        env = {n: interval(lo, hi) for n, (lo, hi) in box.items()}
+        acc = val if isinstance(val, arb) else arb(val)
+        if g.expr.has(sympy.Min, sympy.Max, sympy.Abs):
+            return None  # no mean-value form without derivatives
+        for n in names:
+            dg = g.d(n)
+            if dg is None:
+                if real_symbol(n) in g.expr.free_symbols:
+                    return None
+                continue
+            dv = dg.eval(env)
+            if isinstance(dv, arb) and (dv.is_nan() or not dv.is_finite()):
+                return None
+            lo, hi = box[n]
+            acc = acc + dv * (interval(lo, hi) - c[n])
+        v = test_sign(self.op, acc)
+        return True if v is True else None
+
+
+class FormulaProver:
+    """And/Or/Not tree of :class:`AtomProver`."""
+
+    def __init__(self, f: sympy.Basic, compact: bool):
+        f = _nnf(f)
+        self.kind, self.children = _tree(f, compact)
+
+    def decide(self, box):
+        return _decide(self.kind, self.children, box)
+
+
+def _nnf(f):
+    if isinstance(f, sympy.Implies):
+        return _nnf(sympy.Or(sympy.Not(f.args[0]), f.args[1], evaluate=False))
+    if isinstance(f, sympy.Not):
+        a = f.args[0]
+        if isinstance(a, sympy.core.relational.Relational):
+            return a.negated
+        if isinstance(a, sympy.And):
+            return sympy.Or(*[_nnf(sympy.Not(x)) for x in a.args], evaluate=False)
+        if isinstance(a, sympy.Or):
+            return sympy.And(*[_nnf(sympy.Not(x)) for x in a.args], evaluate=False)
+        if isinstance(a, sympy.Not):
+            return _nnf(a.args[0])
+        return _nnf(sympy.simplify_logic(f))
+    if isinstance(f, (sympy.And, sympy.Or)):
+        return type(f)(*[_nnf(x) for x in f.args], evaluate=False)
+    return f
+
+
+def _tree(f, compact):
+    if isinstance(f, sympy.And):
+        return "and", [_tree(a, compact) for a in f.args]
+    if isinstance(f, sympy.Or):
+        return "or", [_tree(a, compact) for a in f.args]
+    if f is sympy.true or f is sympy.false:
+        return "const", bool(f)
+    return "atom", AtomProver(f, compact)
+
+
+def _decide(kind, children, box):
+    if kind == "const":
+        return children
+    if kind == "atom":
+        return children.decide(box)
+    res = kind == "and"
+    for ck, cc in children:
+        v = _decide(ck, cc, box)
+        if kind == "and":
+            if v is False:
+                return False
+            if v is None:
+                res = None
+        else:
+            if v is True:
+                return True
+            if v is None:
+                res = None
+    return res
+
+
+def _compactify(res: Resolved, box_vars: set[str]):
+    """Substitution map of ``compactify`` (parsed) and whether its image covers the domain."""
+    claim = res.claim
+    sub = {}
+    covers = True
+    notes = []
+    bounds = simple_bounds(res)
+    for var, text in claim.compactify.items():
+        phi = parse(text, f"claim {claim.id!r}: compactify.{var}")
+        sub[real_symbol(var)] = phi
+        ok, note = _covers(phi, var, bounds.get(var), claim)
+        if not ok:
+            covers = False
+            notes.append(note)
+    return sub, covers, notes
+
+
+def _covers(phi, var, vb, claim) -> tuple[bool, str]:
+    """Check phi (univariate) is continuous and monotone on its box and its image covers the domain bounds."""
+    from .exact import _univariate
+
+    syms = list(phi.free_symbols)
+    if len(syms) != 1 or syms[0].name not in claim.box:
+        return False, f"compactify.{var}: map must use exactly one box variable"
+    x = syms[0]
+    blo, bhi = parse_box(claim)[x.name]
+    try:
+        num, den = sympy.fraction(sympy.cancel(sympy.together(phi)))
+        if not (num.is_polynomial(x) and den.is_polynomial(x)):
+            return False, f"compactify.{var}: map is not a rational function"
+        for r in sympy.real_roots(sympy.Poly(den, x)) if sympy.Poly(den, x).degree() > 0 else []:
+            if blo < r < bhi:
+                return False, f"compactify.{var}: pole inside the box"
+        dphi = sympy.diff(phi, x)
+        inc = _univariate(">=", dphi, x, blo, False, bhi, False, {})[0] == "proved"
+        dec = not inc and _univariate(">=", -dphi, x, blo, False, bhi, False, {})[0] == "proved"
+        if not (inc or dec):
+            return False, f"compactify.{var}: map not monotone on the box"
+        a = sympy.limit(phi, x, blo, "+")
+        b = sympy.limit(phi, x, bhi, "-")
+        lo_img, hi_img = (a, b) if inc else (b, a)
+        lo, lo_strict, hi, hi_strict = vb if vb else (None, False, None, False)
+        ok_lo = lo_img == -sympy.oo or (lo is not None and lo >= lo_img)
+        ok_hi = hi_img == sympy.oo or (hi is not None and hi <= hi_img)
+        if ok_lo and ok_hi:
+            return True, ""
+        return False, f"compactify.{var}: image [{lo_img}, {hi_img}] does not cover the domain's bounds"
+    except (NotImplementedError, TypeError, ValueError, sympy.PolynomialError) as exc:
+        return False, f"compactify.{var}: cannot analyse the map ({exc})"
+
+
+def bnb_prove(res: Resolved, max_boxes: int | None = None, max_seconds: float | None = None) -> MethodResult:
+    """Run the branch-and-bound on ``res`` over its box (or the compactified whole domain)."""
+    t0 = time.monotonic()
+    claim = res.claim
+    max_boxes = int(claim.budget.get("boxes", max_boxes or DEFAULT_BOXES))
+    max_seconds = float(claim.budget.get("seconds", max_seconds or DEFAULT_SECONDS))
+    details: dict = {}
+    if not claim.box:
+        details["reason"] = "no box given"
+        return MethodResult("bnb", "undecided", time.monotonic() - t0, details, scope="box")
+    box = parse_box(claim)
+    compact = bool(claim.compactify)
+    sub, covers, notes = ({}, True, []) if not compact else _compactify(res, set(box))
+    formula = res.formula.xreplace(sub) if sub else res.formula
+    domain = [d.xreplace(sub) for d in res.domain] if sub else list(res.domain)
+    domain = [d for d in domain if d is not sympy.true]
+    names = sorted({s.name for d in domain + [formula] for s in d.free_symbols})
+    missing = [n for n in names if n not in box]
+    if missing:
+        details["reason"] = f"variables missing from the box: {', '.join(missing)}"
+        return MethodResult("bnb", "undecided", time.monotonic() - t0, details, scope="box")
+    # whole domain?  every non-compactified free variable must be confined to the box by the domain
+    bounds = simple_bounds(res)
+    whole = covers
+    for sym in res.free:
+        if sym in sub:
+            continue
+        lo, _, hi, _ = bounds[sym.name]
+        blo, bhi = box.get(sym.name, (None, None))
+        if lo is None or hi is None or blo is None or lo < blo or hi > bhi:
+            whole = False
+    if notes:
+        details["compactify"] = notes
+    scope = "domain" if whole else "box"
+    start = {n: (to_fmpq(lo), to_fmpq(hi)) for n, (lo, hi) in box.items() if n in names}
+    dom_fns = [compile_formula(d) for d in domain]
+    scale = {n: (hi - lo) if hi != lo else fmpq(1) for n, (lo, hi) in start.items()}
+    prover = FormulaProver(formula, compact)
+    formula_fn = compile_formula(formula)
+    checker = PointEvaluator(res)
+    queue = deque([(start, tuple(range(len(dom_fns))))])
+    boxes = discarded = closed = stuck = 0
+    exhausted = None
+    with precision(BITS):
+        while queue:
+            if boxes >= max_boxes:
+                exhausted = "boxes"
+                break
+            if time.monotonic() - t0 > max_seconds:
+                exhausted = "seconds"
+                break
+            b, active = queue.popleft()
+            boxes += 1
+            env = {n: interval(lo, hi) for n, (lo, hi) in b.items()}
+            keep = []
+            dead = False
+            for k in active:
+                v = _safe_bool(dom_fns[k], env)
+                if v is False:
+                    dead = True
+                    break
+                if v is None:
+                    keep.append(k)
+            if dead:
+                discarded += 1
+                continue
+            v = prover.decide(b)
+            if v is True:
+                closed += 1
+                continue
+            # midpoint: certified counterexample?
+            mid = {n: (lo + hi) / 2 for n, (lo, hi) in b.items()}
+            if _safe_bool(formula_fn, dict(mid)) is False and all(
+                    _safe_bool(dom_fns[k], dict(mid)) is True for k in keep):
+                point = _back(mid, res, sub)
+                if point is not None and checker.check(point).counterexample:
+                    cex = point_to_strings(point)
+                    details.update(boxes=boxes, closed=closed, discarded=discarded)
+                    return MethodResult("bnb", "refuted", time.monotonic() - t0, details, counterexample=cex,
+                                        scope=scope)
+            widths = [((hi - lo) / scale[n], n) for n, (lo, hi) in b.items() if lo != hi]
+            if not widths:
+                stuck += 1  # a point we cannot decide: stays unresolved
+                continue
+            _, n = max(widths, key=lambda wn: (wn[0], wn[1]))
+            lo, hi = b[n]
+            m = (lo + hi) / 2
+            left, right = dict(b), dict(b)
+            left[n] = (lo, m)
+            right[n] = (m, hi)
+            queue.append((left, tuple(keep)))
+            queue.append((right, tuple(keep)))
+    details.update(boxes=boxes, closed=closed, discarded=discarded,
+                   specialisations=sum(_count_spec(prover)), bits=BITS)
+    unresolved = len(queue) + (1 if exhausted else 0) + stuck
+    details["unresolved"] = unresolved
+    if unresolved == 0:
+        if scope == "box":
+            details["note"] = "holds on the box only (the box does not cover the whole domain)"
+        return MethodResult("bnb", "proved", time.monotonic() - t0, details, scope=scope)
+    if not exhausted:
+        details["reason"] = f"{stuck} point box(es) where the formula could not be decided"
+        return MethodResult("bnb", "undecided", time.monotonic() - t0, details, scope=scope)
+    details["unresolved_sample"] = [{n: [str(lo), str(hi)] for n, (lo, hi) in bx.items()}
+                                    for bx, _ in list(queue)[:3]]
+    details["reason"] = (f"budget exhausted ({exhausted}); {unresolved} unresolved box(es)" if exhausted
+                         else "undecided point boxes")
+    return MethodResult("bnb", "undecided", time.monotonic() - t0, details, scope=scope)
+
+
+def _count_spec(prover: FormulaProver):
+    out = []
+
+    def walk(kind, ch):
+        if kind == "atom":
+            out.append(ch.specialisations)
+        elif kind in ("and", "or"):
+            for k, c in ch:
+                walk(k, c)
+    walk(prover.kind, prover.children)
+    return out
+
+
+def _safe_bool(fn, env):
+    try:
+        return fn(env)
+    except (ZeroDivisionError, ValueError, OverflowError):
+        return None
+
+
+def _back(mid: dict, res: Resolved, sub: dict):
+    """Map a box midpoint back to exact values of the claim's free variables."""
+    vals = {real_symbol(n): sympy.Rational(int(v.p), int(v.q)) for n, v in mid.items()}
+    point = {}
+    for sym in res.free:
+        if sym in sub:
+            try:
+                val = sympy.cancel(sub[sym].xreplace(vals))
+            except ZeroDivisionError:
+                return None
+            if not val.is_Rational:
+                return None
+            point[sym] = val
+        elif sym in vals:
+            point[sym] = vals[sym]
+        else:
+            return None
+    return point

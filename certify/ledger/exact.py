@@ -1,0 +1,223 @@
+"""The ``sympy`` method: exact certificates.
+
+* Identities ``Eq(a, b)`` (any number of variables): ``a - b`` reduces to 0 under ``cancel``/``together``,
+  ``radsimp`` or ``simplify`` (with the sign information ``x > 0`` / ``x >= 0`` of the domain attached to the
+  symbols as assumptions).  Where square roots remain, ``a`` and ``b`` are compared squared, with a check that
+  both sides have the same sign (``a**2 == b**2`` and ``a*b >= 0`` proved the same way).
+* Univariate rational inequalities on an interval read from the domain: with ``g = N/D`` (``cancel``), the
+  exact real roots of ``N`` and ``D`` (SymPy ``real_roots``: rationals and ``CRootOf``) split the interval into
+  root-free pieces; the sign of ``g`` is tested exactly at one rational point per piece, at included endpoints
+  and at the roots of ``N`` (where ``g = 0``).  Roots of ``D`` are outside the definedness domain.
+"""
+from __future__ import annotations
+
+import time
+
+import sympy
+
+from .arbeval import atom_parts
+from .cex import simple_bounds
+from .results import MethodResult
+from .resolve import Resolved
+
+
+def _assume(res: Resolved):
+    """Replacement of free symbols by symbols carrying the domain's sign information."""
+    bounds = simple_bounds(res)
+    rep = {}
+    for sym in res.free:
+        lo, strict, _, _ = bounds[sym.name]
+        if lo is not None and lo > 0 or (lo == 0 and strict):
+            rep[sym] = sympy.Symbol(sym.name, positive=True)
+        elif lo is not None and lo >= 0:
+            rep[sym] = sympy.Symbol(sym.name, nonnegative=True)
+    return rep
+
+
+def is_zero(expr: sympy.Basic) -> bool:
+    """Exact zero test by successively stronger SymPy simplifications (True only when certainly 0)."""
+    for fn in (sympy.cancel, lambda e: sympy.cancel(sympy.radsimp(sympy.together(e))), sympy.simplify):
+        try:
+            if fn(expr) == 0:
+                return True
+        except (TypeError, ValueError, NotImplementedError, RecursionError):
+            continue
+    return False
+
+
+def _identity(lhs, rhs, details) -> bool:
+    if is_zero(lhs - rhs):
+        details["certificate"] = "simplify(lhs - rhs) == 0"
+        return True
+    if lhs.has(sympy.Pow) and any(p.exp.is_Rational and not p.exp.is_Integer for p in (lhs - rhs).atoms(sympy.Pow)):
+        if is_zero(sympy.expand(lhs**2 - rhs**2)):
+            prod = sympy.simplify(lhs * rhs)
+            if prod.is_nonnegative:
+                details["certificate"] = "lhs**2 == rhs**2 and lhs*rhs >= 0"
+                return True
+    return False
+
+
+def simplest_between(a: sympy.Rational, b: sympy.Rational) -> sympy.Rational:
+    """The rational with the smallest denominator strictly inside (a, b), a < b (Stern-Brocot descent)."""
+    fl = sympy.floor(a)
+    if fl + 1 < b:
+        return sympy.Integer(fl + 1) if fl + 1 > a else sympy.Integer(fl + 1)
+    # a and b share the integer part n (or b == n + 1): recurse on the reciprocals of the fractional parts
+    n = fl
+    fa, fb = a - n, b - n
+    if fa == 0:
+        # (n, b) with b <= n + 1: look for 1/k < fb
+        k = sympy.floor(1 / fb) + 1
+        return n + sympy.Rational(1, k)
+    inner = simplest_between(1 / fb, 1 / fa)
+    return n + 1 / inner
+
+
+def _between(a, b):
+    """A simple rational strictly between a < b (either may be None for -oo / +oo), or None."""
+    if a is None and b is None:
+        return sympy.Integer(0)
+    if a is None:
+        return sympy.floor(b) - 1
+    if b is None:
+        return sympy.ceiling(a) + 1
+    if a.is_Rational and b.is_Rational:
+        return simplest_between(a, b)
+    for digits in (30, 60, 120):
+        ea, eb = a.evalf(digits), b.evalf(digits)
+        gap = (eb - ea) / 4
+        lo = sympy.Rational(str(ea + gap))
+        hi = sympy.Rational(str(eb - gap))
+        p = simplest_between(lo, hi) if lo < hi else sympy.Rational(str((ea + eb) / 2))
+        if bool(a < p) and bool(p < b):
+            return p
+    return None
+
+
+def _sign_ok(op, val) -> bool:
+    if op == ">=":
+        return val >= 0
+    if op == ">":
+        return val > 0
+    if op == "==":
+        return val == 0
+    return val != 0
+
+
+def _univariate(op, g, x, lo, lo_strict, hi, hi_strict, details) -> tuple[str, sympy.Rational | None]:
+    """Sign analysis of ``g op 0`` for x in the interval; returns (status, counterexample x value)."""
+    g = sympy.cancel(sympy.together(g))
+    num, den = sympy.fraction(g)
+    if not (num.is_polynomial(x) and den.is_polynomial(x)):
+        return "undecided", None
+    pn, pd = sympy.Poly(num, x, domain="QQ"), sympy.Poly(den, x, domain="QQ")
+    if pn.is_zero:
+        ok = op in (">=", "==")
+        details["certificate"] = "g == 0 identically"
+        return ("proved", None) if ok else ("undecided", None)
+
+    def inside(r):
+        if lo is not None and (r < lo or (lo_strict and r == lo)):
+            return False
+        if hi is not None and (r > hi or (hi_strict and r == hi)):
+            return False
+        return True
+
+    rn = [r for r in sympy.real_roots(pn) if inside(r)]
+    rd = [r for r in sympy.real_roots(pd) if inside(r)] if pd.degree() > 0 else []
+    pts = sorted(set(rn) | set(rd), key=lambda r: sympy.Float(r.evalf(50), 50))
+    ev = lambda v: g.subs(x, v)  # exact rational evaluation
+    tests = []
+    for r in rn:
+        if r not in rd and not _sign_ok(op, sympy.Integer(0)):
+            return ("refuted", r) if r.is_Rational else ("undecided", None)
+    edges = [lo] + pts + [hi]
+    for a, b in zip(edges, edges[1:]):
+        if a is not None and b is not None and not (a < b):
+            continue
+        p = _between(a, b)
+        if p is None:
+            return "undecided", None
+        tests.append(p)
+    for end, strict in ((lo, lo_strict), (hi, hi_strict)):
+        if end is not None and not strict and end not in pts:
+            tests.append(end)
+    for p in tests:
+        val = ev(p)
+        if not val.is_Rational:
+            return "undecided", None
+        if not _sign_ok(op, val):
+            return "refuted", p
+    details["certificate"] = (f"exact sign analysis of N/D, deg N = {pn.degree()}, deg D = {pd.degree()}, "
+                              f"{len(pts)} root(s) in the interval, {len(tests)} test point(s)")
+    return "proved", None
+
+
+def _atoms(formula):
+    if isinstance(formula, sympy.And):
+        out = []
+        for a in formula.args:
+            sub = _atoms(a)
+            if sub is None:
+                return None
+            out += sub
+        return out
+    if isinstance(formula, sympy.core.relational.Relational):
+        return [formula]
+    if formula is sympy.true:
+        return []
+    return None
+
+
+def sympy_prove(res: Resolved) -> MethodResult:
+    """Run the exact SymPy method on ``res``."""
+    t0 = time.monotonic()
+    details: dict = {}
+    atoms = _atoms(res.formula)
+    if atoms is None:
+        details["reason"] = "formula is not a conjunction of relations"
+        return MethodResult("sympy", "undecided", time.monotonic() - t0, details)
+    rep = _assume(res)
+    # 1. identities
+    if all(isinstance(a, sympy.Eq) for a in atoms):
+        if all(_identity(a.lhs.xreplace(rep), a.rhs.xreplace(rep), details) for a in atoms):
+            return MethodResult("sympy", "proved", time.monotonic() - t0, details)
+    # 2. univariate
+    if len(res.free) == 1:
+        x = res.free[0]
+        bounds = simple_bounds(res)[x.name]
+        other = [d for d in res.domain if not _is_bound(d, x)]
+        if other:
+            details["reason"] = "univariate check needs a domain made of simple bounds only"
+            return MethodResult("sympy", "undecided", time.monotonic() - t0, details)
+        certs = []
+        for a in atoms:
+            op, g = atom_parts(a)
+            if g.has(sympy.Min, sympy.Max, sympy.Abs):
+                details["reason"] = "Min/Max/Abs in a univariate inequality"
+                return MethodResult("sympy", "undecided", time.monotonic() - t0, details)
+            d: dict = {}
+            status, cx = _univariate(op, g, x, *bounds, d)
+            if status == "refuted":
+                from .cex import PointEvaluator, point_to_strings
+                point = {x: cx}
+                if PointEvaluator(res).check(point).counterexample:
+                    return MethodResult("sympy", "refuted", time.monotonic() - t0, details,
+                                        counterexample=point_to_strings(point))
+                status = "undecided"
+            if status != "proved":
+                details["reason"] = f"sign analysis undecided for {a}"
+                return MethodResult("sympy", "undecided", time.monotonic() - t0, details)
+            certs.append(d.get("certificate", ""))
+        details["certificate"] = "; ".join(certs)
+        return MethodResult("sympy", "proved", time.monotonic() - t0, details)
+    details["reason"] = "not an identity and not univariate"
+    return MethodResult("sympy", "undecided", time.monotonic() - t0, details)
+
+
+def _is_bound(d, x) -> bool:
+    if not isinstance(d, sympy.core.relational.Relational) or isinstance(d, (sympy.Eq, sympy.Ne)):
+        return False
+    a, b = d.args
+    return (a == x and b.is_Rational) or (b == x and a.is_Rational)

@@ -1,0 +1,142 @@
+"""Loading claims: TOML files with ``[[claim]]`` tables, Python files defining ``CLAIMS = [dict, ...]``, and the
+built-in ledger (every ``proofs/claims/*.toml`` of the installed ``proofs`` package)."""
+from __future__ import annotations
+
+import importlib.resources
+import runpy
+import tomllib
+from pathlib import Path
+
+from ..errors import InvalidClaimError
+from .claims import Claim, claim_from_dict
+from .resolve import resolve
+
+
+def default_ledger_files() -> list:
+    """The ledger's TOML files, sorted by name (``importlib.resources`` on the ``proofs`` package)."""
+    root = importlib.resources.files("proofs") / "claims"
+    try:
+        entries = [p for p in root.iterdir() if p.name.endswith(".toml")]
+    except (FileNotFoundError, NotADirectoryError):
+        return []
+    return sorted(entries, key=lambda p: p.name)
+
+
+def _tables_from_toml(text: str, source: str) -> list:
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise InvalidClaimError(f"{source}: invalid TOML: {exc}") from None
+    unknown = set(data) - {"claim"}
+    if unknown:
+        raise InvalidClaimError(f"{source}: unknown top-level key(s) {', '.join(sorted(unknown))} (use [[claim]])")
+    tables = data.get("claim", [])
+    if not isinstance(tables, list):
+        raise InvalidClaimError(f"{source}: 'claim' must be an array of tables ([[claim]])")
+    return tables
+
+
+def _tables_from_python(path: Path) -> list:
+    try:
+        namespace = runpy.run_path(str(path))
+    except Exception as exc:  # the user's file raised: report it as bad input
+        raise InvalidClaimError(f"{path}: error while running the file: {type(exc).__name__}: {exc}") from None
+    claims = namespace.get("CLAIMS")
+    if not isinstance(claims, (list, tuple)):
+        raise InvalidClaimError(f"{path}: a Python claims file must define CLAIMS = [dict, ...]")
+    return list(claims)
+
+
+def load_file(path) -> list[Claim]:
+    """Load and validate the claims of one TOML or Python file (or a ``Traversable`` of the package)."""
+    name = str(path)
+    if name.endswith(".py"):
+        tables = _tables_from_python(Path(name))
+    elif name.endswith(".toml"):
+        try:
+            text = path.read_text(encoding="utf-8") if hasattr(path, "read_text") else Path(name).read_text("utf-8")
+        except FileNotFoundError:
+            raise InvalidClaimError(f"{name}: no such file") from None
+        tables = _tables_from_toml(text, name)
+    else:
+        raise InvalidClaimError(f"{name}: claims files are .toml or .py")
+    label = Path(name).name
+    return [claim_from_dict(t, label) for t in tables]
+
+
+def load_claims(paths=None) -> list[Claim]:
+    """Load claims from ``paths`` (default: the built-in ledger), check ids are unique, parse every formula,
+    and check ``uses`` references and their order (a cycle is an :class:`InvalidClaimError`)."""
+    files = list(paths) if paths else default_ledger_files()
+    claims: list[Claim] = []
+    for f in files:
+        claims.extend(load_file(f))
+    seen: dict[str, str] = {}
+    for c in claims:
+        if c.id in seen:
+            raise InvalidClaimError(f"claim {c.id!r}: duplicate id (in {seen[c.id]} and {c.source})")
+        seen[c.id] = c.source
+    for c in claims:
+        resolve(c)
+        for sub in (c.correction, c.condition):
+            if sub is not None:
+                resolve(sub)
+    by_id = {c.id: c for c in claims}
+    for c in claims:
+        for u in c.uses + [x for s in (c.correction, c.condition) if s for x in s.uses]:
+            if u not in by_id:
+                raise InvalidClaimError(f"claim {c.id!r}: uses unknown claim {u!r}")
+            if by_id[u].kind == "exists":
+                raise InvalidClaimError(f"claim {c.id!r}: cannot use the exists-claim {u!r} as a lemma")
+    dependency_order(claims)
+    return claims
+
+
+def dependencies(c: Claim) -> set[str]:
+    """Ids a claim's checks need first (its ``uses`` and those of its correction / condition)."""
+    out = set(c.uses)
+    for s in (c.correction, c.condition):
+        if s is not None:
+            out |= set(s.uses)
+    return out
+
+
+def dependency_order(claims: list[Claim]) -> list[Claim]:
+    """Claims sorted so that every used claim comes first (stable otherwise); cycle -> InvalidClaimError."""
+    by_id = {c.id: c for c in claims}
+    state: dict[str, int] = {}
+    out: list[Claim] = []
+
+    def visit(c: Claim, chain: list[str]):
+        st = state.get(c.id)
+        if st == 2:
+            return
+        if st == 1:
+            raise InvalidClaimError(f"claim {c.id!r}: cyclic 'uses': {' -> '.join(chain + [c.id])}")
+        state[c.id] = 1
+        for u in sorted(dependencies(c)):
+            if u in by_id:
+                visit(by_id[u], chain + [c.id])
+        state[c.id] = 2
+        out.append(c)
+
+    for c in claims:
+        visit(c, [])
+    return out
+
+
+def with_dependencies(claims: list[Claim], only: list[str]) -> list[Claim]:
+    """The claims named in ``only`` plus (transitively) the claims they use."""
+    by_id = {c.id: c for c in claims}
+    for i in only:
+        if i not in by_id:
+            raise InvalidClaimError(f"--only: no claim with id {i!r}")
+    keep: set[str] = set()
+    stack = list(only)
+    while stack:
+        i = stack.pop()
+        if i in keep:
+            continue
+        keep.add(i)
+        stack.extend(dependencies(by_id[i]))
+    return [c for c in claims if c.id in keep]

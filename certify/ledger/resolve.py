@@ -1,0 +1,141 @@
+"""Turn a :class:`Claim` into SymPy objects: parse, resolve auxiliary definitions, find free variables.
+
+A domain item ``Eq(name, expr)`` whose left side is a symbol (not occurring in ``expr``) *defines* ``name``.
+Definitions are substituted everywhere in dependency order; this is an equivalence
+(∀x∀a. a = e(x) ∧ D ⇒ F  ⟺  ∀x. D[e/a] ⇒ F[e/a]), so it is sound for proofs and refutations alike.
+The remaining symbols are the claim's free variables; each must be a standard name, a defined auxiliary,
+or declared in the claim's ``variables`` list.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import sympy
+
+from ..errors import InvalidClaimError
+from .claims import Claim
+from .parsing import STANDARD_NAMES, is_relational, parse, parse_rational, real_symbol
+
+
+@dataclass
+class Resolved:
+    """A parsed claim: definitions substituted; ``domain`` and ``formula`` use free variables only."""
+
+    claim: Claim
+    formula: sympy.Basic
+    domain: list[sympy.Basic]
+    free: list[sympy.Symbol]
+    definitions: dict[sympy.Symbol, sympy.Basic] = field(default_factory=dict)
+    original_formula: sympy.Basic | None = None
+    original_domain: list[sympy.Basic] = field(default_factory=list)
+
+    @property
+    def names(self) -> list[str]:
+        """Names of the free variables, sorted."""
+        return [s.name for s in self.free]
+
+    def point(self, values: dict[str, str], what: str) -> dict[sympy.Symbol, sympy.Rational]:
+        """Parse an exact point ``{var: "p/q"}``; it must give every free variable."""
+        cid = self.claim.id
+        known = {s.name for s in self.free} | {s.name for s in self.definitions}
+        for name in values:
+            if name not in known:
+                raise InvalidClaimError(f"claim {cid!r}: {what} gives {name!r}, which is not a variable of the claim")
+        out = {}
+        for sym in self.free:
+            if sym.name not in values:
+                raise InvalidClaimError(f"claim {cid!r}: {what} lacks a value for free variable {sym.name!r}")
+            out[sym] = parse_rational(values[sym.name], f"claim {cid!r}: {what}.{sym.name}")
+        return out
+
+
+def _definition(item: sympy.Basic) -> tuple[sympy.Symbol, sympy.Basic] | None:
+    if isinstance(item, sympy.Eq):
+        lhs, rhs = item.args
+        if isinstance(lhs, sympy.Symbol) and lhs not in rhs.free_symbols:
+            return lhs, rhs
+    return None
+
+
+def resolve(claim: Claim) -> Resolved:
+    """Parse and resolve ``claim``; raise :class:`InvalidClaimError` naming the claim on any problem."""
+    cid = claim.id
+    formula = parse(claim.formula, f"claim {cid!r}: formula")
+    if not is_relational(formula):
+        raise InvalidClaimError(f"claim {cid!r}: formula {claim.formula!r} is not a relation (use <=, <, Eq(...), ...)")
+    if claim.kind == "identity" and not isinstance(formula, sympy.Eq) and formula is not sympy.true:
+        raise InvalidClaimError(f"claim {cid!r}: kind 'identity' needs a formula Eq(a, b)")
+    items = []
+    for k, text in enumerate(claim.domain):
+        item = parse(text, f"claim {cid!r}: domain[{k}]")
+        if not is_relational(item):
+            raise InvalidClaimError(f"claim {cid!r}: domain item {text!r} is not a relation")
+        items.append(item)
+    defs: dict[sympy.Symbol, sympy.Basic] = {}
+    rest: list[sympy.Basic] = []
+    for item in items:
+        d = _definition(item)
+        if d is not None and d[0] not in defs:
+            defs[d[0]] = d[1]
+        else:
+            rest.append(item)
+    # dependency order (topological), cycle -> error
+    order: list[sympy.Symbol] = []
+    state: dict[sympy.Symbol, int] = {}
+
+    def visit(sym, chain):
+        if state.get(sym) == 2:
+            return
+        if state.get(sym) == 1:
+            cyc = " -> ".join(s.name for s in chain + [sym])
+            raise InvalidClaimError(f"claim {cid!r}: cyclic auxiliary definitions {cyc}")
+        state[sym] = 1
+        for dep in defs[sym].free_symbols:
+            if dep in defs:
+                visit(dep, chain + [sym])
+        state[sym] = 2
+        order.append(sym)
+
+    for sym in list(defs):
+        visit(sym, [])
+    full: dict[sympy.Symbol, sympy.Basic] = {}
+    for sym in order:
+        full[sym] = defs[sym].xreplace(full)
+    formula_r = formula.xreplace(full) if full else formula
+    domain_r = [d.xreplace(full) for d in rest] if full else list(rest)
+    declared = set(claim.variables)
+    for name in declared:
+        if not name.isidentifier():
+            raise InvalidClaimError(f"claim {cid!r}: variables entry {name!r} is not a name")
+    syms: set[sympy.Symbol] = set(formula_r.free_symbols)
+    for d in domain_r:
+        syms |= d.free_symbols
+    for sym in syms | set(defs):
+        if sym.name not in STANDARD_NAMES and sym.name not in declared and sym not in defs:
+            raise InvalidClaimError(
+                f"claim {cid!r}: unknown variable {sym.name!r} (neither standard nor defined by Eq({sym.name}, ...) "
+                f"in the domain nor listed in 'variables')"
+            )
+    domain_r = [d for d in domain_r if d is not sympy.true]
+    for d in domain_r:
+        if d is sympy.false:
+            raise InvalidClaimError(f"claim {cid!r}: a domain constraint simplifies to False")
+    free = sorted(syms, key=lambda s: s.name)
+    return Resolved(claim, formula_r, domain_r, free, full, formula, items)
+
+
+def parse_box(claim: Claim) -> dict[str, tuple[sympy.Rational, sympy.Rational]]:
+    """The claim's ``box`` as exact rationals; lo <= hi checked."""
+    out = {}
+    for var, (lo, hi) in claim.box.items():
+        a = parse_rational(lo, f"claim {claim.id!r}: box.{var}[0]")
+        b = parse_rational(hi, f"claim {claim.id!r}: box.{var}[1]")
+        if a > b:
+            raise InvalidClaimError(f"claim {claim.id!r}: box.{var} has lo > hi")
+        out[var] = (a, b)
+    return out
+
+
+def symbol(name: str) -> sympy.Symbol:
+    """Shortcut to the real symbol of ``name``."""
+    return real_symbol(name)

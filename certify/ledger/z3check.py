@@ -1,0 +1,136 @@
+"""The ``z3`` method: prove ``domain => formula`` by checking ``domain and not formula`` unsat (QF_NRA).
+
+Soundness rules: (1) the hypotheses (domain, definedness conditions, guarded definitions, lemma hypotheses)
+must first be shown ``sat`` — an unsat hypothesis set is a vacuous proof and is reported as ``error``;
+(2) ``unknown`` / timeout is ``undecided``, never ``proved``; (3) a ``sat`` model is only a counterexample after
+its values, turned into exact rationals, pass the Arb counterexample checker.
+"""
+from __future__ import annotations
+
+import time
+
+import sympy
+import z3
+
+from .cex import PointEvaluator, point_to_strings
+from .results import MethodResult
+from .resolve import Resolved
+from .z3enc import Encoder, model_value
+
+LOGIC = "QF_NRA"
+
+
+def _solver(timeout: float) -> z3.Solver:
+    s = z3.SolverFor(LOGIC)
+    s.set("timeout", max(1, int(timeout * 1000)))
+    return s
+
+
+def _check(solver: z3.Solver, deadline: float) -> z3.CheckSatResult:
+    remaining = deadline - time.monotonic()
+    if remaining <= 0:
+        return z3.unknown
+    solver.set("timeout", max(1, int(remaining * 1000)))
+    return solver.check()
+
+
+def z3_prove(res: Resolved, timeout: float, name: str = "z3",
+             lemmas: list[tuple[list[sympy.Basic], sympy.Basic]] | None = None) -> MethodResult:
+    """Run the Z3 proof of ``res`` (optionally with lemma hypotheses ``(domain_L, formula_L)``)."""
+    t0 = time.monotonic()
+    deadline = t0 + timeout
+    details: dict = {"logic": LOGIC, "timeout": timeout}
+    try:
+        enc = Encoder()
+        dom = [enc.formula(d) for d in res.domain]
+        form = enc.formula(res.formula)
+        defined = enc.take_defined()
+        lemma_hyps = []
+        for ldom, lform in lemmas or []:
+            ld = [enc.formula(d) for d in ldom]
+            lf = enc.formula(lform)
+            ldef = enc.take_defined()
+            lemma_hyps.append(z3.Implies(z3.And(ld + ldef), lf))
+    except (ValueError, TypeError, z3.Z3Exception) as exc:
+        return MethodResult(name, "error", time.monotonic() - t0, {"error": f"encoding failed: {exc}"})
+    hyps = dom + defined + enc.guards + lemma_hyps
+    smt2 = {}
+
+    s_h = _solver(timeout)
+    s_h.add(*hyps)
+    smt2["hyp"] = s_h.to_smt2()
+    r_h = _check(s_h, deadline)
+    details["hypotheses"] = str(r_h)
+    if r_h == z3.unsat:
+        details["error"] = "hypotheses unsatisfiable: the domain is empty (vacuous claim)"
+        return MethodResult(name, "error", time.monotonic() - t0, details, smt2=smt2)
+    s = _solver(timeout)
+    s.add(*hyps)
+    s.add(z3.Not(form))
+    smt2["neg"] = s.to_smt2()
+    if r_h != z3.sat:
+        details["reason"] = f"hypothesis check {r_h} ({s_h.reason_unknown()})"
+        return MethodResult(name, "undecided", time.monotonic() - t0, details, smt2=smt2)
+    r = _check(s, deadline)
+    details["negation"] = str(r)
+    if r == z3.unsat:
+        return MethodResult(name, "proved", time.monotonic() - t0, details, smt2=smt2)
+    if r == z3.sat:
+        model = s.model()
+        cands = []
+        for sym in res.free:
+            vals = model_value(model, enc.var(sym.name))
+            cands.append(vals or [0])
+        ev = PointEvaluator(res)
+        depth = max(len(c) for c in cands)
+        for k in range(depth):
+            point = {sym: sympy.Rational(c[min(k, len(c) - 1)].numerator, c[min(k, len(c) - 1)].denominator)
+                     for sym, c in zip(res.free, cands)}
+            pc = ev.check(point)
+            if pc.counterexample:
+                cex = point_to_strings(point)
+                details["model"] = cex
+                return MethodResult(name, "refuted", time.monotonic() - t0, details, counterexample=cex, smt2=smt2)
+        details["model"] = point_to_strings(point)
+        details["reason"] = "z3 model not confirmed by the Arb counterexample checker"
+        return MethodResult(name, "undecided", time.monotonic() - t0, details, smt2=smt2)
+    details["reason"] = s.reason_unknown() or "unknown"
+    return MethodResult(name, "undecided", time.monotonic() - t0, details, smt2=smt2)
+
+
+def z3_exists(res: Resolved, timeout: float) -> MethodResult:
+    """For ``kind = "exists"``: find a model of domain and formula, and check it as a witness with Arb.
+
+    ``unsat`` (with no lemma hypotheses) means no point of the domain satisfies the formula: ``refuted``.
+    """
+    t0 = time.monotonic()
+    details: dict = {"logic": LOGIC, "timeout": timeout}
+    try:
+        enc = Encoder()
+        dom = [enc.formula(d) for d in res.domain]
+        form = enc.formula(res.formula)
+        defined = enc.take_defined()
+    except (ValueError, TypeError, z3.Z3Exception) as exc:
+        return MethodResult("z3", "error", time.monotonic() - t0, {"error": f"encoding failed: {exc}"})
+    s = _solver(timeout)
+    s.add(*(dom + defined + enc.guards + [form]))
+    smt2 = {"neg": s.to_smt2()}
+    r = _check(s, t0 + timeout)
+    details["query"] = str(r)
+    if r == z3.unsat:
+        details["reason"] = "no point of the domain satisfies the formula"
+        return MethodResult("z3", "refuted", time.monotonic() - t0, details, smt2=smt2)
+    if r == z3.sat:
+        model = s.model()
+        ev = PointEvaluator(res)
+        cands = [model_value(model, enc.var(sym.name)) or [0] for sym in res.free]
+        for k in range(max((len(c) for c in cands), default=1)):
+            point = {sym: sympy.Rational(c[min(k, len(c) - 1)].numerator, c[min(k, len(c) - 1)].denominator)
+                     for sym, c in zip(res.free, cands)}
+            if ev.check(point).witness:
+                details["witness"] = point_to_strings(point)
+                return MethodResult("z3", "proved", time.monotonic() - t0, details, smt2=smt2)
+        details["reason"] = "z3 model not confirmed as a witness by Arb"
+    else:
+        details["reason"] = s.reason_unknown() or "unknown"
+    return MethodResult("z3", "undecided", time.monotonic() - t0, details, smt2=smt2)
