@@ -69,6 +69,14 @@ def _pow_int(x, k: int):
     return arb(0).union(max(abs(lo), abs(hi)) ** k)
 
 
+def _pow_general(b, e):
+    """b**e = exp(e log b) for b certainly > 0 (NaN otherwise)."""
+    b = _as_arb(b)
+    if not (b > 0):
+        return nan()
+    return (_as_arb(e) * b.log()).exp()
+
+
 def _root(x, q: int):
     """Principal real q-th root, defined for x >= 0 only (as in the Z3 encoding)."""
     if isinstance(x, fmpq):
@@ -191,6 +199,9 @@ def compile_expr(expr: sympy.Basic) -> Callable[[dict], object]:
         return lambda env: arb.pi()
     if expr is sympy.E:
         return lambda env: arb(1).exp()
+    if isinstance(expr, sympy.exp):
+        a = compile_expr(expr.args[0])
+        return lambda env: _as_arb(a(env)).exp()
     if isinstance(expr, sympy.Add):
         parts = [compile_expr(a) for a in expr.args]
 
@@ -226,7 +237,8 @@ def compile_expr(expr: sympy.Basic) -> Callable[[dict], object]:
         if e.is_Rational:
             p, q = int(e.p), int(e.q)
             return lambda env: _pow_int(_root(base(env), q), p)
-        raise ValueError(f"unsupported power {expr}")
+        ex = compile_expr(e)
+        return lambda env: _pow_general(base(env), ex(env))
     if isinstance(expr, sympy.Abs):
         a = compile_expr(expr.args[0])
         return lambda env: _abs(a(env))

@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 
 import multiprocessing
 
+from ..errors import InvalidClaimError
 from .bnb import bnb_prove
 from .cex import PointEvaluator, point_to_strings, random_search
 from .claims import Claim
@@ -51,7 +52,10 @@ def run_methods(claim: Claim, lemmas: dict[str, LemmaInfo], opts: Options) -> tu
     if claim.counterexample:
         t0 = time.monotonic()
         point = res.point(claim.counterexample, "counterexample")
-        pc = PointEvaluator(res).check(point)
+        try:
+            pc = PointEvaluator(res).check(point)
+        except ValueError as exc:
+            raise InvalidClaimError(f"claim {claim.id!r}: cannot evaluate the counterexample: {exc}") from None
         cex = point_to_strings(point)
         if pc.counterexample:
             out.append(MethodResult("counterexample", "refuted", time.monotonic() - t0, {"bits": pc.bits},
@@ -63,13 +67,17 @@ def run_methods(claim: Claim, lemmas: dict[str, LemmaInfo], opts: Options) -> tu
                                      "domain_holds": pc.domain, "formula_holds": pc.formula}, counterexample=cex))
     if claim.kind != "exists" and opts.samples and not decided:
         t0 = time.monotonic()
-        pt = random_search(res, opts.samples)
+        try:
+            pt, why = random_search(res, opts.samples), None
+        except ValueError as exc:  # an expression the Arb evaluator does not support
+            pt, why = None, f"not evaluable with Arb: {exc}"
         if pt is not None:
             out.append(MethodResult("sampling", "refuted", time.monotonic() - t0, {"samples": opts.samples},
                                     counterexample=point_to_strings(pt)))
             decided = "sampling"
         else:
-            out.append(MethodResult("sampling", "undecided", time.monotonic() - t0, {"samples": opts.samples}))
+            d = {"samples": opts.samples} if why is None else {"reason": why}
+            out.append(MethodResult("sampling", "undecided", time.monotonic() - t0, d))
     for name in claim.methods:
         if decided and not opts.all_methods:
             out.append(_skipped(name, decided))
@@ -98,6 +106,10 @@ def _run_one(name, res, claim, lemmas, timeout, opts) -> MethodResult:
             return _lemmas(res, claim, lemmas, timeout)
     except RecursionError:
         return MethodResult(name, "error", time.monotonic() - t0, {"error": "expression too deep"})
+    except (ValueError, TypeError, NotImplementedError, ZeroDivisionError) as exc:
+        if isinstance(exc, InvalidClaimError):
+            raise
+        return MethodResult(name, "error", time.monotonic() - t0, {"error": f"{type(exc).__name__}: {exc}"})
     raise AssertionError(name)
 
 

@@ -44,6 +44,7 @@ FUNCTIONS: dict[str, object] = {
     "Not": sympy.Not,
     "Implies": sympy.Implies,
     "Rational": sympy.Rational,
+    "diff": sympy.diff,  # extension: derivatives are computed exactly at parse time
     "Integer": sympy.Integer,
     "Symbol": sympy.Symbol,
     "Float": sympy.Float,  # only ever reached through auto_number; rationalize removes it

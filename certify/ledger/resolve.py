@@ -63,7 +63,7 @@ def resolve(claim: Claim) -> Resolved:
     formula = parse(claim.formula, f"claim {cid!r}: formula")
     if not is_relational(formula):
         raise InvalidClaimError(f"claim {cid!r}: formula {claim.formula!r} is not a relation (use <=, <, Eq(...), ...)")
-    if claim.kind == "identity" and not isinstance(formula, sympy.Eq) and formula is not sympy.true:
+    if claim.kind == "identity" and not (isinstance(formula, sympy.Eq) or formula in (sympy.true, sympy.false)):
         raise InvalidClaimError(f"claim {cid!r}: kind 'identity' needs a formula Eq(a, b)")
     items = []
     for k, text in enumerate(claim.domain):
@@ -104,6 +104,10 @@ def resolve(claim: Claim) -> Resolved:
     formula_r = formula.xreplace(full) if full else formula
     domain_r = [d.xreplace(full) for d in rest] if full else list(rest)
     declared = set(claim.variables)
+    for item in rest:  # a non-standard name constrained in the domain is declared by that constraint
+        declared |= {s.name for s in item.free_symbols}
+    for d in defs.values():
+        declared |= {s.name for s in d.free_symbols}
     for name in declared:
         if not name.isidentifier():
             raise InvalidClaimError(f"claim {cid!r}: variables entry {name!r} is not a name")
@@ -113,8 +117,8 @@ def resolve(claim: Claim) -> Resolved:
     for sym in syms | set(defs):
         if sym.name not in STANDARD_NAMES and sym.name not in declared and sym not in defs:
             raise InvalidClaimError(
-                f"claim {cid!r}: unknown variable {sym.name!r} (neither standard nor defined by Eq({sym.name}, ...) "
-                f"in the domain nor listed in 'variables')"
+                f"claim {cid!r}: unknown variable {sym.name!r} in the formula (not a standard name, not defined "
+                f"by Eq({sym.name}, ...) or constrained in the domain, not listed in 'variables')"
             )
     domain_r = [d for d in domain_r if d is not sympy.true]
     for d in domain_r:

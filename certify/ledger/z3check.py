@@ -34,67 +34,97 @@ def _check(solver: z3.Solver, deadline: float) -> z3.CheckSatResult:
     return solver.check()
 
 
+def _encode(res: Resolved, lemmas, abstract: bool):
+    enc = Encoder(abstract=abstract)
+    dom = [enc.formula(d) for d in res.domain]
+    form = enc.formula(res.formula)
+    defined = enc.take_defined()
+    lemma_hyps = []
+    enc.guarded = True
+    for ldom, lform in lemmas or []:
+        ld = [enc.formula(d) for d in ldom]
+        lf = enc.formula(lform)
+        ldef = enc.take_defined()
+        lemma_hyps.append(z3.Implies(z3.And(ld + ldef), lf))
+    return enc, dom, form, defined, lemma_hyps
+
+
 def z3_prove(res: Resolved, timeout: float, name: str = "z3",
              lemmas: list[tuple[list[sympy.Basic], sympy.Basic]] | None = None) -> MethodResult:
-    """Run the Z3 proof of ``res`` (optionally with lemma hypotheses ``(domain_L, formula_L)``)."""
+    """Run the Z3 proof of ``res`` (optionally with lemma hypotheses ``(domain_L, formula_L)``).
+
+    With lemmas, an *abstract* encoding (relation sides as opaque variables, see :class:`Encoder`) is tried
+    first — it decides chains such as ``h <= A, A <= B, B <= C => h <= C`` instantly — then the concrete one.
+    The satisfiability check of the hypotheses is always done on the concrete domain and definedness
+    conditions (the lemma hypotheses are proved statements and cannot make them unsatisfiable).
+    """
     t0 = time.monotonic()
     deadline = t0 + timeout
     details: dict = {"logic": LOGIC, "timeout": timeout}
     try:
-        enc = Encoder()
-        dom = [enc.formula(d) for d in res.domain]
-        form = enc.formula(res.formula)
-        defined = enc.take_defined()
-        lemma_hyps = []
-        for ldom, lform in lemmas or []:
-            ld = [enc.formula(d) for d in ldom]
-            lf = enc.formula(lform)
-            ldef = enc.take_defined()
-            lemma_hyps.append(z3.Implies(z3.And(ld + ldef), lf))
+        enc0, dom0, form0, defined0, _ = _encode(res, None, False)
+        attempts = []
+        if lemmas:
+            attempts.append(("abstract", _encode(res, lemmas, True)))
+        attempts.append(("concrete", _encode(res, lemmas, False) if lemmas else (enc0, dom0, form0, defined0, [])))
     except (ValueError, TypeError, z3.Z3Exception) as exc:
         return MethodResult(name, "error", time.monotonic() - t0, {"error": f"encoding failed: {exc}"})
-    hyps = dom + defined + enc.guards + lemma_hyps
     smt2 = {}
-
     s_h = _solver(timeout)
-    s_h.add(*hyps)
+    s_h.add(*(dom0 + defined0 + enc0.guards))
     smt2["hyp"] = s_h.to_smt2()
     r_h = _check(s_h, deadline)
     details["hypotheses"] = str(r_h)
     if r_h == z3.unsat:
         details["error"] = "hypotheses unsatisfiable: the domain is empty (vacuous claim)"
         return MethodResult(name, "error", time.monotonic() - t0, details, smt2=smt2)
-    s = _solver(timeout)
-    s.add(*hyps)
-    s.add(z3.Not(form))
-    smt2["neg"] = s.to_smt2()
     if r_h != z3.sat:
         details["reason"] = f"hypothesis check {r_h} ({s_h.reason_unknown()})"
+        s = _solver(timeout)
+        s.add(*(dom0 + defined0 + enc0.guards))
+        s.add(z3.Not(form0))
+        smt2["neg"] = s.to_smt2()
         return MethodResult(name, "undecided", time.monotonic() - t0, details, smt2=smt2)
-    r = _check(s, deadline)
-    details["negation"] = str(r)
-    if r == z3.unsat:
-        return MethodResult(name, "proved", time.monotonic() - t0, details, smt2=smt2)
-    if r == z3.sat:
-        model = s.model()
-        cands = []
-        for sym in res.free:
-            vals = model_value(model, enc.var(sym.name))
-            cands.append(vals or [0])
-        ev = PointEvaluator(res)
-        depth = max(len(c) for c in cands)
-        for k in range(depth):
-            point = {sym: sympy.Rational(c[min(k, len(c) - 1)].numerator, c[min(k, len(c) - 1)].denominator)
-                     for sym, c in zip(res.free, cands)}
-            pc = ev.check(point)
-            if pc.counterexample:
-                cex = point_to_strings(point)
-                details["model"] = cex
-                return MethodResult(name, "refuted", time.monotonic() - t0, details, counterexample=cex, smt2=smt2)
-        details["model"] = point_to_strings(point)
-        details["reason"] = "z3 model not confirmed by the Arb counterexample checker"
-        return MethodResult(name, "undecided", time.monotonic() - t0, details, smt2=smt2)
-    details["reason"] = s.reason_unknown() or "unknown"
+    r = z3.unknown
+    for k, (label, (enc, dom, form, defined, lemma_hyps)) in enumerate(attempts):
+        s = _solver(timeout)
+        s.add(*(dom + defined + enc.guards + lemma_hyps))
+        s.add(z3.Not(form))
+        smt2["neg" if label == "concrete" else label] = s.to_smt2()
+        last = k == len(attempts) - 1
+        budget = deadline if last else min(deadline, time.monotonic() + max(0.5, timeout / 4))
+        r = _check(s, budget)
+        details["negation" if label == "concrete" else f"negation_{label}"] = str(r)
+        if r == z3.unsat:
+            details["encoding"] = label
+            if label != "concrete":
+                smt2["neg"] = smt2.pop(label)
+                details["negation"] = "unsat"
+            return MethodResult(name, "proved", time.monotonic() - t0, details, smt2=smt2)
+        if label != "concrete":
+            continue  # a model of the abstraction says nothing about the claim
+        if r == z3.sat:
+            model = s.model()
+            cands = []
+            for sym in res.free:
+                vals = model_value(model, enc.var(sym.name))
+                cands.append(vals or [0])
+            ev = PointEvaluator(res)
+            depth = max((len(c) for c in cands), default=1)
+            point = {}
+            for kk in range(depth):
+                point = {sym: sympy.Rational(c[min(kk, len(c) - 1)].numerator, c[min(kk, len(c) - 1)].denominator)
+                         for sym, c in zip(res.free, cands)}
+                pc = ev.check(point)
+                if pc.counterexample:
+                    cex = point_to_strings(point)
+                    details["model"] = cex
+                    return MethodResult(name, "refuted", time.monotonic() - t0, details, counterexample=cex,
+                                        smt2=smt2)
+            details["model"] = point_to_strings(point)
+            details["reason"] = "z3 model not confirmed by the Arb counterexample checker"
+            return MethodResult(name, "undecided", time.monotonic() - t0, details, smt2=smt2)
+        details["reason"] = s.reason_unknown() or "unknown"
     return MethodResult(name, "undecided", time.monotonic() - t0, details, smt2=smt2)
 
 

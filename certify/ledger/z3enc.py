@@ -23,8 +23,15 @@ import z3
 class Encoder:
     """Stateful encoder: shares fresh variables between equal subterms."""
 
-    def __init__(self, ctx: z3.Context | None = None, prefix: str = "aux"):
+    def __init__(self, ctx: z3.Context | None = None, prefix: str = "aux", abstract: bool = False):
         self.ctx = ctx or z3.main_ctx()
+        #: abstract mode: each side of a relation that is not a number or a variable becomes an opaque variable
+        #: (shared by structurally equal sides); forgetting these links only weakens the hypotheses, so an
+        #: unsat answer is still a proof.  Definedness conditions and definitions stay concrete.
+        self.abstract = abstract
+        #: guarded mode (for lemma hypotheses): definitions only hold where their operation is defined
+        self.guarded = False
+        self._atoms: dict[sympy.Basic, z3.ArithRef] = {}
         self.vars: dict[str, z3.ArithRef] = {}
         self.guards: list[z3.BoolRef] = []
         self.defined: list[z3.BoolRef] = []
@@ -96,7 +103,7 @@ class Encoder:
                     return self._power(r, p)
                 inv = self.fresh("inv")
                 rp = self._power(r, -p)
-                self.guards.append(z3.Implies(rp != 0, inv * rp == 1))
+                self.guards.append(self._guard(rp != 0, inv * rp == 1))
                 self.defined.append(rp != 0)
                 return inv
             raise ValueError(f"unsupported power {e}")
@@ -118,7 +125,7 @@ class Encoder:
             return self._memo[key]
         den = self.term(d)
         q = self.fresh("inv")
-        self.guards.append(z3.Implies(den != 0, q * den == 1))
+        self.guards.append(self._guard(den != 0, q * den == 1))
         self.defined.append(den != 0)
         self._memo[key] = q
         return q
@@ -130,10 +137,26 @@ class Encoder:
             return self._memo[key]
         b = self.term(base)
         s = self.fresh("sqrt" if q == 2 else "root")
-        self.guards.append(z3.Implies(b >= 0, z3.And(s >= 0, self._power(s, q) == b)))
+        self.guards.append(self._guard(b >= 0, z3.And(s >= 0, self._power(s, q) == b)))
         self.defined.append(b >= 0)
         self._memo[key] = s
         return s
+
+    def _guard(self, cond, definition):
+        # outside lemmas the definedness condition is itself a hypothesis, so the plain definition is equivalent
+        return z3.Implies(cond, definition) if self.guarded else definition
+
+    def side(self, e: sympy.Basic) -> z3.ArithRef:
+        """A side of a relation (opaque in abstract mode)."""
+        if not self.abstract or e.is_Rational or isinstance(e, sympy.Symbol):
+            return self.term(e)
+        self.term(e)  # concrete encoding only for its definedness conditions
+        v = self._atoms.get(e)
+        if v is None:
+            self._fresh += 1
+            v = z3.Real(f"{self.prefix}_atom{self._fresh}", self.ctx)
+            self._atoms[e] = v
+        return v
 
     def formula(self, f: sympy.Basic) -> z3.BoolRef:
         """Encode a formula (relations, And, Or, Not, Implies)."""
@@ -142,7 +165,7 @@ class Encoder:
         if f is sympy.false:
             return z3.BoolVal(False, self.ctx)
         if isinstance(f, sympy.core.relational.Relational):
-            a, b = self.term(f.args[0]), self.term(f.args[1])
+            a, b = self.side(f.args[0]), self.side(f.args[1])
             if isinstance(f, sympy.LessThan):
                 return a <= b
             if isinstance(f, sympy.StrictLessThan):
