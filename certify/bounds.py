@@ -173,17 +173,66 @@ def optimal(c: CurveData, prec: int = 128) -> arb:
     Every bound of the paper is derived from (11), so this is the tightest bound the data (d_i, w_i*) allow."""
     if c.n < 2:
         return arb(0)
-    num, den = _bernstein(c.n, [arb(0)] + c.wd() + [arb(0)]), _bernstein(c.n, c.w)
+    # On boxes, R is enclosed by the rational convex hull of its control values on the box, not by
+    # N(t) / D(t) in the monomial basis: that form cancels catastrophically when the w_i* are large (e.g.
+    # 1e6), its enclosures became [+/- inf], and the bound came back infinite.
+    n = c.n
+    a = [arb(0)] + c.wd() + [arb(0)]
+    num, den = _bernstein(n, a), _bernstein(n, c.w)
     dnum, dden = num.derivative(), den.derivative()
 
     def f(t):
-        return num(t) / den(t)
+        if t.rad() == 0:
+            return num(t) / den(t)
+        return _rational_hull(n, c.w, a, t)
+
+    da = [n * (a[i + 1] - a[i]) for i in range(n)]
+    dw = [n * (c.w[i + 1] - c.w[i]) for i in range(n)]
 
     def df(t):
         q = den(t)
-        return (dnum(t) * q - num(t) * dden(t)) / (q * q)
+        out = (dnum(t) * q - num(t) * dden(t)) / (q * q)
+        if out.is_finite():
+            return out
+        q = _bernstein_ball(n, c.w, t)  # the Bernstein basis is finite where the monomial one cancels
+        return (_bernstein_ball(n - 1, da, t) * q - _bernstein_ball(n, a, t) * _bernstein_ball(n - 1, dw, t)) / (q * q)
 
     return maximize(f, df, prec=prec).value
+
+
+def _rational_hull(n: int, w, a, t: arb) -> arb:
+    """A ball containing {sum a_i B_i(x) / sum w_i B_i(x) : x in t, 0 <= x <= 1}: the control values of the
+    rational function restricted to [t.lower(), t.upper()] (de Casteljau) enclose it, as its weights
+    stay positive (the rational convex hull property). Tight on small boxes, unlike N(t) / D(t)."""
+    lo, hi = t.lower().max(arb(0)), t.upper().min(arb(1))
+    hom = [(wi, ai) for wi, ai in zip(w, a)]
+    if hi < 1:  # keep [0, hi]
+        hom = _split(hom, hi)[0]
+        lo = lo / hi if hi > 0 else arb(0)
+    if lo > 0:  # keep [lo, 1] of that
+        hom = _split(hom, lo)[1]
+    if not all(h[0] > 0 for h in hom):
+        return _bernstein_ball(n, a, t) / _bernstein_ball(n, w, t)
+    vals = [h[1] / h[0] for h in hom]
+    out = vals[0]
+    for v in vals[1:]:
+        out = out.union(v)
+    return out
+
+
+def _split(hom, t):
+    rows = [list(hom)]
+    s = 1 - t
+    while len(rows[-1]) > 1:
+        prev = rows[-1]
+        rows.append([(s * p[0] + t * r[0], s * p[1] + t * r[1]) for p, r in zip(prev, prev[1:])])
+    return [r[0] for r in rows], [r[-1] for r in reversed(rows)]
+
+
+def _bernstein_ball(n: int, coeffs, t: arb) -> arb:
+    """sum_i coeffs[i] B_i^n(t) on a ball t, term by term in the Bernstein basis."""
+    s = 1 - t
+    return sum((comb(n, i) * t**i * s ** (n - i) * a for i, a in enumerate(coeffs)), arb(0))
 
 
 def _bernstein(n: int, coeffs) -> arb_poly:
