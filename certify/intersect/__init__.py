@@ -1,0 +1,48 @@
+"""Certified intersection of two planar rational Bezier curves.
+
+:func:`intersect` returns every common point of two curves inside certified parameter boxes: ``unique``
+boxes (a Krawczyk test proved exactly one transversal intersection in the box) and ``cluster`` boxes (may hold
+one or more intersections: tangencies, near-tangencies, unresolved regions), plus exact ``overlaps``
+(coincident stretches). Subdivision stops on a piece by the height bounds of Zhang & Wang (2003): the
+``criterion`` chooses which (see :mod:`certify.intersect.criteria`).
+
+Modules: ``result`` (the returned types), ``validate`` (arguments), ``criteria`` (height bounds of ball
+pieces), ``piece`` (Arb de Casteljau pieces and their enclosures), ``system`` (the equations F(t, s) = 0),
+``krawczyk`` (the uniqueness test), ``roots`` / ``endpoints`` (exact endpoint hits), ``overlap`` (exact
+coincidence), ``clusters`` (merging unresolved boxes), ``solver`` (the search).
+"""
+from __future__ import annotations
+
+from flint import ctx
+
+from .criteria import CRITERIA
+from .result import CLUSTER, UNIQUE, Intersection, IntersectionResult, Overlap
+from .validate import check_criterion, check_max_depth, check_tol, planar_curve
+
+__all__ = ["intersect", "IntersectionResult", "Intersection", "Overlap", "CRITERIA", "UNIQUE", "CLUSTER"]
+
+
+def intersect(a, b, *, tol: float = 2.0 ** -40, criterion: str = "best", max_depth: int | None = None
+              ) -> IntersectionResult:
+    """Every intersection of the planar rational Bezier curves ``a`` and ``b`` (any degrees >= 1, exact or
+    float data), certified.
+
+    ``tol``: parameter width of the smallest boxes (cluster boxes are about this wide; unique boxes are
+    usually far tighter). ``criterion``: the flatness test, one of :data:`CRITERIA` — ``lane_riesenfeld``,
+    ``wang_xu``, ``zhang_wang`` (the paper's best of (12)-(18); for degree 1 or >= 5, where the paper has no
+    bound, it falls back to ``wang_xu``, recorded in ``stats["criterion_used"]``), ``general_n``, ``optimal``,
+    ``best``. ``max_depth``: cap on subdivision depth (default: until pieces are narrower than tol/4); when it
+    stops the work the remaining region is returned as cluster boxes, still complete.
+
+    Returns an :class:`IntersectionResult`; ``complete`` is True: every common point lies in a returned box or
+    overlap. Raises :class:`certify.InvalidCurveError` on 3-D or degenerate curves, bad tol/criterion/max_depth.
+    """
+    from .solver import Search
+
+    a = planar_curve(a, "a")
+    b = planar_curve(b, "b")
+    tol = check_tol(tol)
+    criterion = check_criterion(criterion)
+    leaf, cap = check_max_depth(max_depth, tol)
+    with ctx.workprec(max(128, cap + 80)):
+        return Search(a, b, tol, criterion, leaf, cap).run()

@@ -1,0 +1,66 @@
+"""Merging the unresolved parameter rectangles into cluster boxes (connected components)."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from flint import arb
+
+from .result import CLUSTER, Intersection
+
+
+@dataclass
+class Rect:
+    """A closed parameter rectangle [t0, t1] x [s0, s1] that may hold intersections, with a float box
+    [xlo, xhi] x [ylo, yhi] enclosing the common points it may hold."""
+
+    t0: float
+    t1: float
+    s0: float
+    s1: float
+    xlo: float
+    xhi: float
+    ylo: float
+    yhi: float
+
+
+def _span(lo: float, hi: float) -> arb:
+    return arb(lo).union(arb(hi))
+
+
+def merge(rects: list[Rect]) -> list[Intersection]:
+    """One cluster Intersection per connected component of touching rectangles (t and s hulls; the point
+    enclosure is the hull of the components' point boxes)."""
+    n = len(rects)
+    parent = list(range(n))
+
+    def find(i):
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    order = sorted(range(n), key=lambda i: rects[i].t0)
+    active: list[int] = []
+    for i in order:
+        r = rects[i]
+        active = [j for j in active if rects[j].t1 >= r.t0]
+        for j in active:
+            q = rects[j]
+            if q.s0 <= r.s1 and r.s0 <= q.s1:
+                a, b = find(i), find(j)
+                if a != b:
+                    parent[a] = b
+        active.append(i)
+    groups: dict[int, list[Rect]] = {}
+    for i in range(n):
+        groups.setdefault(find(i), []).append(rects[i])
+    out = []
+    for g in groups.values():
+        t0, t1 = min(r.t0 for r in g), max(r.t1 for r in g)
+        s0, s1 = min(r.s0 for r in g), max(r.s1 for r in g)
+        xlo, xhi = min(r.xlo for r in g), max(r.xhi for r in g)
+        ylo, yhi = min(r.ylo for r in g), max(r.yhi for r in g)
+        out.append(Intersection(t=_span(t0, t1), s=_span(s0, s1), point=(_span(xlo, xhi), _span(ylo, yhi)),
+                                status=CLUSTER))
+    out.sort(key=lambda x: (float(x.t.mid()), float(x.s.mid())))
+    return out

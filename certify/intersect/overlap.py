@@ -1,0 +1,204 @@
+"""Exact detection of coincident stretches (overlaps) of two rational curves.
+
+With g1 = Xa(t) Wb(s) - Xb(s) Wa(t) and g2 = Ya(t) Wb(s) - Yb(s) Wa(t) (exact polynomials in Q[t, s]), the
+solutions of a(t) = b(s) in [0, 1]^2 are the common zeros of g1 and g2. The curves share infinitely many
+points exactly when g1 and g2 have a common factor f(t, s) involving both variables (a gcd computed exactly by
+FLINT). The zero set of such a factor in [0, 1]^2 is the parameter correspondence of the shared stretch.
+
+Its projection on the t axis changes only where the zero curve of f meets s = 0 or s = 1 (roots of f(t, 0),
+f(t, 1)), has a vertical tangent or a branch at infinity (roots of the discriminant and of the leading
+coefficient of f in s), or at t = 0, 1. Between consecutive such breakpoints, f(t_m, s) is tested exactly at
+one rational t_m: if it has a root s in (0, 1), the whole open sub-interval maps into b([0, 1]). Nothing here
+uses a tolerance.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from flint import arb, fmpq, fmpq_mpoly_ctx, fmpq_poly
+
+from .result import Overlap
+from .roots import unit_roots
+
+_CTX = fmpq_mpoly_ctx.get(("t", "s"), "lex")
+
+
+@dataclass(frozen=True)
+class Range:
+    """A covered parameter range: endpoints are balls (exact when rational); ``inner`` is a float
+    interval inside the range (safe for discarding pieces)."""
+
+    lo: arb
+    hi: arb
+    probes: tuple  # (t_m, roots of the other parameter at t_m)
+
+    @property
+    def hull(self) -> arb:
+        return self.lo.union(self.hi)
+
+    def inner(self) -> tuple[float, float]:
+        return _inner_up(self.lo), _inner_down(self.hi)
+
+
+def _inner_up(x: arb) -> float:
+    from .piece import up
+
+    f = float(x.mid())
+    return f if x.rad() == 0 and arb(f) == x else up(x)
+
+
+def _inner_down(x: arb) -> float:
+    from .piece import down
+
+    f = float(x.mid())
+    return f if x.rad() == 0 and arb(f) == x else down(x)
+
+
+def _mpoly(p: fmpq_poly, var: int):
+    g = _CTX.gen(var)
+    out = _CTX.constant(0)
+    for i, c in enumerate(p.coeffs()):
+        if c != 0:
+            out += fmpq(c) * g ** i
+    return out
+
+
+def _univariate(f, keep: int, fix: fmpq | None) -> fmpq_poly:
+    """f as a polynomial in variable ``keep`` with the other variable set to ``fix`` (None: f must not depend on it)."""
+    coeffs: dict[int, fmpq] = {}
+    for exps, c in f.to_dict().items():
+        e_keep, e_other = exps[keep], exps[1 - keep]
+        v = fmpq(c) if fix is None else fmpq(c) * fix ** e_other
+        coeffs[e_keep] = coeffs.get(e_keep, fmpq(0)) + v
+    n = max(coeffs) if coeffs else 0
+    return fmpq_poly([coeffs.get(i, fmpq(0)) for i in range(n + 1)])
+
+
+def _leading(f, keep: int) -> fmpq_poly:
+    other = 1 - keep
+    deg = f.degrees()[other]
+    coeffs: dict[int, fmpq] = {}
+    for exps, c in f.to_dict().items():
+        if exps[other] == deg:
+            coeffs[exps[keep]] = fmpq(c)
+    n = max(coeffs)
+    return fmpq_poly([coeffs.get(i, fmpq(0)) for i in range(n + 1)])
+
+
+def common_factors(pa, pb) -> list:
+    """Irreducible factors of gcd(g1, g2) that involve both t and s (empty: no overlap is possible)."""
+    xa, ya, wa = (_mpoly(p, 0) for p in pa.exact)
+    xb, yb, wb = (_mpoly(p, 1) for p in pb.exact)
+    g1 = xa * wb - xb * wa
+    g2 = ya * wb - yb * wa
+    g = g1.gcd(g2)
+    if g.is_constant():
+        return []
+    return [f for f, _ in g.factor()[1] if all(d > 0 for d in f.degrees())]
+
+
+class Undecided(Exception):
+    """A root could not be placed relative to 0 or 1; the caller then claims no overlap."""
+
+
+def _covered_ranges(f, var: int) -> list[Range]:
+    """Maximal ranges of parameter ``var`` (0: t, 1: s) over which the zero set of f meets [0, 1] in the
+    other parameter."""
+    other = 1 - var
+    polys = [_univariate(f, var, fmpq(0)), _univariate(f, var, fmpq(1)), _leading(f, var)]
+    if f.degrees()[other] >= 2:
+        polys.append(_univariate(f.discriminant(_CTX.names()[other]), var, None))
+    points = [(arb(0), fmpq(0)), (arb(1), fmpq(1))]
+    for p in polys:
+        if p.is_zero():
+            raise Undecided("degenerate correspondence")
+        rs, undecided = unit_roots(p, open_interval=True)
+        if undecided:
+            raise Undecided("root next to 0 or 1")
+        points += rs
+    points.sort(key=lambda r: float(r[0].mid()))
+    merged = [points[0]]
+    for r in points[1:]:
+        last = merged[-1]
+        if last[1] is not None and r[1] is not None and last[1] == r[1]:
+            continue
+        if last[0].overlaps(r[0]):
+            if last[1] is not None and r[1] is not None:
+                merged.append(r)
+                continue
+            merged[-1] = (last[0].union(r[0]), None)  # not separated: one wider breakpoint
+            continue
+        merged.append(r)
+    out: list[Range] = []
+    for (lo, _), (hi, _) in zip(merged, merged[1:]):
+        m = _between(lo, hi)
+        if m is None:
+            continue
+        roots, undecided = unit_roots(_univariate(f, other, m), open_interval=True)
+        if undecided:
+            raise Undecided("root next to 0 or 1")
+        if not roots:
+            continue
+        probe = (m, tuple(r[0] for r in roots))
+        if out and out[-1].hi is hi:
+            prev = out[-1]
+            out[-1] = Range(prev.lo, hi, prev.probes + (probe,))
+        else:
+            out.append(Range(lo, hi, (probe,)))
+    return out
+
+
+def _between(lo: arb, hi: arb) -> fmpq | None:
+    """A rational strictly between the balls lo < hi."""
+    a, b = lo.upper(), hi.lower()
+    if not a < b:
+        return None
+    m = (a + b) / 2
+    q = _to_fmpq(m.mid())
+    if a < q and q < b:
+        return q
+    return None
+
+
+def _to_fmpq(x: arb) -> fmpq:
+    man, exp = x.man_exp()
+    man, exp = int(man), int(exp)
+    return fmpq(man * 2 ** exp) if exp >= 0 else fmpq(man, 2 ** -exp)
+
+
+def find_overlaps(pa, pb) -> tuple[list[Overlap], list[tuple[float, float]], list[tuple[float, float]]]:
+    """(overlaps, inner t-ranges, inner s-ranges) of the coincident stretches, decided exactly."""
+    overlaps, tin, sin = [], [], []
+    for f in common_factors(pa, pb):
+        try:
+            tr = _covered_ranges(f, 0)
+            sr = _covered_ranges(f, 1)
+        except Undecided:
+            continue
+        # components of the bipartite "same stretch" relation, through the probes
+        links = {}
+        for i, r in enumerate(tr):
+            for _, ss in r.probes:
+                for z in ss:
+                    for j, q in enumerate(sr):
+                        if q.hull.contains(z):
+                            links.setdefault(("t", i), set()).add(("s", j))
+        for j, q in enumerate(sr):
+            for _, tt in q.probes:
+                for z in tt:
+                    for i, r in enumerate(tr):
+                        if r.hull.contains(z):
+                            links.setdefault(("t", i), set()).add(("s", j))
+        seen_s = set()
+        for i, r in enumerate(tr):
+            js = sorted(j for _, j in links.get(("t", i), set()))
+            if not js:
+                continue
+            s_hull = sr[js[0]].hull
+            for j in js[1:]:
+                s_hull = s_hull.union(sr[j].hull)
+            seen_s.update(js)
+            overlaps.append(Overlap(t=r.hull, s=s_hull))
+            tin.append(r.inner())
+        sin += [sr[j].inner() for j in sorted(seen_s)]
+    return overlaps, tin, sin

@@ -1,0 +1,285 @@
+"""The certified subdivision search behind :func:`certify.intersect`.
+
+1. Exact endpoint hits (:mod:`.endpoints`) are certified first with Krawczyk boxes that may reach beyond
+   [0, 1] (the polynomial extension of the curves), so shared endpoints and T-junctions come out exact.
+2. Coincident stretches are found exactly (:mod:`.overlap`); pieces inside them are not searched.
+3. Pairs of pieces are examined breadth first. A pair is discarded only when
+   * its parameter rectangle lies in a box where Krawczyk proved the single zero (already recorded), or in
+     an exact overlap range, or
+   * the enclosures of the two pieces (hull ∩ fat strip, :mod:`.piece`) are certainly disjoint (Arb).
+   When both pieces are flat (height bound <= 2^-6 |chord|, by the chosen criterion) a Newton seed from the
+   chord intersection is tested with Krawczyk (:mod:`.krawczyk`). Pairs are split until the pieces are
+   narrower than tol/4 (or ``max_depth``); what is left is merged into ``cluster`` boxes.
+So every common point ends in a returned box or overlap: the result is complete by construction.
+"""
+from __future__ import annotations
+
+import math
+import time
+
+from flint import arb, ctx
+
+from .clusters import Rect, merge
+from .endpoints import endpoint_hits
+from .krawczyk import _inverse, krawczyk
+from .overlap import find_overlaps
+from .piece import CurveInfo, down, up
+from .result import CLUSTER, UNIQUE, Intersection, IntersectionResult
+from .system import System
+
+MAX_ALIVE = 4096  # pairs per level before the search stops and returns the region as clusters
+_HIT_RADII = (2.0 ** -8, 2.0 ** -16, 2.0 ** -26, 2.0 ** -40)
+
+
+def _in01(x: arb) -> bool:
+    return bool(x.lower() >= 0 and x.upper() <= 1)
+
+
+def _out01(x: arb) -> bool:
+    return bool(x.upper() < 0 or x.lower() > 1)
+
+
+class Search:
+    def __init__(self, a, b, tol: float, criterion: str, leaf_depth: int, max_depth: int):
+        self.a, self.b = a, b
+        self.tol, self.leaf_depth, self.max_depth = tol, leaf_depth, max_depth
+        self.stats = {
+            "criterion": criterion,
+            "criterion_used": {},
+            "subdivisions": 0,
+            "pieces_examined": 0,
+            "pairs_examined": 0,
+            "pairs_pruned": 0,
+            "pairs_excluded": 0,
+            "krawczyk_calls": 0,
+            "krawczyk_proved": 0,
+            "endpoint_hits": 0,
+            "depth_reached": 0,
+            "max_depth": max_depth,
+            "truncated": False,
+        }
+        self.ia = CurveInfo(a, criterion, self.stats)
+        self.ib = CurveInfo(b, criterion, self.stats)
+        for key, info in (("a", self.ia), ("b", self.ib)):
+            used = info.criterion
+            if used != criterion:
+                used += f" (fallback: the paper has no bound for degree {info.n})"
+            self.stats["criterion_used"][key] = used
+        self.system = System(a, b)
+        self.unique: list[tuple[Intersection, tuple]] = []  # (intersection, its Krawczyk box X)
+        self.boxes: list[tuple[float, float, float, float]] = []  # inward float boxes, each fully handled
+        self.rects: list[Rect] = []
+        self.t_cover: list = []
+        self.s_cover: list = []
+
+    # -- bookkeeping ---------------------------------------------------------------------------------
+    def _box(self, T: arb, S: arb) -> tuple[float, float, float, float]:
+        return up(T.lower()), down(T.upper()), up(S.lower()), down(S.upper())
+
+    def _excluded(self, p, q) -> bool:
+        for t0, t1, s0, s1 in self.boxes:
+            if t0 <= p.t0 and p.t1 <= t1 and s0 <= q.t0 and q.t1 <= s1:
+                return True
+        for lo, hi in self.t_cover:
+            if lo <= p.t0 and p.t1 <= hi:
+                return True
+        for lo, hi in self.s_cover:
+            if lo <= q.t0 and q.t1 <= hi:
+                return True
+        return False
+
+    def _point(self, t: arb, s: arb) -> tuple:
+        pa, pb = self.a.evaluate_arb(t), self.b.evaluate_arb(s)
+        out = []
+        for u, v in zip(pa, pb):
+            out.append(u.intersection(v) if u.overlaps(v) else u)
+        return tuple(out)
+
+    def _rect(self, t0, t1, s0, s1, xlo, xhi, ylo, yhi):
+        self.rects.append(Rect(t0, t1, s0, s1, xlo, xhi, ylo, yhi))
+
+    def _cluster_box(self, kt: arb, ks: arb):
+        """A cluster rectangle from a ball box (clipped to [0, 1]^2)."""
+        t0, t1 = max(0.0, down(kt)), min(1.0, up(kt))
+        s0, s1 = max(0.0, down(ks)), min(1.0, up(ks))
+        pt = self._point(arb(t0).union(arb(t1)), arb(s0).union(arb(s1)))
+        self._rect(t0, t1, s0, s1, down(pt[0]), up(pt[0]), down(pt[1]), up(pt[1]))
+
+    # -- certification ------------------------------------------------------------------------------
+    def _hit_in(self, T: arb, S: arb):
+        for h in self.hits:
+            if T.contains(h.t) and S.contains(h.s):
+                return h
+        return None
+
+    def _record(self, T: arb, S: arb, kt: arb, ks: arb) -> None:
+        """Krawczyk proved exactly one zero of F in X = T x S, lying in kt x ks. Classify it against the
+        domain [0, 1]^2 and the unique zeros already recorded."""
+        self.stats["krawczyk_proved"] += 1
+        hit = self._hit_in(T, S)
+        if hit is not None:  # the zero is this exact endpoint hit
+            kt = hit.t if hit.t_exact is not None and hit.t.rad() == 0 else hit.t.intersection(kt)
+            ks = hit.s if hit.s_exact is not None and hit.s.rad() == 0 else hit.s.intersection(ks)
+        elif not (_in01(kt) and _in01(ks)) and not (_out01(kt) or _out01(ks)):
+            kt, ks = self._refine(kt, ks)
+        self.boxes.append(self._box(T, S))
+        if _out01(kt) or _out01(ks):
+            return  # the single zero of X lies outside the domain: X holds no intersection
+        if not (_in01(kt) and _in01(ks)):
+            self._cluster_box(kt, ks)  # the zero may or may not be inside the domain
+            return
+        for other, (OT, OS) in self.unique:
+            if OT.contains(kt) and OS.contains(ks):
+                return  # the same zero (X_other holds only one)
+            if kt.overlaps(other.t) and ks.overlaps(other.s):
+                self._cluster_box(kt, ks)  # cannot tell one zero from two: do not claim uniqueness
+                return
+        self.unique.append((Intersection(t=kt, s=ks, point=self._point(kt, ks), status=UNIQUE), (T, S)))
+
+    def _refine(self, kt: arb, ks: arb):
+        """Shrink the enclosure of a zero that straddles the domain boundary, at higher precision."""
+        if not self.hits_complete:
+            return kt, ks
+        base = ctx.prec
+        try:
+            for scale in (2, 4, 8):
+                with ctx.workprec(base * scale):
+                    self.system.reset()
+                    res = krawczyk(self.system, kt + 0, ks + 0, shrink=8)
+                    if res is None:
+                        break
+                    kt, ks = res.t, res.s
+                if (_in01(kt) and _in01(ks)) or _out01(kt) or _out01(ks):
+                    break
+        finally:
+            self.system.reset()
+        return kt, ks
+
+    def _certify_hits(self) -> None:
+        for h in self.hits:
+            if any(T.contains(h.t) and S.contains(h.s) for _, (T, S) in self.unique):
+                continue
+            for r in _HIT_RADII:
+                T, S = h.t + arb(0, r), h.s + arb(0, r)
+                self.stats["krawczyk_calls"] += 1
+                res = krawczyk(self.system, T, S)
+                if res is not None:
+                    self._record(T, S, res.t, res.s)
+                    break
+
+    def _seed(self, p, q):
+        """A Newton-refined float guess (t, s) for a pair of flat pieces, or None (near-singular)."""
+        gp, gq = p.geo(), q.geo()
+        ax, ay = float(gp.x0.mid()), float(gp.y0.mid())
+        avx, avy = float(gp.vx.mid()), float(gp.vy.mid())
+        bx, by = float(gq.x0.mid()), float(gq.y0.mid())
+        bvx, bvy = float(gq.vx.mid()), float(gq.vy.mid())
+        det = bvx * avy - avx * bvy
+        u = v = 0.5
+        if abs(det) > 1e-12 * math.hypot(avx, avy) * math.hypot(bvx, bvy):
+            rx, ry = bx - ax, by - ay
+            u = (bvx * ry - bvy * rx) / det
+            v = (avx * ry - avy * rx) / det
+            u, v = min(max(u, -0.5), 1.5), min(max(v, -0.5), 1.5)
+        t, s = p.t0 + u * p.width, q.t0 + v * q.width
+        for _ in range(12):
+            f, j = self.system.fFJ(t, s)
+            Y = _inverse(j)
+            if Y is None:
+                return None
+            dt = Y[0] * f[0] + Y[1] * f[1]
+            ds = Y[2] * f[0] + Y[3] * f[1]
+            t, s = t - dt, s - ds
+            if not (math.isfinite(t) and math.isfinite(s)):
+                return None
+            if abs(dt) <= 1e-17 + 2e-16 * abs(t) and abs(ds) <= 1e-17 + 2e-16 * abs(s):
+                break
+        else:
+            return None  # no quadratic convergence: likely a tangency, leave it to subdivision
+        if not (p.t0 - p.width <= t <= p.t1 + p.width and q.t0 - q.width <= s <= q.t1 + q.width):
+            return None
+        return t, s
+
+    def _try_certify(self, p, q) -> None:
+        seed = self._seed(p, q)
+        if seed is None:
+            return
+        t, s = seed
+        for t0, t1, s0, s1 in self.boxes:
+            if t0 <= t <= t1 and s0 <= s <= s1:
+                return  # this zero is already handled
+        for factor in (1.0, 0.0625):
+            T, S = arb(t, p.width * factor), arb(s, q.width * factor)
+            self.stats["krawczyk_calls"] += 1
+            res = krawczyk(self.system, T, S)
+            if res is not None:
+                self._record(T, S, res.t, res.s)
+                return
+
+    # -- the search ---------------------------------------------------------------------------------
+    def _leftover(self, p, q) -> None:
+        gp, gq = p.geo(), q.geo()
+        self._rect(p.t0, p.t1, q.t0, q.t1, max(gp.xlo, gq.xlo), min(gp.xhi, gq.xhi),
+                   max(gp.ylo, gq.ylo), min(gp.yhi, gq.yhi))
+
+    def _disjoint(self, p, q) -> bool:
+        gp, gq = p.geo(), q.geo()
+        if gp.xhi < gq.xlo or gq.xhi < gp.xlo or gp.yhi < gq.ylo or gq.yhi < gp.ylo:
+            return True
+        if gp.strip and gp.beyond(gq):
+            return True
+        return bool(gq.strip and gq.beyond(gp))
+
+    def _subdivide(self) -> None:
+        st = self.stats
+        level = [(self.ia.root(), self.ib.root())]
+        leaf = self.leaf_depth
+        while level:
+            nxt = []
+            for p, q in level:
+                st["pairs_examined"] += 1
+                if self._excluded(p, q):
+                    st["pairs_excluded"] += 1
+                    continue
+                if self._disjoint(p, q):
+                    st["pairs_pruned"] += 1
+                    continue
+                if p._geo.flat and q._geo.flat:
+                    self._try_certify(p, q)
+                    if self._excluded(p, q):
+                        st["pairs_excluded"] += 1
+                        continue
+                st["depth_reached"] = max(st["depth_reached"], p.depth, q.depth)
+                sp, sq = p.depth < leaf, q.depth < leaf
+                if not (sp or sq):
+                    self._leftover(p, q)
+                    continue
+                kp = p.children() if sp else (p,)
+                kq = q.children() if sq else (q,)
+                nxt.extend((x, y) for x in kp for y in kq)
+            if len(nxt) > MAX_ALIVE:
+                st["truncated"] = True
+                for p, q in nxt:
+                    if not self._excluded(p, q) and not self._disjoint(p, q):
+                        self._leftover(p, q)
+                break
+            level = nxt
+        if self.leaf_depth < math.ceil(-math.log2(self.tol)) and self.rects:
+            st["truncated"] = True
+
+    def run(self) -> IntersectionResult:
+        t_start = time.perf_counter()
+        pa, pb = self.system.a, self.system.b
+        self.hits, self.hits_complete = endpoint_hits(self.a, self.b, pa, pb)
+        self.stats["endpoint_hits"] = len(self.hits)
+        self._certify_hits()
+        overlaps, self.t_cover, self.s_cover = find_overlaps(pa, pb)
+        self._subdivide()
+        clusters = merge(self.rects)
+        inters = [u for u, _ in self.unique] + clusters
+        inters.sort(key=lambda x: (float(x.t.mid()), float(x.s.mid())))
+        self.stats["unique"] = sum(1 for x in inters if x.status == UNIQUE)
+        self.stats["clusters"] = sum(1 for x in inters if x.status == CLUSTER)
+        self.stats["overlaps"] = len(overlaps)
+        self.stats["seconds"] = time.perf_counter() - t_start
+        return IntersectionResult(intersections=inters, overlaps=overlaps, complete=True, stats=self.stats)

@@ -1,0 +1,98 @@
+"""The intersection equations F(t, s) = 0 of two rational curves a = (Xa, Ya)/Wa and b = (Xb, Yb)/Wb,
+in homogeneous form (no division, valid on the polynomial extension of both curves beyond [0, 1]):
+
+    F1 = Xa(t) Wb(s) - Xb(s) Wa(t),    F2 = Ya(t) Wb(s) - Yb(s) Wa(t).
+
+Wherever Wa(t), Wb(s) > 0, F = 0 exactly when a(t) = b(s). Polynomial curves have W = 1 (F = a(t) - b(s)).
+Arb versions enclose F and its Jacobian over boxes; float versions serve Newton seeding only.
+"""
+from __future__ import annotations
+
+from flint import arb, arb_poly, fmpq_poly
+
+
+def _float_coeffs(p: fmpq_poly) -> list[float]:
+    return [float(c) for c in p.coeffs()] or [0.0]
+
+
+def _horner(cs: list[float], x: float) -> float:
+    v = 0.0
+    for c in reversed(cs):
+        v = v * x + c
+    return v
+
+
+class CurvePolys:
+    """Exact monomial polynomials of one curve and their Arb/float images (refreshed per precision)."""
+
+    def __init__(self, curve):
+        (x, y), w = curve.polynomials()
+        self.polynomial = curve.is_polynomial
+        if self.polynomial:  # equal weights: divide them out
+            w0 = curve.weights[0]
+            x, y, w = x / w0, y / w0, fmpq_poly([1])
+        self.exact = (x, y, w)
+        self.dexact = (x.derivative(), y.derivative(), w.derivative())
+        self.fl = [_float_coeffs(p) for p in self.exact]
+        self.dfl = [_float_coeffs(p) for p in self.dexact]
+        self._arb = None
+
+    def arbs(self):
+        """(polys, derivative polys) as arb_poly at the current precision."""
+        if self._arb is None:
+            self._arb = ([arb_poly(p) for p in self.exact], [arb_poly(p) for p in self.dexact])
+        return self._arb
+
+    def reset(self):
+        self._arb = None
+
+    def weight(self, t: arb) -> arb:
+        if self.polynomial:
+            return arb(1)
+        return self.arbs()[0][2](t)
+
+    def values(self, t: arb):
+        (x, y, w), (dx, dy, dw) = self.arbs()
+        if self.polynomial:
+            return x(t), y(t), arb(1), dx(t), dy(t), arb(0)
+        return x(t), y(t), w(t), dx(t), dy(t), dw(t)
+
+    def fvalues(self, t: float):
+        x, y, w = (_horner(c, t) for c in self.fl)
+        dx, dy, dw = (_horner(c, t) for c in self.dfl)
+        return x, y, w, dx, dy, dw
+
+
+class System:
+    """F and its Jacobian for the pair of curves (a, b)."""
+
+    def __init__(self, a, b):
+        self.a, self.b = CurvePolys(a), CurvePolys(b)
+
+    def reset(self):
+        self.a.reset()
+        self.b.reset()
+
+    def F(self, t: arb, s: arb) -> tuple[arb, arb]:
+        xa, ya, wa, _, _, _ = self.a.values(t)
+        xb, yb, wb, _, _, _ = self.b.values(s)
+        return xa * wb - xb * wa, ya * wb - yb * wa
+
+    def J(self, t: arb, s: arb) -> tuple[arb, arb, arb, arb]:
+        """(dF1/dt, dF1/ds, dF2/dt, dF2/ds) enclosed over the box t x s."""
+        xa, ya, wa, dxa, dya, dwa = self.a.values(t)
+        xb, yb, wb, dxb, dyb, dwb = self.b.values(s)
+        return (dxa * wb - xb * dwa, xa * dwb - dxb * wa,
+                dya * wb - yb * dwa, ya * dwb - dyb * wa)
+
+    def fFJ(self, t: float, s: float):
+        """Float F and Jacobian at a point (for Newton seeding; not rigorous)."""
+        xa, ya, wa, dxa, dya, dwa = self.a.fvalues(t)
+        xb, yb, wb, dxb, dyb, dwb = self.b.fvalues(s)
+        f = (xa * wb - xb * wa, ya * wb - yb * wa)
+        j = (dxa * wb - xb * dwa, xa * dwb - dxb * wa, dya * wb - yb * dwa, ya * dwb - dyb * wa)
+        return f, j
+
+    def weights_positive(self, t: arb, s: arb) -> bool:
+        """Both weights certainly > 0 over the box (so F = 0 there means a(t) = b(s))."""
+        return bool(self.a.weight(t) > 0 and self.b.weight(s) > 0)
