@@ -14,3 +14,6 @@ from .bounds import all_bounds, bound  # noqa: E402
 from .io import load_curve  # noqa: E402
 
 __all__ += ["RationalBezier", "HeightEnclosure", "max_height", "all_bounds", "bound", "load_curve"]
+from .intersect import intersect, IntersectionResult, Intersection, Overlap  # noqa: E402
+
+__all__ += ["intersect", "IntersectionResult", "Intersection", "Overlap"]

@@ -27,8 +27,13 @@ def _span(lo: float, hi: float) -> arb:
     return arb(lo).union(arb(hi))
 
 
+def _slack(q: Rect, r: Rect) -> float:
+    """Rectangles closer than their own size are merged too (a hull of boxes still holds everything)."""
+    return max(q.t1 - q.t0, q.s1 - q.s0, r.t1 - r.t0, r.s1 - r.s0)
+
+
 def merge(rects: list[Rect]) -> list[Intersection]:
-    """One cluster Intersection per connected component of touching rectangles (t and s hulls; the point
+    """One cluster Intersection per connected component of touching (or nearly touching) rectangles (t and s hulls; the point
     enclosure is the hull of the components' point boxes)."""
     n = len(rects)
     parent = list(range(n))
@@ -43,10 +48,11 @@ def merge(rects: list[Rect]) -> list[Intersection]:
     active: list[int] = []
     for i in order:
         r = rects[i]
-        active = [j for j in active if rects[j].t1 >= r.t0]
+        active = [j for j in active if rects[j].t1 + _slack(rects[j], r) >= r.t0]
         for j in active:
             q = rects[j]
-            if q.s0 <= r.s1 and r.s0 <= q.s1:
+            g = _slack(q, r)
+            if q.t0 <= r.t1 + g and r.t0 <= q.t1 + g and q.s0 <= r.s1 + g and r.s0 <= q.s1 + g:
                 a, b = find(i), find(j)
                 if a != b:
                     parent[a] = b

@@ -27,7 +27,7 @@ from .piece import CurveInfo, down, up
 from .result import CLUSTER, UNIQUE, Intersection, IntersectionResult
 from .system import System
 
-MAX_ALIVE = 4096  # pairs per level before the search stops and returns the region as clusters
+MAX_ALIVE = 1024  # pairs per level before the search stops and returns the region as clusters
 _HIT_RADII = (2.0 ** -8, 2.0 ** -16, 2.0 ** -26, 2.0 ** -40)
 
 
@@ -192,7 +192,7 @@ class Search:
             t, s = t - dt, s - ds
             if not (math.isfinite(t) and math.isfinite(s)):
                 return None
-            if abs(dt) <= 1e-17 + 2e-16 * abs(t) and abs(ds) <= 1e-17 + 2e-16 * abs(s):
+            if abs(dt) <= 1e-14 + 1e-9 * p.width and abs(ds) <= 1e-14 + 1e-9 * q.width:
                 break
         else:
             return None  # no quadratic convergence: likely a tangency, leave it to subdivision
@@ -235,7 +235,7 @@ class Search:
         level = [(self.ia.root(), self.ib.root())]
         leaf = self.leaf_depth
         while level:
-            nxt = []
+            nxt, split = [], []
             for p, q in level:
                 st["pairs_examined"] += 1
                 if self._excluded(p, q):
@@ -254,18 +254,46 @@ class Search:
                 if not (sp or sq):
                     self._leftover(p, q)
                     continue
+                split.append((p, q))
                 kp = p.children() if sp else (p,)
                 kq = q.children() if sq else (q,)
                 nxt.extend((x, y) for x in kp for y in kq)
-            if len(nxt) > MAX_ALIVE:
+            if len(nxt) > MAX_ALIVE:  # too many live pairs (e.g. a high-order tangency): stop here
                 st["truncated"] = True
-                for p, q in nxt:
-                    if not self._excluded(p, q) and not self._disjoint(p, q):
+                for p, q in split:
+                    if not self._excluded(p, q):
                         self._leftover(p, q)
                 break
             level = nxt
         if self.leaf_depth < math.ceil(-math.log2(self.tol)) and self.rects:
             st["truncated"] = True
+
+    def _promote(self, clusters: list) -> list:
+        """Try Krawczyk once more on each cluster box (inflated): a near-tangent but transversal crossing
+        is often provable there although the float Newton seed could not converge. A cluster is replaced
+        only when the proved box contains it (so it holds exactly the one zero found)."""
+        out = []
+        for c in clusters:
+            done = False
+            for grow in (2.0, 1.25):
+                T = arb(c.t.mid(), float(c.t.rad()) * grow + 2.0 ** -1000)
+                S = arb(c.s.mid(), float(c.s.rad()) * grow + 2.0 ** -1000)
+                self.stats["krawczyk_calls"] += 1
+                res = krawczyk(self.system, T, S)
+                if res is None or not (T.contains(c.t) and S.contains(c.s)):
+                    continue
+                before = len(self.unique)
+                self.rects = []
+                self._record(T, S, res.t, res.s)
+                if self.rects:  # still undecided at the domain boundary
+                    break
+                done = True
+                if len(self.unique) > before:
+                    out.append(self.unique[-1][0])
+                break
+            if not done:
+                out.append(c)
+        return out
 
     def run(self) -> IntersectionResult:
         t_start = time.perf_counter()
@@ -275,8 +303,8 @@ class Search:
         self._certify_hits()
         overlaps, self.t_cover, self.s_cover = find_overlaps(pa, pb)
         self._subdivide()
-        clusters = merge(self.rects)
-        inters = [u for u, _ in self.unique] + clusters
+        clusters = self._promote(merge(self.rects))
+        inters = [u for u, _ in self.unique] + [c for c in clusters if c.status == CLUSTER]
         inters.sort(key=lambda x: (float(x.t.mid()), float(x.s.mid())))
         self.stats["unique"] = sum(1 for x in inters if x.status == UNIQUE)
         self.stats["clusters"] = sum(1 for x in inters if x.status == CLUSTER)

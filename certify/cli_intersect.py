@@ -1,0 +1,135 @@
+"""`certify intersect A.json B.json`: certified intersections of two planar rational Bezier curves."""
+from __future__ import annotations
+
+import argparse
+import json
+
+from .errors import InvalidCurveError
+from .intervals import interval
+from .io import load_curve
+
+HELP = """\
+Find every intersection of two planar rational Bezier curves, with certificates.
+
+Each intersection is a box of parameters (t on curve A, s on curve B) and an enclosure of the point:
+  unique   an interval Newton (Krawczyk) test PROVED that the box holds exactly one intersection,
+           a transversal crossing (the box is usually ~1e-30 wide);
+  cluster  the box (about tol wide) may hold one or more intersections: a tangency, a near-tangency,
+           a high-multiplicity contact, or a region left when --max-depth stopped the work. Nothing is
+           claimed about how many, only that none lies outside the returned boxes.
+Overlaps are stretches where the curves coincide, found exactly (common factor of the equations).
+"complete: true" means every common point lies in a returned box or overlap: pieces of the curves are
+discarded only when their rigorous enclosures (convex hull of the control points cut by the fat strip
+of a height bound of Zhang & Wang 2003) are disjoint.
+
+Curve files: {"points": [[x, y], ...], "weights": [...]} (weights optional), or the `bezier` package's
+{"control_points": [[x0, x1, ...], [y0, y1, ...]]}; numbers as JSON numbers or exact strings such as
+"3/7", "0.125", "0x1.8p-3".
+
+examples:
+  certify intersect a.json b.json
+  certify intersect a.json b.json --json --criterion zhang_wang
+  certify intersect a.json b.json --plot out.png --tol 1e-9
+
+--json prints {"intersections": [{"t": I, "s": I, "point": [I, I], "status": "unique"|"cluster"}],
+"overlaps": [{"t": I, "s": I}], "complete": true|false, "stats": {...}} with every I = ["lo", "hi"]
+decimal strings rounded outward (rigorous bounds).
+
+exit codes: 0 ok; 2 bad input (one line on stderr)."""
+
+
+def add_parser(sub) -> None:
+    from .intersect import CRITERIA
+
+    p = sub.add_parser(
+        "intersect",
+        help="certified intersections of two planar curves (unique / cluster boxes, overlaps)",
+        description=HELP,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument("a", metavar="A.json", help="the first curve (parameter t)")
+    p.add_argument("b", metavar="B.json", help="the second curve (parameter s)")
+    p.add_argument("--json", action="store_true", help="print machine-readable JSON (intervals as [\"lo\", \"hi\"])")
+    p.add_argument("--plot", metavar="OUT.png", help="draw both curves, the certified boxes and overlaps")
+    p.add_argument("--criterion", default="best", metavar="NAME",
+                   help=f"flatness criterion (height bound): {', '.join(CRITERIA)} (default best)")
+    p.add_argument("--tol", default=str(2.0 ** -40), metavar="X",
+                   help="parameter width of the smallest boxes, in (0, 1) (default 2^-40)")
+    p.add_argument("--max-depth", type=int, default=None, metavar="N",
+                   help="cap on the subdivision depth (default: until pieces are narrower than tol/4)")
+    p.set_defaults(run=run)
+
+
+def _tol(text: str) -> float:
+    try:
+        return float(text)
+    except ValueError:
+        raise InvalidCurveError(f"--tol must be a number, got {text!r}") from None
+
+
+def to_json(result) -> dict:
+    """The --json object of an IntersectionResult."""
+    from flint import ctx
+
+    with ctx.workprec(256):  # endpoints of tight boxes need more than 53 bits
+        return _to_json(result)
+
+
+def _to_json(result) -> dict:
+    return {
+        "intersections": [
+            {"t": interval(x.t), "s": interval(x.s), "point": [interval(c) for c in x.point], "status": x.status}
+            for x in result.intersections
+        ],
+        "overlaps": [{"t": interval(o.t), "s": interval(o.s)} for o in result.overlaps],
+        "complete": bool(result.complete),
+        "stats": result.stats,
+    }
+
+
+def run(args) -> int:
+    from .intersect import intersect
+
+    a = load_curve(args.a)
+    b = load_curve(args.b)
+    result = intersect(a, b, tol=_tol(args.tol), criterion=args.criterion, max_depth=args.max_depth)
+    if args.plot:
+        from .intersect.plot import plot
+
+        plot(a, b, result, args.plot)
+    if args.json:
+        print(json.dumps(to_json(result), indent=2))
+    else:
+        _table(result, args)
+    return 0
+
+
+def _table(result, args) -> None:
+    from rich.console import Console
+    from rich.table import Table
+
+    console = Console()
+    table = Table(title=f"intersections of {args.a} (t) and {args.b} (s)")
+    for col in ("#", "status", "t", "s", "x", "y"):
+        table.add_column(col, justify="right" if col == "#" else "left")
+    for i, x in enumerate(result.intersections, 1):
+        style = "green" if x.status == "unique" else "red"
+        table.add_row(str(i), f"[{style}]{x.status}[/{style}]", _short(x.t), _short(x.s),
+                      _short(x.point[0]), _short(x.point[1]))
+    console.print(table)
+    for o in result.overlaps:
+        console.print(f"[magenta]overlap[/magenta]: t in {_short(o.t)}, s in {_short(o.s)}")
+    st = result.stats
+    console.print(
+        f"complete: [bold]{str(result.complete).lower()}[/bold]   criterion {st['criterion']}   "
+        f"subdivisions {st['subdivisions']}   pairs {st['pairs_examined']} (pruned {st['pairs_pruned']})   "
+        f"Krawczyk {st['krawczyk_proved']}/{st['krawczyk_calls']}   {st['seconds'] * 1e3:.1f} ms"
+        + ("   [yellow]truncated[/yellow]" if st.get("truncated") else ""))
+    if args.plot:
+        console.print(f"plot written to {args.plot}")
+
+
+def _short(x) -> str:
+    """Midpoint ± radius, short (the --json output gives rigorous [lo, hi] strings)."""
+    mid, rad = float(x.mid()), float(x.rad())
+    return f"{mid:.15g}" if rad == 0 else f"{mid:.12g} ± {rad:.1e}"
