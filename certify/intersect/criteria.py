@@ -89,10 +89,30 @@ def _zhang_wang(c: CurveData) -> list:
     return [_wang_xu(c)]
 
 
+def _polynomial_smallest(c: CurveData, name: str) -> arb | None:
+    """For a polynomial piece (all w_i* = 1, m = 1) the closed forms are constants times max d_i, except
+    (15), a constant times the root mean square of (d_1, d_2). Comparing the constants: n = 2: (12) = (5)
+    = (7) = general_n = d_1/2; n = 3: (15) <= (13) = (14) = (7) = (5) = general_n = 3/4 max d_i (and m = 1
+    <= 7/3, so (15) applies); n = 4: (17) = (7) = (5) = general_n = 7/8 max d_i < (18) (sqrt 70/(1+sqrt 70)
+    = 0.893...); n >= 5: (7) = (5) = general_n. Eq (2) is max d_i. So one formula gives the smallest."""
+    if name not in ("best", "zhang_wang") or not c.polynomial:
+        return None
+    if c.n == 2:
+        return B.eq12(c)
+    if c.n == 3:
+        return B.eq15(c)
+    if c.n == 4:
+        return B.eq17(c)
+    return B.eq7(c) if name == "best" else None
+
+
 def height_bound(c: CurveData, name: str) -> arb:
     """A ball whose upper endpoint bounds the height of the piece, by criterion ``name``."""
     if c.n == 1:
         return arb(0)  # a segment is its chord
+    quick = _polynomial_smallest(c, name)
+    if quick is not None:
+        return quick
     if name == "lane_riesenfeld":
         return B.lane_riesenfeld(c)
     if name == "wang_xu":

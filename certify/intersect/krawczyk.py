@@ -47,7 +47,7 @@ def krawczyk_step(system, T: arb, S: arb):
     return proved, kt, ks
 
 
-def krawczyk(system, T: arb, S: arb, shrink: int = 6) -> KrawczykResult | None:
+def krawczyk(system, T: arb, S: arb, shrink: int = 3) -> KrawczykResult | None:
     """Test the box T x S; when proved, iterate X <- K(X) ∩ X up to ``shrink`` times to tighten the
     enclosure of the zero. None when the test fails (no conclusion) or the weights may vanish on X."""
     if not system.weights_positive(T, S):

@@ -65,12 +65,14 @@ def _halves(c: list) -> tuple[list, list]:
 
 
 class Geometry:
-    """Enclosure data of a piece: control points, float bounding box (outward), chord, strip, flatness."""
+    """Enclosure data of a piece: control points and float bounding box (outward) at once; the chord,
+    fat strip and flatness on first use (:meth:`strip_ready`), since most pairs are decided by boxes."""
 
-    __slots__ = ("xs", "ys", "xlo", "xhi", "ylo", "yhi", "x0", "y0", "vx", "vy", "vlen", "h", "lo", "hi",
-                 "strip", "flat")
+    __slots__ = ("piece", "xs", "ys", "xlo", "xhi", "ylo", "yhi", "x0", "y0", "vx", "vy", "vlen", "h", "lo",
+                 "hi", "strip", "flat", "_ready")
 
     def __init__(self, piece: "Piece"):
+        self.piece = piece
         if piece.W is None:
             xs, ys = piece.X, piece.Y
         else:
@@ -84,6 +86,14 @@ class Geometry:
         for y in ys[1:]:
             ymin, ymax = ymin.min(y), ymax.max(y)
         self.xlo, self.xhi, self.ylo, self.yhi = down(xmin), up(xmax), down(ymin), up(ymax)
+        self._ready = False
+
+    def strip_ready(self) -> "Geometry":
+        """Compute the chord, the height bound h and the strip (once); returns self."""
+        if self._ready:
+            return self
+        self._ready = True
+        xs, ys = self.xs, self.ys
         x0, y0 = xs[0], ys[0]
         vx, vy = xs[-1] - x0, ys[-1] - y0
         self.x0, self.y0, self.vx, self.vy = x0, y0, vx, vy
@@ -91,18 +101,17 @@ class Geometry:
         self.strip = self.flat = False
         self.h = None
         if not v2 > 0:  # the chord may vanish: convex hull only
-            return
+            return self
         vlen = v2.sqrt()
         self.vlen = vlen
         n = len(xs) - 1
         zero = arb(0)
         cross = [zero] + [vx * (ys[i] - y0) - vy * (xs[i] - x0) for i in range(1, n)] + [zero]
         d = [abs(c) / vlen for c in cross]
-        weights = None if piece.W is None else piece.W
-        info = piece.info
-        h = height_bound(ball_curve_data(n, d, weights), info.criterion)
+        piece = self.piece
+        h = height_bound(ball_curve_data(n, d, piece.W), piece.info.criterion)
         if h is None or not h.is_finite():
-            return
+            return self
         self.h = h
         hv = arb(h.upper()) * vlen
         lo, hi = zero, zero
@@ -111,10 +120,14 @@ class Geometry:
         self.lo, self.hi = lo.max(-hv), hi.min(hv)  # the enclosure's extent across the chord line
         self.strip = True
         self.flat = bool(h.upper() <= FLAT * vlen.lower())
+        return self
 
     def beyond(self, other: "Geometry") -> bool:
         """True when the control polygon of ``other`` lies certainly outside this piece's enclosure
         across this piece's chord line (so the two pieces are disjoint)."""
+        self.strip_ready()
+        if not self.strip:
+            return False
         vx, vy, x0, y0 = self.vx, self.vy, self.x0, self.y0
         cs = [vx * (y - y0) - vy * (x - x0) for x, y in zip(other.xs, other.ys)]
         lo = hi = cs[0]

@@ -21,7 +21,7 @@ from flint import arb, ctx
 
 from .clusters import Rect, merge
 from .endpoints import endpoint_hits
-from .krawczyk import _inverse, krawczyk
+from .krawczyk import _inverse, krawczyk, krawczyk_step
 from .overlap import find_overlaps
 from .piece import CurveInfo, down, up
 from .result import CLUSTER, UNIQUE, Intersection, IntersectionResult
@@ -129,8 +129,8 @@ class Search:
             self._cluster_box(kt, ks)  # the zero may or may not be inside the domain
             return
         for other, (OT, OS) in self.unique:
-            if OT.contains(kt) and OS.contains(ks):
-                return  # the same zero (X_other holds only one)
+            if (OT.contains(kt) and OS.contains(ks)) or (T.contains(other.t) and S.contains(other.s)):
+                return  # the same zero (each Krawczyk box holds only one)
             if kt.overlaps(other.t) and ks.overlaps(other.s):
                 self._cluster_box(kt, ks)  # cannot tell one zero from two: do not claim uniqueness
                 return
@@ -145,10 +145,11 @@ class Search:
             for scale in (2, 4, 8):
                 with ctx.workprec(base * scale):
                     self.system.reset()
-                    res = krawczyk(self.system, kt + 0, ks + 0, shrink=8)
-                    if res is None:
-                        break
-                    kt, ks = res.t, res.s
+                    for _ in range(6):  # every zero in the box lies in K(box): intersect, no proof needed
+                        step = krawczyk_step(self.system, kt, ks)
+                        if step is None or not (kt.overlaps(step[1]) and ks.overlaps(step[2])):
+                            break
+                        kt, ks = kt.intersection(step[1]), ks.intersection(step[2])
                 if (_in01(kt) and _in01(ks)) or _out01(kt) or _out01(ks):
                     break
         finally:
@@ -169,7 +170,7 @@ class Search:
 
     def _seed(self, p, q):
         """A Newton-refined float guess (t, s) for a pair of flat pieces, or None (near-singular)."""
-        gp, gq = p.geo(), q.geo()
+        gp, gq = p.geo().strip_ready(), q.geo().strip_ready()
         ax, ay = float(gp.x0.mid()), float(gp.y0.mid())
         avx, avy = float(gp.vx.mid()), float(gp.vy.mid())
         bx, by = float(gq.x0.mid()), float(gq.y0.mid())
@@ -226,9 +227,7 @@ class Search:
         gp, gq = p.geo(), q.geo()
         if gp.xhi < gq.xlo or gq.xhi < gp.xlo or gp.yhi < gq.ylo or gq.yhi < gp.ylo:
             return True
-        if gp.strip and gp.beyond(gq):
-            return True
-        return bool(gq.strip and gq.beyond(gp))
+        return gp.beyond(gq) or gq.beyond(gp)
 
     def _subdivide(self) -> None:
         st = self.stats
@@ -244,7 +243,7 @@ class Search:
                 if self._disjoint(p, q):
                     st["pairs_pruned"] += 1
                     continue
-                if p._geo.flat and q._geo.flat:
+                if p._geo.strip_ready().flat and q._geo.strip_ready().flat:
                     self._try_certify(p, q)
                     if self._excluded(p, q):
                         st["pairs_excluded"] += 1
