@@ -182,20 +182,26 @@ def optimal(c: CurveData, prec: int = 128) -> arb:
     dnum, dden = num.derivative(), den.derivative()
 
     def f(t):
-        if t.rad() == 0:
-            return num(t) / den(t)
+        if t.rad() == 0:  # a point: the Bernstein basis has no cancellation (all terms >= 0)
+            return _bernstein_ball(n, a, t) / _bernstein_ball(n, c.w, t)
         return _rational_hull(n, c.w, a, t)
 
     da = [n * (a[i + 1] - a[i]) for i in range(n)]
     dw = [n * (c.w[i + 1] - c.w[i]) for i in range(n)]
+    wmin = _min(c.w).lower()  # D(t) = sum B_i(t) w_i* >= min w_i* on [0, 1], as sum B_i = 1
 
     def df(t):
         q = den(t)
         out = (dnum(t) * q - num(t) * dden(t)) / (q * q)
         if out.is_finite():
             return out
-        q = _bernstein_ball(n, c.w, t)  # the Bernstein basis is finite where the monomial one cancels
-        return (_bernstein_ball(n - 1, da, t) * q - _bernstein_ball(n, a, t) * _bernstein_ball(n - 1, dw, t)) / (q * q)
+        # the Bernstein basis, finite where the monomial one cancels; on wide boxes, where the ball of D
+        # reaches 0, |R'| <= (|N'| |D| + |N| |D'|) / (min w_i*)^2
+        q, dn, nn, dq = (_bernstein_ball(n, c.w, t), _bernstein_ball(n - 1, da, t), _bernstein_ball(n, a, t),
+                         _bernstein_ball(n - 1, dw, t))
+        if q > 0:
+            return (dn * q - nn * dq) / (q * q)
+        return arb(0, ((abs(dn) * abs(q) + abs(nn) * abs(dq)) / (wmin * wmin)).upper())
 
     return maximize(f, df, prec=prec).value
 
