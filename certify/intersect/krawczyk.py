@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from flint import arb
+from flint import arb, ctx
 
 
 @dataclass(frozen=True)
@@ -47,9 +47,10 @@ def krawczyk_step(system, T: arb, S: arb):
     return proved, kt, ks
 
 
-def krawczyk(system, T: arb, S: arb, shrink: int = 3) -> KrawczykResult | None:
-    """Test the box T x S; when proved, iterate X <- K(X) ∩ X up to ``shrink`` times to tighten the
-    enclosure of the zero. None when the test fails (no conclusion) or the weights may vanish on X."""
+def krawczyk(system, T: arb, S: arb, shrink: int = 12) -> KrawczykResult | None:
+    """Test the box T x S; when proved, iterate X <- K(X) ∩ X (at most ``shrink`` times, while it still
+    shrinks) to tighten the enclosure of the zero. None when the test fails (no conclusion) or the weights
+    may vanish on X."""
     if not system.weights_positive(T, S):
         return None
     step = krawczyk_step(system, T, S)
@@ -57,12 +58,14 @@ def krawczyk(system, T: arb, S: arb, shrink: int = 3) -> KrawczykResult | None:
         return None
     kt, ks = T.intersection(step[1]), S.intersection(step[2])
     for _ in range(shrink):
+        if kt.rel_accuracy_bits() >= ctx.prec - 8 and ks.rel_accuracy_bits() >= ctx.prec - 8:
+            break
         step = krawczyk_step(system, kt, ks)
-        if step is None:
+        if step is None or not (kt.overlaps(step[1]) and ks.overlaps(step[2])):
             break
         nt, ns = kt.intersection(step[1]), ks.intersection(step[2])
-        if nt.rad() >= kt.rad() * 0.9 and ns.rad() >= ks.rad() * 0.9:
-            kt, ks = nt, ns
-            break
+        progress = nt.rad() < kt.rad() * 0.75 or ns.rad() < ks.rad() * 0.75
         kt, ks = nt, ns
+        if not progress:
+            break
     return KrawczykResult(True, kt, ks)

@@ -24,10 +24,12 @@ from .endpoints import endpoint_hits
 from .krawczyk import _inverse, krawczyk, krawczyk_step
 from .overlap import find_overlaps
 from .piece import CurveInfo, down, up
+from .resultants import ResultantFilter
 from .result import CLUSTER, UNIQUE, Intersection, IntersectionResult
 from .system import System
 
 MAX_ALIVE = 1024  # pairs per level before the search stops and returns the region as clusters
+ELIMINATE_DEPTH = 12  # pairs still alive this deep are settled by exact elimination when possible
 _HIT_RADII = (2.0 ** -8, 2.0 ** -16, 2.0 ** -26, 2.0 ** -40)
 
 
@@ -53,6 +55,7 @@ class Search:
             "pairs_excluded": 0,
             "krawczyk_calls": 0,
             "krawczyk_proved": 0,
+            "pairs_eliminated": 0,
             "endpoint_hits": 0,
             "depth_reached": 0,
             "max_depth": max_depth,
@@ -69,6 +72,8 @@ class Search:
         self.unique: list[tuple[Intersection, tuple]] = []  # (intersection, its Krawczyk box X)
         self.boxes: list[tuple[float, float, float, float]] = []  # inward float boxes, each fully handled
         self.rects: list[Rect] = []
+        self.filter = None
+        self.settled: set = set()
         self.t_cover: list = []
         self.s_cover: list = []
 
@@ -217,6 +222,42 @@ class Search:
                 self._record(T, S, res.t, res.s)
                 return
 
+    def _eliminate(self, p, q) -> bool:
+        """Settle a stubborn pair exactly (:mod:`.resultants`): True when done. Every intersection in the
+        pair's rectangle has t among the root balls of Rt and s among those of Rs it contains; each such
+        product box that may hold a zero (0 in F(box), Arb) is tested by Krawczyk, else returned as a
+        (tiny) cluster."""
+        if self.filter is None:
+            self.filter = ResultantFilter(self.system.a, self.system.b)
+            self.stats["resultant_filter"] = self.filter.ok
+        f = self.filter
+        if not f.ok:
+            return False
+        self.stats["pairs_eliminated"] += 1
+        ts, ss = f.t_in(p.t0, p.t1), f.s_in(q.t0, q.t1)
+        for rt in ts:
+            for rs in ss:
+                key = (id(rt), id(rs))
+                if key in self.settled:
+                    continue
+                self.settled.add(key)
+                if not self.system.weights_positive(rt, rs):
+                    self._cluster_box(rt, rs)
+                    continue
+                f1, f2 = self.system.F(rt, rs)
+                if not (f1.contains(0) and f2.contains(0)):
+                    continue  # no zero in this product of root balls
+                for r in (2.0 ** -60, 2.0 ** -30):
+                    T, S = rt + arb(0, r), rs + arb(0, r)
+                    self.stats["krawczyk_calls"] += 1
+                    res = krawczyk(self.system, T, S)
+                    if res is not None:
+                        self._record(T, S, res.t, res.s)
+                        break
+                else:
+                    self._cluster_box(rt, rs)
+        return True
+
     # -- the search ---------------------------------------------------------------------------------
     def _leftover(self, p, q) -> None:
         gp, gq = p.geo(), q.geo()
@@ -248,6 +289,8 @@ class Search:
                     if self._excluded(p, q):
                         st["pairs_excluded"] += 1
                         continue
+                if max(p.depth, q.depth) >= ELIMINATE_DEPTH and self._eliminate(p, q):
+                    continue
                 st["depth_reached"] = max(st["depth_reached"], p.depth, q.depth)
                 sp, sq = p.depth < leaf, q.depth < leaf
                 if not (sp or sq):
