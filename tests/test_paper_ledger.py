@@ -1,0 +1,49 @@
+"""The whole claims ledger of the paper, as CI runs it: every verdict must equal the recorded expectation.
+
+This is `certify verify` inside the test run, so a proof that breaks turns CI red. The checks that the
+verifier *can* fail (mutants refuted, vacuous proofs rejected) are in tests/test_ledger_engine.py.
+"""
+from __future__ import annotations
+
+from fractions import Fraction
+
+import pytest
+
+from certify.ledger import load_claims, verify_all
+
+VERDICTS = {"proved", "refuted", "erratum", "conditional", "open"}
+
+
+@pytest.fixture(scope="module")
+def ledger():
+    claims = load_claims()
+    return claims, verify_all(claims, jobs=2)
+
+
+def test_ledger_is_complete_in_size(ledger):
+    claims, _ = ledger
+    ids = [c.id for c in claims]
+    assert len(ids) == len(set(ids)), "claim ids must be unique"
+    assert len(claims) >= 50
+    for eq in ("eq2", "eq5", "eq7", "eq11", "eq12", "eq13", "eq14", "eq15", "eq16", "eq17", "eq18"):
+        assert eq in ids, f"the numbered statement {eq} has no claim"
+
+
+def test_every_verdict_as_expected(ledger):
+    claims, results = ledger
+    wrong = [(r.id, r.verdict, r.expected) for r in results if r.verdict != r.expected]
+    assert not wrong, f"verdicts differ from proofs/claims: {wrong}"
+    assert all(r.verdict in VERDICTS for r in results)
+
+
+def test_every_non_proved_claim_carries_a_checked_counterexample(ledger):
+    _, results = ledger
+    for r in results:
+        if r.verdict in ("refuted", "erratum", "conditional"):
+            assert r.counterexample, f"{r.id}: {r.verdict} without a counterexample"
+            for value in r.counterexample.values():
+                Fraction(value)  # exact rationals only
+        if r.verdict == "erratum":
+            assert r.correction is not None and r.correction.verdict == "proved", r.id
+        if r.verdict == "conditional":
+            assert r.condition is not None and r.condition.verdict == "proved", r.id
