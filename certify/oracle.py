@@ -101,8 +101,20 @@ class AlgebraicReal:
 
     def refine(self, bits: int) -> None:
         eps = fmpq(1, 2 ** bits)
+        if self.exact is None and self.hi - self.lo > eps and bits > 24:
+            self._jump(bits)
         while self.exact is None and self.hi - self.lo > eps:
             self.bisect()
+
+    def _jump(self, bits: int) -> None:
+        """Shrink the interval with a high-precision root isolation (validated by an exact sign change)."""
+        for z in _real_root_balls(self.poly, bits + 16):
+            lo, hi = _fmpq_of_arb_endpoint(z.lower()), _fmpq_of_arb_endpoint(z.upper())
+            lo, hi = max(lo, self.lo), min(hi, self.hi)
+            if lo < hi and _sign(self.poly, lo) * _sign(self.poly, hi) < 0:
+                self.lo, self.hi = lo, hi
+                self._slo = _sign(self.poly, lo)
+                return
 
     def ball(self, bits: int = 200) -> arb:
         if self.exact is not None:
@@ -136,6 +148,22 @@ class AlgebraicReal:
         if self.exact is not None:
             return f"AlgebraicReal({self.exact})"
         return f"AlgebraicReal(root of {self.poly} in [{float(self.lo):.17g}, {float(self.hi):.17g}])"
+
+
+_ROOT_CACHE: dict = {}
+
+
+def _real_root_balls(poly: fmpq_poly, prec: int) -> list[arb]:
+    """Real roots of a squarefree rational polynomial as Arb balls (exactly zero imaginary part), cached."""
+    key = (tuple(int(c) for c in poly.numer().coeffs()), prec)
+    hit = _ROOT_CACHE.get(key)
+    if hit is None:
+        with ctx.workprec(prec):
+            hit = [z.real for z, _m in poly.numer().complex_roots() if z.imag.is_zero()]
+        if len(_ROOT_CACHE) > 4096:
+            _ROOT_CACHE.clear()
+        _ROOT_CACHE[key] = hit
+    return hit
 
 
 def real_roots_in_unit_interval(poly: fmpq_poly, prec: int = 64) -> list[tuple[AlgebraicReal, int]]:
@@ -317,7 +345,8 @@ class OraclePoint:
                 b = bits
                 while True:
                     tb = self.t.ball(b)
-                    sb = _arb_poly_eval(self.s_in_t, tb)
+                    with ctx.workprec(b + 64):
+                        sb = _arb_poly_eval(self.s_in_t, tb)
                     if sb.rad() < arb(2) ** (-bits) or b > 4 * bits + 200:
                         break
                     b += bits // 2 + 16
@@ -560,6 +589,14 @@ def _solve(F1, F2, Rt: fmpq_poly, prec: int) -> list[OraclePoint]:
         troots = _irreducible_roots_01(f, prec)
         if not troots:
             continue
+        if f.degree() >= 2 and mult == 1:
+            # simple root of R: exactly one (simple, transversal) common point above t0, found numerically
+            # and certified by exclusion; exact K-arithmetic is only needed for multiple roots
+            for t0 in troots:
+                p = _simple_s_root(f, P, Q, t0)
+                if p is not None:
+                    out.append(p)
+            continue
         K = _Field(f)
         g = K.gcd(P, Q)
         if not K.trim(list(P)) and not K.trim(list(Q)):
@@ -599,7 +636,8 @@ def _solve(F1, F2, Rt: fmpq_poly, prec: int) -> list[OraclePoint]:
                 # s0 irrational-or-not-0/1 element of K: h - 0 and h - 1 are nonzero in K
                 bits = 64
                 while True:
-                    sb = _arb_poly_eval(h, t0.ball(bits))
+                    with ctx.workprec(4 * bits + 64):
+                        sb = _arb_poly_eval(h, t0.ball(4 * bits))
                     if sb < 0 or sb > 1:
                         break
                     if sb > 0 and sb < 1:
@@ -624,10 +662,10 @@ def _general_s_roots(K: _Field, sqf: list, Jt: list, t0: AlgebraicReal, mult: in
     none_tangent = len(jgcd) <= 1
 
     def roots_at(bits):
-        with ctx.workprec(bits + 40):
-            tb = t0.ball(bits + 20)
+        with ctx.workprec(2 * bits + 64):
+            tb = t0.ball(2 * bits + 48)
             coeffs = [acb(_arb_poly_eval(c, tb)) for c in sqf]
-            return acb_poly(coeffs).roots()
+            return acb_poly(coeffs).roots(tol=arb(2) ** (-bits), maxprec=4 * bits + 256)
 
     bits = 128
     while True:
@@ -678,3 +716,74 @@ def _general_s_roots(K: _Field, sqf: list, Jt: list, t0: AlgebraicReal, mult: in
                                    transversal=None if not (all_tangent or none_tangent) else none_tangent,
                                    resultant_multiplicity=mult, gcd_multiplicity=gmult))
     return out
+
+
+def _simple_s_root(f: fmpq_poly, P: list, Q: list, t0: AlgebraicReal) -> OraclePoint | None:
+    """t0 an irrational simple root of R = Res_s(F1, F2): there is exactly one complex common root s0 of
+    F1(t0, .), F2(t0, .) (intersection multiplicities above t0 sum to ord R = 1), unless it is at
+    s = infinity (both leading coefficients vanish at t0, checked exactly). It is real (its conjugate is
+    a common root too) and simple. Find it as the only root of one polynomial not excluded by the other."""
+    def divides(p):
+        return (p % f).is_zero()
+
+    # exact endpoint tests: s0 = 0 iff f | F1(t, 0) and f | F2(t, 0); likewise s0 = 1
+    P0, Q0 = (P[0] if P else fmpq_poly([])), (Q[0] if Q else fmpq_poly([]))
+    if divides(P0) and divides(Q0):
+        return OraclePoint(t=t0, s=AlgebraicReal.rational(0), transversal=True, resultant_multiplicity=1)
+    P1, Q1 = sum(P, fmpq_poly([])), sum(Q, fmpq_poly([]))
+    if divides(P1) and divides(Q1):
+        return OraclePoint(t=t0, s=AlgebraicReal.rational(1), transversal=True, resultant_multiplicity=1)
+    # which polynomial keeps its degree at t0 (its leading coefficient is not divisible by f)?
+    cands = []
+    for A, B in ((P, Q), (Q, P)):
+        A = list(A)
+        while A and divides(A[-1]):
+            A.pop()  # leading coefficients vanishing at t0 (exactly): drop them
+        if len(A) >= 2:
+            cands.append((A, B))
+    if not cands:
+        return None  # both are constants in s at t0: a common root only at infinity or none
+
+    def solve(bits):
+        with ctx.workprec(2 * bits + 64):
+            tb = t0.ball(2 * bits + 48)
+            for A, B in cands:
+                ca = [acb(_arb_poly_eval(c, tb)) for c in A]
+                if ca[-1].contains(0):
+                    continue
+                try:
+                    roots = acb_poly(ca).roots(tol=arb(2) ** (-bits), maxprec=4 * bits + 256)
+                except ValueError:
+                    continue
+                cb = acb_poly([acb(_arb_poly_eval(c, tb)) for c in B])
+                keep = [z for z in roots if cb(z).contains(0)]
+                if len(keep) == 1:
+                    return keep[0]
+        return None
+
+    bits = 96
+    while True:
+        z = solve(bits)
+        if z is not None:
+            x = z.real
+            if x < 0 or x > 1:
+                return None
+            if x > 0 and x < 1:
+                break
+        bits *= 2
+        if bits > 1 << 15:
+            raise ArithmeticError(f"cannot certify the common root above t0 = {t0}")
+    cache: dict = {}
+
+    def fn(b, _bits0=bits):
+        b = max(b, _bits0)
+        if b not in cache:
+            while True:
+                z = solve(b)
+                if z is not None:
+                    break
+                b *= 2
+            cache[b] = z.real
+        return cache[b]
+
+    return OraclePoint(t=t0, s=None, s_ball_fn=fn, transversal=True, resultant_multiplicity=1)

@@ -98,10 +98,19 @@ def expected_value(raw, poly=None) -> Expected:
     return Expected(raw, alg=near[0], source="minimal polynomial")
 
 
+#: cases whose minimal polynomials describe an *idealised* curve, not the given data: in case 46 curve
+#: 64 has a hex control point that only approximates the algebraic value making the curves tangent, so
+#: the exact intersections of the data differ from the polynomials' roots (by ~1e-16, and the tangency
+#: splits into two crossings ~1.4e-9 apart: see test_intersect_oracle). Their values are used as doubles.
+IDEALISED_POLY_CASES = {46}
+
+
 def expected_pairs(case) -> list[tuple[Expected, Expected]]:
     p1, p2 = case["curve1_params"], case["curve2_params"]
     q1 = case.get("curve1_polys") or [None] * len(p1)
     q2 = case.get("curve2_polys") or [None] * len(p2)
+    if case["id"] in IDEALISED_POLY_CASES:
+        q1, q2 = [None] * len(p1), [None] * len(p2)
     return [(expected_value(a, pa), expected_value(b, pb)) for a, b, pa, pb in zip(p1, p2, q1, q2)]
 
 
@@ -297,9 +306,18 @@ def random_curve(rng: random.Random, degree: int, rational: bool = True) -> Rati
 
 
 def random_pairs(n: int, seed: int = 20261212, rational: bool = True):
+    """n seeded pairs of degrees 1-5, weights log-uniform in [1e-3, 1e3]. Every other pair is biased to
+    cross (a runs from x = 0 to x = 1, b from y = 0 to y = 1), the rest are unconstrained."""
     rng = random.Random(seed)
     out = []
-    for _ in range(n):
+    for k in range(n):
         da, db = rng.randint(1, 5), rng.randint(1, 5)
-        out.append((random_curve(rng, da, rational), random_curve(rng, db, rational)))
+        a, b = random_curve(rng, da, rational), random_curve(rng, db, rational)
+        if k % 2 == 0:
+            pa = list(a.points)
+            pa[0], pa[-1] = (fmpq(0), pa[0][1]), (fmpq(1), pa[-1][1])
+            pb = list(b.points)
+            pb[0], pb[-1] = (pb[0][0], fmpq(0)), (pb[-1][0], fmpq(1))
+            a, b = RationalBezier(pa, a.weights), RationalBezier(pb, b.weights)
+        out.append((a, b))
     return out
