@@ -470,7 +470,7 @@ def expected_keys(points, weights) -> set:
 # hypothesis: a fixed, derandomised profile
 # ------------------------------------------------------------------------------------------------------
 try:
-    from hypothesis import HealthCheck, settings
+    from hypothesis import HealthCheck, Phase, settings
     from hypothesis import strategies as st
 
     PROFILE = settings(
@@ -480,6 +480,7 @@ try:
         max_examples=150,
         suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large, HealthCheck.filter_too_much],
         print_blob=False,
+        phases=(Phase.explicit, Phase.reuse, Phase.generate, Phase.shrink),  # no explain phase, no patch files
     )
 
     def rationals(lo: int = -(10**6), hi: int = 10**6, max_den: int = 10**6):
