@@ -64,11 +64,24 @@ def max_height(curve: RationalBezier, prec: int = 128) -> HeightEnclosure:
     Raises InvalidCurveError when P0 == Pn.
     """
     n, w, vv = height_polynomials(curve)
-    work = prec + 32
-    with ctx.workprec(work):
-        if n.is_zero():
+    if n.is_zero():
+        with ctx.workprec(prec + 32):
             return HeightEnclosure(arb(0), arb(fmpq(1, 2)).union(arb(1)).union(arb(0)), ())
-        p = n.derivative() * w - 2 * n * w.derivative()
+    p = n.derivative() * w - 2 * n * w.derivative()
+    # The evaluation of h on a root ball can lose many bits to cancellation (e.g. a chord 1e-8 long):
+    # raise the working precision until the relative radius is 2^-prec (bounded number of doublings).
+    work = prec + 32
+    for _ in range(8):
+        value, arg, cands = _enclose(n, w, vv, p, work)
+        if value.rad() <= abs(value.mid()) * arb(2) ** -prec:
+            break
+        work *= 2
+    with ctx.workprec(prec):
+        return HeightEnclosure(value=value, argmax=arg, candidates=tuple(cands))
+
+
+def _enclose(n: fmpq_poly, w: fmpq_poly, vv: fmpq, p: fmpq_poly, work: int):
+    with ctx.workprec(work):
         an, aw, avv = arb_poly(n), arb_poly(w), arb(vv)
         cands = [(arb(0), arb(0)), (arb(1), arb(0))]
         for root, _mult in p.numer().complex_roots():
@@ -88,5 +101,4 @@ def max_height(curve: RationalBezier, prec: int = 128) -> HeightEnclosure:
         arg = args[0]
         for t in args[1:]:
             arg = arg.union(t)
-    with ctx.workprec(prec):
-        return HeightEnclosure(value=value, argmax=arg, candidates=tuple(cands))
+    return value, arg, cands
