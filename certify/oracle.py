@@ -59,6 +59,13 @@ def _arb_between(lo: fmpq, hi: fmpq) -> arb:
     return arb(lo).union(arb(hi))
 
 
+def arb_endpoints(x: arb) -> tuple[fmpq, fmpq]:
+    """The exact rational endpoints mid -/+ rad of a finite ball (independent of ctx.prec)."""
+    m = _fmpq_of_arb_endpoint(x.mid())
+    r = _fmpq_of_arb_endpoint(x.rad())
+    return m - r, m + r
+
+
 def _fmpq_of_arb_endpoint(x: arb) -> fmpq:
     man, exp = x.man_exp()
     man, exp = int(man), int(exp)
@@ -109,7 +116,7 @@ class AlgebraicReal:
     def _jump(self, bits: int) -> None:
         """Shrink the interval with a high-precision root isolation (validated by an exact sign change)."""
         for z in _real_root_balls(self.poly, bits + 16):
-            lo, hi = _fmpq_of_arb_endpoint(z.lower()), _fmpq_of_arb_endpoint(z.upper())
+            lo, hi = arb_endpoints(z)
             lo, hi = max(lo, self.lo), min(hi, self.hi)
             if lo < hi and _sign(self.poly, lo) * _sign(self.poly, hi) < 0:
                 self.lo, self.hi = lo, hi
@@ -117,12 +124,14 @@ class AlgebraicReal:
                 return
 
     def ball(self, bits: int = 200) -> arb:
-        if self.exact is not None:
-            return arb(self.exact)
-        self.refine(bits)
-        if self.exact is not None:
-            return arb(self.exact)
-        return _arb_between(self.lo, self.hi)
+        """A ball of radius about 2^-bits (computed at precision >= bits + 30 whatever ctx.prec is)."""
+        with ctx.workprec(max(ctx.prec, bits + 30)):
+            if self.exact is not None:
+                return arb(self.exact)
+            self.refine(bits)
+            if self.exact is not None:
+                return arb(self.exact)
+            return _arb_between(self.lo, self.hi)
 
     def compare(self, q: fmpq) -> int:
         """Exact sign of (self - q)."""
@@ -193,7 +202,7 @@ def _irreducible_roots_01(f: fmpq_poly, prec: int = 64) -> list[AlgebraicReal]:
         if not z.imag.is_zero():
             continue
         x = z.real
-        lo, hi = _fmpq_of_arb_endpoint(x.lower()), _fmpq_of_arb_endpoint(x.upper())
+        lo, hi = arb_endpoints(x)
         if hi < 0 or lo > 1:
             continue
         if lo == hi:  # cannot happen for an irrational root; be safe
@@ -704,13 +713,11 @@ def _general_s_roots(K: _Field, sqf: list, Jt: list, t0: AlgebraicReal, mult: in
             out.append(OraclePoint(t=t0, s=AlgebraicReal.rational(1), transversal=None if not (all_tangent or none_tangent) else none_tangent,
                                    resultant_multiplicity=mult, gcd_multiplicity=gmult))
         elif x > 0 and x < 1:
-            lo, hi = x.lower(), x.upper()
-
-            def fn(bits, lo=lo, hi=hi):
-                for z in roots_at(max(bits, 128)):
-                    if z.real.overlaps(_arb_between(_fmpq_of_arb_endpoint(lo), _fmpq_of_arb_endpoint(hi))):
-                        return z.real
-                raise ArithmeticError("lost an s-root")
+            def fn(bits, x0=x):
+                hits = [z.real for z in roots_at(max(bits, 128)) if z.real.overlaps(x0)]
+                if len(hits) != 1:
+                    raise ArithmeticError("lost an s-root")
+                return hits[0]
 
             out.append(OraclePoint(t=t0, s=None, s_ball_fn=fn,
                                    transversal=None if not (all_tangent or none_tangent) else none_tangent,

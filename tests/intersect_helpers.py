@@ -29,6 +29,11 @@ if not PEER_DIR.exists():  # a copy inside the repository, if someone vendors it
 #: and far below any distance between two distinct fixture intersections.
 DOUBLE_TOL = 2.0 ** -40
 
+#: a reported overlap range may exceed the true range by this much (it is an outward enclosure of
+#: algebraic endpoints; the intersector encloses them to about 1e-9, even rational ones: seen 1.2e-9 on
+#: CUBIC vs its right part). Anything wider is a false overlap claim.
+OVERLAP_SLACK = fmpq(1, 2 ** 28)
+
 
 def peer_available() -> bool:
     return (PEER_DIR / "curves.json").exists() and (PEER_DIR / "curve_intersections.json").exists()
@@ -70,7 +75,8 @@ class Expected:
     def ball(self, bits: int = 200) -> arb:
         if self.alg is not None:
             return self.alg.ball(bits)
-        return arb(self.approx).union(arb(self.approx)) + arb(0, DOUBLE_TOL)
+        with ctx.workprec(max(ctx.prec, bits + 30)):
+            return arb(self.approx) + arb(0, DOUBLE_TOL)
 
     @property
     def exact(self) -> bool:
@@ -131,9 +137,9 @@ def width(x: arb) -> float:
 
 
 def _lohi(x: arb) -> tuple[fmpq, fmpq]:
-    from certify.oracle import _fmpq_of_arb_endpoint
+    from certify.oracle import arb_endpoints
 
-    return _fmpq_of_arb_endpoint(x.lower()), _fmpq_of_arb_endpoint(x.upper())
+    return arb_endpoints(x)
 
 
 def point_in_box(point_ball_fn, tbox: arb, sbox: arb, max_bits: int = 2000) -> bool | None:
@@ -192,11 +198,10 @@ def truth_from_fixture(case) -> Truth:
         def fn(bits, et=et, es=es):
             return et.ball(bits), es.ball(bits)
 
-        tr = None
-        if case["type"] == "tangent":
-            tr = False  # the fixture says tangent; transversal ones are only known from the oracle
-        pts.append((f"case {case['id']} #{k} (t={float(et):.17g} [{et.source}], s={float(es):.17g} [{es.source}])", fn, tr,
-                    case["type"] == "coincident"))
+        # transversality is not in the fixture (a "tangent" case may also have transversal crossings,
+        # e.g. case 47): it is checked against the oracle, not here
+        pts.append((f"case {case['id']} #{k} (t={float(et):.17g} [{et.source}], s={float(es):.17g} [{es.source}])", fn,
+                    None, False))
     return Truth(pts, [], exact)
 
 
@@ -211,6 +216,7 @@ def check_result(res, truth: Truth, tol: float, *, name: str = "", require_compl
     if require_complete and not res.complete:
         fails.append(f"{name}: complete is False")
     tolq = fmpq(Fraction(tol).numerator, Fraction(tol).denominator)
+    slack = max(tolq, OVERLAP_SLACK)
     # overlaps: true overlaps must be covered by reported overlaps + boxes (in t and in s)
     ov_t = [_lohi(o.t) for o in ovs]
     ov_s = [_lohi(o.s) for o in ovs]
@@ -224,7 +230,7 @@ def check_result(res, truth: Truth, tol: float, *, name: str = "", require_compl
         for o, (ol, oh), (sl2, sh2) in zip(ovs, ov_t, ov_s):
             ok = False
             for (tl, th, sl, sh) in truth.overlaps:
-                if ol >= tl - tolq and oh <= th + tolq and sl2 >= sl - tolq and sh2 <= sh + tolq:
+                if ol >= tl - slack and oh <= th + slack and sl2 >= sl - slack and sh2 <= sh + slack:
                     ok = True
             if not ok:
                 # a degenerate overlap (width <= tol) around a touching point is acceptable

@@ -350,3 +350,48 @@ def test_intersector_vs_oracle_corpus(corpus, chunk):
         res = fn(a, b, tol=TOL)
         fails += check_result(res, truth_from_oracle(o), TOL, name=f"pair {k} (deg {a.degree},{b.degree})")
     assert not fails, "\n".join(fails)
+
+
+# -------------------------------------------------------------------------------------------------
+# the checker itself: it must catch every kind of wrong answer
+# -------------------------------------------------------------------------------------------------
+
+def test_checker_catches_wrong_answers():
+    from types import SimpleNamespace as NS
+
+    parabola = RationalBezier([(0, fmpq(1, 4)), (fmpq(1, 2), fmpq(-1, 4)), (1, fmpq(1, 4))])
+    tangent = RationalBezier([(0, 0), (1, 0)])  # touches at t = s = 1/2
+    o = oracle_intersect(parabola, tangent)
+    truth = truth_from_oracle(o)
+    half = arb(fmpq(1, 2))
+    tiny = arb(0, 2.0 ** -42)
+
+    def box(t, s, status):
+        return NS(t=t, s=s, point=(arb(0), arb(0)), status=status)
+
+    def res(boxes=(), ovs=(), complete=True):
+        return NS(intersections=list(boxes), overlaps=list(ovs), complete=complete, stats={})
+
+    good = res([box(half + tiny, half + tiny, "cluster")])
+    assert check_result(good, truth, TOL) == []
+    assert any("MISSED" in f for f in check_result(res(), truth, TOL))
+    assert any("FALSE unique" in f for f in check_result(res([box(half + tiny, half + tiny, "unique")]), truth, TOL))
+    wide = arb(0, 1e-6)
+    assert any("wider than tol" in f for f in check_result(res([box(half + wide, half + wide, "cluster")]), truth, TOL))
+    off = arb(fmpq(1, 3)) + tiny
+    assert any("FALSE unique" in f for f in check_result(res([box(half + tiny, half + tiny, "cluster"),
+                                                              box(off, off, "unique")]), truth, TOL))
+    assert any("not a true overlap" in f for f in check_result(
+        res([box(half + tiny, half + tiny, "cluster")], [NS(t=arb(0.5, 0.1), s=arb(0.5, 0.1))]), truth, TOL))
+    assert any("complete is False" in f for f in check_result(res([box(half + tiny, half + tiny, "cluster")],
+                                                                  complete=False), truth, TOL))
+    # a box next to, but not containing, the point is a miss
+    assert any("MISSED" in f for f in check_result(res([box(half + 2.0 ** -30 + tiny, half + tiny, "cluster")]),
+                                                   truth, TOL))
+    # an overlap too short to cover the true one
+    a = RationalBezier([(0, 0), (1, 2), (3, 1)])
+    o2 = oracle_intersect(a, a)
+    short = res([], [NS(t=arb(0.5, 0.4), s=arb(0.5, 0.4))])
+    assert any("not covered" in f for f in check_result(short, truth_from_oracle(o2), TOL))
+    full = res([], [NS(t=arb(0.5, 0.5), s=arb(0.5, 0.5))])
+    assert check_result(full, truth_from_oracle(o2), TOL) == []
