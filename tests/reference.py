@@ -21,7 +21,7 @@ from math import comb
 
 import mpmath
 import numpy as np
-from flint import arb, fmpq
+from flint import arb, ctx, fmpq
 
 DPS = 60
 
@@ -52,11 +52,14 @@ def arb_exact(a: arb) -> fmpq:
 
 
 def upper(ball: arb) -> fmpq:
-    return arb_exact(ball.upper())
+    """The ball's upper endpoint exactly (taken at a precision high enough not to round it)."""
+    with ctx.workprec(max(ctx.prec, 4096)):
+        return arb_exact(ball.upper())
 
 
 def lower(ball: arb) -> fmpq:
-    return arb_exact(ball.lower())
+    with ctx.workprec(max(ctx.prec, 4096)):
+        return arb_exact(ball.lower())
 
 
 def cross(a, b):
