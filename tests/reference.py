@@ -308,19 +308,54 @@ class MP:
         return sum(x * y for x, y in zip(N, dN)) * D - sum(x * x for x in N) * dD
 
     def _maximize(self, a, peaks):
+        """The max over the endpoints and the critical points near the float peaks: each critical point is
+        bracketed (the sign of (|N|^2/D^2)' changes from + to -) and found by a bracketing solver."""
         with mpmath.workdps(self.dps):
             best = max(self._value(a, mpmath.mpf(0)), self._value(a, mpmath.mpf(1)))
-            for u0, _ in peaks:
-                cands = [mpmath.mpf(u0)]
-                try:
-                    u1 = mpmath.findroot(lambda u: self._crit(a, u), mpmath.mpf(u0), verify=False, maxsteps=100)
-                    if 0 <= u1 <= 1:
-                        cands.append(u1)
-                except (ValueError, ZeroDivisionError):
-                    pass
-                for u in cands:
-                    best = max(best, self._value(a, u))
+            top = max((v for _, v in peaks), default=0.0)
+            for u0, v in peaks:
+                if v < 0.999 * top:  # far below the best peak: cannot be the max
+                    continue
+                u0 = mpmath.mpf(u0)
+                best = max(best, self._value(a, u0))
+                root = self._bracketed_root(a, u0)
+                if root is not None:
+                    best = max(best, self._value(a, root))
             return best
+
+    def _bracketed_root(self, a, u0):
+        crit = lambda u: self._crit(a, u)  # noqa: E731
+        delta = mpmath.mpf(10) ** -12
+        for _ in range(40):
+            lo, hi = max(u0 - delta, mpmath.mpf(0)), min(u0 + delta, mpmath.mpf(1))
+            flo, fhi = crit(lo), crit(hi)
+            if flo == 0:
+                return lo
+            if fhi == 0:
+                return hi
+            if flo > 0 > fhi:
+                break
+            delta *= 4
+        else:
+            return None
+        try:  # a superlinear bracketing solver first
+            r = mpmath.findroot(crit, (lo, hi), solver="anderson", verify=False, maxsteps=200)
+            if lo <= r <= hi:
+                return r
+        except (ValueError, ZeroDivisionError):
+            pass
+        for _ in range(4 * self.dps):  # bisection on the sign of the derivative
+            mid = (lo + hi) / 2
+            fm = crit(mid)
+            if fm == 0:
+                return mid
+            if fm > 0:
+                lo = mid
+            else:
+                hi = mid
+            if hi - lo < mpmath.mpf(10) ** (-self.dps + 5) * (1 + abs(lo)):
+                break
+        return (lo + hi) / 2
 
     def true_max(self, k: int = 3):
         """max_t h(t) to about DPS digits."""

@@ -25,7 +25,7 @@ from certify import InvalidCurveError, RationalBezier, all_bounds, bound, max_he
 from certify.bounds import BOUNDS, applicable, curve_data  # noqa: E402
 
 BULK = int(os.environ.get("CERTIFY_BULK", "10000"))
-MP_SUBSET = int(os.environ.get("CERTIFY_MP_SUBSET", "100"))
+MP_SUBSET = int(os.environ.get("CERTIFY_MP_SUBSET", "150"))
 SLACK = fmpq(1000001, 1000000) ** 2  # the float-located maximiser is within 1e-6 of the peak's height
 
 
