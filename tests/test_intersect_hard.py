@@ -119,6 +119,50 @@ def test_near_miss_circles():
     assert o.points == [] and not res.unique
 
 
+def near_coincident(e, contact=False):
+    """The polynomial cubic (0,0),(1,2),(2,-1),(3,1) and a copy with control points moved vertically by
+    10^-e times the Bernstein coefficients of (2t - 1) (so b(t) - a(t) = (0, 10^-e (2t - 1)): a
+    transversal crossing at a small angle at t = s = 1/2), or with ``contact`` by -+10^-e alternately
+    (b(t) - a(t) = (0, 10^-e (1 - 2t)^3): a third-order tangential contact at t = s = 1/2). Either way the
+    curves stay within 10^-e of each other."""
+    eps = Q(1, 10 ** e)
+    off = [1, -1, 1, -1] if contact else [-1, Q(-1, 3), Q(1, 3), 1]
+    pts = [(0, 0), (1, 2), (2, -1), (3, 1)]
+    a = RationalBezier(pts)
+    b = RationalBezier([(x, y + eps * k) for (x, y), k in zip(pts, off)])
+    return a, b
+
+
+@pytest.mark.parametrize("contact", [False, True])
+@pytest.mark.parametrize("e", [4, 6, 9, 12])
+def test_near_coincident_curves(e, contact):
+    """Like fixtures 48-50 but closer: the crossing must end in a box of width <= tol (unique or cluster),
+    not in a cluster spanning the whole parameter square."""
+    a, b = near_coincident(e, contact)
+    o, res = check(a, b, name=f"near-coincident 1e-{e}{' contact' if contact else ''}")
+    assert len(o.points) == 1 and (o.points[0].t.exact, o.points[0].s.exact) == (Q(1, 2), Q(1, 2))
+    assert o.points[0].transversal is (not contact)
+
+
+# rational quadratic with extreme (but in-range) weights and its tangent line at t0 = 99/100, where the
+# curve moves slowly in t: the tangency's cluster must still be a box of width <= tol
+_SLOW = RationalBezier([(Q(15, 16), Q(39, 64)), (Q(33, 64), Q(37, 64)), (Q(13, 32), Q(1, 4))], [Q(96, 7), Q(24, 125), Q(1, 617)])
+
+
+def _tangent_line(c, t0, k=Q(1)):
+    (x, y), w = c.polynomials()
+    dx, dy = x.derivative() * w - x * w.derivative(), y.derivative() * w - y * w.derivative()
+    p, vx, vy = c.evaluate(t0), dx(t0), dy(t0)
+    return RationalBezier([(p[0] - vx, p[1] - vy), (p[0] + k * vx, p[1] + k * vy)])
+
+
+def test_tangent_line_slow_parametrisation():
+    b = _tangent_line(_SLOW, Q(99, 100))
+    o, res = check(_SLOW, b, name="slow tangent")
+    assert len(o.points) == 1 and o.points[0].transversal is False and (o.points[0].t.exact, o.points[0].s.exact) == (Q(99, 100), Q(1, 2))
+    assert not res.unique
+
+
 # -------------------------------------------------------------------------------------------------
 # endpoints
 # -------------------------------------------------------------------------------------------------
