@@ -207,3 +207,36 @@ def test_subprocess_entry_point(tmp_path):
     r = subprocess.run(cmd + ["bound", bad], capture_output=True, text=True, timeout=120)
     assert r.returncode == 2 and r.stdout == ""
     assert "Traceback" not in r.stderr and len(r.stderr.strip().splitlines()) == 1 and "finite" in r.stderr
+
+
+# ------------------------------------------------------------------------------------------------------
+# the decimal intervals themselves
+# ------------------------------------------------------------------------------------------------------
+from hypothesis import given  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+from certify.intervals import decimal_string, interval  # noqa: E402
+
+
+@R.PROFILE
+@given(st.fractions(), st.integers(1, 30), st.integers(-40, 40))
+def test_property_decimal_strings_round_outward(q, digits, e):
+    q = q * Fraction(10) ** e
+    down, up = decimal_string(q, digits, up=False), decimal_string(q, digits, up=True)
+    d, u = Fraction(down), Fraction(up)
+    assert d <= q <= u
+    if q != 0:
+        assert u - d <= abs(q) * Fraction(10) ** (1 - digits) * 2
+    else:
+        assert down == up == "0"
+
+
+@R.PROFILE
+@given(st.fractions(-10**9, 10**9), st.integers(20, 300))
+def test_property_interval_contains_ball(q, prec):
+    from flint import arb, ctx
+
+    with ctx.workprec(prec):
+        ball = arb(R.q(q)).sqrt() if q >= 0 else arb(R.q(q)) / 3
+        lo, hi = interval(ball)
+        assert Fraction(lo) <= R.frac(R.lower(ball)) and R.frac(R.upper(ball)) <= Fraction(hi)
