@@ -94,7 +94,7 @@ def run(args) -> int:
     seconds = time.monotonic() - t0
     if args.export_smt2:
         smt.export(results, args.export_smt2)
-    rechecks = smt.recheck(results, timeout=args.timeout or 10.0) if args.recheck else None
+    rechecks = smt.recheck(results, timeout=args.timeout or 10.0, jobs=args.jobs) if args.recheck else None
     summ = report.summary(results, seconds)
     if rechecks is not None:
         summ["recheck"] = {

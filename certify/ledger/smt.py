@@ -43,12 +43,44 @@ def export(results: list[ClaimResult], directory) -> list[Path]:
 
 
 def cvc5_check(text: str, timeout: float = 10.0) -> str:
-    """Run an SMT-LIB2 query with cvc5; returns ``sat``/``unsat``/``unknown`` (or ``error: ...``)."""
+    """Run an SMT-LIB2 query with cvc5 in a child process killed after ``timeout`` seconds (cvc5's own
+    resource limits are not always honoured inside its nonlinear procedures).  Returns ``sat``, ``unsat``,
+    ``unknown`` (also on timeout) or ``error: ...``."""
+    import multiprocessing as mp
+
+    ctx = mp.get_context("fork")
+    parent, child = ctx.Pipe(duplex=False)
+    proc = ctx.Process(target=_cvc5_child, args=(text, timeout, child), daemon=True)
+    proc.start()
+    child.close()
+    answer = "unknown"
+    if parent.poll(timeout + 1.0):
+        try:
+            answer = parent.recv()
+        except EOFError:
+            answer = "error: cvc5 process died"
+    if proc.is_alive():
+        proc.kill()
+    proc.join(1.0)
+    parent.close()
+    return answer
+
+
+def _cvc5_child(text: str, timeout: float, conn) -> None:
+    try:
+        conn.send(_cvc5_run(text, timeout))
+    except BaseException as exc:  # report, never raise in the child
+        conn.send(f"error: {exc}")
+    finally:
+        conn.close()
+
+
+def _cvc5_run(text: str, timeout: float) -> str:
     import cvc5
 
     tm = cvc5.TermManager()
     slv = cvc5.Solver(tm)
-    slv.setOption("tlimit-per", str(int(timeout * 1000)))
+    slv.setOption("tlimit", str(int(timeout * 1000)))
     slv.setOption("nl-cov", "true")
     sm = cvc5.SymbolManager(tm)
     parser = cvc5.InputParser(slv, sm)
@@ -69,31 +101,39 @@ def cvc5_check(text: str, timeout: float = 10.0) -> str:
     return answer
 
 
-def recheck(results: list[ClaimResult], timeout: float = 10.0) -> list[dict]:
-    """Re-run every Z3 query with cvc5; list agreements, disagreements and cvc5 unknowns."""
-    report = []
+def recheck(results: list[ClaimResult], timeout: float = 10.0, jobs: int = 1) -> list[dict]:
+    """Re-run every Z3 query with cvc5 (``jobs`` at a time); list agreements, disagreements, cvc5 unknowns."""
+    from concurrent.futures import ThreadPoolExecutor
 
-    def one(cid, methods):
+    tasks = []
+
+    def collect(cid, methods):
         for m in methods:
             for label, text in m.smt2.items():
                 z3_answer = m.details.get("negation" if label == "neg" else "hypotheses", m.details.get("query"))
-                if z3_answer is None:
-                    continue
-                t0 = time.monotonic()
-                ans = cvc5_check(text, timeout)
-                if ans == "unknown" or ans.startswith("error") or z3_answer == "unknown":
-                    status = "cvc5-unknown" if ans == "unknown" else ("cvc5-error" if ans.startswith("error")
-                                                                       else "z3-unknown")
-                else:
-                    status = "agree" if ans == z3_answer else "DISAGREE"
-                item = {"claim": cid, "method": m.name, "query": label, "z3": z3_answer, "cvc5": ans,
-                        "status": status, "seconds": round(time.monotonic() - t0, 3)}
-                m.details.setdefault("cvc5", {})[label] = ans
-                report.append(item)
+                if z3_answer is not None:
+                    tasks.append((cid, m, label, text, z3_answer))
 
     for r in results:
-        one(r.id, r.methods)
+        collect(r.id, r.methods)
         for sub in (r.correction, r.condition):
             if sub is not None:
-                one(sub.id, sub.methods)
+                collect(sub.id, sub.methods)
+
+    def one(task):
+        cid, m, label, text, z3_answer = task
+        t0 = time.monotonic()
+        ans = cvc5_check(text, timeout)
+        if ans.startswith("unknown") or ans.startswith("error") or z3_answer not in ("sat", "unsat"):
+            status = ("cvc5-unknown" if ans.startswith("unknown") else
+                      "cvc5-error" if ans.startswith("error") else "z3-unknown")
+        else:
+            status = "agree" if ans == z3_answer else "DISAGREE"
+        return {"claim": cid, "method": m.name, "query": label, "z3": z3_answer, "cvc5": ans,
+                "status": status, "seconds": round(time.monotonic() - t0, 3)}
+
+    with ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
+        report = list(pool.map(one, tasks))
+    for (cid, m, label, _, _), item in zip(tasks, report):
+        m.details.setdefault("cvc5", {})[label] = item["cvc5"]
     return report
