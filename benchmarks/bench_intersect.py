@@ -245,6 +245,10 @@ def hard_cases():
         ("arcs", H.quarter_arc(0, 0, 1, 1), H.quarter_arc(1, 0, 1, 2)),
         ("tangent arcs", H.quarter_arc(0, 0, 1, 1), H.quarter_arc(2, 0, 1, 2)),
         ("overlap", H.CUBIC, H.CUBIC.subdivide(Q(2, 5))[1]),
+        ("near-coincident 1e-6", *H.near_coincident(6)),
+        ("near-coincident 1e-9", *H.near_coincident(9)),
+        ("near-coincident 1e-6 contact", *H.near_coincident(6, contact=True)),
+        ("slow tangent", H._SLOW, H._tangent_line(H._SLOW, Q(99, 100))),
     ]
 
 
@@ -269,7 +273,9 @@ def main(argv=None):
     hard = [(label, a, b, oracle_intersect(a, b)) for label, a, b in hard_cases()]
 
     t_start = time.perf_counter()
-    peer = peer_comparison({"fixtures": fixtures, "polynomial_corpus": poly}) if peer_bezier.AVAILABLE else {}
+    hard_poly = [(label, a, b, None, o) for label, a, b, o in hard if a.is_polynomial and b.is_polynomial]
+    peer = (peer_comparison({"fixtures": fixtures, "polynomial_corpus": poly, "hard_polynomial": hard_poly})
+            if peer_bezier.AVAILABLE else {})
     crit_items = ([("fixtures", lab, a, b, o) for lab, a, b, _c, o in fixtures]
                   + [("rational_corpus", lab, a, b, o) for lab, a, b, o in rat]
                   + [("hard", lab, a, b, o) for lab, a, b, o in hard])
