@@ -601,11 +601,17 @@ def _solve(F1, F2, Rt: fmpq_poly, prec: int) -> list[OraclePoint]:
         if f.degree() >= 2 and mult == 1:
             # simple root of R: exactly one (simple, transversal) common point above t0, found numerically
             # and certified by exclusion; exact K-arithmetic is only needed for multiple roots
+            fallback = False
             for t0 in troots:
                 p = _simple_s_root(f, P, Q, t0)
+                if p is _FALLBACK:
+                    fallback = True
+                    break
                 if p is not None:
                     out.append(p)
-            continue
+            if not fallback:
+                continue
+            out = [p for p in out if p.t not in troots]  # redo these t0 exactly
         K = _Field(f)
         g = K.gcd(P, Q)
         if not K.trim(list(P)) and not K.trim(list(Q)):
@@ -725,6 +731,9 @@ def _general_s_roots(K: _Field, sqf: list, Jt: list, t0: AlgebraicReal, mult: in
     return out
 
 
+_FALLBACK = object()
+
+
 def _simple_s_root(f: fmpq_poly, P: list, Q: list, t0: AlgebraicReal) -> OraclePoint | None:
     """t0 an irrational simple root of R = Res_s(F1, F2): there is exactly one complex common root s0 of
     F1(t0, .), F2(t0, .) (intersection multiplicities above t0 sum to ord R = 1), unless it is at
@@ -740,6 +749,10 @@ def _simple_s_root(f: fmpq_poly, P: list, Q: list, t0: AlgebraicReal) -> OracleP
     P1, Q1 = sum(P, fmpq_poly([])), sum(Q, fmpq_poly([]))
     if divides(P1) and divides(Q1):
         return OraclePoint(t=t0, s=AlgebraicReal.rational(1), transversal=True, resultant_multiplicity=1)
+    if P and Q and divides(P[-1]) and divides(Q[-1]):
+        # both leading coefficients vanish at t0: R(t0) = 0 is accounted for by the common root at
+        # s = infinity, and ord R = 1 leaves no room for a finite one
+        return None
     # which polynomial keeps its degree at t0 (its leading coefficient is not divisible by f)?
     cands = []
     for A, B in ((P, Q), (Q, P)):
@@ -778,8 +791,8 @@ def _simple_s_root(f: fmpq_poly, P: list, Q: list, t0: AlgebraicReal) -> OracleP
             if x > 0 and x < 1:
                 break
         bits *= 2
-        if bits > 1 << 15:
-            raise ArithmeticError(f"cannot certify the common root above t0 = {t0}")
+        if bits > 1 << 11:
+            return _FALLBACK  # e.g. a multiple root of both polynomials at t0: use exact K-arithmetic
     cache: dict = {}
 
     def fn(b, _bits0=bits):
