@@ -33,12 +33,40 @@ class PointCheck:
         return self.domain is True and self.formula is True
 
 
+def definedness(expr: sympy.Basic) -> list[sympy.Basic]:
+    """Conditions under which ``expr`` is defined: ``base != 0`` for negative powers, ``base >= 0`` for
+    fractional powers (sqrt, root) — the same conditions the Z3 encoding adds as hypotheses."""
+    out: list[sympy.Basic] = []
+    seen = set()
+    for node in sympy.preorder_traversal(expr):
+        if isinstance(node, sympy.Pow) and node.exp.is_Rational:
+            base = node.base
+            if node.exp.is_negative:
+                cond = sympy.Ne(base, 0)
+                if cond not in seen and cond is not sympy.true:
+                    seen.add(cond)
+                    out.append(cond)
+            if not node.exp.is_Integer:
+                cond = sympy.GreaterThan(base, 0)
+                if cond not in seen and cond is not sympy.true:
+                    seen.add(cond)
+                    out.append(cond)
+    return [c for c in out if c not in (sympy.true, sympy.false)] + [c for c in out if c is sympy.false]
+
+
 class PointEvaluator:
-    """Compiled domain/formula of a resolved claim, evaluated at exact rational points."""
+    """Compiled domain/formula of a resolved claim, evaluated at exact rational points.
+
+    The definedness conditions of domain and formula count as domain constraints, so a certified
+    counterexample is always a point where every operation is defined (as in the Z3 encoding).
+    """
 
     def __init__(self, res: Resolved):
         self.res = res
-        self.domain_fns = [compile_formula(d) for d in res.domain]
+        conds = []
+        for e in list(res.domain) + [res.formula]:
+            conds.extend(definedness(e))
+        self.domain_fns = [compile_formula(d) for d in list(res.domain) + conds]
         self.formula_fn = compile_formula(res.formula)
 
     def check(self, point: dict) -> PointCheck:

@@ -106,9 +106,9 @@ def _run_one(name, res, claim, lemmas, timeout, opts) -> MethodResult:
             return _lemmas(res, claim, lemmas, timeout)
     except RecursionError:
         return MethodResult(name, "error", time.monotonic() - t0, {"error": "expression too deep"})
-    except (ValueError, TypeError, NotImplementedError, ZeroDivisionError) as exc:
-        if isinstance(exc, InvalidClaimError):
-            raise
+    except InvalidClaimError:
+        raise
+    except Exception as exc:  # any failure inside a method is that method's error, never a verdict
         return MethodResult(name, "error", time.monotonic() - t0, {"error": f"{type(exc).__name__}: {exc}"})
     raise AssertionError(name)
 
