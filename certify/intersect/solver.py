@@ -8,9 +8,16 @@
      an exact overlap range, or
    * the enclosures of the two pieces (hull ∩ fat strip, :mod:`.piece`) are certainly disjoint (Arb).
    When both pieces are flat (height bound <= 2^-6 |chord|, by the chosen criterion) a Newton seed from the
-   chord intersection is tested with Krawczyk (:mod:`.krawczyk`). Pairs are split until the pieces are
-   narrower than tol/4 (or ``max_depth``); what is left is merged into ``cluster`` boxes.
-So every common point ends in a returned box or overlap: the result is complete by construction.
+   chord intersection is tested with Krawczyk (:mod:`.krawczyk`).
+4. Stubborn pairs (deeper than ELIMINATE_DEPTH, or in a level crowded with more than ELIMINATE_PAIRS pairs:
+   tangencies, near-coincident curves) are settled exactly when F1, F2 have no common factor
+   (:mod:`.resultants`): a rectangle without a root of the resultants Rt, Rs holds no intersection; the
+   products of root balls it contains are Krawczyk-tested or returned as tiny clusters.
+5. Otherwise pairs are split until the pieces are narrower than tol/4 (or ``max_depth``); what is left is
+   merged into ``cluster`` boxes.
+A pair is thus dropped only by a rigorous argument (disjoint Arb enclosures, a Krawczyk box, an exact
+overlap range, or exact root isolation), so every common point ends in a returned box or overlap: the
+result is complete by construction.
 """
 from __future__ import annotations
 
@@ -29,7 +36,8 @@ from .result import CLUSTER, UNIQUE, Intersection, IntersectionResult
 from .system import System
 
 MAX_ALIVE = 1024  # pairs per level before the search stops and returns the region as clusters
-ELIMINATE_DEPTH = 12  # pairs still alive this deep are settled by exact elimination when possible
+ELIMINATE_DEPTH = 12  # pairs still alive this deep are settled by exact elimination when possible,
+ELIMINATE_PAIRS = 64  # and so are all pairs of a level with more live pairs than this
 _HIT_RADII = (2.0 ** -8, 2.0 ** -16, 2.0 ** -26, 2.0 ** -40)
 
 
@@ -276,6 +284,7 @@ class Search:
         leaf = self.leaf_depth
         while level:
             nxt, split = [], []
+            crowded = len(level) > ELIMINATE_PAIRS
             for p, q in level:
                 st["pairs_examined"] += 1
                 if self._excluded(p, q):
@@ -289,7 +298,7 @@ class Search:
                     if self._excluded(p, q):
                         st["pairs_excluded"] += 1
                         continue
-                if max(p.depth, q.depth) >= ELIMINATE_DEPTH and self._eliminate(p, q):
+                if (crowded or max(p.depth, q.depth) >= ELIMINATE_DEPTH) and self._eliminate(p, q):
                     continue
                 st["depth_reached"] = max(st["depth_reached"], p.depth, q.depth)
                 sp, sq = p.depth < leaf, q.depth < leaf
