@@ -248,6 +248,47 @@ def test_overlap_with_copy(kind):
     assert not res.unique  # nothing on an overlap is an isolated transversal intersection
 
 
+# the peer's curve 42: a cubic whose supporting curve has a node at (-1/4, 11/8), t = (3 -+ sqrt 5)/3
+NODAL = RationalBezier([(0, 2), (Q(-1, 2), 1), (Q(-1, 4), Q(3, 4)), (Q(-3, 32), Q(53, 64))])
+
+
+def restrict(c, lo, hi):
+    """The polynomial curve c on [lo, hi] (may reach beyond [0, 1]), reparametrised to [0, 1], exactly."""
+    (x, y), _w = c.polynomials()
+    sub = fmpq_poly([lo, hi - lo])
+
+    def comp(p):
+        acc = fmpq_poly([])
+        for k in reversed(p.coeffs()):
+            acc = acc * sub + k
+        return acc
+
+    xs, ys = comp(x), comp(y)
+    n = c.degree
+    return bezier_graph([xs[i] for i in range(n + 1)], [ys[i] for i in range(n + 1)], n)
+
+
+@pytest.mark.parametrize("lo,hi", [(Q(1, 2), Q(2)), (Q(2, 3), Q(5, 2)), (Q(-1), Q(2)), (Q(1, 4), Q(3, 4))])
+def test_overlap_plus_node_crossing(lo, hi):
+    """b = NODAL on [lo, hi]: b overlaps a = NODAL on [max(lo, 0), min(hi, 1)]; when [lo, hi] also holds
+    the node's other parameter 1.745..., b passes through a(0.2546...) a second time, at an s outside the
+    overlap's s-range: an isolated transversal intersection (t, s) the answer must contain too."""
+    b = restrict(NODAL, lo, hi)
+    o, res = check(NODAL, b, name=f"NODAL vs NODAL[{lo}, {hi}]")
+    assert len(o.overlaps) == 1 and res.overlaps
+    node_other = (3 + 5 ** 0.5) / 3
+    assert len(o.isolated) == (1 if float(lo) <= node_other <= float(hi) else 0)
+
+
+def test_folded_curve_and_its_part():
+    """A quadratic with collinear control points (0,0), (2,2), (1,1) runs out to (4/3, 4/3) and folds
+    back: a(1/3) = a(1) = (1, 1). Against its part b = a on [0, 1/3]: the overlap t in [0, 1/3], and the
+    pair (t, s) = (1, 1), a(1) = b(1), which is *not* in the overlap (t = 1 lies outside its t-range)."""
+    fold = RationalBezier([(0, 0), (2, 2), (1, 1)])
+    o, res = check(fold, fold.subdivide(Q(1, 3))[0], name="fold vs part")
+    assert [(p.t.exact, p.s.exact) for p in o.points] == [(1, 1)]
+
+
 def test_touching_pieces_no_overlap():
     left, right = CUBIC.subdivide(Q(1, 3))
     o, res = check(left, right, name="touching pieces")
