@@ -277,14 +277,18 @@ def check_result(res, truth: Truth, tol: float, *, name: str = "", require_compl
 
 
 def _in_box(fn, tbox, sbox, exact: bool):
-    """Containment for exact truth; for tolerance balls: 'overlaps' (the true value is within tol of the
-    double, so a box missing the whole tolerance ball certainly misses it)."""
+    """Containment for exact truth; a coordinate known only as a tolerance ball (a fixture double) counts
+    as inside when its ball meets the box (the true value is within the ball, so a box missing the whole
+    ball certainly misses it)."""
     if exact:
         return point_in_box(fn, tbox, sbox)
     tb, sb = fn(200)
-    if tb.rad() > 0 and arb(DOUBLE_TOL) <= 4 * tb.rad():  # a tolerance ball
-        return bool(tbox.overlaps(tb) and sbox.overlaps(sb))
-    return point_in_box(fn, tbox, sbox)
+    half = arb(DOUBLE_TOL) / 2
+
+    def ok(box, x):
+        return bool(box.overlaps(x)) if x.rad() >= half else bool(box.contains(x))
+
+    return ok(tbox, tb) and ok(sbox, sb)
 
 
 # ---------------------------------------------------------------------------------------------------
