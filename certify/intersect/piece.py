@@ -9,6 +9,7 @@ convex hull alone encloses it.
 from __future__ import annotations
 
 import math
+from fractions import Fraction
 
 from flint import arb
 
@@ -62,6 +63,52 @@ def _halves(c: list) -> tuple[list, list]:
         right.append(row[-1])
     right.reverse()
     return left, right
+
+
+def _split(c: list, sigma: float) -> tuple[list, list]:
+    """De Casteljau at the dyadic t = sigma of one coordinate list."""
+    if sigma == 0.5:
+        return _halves(c)
+    s, r = arb(sigma), arb(1.0 - sigma)
+    left, right, row = [c[0]], [c[-1]], c
+    for _ in range(len(c) - 1):
+        row = [row[i] * r + row[i + 1] * s for i in range(len(row) - 1)]
+        left.append(row[0])
+        right.append(row[-1])
+    right.reverse()
+    return left, right
+
+
+SPLITS = (1 / 16, 1 / 8, 1 / 4, 1 / 2, 3 / 4, 7 / 8, 15 / 16)
+_LOGODDS = [math.log(x / (1 - x)) for x in SPLITS]
+
+
+def split_ratio(W) -> float:
+    """Where to split a piece (local parameter): 1/2 for a polynomial piece; for a rational one the
+    dyadic in :data:`SPLITS` nearest (in log-odds) to 1 / (1 + (W_n/W_0)^(1/n)), the image of the
+    midpoint of the standard form (equal end weights), so that very unequal weights, which make the curve
+    race through a short parameter range, are resolved in a few splits instead of many halvings."""
+    if W is None:
+        return 0.5
+    w0, wn = float(W[0].mid()), float(W[-1].mid())
+    if not (w0 > 0 and wn > 0):
+        return 0.5
+    lo = -math.log(wn / w0) / (len(W) - 1)  # log-odds of the ideal split
+    return SPLITS[min(range(len(SPLITS)), key=lambda i: abs(_LOGODDS[i] - lo))]
+
+
+def depth_of(width: float) -> int:
+    """floor(-log2(width)): the number of binary digits of parameter resolution of a piece."""
+    m, e = math.frexp(width)
+    return -e + (1 if m == 0.5 else 0)
+
+
+def _exact_point(t0: float, t1: float, sigma: float) -> float | None:
+    """t0 + sigma (t1 - t0) when it is exactly a float, else None."""
+    tm = t0 + sigma * (t1 - t0)
+    if Fraction(tm) == Fraction(t0) + Fraction(sigma) * (Fraction(t1) - Fraction(t0)) and t0 < tm < t1:
+        return tm
+    return None
 
 
 class Geometry:
@@ -157,17 +204,25 @@ class Piece:
             self.info.stats["pieces_examined"] += 1
         return self._geo
 
-    def children(self) -> tuple["Piece", "Piece"]:
-        """The halves [t0, tm] and [tm, t1] (computed once, shared by every pair using this piece)."""
+    def children(self) -> tuple["Piece", "Piece"] | None:
+        """The two pieces of a split (computed once, shared by every pair using this piece); None when the
+        split point would not be an exact float (the piece is then final)."""
         if self._kids is None:
-            xl, xr = _halves(self.X)
-            yl, yr = _halves(self.Y)
+            sigma = split_ratio(self.W)
+            tm = _exact_point(self.t0, self.t1, sigma)
+            if tm is None and sigma != 0.5:
+                sigma = 0.5
+                tm = _exact_point(self.t0, self.t1, sigma)
+            if tm is None:
+                self._kids = ()
+                return None
+            xl, xr = _split(self.X, sigma)
+            yl, yr = _split(self.Y, sigma)
             if self.W is None:
                 wl = wr = None
             else:
-                wl, wr = _halves(self.W)
-            tm = (self.t0 + self.t1) * 0.5
-            d = self.depth + 1
-            self._kids = (Piece(self.info, self.t0, tm, d, xl, yl, wl), Piece(self.info, tm, self.t1, d, xr, yr, wr))
+                wl, wr = _split(self.W, sigma)
+            self._kids = (Piece(self.info, self.t0, tm, depth_of(tm - self.t0), xl, yl, wl),
+                          Piece(self.info, tm, self.t1, depth_of(self.t1 - tm), xr, yr, wr))
             self.info.stats["subdivisions"] += 1
-        return self._kids
+        return self._kids or None

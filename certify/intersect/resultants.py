@@ -10,11 +10,14 @@ factor (otherwise the resultants vanish identically: overlaps, or curves on one 
 """
 from __future__ import annotations
 
-from flint import arb
+from flint import arb, ctx
 
 from .overlap import _CTX, _mpoly, _univariate
 from .piece import down, up
 from .roots import unit_roots
+
+
+ROOT_PREC = 64
 
 
 class ResultantFilter:
@@ -35,7 +38,8 @@ class ResultantFilter:
         if rt.is_zero() or rs.is_zero():
             return
         for poly, out in ((rt, self.t_roots), (rs, self.s_roots)):
-            roots, undecided = unit_roots(poly)
+            with ctx.workprec(ROOT_PREC):  # plenty for boxes far below tol; refined near 0 and 1 if needed
+                roots, undecided = unit_roots(poly)
             if undecided:
                 return
             out += [(down(b), up(b), b) for b, _ in roots]

@@ -37,7 +37,7 @@ from .system import System
 
 MAX_ALIVE = 1024  # pairs per level before the search stops and returns the region as clusters
 ELIMINATE_DEPTH = 12  # pairs still alive this deep are settled by exact elimination when possible,
-ELIMINATE_PAIRS = 64  # and so are all pairs of a level with more live pairs than this
+ELIMINATE_PAIRS = 256  # and so are all pairs of a level with more live pairs than this
 _HIT_RADII = (2.0 ** -8, 2.0 ** -16, 2.0 ** -26, 2.0 ** -40)
 
 
@@ -119,6 +119,30 @@ class Search:
         self._rect(t0, t1, s0, s1, down(pt[0]), up(pt[0]), down(pt[1]), up(pt[1]))
 
     # -- certification ------------------------------------------------------------------------------
+    def _fit(self, T: arb, S: arb) -> tuple[arb, arb]:
+        """The box T x S, with its parts beyond [0, 1] shrunk (by 1/16 steps, at last cut off) until both
+        weights are certainly positive on it: F = 0 means a(t) = b(s) only where they are."""
+        if self.system.weights_positive(T, S):
+            return T, S
+        return self._fit1(T, self.system.a), self._fit1(S, self.system.b)
+
+    @staticmethod
+    def _fit1(X: arb, polys) -> arb:
+        if polys.polynomial or polys.weight(X) > 0:
+            return X
+        lo, hi = X.lower(), X.upper()
+        zero, one = arb(0), arb(1)
+        for k in range(5):
+            f = arb(2) ** (-4 * (k + 1))
+            a = lo if lo >= 0 else lo * f
+            b = hi if hi <= 1 else one + (hi - one) * f
+            Y = a.union(b)
+            if k == 4:
+                Y = (lo.max(zero)).union(hi.min(one))
+            if polys.weight(Y) > 0:
+                return Y
+        return Y
+
     def _hit_in(self, T: arb, S: arb):
         for h in self.hits:
             if T.contains(h.t) and S.contains(h.s):
@@ -174,7 +198,7 @@ class Search:
             if any(T.contains(h.t) and S.contains(h.s) for _, (T, S) in self.unique):
                 continue
             for r in _HIT_RADII:
-                T, S = h.t + arb(0, r), h.s + arb(0, r)
+                T, S = self._fit(h.t + arb(0, r), h.s + arb(0, r))
                 self.stats["krawczyk_calls"] += 1
                 res = krawczyk(self.system, T, S)
                 if res is not None:
@@ -214,6 +238,17 @@ class Search:
             return None
         return t, s
 
+    @staticmethod
+    def _scale(polys, t: float, width: float) -> float:
+        """Krawczyk box radius: the piece width, capped by a quarter of the weight's own scale W/|W'| (a
+        rational parametrisation with very unequal weights moves fast where W is small)."""
+        if polys.polynomial:
+            return width
+        _, _, w, _, _, dw = polys.fvalues(t)
+        if dw and w > 0:
+            return min(width, 0.25 * w / abs(dw))
+        return width
+
     def _try_certify(self, p, q) -> None:
         seed = self._seed(p, q)
         if seed is None:
@@ -222,8 +257,9 @@ class Search:
         for t0, t1, s0, s1 in self.boxes:
             if t0 <= t <= t1 and s0 <= s <= s1:
                 return  # this zero is already handled
+        rt, rs = self._scale(self.system.a, t, p.width), self._scale(self.system.b, s, q.width)
         for factor in (1.0, 0.0625):
-            T, S = arb(t, p.width * factor), arb(s, q.width * factor)
+            T, S = self._fit(arb(t, rt * factor), arb(s, rs * factor))
             self.stats["krawczyk_calls"] += 1
             res = krawczyk(self.system, T, S)
             if res is not None:
@@ -256,7 +292,7 @@ class Search:
                 if not (f1.contains(0) and f2.contains(0)):
                     continue  # no zero in this product of root balls
                 for r in (2.0 ** -60, 2.0 ** -30):
-                    T, S = rt + arb(0, r), rs + arb(0, r)
+                    T, S = self._fit(rt + arb(0, r), rs + arb(0, r))
                     self.stats["krawczyk_calls"] += 1
                     res = krawczyk(self.system, T, S)
                     if res is not None:
@@ -281,7 +317,7 @@ class Search:
     def _subdivide(self) -> None:
         st = self.stats
         level = [(self.ia.root(), self.ib.root())]
-        leaf = self.leaf_depth
+        leaf_w, cap = 2.0 ** -self.leaf_depth, self.max_depth
         while level:
             nxt, split = [], []
             crowded = len(level) > ELIMINATE_PAIRS
@@ -301,13 +337,14 @@ class Search:
                 if (crowded or max(p.depth, q.depth) >= ELIMINATE_DEPTH) and self._eliminate(p, q):
                     continue
                 st["depth_reached"] = max(st["depth_reached"], p.depth, q.depth)
-                sp, sq = p.depth < leaf, q.depth < leaf
-                if not (sp or sq):
+                kp = p.children() if p.width > leaf_w and p.depth < cap else None
+                kq = q.children() if q.width > leaf_w and q.depth < cap else None
+                if kp is None and kq is None:
                     self._leftover(p, q)
                     continue
                 split.append((p, q))
-                kp = p.children() if sp else (p,)
-                kq = q.children() if sq else (q,)
+                kp = kp or (p,)
+                kq = kq or (q,)
                 nxt.extend((x, y) for x in kp for y in kq)
             if len(nxt) > MAX_ALIVE:  # too many live pairs (e.g. a high-order tangency): stop here
                 st["truncated"] = True
