@@ -378,14 +378,18 @@ class OraclePoint:
 
 @dataclass
 class OracleOverlap:
-    """a(t) = b(s(t)) for t in [t_lo, t_hi], s(t) Moebius; s ranges over [s_lo, s_hi] (exact rationals)."""
+    """A shared stretch: a(t) = b(s) along a connected piece of the common component, whose projections
+    are t in [t_lo, t_hi] and s in [s_lo, s_hi]. For a bilinear (Moebius) component the bounds are exact
+    rationals; for a component linear in only one variable they are outward rational bounds within
+    2^-150 of the algebraic endpoints (``exact`` False)."""
 
     t_lo: fmpq
     t_hi: fmpq
     s_lo: fmpq
     s_hi: fmpq
-    reversed: bool  # s decreases as t increases
-    component: str  # the bilinear factor, as text
+    reversed: bool | None  # s decreases as t increases (None: not monotone)
+    component: str  # the factor, as text
+    exact: bool = True
 
     def __repr__(self) -> str:
         return f"OracleOverlap(t in [{self.t_lo}, {self.t_hi}], s in [{self.s_lo}, {self.s_hi}]{', reversed' if self.reversed else ''})"
@@ -472,10 +476,18 @@ def intersect(a: RationalBezier, b: RationalBezier, prec: int = 64) -> OracleRes
                     notes.append(f"unresolved common component {H} (a straight parameter line)")
                 else:
                     notes.append(f"common component {H} has no points in [0,1]^2")
+            elif dt == 1 or ds == 1:
+                components.append(H)
+                ov, pts = _linear_pieces(H, "t" if dt == 1 else "s")
+                overlaps.extend(ov)
+                notes.append(f"common component {H}: {len(ov)} overlap(s), {len(pts)} touching point(s)")
+                for tp, sp in pts:
+                    touch.append(OraclePoint(t=tp, s=sp, transversal=False, on_overlap=True))
             else:
                 complete = False
                 components.append(H)
-                notes.append(f"unresolved common component {H} (not bilinear): the oracle cannot describe it")
+                notes.append(f"unresolved common component {H} (degree >= 2 in both t and s): the oracle "
+                             f"cannot describe it")
         # after removing G, F1 and F2 are coprime; if neither involves s they have no common zero
         R = F1.resultant(F2, "s") if (F1.degrees()[1] > 0 or F2.degrees()[1] > 0) else None
     points: list[OraclePoint] = touch
@@ -550,6 +562,181 @@ def _bilinear_pieces(H) -> tuple[list[OracleOverlap], list[tuple[fmpq, fmpq]]]:
     for x in brk:
         if inside(x) and not any(u <= x <= v for u, v in pieces):
             pts.append((x, sval(x)))
+    return ovs, pts
+
+
+def _alg_lt(x: AlgebraicReal, y: AlgebraicReal) -> bool | None:
+    """Exact x < y for distinct values; None when equal."""
+    if x.exact is not None and y.exact is not None:
+        return None if x.exact == y.exact else x.exact < y.exact
+    if x.exact is not None:
+        c = y.compare(x.exact)
+        return None if c == 0 else c > 0
+    if y.exact is not None:
+        c = x.compare(y.exact)
+        return None if c == 0 else c < 0
+    fx, fy = x.poly / x.poly.leading_coefficient(), y.poly / y.poly.leading_coefficient()
+    if fx == fy and x.compare(y.lo) > 0 and x.compare(y.hi) < 0:
+        return None  # the same root of the same irreducible polynomial
+    while True:  # distinct: refine until the isolating intervals separate
+        if x.hi < y.lo:
+            return True
+        if y.hi < x.lo:
+            return False
+        x.bisect()
+        y.bisect()
+
+
+def _alg_sorted_unique(xs: list[AlgebraicReal]) -> list[AlgebraicReal]:
+    out: list[AlgebraicReal] = []
+    for x in sorted(xs, key=float):
+        if out and _alg_lt(out[-1], x) is None:
+            continue
+        out.append(x)
+    # float sorting may misorder values closer than 1e-16: fix with exact comparisons (insertion sort)
+    for i in range(1, len(out)):
+        j = i
+        while j > 0 and _alg_lt(out[j], out[j - 1]):
+            out[j], out[j - 1] = out[j - 1], out[j]
+            j -= 1
+    return out
+
+
+def _rational_between(x: AlgebraicReal, y: AlgebraicReal) -> fmpq:
+    """A rational strictly between x < y."""
+    while True:
+        lo = x.exact if x.exact is not None else x.hi
+        hi = y.exact if y.exact is not None else y.lo
+        if lo < hi:
+            return (lo + hi) / 2
+        x.bisect()
+        y.bisect()
+
+
+def _divides_at(x: AlgebraicReal, p: fmpq_poly) -> bool:
+    """Exact p(x) == 0."""
+    if x.exact is not None:
+        return p(x.exact) == 0
+    return (p % x.poly).is_zero()
+
+
+def _value_at(A: fmpq_poly, B: fmpq_poly, x: AlgebraicReal) -> AlgebraicReal:
+    """v = -B(x)/A(x) exactly (A(x) != 0), as an AlgebraicReal: minimal polynomial from
+    Res_u(f(u), A(u) V + B(u)), root chosen by its ball."""
+    if x.exact is not None:
+        return AlgebraicReal.rational(-B(x.exact) / A(x.exact))
+    f = x.poly
+    if (B % f).is_zero():
+        return AlgebraicReal.rational(0)
+    ctx2 = fmpq_mpoly_ctx.get(("u", "v"), "lex")
+    u, v = ctx2.gens()
+
+    def mp(p):
+        return sum((c * u ** i for i, c in enumerate(p.coeffs()) if c != 0), ctx2.from_dict({}))
+
+    R = mp(f).resultant(mp(A) * v + mp(B), "u")
+    d = R.degrees()[1]
+    row = [fmpq(0)] * (d + 1)
+    for (_eu, ev), c in R.terms():
+        row[ev] = c
+    Rv = fmpq_poly(row)
+    bits = 64
+    while True:
+        with ctx.workprec(bits + 40):
+            xb = x.ball(bits)
+            vb = -_arb_poly_eval(B, xb) / _arb_poly_eval(A, xb)
+        cands = []
+        _c, facs = Rv.factor()
+        for g, _m in facs:
+            if g.degree() == 1:
+                r = -g[0] / g[1]
+                if vb.contains(arb(r)):
+                    cands.append(AlgebraicReal.rational(r))
+                continue
+            with ctx.workprec(bits + 40):
+                roots = [z.real for z, _mm in g.numer().complex_roots() if z.imag.is_zero()]
+            for z in roots:
+                if z.overlaps(vb):
+                    lo, hi = arb_endpoints(z)
+                    cands.append(AlgebraicReal(poly=g, lo=lo, hi=hi))
+        if len(cands) == 1:
+            return cands[0]
+        bits *= 2
+        if bits > 1 << 14:
+            raise ArithmeticError("cannot identify the value on the component")
+
+
+def _linear_pieces(H, linear: str):
+    """Pieces in [0, 1]^2 of an irreducible component H that is linear in one variable: H = A(u) v + B(u)
+    with v the linear variable ("t" or "s") and u the other. On it v = -B(u)/A(u). Breakpoints in u: roots
+    in [0, 1] of A (poles), B (v = 0), A + B (v = 1) and A B' - A' B (v stationary), plus 0 and 1; between
+    two breakpoints membership is constant (tested at a rational point) and v is monotone."""
+    iv = 0 if linear == "t" else 1  # exponent index of v in the (t, s) monomials
+    iu = 1 - iv
+    du = H.degrees()[iu]
+    Arow, Brow = [fmpq(0)] * (du + 1), [fmpq(0)] * (du + 1)
+    for mono, c in H.terms():
+        (Arow if mono[iv] == 1 else Brow)[mono[iu]] = c
+    A, B = fmpq_poly(Arow), fmpq_poly(Brow)
+    crit = A * B.derivative() - A.derivative() * B
+    brk = [AlgebraicReal.rational(0), AlgebraicReal.rational(1)]
+    for p in (A, B, A + B, crit):
+        if p.degree() >= 1:
+            brk += [r for r, _m in real_roots_in_unit_interval(p)]
+    brk = _alg_sorted_unique(brk)
+
+    def inside_q(q: fmpq) -> bool:
+        a = A(q)
+        if a == 0:
+            return False
+        v = -B(q) / a
+        return 0 <= v <= 1
+
+    inside = [inside_q(_rational_between(x, y)) for x, y in zip(brk, brk[1:])]
+    pieces = []  # lists of breakpoint indices [i0, i1]
+    for k, ok in enumerate(inside):
+        if ok:
+            if pieces and pieces[-1][1] == k:
+                pieces[-1][1] = k + 1
+            else:
+                pieces.append([k, k + 1])
+
+    def value(x):
+        return _value_at(A, B, x)
+
+    def outer(x: AlgebraicReal) -> tuple[fmpq, fmpq]:
+        if x.exact is not None:
+            return x.exact, x.exact
+        x.refine(150)
+        return x.lo, x.hi
+
+    ovs = []
+    for i0, i1 in pieces:
+        us = brk[i0:i1 + 1]
+        vs = [value(x) for x in us]
+        ulo, uhi = outer(us[0])[0], outer(us[-1])[1]
+        vb = [outer(v) for v in vs]
+        vlo, vhi = min(b[0] for b in vb), max(b[1] for b in vb)
+        incr = [_alg_lt(p, q) for p, q in zip(vs, vs[1:])]
+        mono = None  # "reversed": s decreases as t increases, either way round of (u, v)
+        if all(i is True for i in incr):
+            mono = False
+        elif all(i is False for i in incr):
+            mono = True
+        exact = all(x.exact is not None for x in us + vs)
+        if linear == "s":  # u = t, v = s
+            ovs.append(OracleOverlap(ulo, uhi, vlo, vhi, reversed=mono, component=str(H), exact=exact))
+        else:  # u = s, v = t
+            ovs.append(OracleOverlap(vlo, vhi, ulo, uhi, reversed=mono, component=str(H), exact=exact))
+    pts = []
+    for k, x in enumerate(brk):
+        if any(i0 <= k <= i1 for i0, i1 in pieces):
+            continue
+        if _divides_at(x, A):
+            continue
+        v = value(x)
+        if v.compare(0) >= 0 and v.compare(1) <= 0:
+            pts.append((v, x) if linear == "t" else (x, v))
     return ovs, pts
 
 

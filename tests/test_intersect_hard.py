@@ -289,6 +289,25 @@ def test_folded_curve_and_its_part():
     assert [(p.t.exact, p.s.exact) for p in o.points] == [(1, 1)]
 
 
+# the peer's curve 54: the line y = 23/8 with the quadratic parametrisation x(s) = ((s + 30)^2 + 176)/512
+BAD_LINE = RationalBezier([(Q(269, 128), Q(23, 8)), (Q(553, 256), Q(23, 8)), (Q(1137, 512), Q(23, 8))])
+
+
+@pytest.mark.parametrize("x0,x1", [(2, Q(9, 4)), (Q(43, 20), 3), (Q(43, 20), Q(11, 5)), (3, 2), (Q(1137, 512), 3)])
+def test_overlap_badly_parametrised_line(x0, x1):
+    """Segments on the line y = 23/8 against BAD_LINE: overlaps with rational or irrational ends (the
+    common component is linear in t, quadratic in s), or a shared endpoint only."""
+    a = RationalBezier([(x0, Q(23, 8)), (x1, Q(23, 8))])
+    check(a, BAD_LINE, name=f"bad line [{x0}, {x1}]")
+
+
+def test_line_and_nonuniform_quadratic_copy():
+    a = RationalBezier([(0, 0), (2, 1)])
+    b = RationalBezier([(0, 0), (Q(1, 2), Q(1, 4)), (2, 1)])  # the same segment, x(s) = s^2 + s
+    o, res = check(a, b, name="nonuniform copy")
+    assert len(o.overlaps) == 1 and res.overlaps
+
+
 def test_touching_pieces_no_overlap():
     left, right = CUBIC.subdivide(Q(1, 3))
     o, res = check(left, right, name="touching pieces")

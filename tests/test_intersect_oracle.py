@@ -225,6 +225,51 @@ def test_folded_curve_self_overlap():
     assert any(v.reversed for v in o.overlaps)
 
 
+def test_linear_component_path_agrees_with_bilinear():
+    """The general 'linear in one variable' component solver on Moebius components gives the exact
+    bilinear answers (two independent code paths)."""
+    from certify.oracle import _bilinear_pieces, _linear_pieces, equations
+
+    rng = random.Random(5)
+    from intersect_helpers import random_curve
+
+    for k in range(8):
+        a = random_curve(rng, rng.randint(2, 4))
+        b = a.subdivide(fmpq(rng.randint(1, 9), 10))[k % 2]
+        if k % 3 == 0:
+            b = RationalBezier(list(reversed(b.points)), list(reversed(b.weights)))
+        F1, F2 = equations(a, b)
+        G = F1.gcd(F2)
+        for H, _m in G.factor()[1]:
+            if H.degrees() != (1, 1):
+                continue
+            ov1, p1 = _bilinear_pieces(H)
+            for lin in ("t", "s"):
+                ov2, p2 = _linear_pieces(H, lin)
+                assert [(v.t_lo, v.t_hi, v.s_lo, v.s_hi, v.reversed) for v in ov1] == \
+                       [(v.t_lo, v.t_hi, v.s_lo, v.s_hi, v.reversed) for v in ov2]
+                assert [(t, s) for t, s in p1] == [(t.exact, s.exact) for t, s in p2]
+
+
+def test_badly_parametrised_line_overlap():
+    """The peer's curve 54 is the line y = 23/8 with x(s) = ((s + 30)^2 + 176)/512 (a quadratic
+    parametrisation of a line). Against a straight segment on that line the common component is
+    linear in t but quadratic in s: solved exactly, with algebraic endpoints where needed."""
+    b = RationalBezier([(fmpq(269, 128), fmpq(23, 8)), (fmpq(553, 256), fmpq(23, 8)), (fmpq(1137, 512), fmpq(23, 8))])
+    a = RationalBezier([(2, fmpq(23, 8)), (fmpq(9, 4), fmpq(23, 8))])
+    o = oracle_intersect(a, b)
+    assert o.complete and len(o.overlaps) == 1
+    v = o.overlaps[0]
+    assert (v.t_lo, v.t_hi, v.s_lo, v.s_hi, v.reversed) == (fmpq(13, 32), fmpq(113, 128), 0, 1, False)
+    a2 = RationalBezier([(fmpq(43, 20), fmpq(23, 8)), (3, fmpq(23, 8))])  # starts inside b: x = 2.15
+    o = oracle_intersect(a2, b)
+    assert o.complete and len(o.overlaps) == 1
+    v = o.overlaps[0]
+    s_start = (512 * 2.15 - 176) ** 0.5 - 30  # x(s) = 2.15
+    assert v.t_lo == 0 and abs(float(v.s_lo) - s_start) < 1e-15 and v.s_hi == 1 and not v.exact
+    assert v.s_hi - v.s_lo < 1 and v.t_hi - v.t_lo > 0
+
+
 def test_point_curve_rejected():
     with pytest.raises(OracleError):
         oracle_intersect(RationalBezier([(0, 0), (0, 0)]), RationalBezier([(0, 0), (1, 1)]))
