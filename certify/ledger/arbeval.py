@@ -149,15 +149,18 @@ def _wide(x) -> bool:
 
 
 def _mul(a, b):
-    """Product; for wide balls the hull of the endpoint products (mid-rad products overestimate badly)."""
-    if not (_wide(a) or _wide(b)) or not _finite(a) or not _finite(b):
+    """Product; for two wide balls the hull of the endpoint products (mid-rad products overestimate badly)."""
+    if type(a) is fmpq or type(b) is fmpq or a.is_exact() or b.is_exact():
+        return a * b  # exact scaling of a ball is tight
+    if not (_wide(a) or _wide(b)) or not (a.is_finite() and b.is_finite()):
         return a * b
-    ea = (a.lower(), a.upper()) if isinstance(a, arb) else (a,)
-    eb = (b.lower(), b.upper()) if isinstance(b, arb) else (b,)
-    prods = [x * y for x in ea for y in eb]
-    acc = arb(prods[0]) if not isinstance(prods[0], arb) else prods[0]
-    for p in prods[1:]:
-        acc = acc.union(p)
+    if a >= 0 and b >= 0:
+        return (a.lower() * b.lower()).union(a.upper() * b.upper())
+    ea = (a.lower(), a.upper())
+    eb = (b.lower(), b.upper())
+    acc = ea[0] * eb[0]
+    for x, y in ((ea[0], eb[1]), (ea[1], eb[0]), (ea[1], eb[1])):
+        acc = acc.union(x * y)
     return acc
 
 

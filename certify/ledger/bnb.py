@@ -92,11 +92,102 @@ class _Expr:
         """Enclosure on ``env``."""
         return _safe(self.fn, env)
 
+    def factors(self):
+        """``[(compiled factor, exponent, multilinear variable names or None)]`` of a product, else None."""
+        if not hasattr(self, "_factors"):
+            self._factors = None
+            e = self.expr
+            if isinstance(e, (sympy.Mul, sympy.Pow)) and not e.has(sympy.Min, sympy.Max, sympy.Abs):
+                out = []
+                for f in sympy.Mul.make_args(e):
+                    base, ex = (f.base, f.exp) if isinstance(f, sympy.Pow) else (f, sympy.Integer(1))
+                    if not ex.is_Integer:
+                        base, ex = f, sympy.Integer(1)
+                    names = None
+                    syms = sorted(base.free_symbols, key=lambda x: x.name)
+                    if base.is_polynomial(*syms) and syms and len(syms) <= 4:
+                        p = sympy.Poly(base, *syms)
+                        if all(p.degree(x) <= 1 for x in syms):
+                            names = [x.name for x in syms]
+                    out.append((compile_expr(base), int(ex), names))
+                self._factors = out
+        return self._factors
+
+    def sign_by_factors(self, box: dict) -> int | None:
+        """Weak sign of a product from the signs of its factors; multilinear factors are evaluated exactly
+        at the corners of the box (their extrema over a box are attained at corners)."""
+        fs = self.factors()
+        if not fs:
+            return None
+        env = {n: interval(lo, hi) for n, (lo, hi) in box.items()}
+        sign = 1
+        for fn, ex, names in fs:
+            if ex % 2 == 0 and ex > 0:
+                continue  # even power: >= 0
+            s = _sign(_safe(fn, env))
+            if s is None and names is not None:
+                s = _corner_sign(fn, names, box)
+            if s is None:
+                return None
+            if ex < 0:
+                v = _safe(fn, env)
+                if isinstance(v, fmpq) and v == 0 or isinstance(v, arb) and v.contains(0):
+                    return None  # a denominator that may vanish: no information
+            if s == 0:
+                return 0 if ex > 0 else None
+            if ex % 2 != 0:
+                sign *= s
+        return sign
+
+
+def _corner_sign(fn, names: list[str], box: dict) -> int | None:
+    """Weak sign of a multilinear polynomial on the box from its exact values at the corners."""
+    import itertools
+
+    free = [n for n in names if box[n][0] != box[n][1]]
+    base = {n: box[n][0] for n in names if n not in free}
+    vals = []
+    for corner in itertools.product(*[box[n] for n in free]):
+        env = dict(base)
+        env.update(zip(free, corner))
+        v = _safe(fn, env)
+        if not isinstance(v, fmpq):
+            return None
+        vals.append(v)
+    if all(v == 0 for v in vals):
+        return 0
+    if all(v >= 0 for v in vals):
+        return 1
+    if all(v <= 0 for v in vals):
+        return -1
+    return None
+
+
+def _sign(v) -> int | None:
+    """Certain weak sign of a value: 0 (exactly zero), +1 (>= 0), -1 (<= 0), None (unknown / NaN)."""
+    if isinstance(v, fmpq):
+        return 0 if v == 0 else (1 if v > 0 else -1)
+    if v.is_nan():
+        return None
+    if v.is_zero():
+        return 0
+    if v >= 0:
+        return 1
+    if v <= 0:
+        return -1
+    return None
+
 
 class AtomProver:
-    """Decides ``g op 0`` on boxes (True certainly on the whole box, False certainly nowhere, None)."""
+    """Decides ``g op 0`` on boxes (True certainly on the whole box, False certainly nowhere, None).
 
-    def __init__(self, rel: sympy.Basic, compact: bool):
+    For ``>=``/``>`` atoms the box is first tried with the natural enclosure, then with the recursive
+    monotonicity prover :meth:`prove` (``depth`` levels of derivatives), then with the mean-value form.
+    """
+
+    DEPTH = 2
+
+    def __init__(self, rel: sympy.Basic, compact: bool, start: dict | None = None):
         self.op, g = atom_parts(rel)
         self.specialisations = 0
         self.forms = [_Expr(g, self)]
@@ -108,6 +199,78 @@ class AtomProver:
             except (sympy.PolynomialError, TypeError, ValueError, RecursionError):
                 pass
         self.main = self.forms[0]
+        self.start = start or {}
+
+    def _nice(self, name: str, v: fmpq) -> bool:
+        """Values worth a symbolic specialisation: initial box ends and simple rationals inside."""
+        lo_hi = self.start.get(name)
+        if lo_hi is not None and v in lo_hi:
+            return True
+        q = 1
+        if lo_hi is not None:
+            q = max(int(lo_hi[0].q), int(lo_hi[1].q))
+        return int(v.q) <= 16 * q
+
+    def _face_sign(self, e: _Expr, box: dict) -> int | None:
+        """Sign of ``e`` on ``box`` (degenerate sides are exact points, specialised symbolically when nice)."""
+        env = {n: interval(lo, hi) for n, (lo, hi) in box.items()}
+        s = _sign(e.eval(env))
+        if s is not None:
+            return s
+        s = e.sign_by_factors(box)
+        if s is not None:
+            return s
+        key = tuple(sorted((n, lo) for n, (lo, hi) in box.items() if lo == hi and self._nice(n, lo)))
+        if key and len(key) < len(box):
+            es = e.spec(key)
+            if es is not e:
+                return _sign(es.eval(env))
+        return None
+
+    def prove(self, e: _Expr, box: dict, want: int, depth: int) -> bool:
+        """Certify ``e >= 0`` (want = +1) or ``e <= 0`` (want = -1) on ``box``.
+
+        If a partial derivative of ``e`` has a certain sign on the box (proved recursively, ``depth - 1``),
+        the extremum over the box lies on a face: that side is fixed and the check continues on the face.
+        """
+        s = self._face_sign(e, box)
+        if s is not None and s in (0, want):
+            return True
+        if depth <= 0:
+            return False
+        cur = dict(box)
+        changed = True
+        while changed:
+            changed = False
+            for name in sorted(cur):
+                lo, hi = cur[name]
+                if lo == hi:
+                    continue
+                ds = self.derivative_sign(e, name, cur, depth - 1)
+                if ds is None:
+                    continue
+                at = (lo if want > 0 else hi) if ds >= 0 else (hi if want > 0 else lo)
+                cur[name] = (at, at)
+                changed = True
+                s = self._face_sign(e, cur)
+                if s is not None and s in (0, want):
+                    return True
+        return depth == self.DEPTH and self._mvf_sign(e, cur, want)
+
+    def derivative_sign(self, e: _Expr, name: str, box: dict, depth: int) -> int | None:
+        """+1 if ``e`` is non-decreasing in ``name`` on the box, -1 if non-increasing (certified), else None."""
+        de = e.d(name)
+        if de is None:
+            return None
+        s = self._face_sign(de, box)
+        if s is not None:
+            return 1 if s >= 0 else -1
+        if depth <= 0:
+            return None
+        for want in (1, -1):
+            if self.prove(de, box, want, depth):
+                return want
+        return None
 
     def decide(self, box: dict) -> bool | None:
         """Three-valued truth of the atom on ``box`` (``{name: (lo, hi)}`` with fmpq bounds)."""
@@ -116,113 +279,45 @@ class AtomProver:
             v = test_sign(self.op, f.eval(env))
             if v is not None:
                 return v
-        if self.op not in (">=", ">"):
-            return None
-        # (2) monotonicity reduction towards the minimiser of g
-        g = self.main
-        fixed: dict[str, fmpq] = {}
-        cur = dict(box)
-        changed = True
-        while changed:
-            changed = False
-            for name, (lo, hi) in sorted(cur.items()):
-                if lo == hi or name in fixed:
-                    continue
-                s = self._monotone(g, name, cur, fixed)
-                if s is None:
-                    continue
-                val = lo if s > 0 else hi
-                fixed[name] = val
-                cur[name] = (val, val)
-                changed = True
-        if fixed:
-            key = tuple(sorted(fixed.items(), key=lambda kv: kv[0]))
-            gs = g.spec(key)
-            env2 = {n: interval(lo, hi) for n, (lo, hi) in cur.items()}
-            v = test_sign(self.op, gs.eval(env2))
-            if v is True:
-                return True
-        # (3) mean-value form on the (possibly reduced) box
-        return self._mvf(g, cur)
-
-    def _sign_on(self, e: _Expr, box: dict, fixed: dict) -> int | None:
-        """Certain weak sign (+1: >= 0, -1: <= 0, 0: == 0) of ``e`` on ``box``, None if unknown."""
-        key = tuple(sorted(fixed.items(), key=lambda kv: kv[0]))
-        es = e.spec(key) if fixed else e
-        env = {n: interval(lo, hi) for n, (lo, hi) in box.items()}
-        v = es.eval(env)
-        if isinstance(v, fmpq):
-            return 0 if v == 0 else (1 if v > 0 else -1)
-        if v.is_nan():
-            return None
-        if v.is_zero():
-            return 0
-        if v >= 0:
-            return 1
-        if v <= 0:
-            return -1
+        if self.op == ">=" and (self._mvf_sign(self.main, box, 1) or self.prove(self.main, box, 1, self.DEPTH)):
+            return True
+        if self.op == ">":
+            # strict: the minimum must be certainly positive; prove() accepts 0, so check g - 0 > 0 via mvf
+            return True if self._mvf_sign(self.main, box, 1, strict=True) else None
         return None
 
-    def _monotone(self, g: _Expr, name: str, box: dict, fixed: dict) -> int | None:
-        """+1 if g is non-decreasing in ``name`` on the box, -1 if non-increasing, else None."""
-        dg = g.d(name)
-        if dg is None:
-            return None
-        s = self._sign_on(dg, box, fixed)
-        if s is not None:
-            return s if s != 0 else 1
-        # second order: the sign of d2g decides where dg is extreme; check dg on that face
-        d2 = dg.d(name)
-        if d2 is None:
-            return None
-        s2 = self._sign_on(d2, box, fixed)
-        if s2 is None or s2 == 0:
-            return None
-        lo, hi = box[name]
-        # s2 > 0: dg increasing -> min at lo, max at hi
-        for target, at in ((1, lo if s2 > 0 else hi), (-1, hi if s2 > 0 else lo)):
-            face = dict(box)
-            face[name] = (at, at)
-            f2 = dict(fixed)
-            f2[name] = at
-            s_face = self._sign_on(dg, face, f2)
-            if s_face is not None and s_face in (target, 0):
-                return target
-        return None
-
-    def _mvf(self, g: _Expr, box: dict) -> bool | None:
+    def _mvf_sign(self, g: _Expr, box: dict, want: int, strict: bool = False) -> bool:
         names = [n for n, (lo, hi) in box.items() if lo != hi]
-        if not names:
-            return None
+        if not names or g.expr.has(sympy.Min, sympy.Max, sympy.Abs):
+            return False  # no mean-value form without derivatives
         c = {n: (lo + hi) / 2 for n, (lo, hi) in box.items()}
         val = g.eval(dict(c))
         if isinstance(val, arb) and val.is_nan():
-            return None
+            return False
         env = {n: interval(lo, hi) for n, (lo, hi) in box.items()}
         acc = val if isinstance(val, arb) else arb(val)
-        if g.expr.has(sympy.Min, sympy.Max, sympy.Abs):
-            return None  # no mean-value form without derivatives
         for n in names:
             dg = g.d(n)
             if dg is None:
                 if real_symbol(n) in g.expr.free_symbols:
-                    return None
+                    return False
                 continue
             dv = dg.eval(env)
             if isinstance(dv, arb) and (dv.is_nan() or not dv.is_finite()):
-                return None
+                return False
             lo, hi = box[n]
             acc = acc + dv * (interval(lo, hi) - c[n])
-        v = test_sign(self.op, acc)
-        return True if v is True else None
+        if strict:
+            return bool(acc > 0) if want > 0 else bool(acc < 0)
+        return bool(acc >= 0) if want > 0 else bool(acc <= 0)
 
 
 class FormulaProver:
     """And/Or/Not tree of :class:`AtomProver`."""
 
-    def __init__(self, f: sympy.Basic, compact: bool):
+    def __init__(self, f: sympy.Basic, compact: bool, start: dict | None = None):
         f = _nnf(f)
-        self.kind, self.children = _tree(f, compact)
+        self.kind, self.children = _tree(f, compact, start)
 
     def decide(self, box):
         return _decide(self.kind, self.children, box)
@@ -247,14 +342,14 @@ def _nnf(f):
     return f
 
 
-def _tree(f, compact):
+def _tree(f, compact, start):
     if isinstance(f, sympy.And):
-        return "and", [_tree(a, compact) for a in f.args]
+        return "and", [_tree(a, compact, start) for a in f.args]
     if isinstance(f, sympy.Or):
-        return "or", [_tree(a, compact) for a in f.args]
+        return "or", [_tree(a, compact, start) for a in f.args]
     if f is sympy.true or f is sympy.false:
         return "const", bool(f)
-    return "atom", AtomProver(f, compact)
+    return "atom", AtomProver(f, compact, start)
 
 
 def _decide(kind, children, box):
@@ -366,7 +461,7 @@ def bnb_prove(res: Resolved, max_boxes: int | None = None, max_seconds: float | 
     start = {n: (to_fmpq(lo), to_fmpq(hi)) for n, (lo, hi) in box.items() if n in names}
     dom_fns = [compile_formula(d) for d in domain]
     scale = {n: (hi - lo) if hi != lo else fmpq(1) for n, (lo, hi) in start.items()}
-    prover = FormulaProver(formula, compact)
+    prover = FormulaProver(formula, compact, start)
     formula_fn = compile_formula(formula)
     checker = PointEvaluator(res)
     queue = deque([(start, tuple(range(len(dom_fns))))])
