@@ -36,6 +36,8 @@ def _bulk_check(pts, ws, fam, opt_prec=24):
         c = curve_data(curve)
         names = applicable(c)
         vals = {k: BOUNDS[k](c) for k in names if k != "optimal"}
+    # optimal at low precision in the bulk (its branch-and-bound dominates the cost); still rigorous, and
+    # checked at 128 bits against mpmath in the subset below
     vals["optimal"] = bound(curve, "optimal", prec=opt_prec)
     ex = R.Exact(pts, ws)
     t_ref, h2_ref = R.reference_max(ex, ws)

@@ -184,7 +184,6 @@ def test_property_max_height_brackets_reference(data):
     assert lo <= 0 or lo * lo <= h2 * fmpq(1000001, 1000000) ** 2
     if hb.value != 0:
         assert hb.value.rad() < abs(hb.value.mid()) * 2.0**-80
-    # the max over a subdivided curve is the max of the halves' maxima (same chord? no: each half has its
-    # own chord), so check the simpler invariant: h at sampled points never exceeds the max
+    # h at sampled points (exact) never exceeds the max
     for k in range(1, 8):
         assert ex.h2(fmpq(k, 8)) <= up * up
