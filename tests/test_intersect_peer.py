@@ -224,3 +224,21 @@ def test_cli_errors(tmp_path):
     closed = _write(tmp_path, "c.json", {"points": [[0, 0], [1, 0], [1, 1], [0, 0]]})
     r = _cli(good, closed, "--json")
     assert r.returncode == 0, r.stderr
+
+
+def test_cli_criterion_and_plot(tmp_path):
+    _intersect()
+    a = _write(tmp_path, "a.json", {"points": [[0, 0], ["1/2", 1], [1, 0]], "weights": [1, 2, 1]})
+    b = _write(tmp_path, "b.json", {"points": [[0, "1/2"], [1, "1/2"]]})
+    for name in ("lane_riesenfeld", "wang_xu", "zhang_wang", "general_n", "optimal", "best"):
+        r = _cli(a, b, "--json", "--criterion", name)
+        assert r.returncode == 0, r.stderr
+        out = json.loads(r.stdout)
+        assert out["stats"]["criterion"] == name and out["complete"] is True
+        assert len(out["intersections"]) == 2
+    r = _cli(a, b, "--criterion", "nope")
+    assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1
+    png = tmp_path / "out.png"
+    r = _cli(a, b, "--plot", png)
+    assert r.returncode == 0, r.stderr
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
