@@ -93,14 +93,27 @@ def test_line_tangent_to_parabola():
     assert not res.unique
 
 
-def test_two_crossings_1e_8_apart():
-    d = Q(1, 10 ** 8)
-    line = RationalBezier([(0, d * d / 4), (1, d * d / 4)])  # crossings at x = 1/2 -+ d/2
-    o, res = check(PARABOLA, line, name="1e-8")
+@pytest.mark.parametrize("e", [8, 12, 14, 20])
+def test_two_close_crossings(e):
+    """Crossings at x = 1/2 -+ d/2, d = 10^-e: two boxes when d > tol; below tol one cluster may hold both."""
+    d = Q(1, 10 ** e)
+    line = RationalBezier([(0, d * d / 4), (1, d * d / 4)])
+    o, res = check(PARABOLA, line, name=f"1e-{e} apart")
     assert len(o.points) == 2 and all(p.transversal for p in o.points)
     assert [p.t.exact for p in o.points] == [Q(1, 2) - d / 2, Q(1, 2) + d / 2]
-    # two boxes, each holding one crossing (a single box cannot: it would be wider than tol)
-    assert len(res.intersections) >= 2
+    if float(d) > 2 * TOL:
+        assert len(res.intersections) >= 2  # a single box would be wider than tol
+
+
+@pytest.mark.parametrize("e", [12, 15, 20])
+@pytest.mark.parametrize("past", [False, True])
+def test_segment_ending_at_the_curve(e, past):
+    """A vertical segment ending 10^-e short of (or past) the parabola: no intersection (or one at s
+    within 10^-e of 1). A box for the short one would be a false `unique`; missing the other a miss."""
+    d = Q(1, 10 ** e)
+    end = Q(1, 16) - d if past else Q(1, 16) + d
+    o, res = check(PARABOLA, RationalBezier([(Q(1, 4), 1), (Q(1, 4), end)]), name=f"segment 1e-{e}")
+    assert len(o.points) == (1 if past else 0)
 
 
 def test_near_miss_1e_12():
