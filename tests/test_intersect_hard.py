@@ -100,7 +100,7 @@ def test_two_close_crossings(e):
     line = RationalBezier([(0, d * d / 4), (1, d * d / 4)])
     o, res = check(PARABOLA, line, name=f"1e-{e} apart")
     assert len(o.points) == 2 and all(p.transversal for p in o.points)
-    assert [p.t.exact for p in o.points] == [Q(1, 2) - d / 2, Q(1, 2) + d / 2]
+    assert sorted(p.t.exact for p in o.points) == [Q(1, 2) - d / 2, Q(1, 2) + d / 2]
     if float(d) > 2 * TOL:
         assert len(res.intersections) >= 2  # a single box would be wider than tol
 
