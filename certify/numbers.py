@@ -51,6 +51,10 @@ def _parse_string(text: str, what: str) -> fmpq:
         return fmpq(frac.numerator, frac.denominator)
     if any(word in low for word in ("nan", "inf")):
         raise InvalidCurveError(f"{what} must be finite, got {text!r}")
+    exp = _EXP.search(low)
+    if exp is not None and (len(exp.group(1)) > 12 or abs(int(exp.group(1))) > _MAX_EXP):
+        # Fraction("1e999999999") would build 10**999999999 (hours, gigabytes)
+        raise InvalidCurveError(f"{what}: the exponent of {text!r} is out of range (|e| <= {_MAX_EXP})")
     try:
         frac = Fraction(s)
     except (ValueError, ZeroDivisionError):
@@ -58,6 +62,8 @@ def _parse_string(text: str, what: str) -> fmpq:
     return fmpq(frac.numerator, frac.denominator)
 
 
+_EXP = re.compile(r"e([+-]?[0-9_]+)$")
+_MAX_EXP = 1_000_000
 _HEX = re.compile(r"([+-]?)0x([0-9a-f]*)(?:\.([0-9a-f]*))?(?:p([+-]?[0-9]+))?")
 
 
