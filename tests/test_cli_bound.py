@@ -240,3 +240,8 @@ def test_property_interval_contains_ball(q, prec):
         ball = arb(R.q(q)).sqrt() if q >= 0 else arb(R.q(q)) / 3
         lo, hi = interval(ball)
         assert Fraction(lo) <= R.frac(R.lower(ball)) and R.frac(R.upper(ball)) <= Fraction(hi)
+
+
+def test_huge_exponent_in_json_is_bad_input(tmp_path, capsys):
+    code, out, err = _run(capsys, _write(tmp_path, '{"points": [[0, 0], [1, 1e999999999], [2, 0]]}'))
+    assert code == 2 and "exponent" in err and len(err.strip().splitlines()) == 1 and "Traceback" not in err

@@ -128,3 +128,15 @@ def test_inf_word_check_does_not_hide_numbers():
     # decimal strings are exact; "inf"/"nan" substrings only reject non-numbers
     assert to_fmpq("2.5e0") == fmpq(5, 2)
     assert math.isclose(float(fmpq_to_fraction(to_fmpq("1e308"))), 1e308)
+
+
+@pytest.mark.parametrize("text", ["1e999999999", "-2.5E-999999999", "1e" + "9" * 5000])
+def test_huge_decimal_exponent_rejected_fast(text):
+    """Fraction('1e999999999') would build 10**999999999 (hours); the exponent is refused instead."""
+    with pytest.raises(InvalidCurveError, match="exponent"):
+        to_fmpq(text, "coordinate 0")
+
+
+def test_large_but_sane_exponents_exact():
+    assert to_fmpq("1e1000") == fmpq(10**1000)
+    assert to_fmpq("3e-1000") == fmpq(3, 10**1000)
