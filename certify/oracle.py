@@ -31,6 +31,7 @@ common points with (t, s) in [0, 1]^2 are exactly the common zeros of
 """
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 from fractions import Fraction
 
@@ -504,7 +505,7 @@ def intersect(a: RationalBezier, b: RationalBezier, prec: int = 64) -> OracleRes
             p.on_overlap = True
     # merge duplicates (a touching point also found as an isolated solution)
     points = _dedupe(points)
-    points.sort(key=lambda p: (p.t_float, p.s_float))
+    points.sort(key=functools.cmp_to_key(_cmp_points))
     return OracleResult(points=points, overlaps=overlaps, complete=complete, degenerate=degenerate, notes=notes,
                         resultant=Rt)
 
@@ -750,6 +751,18 @@ def _on_component(H, p: OraclePoint) -> bool:
     for (et, es), c in H.terms():
         val += arb(c) * tb ** et * sb ** es
     return bool(val.contains(0))
+
+
+def _cmp_points(p: OraclePoint, q: OraclePoint) -> int:
+    """Order by t exactly, then by s (exactly when both are AlgebraicReal, else by 200-bit balls)."""
+    lt = _alg_lt(p.t, q.t)
+    if lt is not None:
+        return -1 if lt else 1
+    if p.s is not None and q.s is not None:
+        lt = _alg_lt(p.s, q.s)
+        return 0 if lt is None else (-1 if lt else 1)
+    a, b = p.ball(200)[1], q.ball(200)[1]
+    return -1 if a < b else (1 if a > b else 0)
 
 
 def _dedupe(points: list[OraclePoint]) -> list[OraclePoint]:
