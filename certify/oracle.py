@@ -742,10 +742,27 @@ def _linear_pieces(H, linear: str):
 
 
 def _on_component(H, p: OraclePoint) -> bool:
-    """Does the point lie on the component H = 0? Exact for rational points; otherwise a ball test at
+    """Does the point lie on the component H = 0? Exact whenever t and s are exact numbers in a common
+    field (both rational; one rational and the other algebraic; or s = h(t0)); otherwise a ball test at
     high precision (used only as a flag)."""
-    if p.t.exact is not None and p.s is not None and p.s.exact is not None:
-        return H.subs({"t": p.t.exact, "s": p.s.exact}).is_zero()
+    t, s = p.t, p.s
+    if t.exact is not None and s is not None and s.exact is not None:
+        return H.subs({"t": t.exact, "s": s.exact}).is_zero()
+
+    def univariate(expr_in_var, var):  # H with the other variable substituted, as fmpq_poly in var
+        P = H.subs(expr_in_var)
+        return _univariate_t(P) if var == "t" else _univariate_t(P.compose(_S, _T))
+
+    if t.exact is None and s is not None and s.exact is not None:
+        return (univariate({"s": s.exact}, "t") % t.poly).is_zero()
+    if t.exact is not None and s is not None and s.exact is None:
+        return (univariate({"t": t.exact}, "s") % s.poly).is_zero()
+    if t.exact is None and p.s_in_t is not None:
+        K = _Field(t.poly)
+        acc = fmpq_poly([])
+        for (et, es), c in H.terms():
+            acc += c * fmpq_poly([0, 1]) ** et * p.s_in_t ** es
+        return K.red(acc).is_zero()
     tb, sb = p.ball(160)
     val = arb(0)
     for (et, es), c in H.terms():
