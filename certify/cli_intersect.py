@@ -81,10 +81,15 @@ def _to_json(result) -> dict:
             {"t": interval(x.t), "s": interval(x.s), "point": [interval(c) for c in x.point], "status": x.status}
             for x in result.intersections
         ],
-        "overlaps": [{"t": interval(o.t), "s": interval(o.s)} for o in result.overlaps],
+        "overlaps": [{"t": _range(o.t_interval()), "s": _range(o.s_interval())} for o in result.overlaps],
         "complete": bool(result.complete),
         "stats": result.stats,
     }
+
+
+def _range(ends) -> list[str]:
+    """[lo, hi] of a parameter range from its (tight) endpoint balls, rounded outward."""
+    return [interval(ends[0])[0], interval(ends[1])[1]]
 
 
 def run(args) -> int:

@@ -21,6 +21,7 @@ class Rect:
     xhi: float
     ylo: float
     yhi: float
+    balls: tuple | None = None  # (t, s, x, y) arb balls, tighter than the floats, when known
 
 
 def _span(lo: float, hi: float) -> arb:
@@ -62,6 +63,10 @@ def merge(rects: list[Rect]) -> list[Intersection]:
         groups.setdefault(find(i), []).append(rects[i])
     out = []
     for g in groups.values():
+        if len(g) == 1 and g[0].balls is not None:
+            t, s, x, y = g[0].balls
+            out.append(Intersection(t=t, s=s, point=(x, y), status=CLUSTER))
+            continue
         t0, t1 = min(r.t0 for r in g), max(r.t1 for r in g)
         s0, s1 = min(r.s0 for r in g), max(r.s1 for r in g)
         xlo, xhi = min(r.xlo for r in g), max(r.xhi for r in g)

@@ -85,25 +85,14 @@ def _leading(f, keep: int) -> fmpq_poly:
     return fmpq_poly([coeffs.get(i, fmpq(0)) for i in range(n + 1)])
 
 
-def common_factors(pa, pb) -> list:
-    """Irreducible factors of gcd(g1, g2) that involve both t and s (empty: no overlap is possible)."""
-    xa, ya, wa = (_mpoly(p, 0) for p in pa.exact)
-    xb, yb, wb = (_mpoly(p, 1) for p in pb.exact)
-    g1 = xa * wb - xb * wa
-    g2 = ya * wb - yb * wa
-    g = g1.gcd(g2)
-    if g.is_constant():
-        return []
-    return [f for f, _ in g.factor()[1] if all(d > 0 for d in f.degrees())]
-
-
 class Undecided(Exception):
     """A root could not be placed relative to 0 or 1; the caller then claims no overlap."""
 
 
-def _covered_ranges(f, var: int) -> list[Range]:
+def _covered_ranges(f, var: int) -> tuple[list[Range], list[arb]]:
     """Maximal ranges of parameter ``var`` (0: t, 1: s) over which the zero set of f meets [0, 1] in the
-    other parameter."""
+    other parameter, and the breakpoints (balls, including 0 and 1). A zero of f in [0, 1]^2 whose ``var``
+    coordinate is not a breakpoint lies over the interior of a covered range."""
     other = 1 - var
     polys = [_univariate(f, var, fmpq(0)), _univariate(f, var, fmpq(1)), _leading(f, var)]
     if f.degrees()[other] >= 2:
@@ -133,7 +122,7 @@ def _covered_ranges(f, var: int) -> list[Range]:
     for (lo, _), (hi, _) in zip(merged, merged[1:]):
         m = _between(lo, hi)
         if m is None:
-            continue
+            raise Undecided("breakpoints not separated")
         roots, undecided = unit_roots(_univariate(f, other, m), open_interval=True)
         if undecided:
             raise Undecided("root next to 0 or 1")
@@ -145,7 +134,7 @@ def _covered_ranges(f, var: int) -> list[Range]:
             out[-1] = Range(prev.lo, hi, prev.probes + (probe,))
         else:
             out.append(Range(lo, hi, (probe,)))
-    return out
+    return out, [b for b, _ in merged]
 
 
 def _between(lo: arb, hi: arb) -> fmpq | None:
@@ -166,39 +155,83 @@ def _to_fmpq(x: arb) -> fmpq:
     return fmpq(man * 2 ** exp) if exp >= 0 else fmpq(man, 2 ** -exp)
 
 
-def find_overlaps(pa, pb) -> tuple[list[Overlap], list[tuple[float, float]], list[tuple[float, float]]]:
-    """(overlaps, inner t-ranges, inner s-ranges) of the coincident stretches, decided exactly."""
-    overlaps, tin, sin = [], [], []
-    for f in common_factors(pa, pb):
+@dataclass
+class Coincidence:
+    """What the exact common-factor analysis found.
+
+    ``overlaps`` and ``rects`` (inner float parameter rectangles of the overlaps, safe to skip in the search);
+    ``residual``: (g1/G, g2/G), G = gcd(g1, g2), whose common zeros are the solutions off the common factor;
+    ``G``: the factors of G in both variables (None when there are none); ``t_breaks``, ``s_breaks``: the
+    breakpoints of all those factors. Every zero of G in [0, 1]^2 lies in the parameter rectangle of a
+    reported overlap or in a product of a t-breakpoint and an s-breakpoint. ``complete`` is False when some
+    factor could not be analysed (then nothing about its zeros is claimed)."""
+
+    overlaps: list
+    rects: list
+    residual: tuple
+    G: object
+    t_breaks: list
+    s_breaks: list
+    complete: bool
+
+
+def equations(pa, pb):
+    """g1, g2 in Q[t, s] (see the module docstring)."""
+    xa, ya, wa = (_mpoly(p, 0) for p in pa.exact)
+    xb, yb, wb = (_mpoly(p, 1) for p in pb.exact)
+    return xa * wb - xb * wa, ya * wb - yb * wa
+
+
+def analyse(pa, pb) -> Coincidence:
+    """Find the coincident stretches exactly (see :class:`Coincidence`)."""
+    g1, g2 = equations(pa, pb)
+    g = g1.gcd(g2)
+    if g.is_constant():
+        return Coincidence([], [], (g1, g2), None, [], [], True)
+    both = [f for f, _ in g.factor()[1] if all(d > 0 for d in f.degrees())]
+    overlaps, rects, t_breaks, s_breaks, complete = [], [], [], [], True
+    G = None
+    for f in both:
+        G = f if G is None else G * f
         try:
-            tr = _covered_ranges(f, 0)
-            sr = _covered_ranges(f, 1)
+            tr, bt = _covered_ranges(f, 0)
+            sr, bs = _covered_ranges(f, 1)
         except Undecided:
+            complete = False
             continue
-        # components of the bipartite "same stretch" relation, through the probes
-        links = {}
+        t_breaks += bt
+        s_breaks += bs
+        # the "same stretch" relation between t-ranges and s-ranges, through the probes
+        links: dict[int, set] = {}
         for i, r in enumerate(tr):
             for _, ss in r.probes:
                 for z in ss:
                     for j, q in enumerate(sr):
                         if q.hull.contains(z):
-                            links.setdefault(("t", i), set()).add(("s", j))
+                            links.setdefault(i, set()).add(j)
         for j, q in enumerate(sr):
             for _, tt in q.probes:
                 for z in tt:
                     for i, r in enumerate(tr):
                         if r.hull.contains(z):
-                            links.setdefault(("t", i), set()).add(("s", j))
-        seen_s = set()
+                            links.setdefault(i, set()).add(j)
+        linked_s = set()
         for i, r in enumerate(tr):
-            js = sorted(j for _, j in links.get(("t", i), set()))
+            js = sorted(links.get(i, ()))
             if not js:
+                complete = False  # a covered range without a partner: not expected, claim nothing
                 continue
+            linked_s.update(js)
             s_hull = sr[js[0]].hull
             for j in js[1:]:
                 s_hull = s_hull.union(sr[j].hull)
-            seen_s.update(js)
-            overlaps.append(Overlap(t=r.hull, s=s_hull))
-            tin.append(r.inner())
-        sin += [sr[j].inner() for j in sorted(seen_s)]
-    return overlaps, tin, sin
+            s_lo = min((sr[j].lo for j in js), key=lambda b: float(b.mid()))
+            s_hi = max((sr[j].hi for j in js), key=lambda b: float(b.mid()))
+            overlaps.append(Overlap(t=r.hull, s=s_hull, t_range=(r.lo, r.hi), s_range=(s_lo, s_hi)))
+            tlo, thi = r.inner()
+            for j in js:
+                slo, shi = sr[j].inner()
+                rects.append((tlo, thi, slo, shi))
+        if len(linked_s) != len(sr):
+            complete = False
+    return Coincidence(overlaps, rects, (g1 / g, g2 / g), G, t_breaks, s_breaks, complete)

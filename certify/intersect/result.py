@@ -37,10 +37,21 @@ class Intersection:
 class Overlap:
     """Parameter ranges where the curves coincide: a(t-range) and b(s-range) are the same point set.
 
-    ``t`` and ``s`` are arb balls enclosing the ranges (their endpoints are algebraic numbers found exactly)."""
+    ``t`` and ``s`` are arb balls enclosing the ranges (their endpoints are algebraic numbers found exactly).
+    An Arb radius has a 30-bit mantissa, so a ball can overshoot a range like [1/5, 1] by ~1e-10;
+    ``t_range`` and ``s_range`` give the endpoints as tight balls (lo, hi)."""
 
     t: arb
     s: arb
+    t_range: tuple = ()
+    s_range: tuple = ()
+
+    def t_interval(self) -> tuple:
+        """(lower, upper) endpoint balls of the t-range (tight)."""
+        return self.t_range or (self.t, self.t)
+
+    def s_interval(self) -> tuple:
+        return self.s_range or (self.s, self.s)
 
 
 @dataclass

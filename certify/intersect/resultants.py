@@ -1,40 +1,55 @@
-"""Exact elimination as a filter for stubborn regions (tangencies, near-tangencies, clusters of roots).
+"""Exact elimination as a filter for stubborn regions (tangencies, near-tangencies, clusters of roots,
+the ends of overlaps, curves touching along one algebraic curve).
 
-Every common zero (t0, s0) of F1, F2 (see :mod:`.system`) satisfies Rt(t0) = 0 and Rs(s0) = 0, where
-Rt = Res_s(F1, F2) and Rs = Res_t(F1, F2) (a common root of F1(t0, .) and F2(t0, .) makes the Sylvester
-matrix singular, whatever the leading coefficients do). The real roots of Rt, Rs in [0, 1] are isolated
-exactly (factorisation over Q, then certified Arb balls: :mod:`.roots`). So a parameter rectangle that
-contains no root of Rt (or none of Rs) holds no intersection, and the intersections in a rectangle lie in
-the products of the root balls it contains. The filter is available only when F1, F2 have no common
-factor (otherwise the resultants vanish identically: overlaps, or curves on one algebraic curve).
+Write g1 = G r1, g2 = G r2 with G = gcd(g1, g2) (:mod:`.overlap`). A solution of a(t) = b(s) in [0, 1]^2 is
+a zero of G or a common zero of r1, r2. Every common zero (t0, s0) of r1, r2 satisfies Rt(t0) = 0 and
+Rs(s0) = 0, with Rt = Res_s(r1, r2) and Rs = Res_t(r1, r2) (a common root of r1(t0, .) and r2(t0, .) makes
+the Sylvester matrix singular, whatever the leading coefficients do); r1, r2 have no common factor, so
+Rt, Rs are nonzero. The zeros of G lie in the parameter rectangles of the reported overlaps, or in the
+products of the breakpoints found by the overlap analysis. Real roots and breakpoints are isolated exactly
+(factorisation over Q, certified Arb balls: :mod:`.roots`). So the solutions in a parameter rectangle lie in
+the overlaps or in finitely many tiny product boxes — a rectangle with none of them holds no solution.
+The filter is used only when the overlap analysis is complete.
 """
 from __future__ import annotations
 
 from flint import arb, ctx
 
-from .overlap import _CTX, _mpoly, _univariate
+from .overlap import _univariate
 from .piece import down, up
 from .roots import unit_roots
-
 
 ROOT_PREC = 64
 
 
-class ResultantFilter:
-    """Root balls of Rt and Rs in [0, 1]; ``ok`` is False when the filter cannot be used."""
+def _balls(bs: list[arb]) -> list[tuple[float, float, arb]]:
+    return [(down(b), up(b), b) for b in bs]
 
-    def __init__(self, pa, pb):
+
+class ResultantFilter:
+    """Candidate boxes for the solutions off the overlaps; ``ok`` is False when the filter cannot be used."""
+
+    def __init__(self, coincidence):
         self.ok = False
-        self.t_roots: list[tuple[float, float, arb]] = []
-        self.s_roots: list[tuple[float, float, arb]] = []
-        xa, ya, wa = (_mpoly(p, 0) for p in pa.exact)
-        xb, yb, wb = (_mpoly(p, 1) for p in pb.exact)
-        g1 = xa * wb - xb * wa
-        g2 = ya * wb - yb * wa
-        if g1.is_zero() or g2.is_zero() or not g1.gcd(g2).is_constant():
+        self.t_roots: list = []
+        self.s_roots: list = []
+        self.G = None
+        self.t_breaks: list = []
+        self.s_breaks: list = []
+        if not coincidence.complete:
             return
-        rt = _univariate(g1.resultant(g2, "s"), 0, None)
-        rs = _univariate(g1.resultant(g2, "t"), 1, None)
+        r1, r2 = coincidence.residual
+        if coincidence.G is not None:
+            self.G = list(coincidence.G.to_dict().items())
+            self.t_breaks = _balls(coincidence.t_breaks)
+            self.s_breaks = _balls(coincidence.s_breaks)
+        if (r1.is_constant() and not r1.is_zero()) or (r2.is_constant() and not r2.is_zero()):
+            self.ok = True  # a nonzero constant has no zeros: every solution is a zero of G
+            return
+        if r1.is_zero() or r2.is_zero():
+            return  # one equation vanishes identically (e.g. both curves on one line): zeros form curves
+        rt = _univariate(r1.resultant(r2, "s"), 0, None)
+        rs = _univariate(r1.resultant(r2, "t"), 1, None)
         if rt.is_zero() or rs.is_zero():
             return
         for poly, out in ((rt, self.t_roots), (rs, self.s_roots)):
@@ -42,19 +57,25 @@ class ResultantFilter:
                 roots, undecided = unit_roots(poly)
             if undecided:
                 return
-            out += [(down(b), up(b), b) for b, _ in roots]
+            out += _balls([b for b, _ in roots])
         self.ok = True
 
     @staticmethod
     def _within(roots, lo: float, hi: float) -> list[arb]:
         return [b for rlo, rhi, b in roots if rlo <= hi and lo <= rhi]
 
-    def t_in(self, lo: float, hi: float) -> list[arb]:
-        """Root balls of Rt meeting [lo, hi]."""
-        return self._within(self.t_roots, lo, hi)
+    def _G_may_vanish(self, t: arb, s: arb) -> bool:
+        v = arb(0)
+        for (i, j), c in self.G:
+            v += arb(c) * t ** i * s ** j
+        return bool(v.contains(0))
 
-    def s_in(self, lo: float, hi: float) -> list[arb]:
-        return self._within(self.s_roots, lo, hi)
-
-
-__all__ = ["ResultantFilter", "_CTX"]
+    def candidates(self, t0: float, t1: float, s0: float, s1: float) -> list[tuple[arb, arb]]:
+        """Product boxes that hold every solution in [t0, t1] x [s0, s1] off the overlaps."""
+        out = [(rt, rs) for rt in self._within(self.t_roots, t0, t1) for rs in self._within(self.s_roots, s0, s1)]
+        if self.G is not None:
+            for bt in self._within(self.t_breaks, t0, t1):
+                for bs in self._within(self.s_breaks, s0, s1):
+                    if self._G_may_vanish(bt, bs):
+                        out.append((bt, bs))
+        return out

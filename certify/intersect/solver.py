@@ -5,7 +5,7 @@
 2. Coincident stretches are found exactly (:mod:`.overlap`); pieces inside them are not searched.
 3. Pairs of pieces are examined breadth first. A pair is discarded only when
    * its parameter rectangle lies in a box where Krawczyk proved the single zero (already recorded), or in
-     an exact overlap range, or
+     the parameter rectangle of an exact overlap, or
    * the enclosures of the two pieces (hull ∩ fat strip, :mod:`.piece`) are certainly disjoint (Arb).
    When both pieces are flat (height bound <= 2^-6 |chord|, by the chosen criterion) a Newton seed from the
    chord intersection is tested with Krawczyk (:mod:`.krawczyk`).
@@ -29,7 +29,7 @@ from flint import arb, ctx
 from .clusters import Rect, merge
 from .endpoints import endpoint_hits
 from .krawczyk import _inverse, krawczyk, krawczyk_step
-from .overlap import find_overlaps
+from .overlap import analyse
 from .piece import CurveInfo, down, up
 from .resultants import ResultantFilter
 from .result import CLUSTER, UNIQUE, Intersection, IntersectionResult
@@ -82,8 +82,6 @@ class Search:
         self.rects: list[Rect] = []
         self.filter = None
         self.settled: set = set()
-        self.t_cover: list = []
-        self.s_cover: list = []
 
     # -- bookkeeping ---------------------------------------------------------------------------------
     def _box(self, T: arb, S: arb) -> tuple[float, float, float, float]:
@@ -92,12 +90,6 @@ class Search:
     def _excluded(self, p, q) -> bool:
         for t0, t1, s0, s1 in self.boxes:
             if t0 <= p.t0 and p.t1 <= t1 and s0 <= q.t0 and q.t1 <= s1:
-                return True
-        for lo, hi in self.t_cover:
-            if lo <= p.t0 and p.t1 <= hi:
-                return True
-        for lo, hi in self.s_cover:
-            if lo <= q.t0 and q.t1 <= hi:
                 return True
         return False
 
@@ -108,15 +100,26 @@ class Search:
             out.append(u.intersection(v) if u.overlaps(v) else u)
         return tuple(out)
 
-    def _rect(self, t0, t1, s0, s1, xlo, xhi, ylo, yhi):
-        self.rects.append(Rect(t0, t1, s0, s1, xlo, xhi, ylo, yhi))
+    def _rect(self, t0, t1, s0, s1, xlo, xhi, ylo, yhi, balls=None):
+        self.rects.append(Rect(t0, t1, s0, s1, xlo, xhi, ylo, yhi, balls))
 
     def _cluster_box(self, kt: arb, ks: arb):
         """A cluster rectangle from a ball box (clipped to [0, 1]^2)."""
         t0, t1 = max(0.0, down(kt)), min(1.0, up(kt))
         s0, s1 = max(0.0, down(ks)), min(1.0, up(ks))
-        pt = self._point(arb(t0).union(arb(t1)), arb(s0).union(arb(s1)))
-        self._rect(t0, t1, s0, s1, down(pt[0]), up(pt[0]), down(pt[1]), up(pt[1]))
+        tb = kt if _in01(kt) else arb(t0).union(arb(t1))
+        sb = ks if _in01(ks) else arb(s0).union(arb(s1))
+        pt = self._point(tb, sb)
+        self._rect(t0, t1, s0, s1, down(pt[0]), up(pt[0]), down(pt[1]), up(pt[1]), (tb, sb) + tuple(pt))
+
+    def _on_overlap(self, t: arb, s: arb) -> bool:
+        """The box lies in the (closed) parameter rectangle of a reported overlap."""
+        for o in self.coincidence.overlaps:
+            (tl, th), (sl, sh) = o.t_interval(), o.s_interval()
+            if tl.lower() <= t.lower() and t.upper() <= th.upper() and sl.lower() <= s.lower() \
+                    and s.upper() <= sh.upper():
+                return True
+        return False
 
     # -- certification ------------------------------------------------------------------------------
     def _fit(self, T: arb, S: arb) -> tuple[arb, arb]:
@@ -272,34 +275,34 @@ class Search:
         product box that may hold a zero (0 in F(box), Arb) is tested by Krawczyk, else returned as a
         (tiny) cluster."""
         if self.filter is None:
-            self.filter = ResultantFilter(self.system.a, self.system.b)
+            self.filter = ResultantFilter(self.coincidence)
             self.stats["resultant_filter"] = self.filter.ok
         f = self.filter
         if not f.ok:
             return False
         self.stats["pairs_eliminated"] += 1
-        ts, ss = f.t_in(p.t0, p.t1), f.s_in(q.t0, q.t1)
-        for rt in ts:
-            for rs in ss:
-                key = (id(rt), id(rs))
-                if key in self.settled:
-                    continue
-                self.settled.add(key)
-                if not self.system.weights_positive(rt, rs):
-                    self._cluster_box(rt, rs)
-                    continue
-                f1, f2 = self.system.F(rt, rs)
-                if not (f1.contains(0) and f2.contains(0)):
-                    continue  # no zero in this product of root balls
-                for r in (2.0 ** -60, 2.0 ** -30):
-                    T, S = self._fit(rt + arb(0, r), rs + arb(0, r))
-                    self.stats["krawczyk_calls"] += 1
-                    res = krawczyk(self.system, T, S)
-                    if res is not None:
-                        self._record(T, S, res.t, res.s)
-                        break
-                else:
-                    self._cluster_box(rt, rs)
+        for rt, rs in f.candidates(p.t0, p.t1, q.t0, q.t1):
+            key = (id(rt), id(rs))
+            if key in self.settled:
+                continue
+            self.settled.add(key)
+            if self._on_overlap(rt, rs):
+                continue  # covered by the overlap (e.g. its end points)
+            if not self.system.weights_positive(rt, rs):
+                self._cluster_box(rt, rs)
+                continue
+            f1, f2 = self.system.F(rt, rs)
+            if not (f1.contains(0) and f2.contains(0)):
+                continue  # no zero in this product of root balls
+            for r in (2.0 ** -60, 2.0 ** -30):
+                T, S = self._fit(rt + arb(0, r), rs + arb(0, r))
+                self.stats["krawczyk_calls"] += 1
+                res = krawczyk(self.system, T, S)
+                if res is not None:
+                    self._record(T, S, res.t, res.s)
+                    break
+            else:
+                self._cluster_box(rt, rs)
         return True
 
     # -- the search ---------------------------------------------------------------------------------
@@ -389,7 +392,9 @@ class Search:
         self.hits, self.hits_complete = endpoint_hits(self.a, self.b, pa, pb)
         self.stats["endpoint_hits"] = len(self.hits)
         self._certify_hits()
-        overlaps, self.t_cover, self.s_cover = find_overlaps(pa, pb)
+        self.coincidence = analyse(pa, pb)
+        overlaps = self.coincidence.overlaps
+        self.boxes += self.coincidence.rects  # solutions there are all on the reported overlaps
         self._subdivide()
         clusters = self._promote(merge(self.rects))
         inters = [u for u, _ in self.unique] + [c for c in clusters if c.status == CLUSTER]
