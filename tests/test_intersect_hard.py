@@ -463,3 +463,53 @@ def test_bad_inputs():
         intersect(line, line, criterion="nope")
     with pytest.raises(InvalidCurveError):
         intersect(line, line, tol=0)
+
+
+# -------------------------------------------------------------------------------------------------
+# seeded families of overlaps
+# -------------------------------------------------------------------------------------------------
+
+def test_random_restrictions_beyond_the_domain():
+    """b = a polynomial curve a on a random [lo, hi] reaching beyond [0, 1] (so b may pass a's points
+    twice, through nodes of the extension): overlaps plus isolated crossings, against the oracle."""
+    import random
+
+    from intersect_helpers import random_curve
+
+    rng = random.Random(31)
+    fails = []
+    for k in range(40):
+        a = random_curve(rng, rng.randint(2, 5), rational=False)
+        lo, hi = Q(rng.randint(-8, 4), 8), Q(rng.randint(5, 16), 8)
+        if rng.random() < 0.3:
+            lo, hi = hi, lo
+        b = restrict(a, lo, hi)
+        o = oracle_intersect(a, b)
+        assert o.complete
+        fails += check_result(intersect(a, b, tol=TOL), truth_from_oracle(o), TOL, name=f"restriction {k}")
+    assert not fails, "\n".join(fails)
+
+
+def test_random_reparametrised_subarcs():
+    """b = a Moebius-reparametrised (w_i -> w_i c^i), subdivided, maybe reversed, maybe swapped."""
+    import random
+
+    from intersect_helpers import random_curve
+
+    rng = random.Random(32)
+    fails = []
+    for k in range(40):
+        a = random_curve(rng, rng.randint(2, 4))
+        c = Q(rng.randint(1, 9), rng.randint(1, 9))
+        b = RationalBezier(a.points, [w * c ** i for i, w in enumerate(a.weights)])
+        for _ in range(2):
+            if rng.random() < 0.6:
+                b = b.subdivide(Q(rng.randint(1, 9), 10))[rng.randint(0, 1)]
+        if rng.random() < 0.5:
+            b = RationalBezier(list(reversed(b.points)), list(reversed(b.weights)))
+        if rng.random() < 0.5:
+            a, b = b, a
+        o = oracle_intersect(a, b)
+        assert o.complete and o.overlaps
+        fails += check_result(intersect(a, b, tol=TOL), truth_from_oracle(o), TOL, name=f"subarc {k}")
+    assert not fails, "\n".join(fails)
