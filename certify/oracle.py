@@ -405,6 +405,15 @@ class OracleResult:
     notes: list[str] = field(default_factory=list)
     resultant: fmpq_poly | None = None
 
+    def as_tuples(self, bits: int = 128) -> list[tuple]:
+        """[(t ball, s ball, info)], info = {"transversal", "resultant_multiplicity", "on_overlap"}."""
+        out = []
+        for p in self.points:
+            tb, sb = p.ball(bits)
+            out.append((tb, sb, {"transversal": p.transversal, "resultant_multiplicity": p.resultant_multiplicity,
+                                 "on_overlap": p.on_overlap}))
+        return out
+
     @property
     def isolated(self) -> list[OraclePoint]:
         """The points not lying on an overlap of positive length (touching points are kept)."""

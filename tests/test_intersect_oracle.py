@@ -141,6 +141,8 @@ def test_lines_cross_at_known_rational():
     o = oracle_intersect(a, b)
     assert len(o.points) == 1 and o.points[0].t.exact == fmpq(1, 2) and o.points[0].s.exact == fmpq(1, 2)
     assert o.points[0].transversal
+    [(tb, sb, info)] = o.as_tuples()
+    assert tb.contains(arb(fmpq(1, 2))) and sb.contains(arb(fmpq(1, 2))) and info["transversal"]
 
 
 def test_parabola_line_known_roots_and_tangency():
