@@ -25,9 +25,16 @@ common points with (t, s) in [0, 1]^2 are exactly the common zeros of
 5. Degenerate case R == 0: G = gcd(F1, F2) in Q[t, s] is a common component (the curves overlap or touch
    along a shared algebraic piece). Its bilinear irreducible factors (Moebius reparametrisations
    a(t) = b(s(t)), which is what a shared stretch of two proper parametrisations gives) are solved exactly
-   on [0, 1]^2: positive-length pieces are overlaps, single points are touching points. Any other factor is
-   reported as unresolved (``complete=False``): the oracle says so instead of guessing. The isolated
-   solutions come from F1/G, F2/G as above.
+   on [0, 1]^2: positive-length pieces are overlaps, single points are touching points. Factors linear in
+   only one variable (e.g. a line against a badly parametrised copy of it) are solved the same way with
+   algebraic breakpoints (outward rational bounds within 2^-150). Any other factor (degree >= 2 in both
+   variables) is reported as unresolved (``complete=False``): the oracle says so instead of guessing. The
+   isolated solutions come from F1/G, F2/G as above.
+
+Rigour: every statement is exact except (a) the ``on_overlap`` flag for points without exact coordinates
+in a common field (a ball test) and (b) the rare case of two or more common s above one irrational t0,
+whose s-balls come from Arb root isolation (proved real by conjugate-disjointness). Balls are refinable to
+any precision (``OraclePoint.ball(bits)``).
 """
 from __future__ import annotations
 
