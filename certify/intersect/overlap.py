@@ -1,15 +1,18 @@
 """Exact detection of coincident stretches (overlaps) of two rational curves.
 
 With g1 = Xa(t) Wb(s) - Xb(s) Wa(t) and g2 = Ya(t) Wb(s) - Yb(s) Wa(t) (exact polynomials in Q[t, s]), the
-solutions of a(t) = b(s) in [0, 1]^2 are the common zeros of g1 and g2. The curves share infinitely many
-points exactly when g1 and g2 have a common factor f(t, s) involving both variables (a gcd computed exactly by
-FLINT). The zero set of such a factor in [0, 1]^2 is the parameter correspondence of the shared stretch.
+solutions of a(t) = b(s) in [0, 1]^2 are the common zeros of g1 and g2. The curves can share infinitely many
+points only when g1 and g2 have a common factor f(t, s) involving both variables (a gcd computed exactly by
+FLINT; factors in one variable only vanish where a weight does, outside [0, 1]). The zero set of such a
+factor in [0, 1]^2 is the parameter correspondence of the shared stretches (possibly just points: curves
+touching along one algebraic curve).
 
 Its projection on the t axis changes only where the zero curve of f meets s = 0 or s = 1 (roots of f(t, 0),
 f(t, 1)), has a vertical tangent or a branch at infinity (roots of the discriminant and of the leading
 coefficient of f in s), or at t = 0, 1. Between consecutive such breakpoints, f(t_m, s) is tested exactly at
-one rational t_m: if it has a root s in (0, 1), the whole open sub-interval maps into b([0, 1]). Nothing here
-uses a tolerance.
+one rational t_m: if it has a root s in (0, 1), the whole open sub-interval maps into b([0, 1]). So the zeros
+of f in [0, 1]^2 lie over covered ranges (the overlaps) or at products of breakpoints (isolated touching
+points), which :mod:`.resultants` uses. Nothing here uses a tolerance.
 """
 from __future__ import annotations
 

@@ -9,7 +9,6 @@ convex hull alone encloses it.
 from __future__ import annotations
 
 import math
-from fractions import Fraction
 
 from flint import arb
 
@@ -104,9 +103,13 @@ def depth_of(width: float) -> int:
 
 
 def _exact_point(t0: float, t1: float, sigma: float) -> float | None:
-    """t0 + sigma (t1 - t0) when it is exactly a float, else None."""
+    """t0 + sigma (t1 - t0) when it is exactly a float, else None (checked in integers)."""
     tm = t0 + sigma * (t1 - t0)
-    if Fraction(tm) == Fraction(t0) + Fraction(sigma) * (Fraction(t1) - Fraction(t0)) and t0 < tm < t1:
+    if not t0 < tm < t1:
+        return None
+    (a, da), (b, db), (c, dc), (m, dm) = (x.as_integer_ratio() for x in (t0, t1, sigma, tm))
+    # all denominators are powers of two: compare tm with t0 + sigma (t1 - t0) over a common denominator
+    if m * da * db * dc == dm * (a * db * dc + c * (b * da - a * db)):
         return tm
     return None
 
@@ -116,7 +119,7 @@ class Geometry:
     fat strip and flatness on first use (:meth:`strip_ready`), since most pairs are decided by boxes."""
 
     __slots__ = ("piece", "xs", "ys", "xlo", "xhi", "ylo", "yhi", "x0", "y0", "vx", "vy", "vlen", "h", "lo",
-                 "hi", "strip", "flat", "_ready")
+                 "hi", "strip", "flat", "_ready", "_f", "_fs")
 
     def __init__(self, piece: "Piece"):
         self.piece = piece
@@ -134,6 +137,7 @@ class Geometry:
             ymin, ymax = ymin.min(y), ymax.max(y)
         self.xlo, self.xhi, self.ylo, self.yhi = down(xmin), up(xmax), down(ymin), up(ymax)
         self._ready = False
+        self._f = self._fs = None
 
     def strip_ready(self) -> "Geometry":
         """Compute the chord, the height bound h and the strip (once); returns self."""
@@ -169,12 +173,30 @@ class Geometry:
         self.flat = bool(h.upper() <= FLAT * vlen.lower())
         return self
 
+    def floats(self) -> tuple[list, list]:
+        """Float midpoints of the control points (for quick, non-rigorous pre-checks only)."""
+        if self._f is None:
+            self._f = ([float(x.mid()) for x in self.xs], [float(y.mid()) for y in self.ys])
+        return self._f
+
     def beyond(self, other: "Geometry") -> bool:
         """True when the control polygon of ``other`` lies certainly outside this piece's enclosure
-        across this piece's chord line (so the two pieces are disjoint)."""
+        across this piece's chord line (so the two pieces are disjoint). A float estimate first skips the
+        Arb test when the two clearly overlap (not pruning is always safe); the decision itself is Arb."""
         self.strip_ready()
         if not self.strip:
             return False
+        if self._fs is None:
+            fx, fy = self.floats()
+            self._fs = (float(self.vx.mid()), float(self.vy.mid()), fx[0], fy[0], float(self.lo.mid()),
+                        float(self.hi.mid()))
+        fvx, fvy, fx0, fy0, flo, fhi = self._fs
+        ox, oy = other.floats()
+        cs = [fvx * (y - fy0) - fvy * (x - fx0) for x, y in zip(ox, oy)]
+        clo, chi = min(cs), max(cs)
+        margin = 1e-3 * (chi - clo + fhi - flo)
+        if clo < fhi - margin and chi > flo + margin:
+            return False  # clearly overlapping across the chord line
         vx, vy, x0, y0 = self.vx, self.vy, self.x0, self.y0
         cs = [vx * (y - y0) - vy * (x - x0) for x, y in zip(other.xs, other.ys)]
         lo = hi = cs[0]

@@ -223,7 +223,9 @@ class Search:
             v = (avx * ry - avy * rx) / det
             u, v = min(max(u, -0.5), 1.5), min(max(v, -0.5), 1.5)
         t, s = p.t0 + u * p.width, q.t0 + v * q.width
-        for _ in range(12):
+        et, es = 1e-14 + 1e-9 * p.width, 1e-14 + 1e-9 * q.width
+        last = math.inf
+        for k in range(10):
             f, j = self.system.fFJ(t, s)
             Y = _inverse(j)
             if Y is None:
@@ -233,10 +235,14 @@ class Search:
             t, s = t - dt, s - ds
             if not (math.isfinite(t) and math.isfinite(s)):
                 return None
-            if abs(dt) <= 1e-14 + 1e-9 * p.width and abs(ds) <= 1e-14 + 1e-9 * q.width:
+            if abs(dt) <= et and abs(ds) <= es:
                 break
+            size = abs(dt) / p.width + abs(ds) / q.width
+            if k >= 2 and size > 0.25 * last:
+                return None  # linear convergence: likely a tangency, leave it to subdivision
+            last = size
         else:
-            return None  # no quadratic convergence: likely a tangency, leave it to subdivision
+            return None
         if not (p.t0 - p.width <= t <= p.t1 + p.width and q.t0 - q.width <= s <= q.t1 + q.width):
             return None
         return t, s
