@@ -55,6 +55,7 @@ CRITERIA = ("lane_riesenfeld", "wang_xu", "zhang_wang", "general_n", "optimal", 
 
 _current = threading.local()
 _height_cache: dict = {}
+FLOOR_CALLS = [0]  # exact heights computed (proves the wrapper was in the loop)
 
 
 def _exact_piece(curve, t0: float, t1: float):
@@ -75,7 +76,13 @@ def _exact_height_bound(_data, _name):
     if h is None:
         h = max_height(_exact_piece(p.info.curve, p.t0, p.t1), prec=64).value
         _height_cache[key] = h
+        FLOOR_CALLS[0] += 1
     return h
+
+
+def floor_available() -> bool:
+    """The floor wraps the intersector's per-piece height call; it needs these two names."""
+    return hasattr(piece_mod, "height_bound") and hasattr(getattr(piece_mod, "Geometry", None), "strip_ready")
 
 
 @contextlib.contextmanager
@@ -194,7 +201,10 @@ def peer_comparison(sets):
 
 def criteria_comparison(items):
     out = {}
-    names = list(CRITERIA) + ["exact_height_floor"]
+    names = list(CRITERIA) + (["exact_height_floor"] if floor_available() else [])
+    if not floor_available():
+        print("exact-height floor unavailable: certify.intersect.piece no longer has height_bound / "
+              "Geometry.strip_ready", file=sys.stderr)
     for name in names:
         subs = pieces = 0
         secs = 0.0
@@ -296,6 +306,7 @@ def main(argv=None):
         },
         "peer_comparison": peer,
         "criteria": crit,
+        "exact_height_floor_pieces": FLOOR_CALLS[0],
         "corpora": {"fixtures": len(fixtures), "polynomial_corpus": len(poly), "rational_corpus": len(rat),
                     "hard": [h[0] for h in hard]},
         "seconds": elapsed,
