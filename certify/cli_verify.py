@@ -34,10 +34,10 @@ examples:
   certify verify --jobs 2 --export-smt2 smt --recheck
 
 exit codes:
-  0  every verdict equals the claim's `expected`; a claim without `expected` passes unless it is
-     refuted or open (and, with --recheck, cvc5 disagrees with no Z3 answer)
-  1  some verdict differs from `expected` (or, without `expected`, is refuted/open), or cvc5 disagrees
-  2  bad input (malformed claim file, unknown id, ...): one line on stderr
+  0  every verdict equals the claim's `expected` (in your own files `expected` may be omitted: such a
+     claim passes unless its verdict is refuted or open); with --recheck also no cvc5/Z3 disagreement
+  1  some verdict differs from `expected` (or, without `expected`, is refuted or open), or cvc5 disagrees
+  2  bad input (malformed claim file, unknown id, ...): one line on stderr, no traceback
 """
 
 

@@ -364,11 +364,15 @@ def test_cli_exit_1_without_expected_when_refuted(tmp_path):
 
     f = tmp_path / "n.py"
     f.write_text('CLAIMS = [{"id": "y", "where": "w", "statement": "s", "formula": "t**2 >= t", '
-                 '"domain": ["t >= 0", "t <= 1"], "expected": None}]\n')
+                 '"domain": ["t >= 0", "t <= 1"]},\n'
+                 '          {"id": "z", "where": "w", "statement": "s", "formula": "t**2 <= t", '
+                 '"domain": ["t >= 0", "t <= 1"]}]\n')
     from certify.cli import main
 
     assert load_file(f)[0].expected is None
-    assert main(["verify", str(f)]) == 1
+    assert main(["verify", str(f)]) == 1  # y is refuted
+    f.write_text(f.read_text().replace("t**2 >= t", "t**3 <= t"))
+    assert main(["verify", str(f)]) == 0  # both proved, nothing expected
 
 
 def test_cli_exit_2_on_bad_input(tmp_path, capsys):

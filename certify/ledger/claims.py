@@ -83,8 +83,12 @@ def _strlist(value: Any, key: str, cid: str) -> list[str]:
     return list(value)
 
 
-def claim_from_dict(data: Any, source: str = "", parent: Claim | None = None, role: str = "") -> Claim:
-    """Validate one claim table (or a correction/condition sub-table when ``parent`` is given)."""
+def claim_from_dict(data: Any, source: str = "", parent: Claim | None = None, role: str = "",
+                    require_expected: bool = True) -> Claim:
+    """Validate one claim table (or a correction/condition sub-table when ``parent`` is given).
+
+    ``expected`` is required in the built-in ledger; user files may omit it (``require_expected=False``).
+    """
     if not isinstance(data, dict):
         raise InvalidClaimError(f"{source}: a claim must be a table/dict, got {type(data).__name__}")
     if parent is None:
@@ -95,6 +99,8 @@ def claim_from_dict(data: Any, source: str = "", parent: Claim | None = None, ro
         if unknown:
             raise InvalidClaimError(f"claim {cid!r}: unknown field(s) {', '.join(sorted(unknown))}")
         for key in REQUIRED:
+            if key == "expected" and not require_expected:
+                continue
             if key not in data:
                 raise InvalidClaimError(f"claim {cid!r}: missing field {key!r}")
     else:

@@ -47,8 +47,11 @@ def _tables_from_python(path: Path) -> list:
     return list(claims)
 
 
-def load_file(path) -> list[Claim]:
-    """Load and validate the claims of one TOML or Python file (or a ``Traversable`` of the package)."""
+def load_file(path, ledger: bool = False) -> list[Claim]:
+    """Load and validate the claims of one TOML or Python file (or a ``Traversable`` of the package).
+
+    In the built-in ledger (``ledger=True``) every claim must record ``expected``; user files may omit it.
+    """
     name = str(path)
     if name.endswith(".py"):
         tables = _tables_from_python(Path(name))
@@ -61,7 +64,7 @@ def load_file(path) -> list[Claim]:
     else:
         raise InvalidClaimError(f"{name}: claims files are .toml or .py")
     label = Path(name).name
-    return [claim_from_dict(t, label) for t in tables]
+    return [claim_from_dict(t, label, require_expected=ledger) for t in tables]
 
 
 def load_claims(paths=None) -> list[Claim]:
@@ -70,7 +73,7 @@ def load_claims(paths=None) -> list[Claim]:
     files = list(paths) if paths else default_ledger_files()
     claims: list[Claim] = []
     for f in files:
-        claims.extend(load_file(f))
+        claims.extend(load_file(f, ledger=not paths))
     seen: dict[str, str] = {}
     for c in claims:
         if c.id in seen:
