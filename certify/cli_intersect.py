@@ -123,7 +123,8 @@ def _table(result, args) -> None:
                       _short(x.point[0]), _short(x.point[1]))
     console.print(table)
     for o in result.overlaps:
-        console.print(f"[magenta]overlap[/magenta]: t in {_short(o.t)}, s in {_short(o.s)}")
+        (tl, th), (sl, sh) = _range(o.t_interval()), _range(o.s_interval())
+        console.print(f"[magenta]overlap[/magenta]: t in [{tl}, {th}], s in [{sl}, {sh}] (same point set)")
     st = result.stats
     console.print(
         f"complete: [bold]{str(result.complete).lower()}[/bold]   criterion {st['criterion']}   "

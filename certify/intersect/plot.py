@@ -1,8 +1,6 @@
 """Drawing two curves and the certified result with matplotlib (Agg backend, no display needed)."""
 from __future__ import annotations
 
-from flint import arb
-
 
 def _samples(curve, k: int = 400):
     from fractions import Fraction
@@ -15,12 +13,12 @@ def _samples(curve, k: int = 400):
     return xs, ys
 
 
-def _range(curve, t: arb, k: int = 100):
-    """Sample points of the curve on the parameter range enclosed by ``t`` (clipped to [0, 1])."""
+def _range(curve, ends: tuple, k: int = 100):
+    """Sample points of the curve on the parameter range between the endpoint balls (clipped to [0, 1])."""
     from fractions import Fraction
 
-    lo = max(0.0, float(t.lower()))
-    hi = min(1.0, float(t.upper()))
+    lo = max(0.0, float(ends[0].mid()))
+    hi = min(1.0, float(ends[1].mid()))
     xs, ys = [], []
     for i in range(k + 1):
         u = Fraction(lo) + (Fraction(hi) - Fraction(lo)) * Fraction(i, k)
@@ -47,7 +45,7 @@ def plot(a, b, result, path: str, title: str | None = None) -> None:
         cy = [float(p[1]) for p in curve.points]
         ax.plot(cx, cy, color=color, lw=0.6, ls=":", marker="o", ms=3, alpha=0.6)
     for ov in result.overlaps:
-        xs, ys = _range(a, ov.t)
+        xs, ys = _range(a, ov.t_interval())
         ax.plot(xs, ys, color="tab:purple", lw=5, alpha=0.5, label="overlap")
     labelled = set()
     for x in result.intersections:

@@ -41,6 +41,12 @@ ELIMINATE_PAIRS = 256  # and so are all pairs of a level with more live pairs th
 _HIT_RADII = (2.0 ** -8, 2.0 ** -16, 2.0 ** -26, 2.0 ** -40)
 
 
+def _wide(r: Rect, tol: float) -> bool:
+    if r.balls is not None:
+        return bool(2 * r.balls[0].rad() > tol or 2 * r.balls[1].rad() > tol)
+    return r.t1 - r.t0 > tol or r.s1 - r.s0 > tol
+
+
 def _in01(x: arb) -> bool:
     return bool(x.lower() >= 0 and x.upper() <= 1)
 
@@ -362,8 +368,8 @@ class Search:
                         self._leftover(p, q)
                 break
             level = nxt
-        if self.leaf_depth < math.ceil(-math.log2(self.tol)) and self.rects:
-            st["truncated"] = True
+        if any(_wide(r, self.tol) for r in self.rects):
+            st["truncated"] = True  # max_depth, the pair budget or float resolution stopped the work
 
     def _promote(self, clusters: list) -> list:
         """Try Krawczyk once more on each cluster box (inflated): a near-tangent but transversal crossing
