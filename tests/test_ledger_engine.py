@@ -173,6 +173,13 @@ def test_vacuous_hypotheses_are_an_error_not_a_proof():
     assert z.status == "error" and "vacuous" in z.details["error"]
 
 
+def test_vacuous_domain_never_proved_by_sympy_or_bnb():
+    c = claim("vac2", "t**2 >= 0", ["t >= 1", "t <= 0"], methods=["sympy", "bnb"], box={"t": ["0", "1"]})
+    r = verify_claim(c, opts=FAST)
+    assert r.verdict == "open"
+    assert [m.status for m in r.methods if m.name in ("sympy", "bnb")] == ["error", "error"]
+
+
 def test_z3_unknown_is_never_proved():
     # (15) directly is hard for nlsat: with a tiny timeout Z3 says unknown -> undecided, verdict open
     c = claim("eq15.direct", EQ15, CUBIC + ["m <= 7/3"], methods=["z3"], timeout=0.05)

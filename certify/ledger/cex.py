@@ -177,3 +177,18 @@ def random_search(res: Resolved, samples: int = 200, seed: str | None = None) ->
         if pc.counterexample:
             return point
     return None
+
+
+def random_search_domain(res: Resolved, samples: int = 64, seed: str | None = None) -> dict | None:
+    """A sampled exact point where every domain constraint (and definedness condition) certainly holds."""
+    rng = random.Random(int(hashlib.sha256(("domain:" + (seed or res.claim.id)).encode()).hexdigest()[:12], 16))
+    bounds = simple_bounds(res)
+    ev = PointEvaluator(res)
+    for _ in range(samples):
+        point = {sym: _sample(rng, bounds[sym.name][0], bounds[sym.name][2]) for sym in res.free}
+        try:
+            if ev.check(point).domain is True:
+                return point
+        except (ZeroDivisionError, ValueError):
+            continue
+    return None

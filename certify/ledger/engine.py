@@ -14,6 +14,7 @@ from .cex import PointEvaluator, point_to_strings, random_search
 from .claims import Claim
 from .exact import sympy_prove
 from .loader import dependencies, dependency_order
+from .nonempty import domain_nonempty
 from .resolve import Resolved, resolve
 from .results import ClaimResult, MethodResult
 from .witness import check_witness
@@ -83,6 +84,15 @@ def run_methods(claim: Claim, lemmas: dict[str, LemmaInfo], opts: Options) -> tu
             out.append(_skipped(name, decided))
             continue
         r = _run_one(name, res, claim, lemmas, timeout, opts)
+        if r.status == "proved" and name in ("sympy", "bnb"):
+            ok, how = domain_nonempty(res, min(timeout, 2.0))
+            r.details["domain_nonempty"] = how
+            if ok is False:
+                r.status = "error"
+                r.details["error"] = f"vacuous: {how}"
+            elif ok is None:
+                r.status = "undecided"
+                r.details["reason"] = f"proved, but the domain could not be shown non-empty ({how})"
         out.append(r)
         if r.status == "refuted" or (r.status == "proved" and r.scope == "domain"):
             decided = decided or name

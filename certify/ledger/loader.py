@@ -9,7 +9,7 @@ from pathlib import Path
 
 from ..errors import InvalidClaimError
 from .claims import Claim, claim_from_dict
-from .resolve import resolve
+from .resolve import parse_box, resolve
 
 
 def default_ledger_files() -> list:
@@ -80,10 +80,18 @@ def load_claims(paths=None) -> list[Claim]:
             raise InvalidClaimError(f"claim {c.id!r}: duplicate id (in {seen[c.id]} and {c.source})")
         seen[c.id] = c.source
     for c in claims:
-        resolve(c)
+        res = resolve(c)
+        if c.witness:
+            res.point(c.witness, "witness")
+        if c.counterexample:
+            res.point(c.counterexample, "counterexample")
+        if c.box:
+            parse_box(c)
         for sub in (c.correction, c.condition):
             if sub is not None:
-                resolve(sub)
+                rs = resolve(sub)
+                if sub.witness:
+                    rs.point(sub.witness, "witness")
     by_id = {c.id: c for c in claims}
     for c in claims:
         for u in c.uses + [x for s in (c.correction, c.condition) if s for x in s.uses]:

@@ -120,10 +120,9 @@ def resolve(claim: Claim) -> Resolved:
                 f"claim {cid!r}: unknown variable {sym.name!r} in the formula (not a standard name, not defined "
                 f"by Eq({sym.name}, ...) or constrained in the domain, not listed in 'variables')"
             )
+    # a constraint that is identically True is dropped; one that is identically False is kept: the
+    # domain is then empty, which the z3 method reports as a vacuous claim (an error, never a proof)
     domain_r = [d for d in domain_r if d is not sympy.true]
-    for d in domain_r:
-        if d is sympy.false:
-            raise InvalidClaimError(f"claim {cid!r}: a domain constraint simplifies to False")
     free = sorted(syms, key=lambda s: s.name)
     return Resolved(claim, formula_r, domain_r, free, full, formula, items)
 
