@@ -75,8 +75,8 @@ def maximize(
             fm = point(mid)
             upper = (fm + d * (x - arb(mid))).upper()
             naive = f(x).upper()
-            if naive < upper:
-                upper = naive
+            if not upper.is_finite() or (naive.is_finite() and naive < upper):
+                upper = naive  # the tighter of the two forms; a non-finite one never wins
             counter += 1
             key = -float(upper.mid()) if upper.is_finite() else float("-inf")  # unknown boxes first
             heapq.heappush(heap, (key, counter, a, b, upper))
