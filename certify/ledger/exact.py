@@ -127,6 +127,9 @@ def _univariate(op, g, x, lo, lo_strict, hi, hi_strict, details) -> tuple[str, s
     rn = [r for r in sympy.real_roots(pn) if inside(r)]
     rd = [r for r in sympy.real_roots(pd) if inside(r)] if pd.degree() > 0 else []
     pts = sorted(set(rn) | set(rd), key=lambda r: sympy.Float(r.evalf(50), 50))
+    for a, b in zip(pts, pts[1:]):
+        if not bool(a < b):  # exact check of the numeric order (a gap must never be skipped)
+            return "undecided", None
     ev = lambda v: g.subs(x, v)  # exact rational evaluation
     tests = []
     for r in rn:
