@@ -137,3 +137,21 @@ def test_cli_bad_input_exit_2(tmp_path, capsys):
     assert main(["intersect", str(pa), str(pa)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "2-D" in err[0]
+
+
+def test_closed_curve_is_valid():
+    loop = RationalBezier([[0, 0], [2, 2], [-2, 2], [0, 0]])  # P0 == P3
+    r = intersect(loop, RationalBezier([[-1, 1], [1, 1]]))
+    assert r.complete and [x.status for x in r.intersections] == ["unique", "unique"]
+
+
+def test_high_order_contact_is_one_small_cluster():
+    # y = x^3 (as a cubic) against the x-axis: a triple contact at the origin, t = s = 1/2
+    a = RationalBezier([[-1, -1], [fmpq(-1, 3), 1], [fmpq(1, 3), -1], [1, 1]])
+    b = RationalBezier([[-1, 0], [1, 0]])
+    tol = 2.0 ** -40
+    r = intersect(a, b, tol=tol)
+    assert len(r.intersections) == 1
+    x = r.intersections[0]
+    assert x.status == "cluster" and 2 * x.t.rad() <= tol and 2 * x.s.rad() <= tol
+    assert _contains(x.t, fmpq(1, 2)) and _contains(x.s, fmpq(1, 2))
