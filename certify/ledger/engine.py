@@ -233,7 +233,13 @@ def verify_all(claims: list[Claim], opts: Options | None = None, jobs: int = 1, 
             if progress:
                 progress(done[c.id])
     else:
-        ctx = multiprocessing.get_context("fork") if hasattr(multiprocessing, "get_context") else None
+        # forkserver: workers are forked from a clean single-threaded server that has imported the engine
+        # once (plain fork from a process running a progress-bar thread can deadlock)
+        try:
+            ctx = multiprocessing.get_context("forkserver")
+            ctx.set_forkserver_preload(["certify.ledger.engine"])
+        except ValueError:
+            ctx = multiprocessing.get_context("spawn")
         pending = list(ordered)
         running = {}
         with ProcessPoolExecutor(max_workers=jobs, mp_context=ctx) as pool:

@@ -105,6 +105,8 @@ def recheck(results: list[ClaimResult], timeout: float = 10.0, jobs: int = 1) ->
     """Re-run every Z3 query with cvc5 (``jobs`` at a time); list agreements, disagreements, cvc5 unknowns."""
     from concurrent.futures import ThreadPoolExecutor
 
+    import cvc5  # noqa: F401  (imported before any fork, so children never take the import lock)
+
     tasks = []
 
     def collect(cid, methods):
