@@ -14,13 +14,15 @@ Find every intersection of two planar rational Bezier curves, with certificates.
 Each intersection is a box of parameters (t on curve A, s on curve B) and an enclosure of the point:
   unique   an interval Newton (Krawczyk) test PROVED that the box holds exactly one intersection,
            a transversal crossing (the box is usually ~1e-30 wide);
-  cluster  the box (about tol wide) may hold one or more intersections: a tangency, a near-tangency,
-           a high-multiplicity contact, or a region left when --max-depth stopped the work. Nothing is
-           claimed about how many, only that none lies outside the returned boxes.
+  cluster  the box (at most tol wide, often far smaller) may hold one or more intersections: a
+           tangency, a near-tangency, a high-multiplicity contact, or a region left when --max-depth
+           stopped the work (then wider, and stats.truncated is true). Nothing is claimed about how
+           many, only that none lies outside the returned boxes.
 Overlaps are stretches where the curves coincide, found exactly (common factor of the equations).
 "complete: true" means every common point lies in a returned box or overlap: pieces of the curves are
 discarded only when their rigorous enclosures (convex hull of the control points cut by the fat strip
-of a height bound of Zhang & Wang 2003) are disjoint.
+of a height bound of Zhang & Wang 2003, chosen by --criterion) are disjoint, or when exact algebra
+(Krawczyk boxes, overlap ranges, resultants) proves that they hold no further intersection.
 
 Curve files: {"points": [[x, y], ...], "weights": [...]} (weights optional), or the `bezier` package's
 {"control_points": [[x0, x1, ...], [y0, y1, ...]]}; numbers as JSON numbers or exact strings such as
