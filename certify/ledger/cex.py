@@ -66,6 +66,7 @@ class PointEvaluator:
         conds = []
         for e in list(res.domain) + [res.formula]:
             conds.extend(definedness(e))
+        conds.extend(c for c in res.written_defined if c not in conds)
         self.domain_fns = [compile_formula(d) for d in list(res.domain) + conds]
         self.formula_fn = compile_formula(res.formula)
 

@@ -78,8 +78,11 @@ def identifiers(text: str) -> set[str]:
     return names
 
 
-def parse(text: object, where: str = "formula") -> sympy.Basic:
-    """Parse one formula / expression exactly; raise :class:`InvalidClaimError` with ``where`` on failure."""
+def parse(text: object, where: str = "formula", evaluate: bool = True) -> sympy.Basic:
+    """Parse one formula / expression exactly; raise :class:`InvalidClaimError` with ``where`` on failure.
+
+    ``evaluate=False`` keeps the tree as written (used to collect definedness conditions that SymPy's
+    automatic evaluation may drop, e.g. when a relation evaluates to ``True``/``False``)."""
     if isinstance(text, bool):
         return sympy.true if text else sympy.false
     if isinstance(text, int):
@@ -104,8 +107,13 @@ def parse(text: object, where: str = "formula") -> sympy.Basic:
         local[name] = real_symbol(name)
     global_dict = {"__builtins__": {}}
     global_dict.update(FUNCTIONS)
+    if not evaluate:  # the unevaluated tree is built from these node constructors
+        for name in ("Add", "Mul", "Pow", "Lt", "Le", "Gt", "Ge", "StrictLessThan", "LessThan",
+                     "StrictGreaterThan", "GreaterThan", "Unequality", "Equality"):
+            global_dict[name] = getattr(sympy, name)
     try:
-        expr = parse_expr(text, local_dict=local, global_dict=global_dict, transformations=_TRANSFORMS)
+        expr = parse_expr(text, local_dict=local, global_dict=global_dict, transformations=_TRANSFORMS,
+                          evaluate=evaluate)
     except InvalidClaimError:
         raise
     except Exception as exc:  # SymPy raises many kinds (SyntaxError, TypeError, TokenError...)

@@ -28,6 +28,7 @@ class Resolved:
     definitions: dict[sympy.Symbol, sympy.Basic] = field(default_factory=dict)
     original_formula: sympy.Basic | None = None
     original_domain: list[sympy.Basic] = field(default_factory=list)
+    written_defined: list[sympy.Basic] = field(default_factory=list)
 
     @property
     def names(self) -> list[str]:
@@ -124,7 +125,35 @@ def resolve(claim: Claim) -> Resolved:
     # domain is then empty, which the z3 method reports as a vacuous claim (an error, never a proof)
     domain_r = [d for d in domain_r if d is not sympy.true]
     free = sorted(syms, key=lambda s: s.name)
-    return Resolved(claim, formula_r, domain_r, free, full, formula, items)
+    res = Resolved(claim, formula_r, domain_r, free, full, formula, items)
+    res.written_defined = _written_definedness(claim, full, syms)
+    return res
+
+
+def _written_definedness(claim: Claim, full: dict, syms: set) -> list[sympy.Basic]:
+    """Definedness conditions of the formula and domain *as written* (before SymPy's evaluation), with the
+    definitions substituted: the counterexample checker requires them too."""
+    from .cex import definedness
+
+    out = []
+    texts = [claim.formula] + list(claim.domain)
+    for text in texts:
+        try:
+            raw = parse(text, "definedness", evaluate=False)
+        except InvalidClaimError:
+            continue
+        for cond in definedness(raw):
+            try:  # re-parse to evaluate the unevaluated tree exactly
+                c = parse(str(cond), "definedness")
+                c = c.xreplace(full) if full else c
+            except (InvalidClaimError, TypeError, ValueError, ZeroDivisionError):
+                continue
+            if c is sympy.true or c in out:
+                continue
+            if not c.free_symbols <= syms and c is not sympy.false:
+                continue
+            out.append(c)
+    return out
 
 
 def parse_box(claim: Claim) -> dict[str, tuple[sympy.Rational, sympy.Rational]]:
