@@ -419,3 +419,41 @@ def test_cli_jobs_2_same_verdicts(capsys):
     v2 = {e["id"]: e["verdict"] for e in json.loads(out)["claims"]}
     code, out, _ = run_cli(["verify", str(EXAMPLES / "user_claims.py"), "--json"], capsys)
     assert v2 == {e["id"]: e["verdict"] for e in json.loads(out)["claims"]}
+
+
+def test_only_pulls_in_used_claims(tmp_path, capsys):
+    f = tmp_path / "chain.toml"
+    f.write_text('''
+[[claim]]
+id = "lem"
+where = "w"
+statement = "s"
+formula = "t*(1-t) <= 1/4"
+domain = ["t >= 0", "t <= 1"]
+expected = "proved"
+methods = ["z3"]
+
+[[claim]]
+id = "main"
+where = "w"
+statement = "s"
+formula = "2*t*(1-t) <= 1/2"
+domain = ["t >= 0", "t <= 1"]
+expected = "proved"
+methods = ["lemmas"]
+uses = ["lem"]
+''')
+    code, out, err = run_cli(["verify", str(f), "--only", "main", "--json"], capsys)
+    assert code == 0, err
+    data = json.loads(out)
+    assert [e["id"] for e in data["claims"]] == ["lem", "main"]
+    assert data["claims"][1]["decided_by"] == "lemmas"
+
+
+def test_all_methods_runs_everything():
+    c = claim("allm", "t**3 + (1-t)**3 >= 1/4", ["t >= 0", "t <= 1"], methods=["z3", "sympy", "bnb"],
+              box={"t": ["0", "1"]})
+    r = verify_claim(c, opts=Options(samples=0, all_methods=True))
+    assert [m.status for m in r.methods] == ["proved", "proved", "proved"]
+    r = verify_claim(c, opts=Options(samples=0))
+    assert [m.status for m in r.methods] == ["proved", "skipped", "skipped"]
