@@ -32,6 +32,8 @@ DEFAULT_BOXES = 4000
 DEFAULT_SECONDS = 3.0
 BITS = 64
 SPECIALISE_LIMIT = 400
+SPECIALISE_SECONDS = 0.6  # SymPy time allowed for face specialisations, per atom
+SYMBOLIC_SECONDS = 1.0  # SymPy time allowed for derivatives and specialisations, per atom
 
 
 def _safe(fn, env):
@@ -57,13 +59,17 @@ class _Expr:
             sym = real_symbol(name)
             if sym not in self.expr.free_symbols or self.expr.has(sympy.Min, sympy.Max, sympy.Abs):
                 self._d[name] = None  # no derivative information for non-smooth expressions
+            elif self.owner.spec_seconds > SYMBOLIC_SECONDS:
+                return None  # symbolic budget spent: no derivative (not cached; the budget is per atom)
             else:
+                t0 = time.monotonic()
                 de = sympy.diff(self.expr, sym)
                 try:
-                    de = sympy.factor(sympy.together(de)) if sympy.count_ops(de) < 400 else de
+                    de = sympy.factor(sympy.together(de)) if sympy.count_ops(de) < 200 else de
                 except (sympy.PolynomialError, TypeError, ValueError, RecursionError):
                     pass
                 self._d[name] = _Expr(de, self.owner)
+                self.owner.spec_seconds += time.monotonic() - t0
         return self._d[name]
 
     def spec(self, fixed: tuple) -> "_Expr":
@@ -73,9 +79,16 @@ class _Expr:
         got = self._spec.get(fixed)
         if got is not None:
             return got
-        if self.owner.specialisations >= SPECIALISE_LIMIT:
+        if self.owner.specialisations >= SPECIALISE_LIMIT or self.owner.spec_seconds > SPECIALISE_SECONDS:
             return self
         self.owner.specialisations += 1
+        t0 = time.monotonic()
+        try:
+            return self._make_spec(fixed)
+        finally:
+            self.owner.spec_seconds += time.monotonic() - t0
+
+    def _make_spec(self, fixed: tuple) -> "_Expr":
         sub = {real_symbol(n): sympy.Rational(int(v.p), int(v.q)) for n, v in fixed}
         e = self.expr.xreplace(sub)
         try:
@@ -140,6 +153,12 @@ class _Expr:
         return sign
 
 
+def _ge(a, b) -> bool:
+    """a >= b certainly."""
+    d = a - b
+    return bool(d >= 0)
+
+
 def _corner_sign(fn, names: list[str], box: dict) -> int | None:
     """Weak sign of a multilinear polynomial on the box from its exact values at the corners."""
     import itertools
@@ -190,6 +209,15 @@ class AtomProver:
     def __init__(self, rel: sympy.Basic, compact: bool, start: dict | None = None):
         self.op, g = atom_parts(rel)
         self.specialisations = 0
+        self.spec_seconds = 0.0
+        self.constant = None  # the atom's truth when g is identically a rational constant
+        try:
+            g0 = sympy.cancel(sympy.together(g)) if sympy.count_ops(g) < 300 else g
+            if g0.is_Rational:
+                self.constant = test_sign(self.op, to_fmpq(g0))
+        except (sympy.PolynomialError, TypeError, ValueError, RecursionError):
+            pass
+        self._minmax_cache: dict = {}
         self.forms = [_Expr(g, self)]
         if compact:
             try:
@@ -200,6 +228,9 @@ class AtomProver:
                 pass
         self.main = self.forms[0]
         self.start = start or {}
+        self.minmax = list(dict.fromkeys(n for n in sympy.preorder_traversal(self.main.expr)
+                                         if isinstance(n, (sympy.Min, sympy.Max))))
+        self.minmax_args = [[compile_expr(a) for a in node.args] for node in self.minmax]
 
     def _nice(self, name: str, v: fmpq) -> bool:
         """Values worth a symbolic specialisation: initial box ends and simple rationals inside."""
@@ -274,17 +305,51 @@ class AtomProver:
 
     def decide(self, box: dict) -> bool | None:
         """Three-valued truth of the atom on ``box`` (``{name: (lo, hi)}`` with fmpq bounds)."""
+        if self.constant is not None:
+            return self.constant
         env = {n: interval(lo, hi) for n, (lo, hi) in box.items()}
         for f in self.forms:
             v = test_sign(self.op, f.eval(env))
             if v is not None:
                 return v
-        if self.op == ">=" and (self._mvf_sign(self.main, box, 1) or self.prove(self.main, box, 1, self.DEPTH)):
+        main = self.main
+        if self.minmax:
+            main = self._smooth(box, env)
+            if main is None:
+                return None
+        if self.op == ">=" and (self._mvf_sign(main, box, 1) or self.prove(main, box, 1, self.DEPTH)):
             return True
         if self.op == ">":
             # strict: the minimum must be certainly positive; prove() accepts 0, so check g - 0 > 0 via mvf
-            return True if self._mvf_sign(self.main, box, 1, strict=True) else None
+            return True if self._mvf_sign(main, box, 1, strict=True) else None
         return None
+
+    def _smooth(self, box: dict, env: dict) -> "_Expr | None":
+        """On this box, ``g`` with every ``Min``/``Max`` replaced by the argument that certainly attains it
+        (None if some ``Min``/``Max`` is not resolved on the box)."""
+        choice = []
+        for node, fns in zip(self.minmax, self.minmax_args):
+            vals = [_safe(fn, env) for fn in fns]
+            pick = None
+            for i, vi in enumerate(vals):
+                if isinstance(vi, arb) and vi.is_nan():
+                    return None
+                if all(i == j or (_ge(vi, vj) if isinstance(node, sympy.Max) else _ge(vj, vi))
+                       for j, vj in enumerate(vals)):
+                    pick = i
+                    break
+            if pick is None:
+                return None
+            choice.append(pick)
+        key = tuple(choice)
+        got = self._minmax_cache.get(key)
+        if got is None:
+            rep = {node: node.args[i] for node, i in zip(self.minmax, choice)}
+            got = _Expr(self.main.expr.xreplace(rep), self)
+            if got.expr.has(sympy.Min, sympy.Max):
+                return None  # nested Min/Max: leave to the natural enclosure
+            self._minmax_cache[key] = got
+        return got
 
     def _mvf_sign(self, g: _Expr, box: dict, want: int, strict: bool = False) -> bool:
         names = [n for n, (lo, hi) in box.items() if lo != hi]
