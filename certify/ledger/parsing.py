@@ -78,7 +78,29 @@ def identifiers(text: str) -> set[str]:
     return names
 
 
+_cache: dict[tuple[str, bool], object] = {}
+
+
 def parse(text: object, where: str = "formula", evaluate: bool = True) -> sympy.Basic:
+    """Parse one formula / expression exactly (memoised on the text); raise :class:`InvalidClaimError` with
+    ``where`` on failure."""
+    if isinstance(text, str):
+        key = (text, evaluate)
+        got = _cache.get(key)
+        if got is None:
+            try:
+                got = _parse(text, "{where}", evaluate)
+            except InvalidClaimError as exc:
+                got = exc
+            if len(_cache) < 20000:
+                _cache[key] = got
+        if isinstance(got, InvalidClaimError):
+            raise InvalidClaimError(str(got).replace("{where}", where, 1)) from None
+        return got
+    return _parse(text, where, evaluate)
+
+
+def _parse(text: object, where: str = "formula", evaluate: bool = True) -> sympy.Basic:
     """Parse one formula / expression exactly; raise :class:`InvalidClaimError` with ``where`` on failure.
 
     ``evaluate=False`` keeps the tree as written (used to collect definedness conditions that SymPy's

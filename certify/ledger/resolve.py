@@ -126,7 +126,9 @@ def resolve(claim: Claim) -> Resolved:
     domain_r = [d for d in domain_r if d is not sympy.true]
     free = sorted(syms, key=lambda s: s.name)
     res = Resolved(claim, formula_r, domain_r, free, full, formula, items)
-    res.written_defined = _written_definedness(claim, full, syms)
+    if formula in (sympy.true, sympy.false) or any(i in (sympy.true, sympy.false) for i in items):
+        # SymPy evaluated a relation to a constant: keep the definedness conditions of the text as written
+        res.written_defined = _written_definedness(claim, full, syms)
     return res
 
 
@@ -143,12 +145,19 @@ def _written_definedness(claim: Claim, full: dict, syms: set) -> list[sympy.Basi
         except InvalidClaimError:
             continue
         for cond in definedness(raw):
-            try:  # re-parse to evaluate the unevaluated tree exactly
-                c = parse(str(cond), "definedness")
-                c = c.xreplace(full) if full else c
+            try:  # re-parse the base to evaluate the unevaluated tree exactly; build the relation lazily
+                base = parse(str(cond.lhs), "definedness")
+                base = base.xreplace(full) if full else base
             except (InvalidClaimError, TypeError, ValueError, ZeroDivisionError):
                 continue
-            if c is sympy.true or c in out:
+            if base.is_Rational:
+                ok = base != 0 if isinstance(cond, sympy.Ne) else base >= 0
+                if ok:
+                    continue
+                c = sympy.false
+            else:
+                c = type(cond)(base, 0, evaluate=False)
+            if c in out:
                 continue
             if not c.free_symbols <= syms and c is not sympy.false:
                 continue
