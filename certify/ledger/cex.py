@@ -41,17 +41,17 @@ def definedness(expr: sympy.Basic) -> list[sympy.Basic]:
     for node in sympy.preorder_traversal(expr):
         if isinstance(node, sympy.Pow) and node.exp.is_Rational:
             base = node.base
+            conds = []
             if node.exp.is_negative:
-                cond = sympy.Ne(base, 0)
-                if cond not in seen and cond is not sympy.true:
-                    seen.add(cond)
-                    out.append(cond)
+                conds.append(sympy.Ne(base, 0, evaluate=False) if not base.is_Number else sympy.Ne(base, 0))
             if not node.exp.is_Integer:
-                cond = sympy.GreaterThan(base, 0)
-                if cond not in seen and cond is not sympy.true:
+                conds.append(sympy.GreaterThan(base, 0, evaluate=False) if not base.is_Number
+                             else sympy.GreaterThan(base, 0))
+            for cond in conds:  # a constant condition is True (dropped) or False (kept: nothing is defined)
+                if cond is not sympy.true and cond not in seen:
                     seen.add(cond)
                     out.append(cond)
-    return [c for c in out if c not in (sympy.true, sympy.false)] + [c for c in out if c is sympy.false]
+    return out
 
 
 class PointEvaluator:

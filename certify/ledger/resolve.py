@@ -145,6 +145,10 @@ def _written_definedness(claim: Claim, full: dict, syms: set) -> list[sympy.Basi
         except InvalidClaimError:
             continue
         for cond in definedness(raw):
+            if cond is sympy.false:
+                if sympy.false not in out:
+                    out.append(sympy.false)
+                continue
             try:  # re-parse the base to evaluate the unevaluated tree exactly; build the relation lazily
                 base = parse(str(cond.lhs), "definedness")
                 base = base.xreplace(full) if full else base
