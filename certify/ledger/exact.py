@@ -36,7 +36,8 @@ def _assume(res: Resolved):
 
 def is_zero(expr: sympy.Basic) -> bool:
     """Exact zero test by successively stronger SymPy simplifications (True only when certainly 0)."""
-    for fn in (sympy.cancel, lambda e: sympy.cancel(sympy.radsimp(sympy.together(e))), sympy.simplify):
+    for fn in (sympy.cancel, lambda e: sympy.cancel(sympy.radsimp(sympy.together(e))),
+               lambda e: sympy.simplify(e) if sympy.count_ops(e) <= 400 else e):
         try:
             if fn(expr) == 0:
                 return True
@@ -182,7 +183,17 @@ def sympy_prove(res: Resolved) -> MethodResult:
         details["reason"] = "formula is not a conjunction of relations"
         return MethodResult("sympy", "undecided", time.monotonic() - t0, details)
     rep = _assume(res)
-    # 1. identities
+    # 1. identities (a cheap exact/Arb probe at a domain point first: simplify() on a false identity can take
+    #    minutes, and a certainly non-zero difference means it is not an identity anyway)
+    probe = _probe_nonzero(res, atoms) if atoms and all(isinstance(a, sympy.Eq) for a in atoms) else None
+    if probe is not None:
+        from .cex import PointEvaluator, point_to_strings
+
+        if PointEvaluator(res).check(probe).counterexample:
+            return MethodResult("sympy", "refuted", time.monotonic() - t0, details,
+                                counterexample=point_to_strings(probe))
+        details["reason"] = "lhs - rhs is non-zero at a domain point: not an identity"
+        return MethodResult("sympy", "undecided", time.monotonic() - t0, details)
     if all(isinstance(a, sympy.Eq) for a in atoms):
         if all(_identity(a.lhs.xreplace(rep), a.rhs.xreplace(rep), details) for a in atoms):
             return MethodResult("sympy", "proved", time.monotonic() - t0, details)
@@ -217,6 +228,24 @@ def sympy_prove(res: Resolved) -> MethodResult:
         return MethodResult("sympy", "proved", time.monotonic() - t0, details)
     details["reason"] = "not an identity and not univariate"
     return MethodResult("sympy", "undecided", time.monotonic() - t0, details)
+
+
+def _probe_nonzero(res: Resolved, atoms):
+    """A sampled domain point where some atom's ``lhs - rhs`` is certainly non-zero (Arb, 128 bits), or None."""
+    from .arbeval import compile_expr, exact_env, precision, sign_eq0
+    from .cex import random_search_domain
+
+    try:
+        point = random_search_domain(res, 32)
+        if point is None:
+            return None
+        env = exact_env(point)
+        with precision(128):
+            if any(sign_eq0(compile_expr(a.lhs - a.rhs)(env)) is False for a in atoms):
+                return point
+    except (ValueError, TypeError, ZeroDivisionError):
+        pass
+    return None
 
 
 def _is_bound(d, x) -> bool:
