@@ -20,6 +20,8 @@ from .cex import simple_bounds
 from .results import MethodResult
 from .resolve import Resolved
 
+MAX_DEGREE = 60  # exact real-root isolation beyond this degree is left to the other methods
+
 
 def _assume(res: Resolved):
     """Replacement of free symbols by symbols carrying the domain's sign information."""
@@ -50,6 +52,8 @@ def _identity(lhs, rhs, details) -> bool:
     if is_zero(lhs - rhs):
         details["certificate"] = "simplify(lhs - rhs) == 0"
         return True
+    if sympy.count_ops(lhs - rhs) > 300:
+        return False
     if lhs.has(sympy.Pow) and any(p.exp.is_Rational and not p.exp.is_Integer for p in (lhs - rhs).atoms(sympy.Pow)):
         if is_zero(sympy.expand(lhs**2 - rhs**2)):
             prod = sympy.simplify(lhs * rhs)
@@ -112,7 +116,12 @@ def _univariate(op, g, x, lo, lo_strict, hi, hi_strict, details) -> tuple[str, s
     num, den = sympy.fraction(g)
     if not (num.is_polynomial(x) and den.is_polynomial(x)):
         return "undecided", None
-    pn, pd = sympy.Poly(num, x, domain="QQ"), sympy.Poly(den, x, domain="QQ")
+    try:
+        pn, pd = sympy.Poly(num, x, domain="QQ"), sympy.Poly(den, x, domain="QQ")
+    except (sympy.polys.polyerrors.PolynomialError, sympy.polys.polyerrors.CoercionFailed):
+        return "undecided", None
+    if pn.degree() + pd.degree() > MAX_DEGREE:
+        return "undecided", None
     if pn.is_zero:
         ok = op in (">=", "==")
         details["certificate"] = "g == 0 identically"
