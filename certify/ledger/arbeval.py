@@ -16,10 +16,8 @@ from typing import Callable
 
 import flint
 import sympy
-from flint import arb, fmpq, fmpz
+from flint import arb, fmpq
 
-Value = "fmpq | arb"
-NAN = None  # created lazily (needs ctx)
 
 
 def nan() -> arb:
@@ -258,21 +256,6 @@ def compile_expr(expr: sympy.Basic) -> Callable[[dict], object]:
     if isinstance(expr, sympy.Piecewise):
         raise ValueError("Piecewise is not supported")
     raise ValueError(f"unsupported expression node {type(expr).__name__}: {expr}")
-
-
-def _sign(x) -> int | None:
-    """Certain sign of a value: 1, 0 (exactly zero), -1, or None."""
-    if isinstance(x, fmpq):
-        return (x > 0) - (x < 0)
-    if x.is_nan() if hasattr(x, "is_nan") else False:
-        return None
-    if x > 0:
-        return 1
-    if x < 0:
-        return -1
-    if x.is_zero():
-        return 0
-    return None
 
 
 def sign_ge0(x) -> bool | None:

@@ -6,7 +6,6 @@ import random
 from dataclasses import dataclass
 
 import sympy
-from flint import fmpq
 
 from .arbeval import compile_formula, exact_env, precision
 from .resolve import Resolved, parse_box

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import z3
 
-from .cex import PointEvaluator, random_search_domain
+from .cex import random_search_domain
 from .resolve import Resolved
 from .z3enc import Encoder
 
