@@ -313,7 +313,7 @@ def atom_parts(rel: sympy.Basic) -> tuple[str, sympy.Basic]:
     raise ValueError(f"unsupported relation {rel}")
 
 
-def test_sign(op: str, val) -> bool | None:
+def sign_truth(op: str, val) -> bool | None:
     """Three-valued ``val op 0``."""
     if isinstance(val, arb) and val.is_nan():
         return None
@@ -337,7 +337,7 @@ def _compile_rel(rel: sympy.Basic):
         for v in (a, b):
             if isinstance(v, arb) and v.is_nan():
                 return None
-        return test_sign(op, (b - a) if flip else (a - b))
+        return sign_truth(op, (b - a) if flip else (a - b))
     return f
 
 

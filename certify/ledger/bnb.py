@@ -22,7 +22,7 @@ from collections import deque
 import sympy
 from flint import arb, fmpq
 
-from .arbeval import atom_parts, compile_expr, compile_formula, interval, precision, test_sign, to_fmpq
+from .arbeval import atom_parts, compile_expr, compile_formula, interval, precision, sign_truth, to_fmpq
 from .cex import PointEvaluator, point_to_strings, simple_bounds
 from .parsing import parse, real_symbol
 from .results import MethodResult
@@ -214,7 +214,7 @@ class AtomProver:
         try:
             g0 = sympy.cancel(sympy.together(g)) if sympy.count_ops(g) < 300 else g
             if g0.is_Rational:
-                self.constant = test_sign(self.op, to_fmpq(g0))
+                self.constant = sign_truth(self.op, to_fmpq(g0))
         except (sympy.PolynomialError, TypeError, ValueError, RecursionError):
             pass
         self._minmax_cache: dict = {}
@@ -309,7 +309,7 @@ class AtomProver:
             return self.constant
         env = {n: interval(lo, hi) for n, (lo, hi) in box.items()}
         for f in self.forms:
-            v = test_sign(self.op, f.eval(env))
+            v = sign_truth(self.op, f.eval(env))
             if v is not None:
                 return v
         main = self.main
