@@ -161,7 +161,10 @@ def eq18(c: CurveData) -> arb:
 
 def general_n(c: CurveData) -> arb:
     """This project's own: the pattern of (12), (13), (17) for every n >= 2:
-    h_n <= (2^(n-1) - 1) / (1 + (2^(n-1) - 1) m) max_i w_i* d_i."""
+    h_n <= (2^(n-1) - 1) / (1 + (2^(n-1) - 1) m) max_i w_i* d_i.
+
+    Ledger: ``beyond.general_n.n2`` ... ``beyond.general_n.n5`` (proved through the degree-free step
+    ``beyond.general_n.abstract`` and, per degree, t^n + (1-t)^n >= 2^(1-n) and two termwise comparisons)."""
     _need(c, at_least=2, name="general_n")
     k = 2 ** (c.n - 1) - 1
     return k / (1 + k * c.m()) * _max(c.wd())
@@ -170,7 +173,9 @@ def general_n(c: CurveData) -> arb:
 def optimal(c: CurveData, prec: int = 128) -> arb:
     """This project's own: max over t in [0, 1] of the right side of (11),
     R(t) = sum_{i=1}^{n-1} B_i(t) w_i* d_i / sum_{i=0}^{n} B_i(t) w_i*, enclosed by Arb branch-and-bound.
-    Every bound of the paper is derived from (11), so this is the tightest bound the data (d_i, w_i*) allow."""
+    Every bound of the paper is derived from (11), so this is the tightest bound the data (d_i, w_i*) allow.
+    Its validity is (11) itself: ledger ``eq11`` (n = 3, in space), ``beyond.eq11.n2``/``n4``/``n5`` (planar)
+    and Theorem 1 (``T1``, space to plane)."""
     if c.n < 2:
         return arb(0)
     # On boxes, R is enclosed by the rational convex hull of its control values on the box, not by
