@@ -117,7 +117,8 @@ def _table(curve, prec: int) -> None:
             name = key + (" *" if key in PROJECT_BOUNDS else "")
             table.add_row(name, EQUATIONS[key], hi, f"{float(ratio.mid()):.6f}" if ratio is not None else "-")
         console.print(table)
-        console.print("* beyond the paper: this project's own bounds (proved in the claims ledger, beyond.toml).")
+        console.print("* beyond the paper: this project's own bounds; the ledger (proofs/claims/beyond.toml) proves "
+                      "general_n for n = 2..5 and (11), on which optimal rests, for n = 2..5.")
         console.print("Ratios are midpoints; `--json` gives every quantity as a rigorous \\[lo, hi] interval.")
 
 
