@@ -142,9 +142,12 @@ def _univariate(op, g, x, lo, lo_strict, hi, hi_strict, details) -> tuple[str, s
             return "undecided", None
     ev = lambda v: g.subs(x, v)  # exact rational evaluation
     tests = []
+    fails_at_root = None  # an (algebraic) root of N where g = 0 violates a strict / != relation
     for r in rn:
         if r not in rd and not _sign_ok(op, sympy.Integer(0)):
-            return ("refuted", r) if r.is_Rational else ("undecided", None)
+            if r.is_Rational:
+                return "refuted", r
+            fails_at_root = r
     edges = [lo] + pts + [hi]
     for a, b in zip(edges, edges[1:]):
         if a is not None and b is not None and not (a < b):
@@ -162,6 +165,9 @@ def _univariate(op, g, x, lo, lo_strict, hi, hi_strict, details) -> tuple[str, s
             return "undecided", None
         if not _sign_ok(op, val):
             return "refuted", p
+    if fails_at_root is not None:
+        details["reason"] = f"fails only at the irrational root {fails_at_root} (no rational counterexample)"
+        return "undecided", None
     details["certificate"] = (f"exact sign analysis of N/D, deg N = {pn.degree()}, deg D = {pd.degree()}, "
                               f"{len(pts)} root(s) in the interval, {len(tests)} test point(s)")
     return "proved", None
@@ -187,6 +193,16 @@ def sympy_prove(res: Resolved) -> MethodResult:
     """Run the exact SymPy method on ``res``."""
     t0 = time.monotonic()
     details: dict = {}
+    if res.formula is sympy.false:  # the formula is identically false: any domain point refutes it
+        from .cex import PointEvaluator, point_to_strings, random_search_domain
+
+        point = random_search_domain(res, 64)
+        if point is not None and PointEvaluator(res).check(point).counterexample:
+            return MethodResult("sympy", "refuted", time.monotonic() - t0, {"certificate": "formula is False"},
+                                counterexample=point_to_strings(point))
+        return MethodResult("sympy", "undecided", time.monotonic() - t0, {"reason": "formula is False"})
+    if res.formula is sympy.true:
+        return MethodResult("sympy", "proved", time.monotonic() - t0, {"certificate": "formula is True"})
     atoms = _atoms(res.formula)
     if atoms is None:
         details["reason"] = "formula is not a conjunction of relations"
