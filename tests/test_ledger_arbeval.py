@@ -18,18 +18,28 @@ leaves = st.one_of(
 )
 
 
+def _safe(fn):
+    """SymPy may refuse to build a node (e.g. Max of a non-real number): fall back to the first argument."""
+    def build(args):
+        try:
+            return fn(*args)
+        except (ValueError, TypeError):
+            return args[0]
+    return build
+
+
 def extend(children):
     return st.one_of(
         st.tuples(children, children).map(lambda ab: ab[0] + ab[1]),
         st.tuples(children, children).map(lambda ab: ab[0] - ab[1]),
         st.tuples(children, children).map(lambda ab: ab[0] * ab[1]),
-        st.tuples(children, children).map(lambda ab: ab[0] / ab[1] if ab[1] != 0 else ab[0]),
-        st.tuples(children, st.integers(2, 4)).map(lambda ak: ak[0] ** ak[1]),
+        st.tuples(children, children).map(_safe(lambda a, b: a / b if b != 0 else a)),
+        st.tuples(children, st.integers(2, 4)).map(_safe(lambda a, k: a ** k)),
         children.map(lambda a: sympy.sqrt(a * a + 1)),
         children.map(lambda a: sympy.sqrt(a)),
         children.map(sympy.Abs),
-        st.tuples(children, children).map(lambda ab: sympy.Max(ab[0], ab[1])),
-        st.tuples(children, children).map(lambda ab: sympy.Min(ab[0], ab[1])),
+        st.tuples(children, children).map(_safe(sympy.Max)),
+        st.tuples(children, children).map(_safe(sympy.Min)),
     )
 
 
