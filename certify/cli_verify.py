@@ -72,6 +72,11 @@ def run(args) -> int:
         raise CertifyError("--jobs must be >= 1")
     if args.timeout is not None and args.timeout <= 0:
         raise CertifyError("--timeout must be > 0")
+    if args.recheck:
+        import importlib.util
+
+        if importlib.util.find_spec("cvc5") is None:
+            raise CertifyError("--recheck needs the cvc5 solver: pip install -e \".[recheck]\" (or pip install cvc5)")
     claims = load_claims(args.files or None)
     if not claims:
         raise CertifyError("no claims found")
