@@ -322,11 +322,13 @@ def bound(curve: RationalBezier, name: str, prec: int = 128) -> arb:
     does not apply to this curve."""
     with ctx.workprec(prec + 16):
         c = curve_data(curve)
-        if name in ("best", "zhang_wang"):
-            values = all_bounds(curve, prec)
-            if name not in values:
-                raise InvalidCurveError(f"{name} does not apply to a degree {c.n} curve")
-            return values[name]
+        if name == "zhang_wang":  # the paper's (12)-(18) only: no need for the costly optimal
+            chosen = [BOUNDS[k](c) for k in applicable(c) if k in PAPER_BOUNDS]
+            if not chosen:
+                raise InvalidCurveError(f"zhang_wang ((12)-(18)) does not apply to a degree {c.n} curve")
+            return _min(chosen)
+        if name == "best":
+            return all_bounds(curve, prec)["best"]
         if name not in BOUNDS:
             raise InvalidCurveError(f"unknown bound {name!r}; known: {', '.join(list(BOUNDS) + ['zhang_wang', 'best'])}")
         if name not in applicable(c):
