@@ -2,6 +2,7 @@
 branch-and-bound must never contradict each other (one proving what another refutes)."""
 from __future__ import annotations
 
+import sympy
 from hypothesis import given, settings, strategies as st
 
 from certify.ledger import claim_from_dict, resolve
@@ -35,3 +36,15 @@ def test_methods_agree_on_random_univariate_claims(cs, c, op):
         assert statuses["z3"] == statuses["sympy"], (text, statuses)
     else:
         assert statuses["z3"] != "proved" and statuses["bnb"] != "proved", (text, statuses)
+
+
+def test_z3_refutes_a_strict_claim_whose_first_model_sits_on_an_irrational_boundary():
+    # -1 + 2t - t^3 > 0 fails on [0, (sqrt5 - 1)/2]; Z3's first model of the negation is the irrational
+    # boundary root, whose rational approximations satisfy the claim. The strict negation finds t = 0.
+    claim = claim_from_dict({"id": "boundary", "where": "w", "statement": "s",
+                             "formula": "(-3) + 2*t - t**3 > -2", "domain": ["t >= 0", "t <= 1"],
+                             "expected": "refuted", "methods": ["z3"]}, "test")
+    result = z3_prove(resolve(claim), 5.0)
+    assert result.status == "refuted"
+    t = sympy.Rational(result.counterexample["t"])
+    assert 0 <= t <= 1 and not (-3 + 2 * t - t ** 3 > -2)

@@ -122,10 +122,60 @@ def z3_prove(res: Resolved, timeout: float, name: str = "z3",
                     return MethodResult(name, "refuted", time.monotonic() - t0, details, counterexample=cex,
                                         smt2=smt2)
             details["model"] = point_to_strings(point)
+            cex = _strict_retry(res, enc, dom + defined + enc.guards + lemma_hyps, deadline, details)
+            if cex:
+                return MethodResult(name, "refuted", time.monotonic() - t0, details, counterexample=cex,
+                                    smt2=smt2)
             details["reason"] = "z3 model not confirmed by the Arb counterexample checker"
             return MethodResult(name, "undecided", time.monotonic() - t0, details, smt2=smt2)
         details["reason"] = s.reason_unknown() or "unknown"
     return MethodResult(name, "undecided", time.monotonic() - t0, details, smt2=smt2)
+
+
+def strict_negation(f: sympy.Basic) -> sympy.Basic:
+    """A formula whose models all violate ``f`` with room to spare: ``a > b`` becomes ``a < b`` (not ``a <= b``).
+
+    Z3 likes boundary models (where a strict claim fails only by equality, often at an irrational point), and
+    their rational approximations then satisfy the claim; models of the strict negation lie in an open set.
+    """
+    if isinstance(f, sympy.StrictGreaterThan):
+        return sympy.StrictLessThan(f.lhs, f.rhs, evaluate=False)
+    if isinstance(f, sympy.StrictLessThan):
+        return sympy.StrictGreaterThan(f.lhs, f.rhs, evaluate=False)
+    if isinstance(f, sympy.And):
+        return sympy.Or(*(strict_negation(a) for a in f.args), evaluate=False)
+    if isinstance(f, sympy.Or):
+        return sympy.And(*(strict_negation(a) for a in f.args), evaluate=False)
+    return sympy.Not(f)
+
+
+def _strict_retry(res: Resolved, enc: Encoder, hyps: list, deadline: float, details: dict) -> dict | None:
+    """After an unconfirmed model: look for a model of the strict negation and check it with Arb."""
+    if time.monotonic() >= deadline:
+        return None
+    try:
+        neg = enc.formula(strict_negation(res.formula))
+        extra = enc.take_defined()
+    except (ValueError, TypeError, z3.Z3Exception):
+        return None
+    s = _solver(max(0.1, deadline - time.monotonic()))
+    s.add(*(hyps + extra + enc.guards))
+    s.add(neg)
+    r = _check(s, deadline)
+    details["strict_negation"] = str(r)
+    if r != z3.sat:
+        return None
+    model = s.model()
+    cands = [model_value(model, enc.var(sym.name)) or [0] for sym in res.free]
+    ev = PointEvaluator(res)
+    for k in range(max((len(c) for c in cands), default=1)):
+        point = {sym: sympy.Rational(c[min(k, len(c) - 1)].numerator, c[min(k, len(c) - 1)].denominator)
+                 for sym, c in zip(res.free, cands)}
+        if ev.check(point).counterexample:
+            cex = point_to_strings(point)
+            details["model"] = cex
+            return cex
+    return None
 
 
 def z3_exists(res: Resolved, timeout: float) -> MethodResult:
