@@ -104,19 +104,10 @@ def z3_prove(res: Resolved, timeout: float, name: str = "z3",
         if label != "concrete":
             continue  # a model of the abstraction says nothing about the claim
         if r == z3.sat:
-            model = s.model()
-            cands = []
-            for sym in res.free:
-                vals = model_value(model, enc.var(sym.name))
-                cands.append(vals or [0])
             ev = PointEvaluator(res)
-            depth = max((len(c) for c in cands), default=1)
             point = {}
-            for kk in range(depth):
-                point = {sym: sympy.Rational(c[min(kk, len(c) - 1)].numerator, c[min(kk, len(c) - 1)].denominator)
-                         for sym, c in zip(res.free, cands)}
-                pc = ev.check(point)
-                if pc.counterexample:
+            for point in model_points(s.model(), enc, res):
+                if ev.check(point).counterexample:
                     cex = point_to_strings(point)
                     details["model"] = cex
                     return MethodResult(name, "refuted", time.monotonic() - t0, details, counterexample=cex,
@@ -130,6 +121,16 @@ def z3_prove(res: Resolved, timeout: float, name: str = "z3",
             return MethodResult(name, "undecided", time.monotonic() - t0, details, smt2=smt2)
         details["reason"] = s.reason_unknown() or "unknown"
     return MethodResult(name, "undecided", time.monotonic() - t0, details, smt2=smt2)
+
+
+def model_points(model: z3.ModelRef, enc: Encoder, res: Resolved):
+    """Exact rational points from a Z3 model: for each free variable its value (or successive rational
+    approximations of an algebraic value, see :func:`model_value`), coarse to fine. Nothing is trusted yet:
+    each point still goes through the Arb checker."""
+    cands = [model_value(model, enc.var(sym.name)) or [0] for sym in res.free]
+    for k in range(max((len(c) for c in cands), default=1)):
+        yield {sym: sympy.Rational(c[min(k, len(c) - 1)].numerator, c[min(k, len(c) - 1)].denominator)
+               for sym, c in zip(res.free, cands)}
 
 
 def strict_negation(f: sympy.Basic) -> sympy.Basic:
@@ -165,12 +166,8 @@ def _strict_retry(res: Resolved, enc: Encoder, hyps: list, deadline: float, deta
     details["strict_negation"] = str(r)
     if r != z3.sat:
         return None
-    model = s.model()
-    cands = [model_value(model, enc.var(sym.name)) or [0] for sym in res.free]
     ev = PointEvaluator(res)
-    for k in range(max((len(c) for c in cands), default=1)):
-        point = {sym: sympy.Rational(c[min(k, len(c) - 1)].numerator, c[min(k, len(c) - 1)].denominator)
-                 for sym, c in zip(res.free, cands)}
+    for point in model_points(s.model(), enc, res):
         if ev.check(point).counterexample:
             cex = point_to_strings(point)
             details["model"] = cex
@@ -201,12 +198,8 @@ def z3_exists(res: Resolved, timeout: float) -> MethodResult:
         details["reason"] = "no point of the domain satisfies the formula"
         return MethodResult("z3", "refuted", time.monotonic() - t0, details, smt2=smt2)
     if r == z3.sat:
-        model = s.model()
         ev = PointEvaluator(res)
-        cands = [model_value(model, enc.var(sym.name)) or [0] for sym in res.free]
-        for k in range(max((len(c) for c in cands), default=1)):
-            point = {sym: sympy.Rational(c[min(k, len(c) - 1)].numerator, c[min(k, len(c) - 1)].denominator)
-                     for sym, c in zip(res.free, cands)}
+        for point in model_points(s.model(), enc, res):
             if ev.check(point).witness:
                 details["witness"] = point_to_strings(point)
                 return MethodResult("z3", "proved", time.monotonic() - t0, details, smt2=smt2)
