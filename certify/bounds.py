@@ -305,15 +305,18 @@ def all_bounds(curve: RationalBezier, prec: int = 128) -> dict[str, arb]:
     """Every applicable bound (keys as in :data:`BOUNDS`) plus ``zhang_wang`` (the smallest of the paper's
     (12)-(18)) and ``best`` (the smallest of all). Each value encloses the exact bound."""
     with ctx.workprec(prec + 16):
-        c = curve_data(curve)
-        out = {}
-        for name in applicable(c):
-            fn = BOUNDS[name]
-            out[name] = fn(c, prec) if name == "optimal" else fn(c)
-        zw = _smallest(out, PAPER_BOUNDS)
-        if zw is not None:
-            out["zhang_wang"] = zw
-        out["best"] = _smallest(out, list(BOUNDS))
+        return _all_bounds(curve_data(curve), prec)
+
+
+def _all_bounds(c: CurveData, prec: int) -> dict[str, arb]:
+    out = {}
+    for name in applicable(c):
+        fn = BOUNDS[name]
+        out[name] = fn(c, prec) if name == "optimal" else fn(c)
+    zw = _smallest(out, PAPER_BOUNDS)
+    if zw is not None:
+        out["zhang_wang"] = zw
+    out["best"] = _smallest(out, list(BOUNDS))
     return out
 
 
@@ -328,7 +331,7 @@ def bound(curve: RationalBezier, name: str, prec: int = 128) -> arb:
                 raise InvalidCurveError(f"zhang_wang ((12)-(18)) does not apply to a degree {c.n} curve")
             return _min(chosen)
         if name == "best":
-            return all_bounds(curve, prec)["best"]
+            return _all_bounds(c, prec)["best"]
         if name not in BOUNDS:
             raise InvalidCurveError(f"unknown bound {name!r}; known: {', '.join(list(BOUNDS) + ['zhang_wang', 'best'])}")
         if name not in applicable(c):

@@ -91,8 +91,7 @@ def _enclose(n: fmpq_poly, w: fmpq_poly, vv: fmpq, p: fmpq_poly, work: int):
             if t.upper() < 0 or t.lower() > 1:
                 continue
             cands.append((t, _height(an, aw, avv, t)))
-        lo = max((h.lower() for _, h in cands), key=lambda x: x.mid())
-        hi = max((h.upper() for _, h in cands), key=lambda x: x.mid())
+        lo = hi = arb(0)  # h >= 0, and h = 0 at the endpoints t = 0, 1
         for _, h in cands:
             lo = lo.max(h.lower())
             hi = hi.max(h.upper())
