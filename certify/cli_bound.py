@@ -57,14 +57,18 @@ def add_parser(sub) -> None:
     p.set_defaults(run=run)
 
 
-def report(curve, prec: int = 128) -> dict:
-    """The `certify bound --json` object for a curve."""
+def _quantities(curve, prec: int):
+    """(max height, every bound, curve data): what both the table and the JSON report show."""
     if prec < 16:
         raise ValueError("--prec must be at least 16 bits")
-    height = max_height(curve, prec)
-    bounds = all_bounds(curve, prec)
     with ctx.workprec(prec + 16):
-        data = curve_data(curve)
+        return max_height(curve, prec), all_bounds(curve, prec), curve_data(curve)
+
+
+def report(curve, prec: int = 128) -> dict:
+    """The `certify bound --json` object for a curve."""
+    height, bounds, data = _quantities(curve, prec)
+    with ctx.workprec(prec + 16):
         out = {
             "degree": curve.degree,
             "dimension": curve.dimension,
@@ -79,8 +83,6 @@ def report(curve, prec: int = 128) -> dict:
 
 def run(args) -> int:
     curve = load_curve(args.curve)
-    if args.prec < 16:
-        raise ValueError("--prec must be at least 16 bits")
     if args.json:
         print(json.dumps(report(curve, args.prec), indent=2))
         return 0
@@ -92,10 +94,8 @@ def _table(curve, prec: int) -> None:
     from rich.console import Console
     from rich.table import Table
 
-    height = max_height(curve, prec)
-    bounds = all_bounds(curve, prec)
+    height, bounds, data = _quantities(curve, prec)
     with ctx.workprec(prec + 16):
-        data = curve_data(curve)
         console = Console()
         kind = "polynomial" if curve.is_polynomial else "rational"
         console.print(f"[bold]{kind} Bezier curve[/bold], degree {curve.degree}, dimension {curve.dimension}")
