@@ -18,6 +18,7 @@ import flint
 import sympy
 from flint import arb, fmpq
 
+from . import terms
 
 
 def nan() -> arb:
@@ -214,7 +215,7 @@ def compile_expr(expr: sympy.Basic) -> Callable[[dict], object]:
         return add
     if isinstance(expr, sympy.Mul):
         num = [a for a in expr.args if not (a.is_Pow and a.exp.is_Rational and a.exp.is_negative)]
-        den = [sympy.Pow(a.base, -a.exp) for a in expr.args if a.is_Pow and a.exp.is_Rational and a.exp.is_negative]
+        den = [terms.power(a.base, -a.exp) for a in expr.args if a.is_Pow and a.exp.is_Rational and a.exp.is_negative]
         nparts = [compile_expr(a) for a in num]
         dparts = [compile_expr(a) for a in den]
 
@@ -296,20 +297,21 @@ def _not(v):
 
 
 def atom_parts(rel: sympy.Basic) -> tuple[str, sympy.Basic]:
-    """Normalise a relation to ``(op, g)`` meaning ``g op 0`` with op in ``>= > == !=``."""
+    """Normalise a relation to ``(op, g)`` meaning ``g op 0`` with op in ``>= > == !=`` (``g`` built by
+    :mod:`.terms`, so it is defined wherever the relation is)."""
     lhs, rhs = rel.args
     if isinstance(rel, sympy.GreaterThan):
-        return ">=", lhs - rhs
+        return ">=", terms.sub(lhs, rhs)
     if isinstance(rel, sympy.StrictGreaterThan):
-        return ">", lhs - rhs
+        return ">", terms.sub(lhs, rhs)
     if isinstance(rel, sympy.LessThan):
-        return ">=", rhs - lhs
+        return ">=", terms.sub(rhs, lhs)
     if isinstance(rel, sympy.StrictLessThan):
-        return ">", rhs - lhs
+        return ">", terms.sub(rhs, lhs)
     if isinstance(rel, sympy.Eq):
-        return "==", lhs - rhs
+        return "==", terms.sub(lhs, rhs)
     if isinstance(rel, sympy.Ne):
-        return "!=", lhs - rhs
+        return "!=", terms.sub(lhs, rhs)
     raise ValueError(f"unsupported relation {rel}")
 
 
@@ -341,16 +343,19 @@ def _compile_rel(rel: sympy.Basic):
     return f
 
 
-def compile_formula(formula: sympy.Basic) -> Callable[[dict], bool | None]:
-    """Compile a formula to a three-valued function ``env -> True | False | None``."""
+def compile_formula(formula: sympy.Basic, atom=None) -> Callable[[dict], bool | None]:
+    """Compile a formula to a three-valued function ``env -> True | False | None``.
+
+    ``atom(relation)`` compiles one relation (default: Arb evaluation of both sides on ``env``)."""
+    atom = atom or _compile_rel
     if formula is sympy.true:
         return lambda env: True
     if formula is sympy.false:
         return lambda env: False
     if isinstance(formula, sympy.core.relational.Relational):
-        return _compile_rel(formula)
+        return atom(formula)
     if isinstance(formula, sympy.And):
-        parts = [compile_formula(a) for a in formula.args]
+        parts = [compile_formula(a, atom) for a in formula.args]
 
         def f_and(env):
             res = True
@@ -363,7 +368,7 @@ def compile_formula(formula: sympy.Basic) -> Callable[[dict], bool | None]:
             return res
         return f_and
     if isinstance(formula, sympy.Or):
-        parts = [compile_formula(a) for a in formula.args]
+        parts = [compile_formula(a, atom) for a in formula.args]
 
         def f_or(env):
             res = False
@@ -376,10 +381,10 @@ def compile_formula(formula: sympy.Basic) -> Callable[[dict], bool | None]:
             return res
         return f_or
     if isinstance(formula, sympy.Not):
-        inner = compile_formula(formula.args[0])
+        inner = compile_formula(formula.args[0], atom)
         return lambda env: _not(inner(env))
     if isinstance(formula, sympy.Implies):
-        a, b = (compile_formula(x) for x in formula.args)
+        a, b = (compile_formula(x, atom) for x in formula.args)
 
         def f_imp(env):
             va = a(env)

@@ -1,4 +1,5 @@
-"""Counterexample checking (Arb at >= 128 bits, exact where rational) and a cheap seeded random search."""
+"""Counterexample checking (Arb at >= 128 bits, exact where rational, exact zero proofs at algebraic points)
+and a cheap seeded random search."""
 from __future__ import annotations
 
 import hashlib
@@ -7,7 +8,8 @@ from dataclasses import dataclass
 
 import sympy
 
-from .arbeval import compile_formula, exact_env, precision
+from .algebraic import REFINE_BITS, AlgebraicReal, is_algebraic_point, sign_at, value_to_json
+from .arbeval import atom_parts, compile_expr, compile_formula, exact_env, precision, to_fmpq
 from .resolve import Resolved, parse_box
 
 PRECISIONS = (128, 512)
@@ -32,65 +34,74 @@ class PointCheck:
         return self.domain is True and self.formula is True
 
 
-def definedness(expr: sympy.Basic) -> list[sympy.Basic]:
-    """Conditions under which ``expr`` is defined: ``base != 0`` for negative powers, ``base >= 0`` for
-    fractional powers (sqrt, root) — the same conditions the Z3 encoding adds as hypotheses."""
-    out: list[sympy.Basic] = []
-    seen = set()
-    for node in sympy.preorder_traversal(expr):
-        if isinstance(node, sympy.Pow) and node.exp.is_Rational:
-            base = node.base
-            conds = []
-            if node.exp.is_negative:
-                conds.append(sympy.Ne(base, 0, evaluate=False) if not base.is_Number else sympy.Ne(base, 0))
-            if not node.exp.is_Integer:
-                conds.append(sympy.GreaterThan(base, 0, evaluate=False) if not base.is_Number
-                             else sympy.GreaterThan(base, 0))
-            for cond in conds:  # a constant condition is True (dropped) or False (kept: nothing is defined)
-                if cond is not sympy.true and cond not in seen:
-                    seen.add(cond)
-                    out.append(cond)
-    return out
-
-
 class PointEvaluator:
-    """Compiled domain/formula of a resolved claim, evaluated at exact rational points.
+    """Compiled domain/formula of a resolved claim, evaluated at exact points.
 
-    The definedness conditions of domain and formula count as domain constraints, so a certified
-    counterexample is always a point where every operation is defined (as in the Z3 encoding).
+    ``res.domain`` holds the definedness conditions of everything written (SCHEMA.md, "Semantics"), so a
+    certified counterexample is always a point where every operation is defined, the domain holds and the
+    formula fails.  Coordinates are rationals, or :class:`.algebraic.AlgebraicReal` numbers, whose signs are
+    decided by Arb refinement and exact zero proofs (:func:`.algebraic.sign_at`).
     """
 
     def __init__(self, res: Resolved):
         self.res = res
-        conds = []
-        for e in list(res.domain) + [res.formula]:
-            conds.extend(definedness(e))
-        conds.extend(c for c in res.written_defined if c not in conds)
-        self.domain_fns = [compile_formula(d) for d in list(res.domain) + conds]
+        self.domain_fns = [compile_formula(d) for d in res.domain]
         self.formula_fn = compile_formula(res.formula)
+        self._algebraic = None
 
     def check(self, point: dict) -> PointCheck:
-        """Evaluate at ``point`` (``{Symbol|name: Rational}``), raising precision 128 -> 512 while undecided."""
-        env = exact_env(point)
-        missing = [n for n in self.res.names if n not in env]
+        """Evaluate at ``point`` (``{Symbol|name: Rational | AlgebraicReal}``); rational points at 128 then
+        512 bits while undecided."""
+        missing = [n for n in self.res.names if n not in {(k.name if hasattr(k, "name") else k) for k in point}]
         if missing:
             raise KeyError(f"point lacks {', '.join(missing)}")
+        if is_algebraic_point(point):
+            return self._check_algebraic(point)
+        env = exact_env(point)
         result = None
         for bits in PRECISIONS:
             with precision(bits):
-                dom: bool | None = True
-                for fn in self.domain_fns:
-                    v = fn(env)
-                    if v is False:
-                        dom = False
-                        break
-                    if v is None:
-                        dom = None
+                dom = _all(fn(env) for fn in self.domain_fns)
                 form = self.formula_fn(env) if dom is not False else None
             result = PointCheck(dom, form, bits)
             if dom is False or (dom is True and form is not None):
                 return result
         return result
+
+    def _check_algebraic(self, point: dict) -> PointCheck:
+        if self._algebraic is None:
+            self._algebraic = ([compile_formula(d, _algebraic_atom) for d in self.res.domain],
+                               compile_formula(self.res.formula, _algebraic_atom))
+        domain_fns, formula_fn = self._algebraic
+        env = {(k.name if hasattr(k, "name") else k): (v if isinstance(v, AlgebraicReal) else to_fmpq(v))
+               for k, v in point.items()}
+        dom = _all(fn(env) for fn in domain_fns)
+        form = formula_fn(env) if dom is not False else None
+        return PointCheck(dom, form, REFINE_BITS[-1])
+
+
+def _all(values) -> bool | None:
+    """Three-valued conjunction (stops at the first certain False)."""
+    out: bool | None = True
+    for v in values:
+        if v is False:
+            return False
+        if v is None:
+            out = None
+    return out
+
+
+def _algebraic_atom(rel: sympy.Basic):
+    """Compile one relation for algebraic points: the sign of ``lhs - rhs`` by :func:`.algebraic.sign_at`."""
+    op, g = atom_parts(rel)
+    fn = compile_expr(g)
+
+    def truth(env):
+        s = sign_at(g, env, fn)
+        if s is None:
+            return None
+        return {">=": s >= 0, ">": s > 0, "==": s == 0, "!=": s != 0}[op]
+    return truth
 
 
 def check_counterexample(res: Resolved, point: dict) -> PointCheck:
@@ -98,10 +109,10 @@ def check_counterexample(res: Resolved, point: dict) -> PointCheck:
     return PointEvaluator(res).check(point)
 
 
-def point_to_strings(point: dict) -> dict[str, str]:
-    """``{Symbol: Rational}`` -> ``{"name": "p/q"}``."""
-    return {(k.name if hasattr(k, "name") else str(k)): str(sympy.Rational(v)) for k, v in sorted(
-        point.items(), key=lambda kv: kv[0].name if hasattr(kv[0], "name") else str(kv[0]))}
+def point_to_strings(point: dict) -> dict:
+    """``{Symbol: Rational | AlgebraicReal}`` -> ``{"name": "p/q" | {"root_of": ..., "interval": [...]}}``."""
+    named = {(k.name if hasattr(k, "name") else str(k)): v for k, v in point.items()}
+    return {name: value_to_json(name, named[name]) for name in sorted(named)}
 
 
 def simple_bounds(res: Resolved) -> dict[str, list]:

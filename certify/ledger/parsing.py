@@ -1,27 +1,29 @@
-"""Exact parsing of claim formulas: strings -> SymPy expressions with real symbols, no floats.
+"""Exact parsing of claim formulas: text -> checked syntax tree (:mod:`.syntax`) -> SymPy, meaning unchanged.
 
-The parser accepts the language of ``proofs/SCHEMA.md``: arithmetic (``+ - * / ** ^``), relations
-(``<= < >= > Eq Ne``), logic (``And Or Not Implies``), the functions ``sqrt root Max Min Abs`` and
-``Rational``.  Every identifier that is not one of those names becomes a *real* SymPy symbol.  Decimal
-literals such as ``2.97`` are turned into exact rationals (``297/100``), and ``1/2`` stays ``Rational(1, 2)``.
+The language (``proofs/SCHEMA.md``): arithmetic ``+ - * / ** ^`` on exact rationals and real variables,
+relations ``< <= > >= Eq Ne``, logic ``And Or Not Implies``, the functions ``sqrt root Abs Min Max``,
+``Rational(p, q)`` and ``diff(expr, x)``.  Every name that is not a function is a *real* variable.
+
+:func:`parse_formula` returns a :class:`Parsed`: the SymPy tree the methods check (built by the
+definedness-preserving constructors of :mod:`.terms`) and the **definedness conditions of the text as
+written** — one per square root, root, division and power of the syntax tree, by the rule
+:func:`.definedness.pow_conditions`, collected before SymPy simplifies anything.  The tree is defined
+wherever those conditions hold and has there the value of the formula as written.
 """
 from __future__ import annotations
 
-import re
-import tokenize
-import io
+import ast
+from dataclasses import dataclass
+from fractions import Fraction
 
 import sympy
-from sympy.parsing.sympy_parser import (
-    auto_number,
-    auto_symbol,
-    convert_xor,
-    factorial_notation,
-    parse_expr,
-    rationalize,
-)
+from sympy.core.relational import Relational
+from sympy.logic.boolalg import BooleanAtom, BooleanFunction
 
 from ..errors import InvalidClaimError
+from . import terms
+from .definedness import definedness, pow_conditions
+from .syntax import LOGIC, Source, chain, check, literal_value, show, source_text
 
 #: Standard variable names of the ledger (SCHEMA.md, "Variable names").
 STANDARD_NAMES: frozenset[str] = frozenset(
@@ -29,30 +31,6 @@ STANDARD_NAMES: frozenset[str] = frozenset(
     + [f"W{i}" for i in range(5)]
     + [f"{c}{i}" for c in "xyz" for i in range(5)]
 )
-
-#: Function and constant names a formula may use.
-FUNCTIONS: dict[str, object] = {
-    "sqrt": sympy.sqrt,
-    "root": sympy.root,
-    "Max": sympy.Max,
-    "Min": sympy.Min,
-    "Abs": sympy.Abs,
-    "Eq": sympy.Eq,
-    "Ne": sympy.Ne,
-    "And": sympy.And,
-    "Or": sympy.Or,
-    "Not": sympy.Not,
-    "Implies": sympy.Implies,
-    "Rational": sympy.Rational,
-    "diff": sympy.diff,  # extension: derivatives are computed exactly at parse time
-    "Integer": sympy.Integer,
-    "Symbol": sympy.Symbol,
-    "Float": sympy.Float,  # only ever reached through auto_number; rationalize removes it
-}
-
-_ALLOWED = re.compile(r"^[A-Za-z0-9_+\-*/^()., <>=!\s]*$")
-_IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
-_TRANSFORMS = (auto_symbol, auto_number, factorial_notation, rationalize, convert_xor)
 
 _symbol_cache: dict[str, sympy.Symbol] = {}
 
@@ -66,87 +44,70 @@ def real_symbol(name: str) -> sympy.Symbol:
     return sym
 
 
-def identifiers(text: str) -> set[str]:
-    """Names used in ``text`` (Python tokens of type NAME)."""
-    names = set()
-    try:
-        for tok in tokenize.generate_tokens(io.StringIO(text).readline):
-            if tok.type == tokenize.NAME:
-                names.add(tok.string)
-    except (tokenize.TokenError, IndentationError, SyntaxError):
-        names.update(_IDENT.findall(text))
-    return names
+@dataclass(frozen=True)
+class Parsed:
+    """A parsed formula or expression: the tree the methods check and its definedness conditions."""
+
+    expr: sympy.Basic
+    conditions: tuple[sympy.Basic, ...]
 
 
-_cache: dict[tuple[str, bool], object] = {}
+_tree_cache: dict[str, ast.expr | InvalidClaimError] = {}
 
 
-def parse(text: object, where: str = "formula", evaluate: bool = True) -> sympy.Basic:
-    """Parse one formula / expression exactly (memoised on the text); raise :class:`InvalidClaimError` with
-    ``where`` on failure."""
-    if isinstance(text, str):
-        key = (text, evaluate)
-        got = _cache.get(key)
-        if got is None:
-            try:
-                got = _parse(text, "{where}", evaluate)
-            except InvalidClaimError as exc:
-                got = exc
-            if len(_cache) < 20000:
-                _cache[key] = got
-        if isinstance(got, InvalidClaimError):
-            raise InvalidClaimError(str(got).replace("{where}", where, 1)) from None
-        return got
-    return _parse(text, where, evaluate)
+def syntax_tree(text: object, where: str) -> ast.expr:
+    """The checked syntax tree of ``text`` (memoised; errors name ``where``)."""
+    if not isinstance(text, str):
+        raise InvalidClaimError(f"{where}: expected a string, got {type(text).__name__}")
+    got = _tree_cache.get(text)
+    if got is None:
+        try:
+            got = check(text, "{where}")
+        except InvalidClaimError as exc:
+            got = exc
+        if len(_tree_cache) < 20000:
+            _tree_cache[text] = got
+    if isinstance(got, InvalidClaimError):
+        raise InvalidClaimError(str(got).replace("{where}", where, 1)) from None
+    return got
 
 
-def _parse(text: object, where: str = "formula", evaluate: bool = True) -> sympy.Basic:
-    """Parse one formula / expression exactly; raise :class:`InvalidClaimError` with ``where`` on failure.
+def variables(tree: ast.expr) -> set[str]:
+    """Variable names used in a checked syntax tree (function names excluded)."""
+    funcs = {id(n.func) for n in ast.walk(tree) if isinstance(n, ast.Call)}
+    return {n.id for n in ast.walk(tree) if isinstance(n, ast.Name) and id(n) not in funcs}
 
-    ``evaluate=False`` keeps the tree as written (used to collect definedness conditions that SymPy's
-    automatic evaluation may drop, e.g. when a relation evaluates to ``True``/``False``)."""
+
+_parse_cache: dict[tuple, Parsed | InvalidClaimError] = {}
+
+
+def parse_formula(text: str, where: str = "formula", node: ast.expr | None = None) -> Parsed:
+    """Parse ``text`` (or only its subtree ``node``, e.g. the right side of a definition; memoised)."""
+    tree = syntax_tree(text, where)
+    if node is not None:
+        tree = node
+    span = None if node is None else (node.lineno, node.col_offset, node.end_lineno, node.end_col_offset)
+    key = (text, span)
+    got = _parse_cache.get(key)
+    if got is None:
+        try:
+            got = _Builder(text, "{where}").parsed(tree)
+        except InvalidClaimError as exc:
+            got = exc
+        if len(_parse_cache) < 20000:
+            _parse_cache[key] = got
+    if isinstance(got, InvalidClaimError):
+        raise InvalidClaimError(str(got).replace("{where}", where, 1)) from None
+    return got
+
+
+def parse(text: object, where: str = "formula") -> sympy.Basic:
+    """The SymPy tree of one formula or expression (no definitions); see :func:`parse_formula`."""
     if isinstance(text, bool):
         return sympy.true if text else sympy.false
     if isinstance(text, int):
         return sympy.Integer(text)
-    if not isinstance(text, str):
-        raise InvalidClaimError(f"{where}: expected a string, got {type(text).__name__}")
-    if not text.strip():
-        raise InvalidClaimError(f"{where}: empty formula")
-    if not _ALLOWED.match(text):
-        bad = sorted({c for c in text if not _ALLOWED.match(c)})
-        raise InvalidClaimError(f"{where}: unexpected character(s) {''.join(bad)!r} in {text!r}")
-    if re.search(r"[A-Za-z_)\]]\s*\.", text):
-        raise InvalidClaimError(f"{where}: attribute access is not allowed in {text!r}")
-    local: dict[str, object] = {}
-    for name in identifiers(text):
-        if name.startswith("_"):
-            raise InvalidClaimError(f"{where}: identifier {name!r} not allowed")
-        if name in FUNCTIONS:
-            continue
-        if name in ("lambda", "True", "False", "None", "and", "or", "not", "if", "else", "for", "in", "is"):
-            raise InvalidClaimError(f"{where}: Python keyword {name!r} not allowed (use And/Or/Not)")
-        local[name] = real_symbol(name)
-    global_dict = {"__builtins__": {}}
-    global_dict.update(FUNCTIONS)
-    if not evaluate:  # the unevaluated tree is built from these node constructors
-        for name in ("Add", "Mul", "Pow", "Lt", "Le", "Gt", "Ge", "StrictLessThan", "LessThan",
-                     "StrictGreaterThan", "GreaterThan", "Unequality", "Equality"):
-            global_dict[name] = getattr(sympy, name)
-    try:
-        expr = parse_expr(text, local_dict=local, global_dict=global_dict, transformations=_TRANSFORMS,
-                          evaluate=evaluate)
-    except InvalidClaimError:
-        raise
-    except Exception as exc:  # SymPy raises many kinds (SyntaxError, TypeError, TokenError...)
-        raise InvalidClaimError(f"{where}: cannot parse {text!r}: {type(exc).__name__}: {exc}") from None
-    if not isinstance(expr, sympy.Basic):
-        raise InvalidClaimError(f"{where}: {text!r} is not a SymPy expression")
-    if expr.has(sympy.Float):
-        raise InvalidClaimError(f"{where}: {text!r} contains a floating-point number")
-    if expr.has(sympy.I) or expr.has(sympy.zoo) or expr.has(sympy.nan) or expr.has(sympy.oo):
-        raise InvalidClaimError(f"{where}: {text!r} is not a finite real expression")
-    return expr
+    return parse_formula(text, where).expr
 
 
 def parse_rational(text: object, where: str) -> sympy.Rational:
@@ -167,4 +128,122 @@ def parse_rational(text: object, where: str) -> sympy.Rational:
 
 def is_relational(expr: sympy.Basic) -> bool:
     """Whether ``expr`` is a truth-valued formula (relation or boolean combination)."""
-    return isinstance(expr, (sympy.core.relational.Relational, sympy.logic.boolalg.Boolean))
+    return isinstance(expr, (Relational, BooleanFunction, BooleanAtom))
+
+
+_RELATION_OPS = {ast.Lt: "<", ast.LtE: "<=", ast.Gt: ">", ast.GtE: ">="}
+_LOGIC = {"And": sympy.And, "Or": sympy.Or, "Not": sympy.Not, "Implies": sympy.Implies}
+_CALLS = {"Abs": sympy.Abs, "Min": sympy.Min, "Max": sympy.Max}
+_SMOOTH = (sympy.Add, sympy.Mul, sympy.Pow, sympy.Symbol, sympy.Number)
+
+
+class _Builder:
+    """Checked syntax tree -> SymPy tree through :mod:`.terms`, collecting definedness conditions."""
+
+    def __init__(self, text: str, where: str):
+        self.text = text
+        self.source = Source(source_text(text))
+        self.where = where
+        self.conditions: list[sympy.Basic] = []
+
+    def fail(self, msg: str):
+        raise InvalidClaimError(f"{self.where}: {msg} in {show(self.text)}")
+
+    def parsed(self, tree: ast.expr) -> Parsed:
+        expr = self.build(tree)
+        if expr.has(sympy.I, sympy.zoo, sympy.nan, sympy.oo, -sympy.oo):
+            self.fail("not a finite real expression")
+        return Parsed(expr, tuple(self.conditions))
+
+    def note(self, conds, node: ast.AST) -> None:
+        """Record the definedness conditions of one operation as written."""
+        for c in conds:
+            if c is sympy.false:
+                self.fail(f"{ast.unparse(node)} is undefined for every value of its variables")
+            if c not in self.conditions:
+                self.conditions.append(c)
+
+    def real(self, node: ast.AST) -> sympy.Basic:
+        x = self.build(node)
+        if not isinstance(x, sympy.Expr):
+            self.fail(f"{ast.unparse(node)} is a formula where a number is expected")
+        return x
+
+    def boolean(self, node: ast.AST) -> sympy.Basic:
+        x = self.build(node)
+        if not is_relational(x):
+            self.fail(f"{ast.unparse(node)} is a number where a relation is expected")
+        return x
+
+    def pow(self, base: sympy.Basic, exp: sympy.Basic, node: ast.AST) -> sympy.Basic:
+        self.note(pow_conditions(base, exp), node)
+        return terms.power(base, exp)
+
+    def build(self, node: ast.AST) -> sympy.Basic:
+        if isinstance(node, ast.Constant):
+            if isinstance(node.value, bool):
+                return sympy.true if node.value else sympy.false
+            v = literal_value(self.source.segment(node), self.where)
+            return sympy.Rational(v.numerator, v.denominator)
+        if isinstance(node, ast.Name):
+            return real_symbol(node.id)
+        if isinstance(node, ast.UnaryOp):
+            x = self.real(node.operand)
+            return terms.neg(x) if isinstance(node.op, ast.USub) else x
+        if isinstance(node, ast.BinOp):
+            return self.binop(node)
+        if isinstance(node, ast.Compare):
+            return terms.relation(_RELATION_OPS[type(node.ops[0])], self.real(node.left),
+                                  self.real(node.comparators[0]))
+        if isinstance(node, ast.Call):
+            return self.call(node)
+        self.fail(f"unsupported syntax {type(node).__name__}")  # unreachable after syntax.check
+
+    def binop(self, node: ast.BinOp) -> sympy.Basic:
+        if isinstance(node.op, ast.Pow):
+            return self.pow(self.real(node.left), self.real(node.right), node)
+        first, rest = chain(node)  # left to right, pairwise, as Python evaluates it (iteratively)
+        acc = self.real(first)
+        for op, operand in rest:
+            x = self.real(operand)
+            if op is ast.Add:
+                acc = terms.add(acc, x)
+            elif op is ast.Sub:
+                acc = terms.sub(acc, x)
+            elif op is ast.Mult:
+                acc = terms.mul(acc, x)
+            else:
+                acc = terms.mul(acc, self.pow(x, sympy.Integer(-1), operand))
+        return acc
+
+    def call(self, node: ast.Call) -> sympy.Basic:
+        name = node.func.id
+        if name in LOGIC:
+            return terms.logic(_LOGIC[name], *[self.boolean(a) for a in node.args])
+        if name in ("Eq", "Ne"):
+            return terms.relation(name, self.real(node.args[0]), self.real(node.args[1]))
+        if name == "diff":
+            return self.diff(node)
+        args = [self.real(a) for a in node.args]
+        if name == "sqrt":
+            return self.pow(args[0], sympy.Rational(1, 2), node)
+        if name == "root":
+            k = int(args[1])
+            return args[0] if k == 1 else self.pow(args[0], sympy.Rational(1, k), node)
+        if name == "Rational":
+            return args[0] if len(args) == 1 else args[0] / args[1]
+        if name in _CALLS:
+            return terms.call(_CALLS[name], *args)
+        self.fail(f"unsupported function {name!r}")  # unreachable after syntax.check
+
+    def diff(self, node: ast.Call) -> sympy.Basic:
+        """``diff(expr, x, ...)``: the exact derivative; defined where ``expr`` and the derivative are."""
+        expr = self.real(node.args[0])
+        names = [a.id for a in node.args[1:]]
+        if any(isinstance(x, (sympy.Abs, sympy.Min, sympy.Max)) for x in sympy.preorder_traversal(expr)):
+            self.fail("diff of Abs/Min/Max is not supported (they are not differentiable everywhere)")
+        d = sympy.diff(expr, *[real_symbol(n) for n in names])
+        if not all(isinstance(x, _SMOOTH) for x in sympy.preorder_traversal(d)):
+            self.fail("the derivative is not an algebraic expression")
+        self.note(definedness(d), node)
+        return d

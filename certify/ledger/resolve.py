@@ -1,42 +1,56 @@
-"""Turn a :class:`Claim` into SymPy objects: parse, resolve auxiliary definitions, find free variables.
+"""Turn a :class:`Claim` into SymPy objects: parse, resolve auxiliary definitions, collect definedness,
+find free variables.
 
-A domain item ``Eq(name, expr)`` whose left side is a symbol (not occurring in ``expr``) *defines* ``name``.
-Definitions are substituted everywhere in dependency order; this is an equivalence
-(∀x∀a. a = e(x) ∧ D ⇒ F  ⟺  ∀x. D[e/a] ⇒ F[e/a]), so it is sound for proofs and refutations alike.
+A domain item ``Eq(name, expr)`` whose left side is a name not occurring in ``expr`` *defines* ``name``.
+Definitions are substituted in dependency order by :func:`.terms.substitute` (never by ``xreplace``, which
+re-simplifies every rebuilt node); this is an equivalence (∀x∀a. a = e(x) ∧ D ⇒ F  ⟺  ∀x. D[e/a] ⇒ F[e/a]), so it is sound for
+proofs and refutations alike.
+
+**Definedness** (SCHEMA.md, "Semantics"): the conditions of every operation written in the formula, the
+domain constraints and the definitions (:mod:`.parsing`) are part of the claim's hypotheses.  They are
+appended to ``Resolved.domain``, so every method — z3, sympy, bnb, witness, the counterexample checker and
+sampling — works with the same conditions: a point *counts* only where everything written is defined.
+
 The remaining symbols are the claim's free variables; each must be a standard name, a defined auxiliary,
 or declared in the claim's ``variables`` list.
 """
 from __future__ import annotations
 
+import ast
 from dataclasses import dataclass, field
 
 import sympy
 
 from ..errors import InvalidClaimError
 from .claims import Claim
-from .parsing import STANDARD_NAMES, is_relational, parse, parse_rational, real_symbol
+from . import terms
+from .parsing import (STANDARD_NAMES, Parsed, is_relational, parse_formula, parse_rational, real_symbol, syntax_tree,
+                      variables)
 
 
 @dataclass
 class Resolved:
-    """A parsed claim: definitions substituted; ``domain`` and ``formula`` use free variables only."""
+    """A parsed claim: definitions inlined; ``domain`` is the constraints followed by the definedness
+    conditions (``defined``); ``formula`` and ``domain`` use free variables only."""
 
     claim: Claim
     formula: sympy.Basic
     domain: list[sympy.Basic]
     free: list[sympy.Symbol]
     definitions: dict[sympy.Symbol, sympy.Basic] = field(default_factory=dict)
-    original_formula: sympy.Basic | None = None
-    original_domain: list[sympy.Basic] = field(default_factory=list)
-    written_defined: list[sympy.Basic] = field(default_factory=list)
+    constraints: list[sympy.Basic] = field(default_factory=list)
+    defined: list[sympy.Basic] = field(default_factory=list)
 
     @property
     def names(self) -> list[str]:
         """Names of the free variables, sorted."""
         return [s.name for s in self.free]
 
-    def point(self, values: dict[str, str], what: str) -> dict[sympy.Symbol, sympy.Rational]:
-        """Parse an exact point ``{var: "p/q"}``; it must give every free variable."""
+    def point(self, values: dict, what: str) -> dict:
+        """Parse an exact point ``{var: "p/q" | {"root_of": ..., "interval": [...]}}``; it must give every
+        free variable.  Values are SymPy Rationals or :class:`.algebraic.AlgebraicReal`."""
+        from .algebraic import parse_value
+
         cid = self.claim.id
         known = {s.name for s in self.free} | {s.name for s in self.definitions}
         for name in values:
@@ -46,127 +60,146 @@ class Resolved:
         for sym in self.free:
             if sym.name not in values:
                 raise InvalidClaimError(f"claim {cid!r}: {what} lacks a value for free variable {sym.name!r}")
-            out[sym] = parse_rational(values[sym.name], f"claim {cid!r}: {what}.{sym.name}")
+            out[sym] = parse_value(values[sym.name], f"claim {cid!r}: {what}.{sym.name}")
         return out
 
 
-def _definition(item: sympy.Basic) -> tuple[sympy.Symbol, sympy.Basic] | None:
-    if isinstance(item, sympy.Eq):
-        lhs, rhs = item.args
-        if isinstance(lhs, sympy.Symbol) and lhs not in rhs.free_symbols:
-            return lhs, rhs
+def _definition(tree: ast.expr) -> tuple[str, ast.expr] | None:
+    """``Eq(name, expr)`` with ``name`` not occurring in ``expr``: ``(name, expr)``."""
+    if (isinstance(tree, ast.Call) and isinstance(tree.func, ast.Name) and tree.func.id == "Eq"
+            and isinstance(tree.args[0], ast.Name)):
+        name, rhs = tree.args[0].id, tree.args[1]
+        if name not in variables(rhs):
+            return name, rhs
     return None
+
+
+def _order(defs: dict[str, ast.expr], cid: str) -> list[str]:
+    """Definitions in dependency order; a cycle is an error."""
+    order: list[str] = []
+    state: dict[str, int] = {}
+
+    def visit(name, chain):
+        if state.get(name) == 2:
+            return
+        if state.get(name) == 1:
+            cyc = " -> ".join(chain + [name])
+            raise InvalidClaimError(f"claim {cid!r}: cyclic auxiliary definitions {cyc}")
+        state[name] = 1
+        for dep in sorted(variables(defs[name])):
+            if dep in defs:
+                visit(dep, chain + [name])
+        state[name] = 2
+        order.append(name)
+
+    for name in defs:
+        visit(name, [])
+    return order
 
 
 def resolve(claim: Claim) -> Resolved:
     """Parse and resolve ``claim``; raise :class:`InvalidClaimError` naming the claim on any problem."""
     cid = claim.id
-    formula = parse(claim.formula, f"claim {cid!r}: formula")
+    where_f = f"claim {cid!r}: formula"
+    ftree = syntax_tree(claim.formula, where_f)
+    trees = [syntax_tree(text, f"claim {cid!r}: domain[{k}]") for k, text in enumerate(claim.domain)]
+    defs: dict[str, ast.expr] = {}
+    item_of: dict[str, int] = {}
+    rest: list[tuple[int, ast.expr]] = []
+    for k, tree in enumerate(trees):
+        d = _definition(tree)
+        if d is not None and d[0] not in defs:
+            defs[d[0]], item_of[d[0]] = d[1], k
+        else:
+            rest.append((k, tree))
+    order = _order(defs, cid)
+    _check_names(claim, ftree, defs, [t for _, t in rest])
+    full: dict[sympy.Symbol, sympy.Basic] = {}
+    conditions: list[sympy.Basic] = []
+
+    used = _used_definitions(ftree, [t for _, t in rest], defs)
+
+    def take(p: Parsed, where: str, counts: bool = True) -> sympy.Basic:
+        """The tree with the definitions so far substituted (by :func:`.terms.substitute`, which never adds
+        a definedness condition); its conditions join the claim's (a definition's only if it is used)."""
+        for c in p.conditions if counts else ():
+            c = terms.substitute(c, full)
+            if c is sympy.false:
+                raise InvalidClaimError(f"{where}: an operation is undefined for every value ({p.conditions})")
+            conditions.append(c)
+        return terms.substitute(p.expr, full)
+
+    for name in order:
+        k = item_of[name]
+        where = f"claim {cid!r}: domain[{k}]"
+        full[real_symbol(name)] = take(parse_formula(claim.domain[k], where, node=defs[name]), where, name in used)
+    constraints = []
+    for k, _ in rest:
+        where = f"claim {cid!r}: domain[{k}]"
+        item = take(parse_formula(claim.domain[k], where), where)
+        if not is_relational(item):
+            raise InvalidClaimError(f"claim {cid!r}: domain item {claim.domain[k]!r} is not a relation")
+        constraints.append(item)
+    formula = take(parse_formula(claim.formula, where_f), where_f)
     if not is_relational(formula):
         raise InvalidClaimError(f"claim {cid!r}: formula {claim.formula!r} is not a relation (use <=, <, Eq(...), ...)")
-    if claim.kind == "identity" and not (isinstance(formula, sympy.Eq) or formula in (sympy.true, sympy.false)):
+    is_eq = isinstance(ftree, ast.Call) and isinstance(ftree.func, ast.Name) and ftree.func.id == "Eq"
+    if claim.kind == "identity" and not is_eq:
         raise InvalidClaimError(f"claim {cid!r}: kind 'identity' needs a formula Eq(a, b)")
-    items = []
-    for k, text in enumerate(claim.domain):
-        item = parse(text, f"claim {cid!r}: domain[{k}]")
-        if not is_relational(item):
-            raise InvalidClaimError(f"claim {cid!r}: domain item {text!r} is not a relation")
-        items.append(item)
-    defs: dict[sympy.Symbol, sympy.Basic] = {}
-    rest: list[sympy.Basic] = []
-    for item in items:
-        d = _definition(item)
-        if d is not None and d[0] not in defs:
-            defs[d[0]] = d[1]
-        else:
-            rest.append(item)
-    # dependency order (topological), cycle -> error
-    order: list[sympy.Symbol] = []
-    state: dict[sympy.Symbol, int] = {}
+    defined = list(dict.fromkeys(c for c in conditions if c is not sympy.true))
+    # a constraint that is identically True is dropped; one that is identically False is kept: the
+    # domain is then empty, which the z3 method reports as a vacuous claim (an error, never a proof)
+    constraints = list(dict.fromkeys(c for c in constraints if c is not sympy.true))
+    domain = constraints + [c for c in defined if c not in constraints]
+    syms: set[sympy.Symbol] = set(formula.free_symbols)
+    for d in domain:
+        syms |= d.free_symbols
+    free = sorted(syms, key=lambda s: s.name)
+    return Resolved(claim, formula, domain, free, full, constraints, defined)
 
-    def visit(sym, chain):
-        if state.get(sym) == 2:
-            return
-        if state.get(sym) == 1:
-            cyc = " -> ".join(s.name for s in chain + [sym])
-            raise InvalidClaimError(f"claim {cid!r}: cyclic auxiliary definitions {cyc}")
-        state[sym] = 1
-        for dep in defs[sym].free_symbols:
-            if dep in defs:
-                visit(dep, chain + [sym])
-        state[sym] = 2
-        order.append(sym)
 
-    for sym in list(defs):
-        visit(sym, [])
-    full: dict[sympy.Symbol, sympy.Basic] = {}
-    for sym in order:
-        full[sym] = defs[sym].xreplace(full)
-    formula_r = formula.xreplace(full) if full else formula
-    domain_r = [d.xreplace(full) for d in rest] if full else list(rest)
+def _used_definitions(ftree: ast.expr, constraints: list[ast.expr], defs: dict[str, ast.expr]) -> set[str]:
+    """Definitions the formula or a constraint uses, directly or through other definitions (a definition
+    is an abbreviation: its definedness conditions count where it is used)."""
+    used: set[str] = set()
+    todo = [n for t in [ftree] + constraints for n in variables(t) if n in defs]
+    while todo:
+        name = todo.pop()
+        if name not in used:
+            used.add(name)
+            todo.extend(n for n in variables(defs[name]) if n in defs)
+    return used
+
+
+def _check_diff(cid: str, trees: list[ast.expr], defs: dict[str, ast.expr]) -> None:
+    """``diff`` is taken when the text is parsed, before definitions are substituted: it must not involve
+    a defined auxiliary (its derivative would silently be 0)."""
+    for tree in trees:
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id == "diff":
+                bad = sorted(variables(node) & set(defs))
+                if bad:
+                    raise InvalidClaimError(f"claim {cid!r}: diff(...) involves {', '.join(bad)}, defined by "
+                                            f"Eq({bad[0]}, ...) in the domain; write the expression out")
+
+
+def _check_names(claim: Claim, ftree: ast.expr, defs: dict[str, ast.expr], constraints: list[ast.expr]) -> None:
+    """Every variable is standard, defined, constrained in the domain or listed in ``variables``."""
+    cid = claim.id
+    _check_diff(cid, [ftree] + constraints + list(defs.values()), defs)
     declared = set(claim.variables)
-    for item in rest:  # a non-standard name constrained in the domain is declared by that constraint
-        declared |= {s.name for s in item.free_symbols}
-    for d in defs.values():
-        declared |= {s.name for s in d.free_symbols}
     for name in declared:
         if not name.isidentifier():
             raise InvalidClaimError(f"claim {cid!r}: variables entry {name!r} is not a name")
-    syms: set[sympy.Symbol] = set(formula_r.free_symbols)
-    for d in domain_r:
-        syms |= d.free_symbols
-    for sym in syms | set(defs):
-        if sym.name not in STANDARD_NAMES and sym.name not in declared and sym not in defs:
+    for tree in constraints + list(defs.values()):
+        declared |= variables(tree)
+    used = variables(ftree) | declared | set(defs)
+    for name in sorted(used):
+        if name not in STANDARD_NAMES and name not in declared and name not in defs:
             raise InvalidClaimError(
-                f"claim {cid!r}: unknown variable {sym.name!r} in the formula (not a standard name, not defined "
-                f"by Eq({sym.name}, ...) or constrained in the domain, not listed in 'variables')"
+                f"claim {cid!r}: unknown variable {name!r} in the formula (not a standard name, not defined "
+                f"by Eq({name}, ...) or constrained in the domain, not listed in 'variables')"
             )
-    # a constraint that is identically True is dropped; one that is identically False is kept: the
-    # domain is then empty, which the z3 method reports as a vacuous claim (an error, never a proof)
-    domain_r = [d for d in domain_r if d is not sympy.true]
-    free = sorted(syms, key=lambda s: s.name)
-    res = Resolved(claim, formula_r, domain_r, free, full, formula, items)
-    if formula in (sympy.true, sympy.false) or any(i in (sympy.true, sympy.false) for i in items):
-        # SymPy evaluated a relation to a constant: keep the definedness conditions of the text as written
-        res.written_defined = _written_definedness(claim, full, syms)
-    return res
-
-
-def _written_definedness(claim: Claim, full: dict, syms: set) -> list[sympy.Basic]:
-    """Definedness conditions of the formula and domain *as written* (before SymPy's evaluation), with the
-    definitions substituted: the counterexample checker requires them too."""
-    from .cex import definedness
-
-    out = []
-    texts = [claim.formula] + list(claim.domain)
-    for text in texts:
-        try:
-            raw = parse(text, "definedness", evaluate=False)
-        except InvalidClaimError:
-            continue
-        for cond in definedness(raw):
-            if cond is sympy.false:
-                if sympy.false not in out:
-                    out.append(sympy.false)
-                continue
-            try:  # re-parse the base to evaluate the unevaluated tree exactly; build the relation lazily
-                base = parse(str(cond.lhs), "definedness")
-                base = base.xreplace(full) if full else base
-            except (InvalidClaimError, TypeError, ValueError, ZeroDivisionError):
-                continue
-            if base.is_Rational:
-                ok = base != 0 if isinstance(cond, sympy.Ne) else base >= 0
-                if ok:
-                    continue
-                c = sympy.false
-            else:
-                c = type(cond)(base, 0, evaluate=False)
-            if c in out:
-                continue
-            if not c.free_symbols <= syms and c is not sympy.false:
-                continue
-            out.append(c)
-    return out
 
 
 def parse_box(claim: Claim) -> dict[str, tuple[sympy.Rational, sympy.Rational]]:
