@@ -3,16 +3,20 @@
 Soundness rules: (1) the hypotheses (domain, definedness conditions, guarded definitions, lemma hypotheses)
 must first be shown ``sat`` — an unsat hypothesis set is a vacuous proof and is reported as ``error``;
 (2) ``unknown`` / timeout is ``undecided``, never ``proved``; (3) a ``sat`` model is only a counterexample after
-its values, turned into exact rationals, pass the Arb counterexample checker.
+its values, exact rationals or exact algebraic numbers, pass the counterexample checker (domain, definedness
+and the negated formula certainly hold there).
 """
 from __future__ import annotations
 
 import time
+from fractions import Fraction
 
 import sympy
 import z3
 
+from .algebraic import AlgebraicReal
 from .cex import PointEvaluator, point_to_strings
+from .definedness import Knowledge, definedness
 from .results import MethodResult
 from .resolve import Resolved
 from .z3enc import Encoder, model_value
@@ -34,15 +38,29 @@ def _check(solver: z3.Solver, deadline: float) -> z3.CheckSatResult:
     return solver.check()
 
 
+def _needed(items: list, trees: list, facts: list = ()) -> list:
+    """``items`` without the definedness conditions implied by ``facts`` (hypotheses encoded anyway) and by
+    the definedness conditions of the operations in ``trees`` — the encoder adds those itself when it
+    encodes ``trees`` (:attr:`.z3enc.Encoder.defined`), so dropping them changes nothing but the size of
+    the query."""
+    known = Knowledge(list(facts) + [c for t in trees for c in definedness(t)])
+    return [i for i in items if not known.implies(i)]
+
+
 def _encode(res: Resolved, lemmas, abstract: bool):
     enc = Encoder(abstract=abstract)
-    dom = [enc.formula(d) for d in res.domain]
+    trees = res.constraints + [res.formula]
+    extra = [d for d in _needed(res.defined, trees, res.constraints) if d not in res.constraints]
+    dom = [enc.hypothesis(d) for d in res.constraints]
     form = enc.formula(res.formula)
     defined = enc.take_defined()
+    defined += [enc.hypothesis(d) for d in extra]  # definedness as written beyond the encoder's own
+    defined += enc.take_defined()
     lemma_hyps = []
     enc.guarded = True
     for ldom, lform in lemmas or []:
-        ld = [enc.formula(d) for d in ldom]
+        hard = [d for d in ldom if not Knowledge.can_imply(d)]  # always encoded: a safe source of knowledge
+        ld = [enc.hypothesis(d) for d in _needed(ldom, [lform] + hard, hard)]
         lf = enc.formula(lform)
         ldef = enc.take_defined()
         lemma_hyps.append(z3.Implies(z3.And(ld + ldef), lf))
@@ -104,16 +122,7 @@ def z3_prove(res: Resolved, timeout: float, name: str = "z3",
         if label != "concrete":
             continue  # a model of the abstraction says nothing about the claim
         if r == z3.sat:
-            ev = PointEvaluator(res)
-            point = {}
-            for point in model_points(s.model(), enc, res):
-                if ev.check(point).counterexample:
-                    cex = point_to_strings(point)
-                    details["model"] = cex
-                    return MethodResult(name, "refuted", time.monotonic() - t0, details, counterexample=cex,
-                                        smt2=smt2)
-            details["model"] = point_to_strings(point)
-            cex = _strict_retry(res, enc, dom + defined + enc.guards + lemma_hyps, deadline, details)
+            cex = _counterexample(res, s.model(), enc, dom + defined + enc.guards + lemma_hyps, deadline, details)
             if cex:
                 return MethodResult(name, "refuted", time.monotonic() - t0, details, counterexample=cex,
                                     smt2=smt2)
@@ -123,14 +132,48 @@ def z3_prove(res: Resolved, timeout: float, name: str = "z3",
     return MethodResult(name, "undecided", time.monotonic() - t0, details, smt2=smt2)
 
 
-def model_points(model: z3.ModelRef, enc: Encoder, res: Resolved):
-    """Exact rational points from a Z3 model: for each free variable its value (or successive rational
-    approximations of an algebraic value, see :func:`model_value`), coarse to fine. Nothing is trusted yet:
-    each point still goes through the Arb checker."""
-    cands = [model_value(model, enc.var(sym.name)) or [0] for sym in res.free]
-    for k in range(max((len(c) for c in cands), default=1)):
-        yield {sym: sympy.Rational(c[min(k, len(c) - 1)].numerator, c[min(k, len(c) - 1)].denominator)
-               for sym, c in zip(res.free, cands)}
+def _counterexample(res: Resolved, model, enc: Encoder, hyps: list, deadline: float, details: dict) -> dict | None:
+    """A certified counterexample from a model of the negation: a rational point near the model, else one
+    from the strict negation (:func:`_strict_retry`), else the model's exact algebraic point."""
+    ev = PointEvaluator(res)
+    cands = model_candidates(model, enc, res)
+    point = {}
+    for point in model_points(cands, res, exact=False):
+        if ev.check(point).counterexample:
+            details["model"] = point_to_strings(point)
+            return details["model"]
+    details["model"] = point_to_strings(point)
+    cex = _strict_retry(res, enc, hyps, deadline, details)
+    if cex:
+        return cex
+    for point in model_points(cands, res, exact=True):
+        if ev.check(point).counterexample:
+            details["model"] = point_to_strings(point)
+            details["algebraic"] = True
+            return details["model"]
+    return None
+
+
+def model_candidates(model: z3.ModelRef, enc: Encoder, res: Resolved) -> list[list]:
+    """For each free variable the candidate values of :func:`.z3enc.model_value`."""
+    return [model_value(model, enc.var(sym.name)) or [Fraction(0)] for sym in res.free]
+
+
+def model_points(cands: list[list], res: Resolved, exact: bool):
+    """Points from a Z3 model.  ``exact=False``: rational points (successive rational approximations of
+    algebraic values, coarse to fine); ``exact=True``: the exact point, algebraic coordinates included (only
+    when some coordinate is irrational).  Nothing is trusted yet: each point goes through the checker."""
+    if exact:
+        if any(isinstance(c[-1], AlgebraicReal) for c in cands):
+            yield {sym: _value(c[-1]) for sym, c in zip(res.free, cands)}
+        return
+    rationals = [[v for v in c if isinstance(v, Fraction)] or [Fraction(0)] for c in cands]
+    for k in range(max((len(c) for c in rationals), default=1)):
+        yield {sym: _value(c[min(k, len(c) - 1)]) for sym, c in zip(res.free, rationals)}
+
+
+def _value(v):
+    return v if isinstance(v, AlgebraicReal) else sympy.Rational(v.numerator, v.denominator)
 
 
 def strict_negation(f: sympy.Basic) -> sympy.Basic:
@@ -167,7 +210,7 @@ def _strict_retry(res: Resolved, enc: Encoder, hyps: list, deadline: float, deta
     if r != z3.sat:
         return None
     ev = PointEvaluator(res)
-    for point in model_points(s.model(), enc, res):
+    for point in model_points(model_candidates(s.model(), enc, res), res, exact=False):
         if ev.check(point).counterexample:
             cex = point_to_strings(point)
             details["model"] = cex
@@ -199,11 +242,13 @@ def z3_exists(res: Resolved, timeout: float) -> MethodResult:
         return MethodResult("z3", "refuted", time.monotonic() - t0, details, smt2=smt2)
     if r == z3.sat:
         ev = PointEvaluator(res)
-        for point in model_points(s.model(), enc, res):
-            if ev.check(point).witness:
-                details["witness"] = point_to_strings(point)
-                return MethodResult("z3", "proved", time.monotonic() - t0, details, smt2=smt2)
-        details["reason"] = "z3 model not confirmed as a witness by Arb"
+        cands = model_candidates(s.model(), enc, res)
+        for exact in (False, True):
+            for point in model_points(cands, res, exact):
+                if ev.check(point).witness:
+                    details["witness"] = point_to_strings(point)
+                    return MethodResult("z3", "proved", time.monotonic() - t0, details, smt2=smt2)
+        details["reason"] = "z3 model not confirmed as a witness"
     else:
         details["reason"] = s.reason_unknown() or "unknown"
     return MethodResult("z3", "undecided", time.monotonic() - t0, details, smt2=smt2)

@@ -3,6 +3,8 @@
 Non-polynomial operations become fresh variables with *guarded* defining constraints, plus definedness
 conditions collected separately:
 
+Fresh variables are distinct Z3 constants (``z3.FreshReal``), out of reach of any user variable name.
+
 * ``e**(p/q)`` (``sqrt``, ``root``): fresh ``s``; guard ``e >= 0 => (s >= 0 and s**q == e)``; definedness ``e >= 0``.
 * ``1/e`` (any negative power): fresh ``q``; guard ``e != 0 => q*e == 1``; definedness ``e != 0``.
 * ``Abs, Min, Max``: ``If`` terms (exact).
@@ -14,10 +16,14 @@ which keeps them sound.
 """
 from __future__ import annotations
 
+import math
 from fractions import Fraction
 
 import sympy
 import z3
+
+from . import terms
+from .algebraic import AlgebraicReal
 
 
 class Encoder:
@@ -48,9 +54,10 @@ class Encoder:
         return v
 
     def fresh(self, kind: str) -> z3.ArithRef:
-        """A fresh auxiliary real variable."""
+        """A fresh auxiliary real variable: a distinct Z3 constant (``z3.FreshReal``, named ``kind!N``), so no
+        user variable — a Python identifier, which cannot contain ``!`` — is ever the same constant."""
         self._fresh += 1
-        return z3.Real(f"{self.prefix}_{kind}{self._fresh}", self.ctx)
+        return z3.FreshReal(f"{self.prefix}_{kind}", self.ctx)
 
     def const(self, r: sympy.Rational) -> z3.ArithRef:
         """Exact rational constant."""
@@ -79,13 +86,14 @@ class Encoder:
             return z3.Sum([self.term(a) for a in e.args]) if len(e.args) > 1 else self.term(e.args[0])
         if isinstance(e, sympy.Mul):
             num = [a for a in e.args if not (a.is_Pow and a.exp.is_Rational and a.exp.is_negative)]
-            den = [sympy.Pow(a.base, -a.exp) for a in e.args if a.is_Pow and a.exp.is_Rational and a.exp.is_negative]
+            den = [terms.power(a.base, -a.exp) for a in e.args
+                   if a.is_Pow and a.exp.is_Rational and a.exp.is_negative]
             acc = None
             for a in num:
                 t = self.term(a)
                 acc = t if acc is None else acc * t
             if den:
-                d = sympy.Mul(*den)
+                d = terms.mul(*den)
                 q = self.reciprocal(d)
                 acc = q if acc is None else acc * q
             return acc if acc is not None else z3.RealVal(1, self.ctx)
@@ -153,10 +161,18 @@ class Encoder:
         self.term(e)  # concrete encoding only for its definedness conditions
         v = self._atoms.get(e)
         if v is None:
-            self._fresh += 1
-            v = z3.Real(f"{self.prefix}_atom{self._fresh}", self.ctx)
+            v = self.fresh("atom")
             self._atoms[e] = v
         return v
+
+    def hypothesis(self, f: sympy.Basic) -> z3.BoolRef:
+        """Encode a domain item or definedness condition: always concretely (abstraction is for the sides
+        of formulas, whose links lemmas provide; a hypothesis encoded exactly only adds information)."""
+        abstract, self.abstract = self.abstract, False
+        try:
+            return self.formula(f)
+        finally:
+            self.abstract = abstract
 
     def formula(self, f: sympy.Basic) -> z3.BoolRef:
         """Encode a formula (relations, And, Or, Not, Implies)."""
@@ -194,18 +210,35 @@ class Encoder:
         return out
 
 
-def model_value(model: z3.ModelRef, v: z3.ArithRef) -> list[Fraction]:
-    """Exact rational(s) for a model value: the value itself when rational, else nearby rationals."""
+def model_value(model: z3.ModelRef, v: z3.ArithRef) -> list:
+    """Candidate exact values for a model value: the value itself when rational; for an algebraic value
+    nearby rationals (coarse to fine) and finally the exact :class:`.algebraic.AlgebraicReal`."""
     val = model.eval(v, model_completion=True)
     if z3.is_rational_value(val):
         return [Fraction(val.numerator_as_long(), val.denominator_as_long())]
     if z3.is_algebraic_value(val):
-        out = []
+        out: list = []
         for digits in (20, 40):
             txt = val.approx(digits).as_fraction()
             out.append(Fraction(txt.numerator, txt.denominator))
+        exact = algebraic_value(val)
+        if exact is not None:
+            out.append(exact)
         return out
     try:
         return [Fraction(str(val))]
     except (ValueError, ZeroDivisionError):
         return []
+
+
+def algebraic_value(val: z3.AlgebraicNumRef) -> "AlgebraicReal | Fraction | None":
+    """The exact value of a Z3 algebraic number: the ``index()``-th real root of ``poly()`` (Z3 numbers the
+    real roots from 1 in increasing order)."""
+    try:
+        fracs = [Fraction(str(c)) for c in val.poly()][::-1]  # Z3 lists coefficients from degree 0 up
+        scale = math.lcm(*(f.denominator for f in fracs))
+        coeffs = [int(f * scale) for f in fracs]
+        exact = AlgebraicReal.root(coeffs, int(val.index()) - 1)
+    except (z3.Z3Exception, ValueError, IndexError, TypeError):
+        return None
+    return exact if isinstance(exact, AlgebraicReal) else Fraction(int(exact.p), int(exact.q))
