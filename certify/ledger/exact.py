@@ -15,7 +15,9 @@ import time
 
 import sympy
 
+from .algebraic import AlgebraicReal, sign_poly_at
 from .arbeval import atom_parts
+from .budget import within_budget
 from .cex import simple_bounds
 from .results import MethodResult
 from .resolve import Resolved
@@ -38,6 +40,8 @@ def _assume(res: Resolved):
 
 def is_zero(expr: sympy.Basic) -> bool:
     """Exact zero test by successively stronger SymPy simplifications (True only when certainly 0)."""
+    if not within_budget(expr):
+        return False
     for fn in (sympy.cancel, lambda e: sympy.cancel(sympy.radsimp(sympy.together(e))),
                lambda e: sympy.simplify(e) if sympy.count_ops(e) <= 400 else e):
         try:
@@ -110,22 +114,61 @@ def _sign_ok(op, val) -> bool:
     return val != 0
 
 
-def _univariate(op, g, x, lo, lo_strict, hi, hi_strict, details) -> tuple[str, sympy.Rational | None]:
-    """Sign analysis of ``g op 0`` for x in the interval; returns (status, counterexample x value)."""
-    g = sympy.cancel(sympy.together(g))
-    num, den = sympy.fraction(g)
-    if not (num.is_polynomial(x) and den.is_polynomial(x)):
-        return "undecided", None
+def _rational_parts(expr, x) -> tuple[sympy.Poly, sympy.Poly] | None:
+    """``expr`` as ``N/D`` (``cancel``; polynomials over QQ in ``x``), or None if it is not rational in ``x``.
+
+    ``cancel`` only removes common factors, so the roots of ``D`` are roots of denominators as written:
+    points where the expression as written is undefined too."""
+    if not within_budget(expr):
+        return None
     try:
-        pn, pd = sympy.Poly(num, x, domain="QQ"), sympy.Poly(den, x, domain="QQ")
-    except (sympy.polys.polyerrors.PolynomialError, sympy.polys.polyerrors.CoercionFailed):
+        num, den = sympy.fraction(sympy.cancel(sympy.together(expr)))
+        if not (num.is_polynomial(x) and den.is_polynomial(x)):
+            return None
+        return sympy.Poly(num, x, domain="QQ"), sympy.Poly(den, x, domain="QQ")
+    except (sympy.polys.polyerrors.PolynomialError, sympy.polys.polyerrors.CoercionFailed, TypeError, ValueError):
+        return None
+
+
+def _sign(parts, r) -> int | None:
+    """Sign of ``N/D`` at the exact point ``r`` (Rational or CRootOf); None where ``D(r) == 0`` (undefined)."""
+    num, den = parts
+    if r.is_Rational:
+        n, d = num.eval(r), den.eval(r)
+        return None if d == 0 else int(sympy.sign(n) * sympy.sign(d))
+    a = AlgebraicReal(tuple(int(c) for c in r.poly.all_coeffs()), int(r.index))
+    sd = sign_poly_at(den, a)
+    return None if not sd else sign_poly_at(num, a) * sd
+
+
+def _truth(op, sign) -> bool:
+    return _sign_ok(op, sympy.Integer(sign))
+
+
+def _univariate(op, g, x, lo, lo_strict, hi, hi_strict, details, constraints=()) -> tuple[str, object]:
+    """Exact decision of ``g op 0`` for ``x`` in the interval (see :func:`decide_univariate`)."""
+    return decide_univariate([(op, g)], lambda truths: truths[0], x, (lo, lo_strict, hi, hi_strict),
+                             constraints, details)
+
+
+def decide_univariate(atoms, combine, x, interval, constraints, details) -> tuple[str, object]:
+    """Exact decision of a formula in one variable ``x`` on an interval, at the points where every constraint
+    ``(op_h, h)`` (``h op_h 0``: domain items, definedness conditions) holds: ``(status, counterexample)``.
+
+    ``atoms`` are the formula's relations ``(op, g)`` (``g op 0``), ``combine(truths)`` its truth from theirs.
+    The real roots of every numerator and denominator split the interval into pieces on which every sign
+    is constant; each piece is decided at one rational point, each root exactly (rational, or algebraic:
+    zero by division by the minimal polynomial, sign by Arb refinement).  The counterexample is a Rational
+    or an :class:`.algebraic.AlgebraicReal`."""
+    lo, lo_strict, hi, hi_strict = interval
+    g_parts = [_rational_parts(g, x) for _, g in atoms]
+    cons = [(cop, _rational_parts(h, x)) for cop, h in constraints]
+    if any(p is None for p in g_parts) or any(c is None for _, c in cons):
         return "undecided", None
-    if pn.degree() + pd.degree() > MAX_DEGREE:
+    polys = [p for parts in g_parts + [c for _, c in cons] for p in parts if p.degree() > 0]
+    if sum(p.degree() for p in polys) > MAX_DEGREE:
+        details["reason"] = f"total degree above {MAX_DEGREE}"
         return "undecided", None
-    if pn.is_zero:
-        ok = op in (">=", "==")
-        details["certificate"] = "g == 0 identically"
-        return ("proved", None) if ok else ("undecided", None)
 
     def inside(r):
         if lo is not None and (r < lo or (lo_strict and r == lo)):
@@ -134,20 +177,12 @@ def _univariate(op, g, x, lo, lo_strict, hi, hi_strict, details) -> tuple[str, s
             return False
         return True
 
-    rn = [r for r in sympy.real_roots(pn) if inside(r)]
-    rd = [r for r in sympy.real_roots(pd) if inside(r)] if pd.degree() > 0 else []
-    pts = sorted(set(rn) | set(rd), key=lambda r: sympy.Float(r.evalf(50), 50))
+    roots = {r for p in polys for r in sympy.real_roots(p, radicals=False) if inside(r)}
+    pts = sorted(roots, key=lambda r: sympy.Float(r.evalf(50), 50))
     for a, b in zip(pts, pts[1:]):
         if not bool(a < b):  # exact check of the numeric order (a gap must never be skipped)
             return "undecided", None
-    ev = lambda v: g.subs(x, v)  # exact rational evaluation
     tests = []
-    fails_at_root = None  # an (algebraic) root of N where g = 0 violates a strict / != relation
-    for r in rn:
-        if r not in rd and not _sign_ok(op, sympy.Integer(0)):
-            if r.is_Rational:
-                return "refuted", r
-            fails_at_root = r
     edges = [lo] + pts + [hi]
     for a, b in zip(edges, edges[1:]):
         if a is not None and b is not None and not (a < b):
@@ -157,18 +192,20 @@ def _univariate(op, g, x, lo, lo_strict, hi, hi_strict, details) -> tuple[str, s
             return "undecided", None
         tests.append(p)
     for end, strict in ((lo, lo_strict), (hi, hi_strict)):
-        if end is not None and not strict and end not in pts:
+        if end is not None and not strict and end not in roots:
             tests.append(end)
-    for p in tests:
-        val = ev(p)
-        if not val.is_Rational:
-            return "undecided", None
-        if not _sign_ok(op, val):
-            return "refuted", p
-    if fails_at_root is not None:
-        details["reason"] = f"fails only at the irrational root {fails_at_root} (no rational counterexample)"
-        return "undecided", None
-    details["certificate"] = (f"exact sign analysis of N/D, deg N = {pn.degree()}, deg D = {pd.degree()}, "
+    for r in tests + pts:
+        signs = [_sign(c, r) for _, c in cons]
+        if any(s is None for s in signs) or not all(_truth(cop, s) for (cop, _), s in zip(cons, signs)):
+            continue  # a constraint fails or is undefined here: not a point of the domain
+        gs = [_sign(parts, r) for parts in g_parts]
+        if any(s is None for s in gs):
+            continue  # the formula is undefined here (excluded by its definedness conditions anyway)
+        if not combine([_truth(op, s) for (op, _), s in zip(atoms, gs)]):
+            return "refuted", r if r.is_Rational else AlgebraicReal(tuple(int(c) for c in r.poly.all_coeffs()),
+                                                                    int(r.index))
+    degs = ", ".join(f"{n.degree()}/{d.degree()}" for n, d in g_parts)
+    details["certificate"] = (f"exact sign analysis of N/D (degrees {degs}), {len(cons)} constraint(s), "
                               f"{len(pts)} root(s) in the interval, {len(tests)} test point(s)")
     return "proved", None
 
@@ -204,55 +241,74 @@ def sympy_prove(res: Resolved) -> MethodResult:
     if res.formula is sympy.true:
         return MethodResult("sympy", "proved", time.monotonic() - t0, {"certificate": "formula is True"})
     atoms = _atoms(res.formula)
-    if atoms is None:
-        details["reason"] = "formula is not a conjunction of relations"
-        return MethodResult("sympy", "undecided", time.monotonic() - t0, details)
-    rep = _assume(res)
-    # 1. identities (a cheap exact/Arb probe at a domain point first: simplify() on a false identity can take
-    #    minutes, and a certainly non-zero difference means it is not an identity anyway)
-    probe = _probe_nonzero(res, atoms) if atoms and all(isinstance(a, sympy.Eq) for a in atoms) else None
-    if probe is not None:
-        from .cex import PointEvaluator, point_to_strings
+    if atoms and all(isinstance(a, sympy.Eq) for a in atoms):
+        # 1. identities (a cheap exact/Arb probe at a domain point first: simplify() on a false identity can
+        #    take minutes, and a certainly non-zero difference means it is not an identity anyway)
+        probe = _probe_nonzero(res, atoms)
+        if probe is not None:
+            from .cex import PointEvaluator, point_to_strings
 
-        if PointEvaluator(res).check(probe).counterexample:
-            return MethodResult("sympy", "refuted", time.monotonic() - t0, details,
-                                counterexample=point_to_strings(probe))
-        details["reason"] = "lhs - rhs is non-zero at a domain point: not an identity"
-        return MethodResult("sympy", "undecided", time.monotonic() - t0, details)
-    if all(isinstance(a, sympy.Eq) for a in atoms):
+            if PointEvaluator(res).check(probe).counterexample:
+                return MethodResult("sympy", "refuted", time.monotonic() - t0, details,
+                                    counterexample=point_to_strings(probe))
+            details["reason"] = "lhs - rhs is non-zero at a domain point: not an identity"
+            return MethodResult("sympy", "undecided", time.monotonic() - t0, details)
+        rep = _assume(res)
         if all(_identity(a.lhs.xreplace(rep), a.rhs.xreplace(rep), details) for a in atoms):
             return MethodResult("sympy", "proved", time.monotonic() - t0, details)
-    # 2. univariate
+    # 2. univariate: any formula of relations, exact on the domain's interval under its other constraints
     if len(res.free) == 1:
-        x = res.free[0]
-        bounds = simple_bounds(res)[x.name]
-        other = [d for d in res.domain if not _is_bound(d, x)]
-        if other:
-            details["reason"] = "univariate check needs a domain made of simple bounds only"
-            return MethodResult("sympy", "undecided", time.monotonic() - t0, details)
-        certs = []
-        for a in atoms:
-            op, g = atom_parts(a)
-            if g.has(sympy.Min, sympy.Max, sympy.Abs):
-                details["reason"] = "Min/Max/Abs in a univariate inequality"
-                return MethodResult("sympy", "undecided", time.monotonic() - t0, details)
-            d: dict = {}
-            status, cx = _univariate(op, g, x, *bounds, d)
-            if status == "refuted":
-                from .cex import PointEvaluator, point_to_strings
-                point = {x: cx}
-                if PointEvaluator(res).check(point).counterexample:
-                    return MethodResult("sympy", "refuted", time.monotonic() - t0, details,
-                                        counterexample=point_to_strings(point))
-                status = "undecided"
-            if status != "proved":
-                details["reason"] = f"sign analysis undecided for {a}"
-                return MethodResult("sympy", "undecided", time.monotonic() - t0, details)
-            certs.append(d.get("certificate", ""))
-        details["certificate"] = "; ".join(certs)
-        return MethodResult("sympy", "proved", time.monotonic() - t0, details)
+        return _univariate_method(res, t0, details)
     details["reason"] = "not an identity and not univariate"
     return MethodResult("sympy", "undecided", time.monotonic() - t0, details)
+
+
+def _relations(f) -> list | None:
+    """The relations of a formula built with And/Or/Not/Implies (None if something else occurs)."""
+    if isinstance(f, sympy.core.relational.Relational):
+        return [f]
+    if isinstance(f, (sympy.And, sympy.Or, sympy.Not, sympy.Implies)):
+        out = []
+        for a in f.args:
+            sub = _relations(a)
+            if sub is None:
+                return None
+            out += [r for r in sub if r not in out]
+        return out
+    return [] if f in (sympy.true, sympy.false) else None
+
+
+def _univariate_method(res: Resolved, t0: float, details: dict) -> MethodResult:
+    """The exact univariate decision (:func:`decide_univariate`) of the whole claim."""
+    from .cex import PointEvaluator, point_to_strings
+
+    x = res.free[0]
+    rels = _relations(res.formula)
+    cons_rels = [d for d in res.domain if not _is_bound(d, x)]
+    if rels is None or any(_relations(d) != [d] for d in cons_rels):
+        details["reason"] = "univariate check needs relations combined by And/Or/Not/Implies"
+        return MethodResult("sympy", "undecided", time.monotonic() - t0, details)
+    if any(r.has(sympy.Min, sympy.Max, sympy.Abs) for r in rels + cons_rels):
+        details["reason"] = "Min/Max/Abs in a univariate inequality"
+        return MethodResult("sympy", "undecided", time.monotonic() - t0, details)
+    atoms = [atom_parts(r) for r in rels]
+    constraints = [atom_parts(d) for d in cons_rels]
+
+    def combine(truths):
+        return bool(res.formula.xreplace({r: sympy.true if v else sympy.false for r, v in zip(rels, truths)}))
+
+    status, cx = decide_univariate(atoms, combine, x, tuple(simple_bounds(res)[x.name]), constraints, details)
+    if status == "refuted":
+        point = {x: cx}
+        if PointEvaluator(res).check(point).counterexample:
+            return MethodResult("sympy", "refuted", time.monotonic() - t0, details,
+                                counterexample=point_to_strings(point))
+        status = "undecided"
+        details["reason"] = f"counterexample {point_to_strings(point)} not confirmed"
+    if status != "proved":
+        details.setdefault("reason", "sign analysis undecided")
+        return MethodResult("sympy", "undecided", time.monotonic() - t0, details)
+    return MethodResult("sympy", "proved", time.monotonic() - t0, details)
 
 
 def _probe_nonzero(res: Resolved, atoms):
