@@ -11,8 +11,9 @@ Midpoints where the formula certainly fails are handed to the Arb counterexample
 The box/time budget exhausted gives ``undecided`` with the number of unresolved boxes.
 
 ``compactify = {w1 = "x1/(1-x1)"}`` substitutes the variables so that the box covers the whole domain; the
-engine checks the map is monotone and continuous with an image covering the domain's bounds of ``w1``
-(otherwise the result only concerns the box).
+engine checks each map sends its own fresh box variable monotonically and continuously onto the domain's
+range of its variable (otherwise the result only concerns the box, scope ``box``).  The definedness
+conditions are part of the domain (``Resolved.domain``): a box where one certainly fails is discarded.
 """
 from __future__ import annotations
 
@@ -22,6 +23,7 @@ from collections import deque
 import sympy
 from flint import arb, fmpq
 
+from . import terms
 from .arbeval import atom_parts, compile_expr, compile_formula, interval, precision, sign_truth, to_fmpq
 from .cex import PointEvaluator, point_to_strings, simple_bounds
 from .parsing import parse, real_symbol
@@ -438,21 +440,46 @@ def _decide(kind, children, box):
     return res
 
 
-def _compactify(res: Resolved, box_vars: set[str]):
-    """Substitution map of ``compactify`` (parsed) and whether its image covers the domain."""
+def _compactify(res: Resolved) -> tuple[dict, bool, list[str]]:
+    """Substitution map of ``compactify`` (parsed) and whether it provably covers the domain.
+
+    It covers the domain when every map sends its own fresh box variable (not a variable of the claim, not
+    used by another map) continuously and monotonically onto the domain's range of its variable; anything
+    else (two variables from one box variable, a claim variable as box variable, ...) could check a
+    diagonal only, so the result keeps scope ``box``."""
     claim = res.claim
-    sub = {}
-    covers = True
-    notes = []
+    sub: dict = {}
+    notes: list[str] = []
+    free = {s.name for s in res.free}
+    taken = free | {s.name for s in res.definitions} | set(claim.compactify)
     bounds = simple_bounds(res)
+    owner: dict[str, str] = {}
     for var, text in claim.compactify.items():
         phi = parse(text, f"claim {claim.id!r}: compactify.{var}")
         sub[real_symbol(var)] = phi
-        ok, note = _covers(phi, var, bounds.get(var), claim)
-        if not ok:
-            covers = False
+        note = _map_problem(var, phi, free, taken, owner, claim)
+        if note is None:
+            ok, note = _covers(phi, var, bounds.get(var), claim)
+            note = None if ok else note
+        if note:
             notes.append(note)
-    return sub, covers, notes
+    return sub, not notes, notes
+
+
+def _map_problem(var: str, phi, free: set, taken: set, owner: dict, claim) -> str | None:
+    """Why ``var = phi`` is not a change of variables from a fresh box variable of its own (None if it is)."""
+    if var not in free:
+        return f"compactify.{var}: {var!r} is not a free variable of the claim"
+    syms = sorted(phi.free_symbols, key=lambda s: s.name)
+    if len(syms) != 1 or syms[0].name not in claim.box:
+        return f"compactify.{var}: map must use exactly one box variable"
+    x = syms[0].name
+    if x in taken:
+        return f"compactify.{var}: box variable {x!r} is a variable of the claim, not a fresh one"
+    if x in owner:
+        return f"compactify.{var}: box variable {x!r} is already used by compactify.{owner[x]}"
+    owner[x] = var
+    return None
 
 
 def _covers(phi, var, vb, claim) -> tuple[bool, str]:
@@ -464,6 +491,8 @@ def _covers(phi, var, vb, claim) -> tuple[bool, str]:
         return False, f"compactify.{var}: map must use exactly one box variable"
     x = syms[0]
     blo, bhi = parse_box(claim)[x.name]
+    if blo == bhi:
+        return False, f"compactify.{var}: the box of {x.name} is a single point"
     try:
         num, den = sympy.fraction(sympy.cancel(sympy.together(phi)))
         if not (num.is_polynomial(x) and den.is_polynomial(x)):
@@ -471,13 +500,13 @@ def _covers(phi, var, vb, claim) -> tuple[bool, str]:
         for r in sympy.real_roots(sympy.Poly(den, x)) if sympy.Poly(den, x).degree() > 0 else []:
             if blo < r < bhi:
                 return False, f"compactify.{var}: pole inside the box"
-        dphi = sympy.diff(phi, x)
+        dphi = sympy.diff(num / den, x)
         inc = _univariate(">=", dphi, x, blo, False, bhi, False, {})[0] == "proved"
         dec = not inc and _univariate(">=", -dphi, x, blo, False, bhi, False, {})[0] == "proved"
         if not (inc or dec):
             return False, f"compactify.{var}: map not monotone on the box"
-        a = sympy.limit(phi, x, blo, "+")
-        b = sympy.limit(phi, x, bhi, "-")
+        a = sympy.limit(num / den, x, blo, "+")
+        b = sympy.limit(num / den, x, bhi, "-")
         lo_img, hi_img = (a, b) if inc else (b, a)
         lo, lo_strict, hi, hi_strict = vb if vb else (None, False, None, False)
         ok_lo = lo_img == -sympy.oo or (lo is not None and lo >= lo_img)
@@ -501,9 +530,9 @@ def bnb_prove(res: Resolved, max_boxes: int | None = None, max_seconds: float | 
         return MethodResult("bnb", "undecided", time.monotonic() - t0, details, scope="box")
     box = parse_box(claim)
     compact = bool(claim.compactify)
-    sub, covers, notes = ({}, True, []) if not compact else _compactify(res, set(box))
-    formula = res.formula.xreplace(sub) if sub else res.formula
-    domain = [d.xreplace(sub) for d in res.domain] if sub else list(res.domain)
+    sub, covers, notes = ({}, True, []) if not compact else _compactify(res)
+    formula = terms.substitute(res.formula, sub)
+    domain = [terms.substitute(d, sub) for d in res.domain]
     domain = [d for d in domain if d is not sympy.true]
     names = sorted({s.name for d in domain + [formula] for s in d.free_symbols})
     missing = [n for n in names if n not in box]
