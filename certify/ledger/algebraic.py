@@ -25,6 +25,7 @@ from flint import arb, fmpq
 
 from ..errors import InvalidClaimError
 from .arbeval import compile_expr, precision
+from .budget import within_budget
 
 _X = sympy.Dummy("X")
 REFINE_BITS = (64, 128, 256, 512)
@@ -159,8 +160,30 @@ def _certain_sign(v) -> int | None:
     return 0 if v.is_zero() else None
 
 
+def _univariate_zero(expr: sympy.Basic, x: sympy.Symbol, a: AlgebraicReal) -> bool | None:
+    """For ``expr`` rational in the one variable ``x = a``: zero iff the minimal polynomial of ``a`` divides
+    the numerator (None if not rational, too large, or the denominator vanishes at ``a``)."""
+    if not within_budget(expr):
+        return None
+    num, den = sympy.fraction(sympy.cancel(sympy.together(expr)))
+    if not (num.is_polynomial(x) and den.is_polynomial(x)):
+        return None
+    minimal = sympy.Poly(list(a.coeffs), x, domain="QQ")
+    if sympy.Poly(den, x, domain="QQ").rem(minimal).is_zero:
+        return None
+    return sympy.Poly(num, x, domain="QQ").rem(minimal).is_zero
+
+
 def is_zero_exactly(expr: sympy.Basic, point: dict) -> bool | None:
     """Whether ``expr`` is exactly 0 at ``point`` (its minimal polynomial is ``X``); None if SymPy fails."""
+    syms = list(expr.free_symbols)
+    if len(syms) == 1 and isinstance(point[syms[0].name], AlgebraicReal):
+        try:
+            fast = _univariate_zero(expr, syms[0], point[syms[0].name])
+        except (sympy.polys.polyerrors.PolynomialError, TypeError, ValueError):
+            fast = None
+        if fast is not None:
+            return fast
     sub = {}
     for sym in expr.free_symbols:
         v = point[sym.name]

@@ -25,6 +25,7 @@ from flint import arb, fmpq
 
 from . import terms
 from .arbeval import atom_parts, compile_expr, compile_formula, interval, precision, sign_truth, to_fmpq
+from .budget import within_budget
 from .cex import PointEvaluator, point_to_strings, simple_bounds
 from .parsing import parse, real_symbol
 from .results import MethodResult
@@ -67,7 +68,7 @@ class _Expr:
                 t0 = time.monotonic()
                 de = sympy.diff(self.expr, sym)
                 try:
-                    de = sympy.factor(sympy.together(de)) if sympy.count_ops(de) < 200 else de
+                    de = sympy.factor(sympy.together(de)) if sympy.count_ops(de) < 200 and within_budget(de) else de
                 except (sympy.PolynomialError, TypeError, ValueError, RecursionError):
                     pass
                 self._d[name] = _Expr(de, self.owner)
@@ -94,7 +95,7 @@ class _Expr:
         sub = {real_symbol(n): sympy.Rational(int(v.p), int(v.q)) for n, v in fixed}
         e = self.expr.xreplace(sub)
         try:
-            e2 = sympy.cancel(sympy.together(e))
+            e2 = sympy.cancel(sympy.together(e)) if within_budget(e) else e
             if sympy.count_ops(e2) <= 2 * sympy.count_ops(e) + 10:
                 e = e2
         except (sympy.PolynomialError, TypeError, ValueError, RecursionError):
@@ -120,7 +121,7 @@ class _Expr:
                         base, ex = f, sympy.Integer(1)
                     names = None
                     syms = sorted(base.free_symbols, key=lambda x: x.name)
-                    if base.is_polynomial(*syms) and syms and len(syms) <= 4:
+                    if syms and len(syms) <= 4 and within_budget(base) and base.is_polynomial(*syms):
                         p = sympy.Poly(base, *syms)
                         if all(p.degree(x) <= 1 for x in syms):
                             names = [x.name for x in syms]
@@ -214,14 +215,14 @@ class AtomProver:
         self.spec_seconds = 0.0
         self.constant = None  # the atom's truth when g is identically a rational constant
         try:
-            g0 = sympy.cancel(sympy.together(g)) if sympy.count_ops(g) < 300 else g
+            g0 = sympy.cancel(sympy.together(g)) if sympy.count_ops(g) < 300 and within_budget(g) else g
             if g0.is_Rational:
                 self.constant = sign_truth(self.op, to_fmpq(g0))
         except (sympy.PolynomialError, TypeError, ValueError, RecursionError):
             pass
         self._minmax_cache: dict = {}
         self.forms = [_Expr(g, self)]
-        if compact:
+        if compact and within_budget(g):
             try:
                 g2 = sympy.cancel(sympy.together(g))
                 if g2 != g:
@@ -493,6 +494,8 @@ def _covers(phi, var, vb, claim) -> tuple[bool, str]:
     blo, bhi = parse_box(claim)[x.name]
     if blo == bhi:
         return False, f"compactify.{var}: the box of {x.name} is a single point"
+    if not within_budget(phi):
+        return False, f"compactify.{var}: map too large to analyse"
     try:
         num, den = sympy.fraction(sympy.cancel(sympy.together(phi)))
         if not (num.is_polynomial(x) and den.is_polynomial(x)):

@@ -36,8 +36,8 @@ class Claim:
     methods: list[str] = field(default_factory=list)
     box: dict[str, tuple[str, str]] = field(default_factory=dict)
     compactify: dict[str, str] = field(default_factory=dict)
-    witness: dict[str, str] | None = None
-    counterexample: dict[str, str] | None = None
+    witness: dict | None = None  # {var: "p/q" | {"root_of": ..., "interval": [...]}}
+    counterexample: dict | None = None
     correction: "Claim | None" = None
     condition: "Claim | None" = None
     uses: list[str] = field(default_factory=list)
@@ -60,13 +60,18 @@ def _str(data: dict, key: str, cid: str, required: bool = True, default: str = "
     return value
 
 
-def _point(value: Any, key: str, cid: str) -> dict[str, str] | None:
+def _point(value: Any, key: str, cid: str) -> dict | None:
+    """A point: ``{var: "p/q"}``, a coordinate may be algebraic ``{root_of = "x**2 - 2", interval = [lo, hi]}``
+    (checked when the claim is resolved)."""
     if value is None:
         return None
     if not isinstance(value, dict) or not value:
         raise InvalidClaimError(f"claim {cid!r}: {key} must be a table {{var = \"p/q\", ...}}")
-    out = {}
+    out: dict = {}
     for var, val in value.items():
+        if isinstance(val, dict):
+            out[str(var)] = dict(val)
+            continue
         if isinstance(val, bool) or not isinstance(val, (str, int)):
             raise InvalidClaimError(f"claim {cid!r}: {key}.{var} must be an exact rational string like \"3/7\"")
         out[str(var)] = str(val)

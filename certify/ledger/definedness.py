@@ -19,6 +19,8 @@ from functools import lru_cache
 import sympy
 from sympy.core.relational import Relational
 
+from .budget import within_budget
+
 TRUE = sympy.true
 
 
@@ -71,7 +73,7 @@ def _vanishing_parts(e: sympy.Basic):
 
 def _norm(e: sympy.Basic) -> sympy.Basic:
     """A canonical form for comparing bases (expanded when cheap; ``(1 - t)**3`` and ``-(t - 1)**3`` agree)."""
-    if e.is_Atom or sympy.count_ops(e) > 200:
+    if e.is_Atom or sympy.count_ops(e) > 200 or not within_budget(e, 2000):
         return e
     try:
         return sympy.expand(e)

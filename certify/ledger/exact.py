@@ -15,6 +15,7 @@ import time
 
 import sympy
 
+from . import terms
 from .algebraic import AlgebraicReal, sign_poly_at
 from .arbeval import atom_parts
 from .budget import within_budget
@@ -59,7 +60,7 @@ def _identity(lhs, rhs, details) -> bool:
     if sympy.count_ops(lhs - rhs) > 300:
         return False
     if lhs.has(sympy.Pow) and any(p.exp.is_Rational and not p.exp.is_Integer for p in (lhs - rhs).atoms(sympy.Pow)):
-        if is_zero(sympy.expand(lhs**2 - rhs**2)):
+        if within_budget(lhs**2 - rhs**2) and is_zero(sympy.expand(lhs**2 - rhs**2)):
             prod = sympy.simplify(lhs * rhs)
             if prod.is_nonnegative:
                 details["certificate"] = "lhs**2 == rhs**2 and lhs*rhs >= 0"
@@ -322,7 +323,7 @@ def _probe_nonzero(res: Resolved, atoms):
             return None
         env = exact_env(point)
         with precision(128):
-            if any(sign_eq0(compile_expr(a.lhs - a.rhs)(env)) is False for a in atoms):
+            if any(sign_eq0(compile_expr(terms.sub(a.lhs, a.rhs))(env)) is False for a in atoms):
                 return point
     except (ValueError, TypeError, ZeroDivisionError):
         pass

@@ -21,7 +21,7 @@ class MethodResult:
     status: str
     seconds: float = 0.0
     details: dict[str, Any] = field(default_factory=dict)
-    counterexample: dict[str, str] | None = None
+    counterexample: dict | None = None  # {var: "p/q" | {"root_of": "x**2 - 2", "interval": [lo, hi]}}
     scope: str = "domain"
     smt2: dict[str, str] = field(default_factory=dict)  # label -> SMT-LIB2 text of the queries
 
@@ -44,7 +44,7 @@ class ClaimResult:
     methods: list[MethodResult] = field(default_factory=list)
     decided_by: str = ""
     seconds: float = 0.0
-    counterexample: dict[str, str] | None = None
+    counterexample: dict | None = None
     evidence: dict[str, Any] = field(default_factory=dict)
     correction: "ClaimResult | None" = None
     condition: "ClaimResult | None" = None
