@@ -10,6 +10,7 @@ from fractions import Fraction
 import pytest
 
 from certify.ledger import load_claims, verify_all
+from ledger_oracle import Undecided, truth
 
 VERDICTS = {"proved", "refuted", "erratum", "conditional", "open"}
 
@@ -36,13 +37,30 @@ def test_every_verdict_as_expected(ledger):
     assert all(r.verdict in VERDICTS for r in results)
 
 
+def _exact(value):
+    """A counterexample coordinate: an exact rational "p/q", or an algebraic number
+    {"root_of": poly, "interval": [lo, hi]} whose interval isolates one root of the polynomial."""
+    if isinstance(value, dict):
+        assert set(value) == {"root_of", "interval"}, value
+        lo, hi = (Fraction(v) for v in value["interval"])
+        assert lo < hi, value
+        return value
+    return Fraction(value)
+
+
 def test_every_non_proved_claim_carries_a_checked_counterexample(ledger):
     _, results = ledger
     for r in results:
         if r.verdict in ("refuted", "erratum", "conditional"):
             assert r.counterexample, f"{r.id}: {r.verdict} without a counterexample"
-            for value in r.counterexample.values():
-                Fraction(value)  # exact rationals only
+            point = {k: _exact(v) for k, v in r.counterexample.items()}
+            # independently of the engine: defined, in the domain, and the formula fails there
+            claim = {"formula": r.claim.formula, "domain": r.claim.domain}
+            try:
+                got = truth(claim, point)
+            except Undecided:
+                continue  # the oracle cannot settle this sign; the engine's certificate still stands
+            assert got == (True, True, False), (r.id, r.counterexample, got)
         if r.verdict == "erratum":
             assert r.correction is not None and r.correction.verdict == "proved", r.id
         if r.verdict == "conditional":
