@@ -30,6 +30,7 @@ from .budget import within_budget
 _X = sympy.Dummy("X")
 REFINE_BITS = (64, 128, 256, 512)
 EXTRA_BITS = (1024, 2048, 4096)  # after the value is proved non-zero
+MINPOLY_OPS = 300  # largest expression (SymPy count_ops) given to minimal_polynomial
 
 
 @dataclass(frozen=True)
@@ -180,10 +181,12 @@ def is_zero_exactly(expr: sympy.Basic, point: dict) -> bool | None:
     if len(syms) == 1 and isinstance(point[syms[0].name], AlgebraicReal):
         try:
             fast = _univariate_zero(expr, syms[0], point[syms[0].name])
-        except (sympy.polys.polyerrors.PolynomialError, TypeError, ValueError):
-            fast = None
+        except (sympy.polys.polyerrors.PolynomialError, sympy.polys.polyerrors.CoercionFailed, TypeError, ValueError):
+            fast = None  # e.g. irrational coefficients: the general route below
         if fast is not None:
             return fast
+    if sympy.count_ops(expr) > MINPOLY_OPS or not within_budget(expr):
+        return None  # too large for an exact proof: undecided
     sub = {}
     for sym in expr.free_symbols:
         v = point[sym.name]

@@ -9,15 +9,15 @@ The formula language is real arithmetic, so an operation is undefined where its 
 
 :func:`pow_conditions` is that rule, the only one; :func:`definedness` applies it to every node of a SymPy
 tree.  The parser applies it to every operation of the text as written (before any simplification), see
-:mod:`.parsing`; :mod:`.terms` uses :func:`implied` to refuse a SymPy simplification that would *add* a
-condition (``sqrt(v*t**4) -> t**2*sqrt(v)`` needs ``v >= 0``, the written form only ``v*t**4 >= 0``).
+:mod:`.parsing`; :mod:`.terms` uses :func:`adds_conditions` (and :class:`Knowledge`, a conservative
+implication test) to refuse a SymPy simplification that would *add* a condition (``sqrt(v*t**4) ->
+t**2*sqrt(v)`` needs ``v >= 0``, the written form only ``v*t**4 >= 0``).
 """
 from __future__ import annotations
 
 from functools import lru_cache
 
 import sympy
-from sympy.core.relational import Relational
 
 from .budget import within_budget
 
@@ -48,8 +48,6 @@ def _tree_conditions(expr: sympy.Basic) -> frozenset:
             out |= _tree_conditions(arg)
     if isinstance(expr, sympy.Pow):
         out.update(pow_conditions(expr.base, expr.exp))
-    elif isinstance(expr, sympy.Derivative):
-        out |= _tree_conditions(expr.doit())
     return frozenset(out)
 
 

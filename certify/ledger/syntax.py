@@ -63,7 +63,8 @@ def _python_error(exc: Exception, text: str) -> str:
     """A message for an error of Python's own parser."""
     msg = exc.msg if isinstance(exc, SyntaxError) else str(exc)
     if isinstance(exc, (RecursionError, MemoryError)) or "nested" in msg or "recursion" in msg:
-        return f"formula nested too deeply (the limit is {LIMITS['depth']} levels) in {show(text)}"
+        return (f"formula too large or nested too deeply for Python's parser (limits: {LIMITS['nodes']} "
+                f"syntax nodes, {LIMITS['depth']} levels) in {show(text)}")
     if "digits" in msg:
         return f"numeric literal too large (the limit is {LIMITS['literal_digits']} digits) in {show(text)}"
     return f"cannot parse {show(text)}: {msg}"
@@ -200,7 +201,7 @@ class _Checker:
             self.fail("0 to a negative power")
         if base < 0 and exp.denominator != 1:
             self.fail(f"({base})**({exp}) is not a real number")
-        bits = max(base.numerator.bit_length(), base.denominator.bit_length()) * abs(exp.numerator)
+        bits = int(abs(exp.numerator) * math.log2(max(abs(base.numerator), base.denominator, 2))) + 1
         if bits > LIMITS["constant_bits"]:
             self.fail(f"constant ({base})**({exp}) too large (about {bits} bits; the limit is "
                       f"{LIMITS['constant_bits']})")
