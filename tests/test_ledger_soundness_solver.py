@@ -95,6 +95,19 @@ def test_exists_with_an_irrational_witness_is_proved():
                         opts=Options(samples=0)).verdict != "proved"
 
 
+def test_exists_without_a_witness_is_decided_by_z3():
+    d = claim_dict("And(Eq(x**3, 2), Eq(x*y, 1))", [], kind="exists", methods=["z3"])
+    r = verify_claim(claim_from_dict(d, "test", require_expected=False), opts=Options(samples=0))
+    assert r.verdict == "proved"
+    w = [m for m in r.methods if m.name == "z3"][0].details["witness"]
+    assert truth(d, w) == (True, True, True)
+    none = claim_dict("Eq(x**2, -2)", [], kind="exists", methods=["z3"])
+    assert verify_claim(claim_from_dict(none, "test", require_expected=False), opts=Options(samples=0)).verdict \
+        == "refuted"
+    with pytest.raises(InvalidClaimError, match="needs a witness"):
+        claim_from_dict(claim_dict("Eq(x**2, 2)", [], kind="exists"), "test", require_expected=False)
+
+
 @pytest.mark.parametrize("formula, domain", [
     ("(x**2 - 2)**2 + (y**2 - 3)**2 > 0", []),
     ("Ne(x*y, 2)", ["Eq(x**2, 2)", "Eq(y**2, 2)", "x > 0", "y > 0"]),

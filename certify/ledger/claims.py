@@ -146,6 +146,7 @@ def claim_from_dict(data: Any, source: str = "", parent: Claim | None = None, ro
             domain = list(parent.domain)
     else:
         domain = _strlist(domain, "domain", cid)
+    witness = _point(data.get("witness", None), "witness", cid)
     default_methods = ["witness"] if kind == "exists" else ["z3", "bnb"]
     methods = _strlist(inherit("methods", None), "methods", cid) or default_methods
     for meth in methods:
@@ -164,9 +165,9 @@ def claim_from_dict(data: Any, source: str = "", parent: Claim | None = None, ro
     compactify = inherit("compactify", {}) or {}
     if not isinstance(compactify, dict) or not all(isinstance(v, str) for v in compactify.values()):
         raise InvalidClaimError(f"claim {cid!r}: compactify must be a table {{var = \"expr\"}}")
-    witness = _point(data.get("witness", None), "witness", cid)
-    if kind == "exists" and witness is None:
-        raise InvalidClaimError(f"claim {cid!r}: kind 'exists' needs a witness")
+    if kind == "exists" and witness is None and "witness" in methods:
+        raise InvalidClaimError(f"claim {cid!r}: kind 'exists' needs a witness (or methods = [\"z3\"]: a Z3 "
+                                f"model, rational or algebraic, is then the witness)")
     if "witness" in methods and witness is None:
         raise InvalidClaimError(f"claim {cid!r}: method 'witness' needs a witness")
     counterexample = _point(data.get("counterexample"), "counterexample", cid) if parent is None else None
