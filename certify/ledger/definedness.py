@@ -69,6 +69,7 @@ def _vanishing_parts(e: sympy.Basic):
         yield from _vanishing_parts(e.args[0])
 
 
+@lru_cache(maxsize=50_000)
 def _norm(e: sympy.Basic) -> sympy.Basic:
     """A canonical form for comparing bases (expanded when cheap; ``(1 - t)**3`` and ``-(t - 1)**3`` agree)."""
     if e.is_Atom or sympy.count_ops(e) > 200 or not within_budget(e, 2000):
@@ -79,12 +80,14 @@ def _norm(e: sympy.Basic) -> sympy.Basic:
         return e
 
 
+@lru_cache(maxsize=50_000)
 def _split(e: sympy.Basic) -> tuple[sympy.Basic, sympy.Basic]:
     """``e = c * p`` with ``c`` a positive rational and ``p`` canonical (its sign kept)."""
     c, p = _norm(e).as_content_primitive()
     return c, p
 
 
+@lru_cache(maxsize=50_000)
 def _nonneg_polynomial(e: sympy.Basic, max_degree: int = 30) -> bool:
     """Exact: ``e`` is a polynomial in one variable that is >= 0 on the whole real line (every real root
     has even multiplicity and the value at a point off the roots is positive)."""

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import ast
 from dataclasses import dataclass
+from functools import lru_cache
 
 import sympy
 from sympy.core.relational import Relational
@@ -71,10 +72,11 @@ def syntax_tree(text: object, where: str) -> ast.expr:
     return got
 
 
-def variables(tree: ast.expr) -> set[str]:
-    """Variable names used in a checked syntax tree (function names excluded)."""
+@lru_cache(maxsize=50_000)
+def variables(tree: ast.expr) -> frozenset[str]:
+    """Variable names used in a checked syntax tree (function names excluded; memoised per node)."""
     funcs = {id(n.func) for n in ast.walk(tree) if isinstance(n, ast.Call)}
-    return {n.id for n in ast.walk(tree) if isinstance(n, ast.Name) and id(n) not in funcs}
+    return frozenset(n.id for n in ast.walk(tree) if isinstance(n, ast.Name) and id(n) not in funcs)
 
 
 _parse_cache: dict[tuple, Parsed | InvalidClaimError] = {}

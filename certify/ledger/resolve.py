@@ -97,8 +97,24 @@ def _order(defs: dict[str, ast.expr], cid: str) -> list[str]:
     return order
 
 
+_cache: dict[tuple, Resolved] = {}
+
+
 def resolve(claim: Claim) -> Resolved:
-    """Parse and resolve ``claim``; raise :class:`InvalidClaimError` naming the claim on any problem."""
+    """Parse and resolve ``claim``; raise :class:`InvalidClaimError` naming the claim on any problem.
+
+    Memoised on the texts (a claim is resolved by the loader, the engine and every claim that uses it)."""
+    key = (claim.formula, tuple(claim.domain), claim.kind, tuple(claim.variables))
+    got = _cache.get(key)
+    if got is None:
+        got = _resolve(claim)
+        if len(_cache) < 5000:
+            _cache[key] = got
+    return Resolved(claim, got.formula, list(got.domain), list(got.free), dict(got.definitions),
+                    list(got.constraints), list(got.defined))
+
+
+def _resolve(claim: Claim) -> Resolved:
     cid = claim.id
     where_f = f"claim {cid!r}: formula"
     ftree = syntax_tree(claim.formula, where_f)
