@@ -104,6 +104,19 @@ class RationalBezier:
         left, right = _de_casteljau(self._homogeneous(), t)
         return _from_homogeneous(left), _from_homogeneous(right)
 
+    def restrict(self, a, b) -> "RationalBezier":
+        """The exact curve on [a, b] (rational 0 <= a < b <= 1), reparametrised to [0, 1]: its control points
+        and weights are those of the de Casteljau splits at a and then at (b - a) / (1 - a)."""
+        a, b = to_fmpq(a, "a"), to_fmpq(b, "b")
+        if not 0 <= a < b <= 1:
+            raise InvalidCurveError(f"restriction needs 0 <= a < b <= 1, got a = {a}, b = {b}")
+        hom = self._homogeneous()
+        if a > 0:
+            hom = _de_casteljau(hom, a)[1]
+        if b < 1:
+            hom = _de_casteljau(hom, (b - a) / (1 - a))[0]
+        return _from_homogeneous(hom)
+
     def polynomials(self) -> tuple[list[fmpq_poly], fmpq_poly]:
         """Exact monomial-basis polynomials (X_1(t), ..., X_d(t)), w(t) with P(t) = X(t) / w(t)."""
         n = self.degree

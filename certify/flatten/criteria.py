@@ -1,0 +1,202 @@
+"""Flatness criteria: is a piece within eps of its segment? Certified, with Arb.
+
+**Why the test is sound.** A height bound of the paper bounds the distance of the piece from the chord
+*line* P0Pn (eq (3)). The polyline needs the distance to the *segment* [A, B]. Write a point X of the
+piece as A + s v + y with y perpendicular to v = B - A. If |y| <= h and 0 <= s <= 1 then A + s v lies on
+the segment, so dist(X, [A, B]) <= h (ledger ``flatten.segment.in_range``). The projection parameter of
+the piece, s(t) = sum B_j w_j s_j / sum B_j w_j, is a convex combination of the s_j of the control points
+(positive weights; ledger ``flatten.hull.projection``), so if every control point projects into [0, 1]
+the whole piece does. Otherwise let o >= |v| max(0, -s_j, s_j - 1) over the control points: every point
+of the piece projects within o of the segment, and dist(X, [A, B])^2 <= h^2 + o^2 (ledger
+``flatten.segment.overshoot``). A piece is accepted when h^2 + o^2 <= eps^2, every quantity an Arb ball.
+
+A piece whose chord is a point (A = B, e.g. a whole closed curve) has no chord line: there every bound
+criterion uses the convex hull radius max_j |Q_j - A| instead, which bounds the distance to the point A.
+
+Criteria (names as in :mod:`certify.bounds`): ``lane_riesenfeld`` (2), ``wang_xu`` (5), ``eq7`` (7, equal
+weights), ``eq12`` ... ``eq18`` (Theorems 2-4; (15) where m <= 7/3, (16) where m > 1/3, ledger
+``split.16_all``), ``zhang_wang`` (the smallest of (12)-(18) for the degree), ``general_n``, ``optimal``
+(max of the right side of (11), certified by a Bernstein sign certificate of sum B_j w_j (d_j - eps) <= 0
+instead of a branch-and-bound maximisation), ``best`` (the smallest of all of them: the closed forms,
+then ``optimal``), and ``true`` (the certified distance itself, :mod:`.deviation`).
+"""
+from __future__ import annotations
+
+from flint import arb, fmpq
+
+from .. import bounds as B
+from ..curve import RationalBezier
+from ..errors import InvalidCurveError
+from .bernstein import nonpositive
+from .deviation import HALF, within
+from .frame import Frame
+
+PAPER = ("lane_riesenfeld", "wang_xu", "eq7", "eq12", "eq13", "eq14", "eq15", "eq16", "eq17", "eq18",
+         "zhang_wang")
+CRITERIA = PAPER + ("general_n", "optimal", "best", "true")
+_DEGREE = {"eq12": 2, "eq13": 3, "eq14": 3, "eq15": 3, "eq16": 3, "eq17": 4, "eq18": 4}
+ESTIMATED = ("optimal", "best", "true")  # criteria with a float estimator (the search needs no Arb)
+
+
+def check_criterion(name, curve: RationalBezier) -> str:
+    """The criterion name, validated for this curve up front: InvalidCurveError if it is unknown or can
+    never apply (wrong degree; eq7 with unequal weights). Degree 1 needs no criterion (a segment is its
+    own polyline), so any known name is accepted for it."""
+    if not isinstance(name, str) or name not in CRITERIA:
+        raise InvalidCurveError(f"unknown criterion {name!r}; known: {', '.join(CRITERIA)}")
+    n = curve.degree
+    if n == 1:
+        return name
+    if name in _DEGREE and n != _DEGREE[name]:
+        raise InvalidCurveError(f"criterion {name} applies to degree {_DEGREE[name]} curves only; this curve "
+                                f"has degree {n}")
+    if name == "zhang_wang" and not 2 <= n <= 4:
+        raise InvalidCurveError(f"criterion zhang_wang ((12)-(18)) applies to degrees 2-4; this curve has "
+                                f"degree {n} (use general_n, optimal or best)")
+    if name == "eq7" and not curve.is_polynomial:
+        raise InvalidCurveError("criterion eq7 applies to polynomial curves (all weights equal) only")
+    return name
+
+
+def _wang_xu(c: B.CurveData) -> arb:
+    """Eq (5) on ball weights: {1 - [1 + max(w0, wn) max_inner w_i / (w0 wn) (2^(n-1) - 1)]^-1} d."""
+    if c.polynomial:
+        return B.wang_xu(c)
+    w = [arb(x) for x in c.weights]
+    inner = w[1]
+    for x in w[2:-1]:
+        inner = inner.max(x)
+    k = w[0].max(w[-1]) * inner / (w[0] * w[-1]) * (2 ** (c.n - 1) - 1)
+    return k / (1 + k) * c.dmax()
+
+
+def _paper_forms(frame: Frame, c: B.CurveData) -> dict:
+    """The paper's own bounds (12)-(18) that apply to this piece."""
+    n = frame.n
+    out = {}
+    if n == 2:
+        out["eq12"] = B.eq12(c)
+    elif n == 3:
+        out["eq13"] = B.eq13(c)
+        out["eq14"] = B.eq14(c)
+        if frame.m_at_most_seven_thirds():
+            out["eq15"] = B.eq15(c)
+        if frame.m_above_third():
+            out["eq16"] = B.eq16(c)
+    elif n == 4:
+        out["eq17"] = B.eq17(c)
+        out["eq18"] = B.eq18(c)
+    return out
+
+
+def _smallest(values) -> arb | None:
+    best = None
+    for v in values:
+        if v is not None and v.is_finite() and (best is None or v.upper() < best.upper()):
+            best = v
+    return best
+
+
+def height_bound(frame: Frame, name: str) -> arb | None:
+    """A ball whose upper end bounds the distance of the piece from its chord line by the closed-form
+    criterion ``name`` (None when it does not apply to this piece, e.g. (15) where m > 7/3)."""
+    c = frame.curve_data()
+    if name == "lane_riesenfeld":
+        return B.lane_riesenfeld(c)
+    if name == "wang_xu":
+        return _wang_xu(c)
+    if name == "eq7":
+        return B.eq7(c)
+    if name == "general_n":
+        return B.general_n(c)
+    if name in _DEGREE:
+        return _paper_forms(frame, c).get(name)
+    if name == "zhang_wang":
+        return _smallest(_paper_forms(frame, c).values())
+    if name == "best":
+        return best_form(frame)[0]
+    raise ValueError(name)
+
+
+def best_form(frame: Frame) -> tuple[arb | None, str | None]:
+    """The smallest closed-form bound that applies to the piece, and its name."""
+    c = frame.curve_data()
+    forms = {"lane_riesenfeld": B.lane_riesenfeld(c), "wang_xu": _wang_xu(c), "general_n": B.general_n(c)}
+    if frame.w is None:
+        forms["eq7"] = B.eq7(c)
+    forms.update(_paper_forms(frame, c))
+    best = _smallest(forms.values())
+    for k, v in forms.items():
+        if v is best:
+            return best, k
+    return None, None
+
+
+def optimal_within(frame: Frame, level: arb, hint=None, max_boxes: int = 64) -> tuple[bool | None, int]:
+    """Certify max_t R(t) <= level for R the right side of (11), R = sum B_j w_j d_j / sum B_j w_j (the
+    maximum is the same in the original and the standard parametrisation, which differ by a Moebius map of
+    [0, 1] onto itself): the Bernstein coefficients w_j d_j - level w_j = |c_j|/|v| - level w_j must be <= 0
+    on every box of a subdivision."""
+    inv, w = frame.chord.inv_len, frame.w
+    coeffs = []
+    for j, o in enumerate(frame.offsets()):
+        coeffs.append(o * inv - (level if w is None else level * w[j]))
+    coeffs[0] = -level if w is None else -level * w[0]
+    coeffs[-1] = -level if w is None else -level * w[-1]
+    return nonpositive(coeffs, HALF, max_boxes, hint)
+
+
+class Verdict:
+    """The outcome of a certified test: ``ok`` (True: proved within the level; otherwise not proved),
+    ``upper`` (an exact rational >= the piece's distance from its segment, when known: the bound's upper
+    end, or the level a certificate proved), ``by`` (what decided), ``boxes`` (certificate boxes used)."""
+
+    __slots__ = ("ok", "upper", "by", "boxes")
+
+    def __init__(self, ok, upper=None, by=None, boxes=0):
+        self.ok, self.upper, self.by, self.boxes = ok, upper, by, boxes
+
+
+def upper_of(x: arb) -> fmpq | None:
+    """The upper end of a ball as an exact rational (None when not finite)."""
+    if not x.is_finite():
+        return None
+    man, exp = x.upper().man_exp()
+    man, exp = int(man), int(exp)
+    return fmpq(man * 2 ** exp) if exp >= 0 else fmpq(man, 2 ** -exp)
+
+
+def test(frame: Frame, name: str, level: fmpq, hint=None) -> Verdict:
+    """Is the piece within ``level`` (exact rational) of its segment, by criterion ``name``? Certified; see
+    the module docstring for why. ``hint``: split points (Arb balls in (0, 1)) for the certificates of
+    ``optimal``, ``best`` and ``true``."""
+    if frame.n == 1:
+        return Verdict(True, fmpq(0), "segment")
+    lev = arb(level)
+    if name == "true":
+        ok, boxes = within(frame, lev, hint)
+        return Verdict(ok is True, level if ok else None, "true", boxes)
+    if frame.chord.degenerate:
+        r = frame.hull_radius()
+        return Verdict(bool(r <= lev), upper_of(r), "hull_radius")
+    over = frame.overshoot()
+    if name != "optimal":
+        h, by = best_form(frame) if name == "best" else (height_bound(frame, name), name)
+        if h is not None:
+            total = h if frame.in_range() else (h * h + over * over).sqrt()
+            if total <= lev:
+                return Verdict(True, upper_of(total), by)
+            if name != "best":
+                return Verdict(False, upper_of(total), name)
+        elif name != "best":
+            return Verdict(False, None, name)
+    # optimal (also the last resort of best): certify R <= l with l^2 = level^2 - over^2
+    if frame.in_range():
+        cert = lev
+    else:
+        rest = lev * lev - over * over
+        if not rest > 0:
+            return Verdict(False, None, "optimal")
+        cert = arb(arb(rest.lower()).sqrt().lower())
+    ok, boxes = optimal_within(frame, cert, hint)
+    return Verdict(ok is True, level if ok else None, "optimal", boxes)

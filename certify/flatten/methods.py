@@ -1,0 +1,292 @@
+"""The three ways of choosing the vertices: ``adaptive``, ``greedy``, ``uniform``.
+
+Every piece a method keeps has passed the certified test of :mod:`.criteria`; the methods differ only in
+which parameters they try.
+
+* ``adaptive`` — midpoint subdivision: a piece that fails the test is halved (the classic scheme whose
+  termination criterion the paper improves). Parameters are dyadic.
+* ``greedy`` — from each vertex, the next one as far along as the criterion allows: a search on the step
+  (bracketing, then a secant on log(criterion) against log(step), the criterion growing like the step
+  squared) over dyadic steps with :data:`BITS` significant bits, so a step is within 2^-BITS of the largest
+  one found to pass. The search reads float estimates where the criterion has one (``optimal``, ``best``,
+  ``true``) and the certified test otherwise; the step it settles on is then certified, and shortened by
+  grid steps until it is.
+* ``uniform`` — the a priori count of :mod:`.apriori` (Wang's formula, Zheng-Sederberg, or this project's
+  count for rational curves), each piece then certified after the fact; a piece that fails is split by the
+  adaptive method and reported in the statistics (the a priori count failed).
+"""
+from __future__ import annotations
+
+import math
+
+from flint import arb, fmpq
+
+from ..errors import CertifyError
+from . import estimate as E
+from .bernstein import split
+from .criteria import ESTIMATED, Verdict, test
+from .frame import Chord, Frame
+
+BITS = 10  # significant bits of a greedy step (relative resolution 2^-BITS)
+RES = 2.0 ** -BITS
+TIGHT = 2.0 ** -9  # pieces are first certified at min(eps, estimate (1 + TIGHT)) (a tight error ball)
+MIN_WIDTH = fmpq(1, 2 ** 200)
+
+
+class FlattenFailure(CertifyError):
+    """A piece could not be certified (eps too small for the working precision, or a budget ran out)."""
+
+
+class Piece:
+    """A kept piece [a, b]: its frame (Arb), its verdict, and the float estimate of its deviation."""
+
+    __slots__ = ("a", "b", "frame", "verdict", "estimate")
+
+    def __init__(self, a, b, frame, verdict, estimate=None):
+        self.a, self.b, self.frame, self.verdict, self.estimate = a, b, frame, verdict, estimate
+
+
+class Run:
+    """Shared state of one flattening: prepared curve, criterion, tolerance, statistics."""
+
+    def __init__(self, prep, criterion: str, eps: fmpq, stats: dict):
+        self.prep, self.criterion, self.eps = prep, criterion, eps
+        self.eps_arb = arb(eps)
+        self.eps_float = float(eps)
+        self.stats = stats
+        self.estimator = None
+        if criterion in ("optimal", "best"):
+            self.estimator = E.optimal
+        elif criterion == "true":
+            self.estimator = E.deviation
+        self._vertex_cache = {}
+
+    # -- pieces -----------------------------------------------------------------------------------
+    def vertex(self, t: fmpq) -> tuple:
+        v = self._vertex_cache.get(t)
+        if v is None:
+            v = self.prep.vertex(t)
+            self._vertex_cache[t] = v
+        return v
+
+    def frame(self, a: fmpq, b: fmpq, hom: list) -> Frame:
+        return Frame(hom, Chord(self.vertex(a), self.vertex(b)), self.prep.polynomial)
+
+    def estimate(self, hom_float: list):
+        """(value, t) float estimate of the criterion, or None when the criterion has no estimator."""
+        if self.estimator is None:
+            return None
+        self.stats["estimates"] += 1
+        return self.estimator(E.FloatPiece(hom_float, self.prep.polynomial))
+
+    def certify(self, frame: Frame, est=None) -> Verdict:
+        """The certified test at eps; with an estimate, first at the tighter level est (1 + TIGHT) (so the
+        bound it returns is close to the piece's value), with split points around the estimated maximiser."""
+        self.stats["certified_tests"] += 1
+        hint = None
+        if est is not None and frame.n >= 2:
+            value, t = est
+            hint = _hint(t, value, self.eps_float)
+            if 0 < value and value * (1 + TIGHT) < self.eps_float:
+                v = test(frame, self.criterion, float_fmpq(value * (1 + TIGHT)), hint)
+                self.stats["certificate_boxes"] += v.boxes
+                if v.ok:
+                    self._count(v)
+                    return v
+        v = test(frame, self.criterion, self.eps, hint)
+        self.stats["certificate_boxes"] += v.boxes
+        if v.ok:
+            self._count(v)
+        return v
+
+    def _count(self, v: Verdict) -> None:
+        by = self.stats["certified_by"]
+        by[v.by] = by.get(v.by, 0) + 1
+
+
+def float_fmpq(x: float) -> fmpq:
+    """The exact value of a float."""
+    p, q = x.as_integer_ratio()
+    return fmpq(p, q)
+
+
+def _hint(t: float, value: float, eps: float):
+    """Split points t -/+ delta around the estimated maximiser, delta from the margin: a box of width
+    2 delta around the maximum has Bernstein coefficients within about 8 value delta^2 of it."""
+    if not (0 < t < 1) or not value > 0:
+        return None
+    margin = max(eps / value - 1, TIGHT)
+    delta = 0.35 * math.sqrt(margin)
+    lo, hi = t - delta, t + delta
+    if lo <= 0.02 or hi >= 0.98:
+        return None
+    return (arb(lo), arb(hi))
+
+
+# -- adaptive ---------------------------------------------------------------------------------------------
+def adaptive(run: Run, a: fmpq, b: fmpq, hom: list, hom_float: list | None, out: list) -> None:
+    """Midpoint subdivision of [a, b] (lists ``hom`` of the piece) until every piece passes; appends the
+    kept pieces to ``out`` in order."""
+    half = arb(0.5)
+    stack = [(a, b, hom, hom_float)]
+    while stack:
+        a, b, hom, hf = stack.pop()
+        frame = run.frame(a, b, hom)
+        est = run.estimate(hf) if hf is not None else None
+        if est is not None and est[0] > run.eps_float * (1 + 1e-9) and frame.n >= 2:
+            verdict = None  # the float estimate already fails: split without a certified test
+        else:
+            verdict = run.certify(frame, est)
+        if verdict is not None and verdict.ok:
+            out.append(Piece(a, b, frame, verdict, est))
+            continue
+        if b - a <= MIN_WIDTH:
+            raise FlattenFailure(f"could not certify the piece [{a}, {b}] at eps = {run.eps}")
+        run.stats["splits"] += 1
+        m = (a + b) / 2
+        left, right = split(hom, half)
+        fl = fr = None
+        if hf is not None:
+            fl, fr = split(hf, 0.5)
+        stack.append((m, b, right, fr))
+        stack.append((a, m, left, fl))
+
+
+# -- greedy -----------------------------------------------------------------------------------------------
+def _snap(x: float, remaining: fmpq) -> fmpq:
+    """The dyadic step <= x with BITS + 1 significant bits (or ``remaining`` when x reaches it)."""
+    if x >= float(remaining):
+        return remaining
+    m, e = math.frexp(x)  # x = m 2^e, 1/2 <= m < 1
+    q = math.floor(m * 2 ** (BITS + 1))
+    shift = BITS + 1 - e
+    step = fmpq(q, 2 ** shift) if shift >= 0 else fmpq(q * 2 ** (-shift))
+    return step if step < remaining else remaining
+
+
+def _grid(step: fmpq) -> fmpq:
+    """One unit of the step grid at the scale of ``step``."""
+    _, e = math.frexp(float(step))
+    shift = BITS + 1 - e
+    return fmpq(1, 2 ** shift) if shift >= 0 else fmpq(2 ** (-shift))
+
+
+def greedy(run: Run, out: list) -> None:
+    prep = run.prep
+    a = fmpq(0)
+    right, right_f = prep.hom_arb, prep.hom_float
+    guess = 1.0
+    while a < 1:
+        remaining = 1 - a
+        step, cached = _search(run, a, remaining, right, right_f, guess)
+        piece, right, right_f = _certify_step(run, a, step, remaining, right, right_f, cached)
+        out.append(piece)
+        guess = float(piece.b - piece.a)
+        a = piece.b
+
+
+def _evaluate(run: Run, a, step, remaining, right, right_f):
+    """The criterion at [a, a + step]: (ratio value / eps, accepted, cached certified piece or None)."""
+    tau = float(step / remaining)
+    if run.estimator is not None:
+        hf = right_f if step == remaining else split(right_f, tau)[0]
+        value, t = run.estimate(hf)
+        return value / run.eps_float, value <= run.eps_float, (value, t)
+    hom, rest = (right, None) if step == remaining else split(right, arb(step / remaining))
+    frame = run.frame(a, a + step, hom)
+    verdict = run.certify(frame)
+    value = verdict.upper
+    if verdict.ok:
+        ratio = float(value) / run.eps_float if value is not None else 0.0
+        return ratio, True, (frame, verdict, rest)
+    ratio = float(value) / run.eps_float if value is not None else math.inf
+    return max(ratio, 1.0 + RES), False, None
+
+
+def _search(run: Run, a, remaining, right, right_f, guess: float):
+    """Largest dyadic step found to pass (see the module docstring); returns (step, cached evaluation)."""
+    lo = hi = None  # (step, ratio, cached)
+    x = min(guess, float(remaining))
+    step = _snap(x, remaining)
+    for _ in range(64):
+        ratio, ok, cached = _evaluate(run, a, step, remaining, right, right_f)
+        run.stats["search_evaluations"] += 1
+        if ok:
+            if lo is None or step > lo[0]:
+                lo = (step, ratio, cached)
+            if step == remaining:
+                break
+        elif hi is None or step < hi[0]:
+            hi = (step, ratio, cached)
+        if lo is not None and hi is not None and hi[0] - lo[0] <= _grid(lo[0]):
+            break
+        nxt = _next_step(lo, hi)
+        new = _snap(nxt, remaining)
+        if lo is not None and new <= lo[0]:
+            new = lo[0] + _grid(lo[0])
+        if hi is not None and new >= hi[0]:
+            new = hi[0] - _grid(hi[0])
+            if lo is not None and new <= lo[0]:
+                break
+        if new <= 0:
+            break
+        step = new
+    if lo is None:
+        # nothing passed: halve from the smallest step tried (the certified step will shorten further)
+        return _snap(float(hi[0]) / 2, remaining), None
+    return lo[0], lo[2]
+
+
+def _next_step(lo, hi) -> float:
+    """The next step to try: the criterion modelled as C step^2 from one end, or log-log secant between
+    the two ends of the bracket, aimed a half grid step below the predicted frontier."""
+    if hi is None:
+        s, r = float(lo[0]), lo[1]
+        g = 4.0 if r <= 1e-12 else min(4.0, max(1 + 2 * RES, r ** -0.5))
+        return s * g * (1 - RES / 2)
+    if lo is None:
+        s, r = float(hi[0]), hi[1]
+        g = 1 / 16 if not math.isfinite(r) else max(1 / 16, min(1 - 2 * RES, r ** -0.5))
+        return s * g * (1 - RES / 2)
+    s0, r0, s1, r1 = float(lo[0]), lo[1], float(hi[0]), hi[1]
+    if r0 > 0 and math.isfinite(r1) and r1 > r0:
+        slope = math.log(r1 / r0) / math.log(s1 / s0)
+        x = s0 * math.exp(-math.log(r0) / slope) if slope > 0 else (s0 + s1) / 2
+    elif math.isfinite(r1) and r1 > 0:
+        x = s1 * r1 ** -0.5
+    else:
+        x = (s0 + s1) / 2
+    x *= 1 - RES / 2
+    if not s0 < x < s1:
+        x = (s0 + s1) / 2
+    return x
+
+
+def _certify_step(run: Run, a, step, remaining, right, right_f, cached):
+    """Certify [a, a + step], shortening the step by grid units (doubling) until it passes."""
+    back = 0
+    while True:
+        b = a + step
+        if cached is not None and run.estimator is None:
+            frame, verdict, rest = cached
+            hom = frame.hom
+        else:
+            hom, rest = (right, None) if step == remaining else split(right, arb(step / remaining))
+            frame = run.frame(a, b, hom)
+            est = cached if run.estimator is not None else None
+            verdict = run.certify(frame, est)
+        if verdict.ok:
+            tau = float(step / remaining)
+            rest_f = None if step == remaining else split(right_f, tau)[1]
+            est = cached if run.estimator is not None else None
+            return Piece(a, b, frame, verdict, est), rest, rest_f
+        run.stats["certification_backoffs"] += 1
+        cached = None
+        unit = _grid(step) * 2 ** back
+        back += 1
+        step = step - unit if step > unit else step / 2
+        if step <= MIN_WIDTH:
+            raise FlattenFailure(f"could not certify a piece from t = {a} at eps = {run.eps}")
+        if run.estimator is not None:
+            hf = right_f if step == remaining else split(right_f, float(step / remaining))[0]
+            cached = run.estimate(hf)
