@@ -17,3 +17,6 @@ __all__ += ["RationalBezier", "HeightEnclosure", "max_height", "all_bounds", "bo
 from .intersect import intersect, IntersectionResult, Intersection, Overlap  # noqa: E402
 
 __all__ += ["intersect", "IntersectionResult", "Intersection", "Overlap"]
+from .flatten import flatten, Flattening  # noqa: E402
+
+__all__ += ["flatten", "Flattening"]

@@ -66,7 +66,7 @@ def flatten_curve(curve, eps, method: str = "greedy", criterion: str = "best") -
     if hi > level:  # impossible unless a certified test is wrong: never return an uncertified polyline
         raise AssertionError(f"internal error: certified bound {hi} exceeds eps {eps}")
     params = [fmpq(0)] + [p.b for p in pieces]
-    points = tuple(prep.untranslate(run.vertex(t)) for t in params)
+    points = tuple(prep.untranslate(v) for v in [pieces[0].frame.chord.A] + [p.frame.chord.B for p in pieces])
     end = time.thread_time()
     stats["seconds"] = end - start
     stats["seconds_error"] = end - search_done
@@ -75,7 +75,7 @@ def flatten_curve(curve, eps, method: str = "greedy", criterion: str = "best") -
 
 def _segment(run: Run, pieces: list) -> None:
     """Degree 1: the curve is its own segment (positive weights only change the speed along it)."""
-    frame = run.frame(fmpq(0), fmpq(1), run.prep.hom_arb)
+    frame = run.frame(run.vertex(fmpq(0)), run.vertex(fmpq(1)), run.prep.hom_arb)
     from .criteria import Verdict
 
     pieces.append(Piece(fmpq(0), fmpq(1), frame, Verdict(True, fmpq(0), "segment")))
@@ -95,14 +95,16 @@ def _uniform(run: Run, pieces: list) -> None:
     stats["apriori_needed_true"] = 0
     ts = cnt.params()
     right, right_f = prep.hom_arb, prep.hom_float
+    B = run.vertex(ts[0])
     for a, b in zip(ts, ts[1:]):
+        A, B = B, run.vertex(b)
         if b == 1:
             hom, hf, rest, rest_f = right, right_f, None, None
         else:
             tau = (b - a) / (1 - a)
             hom, rest = split(right, arb(tau))
             hf, rest_f = split(right_f, float(tau))
-        frame = run.frame(a, b, hom)
+        frame = run.frame(A, B, hom)
         est = run.estimate(hf)
         verdict = run.certify(frame, est)
         if not verdict.ok:

@@ -169,7 +169,10 @@ def upper_of(x: arb) -> fmpq | None:
 def test(frame: Frame, name: str, level: fmpq, hint=None) -> Verdict:
     """Is the piece within ``level`` (exact rational) of its segment, by criterion ``name``? Certified; see
     the module docstring for why. ``hint``: split points (Arb balls in (0, 1)) for the certificates of
-    ``optimal``, ``best`` and ``true``."""
+    ``optimal``, ``best`` and ``true``.
+
+    ``best`` runs the ``optimal`` certificate first — optimal <= every closed form, all of them being
+    derived from (11) — and the closed forms only when the certificate ran out of budget."""
     if frame.n == 1:
         return Verdict(True, fmpq(0), "segment")
     lev = arb(level)
@@ -179,24 +182,33 @@ def test(frame: Frame, name: str, level: fmpq, hint=None) -> Verdict:
     if frame.chord.degenerate:
         r = frame.hull_radius()
         return Verdict(bool(r <= lev), upper_of(r), "hull_radius")
-    over = frame.overshoot()
-    if name != "optimal":
-        h, by = best_form(frame) if name == "best" else (height_bound(frame, name), name)
-        if h is not None:
-            total = h if frame.in_range() else (h * h + over * over).sqrt()
-            if total <= lev:
-                return Verdict(True, upper_of(total), by)
-            if name != "best":
-                return Verdict(False, upper_of(total), name)
-        elif name != "best":
-            return Verdict(False, None, name)
-    # optimal (also the last resort of best): certify R <= l with l^2 = level^2 - over^2
+    if name in ("optimal", "best"):
+        v = _optimal(frame, lev, level, hint)
+        if v.ok or name == "optimal" or v.boxes < 0:
+            v.boxes = abs(v.boxes)
+            return v
+        name_boxes = v.boxes
+    else:
+        name_boxes = 0
+    h, by = best_form(frame) if name == "best" else (height_bound(frame, name), name)
+    if h is None:
+        return Verdict(False, None, by, name_boxes)
+    total = h if frame.in_range() else (h * h + frame.overshoot() ** 2).sqrt()
+    return Verdict(bool(total <= lev), upper_of(total), by, name_boxes)
+
+
+def _optimal(frame: Frame, lev: arb, level: fmpq, hint) -> Verdict:
+    """The certificate of ``optimal`` at ``level``: R <= l with l^2 = level^2 - overshoot^2. A certified
+    failure is marked by negative ``boxes``."""
     if frame.in_range():
         cert = lev
     else:
+        over = frame.overshoot()
         rest = lev * lev - over * over
         if not rest > 0:
-            return Verdict(False, None, "optimal")
+            return Verdict(False, None, "optimal", -1)
         cert = arb(arb(rest.lower()).sqrt().lower())
     ok, boxes = optimal_within(frame, cert, hint)
-    return Verdict(ok is True, level if ok else None, "optimal", boxes)
+    if ok:
+        return Verdict(True, level, "optimal" if boxes > 1 else "lane_riesenfeld", boxes)
+    return Verdict(False, None, "optimal", -boxes if ok is False else boxes)

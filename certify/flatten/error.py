@@ -1,22 +1,93 @@
 """The error ball of a flattening: an Arb enclosure of the largest deviation of an arc from its segment.
 
-Every kept piece carries an exact upper bound of its deviation (its certified test). The lower end comes
-from points of the curve: the distance of P(t) from the segment at the estimated maximisers, in Arb.
-Pieces whose upper bound exceeds the running lower end by more than the relative tolerance are then
-refined with the true deviation (:func:`.deviation.within` at the level that would close the gap, else
-:func:`.deviation.enclose`), largest estimate first, so the ball is tight where it matters and cheap where
-it does not.
+Every kept piece carries an exact upper bound of its deviation (its certified test; pieces are tested at
+min(eps, estimate (1 + 2^-9)) first, so that bound is usually tight). The lower end comes from points of
+the curve: the distance of P(t) from the segment at the estimated maximisers, in Arb. Pieces whose upper
+bound exceeds the lower end by more than the relative tolerance are then refined with the true deviation
+(:func:`.deviation.within` at the level that closes the gap, else :func:`.deviation.enclose`), largest
+estimate first. The float estimates of all pieces are computed at once with numpy.
 """
 from __future__ import annotations
 
+import math
+
+import numpy as np
 from flint import arb, fmpq
 
-from . import estimate as E
 from .bernstein import evaluate
 from .deviation import enclose, within
 from .methods import float_fmpq
 
 RTOL = 2.0 ** -10
+SAMPLES = np.linspace(0, 1, 33)[1:-1]
+
+
+def _bernstein_rows(n: int, t: np.ndarray) -> np.ndarray:
+    """B_j^n(t) as an array of shape t.shape + (n + 1,)."""
+    j = np.arange(n + 1)
+    binom = np.array([math.comb(n, i) for i in range(n + 1)], dtype=float)
+    t = t[..., None]
+    return binom * t ** j * (1 - t) ** (n - j)
+
+
+def _ends(H: np.ndarray, dim: int, polynomial: bool):
+    n = H.shape[2] - 1
+    if polynomial:
+        return H[:, :dim, 0], H[:, :dim, n]
+    return H[:, :dim, 0] / H[:, dim:, 0], H[:, :dim, n] / H[:, dim:, n]
+
+
+def _deviation_samples(H: np.ndarray, rows: np.ndarray, dim: int, polynomial: bool) -> np.ndarray:
+    """Distances from each piece's segment of its points at the shared Bernstein rows (S, n+1): H is
+    (k, L, n+1) float lists; returns (k, S)."""
+    A, B = _ends(H, dim, polynomial)
+    v = B - A
+    vv = np.einsum("kd,kd->k", v, v)
+    safe = np.where(vv > 0, vv, 1.0)
+    vals = np.einsum("kln,sn->kls", H, rows)
+    pts = vals[:, :dim] if polynomial else vals[:, :dim] / vals[:, dim:]
+    rel = pts - A[:, :, None]
+    s = np.clip(np.where(vv[:, None] > 0, np.einsum("kds,kd->ks", rel, v) / safe[:, None], 0.0), 0.0, 1.0)
+    diff = rel - s[:, None, :] * v[:, :, None]
+    return np.sqrt(np.einsum("kds,kds->ks", diff, diff))
+
+
+def _deviation_points(H: np.ndarray, rows: np.ndarray, dim: int, polynomial: bool) -> np.ndarray:
+    """As :func:`_deviation_samples` with one Bernstein row per piece (k, n+1); returns (k,)."""
+    A, B = _ends(H, dim, polynomial)
+    v = B - A
+    vv = np.einsum("kd,kd->k", v, v)
+    safe = np.where(vv > 0, vv, 1.0)
+    vals = np.einsum("kln,kn->kl", H, rows)
+    pts = vals[:, :dim] if polynomial else vals[:, :dim] / vals[:, dim:]
+    rel = pts - A
+    s = np.clip(np.where(vv > 0, np.einsum("kd,kd->k", rel, v) / safe, 0.0), 0.0, 1.0)
+    diff = rel - s[:, None] * v
+    return np.sqrt(np.einsum("kd,kd->k", diff, diff))
+
+
+SAMPLE_ROWS: dict = {}
+
+
+def estimates(hom_floats: list, dim: int, polynomial: bool) -> tuple[np.ndarray, np.ndarray]:
+    """Float estimates (value, t) of every piece's deviation: 31 samples, then the vertex of the parabola
+    through the best sample and its neighbours."""
+    H = np.array(hom_floats, dtype=float)  # (k, L, n+1)
+    n = H.shape[2] - 1
+    rows = SAMPLE_ROWS.setdefault(n, _bernstein_rows(n, SAMPLES))
+    d = _deviation_samples(H, rows, dim, polynomial)  # (k, S)
+    k = np.clip(np.argmax(d, axis=1), 1, len(SAMPLES) - 2)
+    idx = np.arange(len(H))
+    a, b, c = d[idx, k - 1], d[idx, k], d[idx, k + 1]
+    den = a - 2 * b + c
+    step = SAMPLES[1] - SAMPLES[0]
+    shift = np.where(den < 0, (a - c) / np.where(den < 0, 2 * den, 1.0), 0.0)
+    t = np.clip(SAMPLES[k] + np.clip(shift, -1, 1) * step, 1e-6, 1 - 1e-6)
+    dt = _deviation_points(H, _bernstein_rows(n, t), dim, polynomial)
+    best = np.max(d, axis=1)
+    tbest = SAMPLES[np.argmax(d, axis=1)]
+    use = dt > best
+    return np.where(use, dt, best), np.where(use, t, tbest)
 
 
 def _float_lists(hom: list) -> list:
@@ -28,10 +99,7 @@ def _lower_at(frame, t: float) -> arb:
     tb = arb(t)
     vals = [evaluate(row, tb) for row in frame.hom]
     ch = frame.chord
-    if frame.w is None:
-        point = vals
-    else:
-        point = [x / vals[-1] for x in vals[:-1]]
+    point = vals if frame.w is None else [x / vals[-1] for x in vals[:-1]]
     rel = [x - a for x, a in zip(point, ch.Aa)]
     if ch.degenerate:
         return sum((x * x for x in rel), arb(0))
@@ -42,31 +110,25 @@ def _lower_at(frame, t: float) -> arb:
 
 
 def error_ball(pieces: list, polynomial: bool, stats: dict, rtol: float = RTOL) -> tuple[fmpq, fmpq]:
-    """Exact (lo, hi) with lo <= max_i deviation_i <= hi."""
+    """Exact (lo, hi) with lo <= max over the pieces of their deviation <= hi."""
     if all(p.frame.n == 1 for p in pieces):
         return fmpq(0), fmpq(0)
-    est = []
-    for p in pieces:
-        fp = E.FloatPiece(_float_lists(p.frame.hom), polynomial)
-        est.append(E.deviation(fp))
-    order = sorted(range(len(pieces)), key=lambda i: -est[i][0])
+    dim = pieces[0].frame.dim
+    value, where = estimates([_float_lists(p.frame.hom) for p in pieces], dim, polynomial)
+    order = np.argsort(-value)
     lower = arb(0)
     for i in order[:3]:
-        d2 = _lower_at(pieces[i].frame, est[i][1])
-        lower = lower.max(d2.lower())
+        lower = lower.max(_lower_at(pieces[i].frame, float(where[i])).lower())
     lo = lower.sqrt().lower() if lower > 0 else arb(0)
     uppers = [p.verdict.upper for p in pieces]
-    target = None
     for i in order:
-        lo_q = _exact(lo)
-        goal = lo_q * float_fmpq(1 + rtol)
+        goal = _exact_lower(lo) * float_fmpq(1 + rtol)
         if uppers[i] <= goal:
             continue
         stats["error_refined"] += 1
         frame = pieces[i].frame
-        value = est[i][0]
-        if value < float(goal) * (1 - 2 * rtol):
-            ok, boxes = within(frame, arb(goal), None, max_boxes=48)
+        if value[i] < float(goal) * (1 - 4 * rtol):
+            ok, boxes = within(frame, arb(goal), _hint(where[i]), max_boxes=48)
             stats["error_boxes"] += boxes
             if ok:
                 uppers[i] = goal
@@ -74,20 +136,23 @@ def error_ball(pieces: list, polynomial: bool, stats: dict, rtol: float = RTOL) 
         ball, boxes = enclose(frame, rtol, floor=arb(goal))
         stats["error_boxes"] += boxes
         lo = lo.max(ball.lower())
-        up = _upper_exact(ball)
+        up = _exact_upper(ball)
         if up < uppers[i]:
             uppers[i] = up
-    target = max(uppers)
-    return _exact(lo), target
+    return _exact_lower(lo), max(uppers)
 
 
-def _exact(x: arb) -> fmpq:
-    man, exp = x.lower().man_exp() if x.rad() != 0 else x.man_exp()
+def _hint(t: float):
+    return (arb(float(t)),) if 0.02 < t < 0.98 else None
+
+
+def _exact_lower(x: arb) -> fmpq:
+    man, exp = x.lower().man_exp()
     man, exp = int(man), int(exp)
     return fmpq(man * 2 ** exp) if exp >= 0 else fmpq(man, 2 ** -exp)
 
 
-def _upper_exact(x: arb) -> fmpq:
+def _exact_upper(x: arb) -> fmpq:
     man, exp = x.upper().man_exp()
     man, exp = int(man), int(exp)
     return fmpq(man * 2 ** exp) if exp >= 0 else fmpq(man, 2 ** -exp)

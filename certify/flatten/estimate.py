@@ -1,86 +1,146 @@
 """Float estimates that steer the search. They never decide anything: every piece that is kept is
 certified afterwards with Arb (:mod:`.criteria`), and a wrong estimate only costs time or a vertex.
 
-A :class:`FloatPiece` is a piece in the frame of its own chord, in floats (see :mod:`.frame` for c_j, p_j).
-From it:
+A piece is given by float homogeneous coefficient lists ``hom`` = [X_1, .., X_d, W] (W left out for a
+polynomial curve); c_j, p_j are its chord-frame quantities (see :mod:`.frame`). Two estimates:
 
-* :func:`optimal` — max over t of R(t) = sum B_j w_j d_j / sum B_j w_j, the right side of (11) (the
-  ``optimal`` bound; the ``best`` bound equals it, since every closed form of the paper bounds it);
+* :func:`optimal` — max over t of R(t) = sum B_j |c_j| / (|v| sum B_j w_j) = sum B_j w_j d_j / sum B_j w_j,
+  the right side of (11) (the ``optimal`` bound; ``best`` equals it, as every closed form of the paper
+  bounds it);
 * :func:`deviation` — the largest distance of the piece from its segment (the ``true`` criterion).
 
-Both sample the rational function at t = k/6 and refine at the vertex of the parabola through the largest
-sample and its neighbours; they return ``(value, t)``, t the estimated maximiser.
+Both sample at t = k/6 and refine at the vertex of the parabola through the largest sample and its
+neighbours; they return ``(value, t)``, t the estimated maximiser (a local parameter in [0, 1]). A piece
+whose chord is a point gets the radius of its control points about that point.
 """
 from __future__ import annotations
 
 import math
 from functools import lru_cache
 
-from .bernstein import _split_kernel
-
-SAMPLES = tuple(k / 6 for k in range(1, 6))
+SAMPLES = (1 / 6, 2 / 6, 3 / 6, 4 / 6, 5 / 6)
+STEP = 1 / 6
 
 
 @lru_cache(maxsize=None)
 def _basis(n: int) -> tuple:
     """B_j^n(t_k) for the sample parameters t_k, as rows."""
-    out = []
-    for t in SAMPLES:
-        s = 1 - t
-        out.append(tuple(math.comb(n, j) * t ** j * s ** (n - j) for j in range(n + 1)))
-    return tuple(out)
+    return tuple(_basis_at(n, t) for t in SAMPLES)
 
 
-class FloatPiece:
-    """Float chord-frame data of a piece given by float homogeneous coefficient lists ``hom``
-    ([X_1, .., X_d, W], or without W for a polynomial curve)."""
-
-    __slots__ = ("n", "dim", "w", "c", "p", "vv", "degenerate", "hom")
-
-    def __init__(self, hom: list, polynomial: bool):
-        self.hom = hom
-        dim = len(hom) - (0 if polynomial else 1)
-        self.dim = dim
-        n = len(hom[0]) - 1
-        self.n = n
-        W = None if polynomial else hom[-1]
-        self.w = W
-        if W is None:
-            A = [h[0] for h in hom[:dim]]
-            B = [h[n] for h in hom[:dim]]
-        else:
-            A = [h[0] / W[0] for h in hom[:dim]]
-            B = [h[n] / W[n] for h in hom[:dim]]
-        v = [b - a for a, b in zip(A, B)]
-        vv = sum(x * x for x in v)
-        self.vv = vv
-        self.degenerate = not vv > 0
-        one = 1.0
-        if dim == 2:
-            X, Y = hom[0], hom[1]
-            ka = A[0] * v[1] - A[1] * v[0]
-            ad = A[0] * v[0] + A[1] * v[1]
-            c, p = [], []
-            for j in range(n + 1):
-                wj = one if W is None else W[j]
-                c.append(X[j] * v[1] - Y[j] * v[0] - wj * ka)
-                p.append(X[j] * v[0] + Y[j] * v[1] - wj * ad)
-        else:
-            X, Y, Z = hom[0], hom[1], hom[2]
-            ka = (A[1] * v[2] - A[2] * v[1], A[2] * v[0] - A[0] * v[2], A[0] * v[1] - A[1] * v[0])
-            ad = A[0] * v[0] + A[1] * v[1] + A[2] * v[2]
-            c, p = [], []
-            for j in range(n + 1):
-                wj = one if W is None else W[j]
-                x, y, z = X[j], Y[j], Z[j]
-                c.append((y * v[2] - z * v[1] - wj * ka[0], z * v[0] - x * v[2] - wj * ka[1],
-                          x * v[1] - y * v[0] - wj * ka[2]))
-                p.append(x * v[0] + y * v[1] + z * v[2] - wj * ad)
-        self.c, self.p = c, p
+@lru_cache(maxsize=None)
+def _binomials(n: int) -> tuple:
+    return tuple(math.comb(n, j) for j in range(n + 1))
 
 
-def _weights(fp: FloatPiece) -> list:
-    return [1.0] * (fp.n + 1) if fp.w is None else fp.w
+def _basis_at(n: int, t: float) -> tuple:
+    s = 1 - t
+    return tuple(b * t ** j * s ** (n - j) for j, b in enumerate(_binomials(n)))
+
+
+def _chord(hom: list, dim: int, W) -> tuple:
+    n = len(hom[0]) - 1
+    if W is None:
+        A = [h[0] for h in hom[:dim]]
+        B = [h[n] for h in hom[:dim]]
+    else:
+        w0, wn = W[0], W[n]
+        A = [h[0] / w0 for h in hom[:dim]]
+        B = [h[n] / wn for h in hom[:dim]]
+    return A, [b - a for a, b in zip(A, B)]
+
+
+def _offsets(hom: list, dim: int, W, A, v) -> list:
+    """|c_j| for j = 0..n (c_0 = c_n = 0 exactly)."""
+    n = len(hom[0]) - 1
+    out = [0.0]
+    if dim == 2:
+        X, Y = hom[0], hom[1]
+        v0, v1 = v
+        ka = A[0] * v1 - A[1] * v0
+        for j in range(1, n):
+            wj = 1.0 if W is None else W[j]
+            out.append(abs(X[j] * v1 - Y[j] * v0 - wj * ka))
+    else:
+        X, Y, Z = hom[0], hom[1], hom[2]
+        v0, v1, v2 = v
+        k0, k1, k2 = A[1] * v2 - A[2] * v1, A[2] * v0 - A[0] * v2, A[0] * v1 - A[1] * v0
+        for j in range(1, n):
+            wj = 1.0 if W is None else W[j]
+            x, y, z = X[j], Y[j], Z[j]
+            a = y * v2 - z * v1 - wj * k0
+            b = z * v0 - x * v2 - wj * k1
+            c = x * v1 - y * v0 - wj * k2
+            out.append(math.sqrt(a * a + b * b + c * c))
+    out.append(0.0)
+    return out
+
+
+def _radius(hom: list, dim: int, W, A) -> float:
+    n = len(hom[0]) - 1
+    best = 0.0
+    for j in range(n + 1):
+        wj = 1.0 if W is None else W[j]
+        best = max(best, math.sqrt(sum((hom[k][j] / wj - A[k]) ** 2 for k in range(dim))))
+    return best
+
+
+def optimal(hom: list, dim: int, polynomial: bool) -> tuple[float, float]:
+    """Estimate of max_t R(t) (the right side of (11)) and of its maximiser."""
+    W = None if polynomial else hom[-1]
+    A, v = _chord(hom, dim, W)
+    vv = sum(x * x for x in v)
+    if not vv > 0:
+        return _radius(hom, dim, W, A), 0.5
+    inv = 1 / math.sqrt(vv)
+    a = [x * inv for x in _offsets(hom, dim, W, A, v)]
+    n = len(a) - 1
+    if W is None:
+        if n == 2:  # eq (12) with w = 1: the maximum a_1 / 2 at t = 1/2
+            return a[1] / 2, 0.5
+        values = [sum(b * x for b, x in zip(row, a)) for row in _basis(n)]
+        return _refine(values, lambda t: sum(b * x for b, x in zip(_basis_at(n, t), a)))
+    if n == 2:  # eq (12): w1 d1 / (w1 + sqrt(w0 w2)) at t = 1 / (1 + sqrt(w2 / w0))
+        return a[1] / (W[1] + math.sqrt(W[0] * W[2])), 1 / (1 + math.sqrt(W[2] / W[0]))
+    values = []
+    for row in _basis(n):
+        num = den = 0.0
+        for b, x, y in zip(row, a, W):
+            num += b * x
+            den += b * y
+        values.append(num / den)
+
+    def f(t):
+        row = _basis_at(n, t)
+        return sum(b * x for b, x in zip(row, a)) / sum(b * y for b, y in zip(row, W))
+
+    return _refine(values, f)
+
+
+def deviation(hom: list, dim: int, polynomial: bool) -> tuple[float, float]:
+    """Estimate of the largest distance of the piece from its segment, and of where it is attained."""
+    W = None if polynomial else hom[-1]
+    n = len(hom[0]) - 1
+    A, v = _chord(hom, dim, W)
+    vv = sum(x * x for x in v)
+    Ws = [1.0] * (n + 1) if W is None else W
+
+    def point(row):
+        w = sum(b * y for b, y in zip(row, Ws))
+        return [sum(b * x for b, x in zip(row, h)) / w - a for h, a in zip(hom[:dim], A)]
+
+    if not vv > 0:
+        def f(row):
+            return math.sqrt(sum(x * x for x in point(row)))
+    else:
+        def f(row):
+            r = point(row)
+            s = sum(x * y for x, y in zip(r, v)) / vv
+            s = 0.0 if s < 0 else (1.0 if s > 1 else s)
+            return math.sqrt(sum((x - s * y) ** 2 for x, y in zip(r, v)))
+
+    values = [f(row) for row in _basis(n)]
+    return _refine(values, lambda t: f(_basis_at(n, t)))
 
 
 def _refine(values: list, f) -> tuple[float, float]:
@@ -91,80 +151,12 @@ def _refine(values: list, f) -> tuple[float, float]:
         a, b, c = values[k - 1], values[k], values[k + 1]
         den = a - 2 * b + c
         if den < 0:
-            t = SAMPLES[k] + (a - c) / (2 * den) * (1 / 6)
-            v = f(t)
-            if v > best:
-                best, arg = v, t
-    elif k == 0:
-        v = f(SAMPLES[0] / 2)
-        if v > best:
-            best, arg = v, SAMPLES[0] / 2
-    else:
-        t = (1 + SAMPLES[-1]) / 2
-        v = f(t)
-        if v > best:
-            best, arg = v, t
-    return best, arg
-
-
-def optimal(fp: FloatPiece) -> tuple[float, float]:
-    """Estimate of max_t R(t), the right side of (11) (see the module docstring), and its maximiser."""
-    if fp.degenerate:
-        return math.inf, 0.5
-    n = fp.n
-    inv = 1 / math.sqrt(fp.vv)
-    if fp.dim == 2:
-        a = [abs(x) * inv for x in fp.c]
-    else:
-        a = [math.sqrt(x * x + y * y + z * z) * inv for x, y, z in fp.c]
-    w = _weights(fp)
-    if n == 2:  # eq (12): the maximum is w1 d1 / (w1 + sqrt(w0 w2)), at t = 1 / (1 + sqrt(w2 / w0))
-        return a[1] / (w[1] + math.sqrt(w[0] * w[2])), 1 / (1 + math.sqrt(w[2] / w[0]))
-    kernel = _split_kernel(n)
-
-    def f(t):
-        return kernel(a, t)[0][-1] / kernel(w, t)[0][-1]
-
-    values = []
-    for row in _basis(n):
-        num = den = 0.0
-        for b, x, y in zip(row, a, w):
-            num += b * x
-            den += b * y
-        values.append(num / den)
-    return _refine(values, f)
-
-
-def deviation(fp: FloatPiece) -> tuple[float, float]:
-    """Estimate of the largest distance of the piece from its segment, and where it is attained."""
-    n, w = fp.n, _weights(fp)
-    kernel = _split_kernel(n)
-    hom = fp.hom
-    if fp.degenerate:
-        dim = fp.dim
-        A = [h[0] / w[0] for h in hom[:dim]]
-
-        def f(t):
-            W = kernel(w, t)[0][-1]
-            return math.sqrt(sum((kernel(h, t)[0][-1] / W - a) ** 2 for h, a in zip(hom[:dim], A)))
-    else:
-        vv = fp.vv
-        p = fp.p
-        if fp.dim == 2:
-            c = fp.c
-            cs = None
+            t = SAMPLES[k] + (a - c) / (2 * den) * STEP
         else:
-            cs = [list(col) for col in zip(*fp.c)]
-
-        def f(t):
-            W = kernel(w, t)[0][-1]
-            P = kernel(p, t)[0][-1]
-            if cs is None:
-                C2 = kernel(c, t)[0][-1] ** 2
-            else:
-                C2 = sum(kernel(col, t)[0][-1] ** 2 for col in cs)
-            E = max(0.0, -P, P - W * vv)
-            return math.sqrt((C2 + E * E) / vv) / W
-
-    values = [f(t) for t in SAMPLES]
-    return _refine(values, f)
+            return best, arg
+    else:
+        t = SAMPLES[0] / 2 if k == 0 else (1 + SAMPLES[-1]) / 2
+    value = f(t)
+    if value > best:
+        best, arg = value, t
+    return best, arg

@@ -38,7 +38,8 @@ class FlattenFailure(CertifyError):
 
 
 class Piece:
-    """A kept piece [a, b]: its frame (Arb), its verdict, and the float estimate of its deviation."""
+    """A kept piece [a, b]: its frame (Arb; ``frame.chord.A``, ``.B`` are the exact translated vertices),
+    its verdict, and the float estimate of its criterion."""
 
     __slots__ = ("a", "b", "frame", "verdict", "estimate")
 
@@ -59,25 +60,21 @@ class Run:
             self.estimator = E.optimal
         elif criterion == "true":
             self.estimator = E.deviation
-        self._vertex_cache = {}
 
     # -- pieces -----------------------------------------------------------------------------------
     def vertex(self, t: fmpq) -> tuple:
-        v = self._vertex_cache.get(t)
-        if v is None:
-            v = self.prep.vertex(t)
-            self._vertex_cache[t] = v
-        return v
+        return self.prep.vertex(t)
 
-    def frame(self, a: fmpq, b: fmpq, hom: list) -> Frame:
-        return Frame(hom, Chord(self.vertex(a), self.vertex(b)), self.prep.polynomial)
+    def frame(self, A: tuple, B: tuple, hom: list) -> Frame:
+        """The piece with homogeneous lists ``hom`` between the exact (translated) vertices A and B."""
+        return Frame(hom, Chord(A, B), self.prep.polynomial)
 
     def estimate(self, hom_float: list):
         """(value, t) float estimate of the criterion, or None when the criterion has no estimator."""
         if self.estimator is None:
             return None
         self.stats["estimates"] += 1
-        return self.estimator(E.FloatPiece(hom_float, self.prep.polynomial))
+        return self.estimator(hom_float, self.prep.dim, self.prep.polynomial)
 
     def certify(self, frame: Frame, est=None) -> Verdict:
         """The certified test at eps; with an estimate, first at the tighter level est (1 + TIGHT) (so the
@@ -111,16 +108,12 @@ def float_fmpq(x: float) -> fmpq:
 
 
 def _hint(t: float, value: float, eps: float):
-    """Split points t -/+ delta around the estimated maximiser, delta from the margin: a box of width
-    2 delta around the maximum has Bernstein coefficients within about 8 value delta^2 of it."""
-    if not (0 < t < 1) or not value > 0:
+    """The split point of the certificates: the estimated maximiser t. Split there, a near-parabolic
+    function has every Bernstein coefficient of both halves below its maximum (they are its blossom values
+    b_j = M - K t^2 (n-j)(n-j-1)/(n(n-1)) for M - K (x - t)^2), so one split usually decides."""
+    if not (0.02 < t < 0.98) or not value > 0:
         return None
-    margin = max(eps / value - 1, TIGHT)
-    delta = 0.35 * math.sqrt(margin)
-    lo, hi = t - delta, t + delta
-    if lo <= 0.02 or hi >= 0.98:
-        return None
-    return (arb(lo), arb(hi))
+    return (arb(t),)
 
 
 # -- adaptive ---------------------------------------------------------------------------------------------
@@ -128,10 +121,10 @@ def adaptive(run: Run, a: fmpq, b: fmpq, hom: list, hom_float: list | None, out:
     """Midpoint subdivision of [a, b] (lists ``hom`` of the piece) until every piece passes; appends the
     kept pieces to ``out`` in order."""
     half = arb(0.5)
-    stack = [(a, b, hom, hom_float)]
+    stack = [(a, b, run.vertex(a), run.vertex(b), hom, hom_float)]
     while stack:
-        a, b, hom, hf = stack.pop()
-        frame = run.frame(a, b, hom)
+        a, b, A, B, hom, hf = stack.pop()
+        frame = run.frame(A, B, hom)
         est = run.estimate(hf) if hf is not None else None
         if est is not None and est[0] > run.eps_float * (1 + 1e-9) and frame.n >= 2:
             verdict = None  # the float estimate already fails: split without a certified test
@@ -144,12 +137,13 @@ def adaptive(run: Run, a: fmpq, b: fmpq, hom: list, hom_float: list | None, out:
             raise FlattenFailure(f"could not certify the piece [{a}, {b}] at eps = {run.eps}")
         run.stats["splits"] += 1
         m = (a + b) / 2
+        M = run.vertex(m)
         left, right = split(hom, half)
         fl = fr = None
         if hf is not None:
             fl, fr = split(hf, 0.5)
-        stack.append((m, b, right, fr))
-        stack.append((a, m, left, fl))
+        stack.append((m, b, M, B, right, fr))
+        stack.append((a, m, A, M, left, fl))
 
 
 # -- greedy -----------------------------------------------------------------------------------------------
@@ -172,44 +166,54 @@ def _grid(step: fmpq) -> fmpq:
 
 
 def greedy(run: Run, out: list) -> None:
+    """From each vertex, the next one as far along as the criterion allows (see the module docstring)."""
     prep = run.prep
     a = fmpq(0)
+    A = run.vertex(a)
     right, right_f = prep.hom_arb, prep.hom_float
-    guess = 1.0
+    guess, prev = 1.0, None
     while a < 1:
         remaining = 1 - a
-        step, cached = _search(run, a, remaining, right, right_f, guess)
-        piece, right, right_f = _certify_step(run, a, step, remaining, right, right_f, cached)
+        step, cached = _search(run, a, A, remaining, right, right_f, guess)
+        piece, right, right_f = _certify_step(run, a, A, step, remaining, right, right_f, cached)
         out.append(piece)
-        guess = float(piece.b - piece.a)
-        a = piece.b
+        d = float(piece.b - piece.a)
+        guess = d if prev is None else d * min(2.0, max(0.5, d / prev))  # steps change smoothly
+        prev = d
+        a, A = piece.b, piece.frame.chord.B
 
 
-def _evaluate(run: Run, a, step, remaining, right, right_f):
-    """The criterion at [a, a + step]: (ratio value / eps, accepted, cached certified piece or None)."""
-    tau = float(step / remaining)
+def _left(lists, step, remaining):
+    """The left part of a split of the remaining curve at the step (the whole when step == remaining)."""
+    if step == remaining:
+        return lists
+    return split(lists, float(step / remaining))[0]
+
+
+def _evaluate(run: Run, a, A, step, remaining, right, right_f):
+    """The criterion on [a, a + step]: (ratio value / eps, passes, cached data): the float estimate when the
+    criterion has one, else the certified test (cached as (frame, verdict, rest))."""
     if run.estimator is not None:
-        hf = right_f if step == remaining else split(right_f, tau)[0]
-        value, t = run.estimate(hf)
-        return value / run.eps_float, value <= run.eps_float, (value, t)
+        est = run.estimate(_left(right_f, step, remaining))
+        return est[0] / run.eps_float, est[0] <= run.eps_float, est
     hom, rest = (right, None) if step == remaining else split(right, arb(step / remaining))
-    frame = run.frame(a, a + step, hom)
+    frame = run.frame(A, run.vertex(a + step), hom)
     verdict = run.certify(frame)
     value = verdict.upper
     if verdict.ok:
-        ratio = float(value) / run.eps_float if value is not None else 0.0
-        return ratio, True, (frame, verdict, rest)
+        return (float(value) / run.eps_float if value is not None else 0.0), True, (frame, verdict, rest)
     ratio = float(value) / run.eps_float if value is not None else math.inf
     return max(ratio, 1.0 + RES), False, None
 
 
-def _search(run: Run, a, remaining, right, right_f, guess: float):
-    """Largest dyadic step found to pass (see the module docstring); returns (step, cached evaluation)."""
+def _search(run: Run, a, A, remaining, right, right_f, guess: float):
+    """The largest dyadic step the criterion passes, located by the model criterion ~ C step^2 from the
+    last evaluation (a log-log secant once the frontier is bracketed); stops when the model puts the
+    frontier within one grid unit above a passing step. Returns (step, cached evaluation)."""
     lo = hi = None  # (step, ratio, cached)
-    x = min(guess, float(remaining))
-    step = _snap(x, remaining)
+    step = _snap(min(guess, float(remaining)), remaining)
     for _ in range(64):
-        ratio, ok, cached = _evaluate(run, a, step, remaining, right, right_f)
+        ratio, ok, cached = _evaluate(run, a, A, step, remaining, right, right_f)
         run.stats["search_evaluations"] += 1
         if ok:
             if lo is None or step > lo[0]:
@@ -220,8 +224,9 @@ def _search(run: Run, a, remaining, right, right_f, guess: float):
             hi = (step, ratio, cached)
         if lo is not None and hi is not None and hi[0] - lo[0] <= _grid(lo[0]):
             break
-        nxt = _next_step(lo, hi)
-        new = _snap(nxt, remaining)
+        new = _snap(_next_step(float(step), ratio, lo, hi), remaining)
+        if ok and new <= step + _grid(step):
+            break  # the model puts the frontier within a grid unit: this step is as far as it goes
         if lo is not None and new <= lo[0]:
             new = lo[0] + _grid(lo[0])
         if hi is not None and new >= hi[0]:
@@ -232,61 +237,50 @@ def _search(run: Run, a, remaining, right, right_f, guess: float):
             break
         step = new
     if lo is None:
-        # nothing passed: halve from the smallest step tried (the certified step will shorten further)
         return _snap(float(hi[0]) / 2, remaining), None
     return lo[0], lo[2]
 
 
-def _next_step(lo, hi) -> float:
-    """The next step to try: the criterion modelled as C step^2 from one end, or log-log secant between
-    the two ends of the bracket, aimed a half grid step below the predicted frontier."""
-    if hi is None:
-        s, r = float(lo[0]), lo[1]
-        g = 4.0 if r <= 1e-12 else min(4.0, max(1 + 2 * RES, r ** -0.5))
-        return s * g * (1 - RES / 2)
-    if lo is None:
-        s, r = float(hi[0]), hi[1]
-        g = 1 / 16 if not math.isfinite(r) else max(1 / 16, min(1 - 2 * RES, r ** -0.5))
-        return s * g * (1 - RES / 2)
-    s0, r0, s1, r1 = float(lo[0]), lo[1], float(hi[0]), hi[1]
-    if r0 > 0 and math.isfinite(r1) and r1 > r0:
-        slope = math.log(r1 / r0) / math.log(s1 / s0)
-        x = s0 * math.exp(-math.log(r0) / slope) if slope > 0 else (s0 + s1) / 2
-    elif math.isfinite(r1) and r1 > 0:
-        x = s1 * r1 ** -0.5
+def _next_step(s: float, r: float, lo, hi) -> float:
+    """The step where the criterion is predicted to reach eps, a half grid unit inside: from the last
+    evaluation (step s, ratio r) by criterion ~ step^2 (growth and shrinkage capped at 4x, 16x), or by the
+    log-log secant between the ends of the bracket when both are known and the model would leave it."""
+    if r <= 1e-12:
+        x = 4 * s
+    elif not math.isfinite(r):
+        x = s / 16
     else:
-        x = (s0 + s1) / 2
-    x *= 1 - RES / 2
-    if not s0 < x < s1:
-        x = (s0 + s1) / 2
-    return x
+        x = s * min(4.0, max(1 / 16, r ** -0.5))
+    if lo is not None and hi is not None:
+        s0, r0, s1, r1 = float(lo[0]), lo[1], float(hi[0]), hi[1]
+        if not s0 < x < s1:
+            if r0 > 0 and math.isfinite(r1) and r1 > r0:
+                slope = math.log(r1 / r0) / math.log(s1 / s0)
+                x = s0 * math.exp(-math.log(r0) / slope)
+            if not s0 < x < s1:
+                x = (s0 + s1) / 2
+    return x * (1 - RES / 2)
 
 
-def _certify_step(run: Run, a, step, remaining, right, right_f, cached):
+def _certify_step(run: Run, a, A, step, remaining, right, right_f, cached):
     """Certify [a, a + step], shortening the step by grid units (doubling) until it passes."""
     back = 0
     while True:
         b = a + step
         if cached is not None and run.estimator is None:
             frame, verdict, rest = cached
-            hom = frame.hom
         else:
             hom, rest = (right, None) if step == remaining else split(right, arb(step / remaining))
-            frame = run.frame(a, b, hom)
-            est = cached if run.estimator is not None else None
-            verdict = run.certify(frame, est)
+            frame = run.frame(A, run.vertex(b), hom)
+            verdict = run.certify(frame, cached if run.estimator is not None else None)
         if verdict.ok:
-            tau = float(step / remaining)
-            rest_f = None if step == remaining else split(right_f, tau)[1]
+            rest_f = None if step == remaining else split(right_f, float(step / remaining))[1]
             est = cached if run.estimator is not None else None
             return Piece(a, b, frame, verdict, est), rest, rest_f
         run.stats["certification_backoffs"] += 1
-        cached = None
         unit = _grid(step) * 2 ** back
         back += 1
         step = step - unit if step > unit else step / 2
         if step <= MIN_WIDTH:
             raise FlattenFailure(f"could not certify a piece from t = {a} at eps = {run.eps}")
-        if run.estimator is not None:
-            hf = right_f if step == remaining else split(right_f, float(step / remaining))[0]
-            cached = run.estimate(hf)
+        cached = run.estimate(_left(right_f, step, remaining)) if run.estimator is not None else None

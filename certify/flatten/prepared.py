@@ -12,7 +12,6 @@ import math
 from flint import arb, fmpq
 
 from ..curve import RationalBezier
-from ..numbers import fmpq_to_fraction
 
 GUARD_BITS = 48
 
@@ -53,15 +52,11 @@ class Prepared:
 
     def vertex(self, t: fmpq) -> tuple:
         """The exact point P(t) - C (translated coordinates)."""
+        if self.polynomial:
+            return tuple(x(t) for x in self._coords)
         w = self._weight(t)
         return tuple(x(t) / w for x in self._coords)
 
     def untranslate(self, point: tuple) -> tuple:
         return tuple(x + c for x, c in zip(point, self.center))
 
-    def float_size(self) -> float:
-        return self.size
-
-
-def fraction(q: fmpq):
-    return fmpq_to_fraction(q)
