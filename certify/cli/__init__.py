@@ -1,6 +1,6 @@
-"""The `certify` command line: `certify bound`, `certify verify`, `certify intersect`.
+"""The `certify` command line: `certify bound`, `certify verify`, `certify intersect`, `certify flatten`.
 
-Each subcommand lives in its own module of this package (`bound`, `verify`, `intersect`) exposing
+Each subcommand lives in its own module of this package (`bound`, `verify`, `intersect`, `flatten`) exposing
 `add_parser(subparsers)` and `run(args) -> int`. Bad input ends with one line on stderr and exit code 2.
 """
 from __future__ import annotations
@@ -11,7 +11,7 @@ import sys
 
 from ..errors import CertifyError
 
-SUBCOMMANDS = ("bound", "verify", "intersect")
+SUBCOMMANDS = ("bound", "verify", "intersect", "flatten")
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -112,10 +112,12 @@ def _lower_at(frame, t: float) -> arb:
 def error_ball(pieces: list, polynomial: bool, stats: dict, rtol: float = RTOL) -> tuple[fmpq, fmpq]:
     """Exact (lo, hi) with lo <= max over the pieces of their deviation <= hi."""
     if all(p.frame.n == 1 for p in pieces):
+        stats["worst_piece"] = 0
         return fmpq(0), fmpq(0)
     dim = pieces[0].frame.dim
     value, where = estimates([_float_lists(p.frame.hom) for p in pieces], dim, polynomial)
     order = np.argsort(-value)
+    stats["worst_piece"] = int(order[0])
     lower = arb(0)
     for i in order[:3]:
         lower = lower.max(_lower_at(pieces[i].frame, float(where[i])).lower())
