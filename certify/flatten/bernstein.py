@@ -6,7 +6,9 @@ balls alike (only ``+``, ``-``, ``*`` are used), so the same code serves the flo
 certified checks; on balls every output contains the exact value.
 
 De Casteljau is unrolled per degree (the straight-line code is generated once per degree): in CPython
-that is 2-3x faster than the loop, and the split is the inner loop of flattening.
+that is 2-3x faster than the loop, and the split is the inner loop of flattening. Each step is the convex
+combination (1 - t) x + t y: on balls its radius is the combination of the radii (x + t (y - x) would
+multiply them by 1 + 2t per step, and the radii of a curve split a thousand times would explode).
 """
 from __future__ import annotations
 
@@ -15,11 +17,11 @@ from functools import lru_cache
 
 def _split_source(n: int) -> str:
     """Straight-line de Casteljau at t for one list of n + 1 coefficients c0..cn."""
-    lines = [f"def split_one(c, t):", f"    {', '.join(f'a0_{i}' for i in range(n + 1))}, = c"]
+    lines = [f"def split_one(c, t):", f"    {', '.join(f'a0_{i}' for i in range(n + 1))}, = c", "    s = 1 - t"]
     for k in range(1, n + 1):
         for i in range(n + 1 - k):
             p, q = f"a{k - 1}_{i}", f"a{k - 1}_{i + 1}"
-            lines.append(f"    a{k}_{i} = {p} + t * ({q} - {p})")
+            lines.append(f"    a{k}_{i} = s * {p} + t * {q}")
     left = ", ".join(f"a{k}_0" for k in range(n + 1))
     right = ", ".join(f"a{n - k}_{k}" for k in range(n + 1))
     lines.append(f"    return [{left}], [{right}]")

@@ -114,7 +114,7 @@ def _uniform(run: Run, pieces: list) -> None:
                 stats["apriori_needed_true"] += 1
                 verdict = v
         if verdict.ok:
-            pieces.append(Piece(a, b, frame, verdict, est))
+            pieces.append(Piece(a, b, frame, verdict, est, hf))
         else:
             stats["apriori_failures"] += 1
             adaptive(run, a, b, hom, hf, pieces)

@@ -19,7 +19,7 @@ from .deviation import enclose, within
 from .methods import float_fmpq
 
 RTOL = 2.0 ** -10
-SAMPLES = np.linspace(0, 1, 33)[1:-1]
+SAMPLES = np.linspace(0, 1, 17)[1:-1]
 
 
 def _bernstein_rows(n: int, t: np.ndarray) -> np.ndarray:
@@ -72,7 +72,9 @@ SAMPLE_ROWS: dict = {}
 def estimates(hom_floats: list, dim: int, polynomial: bool) -> tuple[np.ndarray, np.ndarray]:
     """Float estimates (value, t) of every piece's deviation: 31 samples, then the vertex of the parabola
     through the best sample and its neighbours."""
-    H = np.array(hom_floats, dtype=float)  # (k, L, n+1)
+    k, L, m = len(hom_floats), len(hom_floats[0]), len(hom_floats[0][0])
+    H = np.fromiter((x for piece in hom_floats for row in piece for x in row), dtype=float,
+                    count=k * L * m).reshape(k, L, m)
     n = H.shape[2] - 1
     rows = SAMPLE_ROWS.setdefault(n, _bernstein_rows(n, SAMPLES))
     d = _deviation_samples(H, rows, dim, polynomial)  # (k, S)
@@ -115,7 +117,8 @@ def error_ball(pieces: list, polynomial: bool, stats: dict, rtol: float = RTOL) 
         stats["worst_piece"] = 0
         return fmpq(0), fmpq(0)
     dim = pieces[0].frame.dim
-    value, where = estimates([_float_lists(p.frame.hom) for p in pieces], dim, polynomial)
+    value, where = estimates([p.hom_float if p.hom_float is not None else _float_lists(p.frame.hom)
+                              for p in pieces], dim, polynomial)
     order = np.argsort(-value)
     stats["worst_piece"] = int(order[0])
     lower = arb(0)
@@ -123,9 +126,10 @@ def error_ball(pieces: list, polynomial: bool, stats: dict, rtol: float = RTOL) 
         lower = lower.max(_lower_at(pieces[i].frame, float(where[i])).lower())
     lo = lower.sqrt().lower() if lower > 0 else arb(0)
     uppers = [p.verdict.upper for p in pieces]
+    goal = _exact_lower(lo) * float_fmpq(1 + rtol)
+    goal_f = float(goal)
     for i in order:
-        goal = _exact_lower(lo) * float_fmpq(1 + rtol)
-        if uppers[i] <= goal:
+        if float(uppers[i]) < goal_f * (1 - 1e-12) or uppers[i] <= goal:
             continue
         stats["error_refined"] += 1
         frame = pieces[i].frame
@@ -137,11 +141,19 @@ def error_ball(pieces: list, polynomial: bool, stats: dict, rtol: float = RTOL) 
                 continue
         ball, boxes = enclose(frame, rtol, floor=arb(goal))
         stats["error_boxes"] += boxes
-        lo = lo.max(ball.lower())
+        if ball.lower() > lo:
+            lo = ball.lower()
+            goal = _exact_lower(lo) * float_fmpq(1 + rtol)
+            goal_f = float(goal)
         up = _exact_upper(ball)
         if up < uppers[i]:
             uppers[i] = up
-    return _exact_lower(lo), max(uppers)
+    top = max(range(len(uppers)), key=lambda i: float(uppers[i]))
+    hi = uppers[top]
+    for u in uppers:  # exact among the float ties
+        if float(u) >= float(hi) * (1 - 1e-12) and u > hi:
+            hi = u
+    return _exact_lower(lo), hi
 
 
 def _hint(t: float):

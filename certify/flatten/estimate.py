@@ -9,7 +9,7 @@ polynomial curve); c_j, p_j are its chord-frame quantities (see :mod:`.frame`). 
   bounds it);
 * :func:`deviation` — the largest distance of the piece from its segment (the ``true`` criterion).
 
-Both sample at t = k/6 and refine at the vertex of the parabola through the largest sample and its
+Both sample at t = 1/4, 1/2, 3/4 and refine at the vertex of the parabola through the largest sample and its
 neighbours; they return ``(value, t)``, t the estimated maximiser (a local parameter in [0, 1]). A piece
 whose chord is a point gets the radius of its control points about that point.
 """
@@ -18,8 +18,8 @@ from __future__ import annotations
 import math
 from functools import lru_cache
 
-SAMPLES = (1 / 6, 2 / 6, 3 / 6, 4 / 6, 5 / 6)
-STEP = 1 / 6
+SAMPLES = (1 / 4, 2 / 4, 3 / 4)
+STEP = 1 / 4
 
 
 @lru_cache(maxsize=None)
@@ -33,9 +33,18 @@ def _binomials(n: int) -> tuple:
     return tuple(math.comb(n, j) for j in range(n + 1))
 
 
-def _basis_at(n: int, t: float) -> tuple:
+def _basis_at(n: int, t: float) -> list:
     s = 1 - t
-    return tuple(b * t ** j * s ** (n - j) for j, b in enumerate(_binomials(n)))
+    out = list(_binomials(n))
+    p = 1.0
+    for j in range(n + 1):  # t^j
+        out[j] *= p
+        p *= t
+    p = 1.0
+    for j in range(n, -1, -1):  # s^(n-j)
+        out[j] *= p
+        p *= s
+    return out
 
 
 def _chord(hom: list, dim: int, W) -> tuple:
@@ -87,34 +96,71 @@ def _radius(hom: list, dim: int, W, A) -> float:
 
 def optimal(hom: list, dim: int, polynomial: bool) -> tuple[float, float]:
     """Estimate of max_t R(t) (the right side of (11)) and of its maximiser."""
-    W = None if polynomial else hom[-1]
-    A, v = _chord(hom, dim, W)
-    vv = sum(x * x for x in v)
-    if not vv > 0:
-        return _radius(hom, dim, W, A), 0.5
-    inv = 1 / math.sqrt(vv)
-    a = [x * inv for x in _offsets(hom, dim, W, A, v)]
-    n = len(a) - 1
-    if W is None:
-        if n == 2:  # eq (12) with w = 1: the maximum a_1 / 2 at t = 1/2
-            return a[1] / 2, 0.5
-        values = [sum(b * x for b, x in zip(row, a)) for row in _basis(n)]
-        return _refine(values, lambda t: sum(b * x for b, x in zip(_basis_at(n, t), a)))
+    n = len(hom[0]) - 1
+    W = None if polynomial else hom[dim]
+    if dim == 2:
+        X, Y = hom[0], hom[1]
+        if W is None:
+            ax, ay, bx, by = X[0], Y[0], X[n], Y[n]
+        else:
+            ax, ay, bx, by = X[0] / W[0], Y[0] / W[0], X[n] / W[n], Y[n] / W[n]
+        vx, vy = bx - ax, by - ay
+        vv = vx * vx + vy * vy
+        if not vv > 0:
+            return _radius(hom, dim, W, [ax, ay]), 0.5
+        inv = 1 / math.sqrt(vv)
+        ka = ax * vy - ay * vx
+        a = [0.0] * (n + 1)
+        if W is None:
+            for j in range(1, n):
+                a[j] = abs(X[j] * vy - Y[j] * vx - ka) * inv
+        else:
+            for j in range(1, n):
+                a[j] = abs(X[j] * vy - Y[j] * vx - W[j] * ka) * inv
+    else:
+        A, v = _chord(hom, dim, W)
+        vv = v[0] * v[0] + v[1] * v[1] + v[2] * v[2]
+        if not vv > 0:
+            return _radius(hom, dim, W, A), 0.5
+        inv = 1 / math.sqrt(vv)
+        a = [x * inv for x in _offsets(hom, dim, W, A, v)]
     if n == 2:  # eq (12): w1 d1 / (w1 + sqrt(w0 w2)) at t = 1 / (1 + sqrt(w2 / w0))
+        if W is None:
+            return a[1] / 2, 0.5
         return a[1] / (W[1] + math.sqrt(W[0] * W[2])), 1 / (1 + math.sqrt(W[2] / W[0]))
     values = []
-    for row in _basis(n):
-        num = den = 0.0
-        for b, x, y in zip(row, a, W):
-            num += b * x
-            den += b * y
-        values.append(num / den)
+    if W is None:
+        for row in _basis(n):
+            num = 0.0
+            for b, x in zip(row, a):
+                num += b * x
+            values.append(num)
+    else:
+        for row in _basis(n):
+            num = den = 0.0
+            for b, x, y in zip(row, a, W):
+                num += b * x
+                den += b * y
+            values.append(num / den)
 
     def f(t):
         row = _basis_at(n, t)
-        return sum(b * x for b, x in zip(row, a)) / sum(b * y for b, y in zip(row, W))
+        num = den = 0.0
+        for b, x, y in zip(row, a, W or ONES[n]):
+            num += b * x
+            den += b * y
+        return num / den
 
     return _refine(values, f)
+
+
+class _Ones(dict):
+    def __missing__(self, n):
+        self[n] = (1.0,) * (n + 1)
+        return self[n]
+
+
+ONES = _Ones()
 
 
 def deviation(hom: list, dim: int, polynomial: bool) -> tuple[float, float]:

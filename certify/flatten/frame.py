@@ -25,24 +25,29 @@ ONE_THIRD = fmpq(1, 3)
 
 
 class Chord:
-    """The segment from A to B (exact translated coordinates, tuples of fmpq) and its Arb constants."""
+    """The segment from A to B: the exact translated vertices (tuples of fmpq) and the Arb constants of the
+    chord frame, computed from balls ``Aa``, ``Ba`` containing them (the end control points of the piece:
+    cheaper than arithmetic on the vertices' large denominators). ``degenerate``: A == B exactly."""
 
-    __slots__ = ("A", "B", "dim", "vv", "degenerate", "va", "Aa", "kappa", "adotv", "vva", "inv_len")
+    __slots__ = ("A", "B", "dim", "degenerate", "va", "Aa", "kappa", "adotv", "vva", "inv_len")
 
-    def __init__(self, A: tuple, B: tuple):
+    def __init__(self, A: tuple, B: tuple, Aa: tuple | None = None, Ba: tuple | None = None):
         self.A, self.B, self.dim = A, B, len(A)
-        v = tuple(b - a for a, b in zip(A, B))
-        vv = sum((x * x for x in v), fmpq(0))
-        self.vv = vv
-        self.degenerate = vv == 0
-        self.Aa = tuple(arb(x) for x in A)
-        self.va = tuple(arb(x) for x in v)
+        self.degenerate = A == B
+        if Aa is None:
+            Aa = tuple(arb(x) for x in A)
+        if Ba is None:
+            Ba = tuple(arb(x) for x in B)
+        va = tuple(b - a for a, b in zip(Aa, Ba))
+        self.Aa, self.va = Aa, va
         if self.dim == 2:
-            self.kappa = arb(A[0] * v[1] - A[1] * v[0])
+            self.kappa = Aa[0] * va[1] - Aa[1] * va[0]
+            self.adotv = Aa[0] * va[0] + Aa[1] * va[1]
+            self.vva = va[0] * va[0] + va[1] * va[1]
         else:
-            self.kappa = tuple(arb(k) for k in _cross(A, v))
-        self.adotv = arb(sum((a * x for a, x in zip(A, v)), fmpq(0)))
-        self.vva = arb(vv)
+            self.kappa = _cross(Aa, va)
+            self.adotv = Aa[0] * va[0] + Aa[1] * va[1] + Aa[2] * va[2]
+            self.vva = va[0] * va[0] + va[1] * va[1] + va[2] * va[2]
         self.inv_len = None if self.degenerate else self.vva.rsqrt()
 
 

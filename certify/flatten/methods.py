@@ -41,10 +41,11 @@ class Piece:
     """A kept piece [a, b]: its frame (Arb; ``frame.chord.A``, ``.B`` are the exact translated vertices),
     its verdict, and the float estimate of its criterion."""
 
-    __slots__ = ("a", "b", "frame", "verdict", "estimate")
+    __slots__ = ("a", "b", "frame", "verdict", "estimate", "hom_float")
 
-    def __init__(self, a, b, frame, verdict, estimate=None):
+    def __init__(self, a, b, frame, verdict, estimate=None, hom_float=None):
         self.a, self.b, self.frame, self.verdict, self.estimate = a, b, frame, verdict, estimate
+        self.hom_float = hom_float
 
 
 class Run:
@@ -66,8 +67,17 @@ class Run:
         return self.prep.vertex(t)
 
     def frame(self, A: tuple, B: tuple, hom: list) -> Frame:
-        """The piece with homogeneous lists ``hom`` between the exact (translated) vertices A and B."""
-        return Frame(hom, Chord(A, B), self.prep.polynomial)
+        """The piece with homogeneous lists ``hom`` between the exact (translated) vertices A and B (the
+        chord frame from the end control points, balls containing A and B)."""
+        d = self.prep.dim
+        if self.prep.polynomial:
+            Aa = tuple(h[0] for h in hom)
+            Ba = tuple(h[-1] for h in hom)
+        else:
+            W = hom[d]
+            Aa = tuple(h[0] / W[0] for h in hom[:d])
+            Ba = tuple(h[-1] / W[-1] for h in hom[:d])
+        return Frame(hom, Chord(A, B, Aa, Ba), self.prep.polynomial)
 
     def estimate(self, hom_float: list):
         """(value, t) float estimate of the criterion, or None when the criterion has no estimator."""
@@ -131,7 +141,7 @@ def adaptive(run: Run, a: fmpq, b: fmpq, hom: list, hom_float: list | None, out:
         else:
             verdict = run.certify(frame, est)
         if verdict is not None and verdict.ok:
-            out.append(Piece(a, b, frame, verdict, est))
+            out.append(Piece(a, b, frame, verdict, est, hf))
             continue
         if b - a <= MIN_WIDTH:
             raise FlattenFailure(f"could not certify the piece [{a}, {b}] at eps = {run.eps}")
@@ -147,22 +157,18 @@ def adaptive(run: Run, a: fmpq, b: fmpq, hom: list, hom_float: list | None, out:
 
 
 # -- greedy -----------------------------------------------------------------------------------------------
-def _snap(x: float, remaining: fmpq) -> fmpq:
-    """The dyadic step <= x with BITS + 1 significant bits (or ``remaining`` when x reaches it)."""
-    if x >= float(remaining):
-        return remaining
+def _snap(x: float, rem: float) -> float:
+    """The dyadic step <= x with BITS + 1 significant bits, exactly a float (``rem`` when x reaches the end;
+    ``rem`` is float(1 - a) and stands for the exact rest of the curve)."""
+    if x >= rem:
+        return rem
     m, e = math.frexp(x)  # x = m 2^e, 1/2 <= m < 1
-    q = math.floor(m * 2 ** (BITS + 1))
-    shift = BITS + 1 - e
-    step = fmpq(q, 2 ** shift) if shift >= 0 else fmpq(q * 2 ** (-shift))
-    return step if step < remaining else remaining
+    return math.ldexp(math.floor(m * 2 ** (BITS + 1)), e - BITS - 1)
 
 
-def _grid(step: fmpq) -> fmpq:
-    """One unit of the step grid at the scale of ``step``."""
-    _, e = math.frexp(float(step))
-    shift = BITS + 1 - e
-    return fmpq(1, 2 ** shift) if shift >= 0 else fmpq(2 ** (-shift))
+def _grid(step: float) -> float:
+    """One unit of the step grid at the scale of ``step`` (a power of two)."""
+    return math.ldexp(1.0, math.frexp(step)[1] - BITS - 1)
 
 
 def greedy(run: Run, out: list) -> None:
@@ -174,8 +180,9 @@ def greedy(run: Run, out: list) -> None:
     guess, prev = 1.0, None
     while a < 1:
         remaining = 1 - a
-        step, cached = _search(run, a, A, remaining, right, right_f, guess)
-        piece, right, right_f = _certify_step(run, a, A, step, remaining, right, right_f, cached)
+        rem = float(remaining)
+        step, cached = _search(run, a, A, remaining, rem, right, right_f, guess)
+        piece, right, right_f = _certify_step(run, a, A, step, remaining, rem, right, right_f, cached)
         out.append(piece)
         d = float(piece.b - piece.a)
         guess = d if prev is None else d * min(2.0, max(0.5, d / prev))  # steps change smoothly
@@ -183,21 +190,30 @@ def greedy(run: Run, out: list) -> None:
         a, A = piece.b, piece.frame.chord.B
 
 
-def _left(lists, step, remaining):
-    """The left part of a split of the remaining curve at the step (the whole when step == remaining)."""
-    if step == remaining:
-        return lists
-    return split(lists, float(step / remaining))[0]
+def _exact_step(step: float, rem: float, remaining: fmpq) -> fmpq:
+    if step >= rem:
+        return remaining
+    p, q = step.as_integer_ratio()
+    return fmpq(p, q)
 
 
-def _evaluate(run: Run, a, A, step, remaining, right, right_f):
+def _split_arb(right, step, rem, remaining):
+    """(left, rest) of the exact split of the remaining curve at the step (Arb balls)."""
+    if step >= rem:
+        return right, None
+    return split(right, arb(_exact_step(step, rem, remaining) / remaining))
+
+
+def _evaluate(run: Run, a, A, step, remaining, rem, right, right_f):
     """The criterion on [a, a + step]: (ratio value / eps, passes, cached data): the float estimate when the
-    criterion has one, else the certified test (cached as (frame, verdict, rest))."""
+    criterion has one (cached as (estimate, float left lists)), else the certified test (cached as (frame,
+    verdict, rest))."""
     if run.estimator is not None:
-        est = run.estimate(_left(right_f, step, remaining))
-        return est[0] / run.eps_float, est[0] <= run.eps_float, est
-    hom, rest = (right, None) if step == remaining else split(right, arb(step / remaining))
-    frame = run.frame(A, run.vertex(a + step), hom)
+        left_f = right_f if step >= rem else split(right_f, step / rem)[0]
+        est = run.estimate(left_f)
+        return est[0] / run.eps_float, est[0] <= run.eps_float, (est, left_f)
+    hom, rest = _split_arb(right, step, rem, remaining)
+    frame = run.frame(A, run.vertex(a + _exact_step(step, rem, remaining)), hom)
     verdict = run.certify(frame)
     value = verdict.upper
     if verdict.ok:
@@ -206,25 +222,25 @@ def _evaluate(run: Run, a, A, step, remaining, right, right_f):
     return max(ratio, 1.0 + RES), False, None
 
 
-def _search(run: Run, a, A, remaining, right, right_f, guess: float):
+def _search(run: Run, a, A, remaining, rem, right, right_f, guess: float):
     """The largest dyadic step the criterion passes, located by the model criterion ~ C step^2 from the
     last evaluation (a log-log secant once the frontier is bracketed); stops when the model puts the
     frontier within one grid unit above a passing step. Returns (step, cached evaluation)."""
     lo = hi = None  # (step, ratio, cached)
-    step = _snap(min(guess, float(remaining)), remaining)
+    step = _snap(min(guess, rem), rem)
     for _ in range(64):
-        ratio, ok, cached = _evaluate(run, a, A, step, remaining, right, right_f)
+        ratio, ok, cached = _evaluate(run, a, A, step, remaining, rem, right, right_f)
         run.stats["search_evaluations"] += 1
         if ok:
             if lo is None or step > lo[0]:
                 lo = (step, ratio, cached)
-            if step == remaining:
+            if step >= rem:
                 break
         elif hi is None or step < hi[0]:
             hi = (step, ratio, cached)
         if lo is not None and hi is not None and hi[0] - lo[0] <= _grid(lo[0]):
             break
-        new = _snap(_next_step(float(step), ratio, lo, hi), remaining)
+        new = _snap(_next_step(step, ratio, lo, hi), rem)
         if ok and new <= step + _grid(step):
             break  # the model puts the frontier within a grid unit: this step is as far as it goes
         if lo is not None and new <= lo[0]:
@@ -233,11 +249,11 @@ def _search(run: Run, a, A, remaining, right, right_f, guess: float):
             new = hi[0] - _grid(hi[0])
             if lo is not None and new <= lo[0]:
                 break
-        if new <= 0:
+        if not new > 0:
             break
         step = new
     if lo is None:
-        return _snap(float(hi[0]) / 2, remaining), None
+        return _snap(hi[0] / 2, rem), None
     return lo[0], lo[2]
 
 
@@ -252,7 +268,7 @@ def _next_step(s: float, r: float, lo, hi) -> float:
     else:
         x = s * min(4.0, max(1 / 16, r ** -0.5))
     if lo is not None and hi is not None:
-        s0, r0, s1, r1 = float(lo[0]), lo[1], float(hi[0]), hi[1]
+        s0, r0, s1, r1 = lo[0], lo[1], hi[0], hi[1]
         if not s0 < x < s1:
             if r0 > 0 and math.isfinite(r1) and r1 > r0:
                 slope = math.log(r1 / r0) / math.log(s1 / s0)
@@ -262,25 +278,39 @@ def _next_step(s: float, r: float, lo, hi) -> float:
     return x * (1 - RES / 2)
 
 
-def _certify_step(run: Run, a, A, step, remaining, right, right_f, cached):
+def _certify_step(run: Run, a, A, step, remaining, rem, right, right_f, cached):
     """Certify [a, a + step], shortening the step by grid units (doubling) until it passes."""
     back = 0
     while True:
-        b = a + step
+        exact = _exact_step(step, rem, remaining)
+        b = a + exact
         if cached is not None and run.estimator is None:
             frame, verdict, rest = cached
+            est = None
         else:
-            hom, rest = (right, None) if step == remaining else split(right, arb(step / remaining))
+            hom, rest = _split_arb(right, step, rem, remaining)
             frame = run.frame(A, run.vertex(b), hom)
-            verdict = run.certify(frame, cached if run.estimator is not None else None)
+            est = cached[0] if cached is not None else None
+            verdict = run.certify(frame, est)
         if verdict.ok:
-            rest_f = None if step == remaining else split(right_f, float(step / remaining))[1]
-            est = cached if run.estimator is not None else None
-            return Piece(a, b, frame, verdict, est), rest, rest_f
+            if step >= rem:
+                left_f, rest_f = right_f, None
+            else:
+                left_f, rest_f = split(right_f, step / rem)
+            piece = Piece(a, b, frame, verdict, est)
+            piece.hom_float = left_f
+            return piece, rest, rest_f
         run.stats["certification_backoffs"] += 1
-        unit = _grid(step) * 2 ** back
-        back += 1
-        step = step - unit if step > unit else step / 2
-        if step <= MIN_WIDTH:
+        if step >= rem:
+            step = _snap(rem * (1 - RES), rem)
+        else:
+            unit = _grid(step) * 2 ** back
+            back += 1
+            step = step - unit if step > unit else step / 2
+        if step <= 2.0 ** -200:
             raise FlattenFailure(f"could not certify a piece from t = {a} at eps = {run.eps}")
-        cached = run.estimate(_left(right_f, step, remaining)) if run.estimator is not None else None
+        if run.estimator is not None:
+            left_f = right_f if step >= rem else split(right_f, step / rem)[0]
+            cached = (run.estimate(left_f), left_f)
+        else:
+            cached = None

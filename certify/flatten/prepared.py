@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 
-from flint import arb, fmpq
+from flint import arb, fmpq, fmpz
 
 from ..curve import RationalBezier
 
@@ -42,7 +42,14 @@ class Prepared:
         ratio = self.size / float(eps) if eps > 0 else 1.0
         self.prec = max(64, GUARD_BITS + max(0, math.ceil(math.log2(max(ratio, 1.0)))))
         self.hom_float = [[float(x) for x in row] for row in exact]
-        self._coords, self._weight = self.translated.polynomials()
+        coords, weight = self.translated.polynomials()
+        den = 1
+        for poly in coords + [weight]:
+            for c in poly.coeffs():
+                den = math.lcm(den, int(c.q))
+        # integer coefficients (common denominator) of X_k(t) and W(t), lowest degree first, padded to n + 1
+        self._int_coords = [_padded([fmpz(int(c * den)) for c in poly.coeffs()], self.n) for poly in coords]
+        self._int_weight = _padded([fmpz(int(c * den)) for c in weight.coeffs()], self.n)
         self.hom_arb = None  # set by arb_lists() inside the working precision
 
     def arb_lists(self) -> list:
@@ -51,12 +58,29 @@ class Prepared:
         return self.hom_arb
 
     def vertex(self, t: fmpq) -> tuple:
-        """The exact point P(t) - C (translated coordinates)."""
-        if self.polynomial:
-            return tuple(x(t) for x in self._coords)
-        w = self._weight(t)
-        return tuple(x(t) / w for x in self._coords)
+        """The exact point P(t) - C (translated coordinates): X_k(t) / W(t) by a homogeneous Horner scheme in
+        integers, t = p/q (cheaper than rational arithmetic on the growing denominators)."""
+        p, q = t.p, t.q
+        n = self.n
+        qp = [fmpz(1)] * (n + 1)
+        for i in range(1, n + 1):
+            qp[i] = qp[i - 1] * q
+        w = _horner(self._int_weight, p, qp)
+        return tuple(fmpq(_horner(c, p, qp), w) for c in self._int_coords)
 
     def untranslate(self, point: tuple) -> tuple:
         return tuple(x + c for x, c in zip(point, self.center))
 
+
+
+def _padded(coeffs: list, n: int) -> list:
+    return coeffs + [fmpz(0)] * (n + 1 - len(coeffs))
+
+
+def _horner(c: list, p: int, qp: list) -> int:
+    """sum_i c_i p^i q^(n-i) for qp = [1, q, ..., q^n] (fmpz)."""
+    n = len(c) - 1
+    acc = c[n]
+    for i in range(n - 1, -1, -1):
+        acc = acc * p + c[i] * qp[n - i]
+    return acc
