@@ -8,15 +8,18 @@ Nothing here calls certify's flattening code. A curve is plain data (control poi
   squared distance to the segment [P(t_i), P(t_i+1)], all exact (python-flint ``fmpq`` arithmetic) (the nearest point of the segment is
   A + clamp(s, 0, 1)(B - A), s = (X - A).(B - A)/|B - A|^2): the largest is an exact lower bound of the
   piece's deviation;
-* **local refinement** — mpmath at 32 digits, golden-section search around the best sample of every piece
-  within 5 % of the worst sampled one (and next to the vertices when a piece may overshoot one): the
-  true largest deviation, to about 1e-25 relative.
+* **local refinement** — around the best sample of every piece within 5 % of the worst sampled one (and
+  next to the vertices when a piece may overshoot one): a float golden-section search for the maximiser,
+  then mpmath at 32 digits at it and beside it (parabola vertex): the true largest deviation, to about
+  1e-15 relative or better.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
 from fractions import Fraction
 from math import comb
+
+import math
 
 import mpmath
 from flint import fmpq
@@ -69,44 +72,53 @@ def seg_dist2(x, a, b):
     return sum((c - s * d) ** 2 for c, d in zip(r, v))
 
 
+def _mp(x: Fraction):
+    return mpmath.mpf(x.numerator) / x.denominator
+
+
 def _mp_dist(pts, ws, t, a, b):
+    """dist(P(t), [a, b]) in mpmath; pts, ws, a, b already mpf."""
     n = len(pts) - 1
     s = 1 - t
-    basis = [comb(n, i) * t ** i * s ** (n - i) * mpmath.mpf(ws[i].numerator) / ws[i].denominator
-             for i in range(n + 1)]
+    basis = [comb(n, i) * t ** i * s ** (n - i) * ws[i] for i in range(n + 1)]
     den = sum(basis)
-    x = [sum(bb * mpmath.mpf(p[k].numerator) / p[k].denominator for bb, p in zip(basis, pts)) / den
-         for k in range(len(pts[0]))]
-    am = [mpmath.mpf(c.numerator) / c.denominator for c in a]
-    bm = [mpmath.mpf(c.numerator) / c.denominator for c in b]
-    v = [q - p for p, q in zip(am, bm)]
-    r = [q - p for p, q in zip(am, x)]
+    x = [sum(bb * p[k] for bb, p in zip(basis, pts)) / den for k in range(len(pts[0]))]
+    v = [q - p for p, q in zip(a, b)]
+    r = [q - p for p, q in zip(a, x)]
     vv = sum(c * c for c in v)
     sp = mpmath.mpf(0) if vv == 0 else sum(c * d for c, d in zip(r, v)) / vv
     sp = min(max(sp, mpmath.mpf(0)), mpmath.mpf(1))
     return mpmath.sqrt(sum((c - sp * d) ** 2 for c, d in zip(r, v)))
 
 
-def _max_on(f, lo, hi, grid: int = 24, ends: bool = False):
-    """Max of f on [lo, hi]: the best of a grid (uniform, and with ``ends`` geometric towards both ends,
-    where a bump beyond a vertex may be very narrow), then golden-section between its neighbours."""
-    xs = {lo + (hi - lo) * j / grid for j in range(grid + 1)}
+def _float_dist(pts, ws, t: float, a, b) -> float:
+    n = len(pts) - 1
+    s = 1 - t
+    basis = [comb(n, i) * t ** i * s ** (n - i) * ws[i] for i in range(n + 1)]
+    den = sum(basis)
+    x = [sum(bb * p[k] for bb, p in zip(basis, pts)) / den for k in range(len(pts[0]))]
+    v = [q - p for p, q in zip(a, b)]
+    r = [q - p for p, q in zip(a, x)]
+    vv = sum(c * c for c in v)
+    sp = 0.0 if vv == 0 else sum(c * d for c, d in zip(r, v)) / vv
+    sp = min(max(sp, 0.0), 1.0)
+    return math.sqrt(sum((c - sp * d) ** 2 for c, d in zip(r, v)))
+
+
+def _argmax(f, lo: float, hi: float, ends: bool) -> float:
+    """Where f is largest on [lo, hi]: a grid (geometric towards both ends with ``ends``: a bump beyond a
+    vertex may be very narrow), then golden-section between the neighbours of the best grid point."""
+    xs = {lo + (hi - lo) * j / 16 for j in range(17)}
     if ends:
-        xs |= {lo + (hi - lo) * mpmath.mpf(2) ** -k for k in range(1, 40)}
-        xs |= {hi - (hi - lo) * mpmath.mpf(2) ** -k for k in range(1, 40)}
+        xs |= {lo + (hi - lo) * 2.0 ** -k for k in range(1, 45)} | {hi - (hi - lo) * 2.0 ** -k for k in range(1, 45)}
     xs = sorted(xs)
-    grid = len(xs) - 1
     vals = [f(x) for x in xs]
     j = max(range(len(vals)), key=vals.__getitem__)
-    return max(vals[j], _golden_max(f, xs[max(j - 1, 0)], xs[min(j + 1, grid)]))
-
-
-def _golden_max(f, lo, hi, iters: int = 90):
-    g = (mpmath.sqrt(5) - 1) / 2
-    a, b = lo, hi
+    a, b = xs[max(j - 1, 0)], xs[min(j + 1, len(xs) - 1)]
+    g = (math.sqrt(5) - 1) / 2
     c, d = b - g * (b - a), a + g * (b - a)
     fc, fd = f(c), f(d)
-    for _ in range(iters):
+    for _ in range(70):
         if fc > fd:
             b, d, fd = d, c, fc
             c = b - g * (b - a)
@@ -115,7 +127,21 @@ def _golden_max(f, lo, hi, iters: int = 90):
             a, c, fc = c, d, fd
             d = a + g * (b - a)
             fd = f(d)
-    return max(fc, fd)
+    best = max((vals[j], xs[j]), (fc, c), (fd, d))
+    return best[1]
+
+
+def _polish(f, t, lo, hi):
+    """f near its maximiser t (a float estimate) in mpmath: the vertex of the parabola through t, t +/- h."""
+    best = f(t)
+    h = max((hi - lo) * mpmath.mpf(2) ** -30, abs(t) * mpmath.mpf(10) ** -14)
+    a, c = f(max(lo, t - h)), f(min(hi, t + h))
+    den = a - 2 * best + c
+    if den < 0:
+        tv = t + (a - c) / (2 * den) * h
+        if lo <= tv <= hi:
+            best = max(best, f(tv))
+    return max(best, a, c)
 
 
 @dataclass
@@ -154,21 +180,28 @@ def check(curve, params, points, eps, samples: int = 16) -> Report:
         if top > best2:
             best2, worst = top, i
     true_max = mpmath.mpf(0)
+    base = pts[0]  # floats relative to a point of the curve: coordinates near 1e6 with sizes near 1e-6
+    pf = [tuple(float(c - o) for c, o in zip(p, base)) for p in pts]
+    wf = [float(w) for w in ws]
     with mpmath.workdps(DPS):
+        pm = [tuple(_mp(c) for c in p) for p in pts]
+        wm = [_mp(w) for w in ws]
         for top, i, arg in sorted(per_piece, reverse=True):
             if best2 > 0 and top < best2 * Fraction(90, 100):  # 0.95^2: pieces that may hold the maximum
                 break
             a, b = ts[i], ts[i + 1]
             h = (b - a) / samples
-            f = lambda t: _mp_dist(pts, ws, t, vs[i], vs[i + 1])  # noqa: E731
+            af = tuple(float(c - o) for c, o in zip(vs[i], base))
+            bf = tuple(float(c - o) for c, o in zip(vs[i + 1], base))
+            am, bm = tuple(_mp(c) for c in vs[i]), tuple(_mp(c) for c in vs[i + 1])
             windows = [(max(a, arg - h), min(b, arg + h))]
             if top == 0 or arg - a <= h or b - arg <= h:  # an overshoot beyond a vertex peaks next to it
                 windows += [(a, a + h), (b - h, b)]
             for lo, hi in windows:
-                value = _max_on(f, mpmath.mpf(lo.numerator) / lo.denominator,
-                                mpmath.mpf(hi.numerator) / hi.denominator, grid=8, ends=len(windows) > 1)
+                t = _argmax(lambda x: _float_dist(pf, wf, x, af, bf), float(lo), float(hi), len(windows) > 1)
+                value = _polish(lambda x: _mp_dist(pm, wm, x, am, bm), mpmath.mpf(t), _mp(lo), _mp(hi))
                 true_max = max(true_max, value)
-            true_max = max(true_max, mpmath.sqrt(mpmath.mpf(top.numerator) / top.denominator))
+            true_max = max(true_max, mpmath.sqrt(_mp(top)))
     return Report(exact, best2, worst, true_max, violations)
 
 

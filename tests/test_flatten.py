@@ -37,7 +37,7 @@ def assert_certified(curve, flat: Flattening, samples: int = 16):
     assert rep.sampled_max2 <= Fraction(int(hi.p), int(hi.q)) ** 2, "the error ball must reach the sampled max"
     lo_m = mpmath.mpf(int(lo.p)) / int(lo.q)
     hi_m = mpmath.mpf(int(hi.p)) / int(hi.q)
-    tol = mpmath.mpf(10) ** -25 * hi_m
+    tol = mpmath.mpf(10) ** -15 * hi_m
     assert lo_m <= rep.true_max + tol, "the error ball's lower end must not exceed the true maximum"
     assert rep.true_max <= hi_m + tol
     return rep

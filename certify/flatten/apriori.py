@@ -65,7 +65,7 @@ def _ceil_sqrt(x: arb) -> int:
 
 
 def _norm(v) -> arb:
-    return sum((arb(x) ** 2 for x in v), arb(0)).sqrt()
+    return sum((arb(x) * arb(x) for x in v), arb(0)).sqrt()
 
 
 def _center(points) -> tuple:

@@ -157,6 +157,11 @@ class Verdict:
         self.ok, self.upper, self.by, self.boxes = ok, upper, by, boxes
 
 
+def _square(x: arb) -> arb:
+    """x^2 as x * x: python-flint's x ** 2 is NaN for a ball that straddles 0."""
+    return x * x
+
+
 def upper_of(x: arb) -> fmpq | None:
     """The upper end of a ball as an exact rational (None when not finite)."""
     if not x.is_finite():
@@ -193,7 +198,8 @@ def test(frame: Frame, name: str, level: fmpq, hint=None) -> Verdict:
     h, by = best_form(frame) if name == "best" else (height_bound(frame, name), name)
     if h is None:
         return Verdict(False, None, by, name_boxes)
-    total = h if frame.in_range() else (h * h + frame.overshoot() ** 2).sqrt()
+    # h^2 + o^2 >= 0 exactly; a ball of o straddling 0 squares to a ball reaching below 0
+    total = h if frame.in_range() else (h * h + _square(frame.overshoot())).nonnegative_part().sqrt()
     return Verdict(bool(total <= lev), upper_of(total), by, name_boxes)
 
 

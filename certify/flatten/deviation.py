@@ -44,10 +44,10 @@ def _point_dist2(frame: Frame, lists: list, j: int) -> arb:
     """A ball containing dist(Q_j, [A, B])^2 for control point j of a box given by its lists."""
     w = lists[-1][j]
     if frame.chord.degenerate:
-        return sum((col[j] ** 2 for col in lists[:-1]), arb(0)) / (w * w)
+        return sum((col[j] * col[j] for col in lists[:-1]), arb(0)) / (w * w)
     vv = frame.chord.vva
     p = lists[0][j]
-    c2 = sum((col[j] ** 2 for col in lists[1:-1]), arb(0))
+    c2 = sum((col[j] * col[j] for col in lists[1:-1]), arb(0))
     e = arb(0).max(-p).max(p - w * vv)
     return (c2 + e * e) / (w * w * vv)
 

@@ -108,7 +108,7 @@ def _lower_at(frame, t: float) -> arb:
     v = ch.va
     s = sum((x * y for x, y in zip(rel, v)), arb(0)) / ch.vva
     clamp = s.max(arb(0)).min(arb(1))
-    return sum(((x - clamp * y) ** 2 for x, y in zip(rel, v)), arb(0))
+    return sum(((x - clamp * y) * (x - clamp * y) for x, y in zip(rel, v)), arb(0))
 
 
 def error_ball(pieces: list, polynomial: bool, stats: dict, rtol: float = RTOL) -> tuple[fmpq, fmpq]:
@@ -141,6 +141,8 @@ def error_ball(pieces: list, polynomial: bool, stats: dict, rtol: float = RTOL) 
                 continue
         ball, boxes = enclose(frame, rtol, floor=arb(goal))
         stats["error_boxes"] += boxes
+        if not ball.is_finite():
+            continue
         if ball.lower() > lo:
             lo = ball.lower()
             goal = _exact_lower(lo) * float_fmpq(1 + rtol)

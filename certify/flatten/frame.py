@@ -118,17 +118,21 @@ class Frame:
         """|c_j| = w_j |v| d_j for j = 0..n (balls)."""
         if self.dim == 2:
             return [abs(x) for x in self.c]
-        return [(x * x + y * y + z * z).sqrt() for x, y, z in self.c]
+        return [(x * x + y * y + z * z).nonnegative_part().sqrt() for x, y, z in self.c]
 
     def distances(self) -> list:
-        """Balls containing d_j, the distances (2) of the control points to the chord line."""
+        """Exact upper bounds of d_j, the distances (2) of the control points to the chord line (as exact
+        balls)."""
         if self._d is None:
             inv = self.chord.inv_len
             offs = self.offsets()
+            # each d_j as the exact point at the upper end of its ball: every bound of the paper is
+            # nondecreasing in each d_i, so this is sound, and it keeps the bounds' d ** 2 finite
+            # (python-flint's x ** 2 is NaN on a ball that straddles 0, e.g. a point on the chord line)
             if self.w is None:
-                self._d = [o * inv for o in offs]
+                self._d = [arb((o * inv).upper()) for o in offs]
             else:
-                self._d = [o * inv / w for o, w in zip(offs, self.w)]
+                self._d = [arb((o * inv / w).upper()) for o, w in zip(offs, self.w)]
             self._d[0] = self._d[-1] = arb(0)
         return self._d
 
@@ -166,7 +170,7 @@ class Frame:
         every point of the piece from the point A (convex hull)."""
         out = arb(0)
         for j, r in enumerate(self.r):
-            out = out.max(sum((x * x for x in r), arb(0)).sqrt() / self.weight(j))
+            out = out.max(sum((x * x for x in r), arb(0)).nonnegative_part().sqrt() / self.weight(j))
         return out
 
     def standard_weights(self) -> list:
