@@ -1,7 +1,7 @@
 """The error ball of a flattening: an Arb enclosure of the largest deviation of an arc from its segment.
 
 Every kept piece carries an exact upper bound of its deviation (its certified test; pieces are tested at
-min(eps, estimate (1 + 2^-9)) first, so that bound is usually tight). The lower end comes from points of
+min(eps, estimate (1 + 2^-11)) first, so that bound is usually tight). The lower end comes from points of
 the curve: the distance of P(t) from the segment at the estimated maximisers, in Arb. Pieces whose upper
 bound exceeds the lower end by more than the relative tolerance are then refined with the true deviation
 (:func:`.deviation.within` at the level that closes the gap, else :func:`.deviation.enclose`), largest
@@ -14,11 +14,13 @@ import math
 import numpy as np
 from flint import arb, fmpq
 
+from . import estimate as E
 from .bernstein import evaluate
 from .deviation import enclose, within
 from .methods import float_fmpq
 
-RTOL = 2.0 ** -10
+RTOL = 2.0 ** -9
+SMALL = 24
 SAMPLES = np.linspace(0, 1, 17)[1:-1]
 
 
@@ -117,8 +119,13 @@ def error_ball(pieces: list, polynomial: bool, stats: dict, rtol: float = RTOL) 
         stats["worst_piece"] = 0
         return fmpq(0), fmpq(0)
     dim = pieces[0].frame.dim
-    value, where = estimates([p.hom_float if p.hom_float is not None else _float_lists(p.frame.hom)
-                              for p in pieces], dim, polynomial)
+    floats = [p.hom_float if p.hom_float is not None else _float_lists(p.frame.hom) for p in pieces]
+    if len(pieces) <= SMALL:  # numpy's fixed cost exceeds the per-piece Python estimates
+        pairs = [E.deviation(h, dim, polynomial) for h in floats]
+        value = np.array([v for v, _ in pairs])
+        where = np.array([t for _, t in pairs])
+    else:
+        value, where = estimates(floats, dim, polynomial)
     order = np.argsort(-value)
     stats["worst_piece"] = int(order[0])
     lower = arb(0)

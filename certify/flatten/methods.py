@@ -29,7 +29,7 @@ from .frame import Chord, Frame
 
 BITS = 10  # significant bits of a greedy step (relative resolution 2^-BITS)
 RES = 2.0 ** -BITS
-TIGHT = 2.0 ** -9  # pieces are first certified at min(eps, estimate (1 + TIGHT)) (a tight error ball)
+TIGHT = 2.0 ** -11  # pieces are first certified at min(eps, estimate (1 + TIGHT)) (a tight error ball)
 MIN_WIDTH = fmpq(1, 2 ** 200)
 
 

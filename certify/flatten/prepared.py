@@ -11,7 +11,7 @@ import math
 
 from flint import arb, fmpq, fmpz
 
-from ..curve import RationalBezier
+from ..curve import RationalBezier  # noqa: F401 (the type prepared)
 
 GUARD_BITS = 48
 
@@ -31,25 +31,25 @@ class Prepared:
         pts = [tuple(x - c for x, c in zip(p, self.center)) for p in curve.points]
         wmax = max(curve.weights)
         ws = [w / wmax for w in curve.weights]
-        self.translated = RationalBezier(pts, None if self.polynomial else ws)
         if self.polynomial:
             exact = [[p[k] for p in pts] for k in range(self.dim)]
         else:
             exact = [[w * p[k] for p, w in zip(pts, ws)] for k in range(self.dim)] + [ws]
         self.hom_exact = exact
         self.size = max(math.sqrt(sum(float(x) ** 2 for x in p)) for p in pts)
-        self.extent = max(float(b - a) for a, b in zip(lo, hi))
         ratio = self.size / float(eps) if eps > 0 else 1.0
         self.prec = max(64, GUARD_BITS + max(0, math.ceil(math.log2(max(ratio, 1.0)))))
         self.hom_float = [[float(x) for x in row] for row in exact]
-        coords, weight = self.translated.polynomials()
+        # integer Bernstein coefficients C(n, i) D X_k,i, C(n, i) D W_i (D a common denominator), for vertex()
         den = 1
-        for poly in coords + [weight]:
-            for c in poly.coeffs():
+        for row in exact:
+            for c in row:
                 den = math.lcm(den, int(c.q))
-        # integer coefficients (common denominator) of X_k(t) and W(t), lowest degree first, padded to n + 1
-        self._int_coords = [_padded([fmpz(int(c * den)) for c in poly.coeffs()], self.n) for poly in coords]
-        self._int_weight = _padded([fmpz(int(c * den)) for c in weight.coeffs()], self.n)
+        binom = [math.comb(self.n, i) for i in range(self.n + 1)]
+        ints = [[fmpz(int(c * den) * b) for c, b in zip(row, binom)] for row in exact]
+        self._int_coords = ints[:self.dim]
+        self._int_weight = None if self.polynomial else ints[self.dim]
+        self._int_one = [fmpz(den * b) for b in binom]
         self.hom_arb = None  # set by arb_lists() inside the working precision
 
     def arb_lists(self) -> list:
@@ -58,29 +58,31 @@ class Prepared:
         return self.hom_arb
 
     def vertex(self, t: fmpq) -> tuple:
-        """The exact point P(t) - C (translated coordinates): X_k(t) / W(t) by a homogeneous Horner scheme in
-        integers, t = p/q (cheaper than rational arithmetic on the growing denominators)."""
+        """The exact point P(t) - C (translated coordinates), from the Bernstein form in integers: with
+        t = p/q, P_k(t) = sum_i C(n,i) p^i (q-p)^(n-i) X_k,i / sum_i C(n,i) p^i (q-p)^(n-i) W_i (cheaper than
+        rational arithmetic on growing denominators)."""
         p, q = t.p, t.q
+        r = q - p
         n = self.n
-        qp = [fmpz(1)] * (n + 1)
-        for i in range(1, n + 1):
-            qp[i] = qp[i - 1] * q
-        w = _horner(self._int_weight, p, qp)
-        return tuple(fmpq(_horner(c, p, qp), w) for c in self._int_coords)
+        terms = [fmpz(1)] * (n + 1)
+        pp = fmpz(1)
+        for i in range(n + 1):  # p^i
+            terms[i] = pp
+            pp *= p
+        rr = fmpz(1)
+        for i in range(n, -1, -1):  # (q - p)^(n - i)
+            terms[i] *= rr
+            rr *= r
+        w = _dot(self._int_one if self._int_weight is None else self._int_weight, terms)
+        return tuple(fmpq(_dot(c, terms), w) for c in self._int_coords)
 
     def untranslate(self, point: tuple) -> tuple:
         return tuple(x + c for x, c in zip(point, self.center))
 
 
 
-def _padded(coeffs: list, n: int) -> list:
-    return coeffs + [fmpz(0)] * (n + 1 - len(coeffs))
-
-
-def _horner(c: list, p: int, qp: list) -> int:
-    """sum_i c_i p^i q^(n-i) for qp = [1, q, ..., q^n] (fmpz)."""
-    n = len(c) - 1
-    acc = c[n]
-    for i in range(n - 1, -1, -1):
-        acc = acc * p + c[i] * qp[n - i]
+def _dot(a: list, b: list) -> fmpz:
+    acc = a[0] * b[0]
+    for x, y in zip(a[1:], b[1:]):
+        acc += x * y
     return acc
