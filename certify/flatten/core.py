@@ -91,6 +91,8 @@ def _uniform(run: Run, pieces: list) -> None:
     stats["apriori_formula"] = cnt.formula
     stats["apriori_count"] = cnt.k
     stats["apriori_c"] = str(cnt.c)
+    # Wang's formula for every degree; the rational counts' steps are proved in the ledger for n = 2..4
+    stats["apriori_proved_in_ledger"] = cnt.formula in ("wang", "segment") or prep.n <= 4
     stats["apriori_failures"] = 0
     stats["apriori_needed_true"] = 0
     ts = cnt.params()

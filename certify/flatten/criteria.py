@@ -171,10 +171,10 @@ def upper_of(x: arb) -> fmpq | None:
     return fmpq(man * 2 ** exp) if exp >= 0 else fmpq(man, 2 ** -exp)
 
 
-def test(frame: Frame, name: str, level: fmpq, hint=None) -> Verdict:
+def test(frame: Frame, name: str, level: fmpq, hint=None, budget: int | None = None) -> Verdict:
     """Is the piece within ``level`` (exact rational) of its segment, by criterion ``name``? Certified; see
     the module docstring for why. ``hint``: split points (Arb balls in (0, 1)) for the certificates of
-    ``optimal``, ``best`` and ``true``.
+    ``optimal``, ``best`` and ``true``; ``budget``: their box budget (default 64 / 96).
 
     ``best`` runs the ``optimal`` certificate first — optimal <= every closed form, all of them being
     derived from (11) — and the closed forms only when the certificate ran out of budget."""
@@ -182,13 +182,13 @@ def test(frame: Frame, name: str, level: fmpq, hint=None) -> Verdict:
         return Verdict(True, fmpq(0), "segment")
     lev = arb(level)
     if name == "true":
-        ok, boxes = within(frame, lev, hint)
+        ok, boxes = within(frame, lev, hint) if budget is None else within(frame, lev, hint, budget)
         return Verdict(ok is True, level if ok else None, "true", boxes)
     if frame.chord.degenerate:
         r = frame.hull_radius()
         return Verdict(bool(r <= lev), upper_of(r), "hull_radius")
     if name in ("optimal", "best"):
-        v = _optimal(frame, lev, level, hint)
+        v = _optimal(frame, lev, level, hint, budget)
         if v.ok or name == "optimal" or v.boxes < 0:
             v.boxes = abs(v.boxes)
             return v
@@ -203,7 +203,7 @@ def test(frame: Frame, name: str, level: fmpq, hint=None) -> Verdict:
     return Verdict(bool(total <= lev), upper_of(total), by, name_boxes)
 
 
-def _optimal(frame: Frame, lev: arb, level: fmpq, hint) -> Verdict:
+def _optimal(frame: Frame, lev: arb, level: fmpq, hint, budget: int | None = None) -> Verdict:
     """The certificate of ``optimal`` at ``level``: R <= l with l^2 = level^2 - overshoot^2. A certified
     failure is marked by negative ``boxes``."""
     if frame.in_range():
@@ -214,7 +214,7 @@ def _optimal(frame: Frame, lev: arb, level: fmpq, hint) -> Verdict:
         if not rest > 0:
             return Verdict(False, None, "optimal", -1)
         cert = arb(arb(rest.lower()).sqrt().lower())
-    ok, boxes = optimal_within(frame, cert, hint)
+    ok, boxes = optimal_within(frame, cert, hint) if budget is None else optimal_within(frame, cert, hint, budget)
     if ok:
         return Verdict(True, level, "optimal" if boxes > 1 else "lane_riesenfeld", boxes)
     return Verdict(False, None, "optimal", -boxes if ok is False else boxes)

@@ -30,6 +30,7 @@ from .frame import Chord, Frame
 BITS = 10  # significant bits of a greedy step (relative resolution 2^-BITS)
 RES = 2.0 ** -BITS
 TIGHT = 2.0 ** -11  # pieces are first certified at min(eps, estimate (1 + TIGHT)) (a tight error ball)
+TIGHT_BOXES = 8  # ... with a small budget: an estimate a little low must not cost a long certificate
 MIN_WIDTH = fmpq(1, 2 ** 200)
 
 
@@ -95,7 +96,7 @@ class Run:
             value, t = est
             hint = _hint(t, value, self.eps_float)
             if 0 < value and value * (1 + TIGHT) < self.eps_float:
-                v = test(frame, self.criterion, float_fmpq(value * (1 + TIGHT)), hint)
+                v = test(frame, self.criterion, float_fmpq(value * (1 + TIGHT)), hint, TIGHT_BOXES)
                 self.stats["certificate_boxes"] += v.boxes
                 if v.ok:
                     self._count(v)
