@@ -79,11 +79,8 @@ def run(args) -> int:
     eps = _eps(args.eps)
     if (args.svg or args.plot) and curve.dimension != 2:
         raise InvalidCurveError("--svg and --plot draw planar curves only; this curve is 3-D")
-    if args.plot:
-        try:
-            import matplotlib  # noqa: F401
-        except ImportError:
-            raise InvalidCurveError('--plot needs matplotlib: pip install "certify[plot]"') from None
+    if args.plot and not _have_matplotlib():
+        raise InvalidCurveError('--plot needs matplotlib: pip install "certify[plot]"')
     flat = flatten(curve, eps, method=args.method, criterion=args.criterion)
     if args.svg:
         from ..flatten.output import svg
@@ -99,6 +96,14 @@ def run(args) -> int:
     else:
         _table(flat, args)
     return 0
+
+
+def _have_matplotlib() -> bool:
+    try:
+        import matplotlib  # noqa: F401  (imported only to see that it is there)
+    except ImportError:
+        return False
+    return True
 
 
 def _table(flat, args) -> None:

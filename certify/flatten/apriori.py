@@ -41,6 +41,7 @@ class Count:
     k: int
     formula: str
     c: fmpq
+    proved: bool = False  # every step of this count proved in proofs/claims/flatten.toml (n = 2..4)
 
     def params(self) -> list:
         """The exact parameters t_0 = 0 < ... < t_k = 1."""
@@ -77,7 +78,7 @@ def wang(curve: RationalBezier, eps: fmpq) -> Count:
     """Wang's formula (polynomial curves)."""
     n, P = curve.degree, curve.points
     if n < 2:
-        return Count(1, "wang", fmpq(1))
+        return Count(1, "wang", fmpq(1), True)
     m2 = max(sum(((a - 2 * b + c) ** 2 for a, b, c in zip(P[i], P[i + 1], P[i + 2])), fmpq(0))
              for i in range(n - 1))
     # k^2 >= n(n-1)/8 M / eps  <=>  (8 eps k^2 / (n(n-1)))^2 >= M^2: decided exactly
@@ -86,7 +87,7 @@ def wang(curve: RationalBezier, eps: fmpq) -> Count:
         k += 1
     while k > 1 and (8 * eps * (k - 1) ** 2 / (n * (n - 1))) ** 2 >= m2:
         k -= 1
-    return Count(k, "wang", fmpq(1))
+    return Count(k, "wang", fmpq(1), n <= 4)
 
 
 def _reparametrised(curve: RationalBezier, c: fmpq) -> list:
@@ -144,7 +145,7 @@ def standard_form(curve: RationalBezier, eps: fmpq) -> Count:
     """This project's a priori count for a rational curve (see the module docstring)."""
     n = curve.degree
     if n < 2:
-        return Count(1, "standard_form", fmpq(1))
+        return Count(1, "standard_form", fmpq(1), True)
     center = _center(curve.points)
     c0, _ = _standard_c(curve)
     best_c, best = c0, _float_count(curve, float(c0), center)
@@ -155,7 +156,7 @@ def standard_form(curve: RationalBezier, eps: fmpq) -> Count:
             best_c, best = _dyadic(c), value
     mx, mw, r, wmin = _peano_terms(curve.points, _reparametrised(curve, best_c), center)
     k = _ceil_sqrt(n * (n - 1) * (mx + r * mw) / (8 * arb(eps) * wmin))
-    return Count(k, "standard_form", best_c)
+    return Count(k, "standard_form", best_c, n <= 4)
 
 
 def zheng_sederberg(curve: RationalBezier, eps: fmpq) -> Count:
@@ -174,18 +175,18 @@ def zheng_sederberg(curve: RationalBezier, eps: fmpq) -> Count:
         dw = abs(arb(2 - 2 * w1))
         numer = dp + (r - e).max(arb(0)) * dw
         k = _ceil_sqrt(numer / (4 * arb(min(w1, fmpq(1))) * e))
-        return Count(k, "zheng_sederberg", c)
+        return Count(k, "zheng_sederberg", c, False)  # as published; max(0, r - eps) is not in the ledger
     dp = _norm([w[0] * a - 2 * w[1] * b + w[2] * cc for a, b, cc in zip(*rel)])
     dw = abs(arb(w[0] - 2 * w[1] + w[2]))
     k = _ceil_sqrt((dp + r * dw) / (4 * arb(min(w)) * e))
-    return Count(k, "zheng_sederberg", c)
+    return Count(k, "zheng_sederberg", c, True)  # this project's degree-2 count (flatten.apriori.*)
 
 
 def count(curve: RationalBezier, eps: fmpq) -> Count:
     """The a priori count the ``uniform`` method uses: Wang for polynomial curves, Zheng-Sederberg for
     rational quadratics, this project's count for rational curves of degree >= 3; one piece for degree 1."""
     if curve.degree == 1:
-        return Count(1, "segment", fmpq(1))
+        return Count(1, "segment", fmpq(1), True)
     if curve.is_polynomial:
         return wang(curve, eps)
     if curve.degree == 2:

@@ -17,7 +17,7 @@ from functools import lru_cache
 
 def _split_source(n: int) -> str:
     """Straight-line de Casteljau at t for one list of n + 1 coefficients c0..cn."""
-    lines = [f"def split_one(c, t):", f"    {', '.join(f'a0_{i}' for i in range(n + 1))}, = c", "    s = 1 - t"]
+    lines = ["def split_one(c, t):", f"    {', '.join(f'a0_{i}' for i in range(n + 1))}, = c", "    s = 1 - t"]
     for k in range(1, n + 1):
         for i in range(n + 1 - k):
             p, q = f"a{k - 1}_{i}", f"a{k - 1}_{i + 1}"

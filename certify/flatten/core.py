@@ -4,16 +4,14 @@ from __future__ import annotations
 import math
 import time
 
-from flint import arb, ctx, fmpq
+from flint import ctx, fmpq
 
 from ..curve import RationalBezier
 from ..errors import InvalidCurveError
 from ..numbers import to_fmpq
-from . import apriori
-from .bernstein import split
 from .criteria import check_criterion
 from .error import error_ball
-from .methods import Piece, Run, adaptive, greedy
+from .methods import Piece, Run, adaptive, greedy, uniform
 from .prepared import Prepared
 from .result import Flattening, round_to_bits
 
@@ -59,7 +57,7 @@ def flatten_curve(curve, eps, method: str = "greedy", criterion: str = "best") -
         elif method == "adaptive":
             adaptive(run, fmpq(0), fmpq(1), prep.hom_arb, prep.hom_float, pieces)
         else:
-            _uniform(run, pieces)
+            uniform(run, pieces)
         search_done = time.thread_time()
         lo, hi = error_ball(pieces, prep.polynomial, stats)
     lo, hi = round_to_bits(lo, up=False), round_to_bits(hi, up=True)
@@ -79,45 +77,3 @@ def _segment(run: Run, pieces: list) -> None:
     from .criteria import Verdict
 
     pieces.append(Piece(fmpq(0), fmpq(1), frame, Verdict(True, fmpq(0), "segment")))
-
-
-def _uniform(run: Run, pieces: list) -> None:
-    """The a priori count, then every piece certified; a piece that fails both the criterion and the true
-    deviation test means the a priori count failed: it is split adaptively and counted."""
-    from .criteria import test
-
-    prep, stats = run.prep, run.stats
-    cnt = apriori.count(prep.curve, run.eps)
-    stats["apriori_formula"] = cnt.formula
-    stats["apriori_count"] = cnt.k
-    stats["apriori_c"] = str(cnt.c)
-    # Wang's formula for every degree; the rational counts' steps are proved in the ledger for n = 2..4
-    stats["apriori_proved_in_ledger"] = cnt.formula in ("wang", "segment") or prep.n <= 4
-    stats["apriori_failures"] = 0
-    stats["apriori_needed_true"] = 0
-    ts = cnt.params()
-    right, right_f = prep.hom_arb, prep.hom_float
-    B = run.vertex(ts[0])
-    for a, b in zip(ts, ts[1:]):
-        A, B = B, run.vertex(b)
-        if b == 1:
-            hom, hf, rest, rest_f = right, right_f, None, None
-        else:
-            tau = (b - a) / (1 - a)
-            hom, rest = split(right, arb(tau))
-            hf, rest_f = split(right_f, float(tau))
-        frame = run.frame(A, B, hom)
-        est = run.estimate(hf)
-        verdict = run.certify(frame, est)
-        if not verdict.ok:
-            v = test(frame, "true", run.eps)
-            stats["certificate_boxes"] += v.boxes
-            if v.ok:
-                stats["apriori_needed_true"] += 1
-                verdict = v
-        if verdict.ok:
-            pieces.append(Piece(a, b, frame, verdict, est, hf))
-        else:
-            stats["apriori_failures"] += 1
-            adaptive(run, a, b, hom, hf, pieces)
-        right, right_f = rest, rest_f

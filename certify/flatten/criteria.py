@@ -35,7 +35,6 @@ PAPER = ("lane_riesenfeld", "wang_xu", "eq7", "eq12", "eq13", "eq14", "eq15", "e
          "zhang_wang")
 CRITERIA = PAPER + ("general_n", "optimal", "best", "true")
 _DEGREE = {"eq12": 2, "eq13": 3, "eq14": 3, "eq15": 3, "eq16": 3, "eq17": 4, "eq18": 4}
-ESTIMATED = ("optimal", "best", "true")  # criteria with a float estimator (the search needs no Arb)
 
 
 def check_criterion(name, curve: RationalBezier) -> str:

@@ -7,8 +7,8 @@ which parameters they try.
   termination criterion the paper improves). Parameters are dyadic.
 * ``greedy`` — from each vertex, the next one as far along as the criterion allows: a search on the step
   (bracketing, then a secant on log(criterion) against log(step), the criterion growing like the step
-  squared) over dyadic steps with :data:`BITS` significant bits, so a step is within 2^-BITS of the largest
-  one found to pass. The search reads float estimates where the criterion has one (``optimal``, ``best``,
+  squared) over dyadic steps with BITS + 1 = 11 significant bits, so a step is within 2^-BITS of the
+  largest one found to pass. The search reads float estimates where the criterion has one (``optimal``, ``best``,
   ``true``) and the certified test otherwise; the step it settles on is then certified, and shortened by
   grid steps until it is.
 * ``uniform`` — the a priori count of :mod:`.apriori` (Wang's formula, Zheng-Sederberg, or this project's
@@ -22,9 +22,10 @@ import math
 from flint import arb, fmpq
 
 from ..errors import CertifyError
+from . import apriori
 from . import estimate as E
 from .bernstein import split
-from .criteria import ESTIMATED, Verdict, test
+from .criteria import Verdict, test
 from .frame import Chord, Frame
 
 BITS = 10  # significant bits of a greedy step (relative resolution 2^-BITS)
@@ -54,7 +55,6 @@ class Run:
 
     def __init__(self, prep, criterion: str, eps: fmpq, stats: dict):
         self.prep, self.criterion, self.eps = prep, criterion, eps
-        self.eps_arb = arb(eps)
         self.eps_float = float(eps)
         self.stats = stats
         self.estimator = None
@@ -155,6 +155,46 @@ def adaptive(run: Run, a: fmpq, b: fmpq, hom: list, hom_float: list | None, out:
             fl, fr = split(hf, 0.5)
         stack.append((m, b, M, B, right, fr))
         stack.append((a, m, A, M, left, fl))
+
+
+# -- uniform ----------------------------------------------------------------------------------------------
+def uniform(run: Run, pieces: list) -> None:
+    """The a priori count, then every piece certified; a piece that fails both the criterion and the true
+    deviation test means the a priori count failed: it is split adaptively and counted."""
+    prep, stats = run.prep, run.stats
+    cnt = apriori.count(prep.curve, run.eps)
+    stats["apriori_formula"] = cnt.formula
+    stats["apriori_count"] = cnt.k
+    stats["apriori_c"] = str(cnt.c)
+    stats["apriori_proved_in_ledger"] = cnt.proved
+    stats["apriori_failures"] = 0
+    stats["apriori_needed_true"] = 0
+    ts = cnt.params()
+    right, right_f = prep.hom_arb, prep.hom_float
+    B = run.vertex(ts[0])
+    for a, b in zip(ts, ts[1:]):
+        A, B = B, run.vertex(b)
+        if b == 1:
+            hom, hf, rest, rest_f = right, right_f, None, None
+        else:
+            tau = (b - a) / (1 - a)
+            hom, rest = split(right, arb(tau))
+            hf, rest_f = split(right_f, float(tau))
+        frame = run.frame(A, B, hom)
+        est = run.estimate(hf)
+        verdict = run.certify(frame, est)
+        if not verdict.ok:
+            v = test(frame, "true", run.eps)
+            stats["certificate_boxes"] += v.boxes
+            if v.ok:
+                stats["apriori_needed_true"] += 1
+                verdict = v
+        if verdict.ok:
+            pieces.append(Piece(a, b, frame, verdict, est, hf))
+        else:
+            stats["apriori_failures"] += 1
+            adaptive(run, a, b, hom, hf, pieces)
+        right, right_f = rest, rest_f
 
 
 # -- greedy -----------------------------------------------------------------------------------------------
