@@ -247,12 +247,12 @@ def _split_arb(right, step, rem, remaining):
 
 def _evaluate(run: Run, a, A, step, remaining, rem, right, right_f):
     """The criterion on [a, a + step]: (ratio value / eps, passes, cached data): the float estimate when the
-    criterion has one (cached as (estimate, float left lists)), else the certified test (cached as (frame,
-    verdict, rest))."""
+    criterion has one (cached as (estimate, (float left lists, float rest))), else the certified test
+    (cached as (frame, verdict, rest))."""
     if run.estimator is not None:
-        left_f = right_f if step >= rem else split(right_f, step / rem)[0]
-        est = run.estimate(left_f)
-        return est[0] / run.eps_float, est[0] <= run.eps_float, (est, left_f)
+        parts = (right_f, None) if step >= rem else split(right_f, step / rem)
+        est = run.estimate(parts[0])
+        return est[0] / run.eps_float, est[0] <= run.eps_float, (est, parts)
     hom, rest = _split_arb(right, step, rem, remaining)
     frame = run.frame(A, run.vertex(a + _exact_step(step, rem, remaining)), hom)
     verdict = run.certify(frame)
@@ -334,7 +334,9 @@ def _certify_step(run: Run, a, A, step, remaining, rem, right, right_f, cached):
             est = cached[0] if cached is not None else None
             verdict = run.certify(frame, est)
         if verdict.ok:
-            if step >= rem:
+            if cached is not None and run.estimator is not None:
+                left_f, rest_f = cached[1]
+            elif step >= rem:
                 left_f, rest_f = right_f, None
             else:
                 left_f, rest_f = split(right_f, step / rem)
@@ -351,7 +353,7 @@ def _certify_step(run: Run, a, A, step, remaining, rem, right, right_f, cached):
         if step <= 2.0 ** -200:
             raise FlattenFailure(f"could not certify a piece from t = {a} at eps = {run.eps}")
         if run.estimator is not None:
-            left_f = right_f if step >= rem else split(right_f, step / rem)[0]
-            cached = (run.estimate(left_f), left_f)
+            parts = (right_f, None) if step >= rem else split(right_f, step / rem)
+            cached = (run.estimate(parts[0]), parts)
         else:
             cached = None
