@@ -254,3 +254,15 @@ def test_reference_point_agrees_with_the_curve():
     pts, ws = curve_data(CUBIC)
     for t in (Fraction(0), Fraction(1, 3), Fraction(1)):
         assert point(pts, ws, t) == tuple(Fraction(int(x.p), int(x.q)) for x in CUBIC.evaluate(fmpq(t.numerator, t.denominator)))
+
+
+def test_without_numpy_the_error_ball_uses_python_estimates(monkeypatch):
+    import sys
+
+    with_numpy = flatten(CUBIC, "1/2000")
+    assert with_numpy.segments > 24  # the numpy path is used for this many pieces
+    monkeypatch.delitem(sys.modules, "certify.flatten.vectorised", raising=False)
+    monkeypatch.setitem(sys.modules, "numpy", None)  # import numpy now raises ImportError
+    without = flatten(CUBIC, "1/2000")
+    assert without.params == with_numpy.params
+    assert_certified(CUBIC, without, samples=8)
