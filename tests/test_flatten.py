@@ -261,8 +261,8 @@ def test_without_numpy_the_error_ball_uses_python_estimates(monkeypatch):
 
     with_numpy = flatten(CUBIC, "1/2000")
     assert with_numpy.segments > 24  # the numpy path is used for this many pieces
-    monkeypatch.delitem(sys.modules, "certify.flatten.vectorised", raising=False)
-    monkeypatch.setitem(sys.modules, "numpy", None)  # import numpy now raises ImportError
+    error = sys.modules["certify.flatten.error"]
+    monkeypatch.setattr(error, "vectorised", None)  # as when `import numpy` failed at import time
     without = flatten(CUBIC, "1/2000")
     assert without.params == with_numpy.params
     assert_certified(CUBIC, without, samples=8)

@@ -14,6 +14,11 @@ from flint import arb, fmpq
 
 from . import estimate as E
 from .bernstein import evaluate
+
+try:  # numpy is optional: without it the estimates are computed piece by piece in Python
+    from . import vectorised
+except ImportError:  # pragma: no cover - exercised by a test that hides numpy
+    vectorised = None
 from .deviation import enclose, within
 from .methods import float_fmpq
 
@@ -46,14 +51,9 @@ def error_ball(pieces: list, polynomial: bool, stats: dict, rtol: float = RTOL) 
     dim = pieces[0].frame.dim
     floats = [p.hom_float if p.hom_float is not None else _float_lists(p.frame.hom) for p in pieces]
     value = where = None
-    if len(pieces) > SMALL:  # below, numpy's fixed cost exceeds the per-piece Python estimates
-        try:
-            from .vectorised import estimates
-        except ImportError:  # numpy is optional
-            pass
-        else:
-            v, w = estimates(floats, dim, polynomial)
-            value, where = v.tolist(), w.tolist()
+    if len(pieces) > SMALL and vectorised is not None:  # below SMALL numpy's fixed cost exceeds Python's
+        v, w = vectorised.estimates(floats, dim, polynomial)
+        value, where = v.tolist(), w.tolist()
     if value is None:
         pairs = [E.deviation(h, dim, polynomial) for h in floats]
         value, where = [v for v, _ in pairs], [t for _, t in pairs]
