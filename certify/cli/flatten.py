@@ -81,7 +81,13 @@ def run(args) -> int:
         raise InvalidCurveError("--svg and --plot draw planar curves only; this curve is 3-D")
     if args.plot and not _have_matplotlib():
         raise InvalidCurveError('--plot needs matplotlib: pip install "certify[plot]"')
-    flat = flatten(curve, eps, method=args.method, criterion=args.criterion)
+    if args.json:
+        flat = flatten(curve, eps, method=args.method, criterion=args.criterion)
+    else:
+        from rich.console import Console
+
+        with Console(stderr=True).status(f"flattening {args.curve} ({args.method}, {args.criterion}) ..."):
+            flat = flatten(curve, eps, method=args.method, criterion=args.criterion)
     if args.svg:
         from ..flatten.output import svg
 
