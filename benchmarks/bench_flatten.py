@@ -268,14 +268,17 @@ def print_tables(summary: dict, msum: dict, targets: dict) -> None:
     con.print(t)
     keys = sorted({k for fam in msum.values() for k in fam}, key=lambda k: (METHODS.index(k.split("/")[0]),
                                                                              MATRIX_CRITERIA.index(k.split("/")[1])))
-    t = Table(title="methods x criteria at eps = 1e-4 of size: segments / greedy-true segments (us per segment)")
-    t.add_column("method/criterion")
     fams = list(msum)
+    t = Table(title="methods x criteria at eps = 1e-4 of size: segments / segments of greedy-true")
+    t.add_column("method")
+    t.add_column("criterion")
     for fam in fams:
         t.add_column(fam, justify="right")
+    t.add_column("us/seg (all)", justify="right")
     for key in keys:
-        t.add_row(key, *[f"{msum[f][key]['over_true_greedy']:.3f} ({msum[f][key]['us_per_segment']:.0f})"
-                         if key in msum[f] else "-" for f in fams])
+        method, crit = key.split("/")
+        t.add_row(method, crit, *[f"{msum[f][key]['over_true_greedy']:.3f}" if key in msum[f] else "-" for f in fams],
+                  f"{msum['all'][key]['us_per_segment']:.0f}" if key in msum["all"] else "-")
     con.print(t)
     for name, (ok, text) in targets.items():
         con.print(f"[{'green' if ok else 'red'}]{'met' if ok else 'MISSED'}[/]  {name}: {text}")
