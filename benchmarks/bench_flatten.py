@@ -153,9 +153,9 @@ def run_one(curve, eps, method, criterion) -> dict:
     f = flatten(curve, eps, method=method, criterion=criterion)
     dt = time.thread_time() - t0
     lo, hi = f.error_bounds
-    return {"segments": f.segments, "seconds": dt, "error": [float(lo), float(hi)],
-            "seconds_error": f.stats["seconds_error"], "stats": {k: v for k, v in f.stats.items()
-                                                                   if isinstance(v, (int, float, str))}}
+    return {"segments": f.segments, "seconds": round(dt, 6), "error": [float(f"{float(lo):.7g}"), float(f"{float(hi):.7g}")],
+            "seconds_error": round(f.stats["seconds_error"], 6), "tests": f.stats["certified_tests"],
+            "estimates": f.stats["estimates"]}
 
 
 def ladder(items, eps_list, cap: int, progress) -> list:
@@ -329,7 +329,11 @@ def main(argv=None) -> int:
         "targets": {k: {"met": ok, "value": text} for k, (ok, text) in targets.items()},
         "runs": rows, "matrix": mrows,
     }
-    Path(args.out).write_text(json.dumps(result, indent=1) + "\n")
+    # summaries readable, one line per run
+    text = json.dumps({k: v for k, v in result.items() if k not in ("runs", "matrix")}, indent=1)[:-2]
+    for key in ("runs", "matrix"):
+        text += f',\n "{key}": [\n' + ",\n".join("  " + json.dumps(r) for r in result[key]) + "\n ]"
+    Path(args.out).write_text(text + "\n}\n")
     print(f"wrote {args.out}")
     return 0
 
