@@ -1,6 +1,8 @@
-"""The `certify` command line: `certify bound`, `certify verify`, `certify intersect`, `certify arrange`.
+"""The `certify` command line: `certify bound`, `certify verify`, `certify intersect`, `certify flatten`,
+`certify arrange`.
 
-Each subcommand lives in its own module of this package (`bound`, `verify`, `intersect`) exposing
+Each subcommand lives in its own module of this package (`bound`, `verify`, `intersect`, `flatten`, `arrange`)
+exposing
 `add_parser(subparsers)` and `run(args) -> int`. Bad input ends with one line on stderr and exit code 2.
 """
 from __future__ import annotations
@@ -11,7 +13,7 @@ import sys
 
 from ..errors import CertifyError, MissingDependency
 
-SUBCOMMANDS = ("bound", "verify", "intersect", "arrange")
+SUBCOMMANDS = ("bound", "verify", "intersect", "flatten", "arrange")
 
 
 def build_parser() -> argparse.ArgumentParser:
