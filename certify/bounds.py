@@ -17,6 +17,7 @@ from math import comb
 from .curve import RationalBezier, as_curve
 from .errors import CurveTypeError, InvalidCurveError
 from .height import check_prec
+from .intervals import pow_ball, sqrt_nonnegative
 from .maximize import maximize
 
 SEVEN_THIRDS = fmpq(7, 3)
@@ -126,7 +127,7 @@ def eq13(c: CurveData) -> arb:
 def eq14(c: CurveData) -> arb:
     """Eq (14) (Theorem 3b, n = 3): h_3 <= 3 sqrt(S) / (sqrt 2 + 3 sqrt(S)) max(d1, d2), S = w1*^2 + w2*^2."""
     _need(c, 3, name="eq (14)")
-    r = (c.w[1] ** 2 + c.w[2] ** 2).sqrt()
+    r = sqrt_nonnegative(pow_ball(c.w[1], 2) + pow_ball(c.w[2], 2))
     return 3 * r / (arb(2).sqrt() + 3 * r) * c.dmax()
 
 
@@ -134,7 +135,7 @@ def eq15(c: CurveData) -> arb:
     """Eq (15) (Theorem 3c(1), n = 3, 0 < m <= 7/3): h_3 <= 3 / (1 + 3m) sqrt(((w1* d1)^2 + (w2* d2)^2) / 2)."""
     _need(c, 3, name="eq (15)")
     a, b = c.wd()
-    return 3 / (1 + 3 * c.m()) * ((a ** 2 + b ** 2) / 2).sqrt()
+    return 3 / (1 + 3 * c.m()) * sqrt_nonnegative((pow_ball(a, 2) + pow_ball(b, 2)) / 2)
 
 
 def eq16(c: CurveData) -> arb:
@@ -144,7 +145,7 @@ def eq16(c: CurveData) -> arb:
     m = c.m()
     s = (12 * m - 3).sqrt()
     a, b = c.wd()
-    return 6 / (6 * m + s - 3) * ((s - 1) / (s + 3)).sqrt() * (a ** 2 + b ** 2).sqrt()
+    return 6 / (6 * m + s - 3) * ((s - 1) / (s + 3)).sqrt() * sqrt_nonnegative(pow_ball(a, 2) + pow_ball(b, 2))
 
 
 def eq17(c: CurveData) -> arb:
@@ -157,7 +158,7 @@ def eq18(c: CurveData) -> arb:
     """Eq (18) (Theorem 4, n = 4): h_4 <= sqrt(Q) / (1 + sqrt(Q)) max(d1, d2, d3), Q = 14 w1*^2 + 21 w2*^2 + 14 w3*^2."""
     _need(c, 4, name="eq (18)")
     w = c.w
-    r = (14 * w[1] ** 2 + 21 * w[2] ** 2 + 14 * w[3] ** 2).sqrt()
+    r = sqrt_nonnegative(14 * pow_ball(w[1], 2) + 21 * pow_ball(w[2], 2) + 14 * pow_ball(w[3], 2))
     return r / (1 + r) * c.dmax()
 
 

@@ -22,7 +22,7 @@ from flint import arb, ctx, fmpq, fmpq_poly
 
 from .curve import RationalBezier, as_curve
 from .errors import CurveTypeError
-from .intervals import ball_repr, sqrt_nonnegative
+from .intervals import ball_repr, pow_ball, sqrt_nonnegative
 
 
 @dataclass(frozen=True)
@@ -86,13 +86,13 @@ def _height(terms, t: arb) -> arb:
     s = 1 - t
     if inside:  # a ball for 1 - t may still reach below 0 (a ball is not an interval): clip both
         s = _clip(s)
-    basis = [comb(n, i) * t ** i * s ** (n - i) * arb(w) for i, w in enumerate(ws)]
+    basis = [comb(n, i) * pow_ball(t, i) * pow_ball(s, n - i) * arb(w) for i, w in enumerate(ws)]
     if inside:  # B_i(t) w_i >= 0 on [0, 1], and sum_i B_i(t) w_i >= min_i w_i as sum_i B_i = 1
         basis = [b.nonnegative_part() for b in basis]
     den = sum(basis, arb(0))
     if inside:
         den = den.upper().union(den.lower().max(arb(min(ws))))
-    num2 = sum((sum((b * arb(c[k]) for b, c in zip(basis, cs)), arb(0)) ** 2 for k in range(len(cs[0]))), arb(0))
+    num2 = sum((pow_ball(sum((b * arb(c[k]) for b, c in zip(basis, cs)), arb(0)), 2) for k in range(len(cs[0]))), arb(0))
     return sqrt_nonnegative(num2 / arb(vv)) / abs(den)
 
 

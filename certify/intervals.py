@@ -114,10 +114,36 @@ def _nearest(q: Fraction, digits: int) -> Fraction:
 def sqrt_nonnegative(x: arb) -> arb:
     """A ball containing sqrt(y) for every y >= 0 in the ball ``x`` (the part of x below 0 is ignored).
 
-    Arb's sqrt of a ball that reaches 0 or below is NaN; this gives [0, sqrt(upper)] there instead."""
+    Arb's sqrt of a ball that reaches 0 or below is NaN; this gives [0, sqrt(upper)] there instead.
+    A NaN or infinite ``x`` (nothing known) gives NaN, never 0."""
+    if not x.is_finite():
+        return arb.nan()
     if x.lower() > 0:
         return x.sqrt()
     top = x.upper()
     if not top > 0:
         return arb(0)
     return arb(0).union(top.sqrt().upper())
+
+
+def pow_ball(x, k: int):
+    """A ball containing y**k for every y in the ball ``x`` (k an integer >= 0; exact numbers pass through).
+
+    python-flint's ``arb ** int`` is NaN for a ball whose midpoint is exactly 0 and whose radius is not
+    (python-flint issues #8, #426): ``arb(0, 1) ** 1`` is NaN. For a ball that may contain 0 the power is
+    taken from the endpoints instead (y**k is monotone on each side of 0), which also keeps an even power
+    nonnegative up to rounding."""
+    if not isinstance(x, arb):
+        return x ** k
+    if k < 0:
+        raise ValueError(f"pow_ball: exponent {k} < 0")
+    if k == 0:
+        return arb(1)
+    if not x.is_finite():
+        return arb.nan()
+    lo, hi = x.lower(), x.upper()
+    if lo > 0 or hi < 0:
+        return x ** k
+    if k % 2:
+        return (lo ** k).union(hi ** k)
+    return arb(0).union(abs(lo).max(abs(hi)) ** k)

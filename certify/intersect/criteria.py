@@ -20,6 +20,7 @@ from flint import arb, fmpq
 
 from .. import bounds as B
 from ..bounds import CurveData
+from ..intervals import pow_ball
 
 CRITERIA = ("lane_riesenfeld", "wang_xu", "zhang_wang", "general_n", "optimal", "best")
 SEVEN_THIRDS = arb(7) / 3
@@ -42,7 +43,7 @@ def ball_curve_data(n: int, d: list, weights: list | None) -> CurveData:
                          m_cmp=-1 if n >= 2 else None)
     w0, wn = weights[0], weights[-1]
     rho = (w0 / wn).root(n)
-    w = [arb(1)] + [weights[i] / w0 * rho ** i for i in range(1, n)] + [arb(1)]
+    w = [arb(1)] + [weights[i] / w0 * pow_ball(rho, i) for i in range(1, n)] + [arb(1)]
     m_cmp = None
     if n >= 2:
         m = w[1]

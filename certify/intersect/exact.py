@@ -48,6 +48,7 @@ from fractions import Fraction
 from flint import acb, acb_poly, arb, ctx, fmpq, fmpq_mpoly_ctx, fmpq_poly
 
 from ..curve import RationalBezier
+from ..intervals import pow_ball
 
 _CTX = fmpq_mpoly_ctx.get(("t", "s"), "lex")
 _T, _S = _CTX.gens()
@@ -785,7 +786,7 @@ def _on_component(H, p: OraclePoint) -> bool:
     tb, sb = p.ball(160)
     val = arb(0)
     for (et, es), c in H.terms():
-        val += arb(c) * tb ** et * sb ** es
+        val += arb(c) * pow_ball(tb, et) * pow_ball(sb, es)
     return bool(val.contains(0))
 
 

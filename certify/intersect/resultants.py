@@ -25,6 +25,7 @@ from .exact import sign_variations
 from .overlap import _univariate
 from .piece import down, up
 from .roots import unit_roots
+from ..intervals import pow_ball
 
 ROOT_PREC = 64
 MAX_DEGREE_PRODUCT = 25  # elimination only when deg a * deg b <= this (Res has degree <= 2 deg a deg b)
@@ -145,7 +146,7 @@ class ResultantFilter:
     def _G_may_vanish(self, t: arb, s: arb) -> bool:
         v = arb(0)
         for (i, j), c in self.G:
-            v += arb(c) * t ** i * s ** j
+            v += arb(c) * pow_ball(t, i) * pow_ball(s, j)
         return bool(v.contains(0))
 
     def candidates(self, t0: float, t1: float, s0: float, s1: float) -> list[tuple[arb, arb]] | None:

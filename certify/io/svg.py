@@ -44,7 +44,7 @@ from flint import arb, ctx, fmpq
 
 from ..curve import RationalBezier
 from ..errors import CurveTypeError, InvalidCurveError
-from ..intervals import sqrt_nonnegative
+from ..intervals import pow_ball, sqrt_nonnegative
 from ..numbers import exact_root, short_repr, to_fmpq
 from .drawing import Drawing, PathCurve
 
@@ -294,7 +294,7 @@ def _distance_bound(q, ball) -> fmpq:
 
 
 def _dist(q, ball) -> arb:
-    return sqrt_nonnegative(sum(((arb(a) - arb(b)) ** 2 for a, b in zip(q, ball)), arb(0)))
+    return sqrt_nonnegative(sum((pow_ball(arb(a) - arb(b), 2) for a, b in zip(q, ball)), arb(0)))
 
 
 # -- segments before the transform ------------------------------------------------------------------------

@@ -55,8 +55,10 @@ def _pow_int(x, k: int):
         return arb(1)
     if k < 0:
         return _recip(_pow_int(x, -k))
-    if x.is_exact() or k == 1:
+    if x.is_exact():
         return x ** k
+    if k == 1:
+        return x
     if not x.is_finite():
         return arb.nan()
     # x**k is monotone on each sign of x: use the endpoints (ball arithmetic on wide balls overestimates)
@@ -65,7 +67,7 @@ def _pow_int(x, k: int):
         return (lo ** k).union(hi ** k)
     if x <= 0:
         return (hi ** k).union(lo ** k)
-    return arb(0).union(max(abs(lo), abs(hi)) ** k)
+    return arb(0).union(abs(lo).max(abs(hi)) ** k)
 
 
 def _pow_general(b, e):
@@ -127,7 +129,7 @@ def _abs(x):
         return x
     if x <= 0:
         return -x
-    hi = max(abs(x.lower()), abs(x.upper()))
+    hi = abs(x.lower()).max(abs(x.upper()))
     return arb(0).union(hi)
 
 
