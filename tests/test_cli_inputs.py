@@ -116,3 +116,24 @@ def test_plot_without_matplotlib(tmp_path, monkeypatch, capsys):
     assert main(["intersect", str(a), str(b), "--plot", str(tmp_path / "p.png")]) == 2
     err = capsys.readouterr().err
     assert 'pip install "certify[plot]"' in err and err.count("\n") == 1
+
+
+@pytest.mark.parametrize("args", [
+    ["bound", "examples/arrange.json", "--json"],
+    ["intersect", "examples/arrange.json#0", "examples/arrange.json#1", "--json"],
+    ["flatten", "examples/cubic.json", "--eps", "1e-6", "--json"],
+    ["arrange", "examples/arrange.json"],
+])
+def test_a_closed_pipe_ends_quietly(args):
+    """`certify ... | head -c 0`: no traceback and no 'Broken pipe' message, exit 1 (the output was lost)."""
+    root = os.path.dirname(os.path.dirname(__file__))
+    r, w = os.pipe()
+    os.close(r)  # the reader is gone before the first write: every write fails (EPIPE)
+    try:
+        proc = subprocess.run([sys.executable, "-m", "certify", *args], stdout=w, stderr=subprocess.PIPE,
+                              cwd=root, timeout=600)
+    finally:
+        os.close(w)
+    err = proc.stderr.decode()
+    assert "Traceback" not in err and "Broken pipe" not in err and "BrokenPipe" not in err, err
+    assert proc.returncode == 1, (proc.returncode, err)
