@@ -1,15 +1,22 @@
 """Loading claims: TOML files with ``[[claim]]`` tables, Python files defining ``CLAIMS = [dict, ...]``, and the
-built-in ledger (every ``proofs/claims/*.toml`` of the repository, installed as ``certify/ledger/claims``)."""
+built-in ledger (every ``proofs/claims/*.toml`` of the repository, installed as ``certify/ledger/claims``).
+
+A Python claims file is *code*: loading it runs it with your rights, like ``python FILE``.  Only load Python
+files you would run.  Reading the tables is cheap and happens here; parsing the formulas
+(:func:`validate_claim`) can be costly for hostile input, so ``certify verify`` does it in a worker process
+bounded by the claim's time limit (``load_claims(..., parse=False)``).
+"""
 from __future__ import annotations
 
+import contextlib
 import importlib.resources
 import runpy
+import sys
 import tomllib
 from pathlib import Path
 
 from ..errors import InvalidClaimError
 from .claims import Claim, claim_from_dict
-from .resolve import parse_box, resolve
 
 
 def default_ledger_files() -> list:
@@ -37,9 +44,17 @@ def _tables_from_toml(text: str, source: str) -> list:
 
 
 def _tables_from_python(path: Path) -> list:
-    try:
-        namespace = runpy.run_path(str(path))
-    except Exception as exc:  # the user's file raised: report it as bad input
+    if not path.is_file():
+        raise InvalidClaimError(f"{path}: no such file")
+    try:  # the file's own prints go to stderr, so that --json output stays valid
+        with contextlib.redirect_stdout(sys.stderr):
+            namespace = runpy.run_path(str(path), run_name="certify_claims")
+    except KeyboardInterrupt:
+        raise
+    except SystemExit as exc:  # sys.exit() / exit() inside a claims file is an error, never a silent exit
+        raise InvalidClaimError(f"{path}: the file called sys.exit({exc.code!r}) while being loaded "
+                                f"(a claims file must only define CLAIMS)") from None
+    except BaseException as exc:  # the user's file raised: report it as bad input
         raise InvalidClaimError(f"{path}: error while running the file: {type(exc).__name__}: {exc}") from None
     claims = namespace.get("CLAIMS")
     if not isinstance(claims, (list, tuple)):
@@ -67,9 +82,30 @@ def load_file(path, ledger: bool = False) -> list[Claim]:
     return [claim_from_dict(t, label, require_expected=ledger) for t in tables]
 
 
-def load_claims(paths=None) -> list[Claim]:
-    """Load claims from ``paths`` (default: the built-in ledger), check ids are unique, parse every formula,
-    and check ``uses`` references and their order (a cycle is an :class:`InvalidClaimError`)."""
+def validate_claim(c: Claim) -> None:
+    """Parse and resolve every formula of ``c`` (and of its correction / condition), its witness,
+    counterexample and box; raise :class:`InvalidClaimError` on the first problem."""
+    from .resolve import parse_box, resolve
+
+    res = resolve(c)
+    if c.witness:
+        res.point(c.witness, "witness")
+    if c.counterexample:
+        res.point(c.counterexample, "counterexample")
+    if c.box:
+        parse_box(c)
+    for sub in (c.correction, c.condition):
+        if sub is not None:
+            rs = resolve(sub)
+            if sub.witness:
+                rs.point(sub.witness, "witness")
+
+
+def load_claims(paths=None, parse: bool = True) -> list[Claim]:
+    """Load claims from ``paths`` (default: the built-in ledger), check ids are unique, check ``uses``
+    references and their order (a cycle is an :class:`InvalidClaimError`), and (``parse=True``) parse every
+    formula in this process (:func:`validate_claim`; unbounded in time — ``certify verify`` passes
+    ``parse=False`` and validates each claim in a worker with a time limit)."""
     files = list(paths) if paths else default_ledger_files()
     claims: list[Claim] = []
     for f in files:
@@ -79,19 +115,9 @@ def load_claims(paths=None) -> list[Claim]:
         if c.id in seen:
             raise InvalidClaimError(f"claim {c.id!r}: duplicate id (in {seen[c.id]} and {c.source})")
         seen[c.id] = c.source
-    for c in claims:
-        res = resolve(c)
-        if c.witness:
-            res.point(c.witness, "witness")
-        if c.counterexample:
-            res.point(c.counterexample, "counterexample")
-        if c.box:
-            parse_box(c)
-        for sub in (c.correction, c.condition):
-            if sub is not None:
-                rs = resolve(sub)
-                if sub.witness:
-                    rs.point(sub.witness, "witness")
+    if parse:
+        for c in claims:
+            validate_claim(c)
     by_id = {c.id: c for c in claims}
     for c in claims:
         for u in c.uses + [x for s in (c.correction, c.condition) if s for x in s.uses]:

@@ -1,10 +1,49 @@
 """Reports of a verification run: JSON entries, the rich table and summary, and the Markdown ledger/errata."""
 from __future__ import annotations
 
+import json
 from collections import Counter
 
 from .claims import VERDICTS
 from .results import ClaimResult
+from .verdict import stop_reason
+
+
+def point_text(p: dict | None) -> str:
+    """A counterexample / witness as compact JSON (values may be strings or nested dicts, e.g. algebraic
+    numbers ``{"root_of": ..., "interval": [...]}``)."""
+    if not p:
+        return "-"
+    return json.dumps(p, separators=(", ", ": "), default=str)
+
+
+def why_open(r: ClaimResult) -> str:
+    """Why a claim is ``open``: the reason it stopped (``timeout during z3``, ``not run``, ...) or
+    ``undecided``; empty for decided claims."""
+    if r.verdict != "open":
+        return ""
+    reason = stop_reason(r)
+    if reason is None:
+        return "inconsistent" if any(e.startswith("inconsistent") for e in r.errors) else "undecided"
+    during = r.evidence["stopped"].get("during")
+    return f"{reason} during {during}" if reason == "timeout" and during else reason
+
+
+def failure_text(r: ClaimResult) -> str:
+    """One line for a claim whose verdict is not the expected one: verdict, expected, counterexample."""
+    exp = r.expected or "(none: refuted/open fail)"
+    line = f"{r.id}: verdict {r.verdict}, expected {exp}"
+    if r.verdict == "open":
+        line += f" ({why_open(r)})"
+    cex = r.counterexample or (r.claim.counterexample if r.claim is not None else None)
+    if cex and r.verdict in ("refuted", "erratum", "conditional"):
+        line += f"; counterexample {point_text(cex)}"
+    return line
+
+
+def failing(r: ClaimResult) -> bool:
+    """Whether ``r`` makes the run fail: verdict != expected, or no ``expected`` and refuted / open."""
+    return (r.expected is not None and r.verdict != r.expected) or (r.expected is None and r.verdict in ("refuted", "open"))
 
 
 def _sub_json(sub, res: ClaimResult | None) -> dict | None:
@@ -37,6 +76,10 @@ def entry(r: ClaimResult) -> dict:
         "evidence": r.evidence,
         "source": c.source,
     }
+    reason = stop_reason(r)
+    if reason is not None:
+        out["reason"] = reason
+        out["stopped"] = r.evidence["stopped"]
     if r.counterexample:
         out["counterexample"] = r.counterexample
     elif c.counterexample:
@@ -62,7 +105,7 @@ def summary(results: list[ClaimResult], seconds: float, user_file: bool = False)
     mismatches = [r.id for r in results if r.expected is not None and r.verdict != r.expected]
     bad_unexpected = [r.id for r in results if r.expected is None and r.verdict in ("refuted", "open")]
     ok = not mismatches and not bad_unexpected
-    return {
+    out = {
         "total": len(results),
         "counts": {v: counts.get(v, 0) for v in VERDICTS},
         "mismatches": mismatches,
@@ -71,6 +114,19 @@ def summary(results: list[ClaimResult], seconds: float, user_file: bool = False)
         "seconds": round(seconds, 3),
         "ok": ok,
     }
+    stopped = {}
+    for r in results:
+        reason = stop_reason(r)
+        if reason is not None:
+            stopped.setdefault(reason, []).append(r.id)
+    if "timeout" in stopped:
+        out["timeouts"] = stopped["timeout"]
+    if "worker died" in stopped:
+        out["crashed"] = stopped["worker died"]
+    if "interrupted" in stopped or "not run" in stopped:
+        out["not_run"] = stopped.get("interrupted", []) + stopped.get("not run", [])
+        out["ok"] = False
+    return out
 
 
 def rich_table(results: list[ClaimResult]):
@@ -87,10 +143,36 @@ def rich_table(results: list[ClaimResult]):
     for r in results:
         v = f"[{colour.get(r.verdict, 'white')}]{r.verdict}[/]"
         e = r.expected or "-"
-        if not r.matches:
+        if failing(r):
             e = f"[bold red]{e} (!)[/]"
-        table.add_row(r.id, v, e, r.decided_by or "-", f"{r.seconds:.2f}")
+        table.add_row(r.id, v, e, r.decided_by or why_open(r) or "-", f"{r.seconds:.2f}")
     return table
+
+
+def plain_table(results: list[ClaimResult]) -> str:
+    """The table of :func:`rich_table` as plain text, for a stdout that is not a terminal: columns padded to
+    their widest cell, nothing cut or wrapped (full ids, full method names)."""
+    rows = [("id", "verdict", "expected", "decided by", "s")]
+    for r in results:
+        e = (r.expected or "-") + (" (!)" if failing(r) else "")
+        rows.append((r.id, r.verdict, e, r.decided_by or why_open(r) or "-", f"{r.seconds:.2f}"))
+    widths = [max(len(row[k]) for row in rows) for k in range(5)]
+    lines = []
+    for row in rows:
+        cells = [row[k].ljust(widths[k]) for k in range(4)] + [row[4].rjust(widths[4])]
+        lines.append("  ".join(cells))
+    lines.insert(1, "  ".join("-" * w for w in widths))
+    return "\n".join(lines)
+
+
+def quiet_text(s: dict, results: list[ClaimResult]) -> str:
+    """``--quiet``: one summary line, plus one line per failing claim (verdict, expected, counterexample)."""
+    counts = ", ".join(f"{k} {v}" for k, v in s["counts"].items() if v)
+    state = "OK" if s["ok"] else "FAIL"
+    line = f"certify verify: {state}: {s['total']} claims: {counts}; {s['seconds']:.1f} s"
+    if s.get("interrupted"):
+        line += f"; interrupted by {s['interrupted']}, {len(s.get('not_run', []))} not run"
+    return "\n".join([line] + [failure_text(r) for r in results if failing(r)])
 
 
 def summary_text(s: dict) -> str:
@@ -103,6 +185,10 @@ def summary_text(s: dict) -> str:
         lines.append(f"refuted/open without 'expected': {', '.join(s['failing_without_expected'])}")
     if s["errors"]:
         lines.append(f"method errors in: {', '.join(s['errors'])}")
+    if s.get("timeouts"):
+        lines.append(f"stopped at their time limit: {', '.join(s['timeouts'])}")
+    if s.get("interrupted"):
+        lines.append(f"interrupted by {s['interrupted']}: {len(s.get('not_run', []))} claims not run or not finished")
     lines.append("OK: every verdict as expected" if s["ok"] else "FAIL")
     return "\n".join(lines)
 
@@ -114,7 +200,7 @@ def _md(text: str) -> str:
 def _point(p: dict | None) -> str:
     if not p:
         return "-"
-    return ", ".join(f"{k} = {v}" for k, v in p.items())
+    return ", ".join(f"{k} = {v if isinstance(v, str) else json.dumps(v, default=str)}" for k, v in p.items())
 
 
 def markdown(results: list[ClaimResult], s: dict) -> str:
