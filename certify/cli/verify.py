@@ -114,18 +114,22 @@ class _PlainProgress:
     def __init__(self, total: int):
         self.total, self.n, self.dead = total, 0, False
 
+    def _say(self, text: str) -> None:
+        if self.dead:
+            return
+        try:
+            print(f"certify verify: {text}", file=sys.stderr, flush=True)
+        except (BrokenPipeError, OSError, ValueError):
+            self.dead = True
+
+    def parsed(self, n: int, seconds: float) -> None:
+        self._say(f"parsed {n} claims ({seconds:.1f} s)")
+
     def __call__(self, r) -> None:
         from ..ledger.report import why_open
 
         self.n += 1
-        if self.dead:
-            return
-        extra = r.decided_by or why_open(r)
-        try:
-            print(f"certify verify: [{self.n}/{self.total}] {r.id} {r.verdict} ({extra}, {r.seconds:.2f} s)",
-                  file=sys.stderr, flush=True)
-        except (BrokenPipeError, OSError, ValueError):
-            self.dead = True
+        self._say(f"[{self.n}/{self.total}] {r.id} {r.verdict} ({r.decided_by or why_open(r)}, {r.seconds:.2f} s)")
 
 
 def _silence_stdout() -> None:
@@ -185,12 +189,14 @@ def _run(args) -> int:
 
             with Progress(TextColumn("verify"), BarColumn(), MofNCompleteColumn(), TextColumn("{task.description}"),
                           TimeElapsedColumn(), console=Console(stderr=True), transient=True) as prog:
-                task = prog.add_task("", total=len(claims))
+                task = prog.add_task("parsing", total=len(claims))
                 results = run_claims(claims, opts, args.jobs,
-                                     progress=lambda r: prog.update(task, advance=1, description=r.id))
+                                     progress=lambda r: prog.update(task, advance=1, description=r.id),
+                                     on_parsed=lambda n, s: prog.update(task, description="checking"))
         else:
             progress = None if (args.quiet or args.json) else _PlainProgress(len(claims))
-            results = run_claims(claims, opts, args.jobs, progress=progress)
+            results = run_claims(claims, opts, args.jobs, progress=progress,
+                                 on_parsed=progress.parsed if progress else None)
     except RunInterrupted as exc:
         results, interrupted = exc.results, exc.signum
     seconds = time.monotonic() - t0

@@ -41,8 +41,15 @@ def failure_text(r: ClaimResult) -> str:
     return line
 
 
+def _not_run(r: ClaimResult) -> bool:
+    return r.verdict == "open" and stop_reason(r) in ("not run", "interrupted")
+
+
 def failing(r: ClaimResult) -> bool:
-    """Whether ``r`` makes the run fail: verdict != expected, or no ``expected`` and refuted / open."""
+    """Whether ``r`` makes the run fail: verdict != expected, or no ``expected`` and refuted / open (a claim
+    an interrupt kept from finishing is listed as not run instead)."""
+    if _not_run(r):
+        return False
     return (r.expected is not None and r.verdict != r.expected) or (r.expected is None and r.verdict in ("refuted", "open"))
 
 
@@ -77,8 +84,9 @@ def entry(r: ClaimResult) -> dict:
         "source": c.source,
     }
     reason = stop_reason(r)
-    if reason is not None:
-        out["reason"] = reason
+    if reason is not None:  # the checks stopped early; ``reason`` says why an open claim is open
+        if r.verdict == "open":
+            out["reason"] = reason
         out["stopped"] = r.evidence["stopped"]
     if r.counterexample:
         out["counterexample"] = r.counterexample
@@ -102,8 +110,9 @@ def entry(r: ClaimResult) -> dict:
 def summary(results: list[ClaimResult], seconds: float, user_file: bool = False) -> dict:
     """Counts per verdict, mismatches (verdict != expected), total time and the exit code."""
     counts = Counter(r.verdict for r in results)
-    mismatches = [r.id for r in results if r.expected is not None and r.verdict != r.expected]
-    bad_unexpected = [r.id for r in results if r.expected is None and r.verdict in ("refuted", "open")]
+    ran = [r for r in results if not _not_run(r)]
+    mismatches = [r.id for r in ran if r.expected is not None and r.verdict != r.expected]
+    bad_unexpected = [r.id for r in ran if r.expected is None and r.verdict in ("refuted", "open")]
     ok = not mismatches and not bad_unexpected
     out = {
         "total": len(results),
@@ -123,8 +132,9 @@ def summary(results: list[ClaimResult], seconds: float, user_file: bool = False)
         out["timeouts"] = stopped["timeout"]
     if "worker died" in stopped:
         out["crashed"] = stopped["worker died"]
-    if "interrupted" in stopped or "not run" in stopped:
-        out["not_run"] = stopped.get("interrupted", []) + stopped.get("not run", [])
+    not_run = [r.id for r in results if _not_run(r)]
+    if not_run:
+        out["not_run"] = not_run
         out["ok"] = False
     return out
 

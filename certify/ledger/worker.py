@@ -294,9 +294,10 @@ def _in_process(claims: list[Claim], opts: Options, progress) -> list[ClaimResul
 
 
 def run_claims(claims: list[Claim], opts: Options, jobs: int = 1, progress=None,
-               isolate: bool = True) -> list[ClaimResult]:
+               isolate: bool = True, on_parsed=None) -> list[ClaimResult]:
     """Parse and check ``claims`` in ``jobs`` worker processes (see the module docstring); results in input
-    order.  Bad input raises :class:`InvalidClaimError`; an interrupt raises :class:`RunInterrupted`."""
+    order.  ``progress(result)`` is called as each claim finishes, ``on_parsed(n, seconds)`` after the parsing
+    phase.  Bad input raises :class:`InvalidClaimError`; an interrupt raises :class:`RunInterrupted`."""
     if not claims:
         return []
     if not isolate:
@@ -307,7 +308,10 @@ def run_claims(claims: list[Claim], opts: Options, jobs: int = 1, progress=None,
     pool = _Pool(max(1, min(jobs, len(claims))))
     try:
         try:
+            t0 = time.monotonic()
             _validate_all(pool, ordered, opts, done, progress)
+            if on_parsed:
+                on_parsed(len(ordered), time.monotonic() - t0)
             _verify_all(pool, ordered, opts, done, by_id, progress)
         except KeyboardInterrupt as exc:
             signum = getattr(exc, "signum", signal.SIGINT)
