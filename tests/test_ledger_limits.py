@@ -2,8 +2,9 @@
 enforced by killing its worker process; interrupts that leave no process behind and print the results so
 far; `.py` claims files that call sys.exit.
 
-The wall-time bounds asserted here are generous (limit + a few seconds): they check that a kill happens,
-not how fast the machine is.
+Limits count CPU seconds of the worker (a busy machine slows claims down without changing verdicts), with
+a wall-time backstop; the wall-time bounds asserted here are that backstop plus slack: they check that a
+kill happens, not how fast the machine is.
 """
 from __future__ import annotations
 
@@ -20,6 +21,7 @@ import pytest
 from certify.ledger import claim_from_dict, verify_all
 from certify.ledger.options import Options
 from certify.ledger.verdict import stop_reason
+from certify.ledger.worker import wall_limit
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -70,7 +72,9 @@ def test_a_method_that_does_not_return_is_killed_at_the_limit(jobs):
     r = results["hang"]
     assert r.verdict == "open" and stop_reason(r) == "timeout", r.evidence
     assert r.evidence["stopped"]["during"] == "bnb"
-    assert 1.9 <= r.seconds < 2 + 5, r.seconds
+    cpu = r.evidence["stopped"]["cpu_seconds"]
+    assert cpu is None or 2 <= cpu < 2 + 1.5, cpu  # killed just after 2 CPU seconds
+    assert 1.9 <= r.seconds < wall_limit(2) + 5, r.seconds
     assert results["quick"].verdict == "proved"
     assert wall < 60
 
@@ -87,7 +91,7 @@ def test_cli_timeout_overrides_every_claim_and_is_reported_in_json(tmp_path):
     by_id = {e["id"]: e for e in data["claims"]}
     for cid in ("hang1", "hang2"):
         assert by_id[cid]["verdict"] == "open" and by_id[cid]["reason"] == "timeout"
-        assert by_id[cid]["stopped"]["limit"] == 1.0 and by_id[cid]["seconds"] < 1 + 5
+        assert by_id[cid]["stopped"]["limit"] == 1.0 and by_id[cid]["seconds"] < wall_limit(1) + 5
     # the quick claim is proved (unless a very loaded machine keeps even it past 1 s)
     assert by_id["ok"]["verdict"] == "proved" or by_id["ok"]["reason"] == "timeout"
     assert {"hang1", "hang2"} <= set(data["summary"]["timeouts"])
@@ -147,16 +151,15 @@ def test_hostile_inputs_end_at_the_limit(tmp_path, jobs):
     t0 = time.monotonic()
     p = cli(f, "--timeout", "1", "--jobs", jobs, "--json")
     wall = time.monotonic() - t0
-    # each claim: at most (limit + grace) to parse and as much to check, `jobs` at a time, plus start-up
-    assert wall < len(items) * 2 * 1.5 / jobs + 20, wall
+    # each claim: at most the limit to parse and as much to check (CPU; the wall backstop bounds it whatever
+    # the machine's load), `jobs` at a time, plus start-up
+    assert wall < len(items) * 2 * wall_limit(1) / jobs + 30, wall
     if p.returncode == 2:  # rejected by the parser's size limits: one line, no traceback
         assert p.stderr.count("\n") == 1 and "Traceback" not in p.stderr
         return
     data = json.loads(p.stdout)
-    for e in data["claims"]:
-        assert e["verdict"] in ("proved", "open"), e
-        if e["verdict"] == "open":
-            assert e.get("reason") == "timeout" or e.get("errors"), e
+    assert [e["verdict"] for e in data["claims"] if e["verdict"] not in ("proved", "open")] == []
+    assert data["summary"].get("timeouts")  # some of them do run into the limit
 
 
 # --- interrupts ----------------------------------------------------------------------------------------------

@@ -1,10 +1,11 @@
 """Checking claims: run the methods of one claim and decide its verdict (SCHEMA.md), and run a whole ledger
 in dependency order.
 
-One time limit bounds all of a claim's checks (its ``timeout``, or ``--timeout``): the methods share it —
-each solver call gets what is left, a method that finds no time left is undecided — and
-:func:`verify_all` runs each claim in a worker process that is killed once the limit is passed
-(:mod:`.worker`), so parsing, sampling and every method are bounded, not only solver calls.
+One time limit bounds all of a claim's checks (its ``timeout``, or ``--timeout``; CPU seconds, see
+:class:`~.options.Budget`): the methods share it — each solver call gets what is left (less a reserve for a
+``bnb`` after it), a method that finds no time left is undecided — and :func:`verify_all` runs each claim
+in a worker process that is killed once the limit is passed (:mod:`.worker`), so parsing, sampling and
+every method are bounded, not only solver calls.
 """
 from __future__ import annotations
 
@@ -17,7 +18,7 @@ from .cex import PointEvaluator, point_to_strings, random_search
 from .claims import Claim
 from .exact import sympy_prove
 from .nonempty import domain_nonempty
-from .options import LemmaInfo, Options, claim_limit
+from .options import Budget, LemmaInfo, Options, claim_limit
 from .resolve import Resolved, resolve
 from .results import ClaimResult, MethodResult
 from .verdict import decide, decide_sub, evidence, mark_stopped, proved_by, refuted_by
@@ -42,14 +43,18 @@ def _out_of_time(name: str, limit: float) -> MethodResult:
                         {"reason": f"timeout: the claim's time limit ({limit:g} s) was used up before this method"})
 
 
-def run_methods(claim: Claim, lemmas: dict[str, LemmaInfo], opts: Options, deadline: float | None = None,
+def _bnb_seconds(claim: Claim, opts: Options) -> float:
+    return float(claim.budget.get("seconds", opts.bnb_seconds or BNB_SECONDS))
+
+
+def run_methods(claim: Claim, lemmas: dict[str, LemmaInfo], opts: Options, budget: Budget | None = None,
                 on_event: EventHook | None = None, role: str = "") -> tuple[list[MethodResult], Resolved]:
     """Run the counterexample checks and the claim's methods; stop when decided unless ``opts.all_methods``.
 
-    ``deadline`` (``time.monotonic()`` seconds; default: now + the claim's limit) is shared by every method."""
+    ``budget`` (default: the claim's limit, starting now) is shared by every method."""
     limit = claim_limit(claim, opts)
-    if deadline is None:
-        deadline = time.monotonic() + limit
+    if budget is None:
+        budget = Budget(limit)
     emit = on_event or (lambda *a: None)
     res = resolve(claim)
     out: list[MethodResult] = []
@@ -90,18 +95,21 @@ def run_methods(claim: Claim, lemmas: dict[str, LemmaInfo], opts: Options, deadl
         else:
             d = {"samples": opts.samples} if why is None else {"reason": why}
             record(MethodResult("sampling", "undecided", time.monotonic() - t0, d))
-    for name in claim.methods:
+    for k, name in enumerate(claim.methods):
         if decided and not opts.all_methods:
             record(_skipped(name, decided))
             continue
-        left = deadline - time.monotonic() - _MARGIN
+        left = budget.left() - _MARGIN
         if left <= 0:
             record(_out_of_time(name, limit))
             continue
+        # a bnb after this method keeps (up to half of what is left) its own budget
+        reserve = sum(_bnb_seconds(claim, opts) for later in claim.methods[k + 1:] if later == "bnb")
+        share = left if name == "bnb" else max(left - reserve, left / 2)
         emit(role, "start", name)
-        r = _run_one(name, res, claim, lemmas, left, opts)
+        r = _run_one(name, res, claim, lemmas, share, opts)
         if r.status == "proved" and name in ("sympy", "bnb"):
-            ok, how = domain_nonempty(res, max(0.01, min(deadline - time.monotonic() - _MARGIN, 2.0)))
+            ok, how = domain_nonempty(res, max(0.01, min(budget.left() - _MARGIN, 2.0)))
             r.details["domain_nonempty"] = how
             if ok is False:
                 r.status = "error"
@@ -161,35 +169,42 @@ def _lemmas(res: Resolved, claim: Claim, lemmas: dict[str, LemmaInfo], timeout: 
 _proved, _refuted = proved_by, refuted_by
 
 
-def check_subclaim(sub: Claim, lemmas, opts, deadline: float | None = None, on_event: EventHook | None = None,
+def check_subclaim(sub: Claim, lemmas, opts, budget: Budget | None = None, on_event: EventHook | None = None,
                    role: str = "") -> ClaimResult:
     """Check a correction / condition: proved or open (refuted if a counterexample is found)."""
     t0 = time.monotonic()
-    methods, _ = run_methods(sub, lemmas, opts, deadline, on_event, role or sub.id.rsplit(".", 1)[-1])
+    methods, _ = run_methods(sub, lemmas, opts, budget, on_event, role or sub.id.rsplit(".", 1)[-1])
     return decide_sub(sub, methods, time.monotonic() - t0)
 
 
 def verify_claim(claim: Claim, lemmas: dict[str, LemmaInfo] | None = None, opts: Options | None = None,
-                 deadline: float | None = None, on_event: EventHook | None = None) -> ClaimResult:
+                 budget: Budget | None = None, on_event: EventHook | None = None) -> ClaimResult:
     """Check one claim in this process and decide its verdict (``refuted``/``erratum``/``conditional``/
-    ``proved``/``open``).  The claim's limit is shared cooperatively by its checks; only :func:`verify_all`
-    (a worker process per claim) also stops a check that does not return."""
+    ``proved``/``open``).  The claim's limit (``budget``, default: starting now) is shared cooperatively by
+    its checks and its correction / condition; only :func:`verify_all` (a worker process per claim) also
+    stops a check that does not return."""
     lemmas = lemmas or {}
     opts = opts or Options()
     t0 = time.monotonic()
     limit = claim_limit(claim, opts)
-    if deadline is None:
-        deadline = t0 + limit
-    methods, _ = run_methods(claim, lemmas, opts, deadline, on_event, "")
+    if budget is None:
+        budget = Budget(limit)
+    methods, _ = run_methods(claim, lemmas, opts, budget, on_event, "")
     correction = condition = None
     if claim.correction is not None:
-        correction = check_subclaim(claim.correction, lemmas, opts, deadline, on_event, "correction")
+        correction = check_subclaim(claim.correction, lemmas, opts, budget, on_event, "correction")
     if claim.condition is not None:
-        condition = check_subclaim(claim.condition, lemmas, opts, deadline, on_event, "condition")
+        condition = check_subclaim(claim.condition, lemmas, opts, budget, on_event, "condition")
     result = decide(claim, methods, correction, condition, time.monotonic() - t0)
-    if result.verdict == "open" and time.monotonic() >= deadline - 2 * _MARGIN:
+    if result.verdict == "open" and (budget.left() <= 2 * _MARGIN or any(map(_timed_out, methods))):
         mark_stopped(result, "timeout", limit=limit)
     return result
+
+
+def _timed_out(m: MethodResult) -> bool:
+    """A method that gave up because its share of the time limit ran out (Z3: reason ``timeout``/``canceled``)."""
+    reason = str(m.details.get("reason", ""))
+    return m.status == "undecided" and ("timeout" in reason or "canceled" in reason)
 
 
 def verify_all(claims: list[Claim], opts: Options | None = None, jobs: int = 1, progress=None,

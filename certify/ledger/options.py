@@ -1,6 +1,7 @@
 """The engine's options and the record a claim gets about each claim it uses (light: no solver imports)."""
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 
 from .claims import Claim
@@ -28,3 +29,20 @@ class LemmaInfo:
 def claim_limit(claim: Claim, opts: Options) -> float:
     """The time limit of ``claim`` in seconds: parsing, every method, sampling, correction and condition."""
     return float(opts.timeout or claim.timeout)
+
+
+class Budget:
+    """A claim's time limit, counted in CPU seconds of the process checking it (``time.process_time``), so
+    that a busy machine slows a claim down without changing its verdict.  Solver calls receive what is
+    :meth:`left` as their (wall-clock) timeout."""
+
+    def __init__(self, limit: float, clock=time.process_time):
+        self.limit = float(limit)
+        self.clock = clock
+        self.start = clock()
+
+    def used(self) -> float:
+        return self.clock() - self.start
+
+    def left(self) -> float:
+        return self.limit - self.used()

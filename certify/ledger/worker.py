@@ -2,6 +2,10 @@
 claim passes its time limit, so nothing a claim does (a huge power, a deep nest, a solver that does not
 return) can hold up the run.
 
+The limit counts CPU seconds of the worker (read from ``/proc``; where there is none, wall seconds), so a
+busy machine slows claims down without changing verdicts; a claim is also stopped after
+:func:`wall_limit` seconds of wall time whatever it does.
+
 Workers are long-lived (one per job, forked from a clean *forkserver* that has imported the engine once)
 and replaced only when one is killed.  A run has two phases: every claim is first parsed in a worker
 (bad input stops the run before any check, with the first error), then checked in dependency order,
@@ -26,12 +30,28 @@ from multiprocessing.connection import wait
 from ..errors import InvalidClaimError
 from .claims import Claim
 from .loader import dependencies, dependency_order
-from .options import LemmaInfo, Options, claim_limit
+from .options import Budget, LemmaInfo, Options, claim_limit
 from .results import ClaimResult
 from .verdict import partial
 
 #: seconds after a claim's limit before its worker is killed (a solver told to stop at the limit answers)
 GRACE = 0.25
+_TICK = os.sysconf("SC_CLK_TCK") if hasattr(os, "sysconf") and "SC_CLK_TCK" in os.sysconf_names else 100
+
+
+def wall_limit(limit: float) -> float:
+    """Wall seconds after which a claim is stopped even if its worker does not use CPU (e.g. it swaps)."""
+    return 5 * limit + 10
+
+
+def cpu_seconds(pid: int) -> float | None:
+    """User + system CPU seconds of process ``pid`` (Linux ``/proc``), ``None`` if unavailable."""
+    try:
+        with open(f"/proc/{pid}/stat", "rb") as fh:
+            fields = fh.read().rsplit(b")", 1)[1].split()
+        return (int(fields[11]) + int(fields[12])) / _TICK
+    except (OSError, ValueError, IndexError):
+        return None
 
 
 class Interrupted(KeyboardInterrupt):
@@ -80,7 +100,8 @@ def _detach_from_parent() -> None:
 
 def serve(conn) -> None:
     """Worker loop: ``("validate", claim)`` -> ``("valid",)``; ``("verify", claim, lemmas, opts, deadline)`` ->
-    ``("event", role, kind, payload)``... then ``("done", ClaimResult)``; either may answer
+    ``("event", role, kind, payload)``... then ``("done", ClaimResult)`` (``limit`` in CPU seconds of this
+    process); either may answer
     ``("invalid", message)`` (bad input) or ``("crash", message)`` (an engine error); ``None`` ends."""
     _detach_from_parent()
     from . import engine
@@ -98,8 +119,8 @@ def serve(conn) -> None:
                 validate_claim(msg[1])
                 reply = ("valid",)
             else:
-                _, claim, lemmas, opts, deadline = msg
-                r = engine.verify_claim(claim, lemmas, opts, deadline,
+                _, claim, lemmas, opts, limit = msg
+                r = engine.verify_claim(claim, lemmas, opts, Budget(limit),
                                         lambda role, kind, obj: conn.send(("event", role, kind, obj)))
                 _strip_claims(r)
                 reply = ("done", r)
@@ -148,11 +169,26 @@ def _context():
 class _Job:
     kind: str  # "validate" | "verify"
     claim: Claim
-    limit: float
-    started: float
-    deadline: float
+    limit: float  # CPU seconds (wall seconds where the worker's CPU time cannot be read)
+    started: float = field(default_factory=time.monotonic)
+    cpu0: float | None = None  # the worker's CPU seconds when the job was sent
     events: list = field(default_factory=list)  # (role, MethodResult) of finished methods
     running: tuple[str, str] | None = None  # (role, method) being run
+
+    def over(self, cpu: float | None, now: float) -> bool:
+        """Past the limit (and the grace) in CPU time, or past the wall-time backstop."""
+        if now - self.started >= wall_limit(self.limit):
+            return True
+        if self.cpu0 is None or cpu is None:
+            return now - self.started >= self.limit + GRACE
+        return cpu - self.cpu0 >= self.limit + GRACE
+
+    def earliest(self, cpu: float | None, now: float) -> float:
+        """Wall seconds until the job could be over (CPU time grows at most as fast as wall time)."""
+        wall_left = wall_limit(self.limit) - (now - self.started)
+        if self.cpu0 is None or cpu is None:
+            return min(wall_left, self.limit + GRACE - (now - self.started))
+        return min(wall_left, self.limit + GRACE - (cpu - self.cpu0))
 
 
 class _Worker:
@@ -166,7 +202,12 @@ class _Worker:
 
     def send(self, job: _Job, message: tuple) -> None:
         self.job = job
+        job.cpu0 = cpu_seconds(self.proc.pid)
+        job.started = time.monotonic()
         self.conn.send(message)
+
+    def cpu(self) -> float | None:
+        return cpu_seconds(self.proc.pid)
 
     def kill(self) -> None:
         if self.proc.is_alive():
@@ -206,8 +247,9 @@ class _Pool:
         for w in busy:
             handles[w.conn] = w
             handles[w.proc.sentinel] = w
-        until = min(w.job.deadline + GRACE for w in busy)
-        ready = wait(list(handles), timeout=max(0.0, until - time.monotonic()))
+        now = time.monotonic()
+        until = min(w.job.earliest(w.cpu(), now) for w in busy)
+        ready = wait(list(handles), timeout=max(0.02, until))
         out = []
         for w in dict.fromkeys(handles[h] for h in ready):
             outcome = self._read(w)
@@ -215,8 +257,11 @@ class _Pool:
                 out.append((w.job, outcome, w))
         now = time.monotonic()
         for w in busy:
-            if w.job is not None and all(w is not o[2] for o in out) and now >= w.job.deadline + GRACE:
-                out.append((w.job, ("timeout",), w))
+            if w.job is not None and all(w is not o[2] for o in out):
+                cpu = w.cpu()
+                if w.job.over(cpu, now):
+                    used = None if cpu is None or w.job.cpu0 is None else round(cpu - w.job.cpu0, 3)
+                    out.append((w.job, ("timeout", used), w))
         for job, outcome, w in out:
             if outcome[0] in ("timeout", "died"):
                 self.drop(w)
@@ -269,7 +314,8 @@ def _outcome_result(job: _Job, outcome: tuple) -> ClaimResult:
     kind = outcome[0]
     if kind == "timeout":
         during = f"{job.running[1]}" if job.running else ("parsing" if job.kind == "validate" else "engine")
-        return partial(job.claim, job.events, job.running, seconds, "timeout", limit=job.limit, during=during)
+        return partial(job.claim, job.events, job.running, seconds, "timeout", limit=job.limit, during=during,
+                       cpu_seconds=outcome[1])
     if kind == "died":
         return partial(job.claim, job.events, job.running, seconds, "worker died", exit=outcome[1])
     r = partial(job.claim, job.events, job.running, seconds, "worker died", exit=f"error: {outcome[1]}")
@@ -345,9 +391,7 @@ def _validate_all(pool: _Pool, ordered: list[Claim], opts: Options, done: dict, 
                 if not queue:
                     break
                 c = queue.pop(0)
-                limit = claim_limit(c, opts)
-                now = time.monotonic()
-                w.send(_Job("validate", c, limit, now, now + limit), ("validate", c))
+                w.send(_Job("validate", c, claim_limit(c, opts)), ("validate", c))
         for job, outcome, w in pool.wait():
             if outcome[0] == "valid":
                 w.parsed.add(job.claim.id)
@@ -373,10 +417,8 @@ def _verify_all(pool: _Pool, ordered: list[Claim], opts: Options, done: dict, by
             c = next((x for x in ready if x.id in w.parsed), ready[0])
             ready.remove(c)
             pending.remove(c)
-            limit = claim_limit(c, opts)
-            now = time.monotonic()
-            job = _Job("verify", c, limit, now, now + limit)
-            w.send(job, ("verify", c, _lemma_info(c, done, by_id), opts, job.deadline))
+            job = _Job("verify", c, claim_limit(c, opts))
+            w.send(job, ("verify", c, _lemma_info(c, done, by_id), opts, job.limit))
         if not pool.busy():
             break
         for job, outcome, w in pool.wait():
