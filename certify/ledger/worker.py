@@ -120,8 +120,10 @@ def serve(conn) -> None:
                 reply = ("valid",)
             else:
                 _, claim, lemmas, opts, limit = msg
-                r = engine.verify_claim(claim, lemmas, opts, Budget(limit),
+                budget = Budget(limit)
+                r = engine.verify_claim(claim, lemmas, opts, budget,
                                         lambda role, kind, obj: conn.send(("event", role, kind, obj)))
+                r.evidence["cpu_seconds"] = round(budget.used(), 4)
                 _strip_claims(r)
                 reply = ("done", r)
         except InvalidClaimError as exc:
