@@ -302,3 +302,17 @@ def test_python_claims_file_prints_do_not_spoil_json(tmp_path):
     assert p.returncode == 0, p.stderr
     assert json.loads(p.stdout)["claims"][0]["verdict"] == "proved"
     assert "hello from the claims file" in p.stderr
+
+
+def test_bad_input_anywhere_stops_the_run_before_any_check(tmp_path):
+    # formulas are parsed in the workers first: a bad claim late in the file is reported before the hanging
+    # claim ahead of it is checked (exit 2, one line naming the first bad claim in file order)
+    f = tmp_path / "bad.toml"
+    f.write_text(hang_toml("hang", timeout=100) + toml_claim("ok", "t >= 0", ["t >= 0"]) +
+                 toml_claim("bad1", "t >= ((", ["t >= 0"]) + toml_claim("bad2", "t >= zz", ["t >= 0"]))
+    t0 = time.monotonic()
+    p = cli(f, "--jobs", "2")
+    assert p.returncode == 2, p.stdout
+    assert time.monotonic() - t0 < 60
+    assert p.stderr.count("\n") == 1 and "'bad1'" in p.stderr and "Traceback" not in p.stderr
+    assert p.stdout == ""

@@ -31,6 +31,11 @@ def claim_limit(claim: Claim, opts: Options) -> float:
     return float(opts.timeout or claim.timeout)
 
 
+#: a claim may take at most WALL_FACTOR x its limit (+ 10 s) in wall time; solver calls, whose own timeouts
+#: count wall time, are given WALL_FACTOR x their CPU share and interrupted when the share is used up
+WALL_FACTOR = 5
+
+
 class Budget:
     """A claim's time limit, counted in CPU seconds of the process checking it (``time.process_time``), so
     that a busy machine slows a claim down without changing its verdict.  Solver calls receive what is

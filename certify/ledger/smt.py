@@ -29,7 +29,7 @@ def export(results: list[ClaimResult], directory) -> list[Path]:
                 path = d / f"{_file_id(cid)}.{m.name}{suffix}.smt2"
                 body = text if "(check-sat)" in text else text + "\n(check-sat)\n"
                 path.write_text(f"(set-logic QF_NRA)\n; claim {cid}, method {m.name}, query {label}; "
-                                f"z3 answered {m.details.get('negation' if label == 'neg' else 'hypotheses', m.details.get('query', '?'))}\n"
+                                f"z3 answered {z3_answer(m, label) or '?'}\n"
                                 + body, encoding="utf-8")
                 m.details.setdefault("smt2", {})[label] = str(path)
                 written.append(path)
@@ -43,27 +43,45 @@ def export(results: list[ClaimResult], directory) -> list[Path]:
 
 
 def cvc5_check(text: str, timeout: float = 10.0) -> str:
-    """Run an SMT-LIB2 query with cvc5 in a child process killed after ``timeout`` seconds (cvc5's own
-    resource limits are not always honoured inside its nonlinear procedures).  Returns ``sat``, ``unsat``,
-    ``unknown`` (also on timeout) or ``error: ...``."""
+    """Run an SMT-LIB2 query with cvc5 in a child process killed once it has used ``timeout`` CPU seconds
+    (or WALL_FACTOR x that in wall time; cvc5's own limits are not always honoured inside its nonlinear
+    procedures, and count wall time).  Returns ``sat``, ``unsat``, ``unknown`` (also on timeout) or
+    ``error: ...``."""
     import multiprocessing as mp
+
+    from .options import WALL_FACTOR
+    from .worker import cpu_seconds
 
     ctx = mp.get_context("fork")
     parent, child = ctx.Pipe(duplex=False)
-    proc = ctx.Process(target=_cvc5_child, args=(text, timeout, child), daemon=True)
+    proc = ctx.Process(target=_cvc5_child, args=(text, timeout * WALL_FACTOR, child), daemon=True)
     proc.start()
     child.close()
     answer = "unknown"
-    if parent.poll(timeout + 1.0):
-        try:
-            answer = parent.recv()
-        except EOFError:
-            answer = "error: cvc5 process died"
+    t0 = time.monotonic()
+    while True:
+        if parent.poll(0.05):
+            try:
+                answer = parent.recv()
+            except EOFError:
+                answer = "error: cvc5 process died"
+            break
+        cpu = cpu_seconds(proc.pid)
+        wall = time.monotonic() - t0
+        if (cpu is not None and cpu >= timeout) or wall >= timeout * WALL_FACTOR + 1.0 or not proc.is_alive():
+            break
     if proc.is_alive():
         proc.kill()
     proc.join(1.0)
     parent.close()
     return answer
+
+
+def z3_answer(m, label: str) -> str | None:
+    """Z3's answer to query ``label`` of method result ``m`` (``neg``, ``hyp``, or an attempt such as
+    ``abstract``)."""
+    key = {"neg": "negation", "hyp": "hypotheses"}.get(label, f"negation_{label}")
+    return m.details.get(key, m.details.get("query"))
 
 
 def _cvc5_child(text: str, timeout: float, conn) -> None:
@@ -112,9 +130,9 @@ def recheck(results: list[ClaimResult], timeout: float = 10.0, jobs: int = 1) ->
     def collect(cid, methods):
         for m in methods:
             for label, text in m.smt2.items():
-                z3_answer = m.details.get("negation" if label == "neg" else "hypotheses", m.details.get("query"))
-                if z3_answer is not None:
-                    tasks.append((cid, m, label, text, z3_answer))
+                answer = z3_answer(m, label)
+                if answer is not None:
+                    tasks.append((cid, m, label, text, answer))
 
     for r in results:
         collect(r.id, r.methods)
@@ -123,15 +141,15 @@ def recheck(results: list[ClaimResult], timeout: float = 10.0, jobs: int = 1) ->
                 collect(sub.id, sub.methods)
 
     def one(task):
-        cid, m, label, text, z3_answer = task
+        cid, m, label, text, z3_said = task
         t0 = time.monotonic()
         ans = cvc5_check(text, timeout)
-        if ans.startswith("unknown") or ans.startswith("error") or z3_answer not in ("sat", "unsat"):
+        if ans.startswith("unknown") or ans.startswith("error") or z3_said not in ("sat", "unsat"):
             status = ("cvc5-unknown" if ans.startswith("unknown") else
                       "cvc5-error" if ans.startswith("error") else "z3-unknown")
         else:
-            status = "agree" if ans == z3_answer else "DISAGREE"
-        return {"claim": cid, "method": m.name, "query": label, "z3": z3_answer, "cvc5": ans,
+            status = "agree" if ans == z3_said else "DISAGREE"
+        return {"claim": cid, "method": m.name, "query": label, "z3": z3_said, "cvc5": ans,
                 "status": status, "seconds": round(time.monotonic() - t0, 3)}
 
     with ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:

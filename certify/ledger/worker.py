@@ -30,7 +30,7 @@ from multiprocessing.connection import wait
 from ..errors import InvalidClaimError
 from .claims import Claim
 from .loader import dependencies, dependency_order
-from .options import Budget, LemmaInfo, Options, claim_limit
+from .options import WALL_FACTOR, Budget, LemmaInfo, Options, claim_limit
 from .results import ClaimResult
 from .verdict import partial
 
@@ -41,7 +41,7 @@ _TICK = os.sysconf("SC_CLK_TCK") if hasattr(os, "sysconf") and "SC_CLK_TCK" in o
 
 def wall_limit(limit: float) -> float:
     """Wall seconds after which a claim is stopped even if its worker does not use CPU (e.g. it swaps)."""
-    return 5 * limit + 10
+    return WALL_FACTOR * limit + 10
 
 
 def cpu_seconds(pid: int) -> float | None:
@@ -202,11 +202,16 @@ class _Worker:
         self.job: _Job | None = None
         self.parsed: set[str] = set()  # ids of claims whose formulas are in this worker's parse cache
 
-    def send(self, job: _Job, message: tuple) -> None:
-        self.job = job
+    def send(self, job: _Job, message: tuple) -> bool:
+        """Start ``job``; ``False`` if the worker is gone (it is then to be dropped and the job retried)."""
         job.cpu0 = cpu_seconds(self.proc.pid)
         job.started = time.monotonic()
-        self.conn.send(message)
+        try:
+            self.conn.send(message)
+        except (BrokenPipeError, ConnectionResetError, EOFError):
+            return False
+        self.job = job
+        return True
 
     def cpu(self) -> float | None:
         return cpu_seconds(self.proc.pid)
@@ -387,13 +392,15 @@ def _validate_all(pool: _Pool, ordered: list[Claim], opts: Options, done: dict, 
     queue = list(ordered)
     invalid: list[tuple[int, str]] = []
     index = {c.id: k for k, c in enumerate(ordered)}
-    while queue or pool.busy():
+    while (queue and not invalid) or pool.busy():
         if not invalid:
             for w in pool.idle():
                 if not queue:
                     break
                 c = queue.pop(0)
-                w.send(_Job("validate", c, claim_limit(c, opts)), ("validate", c))
+                if not w.send(_Job("validate", c, claim_limit(c, opts)), ("validate", c)):
+                    pool.drop(w)
+                    queue.insert(0, c)
         for job, outcome, w in pool.wait():
             if outcome[0] == "valid":
                 w.parsed.add(job.claim.id)
@@ -417,10 +424,12 @@ def _verify_all(pool: _Pool, ordered: list[Claim], opts: Options, done: dict, by
             if not ready:
                 break
             c = next((x for x in ready if x.id in w.parsed), ready[0])
+            job = _Job("verify", c, claim_limit(c, opts))
+            if not w.send(job, ("verify", c, _lemma_info(c, done, by_id), opts, job.limit)):
+                pool.drop(w)
+                continue
             ready.remove(c)
             pending.remove(c)
-            job = _Job("verify", c, claim_limit(c, opts))
-            w.send(job, ("verify", c, _lemma_info(c, done, by_id), opts, job.limit))
         if not pool.busy():
             break
         for job, outcome, w in pool.wait():
