@@ -41,7 +41,7 @@ def _case(r: ClaimResult, classname: str) -> tuple[ET.Element, str]:
         detail.append(f"  {m.name}: {m.status} ({m.seconds:.3f} s){' — ' + str(extra) if extra else ''}")
     outcome = "pass"
     if failing(r):
-        if reason in ("timeout", "worker died"):
+        if reason in ("timeout", "worker died", "error"):
             outcome = "error"
             el = ET.SubElement(case, "error", message=failure_text(r), type=reason.replace(" ", "-"))
         else:

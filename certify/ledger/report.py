@@ -130,8 +130,8 @@ def summary(results: list[ClaimResult], seconds: float, user_file: bool = False)
             stopped.setdefault(reason, []).append(r.id)
     if "timeout" in stopped:
         out["timeouts"] = stopped["timeout"]
-    if "worker died" in stopped:
-        out["crashed"] = stopped["worker died"]
+    if "worker died" in stopped or "error" in stopped:
+        out["crashed"] = stopped.get("worker died", []) + stopped.get("error", [])
     not_run = [r.id for r in results if _not_run(r)]
     if not_run:
         out["not_run"] = not_run

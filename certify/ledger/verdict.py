@@ -7,7 +7,7 @@ from .claims import Claim
 from .results import ClaimResult, MethodResult
 
 #: Why a claim's checks did not run to the end (``evidence["stopped"]["reason"]``, JSON ``reason``).
-STOP_REASONS = ("timeout", "worker died", "interrupted", "not run")
+STOP_REASONS = ("timeout", "worker died", "error", "interrupted", "not run")
 
 
 def proved_by(methods: list[MethodResult]) -> MethodResult | None:
@@ -101,6 +101,7 @@ def partial(claim: Claim, events: list[tuple[str, object]], running: tuple[str, 
         by_role.setdefault(role, []).append(m)
     note = {"timeout": f"stopped at the claim's time limit ({detail.get('limit', '?')} s)",
             "worker died": f"the worker process died ({detail.get('exit', '?')})",
+            "error": f"the engine failed ({detail.get('error', '?')})",
             "interrupted": "the run was interrupted", "not run": "the run was interrupted"}[reason]
     if running is not None:
         role, name = running

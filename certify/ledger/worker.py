@@ -325,7 +325,7 @@ def _outcome_result(job: _Job, outcome: tuple) -> ClaimResult:
                        cpu_seconds=outcome[1])
     if kind == "died":
         return partial(job.claim, job.events, job.running, seconds, "worker died", exit=outcome[1])
-    r = partial(job.claim, job.events, job.running, seconds, "worker died", exit=f"error: {outcome[1]}")
+    r = partial(job.claim, job.events, job.running, seconds, "error", error=outcome[1])
     r.errors.append(f"engine: {outcome[1]}")
     return r
 
