@@ -28,9 +28,10 @@ the verdict is proved / refuted (certified counterexample) / erratum / condition
 The file format is documented in proofs/SCHEMA.md.
 
 Every claim is parsed and checked in a worker process with one time limit for all of it (its `timeout`
-field, default 10 s, or --timeout): at the limit the worker is killed and the claim is open, reason
-timeout (a method that already proved or refuted it still counts).  Ctrl-C / SIGTERM stop the run
-cleanly: the results so far are printed, the rest marked "not run" (exit 130 / 143).
+field, default 10, or --timeout), counted in CPU seconds of the worker so that a busy machine does not
+change verdicts (and at most 5x that, + 10 s, in wall time): at the limit the worker is killed and the
+claim is open, reason timeout (a method that already proved or refuted it still counts).  Ctrl-C /
+SIGTERM stop the run cleanly: the results so far are printed, the rest marked "not run" (exit 130 / 143).
 
 A .py claims file is Python code: certify runs it with your rights, as `python FILE` would.  Use .toml
 for claims from elsewhere; load only .py files you would run.
@@ -73,8 +74,8 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     p.add_argument("--markdown", action="store_true", help="print a Markdown ledger table and an Errata section")
     p.add_argument("--all-methods", action="store_true", help="run every method even after a claim is decided")
     p.add_argument("--timeout", type=float, metavar="S",
-                   help="time limit of every claim in seconds: parsing, all methods and sampling together "
-                        "(default: each claim's `timeout`, 10 s); a claim past it is killed: open, reason timeout")
+                   help="time limit of every claim in CPU seconds: parsing, all methods and sampling together "
+                        "(default: each claim's `timeout`, 10); a claim past it is killed: open, reason timeout")
     p.add_argument("--samples", type=int, default=200, metavar="K",
                    help="random counterexample search: K exact sample points per claim (0: off)")
     p.add_argument("--quiet", "-q", action="store_true",
