@@ -6,8 +6,9 @@ and every descendant (workers and the forkserver are reaped before it exits), so
 shared machine; wall time is printed too.  Modes run interleaved, ``--repeat`` rounds, medians quoted.
 
 * the built-in ledger (151 claims): in-process (1 core), isolated ``--jobs 1``, isolated ``--jobs 2``;
-* ``--trivial N`` tiny claims (one Z3 call each), in-process and isolated ``--jobs 1``: the per-claim
-  overhead of isolation (two round trips, pickling, the parse in the worker) = difference / N.
+* ``N/4`` and ``N`` tiny claims (``--trivial N``, one Z3 call each), in-process and isolated ``--jobs 1``:
+  the per-claim overhead of isolation (round trips, pickling, the parse in the worker) is the slope of the
+  difference between N/4 and N claims, the fixed cost (forkserver, first worker) what remains.
 
 Usage: ``python benchmarks/bench_isolation.py [--repeat K] [--trivial N]``; writes
 ``benchmarks/results/isolation.json``.
@@ -61,6 +62,7 @@ def measure(mode: str, jobs: int, files: list[str]) -> dict:
 
 
 def trivial_file(n: int, directory: Path) -> str:
+    directory.mkdir(parents=True, exist_ok=True)
     f = directory / "trivial.toml"
     f.write_text("".join(
         f'[[claim]]\nid = "c{k}"\nwhere = "bench"\nstatement = "s"\nformula = "t*(1 - t) <= {k + 1}/4"\n'
@@ -74,9 +76,11 @@ def main(argv=None) -> int:
     ap.add_argument("--trivial", type=int, default=200)
     args = ap.parse_args(argv)
     tmp = Path(tempfile.mkdtemp(prefix="bench_isolation_"))
-    trivial = [trivial_file(args.trivial, tmp)]
+    n, small = args.trivial, max(1, args.trivial // 4)
+    big_file, small_file = [trivial_file(n, tmp / "big")], [trivial_file(small, tmp / "small")]
     cases = [("ledger", "inprocess", 1, []), ("ledger", "isolated", 1, []), ("ledger", "isolated", 2, []),
-             ("trivial", "inprocess", 1, trivial), ("trivial", "isolated", 1, trivial)]
+             (f"trivial{small}", "inprocess", 1, small_file), (f"trivial{small}", "isolated", 1, small_file),
+             (f"trivial{n}", "inprocess", 1, big_file), (f"trivial{n}", "isolated", 1, big_file)]
     runs: dict[tuple, list[dict]] = {c[:3]: [] for c in cases}
     for _ in range(max(1, args.repeat)):
         for corpus, mode, jobs, files in cases:  # interleaved: load changes hit every mode alike
@@ -90,14 +94,18 @@ def main(argv=None) -> int:
     for (corpus, mode, jobs), m in med.items():
         t.add_row(corpus, mode, str(jobs), str(m["claims"]), f"{m['wall']:.2f}", f"{m['cpu']:.2f}", str(m["mismatches"]))
     console.print(t)
-    n = args.trivial
-    per_claim_cpu = (med[("trivial", "isolated", 1)]["cpu"] - med[("trivial", "inprocess", 1)]["cpu"]) / n
-    per_claim_wall = (med[("trivial", "isolated", 1)]["wall"] - med[("trivial", "inprocess", 1)]["wall"]) / n
-    ledger_extra = med[("ledger", "isolated", 1)]["cpu"] - med[("ledger", "inprocess", 1)]["cpu"]
+    def extra(corpus, key):
+        return med[(corpus, "isolated", 1)][key] - med[(corpus, "inprocess", 1)][key]
+
+    per_claim_cpu = (extra(f"trivial{n}", "cpu") - extra(f"trivial{small}", "cpu")) / (n - small)
+    per_claim_wall = (extra(f"trivial{n}", "wall") - extra(f"trivial{small}", "wall")) / (n - small)
+    fixed_cpu = extra(f"trivial{small}", "cpu") - small * per_claim_cpu
+    ledger_extra = extra("ledger", "cpu")
     console.print(f"isolation overhead: {per_claim_cpu * 1000:.2f} ms CPU / {per_claim_wall * 1000:.2f} ms wall per "
-                  f"claim (trivial claims, includes fixed start-up / {n}); whole ledger: {ledger_extra:+.2f} s CPU "
-                  f"with --jobs 1; ledger wall --jobs 2: {med[('ledger', 'isolated', 2)]['wall']:.2f} s",
-                  highlight=False)
+                  f"claim, {fixed_cpu:.2f} s CPU fixed (forkserver, workers); whole ledger: {ledger_extra:+.2f} s CPU "
+                  f"with --jobs 1; ledger wall: in-process {med[('ledger', 'inprocess', 1)]['wall']:.2f} s, "
+                  f"--jobs 1 {med[('ledger', 'isolated', 1)]['wall']:.2f} s, "
+                  f"--jobs 2 {med[('ledger', 'isolated', 2)]['wall']:.2f} s", highlight=False)
     OUT.parent.mkdir(parents=True, exist_ok=True)
     OUT.write_text(json.dumps({
         "median": [{"corpus": c, "mode": mo, "jobs": j, **{k: round(v, 3) if isinstance(v, float) else v
@@ -105,8 +113,9 @@ def main(argv=None) -> int:
         "runs": [{"corpus": c, "mode": mo, "jobs": j, "wall": [round(r["wall"], 3) for r in v],
                   "cpu": [round(r["cpu"], 3) for r in v]} for (c, mo, j), v in runs.items()],
         "per_claim_overhead_ms": {"cpu": round(per_claim_cpu * 1000, 3), "wall": round(per_claim_wall * 1000, 3)},
+        "fixed_overhead_cpu_s": round(fixed_cpu, 3),
         "ledger_cpu_overhead_jobs1_s": round(ledger_extra, 3),
-        "trivial_claims": n,
+        "trivial_claims": [small, n],
         "repeat": args.repeat,
         "load_average_at_end": os.getloadavg(),
         "machine": {"python": platform.python_version(), "cpus": os.cpu_count(), "platform": platform.platform()},
