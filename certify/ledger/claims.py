@@ -36,8 +36,8 @@ class Claim:
     methods: list[str] = field(default_factory=list)
     box: dict[str, tuple[str, str]] = field(default_factory=dict)
     compactify: dict[str, str] = field(default_factory=dict)
-    witness: dict[str, str] | None = None
-    counterexample: dict[str, str] | None = None
+    witness: dict | None = None  # {var: "p/q" | {"root_of": ..., "interval": [...]}}
+    counterexample: dict | None = None
     correction: "Claim | None" = None
     condition: "Claim | None" = None
     uses: list[str] = field(default_factory=list)
@@ -60,13 +60,18 @@ def _str(data: dict, key: str, cid: str, required: bool = True, default: str = "
     return value
 
 
-def _point(value: Any, key: str, cid: str) -> dict[str, str] | None:
+def _point(value: Any, key: str, cid: str) -> dict | None:
+    """A point: ``{var: "p/q"}``, a coordinate may be algebraic ``{root_of = "x**2 - 2", interval = [lo, hi]}``
+    (checked when the claim is resolved)."""
     if value is None:
         return None
     if not isinstance(value, dict) or not value:
         raise InvalidClaimError(f"claim {cid!r}: {key} must be a table {{var = \"p/q\", ...}}")
-    out = {}
+    out: dict = {}
     for var, val in value.items():
+        if isinstance(val, dict):
+            out[str(var)] = dict(val)
+            continue
         if isinstance(val, bool) or not isinstance(val, (str, int)):
             raise InvalidClaimError(f"claim {cid!r}: {key}.{var} must be an exact rational string like \"3/7\"")
         out[str(var)] = str(val)
@@ -141,6 +146,7 @@ def claim_from_dict(data: Any, source: str = "", parent: Claim | None = None, ro
             domain = list(parent.domain)
     else:
         domain = _strlist(domain, "domain", cid)
+    witness = _point(data.get("witness", None), "witness", cid)
     default_methods = ["witness"] if kind == "exists" else ["z3", "bnb"]
     methods = _strlist(inherit("methods", None), "methods", cid) or default_methods
     for meth in methods:
@@ -159,9 +165,9 @@ def claim_from_dict(data: Any, source: str = "", parent: Claim | None = None, ro
     compactify = inherit("compactify", {}) or {}
     if not isinstance(compactify, dict) or not all(isinstance(v, str) for v in compactify.values()):
         raise InvalidClaimError(f"claim {cid!r}: compactify must be a table {{var = \"expr\"}}")
-    witness = _point(data.get("witness", None), "witness", cid)
-    if kind == "exists" and witness is None:
-        raise InvalidClaimError(f"claim {cid!r}: kind 'exists' needs a witness")
+    if kind == "exists" and witness is None and "witness" in methods:
+        raise InvalidClaimError(f"claim {cid!r}: kind 'exists' needs a witness (or methods = [\"z3\"]: a Z3 "
+                                f"model, rational or algebraic, is then the witness)")
     if "witness" in methods and witness is None:
         raise InvalidClaimError(f"claim {cid!r}: method 'witness' needs a witness")
     counterexample = _point(data.get("counterexample"), "counterexample", cid) if parent is None else None
