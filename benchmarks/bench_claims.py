@@ -31,17 +31,10 @@ CLAIMS_DIR = ROOT / "benchmarks" / "outside_claims"
 OUT = ROOT / "benchmarks" / "results" / "claims.json"
 VERDICT_COLUMNS = ("proved", "refuted", "open")
 
-#: Known shortcomings of the engine on this corpus, by the defect class of issue 7 they belong to (the
-#: semantic half of that issue fixes them; tests/test_outside_claims.py marks them xfail(strict=True)).
-KNOWN = {
-    "def.sqrt_sq": "defect class 2: definedness collected after SymPy's simplification (sqrt(t-1)**2 -> t-1)",
-    "def.exists_cancel": "defect class 2: t**2/t simplified to t before definedness; witness t = 0 accepted",
-    "def.or_sqrt": "defect class 2: sqrt(x*t**4) rewritten with sqrt(x), whose definedness needs x >= 0",
-    "irr.sq2": "defect class 8: false only at an irrational point; no algebraic counterexample yet",
-    "irr.golden": "defect class 8: false only at an irrational point; no algebraic counterexample yet",
-    "irr.tangent": "defect class 8: false only at an irrational point; no algebraic counterexample yet",
-    "irr.cbrt": "defect class 8: false only at an irrational point; no algebraic counterexample yet",
-}
+#: Known shortcomings of the engine on this corpus (id -> why), printed next to a wrong or open verdict.  The
+#: defects of issue 7 this corpus exposed (classes 2 and 8: def.sqrt_sq, def.exists_cancel, def.or_sqrt,
+#: irr.*) are fixed; any wrong verdict now is new.
+KNOWN: dict[str, str] = {}
 
 
 def outside_files() -> list[Path]:

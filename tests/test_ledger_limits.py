@@ -124,9 +124,9 @@ def test_the_limit_holds_in_process_too_for_cooperative_methods():
     assert all(m.status == "undecided" for m in r.methods)
 
 
-# hostile inputs of issue 7 (defect class 7): all true on [0, 1].  Whatever the parser makes of them —
-# rejected as too large (exit 2, one line) or accepted — the run must end near the limit, never hang, and
-# no claim may be refuted.
+# hostile inputs of issue 7 (defect class 7): all true on [0, 1].  The parser's size limits refuse each of
+# them before anything is computed (tests/test_ledger_soundness_parsing.py checks every one in-process);
+# through the CLI a file of them is bad input: exit 2, one line, at once.
 HOSTILE = {
     "pow2000": "t**2000 <= 1",
     "pow1e9": "t**1000000000 <= 1",
@@ -139,27 +139,39 @@ HOSTILE = {
     "tower": "t <= 9**9**9**9",
 }
 
+# accepted (within the size limits) but expensive to decide: they must end at the limit, never be refuted
+HEAVY = {
+    "degree200": "(t + 1/3)**100*(t - 2/7)**100 <= 2**200",
+    "nested_sqrt": "sqrt(t + sqrt(2*t + sqrt(3*t + sqrt(t**3 + sqrt(t**5 + sqrt(t**7)))))) <= t + 5",
+}
+
+
+def test_hostile_inputs_are_bad_input_in_one_line(tmp_path):
+    f = tmp_path / "hostile.toml"
+    f.write_text("".join(toml_claim(k, v, ["t >= 0", "t <= 1"]) for k, v in HOSTILE.items()))
+    t0 = time.monotonic()
+    p = cli(f, "--timeout", "1", "--jobs", "2", "--json")
+    assert time.monotonic() - t0 < wall_limit(1) + 30
+    assert p.returncode == 2 and p.stdout == "", (p.returncode, p.stdout[-500:])
+    assert p.stderr.count("\n") == 1 and "Traceback" not in p.stderr, p.stderr
+    assert any(f"claim {k!r}" in p.stderr for k in HOSTILE), p.stderr
+
 
 @pytest.mark.parametrize("jobs", [1, 2])
-def test_hostile_inputs_end_at_the_limit(tmp_path, jobs):
-    if jobs == 1:
-        items = {k: HOSTILE[k] for k in ("pow1e9", "nested", "power", "tower")}
-    else:
-        items = HOSTILE
-    f = tmp_path / "hostile.toml"
-    f.write_text("".join(toml_claim(k, v, ["t >= 0", "t <= 1"]) for k, v in items.items()))
+def test_heavy_inputs_end_at_the_limit(tmp_path, jobs):
+    f = tmp_path / "heavy.toml"
+    f.write_text("".join(toml_claim(k, v, ["t >= 0", "t <= 1"]) for k, v in HEAVY.items()) + hang_toml("hang"))
     t0 = time.monotonic()
     p = cli(f, "--timeout", "1", "--jobs", jobs, "--json")
     wall = time.monotonic() - t0
     # each claim: at most the limit to parse and as much to check (CPU; the wall backstop bounds it whatever
     # the machine's load), `jobs` at a time, plus start-up
-    assert wall < len(items) * 2 * wall_limit(1) / jobs + 30, wall
-    if p.returncode == 2:  # rejected by the parser's size limits: one line, no traceback
-        assert p.stderr.count("\n") == 1 and "Traceback" not in p.stderr
-        return
+    assert wall < (len(HEAVY) + 1) * 2 * wall_limit(1) / jobs + 30, wall
     data = json.loads(p.stdout)
     assert [e["verdict"] for e in data["claims"] if e["verdict"] not in ("proved", "open")] == []
-    assert data["summary"].get("timeouts")  # some of them do run into the limit
+    by_id = {e["id"]: e for e in data["claims"]}
+    assert by_id["hang"]["verdict"] == "open" and by_id["hang"]["reason"] == "timeout"
+    assert {e["id"] for e in data["claims"] if e["verdict"] == "open"} <= set(data["summary"]["timeouts"])
 
 
 # --- interrupts ----------------------------------------------------------------------------------------------

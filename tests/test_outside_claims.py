@@ -1,14 +1,16 @@
 """The outside-claims benchmark as a test (issue 7, Build 5): claims from the literature and their false
 mutants (benchmarks/outside_claims/), each with its known truth.  No claim may get a wrong verdict (a true
-claim refuted, a false claim proved); every recorded falsifying point is checked independently of certify.
+claim refuted, a false claim proved), every claim gets its true verdict, and every falsifying point — the
+recorded ones and those the engine returns, rational or algebraic — is checked independently of certify.
 
-Known shortcomings are marked xfail(strict=True) with the defect class of issue 7 they belong to: once the
-semantic half of that issue fixes them, these tests pass unexpectedly and turn the suite red, so the mark
-is removed.
+The claims that once exposed defect classes 2 (definedness after SymPy's simplification: ``def.sqrt_sq``,
+``def.exists_cancel``, ``def.or_sqrt``) and 8 (false only at an irrational point: ``irr.*``) are ordinary
+cases here, with their verdicts and counterexamples checked like every other.
 """
 from __future__ import annotations
 
 import importlib.util
+from fractions import Fraction
 from pathlib import Path
 
 import pytest
@@ -16,15 +18,15 @@ import pytest
 from certify.ledger.loader import load_claims
 from certify.ledger.options import Options
 from certify.ledger.worker import run_claims
+from ledger_oracle import Undecided, truth  # the engine-independent evaluator of claim texts (tests/)
 
 ROOT = Path(__file__).resolve().parents[1]
 DIR = ROOT / "benchmarks" / "outside_claims"
 FILES = sorted(DIR.glob("*.toml"))
 
-CLASS2 = "issue 7 defect class 2 (definedness collected after SymPy's automatic simplification)"
-CLASS8 = "issue 7 defect class 8 (a claim false only at an irrational point needs an algebraic counterexample)"
-WRONG_NOW = {"def.sqrt_sq": CLASS2, "def.exists_cancel": CLASS2, "def.or_sqrt": CLASS2}
-OPEN_NOW = {"irr.sq2": CLASS8, "irr.golden": CLASS8, "irr.tangent": CLASS8, "irr.cbrt": CLASS8}
+
+#: claims false only at irrational points: the engine must refute them with an exact algebraic counterexample
+IRRATIONAL = ("irr.sq2", "irr.golden", "irr.tangent", "irr.cbrt")
 
 
 def _source():
@@ -73,13 +75,7 @@ def test_recorded_points_falsify_the_false_claims():
     assert checked >= 60
 
 
-def _param(cid, table):
-    if cid in table:
-        return pytest.param(cid, marks=pytest.mark.xfail(strict=True, reason=table[cid]))
-    return cid
-
-
-@pytest.mark.parametrize("cid", [_param(c, WRONG_NOW) for c in _ids()])
+@pytest.mark.parametrize("cid", _ids())
 def test_no_wrong_verdict(outcome, cid):
     results, claims = outcome
     r, truth = results[cid], claims[cid].expected
@@ -89,7 +85,37 @@ def test_no_wrong_verdict(outcome, cid):
         assert r.verdict in ("refuted", "open"), f"false claim {cid} proved by {r.decided_by}"
 
 
-@pytest.mark.parametrize("cid", [_param(c, {**WRONG_NOW, **OPEN_NOW}) for c in _ids()])
+@pytest.mark.parametrize("cid", _ids())
 def test_verdict_is_the_truth(outcome, cid):
     results, claims = outcome
     assert results[cid].verdict == claims[cid].expected, (results[cid].verdict, results[cid].decided_by)
+
+
+def _point(cex: dict) -> dict:
+    return {k: (v if isinstance(v, dict) else Fraction(v)) for k, v in cex.items()}
+
+
+def test_every_counterexample_the_engine_returns_falsifies_the_claim(outcome):
+    results, claims = outcome
+    checked = undecided = 0
+    for cid, r in results.items():
+        if r.verdict != "refuted" or claims[cid].kind == "exists":
+            continue
+        assert r.counterexample, f"{cid}: refuted without a counterexample"
+        c = claims[cid]
+        try:
+            got = truth({"formula": c.formula, "domain": c.domain}, _point(r.counterexample))
+        except Undecided:
+            undecided += 1
+            continue
+        assert got == (True, True, False), (cid, r.counterexample, got)
+        checked += 1
+    assert checked >= 100 and undecided <= 5, (checked, undecided)
+
+
+@pytest.mark.parametrize("cid", IRRATIONAL)
+def test_false_only_at_an_irrational_point_is_refuted_algebraically(outcome, cid):
+    results, _ = outcome
+    r = results[cid]
+    assert r.verdict == "refuted"
+    assert any(isinstance(v, dict) and "root_of" in v for v in r.counterexample.values()), r.counterexample
