@@ -72,3 +72,33 @@ def test_nonsmooth_formula_is_never_proved_by_derivatives():
     r = bnb_prove(claim("Max(w1, w2) <= (w1 + w2)/2 + 1/10", ["w1 >= 0", "w1 <= 1", "w2 >= 0", "w2 <= 1"],
                         {"w1": ["0", "1"], "w2": ["0", "1"]}))
     assert r.status == "refuted"
+
+
+# --- the budget counts CPU time, not wall time (a busy machine must not change a result) -------------------
+
+def _fake_clock(step: float):
+    now = [0.0]
+
+    def clock():
+        now[0] += step
+        return now[0]
+    return clock
+
+
+def test_seconds_budget_counts_cpu_time(monkeypatch):
+    import certify.ledger.bnb as bnb
+
+    monkeypatch.setattr(bnb, "cpu_clock", _fake_clock(1.0))  # every reading: one more CPU second
+    r = bnb_prove(claim("h2 <= w1*d1/(1 + w1)", ["t >= 0", "t <= 1", "w1 > 0", "d1 >= 0", H2],
+                        {"t": ["0", "1"], "w1": ["0", "10"], "d1": ["0", "1"]}, budget={"seconds": 3.5}))
+    assert r.status == "undecided" and "seconds" in r.details["reason"]
+    assert 0 < r.details["boxes"] <= 3
+
+
+def test_wall_time_does_not_stop_the_search(monkeypatch):
+    import certify.ledger.bnb as bnb
+
+    monkeypatch.setattr(bnb.time, "monotonic", _fake_clock(1000.0))  # wall clock races (a loaded machine)
+    r = bnb_prove(claim("w/(1 + w) <= 1", ["w >= 0"], {"x": ["0", "1"]}, compactify={"w": "x/(1 - x)"},
+                        variables=["w", "x"], budget={"seconds": 3}))
+    assert r.status == "proved" and r.scope == "domain"

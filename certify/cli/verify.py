@@ -29,7 +29,7 @@ The file format is documented in proofs/SCHEMA.md.
 
 Every claim is parsed and checked in a worker process with one time limit for all of it (its `timeout`
 field, default 10, or --timeout), counted in CPU seconds of the worker so that a busy machine does not
-change verdicts (and at most 5x that, + 10 s, in wall time): at the limit the worker is killed and the
+change verdicts (and at most 10x that, + 10 s, in wall time): at the limit the worker is killed and the
 claim is open, reason timeout (a method that already proved or refuted it still counts).  Ctrl-C /
 SIGTERM stop the run cleanly: the results so far are printed, the rest marked "not run" (exit 130 / 143).
 

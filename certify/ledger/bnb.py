@@ -32,11 +32,15 @@ from .results import MethodResult
 from .resolve import Resolved, parse_box
 
 DEFAULT_BOXES = 4000
-DEFAULT_SECONDS = 3.0
+DEFAULT_SECONDS = 3.0  # CPU seconds (of the thread running the search), like every budget below
 BITS = 64
 SPECIALISE_LIMIT = 400
 SPECIALISE_SECONDS = 0.6  # SymPy time allowed for face specialisations, per atom
 SYMBOLIC_SECONDS = 1.0  # SymPy time allowed for derivatives and specialisations, per atom
+
+#: the clock of every budget here: CPU seconds of this thread, so that a busy machine (or other threads of the
+#: process) slows the search down without changing how far it gets, hence its result
+cpu_clock = time.thread_time
 
 
 def _safe(fn, env):
@@ -65,14 +69,14 @@ class _Expr:
             elif self.owner.spec_seconds > SYMBOLIC_SECONDS:
                 return None  # symbolic budget spent: no derivative (not cached; the budget is per atom)
             else:
-                t0 = time.monotonic()
+                t0 = cpu_clock()
                 de = sympy.diff(self.expr, sym)
                 try:
                     de = sympy.factor(sympy.together(de)) if sympy.count_ops(de) < 200 and within_budget(de) else de
                 except (sympy.PolynomialError, TypeError, ValueError, RecursionError):
                     pass
                 self._d[name] = _Expr(de, self.owner)
-                self.owner.spec_seconds += time.monotonic() - t0
+                self.owner.spec_seconds += cpu_clock() - t0
         return self._d[name]
 
     def spec(self, fixed: tuple) -> "_Expr":
@@ -85,11 +89,11 @@ class _Expr:
         if self.owner.specialisations >= SPECIALISE_LIMIT or self.owner.spec_seconds > SPECIALISE_SECONDS:
             return self
         self.owner.specialisations += 1
-        t0 = time.monotonic()
+        t0 = cpu_clock()
         try:
             return self._make_spec(fixed)
         finally:
-            self.owner.spec_seconds += time.monotonic() - t0
+            self.owner.spec_seconds += cpu_clock() - t0
 
     def _make_spec(self, fixed: tuple) -> "_Expr":
         sub = {real_symbol(n): sympy.Rational(int(v.p), int(v.q)) for n, v in fixed}
@@ -522,8 +526,13 @@ def _covers(phi, var, vb, claim) -> tuple[bool, str]:
 
 
 def bnb_prove(res: Resolved, max_boxes: int | None = None, max_seconds: float | None = None) -> MethodResult:
-    """Run the branch-and-bound on ``res`` over its box (or the compactified whole domain)."""
+    """Run the branch-and-bound on ``res`` over its box (or the compactified whole domain).
+
+    It stops, undecided, after ``max_boxes`` boxes or ``max_seconds`` CPU seconds (:data:`cpu_clock`; the
+    claim's ``budget`` overrides both); ``seconds`` of the result is wall time, ``details["cpu_seconds"]``
+    the CPU time."""
     t0 = time.monotonic()
+    c0 = cpu_clock()
     claim = res.claim
     max_boxes = int(claim.budget.get("boxes", max_boxes or DEFAULT_BOXES))
     max_seconds = float(claim.budget.get("seconds", max_seconds or DEFAULT_SECONDS))
@@ -569,7 +578,7 @@ def bnb_prove(res: Resolved, max_boxes: int | None = None, max_seconds: float | 
             if boxes >= max_boxes:
                 exhausted = "boxes"
                 break
-            if time.monotonic() - t0 > max_seconds:
+            if cpu_clock() - c0 > max_seconds:
                 exhausted = "seconds"
                 break
             b, active = queue.popleft()
@@ -598,7 +607,8 @@ def bnb_prove(res: Resolved, max_boxes: int | None = None, max_seconds: float | 
                 point = _back(mid, res, sub)
                 if point is not None and checker.check(point).counterexample:
                     cex = point_to_strings(point)
-                    details.update(boxes=boxes, closed=closed, discarded=discarded)
+                    details.update(boxes=boxes, closed=closed, discarded=discarded,
+                                   cpu_seconds=round(cpu_clock() - c0, 4))
                     return MethodResult("bnb", "refuted", time.monotonic() - t0, details, counterexample=cex,
                                         scope=scope)
             widths = [((hi - lo) / scale[n], n) for n, (lo, hi) in b.items() if lo != hi]
@@ -614,7 +624,7 @@ def bnb_prove(res: Resolved, max_boxes: int | None = None, max_seconds: float | 
             queue.append((left, tuple(keep)))
             queue.append((right, tuple(keep)))
     details.update(boxes=boxes, closed=closed, discarded=discarded,
-                   specialisations=sum(_count_spec(prover)), bits=BITS)
+                   specialisations=sum(_count_spec(prover)), bits=BITS, cpu_seconds=round(cpu_clock() - c0, 4))
     unresolved = len(queue) + (1 if exhausted else 0) + stuck
     details["unresolved"] = unresolved
     if unresolved == 0:

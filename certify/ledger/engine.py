@@ -9,16 +9,14 @@ every method are bounded, not only solver calls.
 """
 from __future__ import annotations
 
-import threading
 import time
 from typing import Callable
-
-import z3
 
 from ..errors import InvalidClaimError
 from .bnb import DEFAULT_SECONDS as BNB_SECONDS, bnb_prove
 from .cex import PointEvaluator, point_to_strings, random_search
 from .claims import Claim
+from .cpuwatch import CpuWatch
 from .exact import sympy_prove
 from .nonempty import domain_nonempty
 from .options import WALL_FACTOR, Budget, LemmaInfo, Options, claim_limit
@@ -112,7 +110,9 @@ def run_methods(claim: Claim, lemmas: dict[str, LemmaInfo], opts: Options, budge
         emit(role, "start", name)
         r = _run_one(name, res, claim, lemmas, share, opts)
         if r.status == "proved" and name in ("sympy", "bnb"):
-            ok, how = domain_nonempty(res, max(0.01, min(budget.left() - _MARGIN, 2.0)))
+            cpu = max(0.01, min(budget.left() - _MARGIN, 2.0))
+            with CpuWatch(cpu):
+                ok, how = domain_nonempty(res, cpu * WALL_FACTOR)
             r.details["domain_nonempty"] = how
             if ok is False:
                 r.status = "error"
@@ -126,38 +126,11 @@ def run_methods(claim: Claim, lemmas: dict[str, LemmaInfo], opts: Options, budge
     return out, res
 
 
-class _CpuWatch:
-    """Interrupt Z3 (its default context) once this process has used ``seconds`` more CPU time, and again every
-    few milliseconds after that until the block ends: Z3's own timeouts count wall time, which on a busy
-    machine is not the CPU time the claim's limit counts."""
-
-    def __init__(self, seconds: float):
-        self.until = time.process_time() + seconds
-        self.fired = False
-        self._stop = threading.Event()
-
-    def _watch(self) -> None:
-        while not self._stop.wait(0.02):
-            if time.process_time() >= self.until:
-                self.fired = True
-                z3.main_ctx().interrupt()
-
-    def __enter__(self):
-        self._thread = threading.Thread(target=self._watch, name="certify-cpu-watch", daemon=True)
-        self._thread.start()
-        return self
-
-    def __exit__(self, *exc):
-        self._stop.set()
-        self._thread.join()
-        return False
-
-
 def _run_one(name, res, claim, lemmas, timeout, opts) -> MethodResult:
     """Run method ``name`` with ``timeout`` CPU seconds (Z3 calls: interrupted at that CPU time, and given
     WALL_FACTOR x as their wall-clock timeout)."""
     if name in ("z3", "lemmas"):
-        with _CpuWatch(timeout) as watch:
+        with CpuWatch(timeout) as watch:
             r = _run_one_inner(name, res, claim, lemmas, timeout * WALL_FACTOR, opts)
         if watch.fired and r.status == "undecided":
             r.details["reason"] = f"timeout: its share of the claim's limit ({timeout:.3g} CPU s) was used up"

@@ -32,8 +32,9 @@ def claim_limit(claim: Claim, opts: Options) -> float:
 
 
 #: a claim may take at most WALL_FACTOR x its limit (+ 10 s) in wall time; solver calls, whose own timeouts
-#: count wall time, are given WALL_FACTOR x their CPU share and interrupted when the share is used up
-WALL_FACTOR = 5
+#: count wall time, are given WALL_FACTOR x their CPU share and interrupted when the share is used up.  10: a
+#: process then keeps its verdicts while it gets at least a tenth of a core (a load of 20 on 2 cores)
+WALL_FACTOR = 10
 
 
 class Budget:
