@@ -127,11 +127,11 @@ def run_methods(claim: Claim, lemmas: dict[str, LemmaInfo], opts: Options, budge
 
 
 def _run_one(name, res, claim, lemmas, timeout, opts) -> MethodResult:
-    """Run method ``name`` with ``timeout`` CPU seconds (Z3 calls: interrupted at that CPU time, and given
-    WALL_FACTOR x as their wall-clock timeout)."""
+    """Run method ``name`` with ``timeout`` CPU seconds (Z3 queries count CPU time, :mod:`.z3check`; the watch
+    here also covers what runs between them)."""
     if name in ("z3", "lemmas"):
         with CpuWatch(timeout) as watch:
-            r = _run_one_inner(name, res, claim, lemmas, timeout * WALL_FACTOR, opts)
+            r = _run_one_inner(name, res, claim, lemmas, timeout, opts)
         if watch.fired and r.status == "undecided":
             r.details["reason"] = f"timeout: its share of the claim's limit ({timeout:.3g} CPU s) was used up"
         return r
@@ -163,8 +163,10 @@ def _run_one_inner(name, res, claim, lemmas, timeout, opts) -> MethodResult:
 
 
 def _lemmas(res: Resolved, claim: Claim, lemmas: dict[str, LemmaInfo], timeout: float) -> MethodResult:
-    """``uses``: every used claim proved in this run, and (domain and used claims) => formula proved by Z3."""
+    """``uses``: every used claim proved in this run, and (domain and used claims) => formula proved by Z3
+    (``timeout``: CPU seconds)."""
     t0 = time.monotonic()
+    c0 = time.process_time()
     hyps = []
     for u in claim.uses:
         info = lemmas.get(u)
@@ -174,7 +176,7 @@ def _lemmas(res: Resolved, claim: Claim, lemmas: dict[str, LemmaInfo], timeout: 
                                 {"uses": claim.uses, "reason": f"used claim {u!r} is not proved ({why})"})
         lr = resolve(info.claim)
         hyps.append((lr.domain, lr.formula))
-    r = z3_prove(res, max(0.01, timeout - (time.monotonic() - t0)), name="lemmas", lemmas=hyps)
+    r = z3_prove(res, max(0.01, timeout - (time.process_time() - c0)), name="lemmas", lemmas=hyps)
     r.details["uses"] = list(claim.uses)
     r.seconds = time.monotonic() - t0
     return r

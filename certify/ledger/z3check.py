@@ -5,6 +5,10 @@ must first be shown ``sat`` — an unsat hypothesis set is a vacuous proof and i
 (2) ``unknown`` / timeout is ``undecided``, never ``proved``; (3) a ``sat`` model is only a counterexample after
 its values, exact rationals or exact algebraic numbers, pass the counterexample checker (domain, definedness
 and the negated formula certainly hold there).
+
+Time limits are CPU seconds of this process (``time.process_time``): each query is interrupted when its CPU
+share is used up (:class:`.cpuwatch.CpuWatch`), with Z3's own wall-clock timeout at
+:data:`.options.WALL_FACTOR` x the share as a backstop, so a busy machine does not change what is decided.
 """
 from __future__ import annotations
 
@@ -16,12 +20,16 @@ import z3
 
 from .algebraic import AlgebraicReal
 from .cex import PointEvaluator, point_to_strings
+from .cpuwatch import CpuWatch
 from .definedness import Knowledge, definedness
+from .options import WALL_FACTOR
 from .results import MethodResult
 from .resolve import Resolved
 from .z3enc import Encoder, model_value
 
 LOGIC = "QF_NRA"
+
+_cpu = time.process_time  # the clock of every deadline below
 
 
 def _solver(timeout: float) -> z3.Solver:
@@ -31,11 +39,13 @@ def _solver(timeout: float) -> z3.Solver:
 
 
 def _check(solver: z3.Solver, deadline: float) -> z3.CheckSatResult:
-    remaining = deadline - time.monotonic()
+    """``solver.check()`` until ``deadline`` (CPU seconds, :data:`_cpu`)."""
+    remaining = deadline - _cpu()
     if remaining <= 0:
         return z3.unknown
-    solver.set("timeout", max(1, int(remaining * 1000)))
-    return solver.check()
+    solver.set("timeout", max(1, int(remaining * WALL_FACTOR * 1000)))
+    with CpuWatch(remaining):
+        return solver.check()
 
 
 def _needed(items: list, trees: list, facts: list = ()) -> list:
@@ -75,9 +85,10 @@ def z3_prove(res: Resolved, timeout: float, name: str = "z3",
     first — it decides chains such as ``h <= A, A <= B, B <= C => h <= C`` instantly — then the concrete one.
     The satisfiability check of the hypotheses is always done on the concrete domain and definedness
     conditions (the lemma hypotheses are proved statements and cannot make them unsatisfiable).
+    ``timeout``: CPU seconds for all its queries.
     """
     t0 = time.monotonic()
-    deadline = t0 + timeout
+    deadline = _cpu() + timeout
     details: dict = {"logic": LOGIC, "timeout": timeout}
     try:
         enc0, dom0, form0, defined0, _ = _encode(res, None, False)
@@ -110,7 +121,7 @@ def z3_prove(res: Resolved, timeout: float, name: str = "z3",
         s.add(z3.Not(form))
         smt2["neg" if label == "concrete" else label] = s.to_smt2()
         last = k == len(attempts) - 1
-        budget = deadline if last else min(deadline, time.monotonic() + max(0.5, timeout / 4))
+        budget = deadline if last else min(deadline, _cpu() + max(0.5, timeout / 4))
         r = _check(s, budget)
         details["negation" if label == "concrete" else f"negation_{label}"] = str(r)
         if r == z3.unsat:
@@ -195,14 +206,14 @@ def strict_negation(f: sympy.Basic) -> sympy.Basic:
 
 def _strict_retry(res: Resolved, enc: Encoder, hyps: list, deadline: float, details: dict) -> dict | None:
     """After an unconfirmed model: look for a model of the strict negation and check it with Arb."""
-    if time.monotonic() >= deadline:
+    if _cpu() >= deadline:
         return None
     try:
         neg = enc.formula(strict_negation(res.formula))
         extra = enc.take_defined()
     except (ValueError, TypeError, z3.Z3Exception):
         return None
-    s = _solver(max(0.1, deadline - time.monotonic()))
+    s = _solver(max(0.1, deadline - _cpu()))
     s.add(*(hyps + extra + enc.guards))
     s.add(neg)
     r = _check(s, deadline)
@@ -222,8 +233,10 @@ def z3_exists(res: Resolved, timeout: float) -> MethodResult:
     """For ``kind = "exists"``: find a model of domain and formula, and check it as a witness with Arb.
 
     ``unsat`` (with no lemma hypotheses) means no point of the domain satisfies the formula: ``refuted``.
+    ``timeout``: CPU seconds.
     """
     t0 = time.monotonic()
+    c0 = _cpu()
     details: dict = {"logic": LOGIC, "timeout": timeout}
     try:
         enc = Encoder()
@@ -235,7 +248,7 @@ def z3_exists(res: Resolved, timeout: float) -> MethodResult:
     s = _solver(timeout)
     s.add(*(dom + defined + enc.guards + [form]))
     smt2 = {"neg": s.to_smt2()}
-    r = _check(s, t0 + timeout)
+    r = _check(s, c0 + timeout)
     details["query"] = str(r)
     if r == z3.unsat:
         details["reason"] = "no point of the domain satisfies the formula"
