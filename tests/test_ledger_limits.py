@@ -124,6 +124,36 @@ def test_the_limit_holds_in_process_too_for_cooperative_methods():
     assert all(m.status == "undecided" for m in r.methods)
 
 
+# --- solver limits count CPU time: a wall clock that races (a loaded machine) changes nothing --------------
+
+def _racing_wall_clock(monkeypatch):
+    now = [time.monotonic()]
+
+    def clock():
+        now[0] += 1000.0
+        return now[0]
+    monkeypatch.setattr(time, "monotonic", clock)
+
+
+def test_z3_limit_counts_cpu_time(monkeypatch):
+    from certify.ledger import resolve
+    from certify.ledger.z3check import z3_exists, z3_prove
+
+    c = claim("amgm3", formula="x*y*z <= ((x + y + z)/3)**3", domain=["x >= 0", "y >= 0", "z >= 0"])
+    e = claim_from_dict({"id": "root2", "where": "test", "statement": "s", "kind": "exists", "formula": "Eq(x**2, 2)",
+                         "domain": ["x >= 0"], "methods": ["z3"], "expected": "proved"}, "test")
+    _racing_wall_clock(monkeypatch)
+    assert z3_prove(resolve(c), 5.0).status == "proved"
+    assert z3_exists(resolve(e), 5.0).status == "proved"
+
+
+def test_claim_limit_counts_cpu_time(monkeypatch):
+    c = claim("amgm3", formula="x*y*z <= ((x + y + z)/3)**3", domain=["x >= 0", "y >= 0", "z >= 0"], timeout=5)
+    _racing_wall_clock(monkeypatch)
+    [r] = verify_all([c], Options(), isolate=False)
+    assert r.verdict == "proved" and r.decided_by == "z3", (r.verdict, r.evidence)
+
+
 # hostile inputs of issue 7 (defect class 7): all true on [0, 1].  The parser's size limits refuse each of
 # them before anything is computed (tests/test_ledger_soundness_parsing.py checks every one in-process);
 # through the CLI a file of them is bad input: exit 2, one line, at once.
