@@ -1,6 +1,8 @@
 /* The float filter of certify.intersect in C: the algorithm of floatsearch.py (read its docstring for
  * the soundness argument), with the same float operations in the same order, so that both give the
- * same Outcome. Built by `pip install` when a C compiler is present (optional: floatsearch.py is the
+ * same Outcome; and the rigorous Krawczyk test in float64 ball arithmetic of floatproof.py (read its
+ * docstring for the argument: the ball operations, the lemma behind up(), the Krawczyk theorem), again
+ * operation for operation, so that both prove the same boxes with the same floats. Built by `pip install` when a C compiler is present (optional: floatsearch.py is the
  * fallback). Compile without contraction of a*b+c into fused multiply-adds (-ffp-contract=off): the
  * error analysis and the equality with numpy assume every operation is rounded separately. */
 #define PY_SSIZE_T_CLEAN
@@ -11,6 +13,14 @@
 
 #define NMAX 64 /* degree cap of the kernel (the caller uses numpy beyond) */
 
+typedef struct { double m, r; } Ball;
+
+typedef struct {
+    int n;
+    Ball c[NMAX + 1];  /* coefficient balls (c_i, e) */
+    Ball dd[NMAX];     /* balls of n (n - 1) (c_{i+2} - 2 c_{i+1} + c_i) */
+} BallPoly;
+
 typedef struct {
     int n, poly, code;
     double flat;         /* polynomial flat factor */
@@ -18,6 +28,7 @@ typedef struct {
     int nthr;
     double thr[8];
     double bx[NMAX + 1], bxd[NMAX], by[NMAX + 1], byd[NMAX], bw[NMAX + 1], bwd[NMAX];
+    BallPoly bp[3];  /* X, Y, W (W unused for a polynomial curve: W = 1) */
 } Curve;
 
 typedef struct {
@@ -301,6 +312,186 @@ static int contracting(const Curve *A, const Curve *B, double t, double s, doubl
     return 1;
 }
 
+typedef struct { double tlo, thi, slo, shi, t, s; } Claim;
+
+/* ---- rigorous Krawczyk in float64 ball arithmetic (floatproof.py) ---------------------------------- */
+
+static const double UP_C = 0x1p-1060, UP_K = 1.0 + 0x1p-48, JUMP = 0x1p-40;
+#define TIGHTEN 4
+static const Ball BONE = {1.0, 0.0}, BZERO = {0.0, 0.0};
+
+static double up(double x) { return (x + UP_C) * UP_K; }
+
+static Ball mkball(double m, double r) {
+    Ball b;
+    b.m = m;
+    b.r = r;
+    return b;
+}
+
+static Ball badd(Ball a, Ball b) {
+    double m = a.m + b.m;
+    return mkball(m, up((a.r + b.r) + P_U * fabs(m)));
+}
+
+static Ball bsub(Ball a, Ball b) {
+    double m = a.m - b.m;
+    return mkball(m, up((a.r + b.r) + P_U * fabs(m)));
+}
+
+static Ball bmul(Ball a, Ball b) {
+    double m = a.m * b.m;
+    return mkball(m, up(((fabs(a.m) * b.r + a.r * fabs(b.m)) + a.r * b.r) + (P_U * fabs(m) + P_ETA)));
+}
+
+static void ballpoly_init(BallPoly *P, const double *c, int n, double e) {
+    int i;
+    Ball k = mkball((double)(n * (n - 1)), 0.0);
+    P->n = n;
+    for (i = 0; i <= n; i++) P->c[i] = mkball(c[i], e);
+    for (i = 0; i + 2 <= n; i++)
+        P->dd[i] = bmul(k, bsub(bsub(P->c[i + 2], P->c[i + 1]), bsub(P->c[i + 1], P->c[i])));
+}
+
+/* p(m), p'(m), p(T), p'(T) for the ball T = (m, r) */
+static void ballpoly_at(const BallPoly *P, double m, double r, Ball *v, Ball *d, Ball *V, Ball *D) {
+    int n = P->n, len = n + 1, i;
+    Ball row[NMAX + 1];
+    Ball T = mkball(m, 0.0), R = bsub(BONE, T), dv = BZERO, p2 = BZERO, rad = mkball(0.0, r);
+    for (i = 0; i < len; i++) row[i] = P->c[i];
+    while (len > 1) {
+        if (len == 2) dv = bmul(mkball((double)n, 0.0), bsub(row[1], row[0]));
+        for (i = 0; i < len - 1; i++) row[i] = badd(bmul(R, row[i]), bmul(T, row[i + 1]));
+        len--;
+    }
+    *v = row[0];
+    if (n >= 2) {
+        Ball Tb = mkball(m, r), Rb = bsub(BONE, Tb);
+        len = n - 1;
+        for (i = 0; i < len; i++) row[i] = P->dd[i];
+        while (len > 1) {
+            for (i = 0; i < len - 1; i++) row[i] = badd(bmul(Rb, row[i]), bmul(Tb, row[i + 1]));
+            len--;
+        }
+        p2 = row[0];
+    }
+    *d = dv;
+    *D = badd(dv, bmul(p2, rad));
+    *V = badd(*v, bmul(*D, rad));
+}
+
+/* point values (x, y, w), box values (X, Y, W) and box derivatives (X', Y', W') of a curve */
+static void ballcurve_at(const Curve *c, double m, double r, Ball *pt, Ball *box, Ball *dbox) {
+    Ball d;
+    ballpoly_at(&c->bp[0], m, r, &pt[0], &d, &box[0], &dbox[0]);
+    ballpoly_at(&c->bp[1], m, r, &pt[1], &d, &box[1], &dbox[1]);
+    if (c->poly) {
+        pt[2] = BONE;
+        box[2] = BONE;
+        dbox[2] = BZERO;
+    } else {
+        ballpoly_at(&c->bp[2], m, r, &pt[2], &d, &box[2], &dbox[2]);
+    }
+}
+
+static int kstep(const Curve *A, const Curve *B, double mt, double rt, double ms, double rs, const double *Y,
+                 Ball *kt, Ball *ks) {
+    Ball pa[3], Ta[3], Da[3], pb[3], Tb[3], Db[3];
+    ballcurve_at(A, mt, rt, pa, Ta, Da);
+    ballcurve_at(B, ms, rs, pb, Tb, Db);
+    Ball f0 = bsub(bmul(pa[0], pb[2]), bmul(pb[0], pa[2]));
+    Ball f1 = bsub(bmul(pa[1], pb[2]), bmul(pb[1], pa[2]));
+    Ball j00 = bsub(bmul(Da[0], Tb[2]), bmul(Tb[0], Da[2]));
+    Ball j01 = bsub(bmul(Ta[0], Db[2]), bmul(Db[0], Ta[2]));
+    Ball j10 = bsub(bmul(Da[1], Tb[2]), bmul(Tb[1], Da[2]));
+    Ball j11 = bsub(bmul(Ta[1], Db[2]), bmul(Db[1], Ta[2]));
+    Ball y00 = mkball(Y[0], 0.0), y01 = mkball(Y[1], 0.0), y10 = mkball(Y[2], 0.0), y11 = mkball(Y[3], 0.0);
+    Ball g0 = badd(bmul(y00, f0), bmul(y01, f1));
+    Ball g1 = badd(bmul(y10, f0), bmul(y11, f1));
+    Ball m00 = bsub(BONE, badd(bmul(y00, j00), bmul(y01, j10)));
+    Ball n01 = badd(bmul(y00, j01), bmul(y01, j11));
+    Ball n10 = badd(bmul(y10, j00), bmul(y11, j10));
+    Ball m11 = bsub(BONE, badd(bmul(y10, j01), bmul(y11, j11)));
+    Ball Rt = mkball(0.0, rt), Rs = mkball(0.0, rs);
+    *kt = bsub(badd(bsub(mkball(mt, 0.0), g0), bmul(m00, Rt)), bmul(n01, Rs));
+    *ks = badd(bsub(bsub(mkball(ms, 0.0), g1), bmul(n10, Rt)), bmul(m11, Rs));
+    int wpos = Ta[2].m > Ta[2].r && Tb[2].m > Tb[2].r;
+    int inside = up(fabs(kt->m - mt) + kt->r) < rt && up(fabs(ks->m - ms) + ks->r) < rs;
+    return wpos && inside;
+}
+
+static double lo_of(Ball b) { return nextafter(b.m - b.r, -INFINITY); }
+static double hi_of(Ball b) { return nextafter(b.m + b.r, INFINITY); }
+
+static Ball ball_of(double lo, double hi) {
+    double m = 0.5 * lo + 0.5 * hi, a = hi - m, b = m - lo;
+    return mkball(m, up(a > b ? a : b));
+}
+
+static void meet(double lo, double hi, Ball k, double *nlo, double *nhi) {
+    double klo = lo_of(k), khi = hi_of(k);
+    *nlo = klo > lo ? klo : lo;
+    *nhi = khi < hi ? khi : hi;
+}
+
+static int inverse(const double *J, double *Y) {
+    double a = J[0], b = J[1], c = J[2], d = J[3];
+    double det = a * d - b * c;
+    double scale = (fabs(a) + fabs(c)) * (fabs(b) + fabs(d));
+    if (!(fabs(det) > 1e-14 * scale) || scale == 0 || det != det) return 0;
+    Y[0] = d / det;
+    Y[1] = -b / det;
+    Y[2] = -c / det;
+    Y[3] = a / det;
+    return 1;
+}
+
+/* prove the claim box; out: 16 floats (see floatproof.prove). 1 when proved. */
+static int prove(const Curve *A, const Curve *B, const Claim *C, double *out) {
+    double J[4], Y[4], t = C->t, s = C->s, a1, a2, rt, rs, elo, ehi, flo, fhi;
+    Ball kt, ks;
+    int k;
+    jacobian(A, B, t, s, J);
+    if (!inverse(J, Y)) return 0;
+    a1 = t - C->tlo; a2 = C->thi - t;
+    rt = up(a1 > a2 ? a1 : a2);
+    a1 = s - C->slo; a2 = C->shi - s;
+    rs = up(a1 > a2 ? a1 : a2);
+    if (!kstep(A, B, t, rt, s, rs, Y, &kt, &ks)) return 0;
+    meet(lo_of(mkball(t, rt)), hi_of(mkball(t, rt)), kt, &elo, &ehi);
+    meet(lo_of(mkball(s, rs)), hi_of(mkball(s, rs)), ks, &flo, &fhi);
+    if (ehi - elo > 2 * JUMP || fhi - flo > 2 * JUMP) {
+        Ball jt = mkball(t, JUMP), js = mkball(s, JUMP);
+        if (elo < lo_of(jt) && hi_of(jt) < ehi && flo < lo_of(js) && hi_of(js) < fhi) {
+            if (kstep(A, B, t, JUMP, s, JUMP, Y, &kt, &ks)) {
+                meet(lo_of(jt), hi_of(jt), kt, &elo, &ehi);
+                meet(lo_of(js), hi_of(js), ks, &flo, &fhi);
+            }
+        }
+    }
+    for (k = 0; k < TIGHTEN; k++) {
+        Ball bt = ball_of(elo, ehi), bs = ball_of(flo, fhi);
+        double nlo, nhi, mlo, mhi;
+        kstep(A, B, bt.m, bt.r, bs.m, bs.r, Y, &kt, &ks);
+        if (!(isfinite(kt.m) && isfinite(kt.r) && isfinite(ks.m) && isfinite(ks.r))) break;
+        meet(elo, ehi, kt, &nlo, &nhi);
+        meet(flo, fhi, ks, &mlo, &mhi);
+        if (!(nlo <= nhi && mlo <= mhi)) break;
+        int progress = (nhi - nlo) < 0.75 * (ehi - elo) || (mhi - mlo) < 0.75 * (fhi - flo);
+        elo = nlo; ehi = nhi; flo = mlo; fhi = mhi;
+        if (!progress) break;
+    }
+    {
+        Ball bt = ball_of(elo, ehi), bs = ball_of(flo, fhi), pt[3], box[3], dbox[3];
+        out[0] = elo; out[1] = ehi; out[2] = flo; out[3] = fhi;
+        ballcurve_at(A, bt.m, bt.r, pt, box, dbox);
+        for (k = 0; k < 3; k++) { out[4 + 2 * k] = box[k].m; out[5 + 2 * k] = box[k].r; }
+        ballcurve_at(B, bs.m, bs.r, pt, box, dbox);
+        for (k = 0; k < 3; k++) { out[10 + 2 * k] = box[k].m; out[11 + 2 * k] = box[k].r; }
+    }
+    return 1;
+}
+
 static int strip_prune(Table *TA, long i, Table *TB, long j) {
     Piece *A = &TA->p[i], *B = &TB->p[j];
     if (!(A->valid && B->valid)) return 0;
@@ -320,8 +511,6 @@ static int strip_prune(Table *TA, long i, Table *TB, long j) {
     double margin = (A->cerr + err_b) * P_SAFE;
     return ((lo - A->cmax) > margin) || ((A->cmin - hi) > margin);
 }
-
-typedef struct { double tlo, thi, slo, shi, t, s; } Claim;
 
 static int inside(double t0, double t1, double s0, double s1, const Claim *C, long nc) {
     long k;
@@ -408,6 +597,9 @@ static int parse_curve(PyObject *spec, Table *T) {
         if (read_list(W, buf, NMAX + 1, &len)) return -1;
         for (k = 0; k < m; k++) d[2 * m + k] = buf[k];
     }
+    ballpoly_init(&c->bp[0], d, c->n, c->e0);
+    ballpoly_init(&c->bp[1], d + m, c->n, c->e0);
+    if (!c->poly) ballpoly_init(&c->bp[2], d + 2 * m, c->n, c->ew0);
     geometry(T, r);
     return 0;
 }
@@ -425,12 +617,13 @@ static PyObject *py_search(PyObject *self, PyObject *args) {
     long *ia = NULL, *ib = NULL, *na = NULL, *nb = NULL, np = 0, capn = 0, capl = 0;
     char *alive = NULL;
     long capa = 0;
-    PyObject *claims = NULL, *left = NULL, *stub = NULL, *res = NULL;
+    PyObject *claims = NULL, *left = NULL, *stub = NULL, *proofs = NULL, *res = NULL;
+    int do_prove = 0;
     long st_pairs = 0, st_box = 0, st_strip = 0, st_excl = 0, st_newton = 0, st_claims = 0, st_sub = 0,
          st_levels = 0;
     int budget = 0;
-    if (!PyArg_ParseTuple(args, "OOdiOddddddld", &specA, &specB, &leaf_w, &cap, &excl, &P_SAFE, &P_U, &P_ETA,
-                          &P_FLAT, &P_MINW, &P_RESOLVE, &P_MAXALIVE, &P_CLAIM))
+    if (!PyArg_ParseTuple(args, "OOdiOddddddld|p", &specA, &specB, &leaf_w, &cap, &excl, &P_SAFE, &P_U, &P_ETA,
+                          &P_FLAT, &P_MINW, &P_RESOLVE, &P_MAXALIVE, &P_CLAIM, &do_prove))
         return NULL;
     if (parse_curve(specA, &TA) || parse_curve(specB, &TB)) goto fail;
     {
@@ -456,7 +649,8 @@ static PyObject *py_search(PyObject *self, PyObject *args) {
     claims = PyList_New(0);
     left = PyList_New(0);
     stub = PyList_New(0);
-    if (!claims || !left || !stub) goto fail;
+    proofs = PyList_New(0);
+    if (!claims || !left || !stub || !proofs) goto fail;
     if (grow((void **)&ia, &capn, 1, sizeof(long)) || grow((void **)&ib, &capl, 1, sizeof(long))) goto nomem;
     ia[0] = 0; ib[0] = 0; np = 1;
     while (np > 0) {
@@ -586,9 +780,19 @@ static PyObject *py_search(PyObject *self, PyObject *args) {
         for (k = n_init; k < nc; k++) {
             double v[6] = {C[k].t, C[k].s, C[k].tlo, C[k].thi, C[k].slo, C[k].shi};
             if (append_tuple(claims, 6, v)) goto fail;
+            if (do_prove) {
+                double out[16];
+                if (PyErr_CheckSignals()) goto fail;
+                if (prove(&TA.c, &TB.c, &C[k], out)) {
+                    if (append_tuple(proofs, 16, out)) goto fail;
+                } else if (PyList_Append(proofs, Py_None)) {
+                    goto fail;
+                }
+            }
         }
     }
-    res = Py_BuildValue("(OOOO{s:l,s:l,s:l,s:l,s:l,s:l,s:l,s:l})", claims, left, stub, budget ? Py_True : Py_False,
+    res = Py_BuildValue("(OOOOO{s:l,s:l,s:l,s:l,s:l,s:l,s:l,s:l})", claims, left, stub, budget ? Py_True : Py_False,
+                        proofs,
                         "float_pairs", st_pairs, "float_pruned_box", st_box, "float_pruned_strip", st_strip,
                         "float_excluded", st_excl, "float_newton", st_newton, "float_claims", st_claims,
                         "float_subdivisions", st_sub, "float_levels", st_levels);
@@ -601,6 +805,7 @@ done:
     Py_XDECREF(claims);
     Py_XDECREF(left);
     Py_XDECREF(stub);
+    Py_XDECREF(proofs);
     free(TA.p); free(TA.d); free(TB.p); free(TB.d);
     free(C); free(ia); free(ib); free(na); free(nb); free(alive);
     return res;

@@ -43,6 +43,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from . import floatproof
 from .floats import ETA, SAFE, U, bernstein
 
 FLAT = 2.0 ** -6  # a piece is flat (treated as its chord) when height <= FLAT * |chord|
@@ -83,9 +84,12 @@ class Outcome:
     """What the float search found. ``claims``: (t, s, t_lo, t_hi, s_lo, s_hi) tentative Krawczyk boxes
     (seed and box; every pair inside a box was dropped); ``leftovers``: (t0, t1, s0, s1, xlo, xhi, ylo,
     yhi) rectangles at leaf width (may hold intersections; the point box is rigorous); ``stubborn``:
-    (t0, t1, s0, s1) rectangles the floats could not settle; ``budget``: the pair budget was exceeded."""
+    (t0, t1, s0, s1) rectangles the floats could not settle; ``budget``: the pair budget was exceeded;
+    ``proofs``: one entry per claim when proofs were asked for (:func:`.floatproof.prove`: None, or the
+    rigorous box of the claim's unique zero and its point balls)."""
 
     claims: list = field(default_factory=list)
+    proofs: list = field(default_factory=list)
     leftovers: list = field(default_factory=list)
     stubborn: list = field(default_factory=list)
     budget: bool = False
@@ -415,8 +419,9 @@ def _claim(pd: PairData, ga: Geometry, gb: Geometry, PA: Pieces, PB: Pieces, i, 
     return added
 
 
-def search_numpy(pd: PairData) -> Outcome:
-    """The float search (numpy); see the module docstring."""
+def search_numpy(pd: PairData, prove: bool = False) -> Outcome:
+    """The float search (numpy); see the module docstring. With ``prove``, every claim is also proved
+    in float64 ball arithmetic (:mod:`.floatproof`), as the C kernel does."""
     st = {"float_pairs": 0, "float_pruned_box": 0, "float_pruned_strip": 0, "float_excluded": 0,
           "float_newton": 0, "float_claims": 0, "float_subdivisions": 0, "float_levels": 0}
     out = Outcome(stats=st)
@@ -484,6 +489,19 @@ def search_numpy(pd: PairData) -> Outcome:
                 out.stubborn.append((float(PA.t0[p]), float(PA.t1[p]), float(PB.t0[q]), float(PB.t1[q])))
             break
     out.claims = [(c[4], c[5], c[0], c[1], c[2], c[3]) for c in claims[n_init:]]
+    if prove:
+        A, B = ball_curves(pd)
+        out.proofs = [floatproof.prove(A, B, _jacobian(pd.bern, c[0], c[1]), c) for c in out.claims]
+    return out
+
+
+def ball_curves(pd: PairData):
+    """Both curves as :class:`.floatproof.BallCurve` (the same floats and error bounds as the search)."""
+    out = []
+    for k in (0, 1):
+        W = pd.W[k]
+        out.append(floatproof.BallCurve(pd.X[k].tolist(), pd.Y[k].tolist(), None if W is None else W.tolist(),
+                                        pd.e0[k], pd.ew0[k]))
     return out
 
 
@@ -560,21 +578,22 @@ KERNEL_MAX_DEGREE = 64  # NMAX of _kernel.c
 BACKEND = "c" if _kernel is not None else "numpy"
 
 
-def search(pd: PairData, backend: str | None = None) -> Outcome:
-    """Run the float search with ``backend`` ("c", "numpy"; default :data:`BACKEND`)."""
+def search(pd: PairData, backend: str | None = None, prove: bool = False) -> Outcome:
+    """Run the float search with ``backend`` ("c", "numpy"; default :data:`BACKEND`); with ``prove``,
+    each claim is also proved (``Outcome.proofs``)."""
     backend = backend or BACKEND
     if backend == "c" and max(pd.n) > KERNEL_MAX_DEGREE:
         backend = "numpy"
     if backend == "c":
         if _kernel is None:
             raise RuntimeError("the C kernel certify.intersect._kernel is not built")
-        return _search_c(pd)
-    return search_numpy(pd)
+        return _search_c(pd, prove)
+    return search_numpy(pd, prove)
 
 
-def _search_c(pd: PairData) -> Outcome:
+def _search_c(pd: PairData, prove: bool = False) -> Outcome:
     specs = pd.specs
-    claims, left, stub, budget, st = _kernel.search(specs[0], specs[1], pd.leaf_w, pd.cap,
-                                                    [list(b) for b in pd.exclude], SAFE, U, ETA, FLAT,
-                                                    FLOAT_MIN_WIDTH, _RESOLVE, MAX_FLOAT_ALIVE, pd.claim_scale)
-    return Outcome(claims=claims, leftovers=left, stubborn=stub, budget=budget, stats=st)
+    claims, left, stub, budget, proofs, st = _kernel.search(
+        specs[0], specs[1], pd.leaf_w, pd.cap, [list(b) for b in pd.exclude], SAFE, U, ETA, FLAT,
+        FLOAT_MIN_WIDTH, _RESOLVE, MAX_FLOAT_ALIVE, pd.claim_scale, prove)
+    return Outcome(claims=claims, leftovers=left, stubborn=stub, budget=budget, stats=st, proofs=proofs)

@@ -30,6 +30,7 @@ from .endpoints import endpoint_hits
 from .krawczyk import _inverse, krawczyk, krawczyk_step
 from .overlap import analyse
 from .floats import float_curve
+from .floatproof import ball_of
 from .floatsearch import _jacobian as float_jacobian, pair_data, search as float_search
 from .piece import CurveInfo, depth_of, down, up
 from .resultants import MAX_DEGREE_PRODUCT, ROOT_PREC, ResultantFilter
@@ -37,6 +38,7 @@ from .result import CLUSTER, UNIQUE, Intersection, IntersectionResult
 from .system import System
 
 FLOAT_ROUNDS = 3  # float searches (with smaller boxes each time) before failed boxes go to the Arb search
+FLOAT_BOX = 2.0 ** -4  # a float-proved unique box is kept when at most tol * FLOAT_BOX wide (else Arb)
 MAX_ALIVE = 1024  # pairs per level before the search stops and returns the region as clusters
 ELIMINATE_PAIRS = 256  # the pairs of an Arb level with more live pairs than this are settled by elimination
 _HIT_RADII = (2.0 ** -8, 2.0 ** -16, 2.0 ** -26, 2.0 ** -40)
@@ -94,12 +96,22 @@ def _out01(x: arb) -> bool:
     return bool(x.upper() < 0 or x.lower() > 1)
 
 
+def _within(enc: tuple, box: tuple) -> bool:
+    """The float box ``enc`` lies in the float box ``box`` (both (t_lo, t_hi, s_lo, s_hi))."""
+    return box[0] <= enc[0] and enc[1] <= box[1] and box[2] <= enc[2] and enc[3] <= box[3]
+
+
+def _point_in(t: arb, s: arb, box: tuple) -> bool:
+    return bool(box[0] <= t.lower() and t.upper() <= box[1] and box[2] <= s.lower() and s.upper() <= box[3])
+
+
 class Search:
     def __init__(self, a, b, tol: float, criterion: str, leaf_depth: int, max_depth: int,
                  backend: str | None = None):
         self.a, self.b = a, b
         self.backend = backend
-        self.box_target = tol * 2.0 ** -30  # unique boxes are tightened to about this radius
+        self.box_target = tol * 2.0 ** -30  # unique boxes tightened in Arb go to about this radius
+        self.float_box = tol * FLOAT_BOX  # float-proved boxes at most this wide are kept as they are
         self.tol, self.leaf_depth, self.max_depth = tol, leaf_depth, max_depth
         self.stats = {
             "criterion": criterion,
@@ -124,8 +136,9 @@ class Search:
             if used != criterion:
                 used += f" (fallback: the paper has no bound for degree {info.n})"
             self.stats["criterion_used"][key] = used
-        self.system = System(a, b)
-        self.unique: list[tuple[Intersection, tuple]] = []  # (intersection, its Krawczyk box X)
+        self._system = None
+        # (intersection, its proved Krawczyk box X as inward floats, its enclosure as outward floats)
+        self.unique: list[tuple[Intersection, tuple, tuple]] = []
         self.boxes: list[tuple[float, float, float, float]] = []  # inward float boxes, each fully handled
         self.rects: list[Rect] = []
         self.filter = None
@@ -134,7 +147,16 @@ class Search:
         self._coincidence = None
         self._pd = None
         self._scale_exp = 0
+        self._pd_exponent = 0
+        self._point_scale = None
         self.cpu = CPU()
+
+    @property
+    def system(self) -> System:
+        """The equations in Arb (:mod:`.system`), built on first use (a float proof needs none)."""
+        if self._system is None:
+            self._system = System(self.a, self.b)
+        return self._system
 
     # -- lazily computed exact analyses ----------------------------------------------------------------
     @property
@@ -246,19 +268,98 @@ class Search:
             ks = hit.s if hit.s_exact is not None and hit.s.rad() == 0 else hit.s.intersection(ks)
         elif not (_in01(kt) and _in01(ks)) and not (_out01(kt) or _out01(ks)):
             kt, ks = self._refine(kt, ks)
-        self.boxes.append(self._box(T, S))
+        box = self._box(T, S)
+        self.boxes.append(box)
         if _out01(kt) or _out01(ks):
             return  # the single zero of X lies outside the domain: X holds no intersection
         if not (_in01(kt) and _in01(ks)):
             self._cluster_box(kt, ks)  # the zero may or may not be inside the domain
             return
-        for other, (OT, OS) in self.unique:
-            if (OT.contains(kt) and OS.contains(ks)) or (T.contains(other.t) and S.contains(other.s)):
-                return  # the same zero (each Krawczyk box holds only one)
-            if kt.overlaps(other.t) and ks.overlaps(other.s):
+        enc = (down(kt), up(kt), down(ks), up(ks))
+        if self._new_unique(box, enc, kt, ks):
+            self.unique.append((Intersection(t=kt, s=ks, point=self._point(kt, ks), status=UNIQUE), box, enc))
+
+    def _new_unique(self, box: tuple, enc: tuple, kt=None, ks=None) -> bool:
+        """False when the zero enclosed by ``enc`` (outward floats), the only zero of the proved box
+        ``box`` (inward floats), is one already recorded; a cluster box when it cannot be told apart."""
+        for _, obox, oenc in self.unique:
+            if _within(enc, obox) or _within(oenc, box):
+                return False  # the same zero (each Krawczyk box holds only one)
+            if enc[0] <= oenc[1] and oenc[0] <= enc[1] and enc[2] <= oenc[3] and oenc[2] <= enc[3]:
+                if kt is None:
+                    kt, ks = arb(enc[0]).union(arb(enc[1])), arb(enc[2]).union(arb(enc[3]))
                 self._cluster_box(kt, ks)  # cannot tell one zero from two: do not claim uniqueness
-                return
-        self.unique.append((Intersection(t=kt, s=ks, point=self._point(kt, ks), status=UNIQUE), (T, S)))
+                return False
+        return True
+
+    def _take_proof(self, claim, proof) -> bool:
+        """Use a float proof (:func:`.floatproof.prove`) of a claim: True when the claim box is settled
+        (its single zero recorded, or shown to lie outside the domain); False when the proof failed."""
+        if proof is None:
+            return False
+        self.stats["float_proved"] = self.stats.get("float_proved", 0) + 1
+        t, s, tlo, thi, slo, shi = claim
+        elo, ehi, flo, fhi = proof[:4]
+        box = (tlo, thi, slo, shi)  # inside the proved box: its pairs were all dropped by the search
+        if elo > 0.0 and ehi < 1.0 and flo > 0.0 and fhi < 1.0:
+            self.stats["krawczyk_proved"] += 1
+            self.boxes.append(box)
+            enc = (elo, ehi, flo, fhi)
+            if ehi - elo > self.float_box or fhi - flo > self.float_box:
+                return self._tighten(box, enc)
+            if self._new_unique(box, enc):
+                bt, bs = ball_of(elo, ehi), ball_of(flo, fhi)
+                kt, ks = arb(*bt), arb(*bs)
+                point = self._float_point(proof)
+                self.unique.append((Intersection(t=kt, s=ks, point=point, status=UNIQUE), box, enc))
+            return True
+        if ehi < 0.0 or elo > 1.0 or fhi < 0.0 or flo > 1.0:
+            self.stats["krawczyk_proved"] += 1
+            self.boxes.append(box)
+            return True  # the zero of the box lies outside the domain
+        # the zero may sit on the domain's boundary: the exact endpoint analysis decides (in Arb)
+        self.cpu.enter("krawczyk")
+        try:
+            T, S = arb(tlo).union(arb(thi)), arb(slo).union(arb(shi))
+            self._record(T, S, arb(elo).union(arb(ehi)), arb(flo).union(arb(fhi)))
+        finally:
+            self.cpu.leave()
+        return True
+
+    def _tighten(self, box: tuple, enc: tuple) -> bool:
+        """A float-proved enclosure wider than wanted (small tol, or an ill-conditioned zero): tighten it
+        in Arb (Krawczyk on the enclosure, which holds exactly the one zero of the proved box)."""
+        self.cpu.enter("krawczyk")
+        try:
+            T, S = arb(enc[0]).union(arb(enc[1])), arb(enc[2]).union(arb(enc[3]))
+            self.stats["krawczyk_calls"] += 1
+            res = krawczyk(self.system, T, S, target=self.box_target, precond=self._precond)
+            kt, ks = (res.t, res.s) if res is not None else (T, S)
+            if self._new_unique(box, enc, kt, ks):
+                self.unique.append((Intersection(t=kt, s=ks, point=self._point(kt, ks), status=UNIQUE), box, enc))
+        finally:
+            self.cpu.leave()
+        return True
+
+    def _float_point(self, proof) -> tuple:
+        """The point enclosure from a float proof's balls of X, Y, W (scaled: x = X / W 2^e), a's and b's
+        intersected."""
+        scale = self._point_scale
+        if scale is None:
+            e = self._pd_exponent
+            scale = self._point_scale = arb(2.0 ** e) if -1000 < e < 1000 else arb(2) ** e
+        out = []
+        pa, pb = proof[4:10], proof[10:16]
+        for k in (0, 2):
+            u = arb(pa[k], pa[k + 1])
+            v = arb(pb[k], pb[k + 1])
+            if pa[5] != 0.0 or pa[4] != 1.0:
+                u = u / arb(pa[4], pa[5])
+            if pb[5] != 0.0 or pb[4] != 1.0:
+                v = v / arb(pb[4], pb[5])
+            u, v = u * scale, v * scale
+            out.append(u.intersection(v) if u.overlaps(v) else u)
+        return tuple(out)
 
     def _refine(self, kt: arb, ks: arb):
         """Shrink the enclosure of a zero that straddles the domain boundary, at higher precision."""
@@ -283,7 +384,7 @@ class Search:
     @_phase("krawczyk")
     def _certify_hits(self) -> None:
         for h in self.hits:
-            if any(T.contains(h.t) and S.contains(h.s) for _, (T, S) in self.unique):
+            if any(_point_in(h.t, h.s, box) for _, box, _ in self.unique):
                 continue
             for r in _HIT_RADII:
                 T, S = self._fit(h.t + arb(0, r), h.s + arb(0, r))
@@ -510,13 +611,14 @@ class Search:
                        exclude, claim_scale)
         if self._pd is None:
             self._pd = pd
+            self._pd_exponent = max(fa.e, fb.e)  # points are scaled by 2^-e
             self._scale_exp = max(fa.e, fb.e) + fa.f + fb.f  # F_scaled = F 2^-k, k = e + f_a + f_b
         return pd
 
     @_phase("float")
     def _float_search(self, exclude=(), claim_scale: float = 1.0):
         pd = self._float_data(exclude, claim_scale)
-        out = float_search(pd, self.backend)
+        out = float_search(pd, self.backend, prove=True)
         for k, v in out.stats.items():
             self.stats[k] = self.stats.get(k, 0) + v
         return out
@@ -564,7 +666,8 @@ class Search:
                 self.stats["float_rerun"] = True
         failed = []
         for rnd in range(FLOAT_ROUNDS):
-            failed = [c for c in out.claims if not self._certify_claim(c)]
+            # every claim was proved (or not) in float64 ball arithmetic by the search itself
+            failed = [c for c, pr in zip(out.claims, out.proofs) if not self._take_proof(c, pr)]
             if not failed or rnd == FLOAT_ROUNDS - 1:
                 break
             # some boxes were too large to prove: search again in floats, with every proved box (and
@@ -573,6 +676,7 @@ class Search:
             self.rects = []
             excl = list(self.boxes) + (self._coincidence.rects if self._coincidence is not None else [])
             out = self._float_search(excl, 0.125 ** (rnd + 1))
+        failed = [c for c in failed if not self._certify_claim(c)]  # last resort: Arb on what is left
         unresolved = list(out.stubborn) + [self._grid_rect(*c[2:]) for c in failed]
         for r in out.leftovers:
             self._rect(*r)
@@ -598,7 +702,7 @@ class Search:
         elif any(_wide(r, self.tol) for r in self.rects):
             self.stats["truncated"] = True
         clusters = self._promote(merge(self.rects))
-        inters = [u for u, _ in self.unique] + [c for c in clusters if c.status == CLUSTER]
+        inters = [u for u, *_ in self.unique] + [c for c in clusters if c.status == CLUSTER]
         inters.sort(key=lambda x: (float(x.t.mid()), float(x.s.mid())))
         self.stats["unique"] = sum(1 for x in inters if x.status == UNIQUE)
         self.stats["clusters"] = sum(1 for x in inters if x.status == CLUSTER)
