@@ -25,6 +25,7 @@ from __future__ import annotations
 from flint import ctx
 
 from .criteria import CRITERIA
+from .line import segment_result
 from .result import CLUSTER, UNIQUE, Intersection, IntersectionResult, Overlap
 from ..errors import InvalidCurveError
 from .validate import check_criterion, check_max_depth, check_tol, planar_curve
@@ -71,4 +72,8 @@ def intersect(a, b, *, tol: float = 2.0 ** -40, criterion: str = "best", max_dep
 
         return exact_result(a, b, tol)
     with ctx.workprec(max(128, cap + 80)):
+        if min(a.degree, b.degree) == 1 and max(a.degree, b.degree) <= 2:
+            res = segment_result(a, b, criterion, cap)  # exact closed forms (None: the curves share a line)
+            if res is not None:
+                return res
         return Search(a, b, tol, criterion, leaf, cap).run()

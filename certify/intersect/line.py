@@ -1,0 +1,205 @@
+"""Exact intersection of a segment (a curve of degree 1) with a curve of degree <= 2, by closed forms.
+
+Let the segment be a(t) (end points P0 != P1, weights w0, w1) and the other curve c(s) = (X, Y)/W with
+exact homogeneous Bernstein coefficients (X_i, Y_i, W_i), W > 0 on [0, 1]. With d = P1 - P0, the segment's
+line is L(x, y) = (x - x0) d_y - (y - y0) d_x = 0, so the intersections are the roots s in [0, 1] of
+
+    p(s) = W(s) L(c(s)) = sum_i ((X_i - x0 W_i) d_y - (Y_i - y0 W_i) d_x) B_i(s),
+
+a polynomial of degree <= 2 with exact rational coefficients, whose point c(s) lies on the segment: its
+position lam = (c(s) - P0).d / d.d is in [0, 1], and t = lam w0 / (lam w0 + (1 - lam) w1) (inverting the
+Moebius parametrisation of a rational segment; t = lam for equal weights). Roots come from the quadratic
+formula: rational when the discriminant is a rational square (then everything is exact), else the
+two conjugates (-a1 +- sqrt(D)) / (2 a2) as Arb balls, refined (higher precision) until their position
+against 0 and 1 is decided. An irrational root is never 0 or 1; an irrational root's point is an end of
+the segment only when the minimal polynomial of s divides both coordinates of c(s) - P0 (or - P1), an
+exact test, and then t is exactly 0 (or 1).
+
+Transversality: p'(s) = W(s) grad L . c'(s) at a root, so a simple root is a transversal crossing
+(status ``unique``: exactly one solution, the exact point) and a double root (zero discriminant) a tangency
+or a turning point on the line (status ``cluster``, exact). When p vanishes identically the curve lies on
+the segment's line (an overlap): :func:`segment_result` returns None and the general search takes over,
+as it does when the roots cannot be placed at the highest precision tried.
+"""
+from __future__ import annotations
+
+import time
+
+from flint import arb, ctx, fmpq, fmpq_poly
+
+from .criteria import effective_criterion
+from .result import CLUSTER, UNIQUE, Intersection, IntersectionResult
+
+_PRECISIONS = (1, 2, 4, 8)
+
+
+def _homogeneous(c):
+    pts, ws = c.points, c.weights
+    if c.is_polynomial:
+        one = fmpq(1)
+        return [p[0] for p in pts], [p[1] for p in pts], [one] * len(pts)
+    return [w * p[0] for p, w in zip(pts, ws)], [w * p[1] for p, w in zip(pts, ws)], list(ws)
+
+
+def _bernstein(cs, s):
+    """sum_i cs[i] B_i^n(s) for n = len(cs) - 1 <= 2 (exact for fmpq, an enclosure for arb)."""
+    if len(cs) == 2:
+        return cs[0] * (1 - s) + cs[1] * s
+    r = 1 - s
+    return cs[0] * r * r + 2 * cs[1] * r * s + cs[2] * s * s
+
+
+def _monomial(cs) -> fmpq_poly:
+    if len(cs) == 2:
+        return fmpq_poly([cs[0], cs[1] - cs[0]])
+    return fmpq_poly([cs[0], 2 * (cs[1] - cs[0]), cs[0] - 2 * cs[1] + cs[2]])
+
+
+def _stats(criterion: str, a, b, max_depth: int) -> dict:
+    used = {}
+    for key, c in (("a", a), ("b", b)):
+        u = effective_criterion(criterion, c.degree)
+        used[key] = u if u == criterion else u + f" (fallback: the paper has no bound for degree {c.degree})"
+    return {
+        "criterion": criterion, "criterion_used": used, "subdivisions": 0, "pieces_examined": 0,
+        "pairs_examined": 0, "pairs_pruned": 0, "pairs_excluded": 0, "krawczyk_calls": 0, "krawczyk_proved": 0,
+        "pairs_eliminated": 0, "endpoint_hits": 0, "depth_reached": 0, "max_depth": max_depth, "truncated": False,
+        "path": "segment (exact closed form)",
+    }
+
+
+class _Undecided(Exception):
+    pass
+
+
+def segment_result(a, b, criterion: str, max_depth: int) -> IntersectionResult | None:
+    """Every intersection of a and b (one of them of degree 1, the other of degree <= 2), exactly; None
+    when this fast path does not apply (the curves share their line, or a root stayed undecided)."""
+    t_start = time.perf_counter()
+    swap = a.degree != 1
+    seg, cur = (b, a) if swap else (a, b)
+    if cur.degree > 2:
+        return None
+    (x0, y0), (x1, y1) = seg.points
+    dx, dy = x1 - x0, y1 - y0
+    w0, w1 = seg.weights if not seg.is_polynomial else (None, None)
+    X, Y, W = _homogeneous(cur)
+    cs = [(xi - x0 * wi) * dy - (yi - y0 * wi) * dx for xi, yi, wi in zip(X, Y, W)]
+    if all(c == 0 for c in cs):
+        return None  # the curve lies on the segment's line: overlaps, for the general search
+    try:
+        found = _roots(cs)
+    except _Undecided:
+        return None
+    dd = dx * dx + dy * dy
+    out = []
+    for s, double, poly in found:
+        try:
+            hit = _on_segment(s, poly, X, Y, W, (x0, y0), (x1, y1), dx, dy, dd, w0, w1)
+        except _Undecided:
+            return None
+        if hit is None:
+            continue
+        t, s, point = hit
+        ts, ss = (s, t) if swap else (t, s)
+        out.append(Intersection(t=_ball(ts), s=_ball(ss), point=tuple(_ball(v) for v in point),
+                                status=CLUSTER if double else UNIQUE))
+    out.sort(key=lambda x: (float(x.t.mid()), float(x.s.mid())))
+    stats = _stats(criterion, a, b, max_depth)
+    stats["unique"] = sum(1 for x in out if x.status == UNIQUE)
+    stats["clusters"] = len(out) - stats["unique"]
+    stats["overlaps"] = 0
+    stats["widest_cluster"] = max((float(2 * max(x.t.rad(), x.s.rad())) for x in out if x.status == CLUSTER),
+                                  default=0.0)
+    stats["seconds"] = time.perf_counter() - t_start
+    stats["cpu"] = {"float": 0.0, "krawczyk": 0.0, "exact": stats["seconds"], "arb_search": 0.0}
+    return IntersectionResult(intersections=out, overlaps=[], complete=True, stats=stats)
+
+
+def _ball(v) -> arb:
+    return v if isinstance(v, arb) else arb(v)
+
+
+def _roots(cs):
+    """Roots of p = sum cs_i B_i (not identically 0) in [0, 1]: (s, double root?, minimal polynomial or
+    None) with s an fmpq, or a function prec -> arb ball for an irrational root (with its quadratic)."""
+    q = _monomial(cs)
+    co = q.coeffs() + [fmpq(0)] * 3
+    a0, a1, a2 = fmpq(co[0]), fmpq(co[1]), fmpq(co[2])
+    if a2 == 0:
+        if a1 == 0:
+            return []  # a nonzero constant
+        s = -a0 / a1
+        return [(s, False, None)] if 0 <= s <= 1 else []
+    D = a1 * a1 - 4 * a2 * a0
+    if D < 0:
+        return []
+    if D == 0:
+        s = -a1 / (2 * a2)
+        return [(s, True, None)] if 0 <= s <= 1 else []
+    try:
+        r = D.sqrt()  # exact when D is a rational square
+    except Exception:  # noqa: BLE001 - python-flint raises DomainError: irrational roots
+        r = None
+    if r is not None:
+        return [(s, False, None) for s in sorted({(-a1 - r) / (2 * a2), (-a1 + r) / (2 * a2)}) if 0 <= s <= 1]
+    out = []
+    base = ctx.prec
+    for sign in (-1, 1):
+        def ball(prec, sign=sign):
+            with ctx.workprec(prec):
+                return (-arb(a1) + sign * arb(D).sqrt()) / (2 * arb(a2))
+        for extra in _PRECISIONS:
+            z = ball(base * extra)
+            if z.upper() < 0 or z.lower() > 1:
+                break
+            if z.lower() > 0 and z.upper() < 1:
+                out.append((_Irrational(ball, base * extra), False, q))
+                break
+        else:
+            raise _Undecided("an irrational root next to 0 or 1")
+    return out
+
+
+class _Irrational:
+    """An irrational root: ``fn(prec)`` is its ball at ``prec`` bits, decided inside (0, 1) at ``prec``."""
+
+    __slots__ = ("fn", "prec")
+
+    def __init__(self, fn, prec):
+        self.fn, self.prec = fn, prec
+
+
+def _on_segment(s, poly, X, Y, W, P0, P1, dx, dy, dd, w0, w1):
+    """(t, s, point) when c(s) lies on the segment (t in [0, 1]), else None (s: a ball when irrational)."""
+    if not isinstance(s, _Irrational):  # everything exact
+        w = _bernstein(W, s)
+        px, py = _bernstein(X, s) / w, _bernstein(Y, s) / w
+        lam = ((px - P0[0]) * dx + (py - P0[1]) * dy) / dd
+        if not 0 <= lam <= 1:
+            return None
+        return _t_of(lam, w0, w1), s, (px, py)
+    for end, P in ((0, P0), (1, P1)):  # an end of the segment on the curve at this irrational s: exact test
+        h1 = _monomial([xi - P[0] * wi for xi, wi in zip(X, W)])
+        h2 = _monomial([yi - P[1] * wi for yi, wi in zip(Y, W)])
+        if h1 % poly == 0 and h2 % poly == 0:
+            return fmpq(end), s.fn(s.prec), P
+    base = ctx.prec
+    for extra in _PRECISIONS:
+        prec = max(base * extra, s.prec)
+        with ctx.workprec(prec):
+            z = s.fn(prec)
+            w = _bernstein(W, z)
+            px, py = _bernstein(X, z) / w, _bernstein(Y, z) / w
+            lam = ((px - P0[0]) * dx + (py - P0[1]) * dy) / dd
+            if lam.upper() < 0 or lam.lower() > 1:
+                return None
+            if lam.lower() >= 0 and lam.upper() <= 1:
+                return _t_of(lam, w0, w1), z, (px, py)
+    raise _Undecided("the point of an irrational root next to an end of the segment")
+
+
+def _t_of(lam, w0, w1):
+    if w0 is None:
+        return lam
+    return lam * w0 / (lam * w0 + (1 - lam) * w1)
