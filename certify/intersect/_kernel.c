@@ -546,8 +546,9 @@ static int read_list(PyObject *o, double *out, int cap, int *len) {
     return 0;
 }
 
-/* curve spec: (n, poly, code, flat, e0, ew0, dxy, dw, thresholds, X, Y, W or None, bx, bxd, by, byd,
- * bw, bwd (or None)) */
+/* curve spec: (n, poly, code, flat, e0, ew0, dxy, dw, thresholds, X, Y, W or None, bv, bd) with bv, bd
+ * the binomials C(n, i) and n C(n-1, i) as floats (floats.binomials): the tables of bern() are their
+ * products with the coefficients, computed here as floats.bernstein_tables does */
 static PyObject *tuple_of(int n, const double *v) {
     PyObject *t = PyTuple_New(n);
     int k;
@@ -564,13 +565,19 @@ static int append_tuple(PyObject *list, int n, const double *v) {
     return r;
 }
 
+static void tables(const double *c, int n, const double *bv, const double *bd, double *val, double *der) {
+    int i;
+    for (i = 0; i <= n; i++) val[i] = bv[i] * c[i];
+    for (i = 0; i < n; i++) der[i] = bd[i] * (c[i + 1] - c[i]);
+}
+
 static int parse_curve(PyObject *spec, Table *T) {
     Curve *c = &T->c;
-    PyObject *thr, *X, *Y, *W, *bx, *bxd, *by, *byd, *bw, *bwd;
+    PyObject *thr, *X, *Y, *W, *bvo, *bdo;
     int len, k, m;
-    double buf[NMAX + 1];
-    if (!PyArg_ParseTuple(spec, "iiidddddOOOOOOOOOO", &c->n, &c->poly, &c->code, &c->flat, &c->e0, &c->ew0,
-                          &c->dxy, &c->dw, &thr, &X, &Y, &W, &bx, &bxd, &by, &byd, &bw, &bwd))
+    double bv[NMAX + 1], bd[NMAX];
+    if (!PyArg_ParseTuple(spec, "iiidddddOOOOOO", &c->n, &c->poly, &c->code, &c->flat, &c->e0, &c->ew0,
+                          &c->dxy, &c->dw, &thr, &X, &Y, &W, &bvo, &bdo))
         return -1;
     if (c->n < 1 || c->n > NMAX) {
         PyErr_SetString(PyExc_ValueError, "degree out of the kernel's range");
@@ -578,30 +585,34 @@ static int parse_curve(PyObject *spec, Table *T) {
     }
     m = c->n + 1;
     if (read_list(thr, c->thr, 8, &c->nthr)) return -1;
-    if (read_list(bx, c->bx, NMAX + 1, &len) || read_list(bxd, c->bxd, NMAX, &len)) return -1;
-    if (read_list(by, c->by, NMAX + 1, &len) || read_list(byd, c->byd, NMAX, &len)) return -1;
-    if (!c->poly && (read_list(bw, c->bw, NMAX + 1, &len) || read_list(bwd, c->bwd, NMAX, &len))) return -1;
+    if (read_list(bvo, bv, NMAX + 1, &len) || len != m || read_list(bdo, bd, NMAX, &len) || len != c->n) {
+        if (!PyErr_Occurred()) PyErr_SetString(PyExc_ValueError, "binomial tables of the wrong length");
+        return -1;
+    }
     long r = add_piece(T, 0.0, 1.0, 0.0);
     if (r < 0) {
         PyErr_NoMemory();
         return -1;
     }
     double *d = X_of(T, r);
-    if (read_list(X, buf, NMAX + 1, &len)) return -1;
-    for (k = 0; k < m; k++) d[k] = buf[k];
-    if (read_list(Y, buf, NMAX + 1, &len)) return -1;
-    for (k = 0; k < m; k++) d[m + k] = buf[k];
+    if (read_list(X, d, NMAX + 1, &len) || len != m) goto bad;
+    if (read_list(Y, d + m, NMAX + 1, &len) || len != m) goto bad;
     if (c->poly) {
         for (k = 0; k < m; k++) d[2 * m + k] = 1.0;
     } else {
-        if (read_list(W, buf, NMAX + 1, &len)) return -1;
-        for (k = 0; k < m; k++) d[2 * m + k] = buf[k];
+        if (read_list(W, d + 2 * m, NMAX + 1, &len) || len != m) goto bad;
+        tables(d + 2 * m, c->n, bv, bd, c->bw, c->bwd);
     }
+    tables(d, c->n, bv, bd, c->bx, c->bxd);
+    tables(d + m, c->n, bv, bd, c->by, c->byd);
     ballpoly_init(&c->bp[0], d, c->n, c->e0);
     ballpoly_init(&c->bp[1], d + m, c->n, c->e0);
     if (!c->poly) ballpoly_init(&c->bp[2], d + 2 * m, c->n, c->ew0);
     geometry(T, r);
     return 0;
+bad:
+    if (!PyErr_Occurred()) PyErr_SetString(PyExc_ValueError, "coefficient lists of the wrong length");
+    return -1;
 }
 
 static PyObject *py_search(PyObject *self, PyObject *args) {

@@ -40,61 +40,143 @@ def _scaled_float(q: fmpq, e: int) -> float:
     return p / d  # Python's int/int division is correctly rounded
 
 
+def _nearest(q: fmpq) -> float:
+    """A float within 4 u |q| of q (python-flint's float(fmpq) divides the integers, correctly rounded;
+    the bound also covers a conversion that truncates or rounds twice). Raises OverflowError beyond the
+    float range."""
+    return float(q)
+
+
+try:
+    _nearest(fmpq(1, 3))
+except TypeError:  # pragma: no cover - python-flint without float(fmpq)
+    def _nearest(q: fmpq) -> float:  # noqa: F811
+        return int(q.p) / int(q.q)
+
+_LOW, _HIGH = 2.0 ** -500, 2.0 ** 500  # the fast conversion is used inside this magnitude range (so that
+# products w_i x_i stay normal floats)
+
+
+def _fast_floats(curve, poly: bool):
+    """(xs, ys, ws) nearest floats of the coordinates and weights (ws None for a polynomial curve), or None
+    when some nonzero value lies outside [2^-500, 2^500] in magnitude (then the exact path is used)."""
+    try:
+        pts = curve.points
+        xs = [_nearest(p[0]) for p in pts]
+        ys = [_nearest(p[1]) for p in pts]
+        ws = None if poly else [_nearest(w) for w in curve.weights]
+    except OverflowError:
+        return None
+    for v in xs + ys + (ws or []):
+        a = abs(v)
+        if a != 0.0 and not _LOW <= a <= _HIGH:
+            return None
+    for p, x, y in zip(curve.points, xs, ys):  # a float zero only for an exact zero
+        if (x == 0.0 and p[0] != 0) or (y == 0.0 and p[1] != 0):
+            return None
+    return xs, ys, ws
+
+
 class FloatCurve:
     """Per-curve float data, computed once: degree ``n``, ``polynomial``, the point exponent ``e`` (every
-    |x_i|, |y_i| < 2^e), the weight exponent ``f``, and the float coefficients at exponent e:
-    W_i = w_i 2^-f, X_i = w_i x_i 2^-(e+f) (W is None for a polynomial curve: W = 1 exactly), with error
-    bounds ``exy``, ``ew`` of every entry (u max|entry| + 2 eta: one rounding each)."""
+    |x_i|, |y_i| < 2^e), the weight exponent ``f``, and the float coefficients at exponent e (lists ``xl``,
+    ``yl``, ``wl``; numpy arrays ``X``, ``Y``, ``W`` on demand): W_i = w_i 2^-f, X_i = w_i x_i 2^-(e+f)
+    (W is None for a polynomial curve: W = 1 exactly), with error bounds ``exy``, ``ew`` of every entry.
 
-    __slots__ = ("n", "polynomial", "e", "f", "X", "Y", "W", "exy", "ew", "_tables", "scaled")
+    Two ways, the same guarantee (every float within the bound of the exact scaled rational):
+    * fast (magnitudes in [2^-500, 2^500]): x_i, w_i converted to floats (each within 4 u of itself),
+      X_i = fl(w_i x_i) scaled by a power of two (exact, or one more rounding below 2^-1022): within
+      (10 u |X_i| + 2 eta) SAFE, W_i within (4 u |W_i| + 2 eta) SAFE, taking |X_i| the largest entry;
+    * exact (otherwise): each entry is the exact scaled rational rounded once (integer arithmetic): within
+      (u |v| + 2 eta) SAFE."""
+
+    __slots__ = ("n", "polynomial", "e", "f", "xl", "yl", "wl", "exy", "ew", "_arrays", "_tables", "scaled")
 
     def __init__(self, curve):
-        pts, ws = curve.points, curve.weights
         self.n = curve.degree
         self.polynomial = poly = curve.is_polynomial
-        coords = [c for p in pts for c in p if c != 0]
-        self.e = e = max((_exponent(c) for c in coords), default=0)
-        if poly:
-            self.f = f = 0
-            xs = [_scaled_float(p[0], e) for p in pts]
-            ys = [_scaled_float(p[1], e) for p in pts]
+        fast = _fast_floats(curve, poly)
+        if fast is not None:
+            xs, ys, ws = fast
+            mags = [abs(v) for v in xs + ys if v != 0.0]
+            self.e = e = math.frexp(max(mags))[1] if mags else 0
+            if poly:
+                self.f = f = 0
+                self.xl = [math.ldexp(v, -e) for v in xs]
+                self.yl = [math.ldexp(v, -e) for v in ys]
+                rel = 4 * U
+            else:
+                self.f = f = math.frexp(max(ws))[1]
+                self.xl = [math.ldexp(w * v, -(e + f)) for v, w in zip(xs, ws)]
+                self.yl = [math.ldexp(w * v, -(e + f)) for v, w in zip(ys, ws)]
+                rel = 10 * U
         else:
-            self.f = f = max(_exponent(w) for w in ws)
-            xs = [_scaled_float(w * p[0], e + f) for p, w in zip(pts, ws)]
-            ys = [_scaled_float(w * p[1], e + f) for p, w in zip(pts, ws)]
-        self.X, self.Y = np.array(xs), np.array(ys)
-        mx = max(max(map(abs, xs)), max(map(abs, ys)))
-        self.exy = (U * mx + 2 * ETA) * SAFE
+            pts, wts = curve.points, curve.weights
+            coords = [c for p in pts for c in p if c != 0]
+            self.e = e = max((_exponent(c) for c in coords), default=0)
+            rel = U
+            if poly:
+                self.f = f = 0
+                self.xl = [_scaled_float(p[0], e) for p in pts]
+                self.yl = [_scaled_float(p[1], e) for p in pts]
+            else:
+                self.f = f = max(_exponent(w) for w in wts)
+                self.xl = [_scaled_float(w * p[0], e + f) for p, w in zip(pts, wts)]
+                self.yl = [_scaled_float(w * p[1], e + f) for p, w in zip(pts, wts)]
+        mx = max(max(map(abs, self.xl)), max(map(abs, self.yl)))
+        self.exy = (rel * mx + 2 * ETA) * SAFE
         if poly:
-            self.W, self.ew = None, 0.0
+            self.wl, self.ew = None, 0.0
         else:
-            wl = [_scaled_float(w, f) for w in ws]
-            self.W = np.array(wl)
-            self.ew = (U * max(wl) + 2 * ETA) * SAFE
+            if fast is not None:
+                wl = [math.ldexp(w, -f) for w in ws]
+                relw = 4 * U
+            else:
+                wl = [_scaled_float(w, f) for w in curve.weights]
+                relw = U
+            self.wl = wl
+            self.ew = (relw * max(wl) + 2 * ETA) * SAFE
+        self._arrays = None
         self._tables = None
         self.scaled: dict = {}  # (exponent, criterion) -> floatsearch.Scaled
 
+    def _np(self):
+        if self._arrays is None:
+            self._arrays = (np.array(self.xl), np.array(self.yl), None if self.wl is None else np.array(self.wl))
+        return self._arrays
+
+    @property
+    def X(self) -> np.ndarray:
+        return self._np()[0]
+
+    @property
+    def Y(self) -> np.ndarray:
+        return self._np()[1]
+
+    @property
+    def W(self) -> np.ndarray | None:
+        return self._np()[2]
+
+    def lists(self, e: int) -> tuple:
+        """(X, Y, W, err_xy, err_w) as lists at the point exponent ``e`` >= self.e: X, Y times
+        2^(self.e - e) (exact, or one more rounding in the subnormal range: within u |v| + 2 eta more)."""
+        if e == self.e:
+            return self.xl, self.yl, self.wl, self.exy, self.ew
+        k = self.e - e
+        X = [math.ldexp(v, k) for v in self.xl]
+        Y = [math.ldexp(v, k) for v in self.yl]
+        mx = max(max(map(abs, X)), max(map(abs, Y)))
+        return X, Y, self.wl, (self.exy + (U * mx + 2 * ETA)) * SAFE, self.ew
+
     def tables(self, e: int) -> tuple:
         """Bernstein tables (:func:`bernstein_tables`) of X, Y (and W) at the point exponent ``e``."""
-        if self._tables is None:
-            self._tables = (bernstein_tables(self.X), bernstein_tables(self.Y),
-                            None if self.W is None else bernstein_tables(self.W))
-        tx, ty, tw = self._tables
-        if e == self.e:
-            return self._tables
-        k = self.e - e
-        sc = [[math.ldexp(v, k) for v in part] for part in tx + ty]
-        return (sc[0], sc[1]), (sc[2], sc[3]), tw
+        X, Y, W, _, _ = self.lists(e)
+        return (bernstein_tables(X), bernstein_tables(Y), None if W is None else bernstein_tables(W))
 
     def arrays(self, e: int) -> tuple:
-        """(X, Y, W, err_xy, err_w) at the point exponent ``e`` >= self.e: X, Y times 2^(self.e - e)
-        (exact, or one more rounding in the subnormal range: within u |v| + 2 eta all told)."""
-        if e == self.e:
-            return self.X, self.Y, self.W, self.exy, self.ew
-        k = self.e - e
-        X, Y = np.ldexp(self.X, k), np.ldexp(self.Y, k)
-        mx = max(float(np.max(np.abs(X))), float(np.max(np.abs(Y))))
-        return X, Y, self.W, (U * mx + 2 * ETA) * SAFE, self.ew
+        """:meth:`lists` as numpy arrays."""
+        X, Y, W, exy, ew = self.lists(e)
+        return np.array(X), np.array(Y), None if W is None else np.array(W), exy, ew
 
 
 _CACHE: OrderedDict = OrderedDict()
@@ -118,17 +200,21 @@ def float_curve(curve) -> FloatCurve:
 _BINOMIALS: dict = {}
 
 
-def _binomials(n: int) -> tuple[list, list]:
+def binomials(n: int) -> tuple[list, list]:
+    """([C(n, i)], [n C(n-1, i)]) as floats (nearest; exact below 2^53), cached: the C kernel gets these."""
     got = _BINOMIALS.get(n)
     if got is None:
-        got = _BINOMIALS[n] = ([comb(n, i) for i in range(n + 1)], [n * comb(n - 1, i) for i in range(n)])
+        got = _BINOMIALS[n] = ([float(comb(n, i)) for i in range(n + 1)],
+                               [float(n * comb(n - 1, i)) for i in range(n)])
     return got
 
 
-def bernstein_tables(c: np.ndarray) -> tuple[list, list]:
-    """Coefficients for :func:`bernstein`: C(n, i) c_i and n C(n-1, i) (c_{i+1} - c_i)."""
-    c = c.tolist()
-    bv, bd = _binomials(len(c) - 1)
+def bernstein_tables(c) -> tuple[list, list]:
+    """Coefficients for :func:`bernstein`: C(n, i) c_i and n C(n-1, i) (c_{i+1} - c_i) (the C kernel
+    computes the same products from :func:`binomials`)."""
+    if not isinstance(c, list):
+        c = c.tolist()
+    bv, bd = binomials(len(c) - 1)
     val = [k * v for k, v in zip(bv, c)]
     der = [k * (c[i + 1] - c[i]) for i, k in enumerate(bd)]
     return val, der

@@ -44,7 +44,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import floatproof
-from .floats import ETA, SAFE, U, bernstein
+from .floats import ETA, SAFE, U, bernstein, bernstein_tables, binomials
 
 FLAT = 2.0 ** -6  # a piece is flat (treated as its chord) when height <= FLAT * |chord|
 FLOAT_MIN_WIDTH = 2.0 ** -26  # float pieces are not split below this width (where height ~ width^2 ~ u)
@@ -96,26 +96,55 @@ class Outcome:
     stats: dict = field(default_factory=dict)
 
 
-@dataclass
 class PairData:
-    """Both curves' float data at a common scale, and the search parameters."""
+    """Both curves' float data at a common scale, and the search parameters. ``X``, ``Y``, ``W`` (numpy
+    arrays, W None for a polynomial curve) and ``bern`` (Bernstein tables) are built on first use from
+    the curves' :class:`Scaled` data when not given."""
 
-    n: tuple  # degrees (na, nb)
-    X: tuple  # (Xa, Xb) numpy arrays
-    Y: tuple
-    W: tuple  # (Wa or None, Wb or None)
-    e0: tuple  # (err_xy_a, err_xy_b)
-    ew0: tuple  # (err_w_a, err_w_b)
-    dxy: tuple  # per-generation error growth n gamma_2 M (x, y)
-    dw: tuple  # the same for W
-    flat: tuple  # flat factor per curve (polynomial: the constant; rational: criterion code, negative)
-    thresholds: tuple  # split thresholds per curve (rational only)
-    bern: tuple  # Bernstein tables per curve: ((X, Xd), (Y, Yd), (W, Wd) or None)
-    leaf_w: float
-    cap: int
-    exclude: list  # initial exclusion boxes (t_lo, t_hi, s_lo, s_hi)
-    specs: tuple = ()  # the C kernel's view of both curves
-    claim_scale: float = 1.0  # claim boxes start at this fraction of the pieces' widths
+    __slots__ = ("n", "_X", "_Y", "_W", "e0", "ew0", "dxy", "dw", "flat", "thresholds", "_bern", "leaf_w", "cap",
+                 "exclude", "specs", "claim_scale", "curves")
+
+    def __init__(self, n, X, Y, W, e0, ew0, dxy, dw, flat, thresholds, bern, leaf_w, cap, exclude, specs=(),
+                 claim_scale: float = 1.0, curves=None):
+        self.n, self._X, self._Y, self._W = n, X, Y, W  # n: degrees (na, nb)
+        self.e0, self.ew0 = e0, ew0  # error bounds of the coefficients (x, y) and (w)
+        self.dxy, self.dw = dxy, dw  # per-generation error growth n gamma_2 M
+        self.flat = flat  # flat factor per curve (polynomial: the constant; rational: criterion code)
+        self.thresholds = thresholds  # split thresholds per curve (rational only)
+        self._bern = bern
+        self.leaf_w, self.cap = leaf_w, cap
+        self.exclude = exclude  # initial exclusion boxes (t_lo, t_hi, s_lo, s_hi)
+        self.specs = specs  # the C kernel's view of both curves
+        self.claim_scale = claim_scale  # claim boxes start at this fraction of the pieces' widths
+        self.curves = curves  # (Scaled, Scaled) when built by pair_data
+
+    def _arrays(self):
+        A, B = self.curves[0].arrays(), self.curves[1].arrays()
+        self._X, self._Y, self._W = (A[0], B[0]), (A[1], B[1]), (A[2], B[2])
+
+    @property
+    def X(self):
+        if self._X is None:
+            self._arrays()
+        return self._X
+
+    @property
+    def Y(self):
+        if self._Y is None:
+            self._arrays()
+        return self._Y
+
+    @property
+    def W(self):
+        if self._W is None:
+            self._arrays()
+        return self._W
+
+    @property
+    def bern(self):
+        if self._bern is None:
+            self._bern = (self.curves[0].bern, self.curves[1].bern)
+        return self._bern
 
 
 # -------------------------------------------------------------------------------------------------
@@ -497,6 +526,8 @@ def search_numpy(pd: PairData, prove: bool = False) -> Outcome:
 
 def ball_curves(pd: PairData):
     """Both curves as :class:`.floatproof.BallCurve` (the same floats and error bounds as the search)."""
+    if pd.curves is not None:
+        return pd.curves[0].balls, pd.curves[1].balls
     out = []
     for k in (0, 1):
         W = pd.W[k]
@@ -513,34 +544,61 @@ def _gamma(k: int) -> float:
     return k * U / (1 - k * U)
 
 
+_THRESHOLDS: dict = {}
+
+
+def _thresholds(n: int) -> list:
+    got = _THRESHOLDS.get(n)
+    if got is None:
+        got = _THRESHOLDS[n] = split_thresholds(n)
+    return got
+
+
 class Scaled:
     """One curve's float data at a point exponent, with everything the search needs (cached per curve,
-    exponent and criterion: the per-curve work is done once)."""
+    exponent and criterion: the per-curve work is done once). Lists; numpy arrays and the Bernstein tables
+    only on demand (the C kernel computes its tables itself)."""
 
-    __slots__ = ("n", "X", "Y", "W", "e0", "ew0", "dxy", "dw", "flat", "thresholds", "bern", "spec")
+    __slots__ = ("n", "xl", "yl", "wl", "e0", "ew0", "dxy", "dw", "flat", "thresholds", "spec", "_np", "_bern",
+                 "_balls")
 
     def __init__(self, fc, e: int, crit: str):
-        x, y, w, exy, ew = fc.arrays(e)
+        xl, yl, wl, exy, ew = fc.lists(e)
         n = fc.n
         g2 = _gamma(2) * SAFE
-        xl, yl = x.tolist(), y.tolist()
         mxy = max(max(map(abs, xl)), max(map(abs, yl))) + exy
-        self.n, self.X, self.Y, self.W, self.e0, self.ew0 = n, x, y, w, exy, ew
+        self.n, self.xl, self.yl, self.wl, self.e0, self.ew0 = n, xl, yl, wl, exy, ew
         self.dxy = n * g2 * mxy * SAFE + 2 * n * ETA
         code = CRITERION_CODES[crit]
-        self.bern = fc.tables(e)
-        if w is None:
+        poly = wl is None
+        if poly:
             self.dw, self.flat, self.thresholds = 0.0, flat_factor_polynomial(code, n), ()
         else:
-            mw = max(w.tolist()) + ew
+            mw = max(wl) + ew
             self.dw = n * g2 * mw * SAFE + 2 * n * ETA
-            self.flat, self.thresholds = code, tuple(split_thresholds(n))
-        poly = w is None
-        (bx, bxd), (by, byd), bw = self.bern
+            self.flat, self.thresholds = code, _thresholds(n)
+        bv, bd = binomials(n)
         self.spec = (n, int(poly), -1 if poly else int(self.flat), float(self.flat) if poly else 0.0,
-                     self.e0, self.ew0, self.dxy, self.dw, list(self.thresholds), xl, yl,
-                     None if poly else w.tolist(), bx, bxd, by, byd, None if poly else bw[0],
-                     None if poly else bw[1])
+                     self.e0, self.ew0, self.dxy, self.dw, self.thresholds, xl, yl, wl, bv, bd)
+        self._np = self._bern = self._balls = None
+
+    def arrays(self) -> tuple:
+        if self._np is None:
+            self._np = (np.array(self.xl), np.array(self.yl), None if self.wl is None else np.array(self.wl))
+        return self._np
+
+    @property
+    def bern(self) -> tuple:
+        if self._bern is None:
+            self._bern = (bernstein_tables(self.xl), bernstein_tables(self.yl),
+                          None if self.wl is None else bernstein_tables(self.wl))
+        return self._bern
+
+    @property
+    def balls(self):
+        if self._balls is None:
+            self._balls = floatproof.BallCurve(self.xl, self.yl, self.wl, self.e0, self.ew0)
+        return self._balls
 
 
 def scaled(fc, e: int, crit: str) -> Scaled:
@@ -559,12 +617,9 @@ def pair_data(fa, fb, crit_a: str, crit_b: str, leaf_w: float, cap: int, exclude
     """Both curves at the common point scale 2^-e, e = max(e_a, e_b) (parameters do not change)."""
     e = max(fa.e, fb.e)
     A, B = scaled(fa, e, crit_a), scaled(fb, e, crit_b)
-    pd = PairData((A.n, B.n), (A.X, B.X), (A.Y, B.Y), (A.W, B.W), (A.e0, B.e0), (A.ew0, B.ew0), (A.dxy, B.dxy),
-                  (A.dw, B.dw), (A.flat, B.flat), (A.thresholds, B.thresholds), (A.bern, B.bern), leaf_w, cap,
-                  [tuple(b) for b in exclude])
-    pd.specs = (A.spec, B.spec)
-    pd.claim_scale = claim_scale
-    return pd
+    return PairData((A.n, B.n), None, None, None, (A.e0, B.e0), (A.ew0, B.ew0), (A.dxy, B.dxy), (A.dw, B.dw),
+                    (A.flat, B.flat), (A.thresholds, B.thresholds), None, leaf_w, cap, [tuple(b) for b in exclude],
+                    (A.spec, B.spec), claim_scale, (A, B))
 
 
 try:  # the compiled kernel (same algorithm, same float operations); absent when the build was skipped
