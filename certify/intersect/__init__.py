@@ -26,6 +26,7 @@ from flint import ctx
 
 from .criteria import CRITERIA
 from .line import segment_result
+from .solver import Search
 from .result import CLUSTER, UNIQUE, Intersection, IntersectionResult, Overlap
 from ..errors import InvalidCurveError
 from .validate import check_criterion, check_max_depth, check_tol, planar_curve
@@ -58,8 +59,6 @@ def intersect(a, b, *, tol: float = 2.0 ** -40, criterion: str = "best", max_dep
     overlap. Raises :class:`certify.InvalidCurveError` on 3-D or degenerate curves, bad tol/criterion/max_depth
     /method (a TypeError-compatible InvalidCurveError for arguments of the wrong type).
     """
-    from .solver import Search
-
     a = planar_curve(a, "a")
     b = planar_curve(b, "b")
     tol = check_tol(tol)

@@ -822,8 +822,120 @@ done:
     return res;
 }
 
+/* floats.FloatCurve's fast path: prepare(points, weights, u, eta, safe) -> (n, poly, e, f, X, Y, W or None,
+ * exy, ew, dxy, dw), or None when the fast path does not apply (a value outside [2^-500, 2^500], an overflow, a
+ * float 0 of a nonzero rational). The same operations as floats._fast_data, in the same order. */
+static PyObject *py_prepare(PyObject *self, PyObject *args) {
+    (void)self;
+    PyObject *pts, *ws, *res = NULL, *lx = NULL, *ly = NULL, *lw = NULL;
+    double u, eta, safe, xs[NMAX + 1], ys[NMAX + 1], fw[NMAX + 1], xl[NMAX + 1], yl[NMAX + 1], wl[NMAX + 1];
+    const double LOW = 0x1p-500, HIGH = 0x1p500;
+    Py_ssize_t m, i;
+    int poly = 1, e = 0, f = 0, k;
+    if (!PyArg_ParseTuple(args, "O!O!ddd", &PyTuple_Type, &pts, &PyTuple_Type, &ws, &u, &eta, &safe)) return NULL;
+    m = PyTuple_GET_SIZE(ws);
+    if (m < 2 || m > NMAX + 1 || PyTuple_GET_SIZE(pts) != m) Py_RETURN_NONE;
+    for (i = 1; i < m; i++) {
+        int eq = PyObject_RichCompareBool(PyTuple_GET_ITEM(ws, i), PyTuple_GET_ITEM(ws, 0), Py_EQ);
+        if (eq < 0) return NULL;
+        if (!eq) { poly = 0; break; }
+    }
+    for (i = 0; i < m; i++) {
+        PyObject *p = PyTuple_GET_ITEM(pts, i);
+        int c;
+        if (!PyTuple_Check(p) || PyTuple_GET_SIZE(p) != 2) Py_RETURN_NONE;
+        for (c = 0; c < 2 + (poly ? 0 : 1); c++) {
+            PyObject *q = c < 2 ? PyTuple_GET_ITEM(p, c) : PyTuple_GET_ITEM(ws, i);
+            PyObject *fl = PyNumber_Float(q);
+            double v;
+            if (!fl) {
+                if (PyErr_ExceptionMatches(PyExc_OverflowError)) { PyErr_Clear(); Py_RETURN_NONE; }
+                return NULL;
+            }
+            v = PyFloat_AS_DOUBLE(fl);
+            Py_DECREF(fl);
+            if (v != 0.0) {
+                double a = v > 0.0 ? v : -v;
+                if (!(LOW <= a && a <= HIGH)) Py_RETURN_NONE;
+            } else {
+                PyObject *zero = PyLong_FromLong(0);
+                int z = PyObject_RichCompareBool(q, zero, Py_EQ);
+                Py_DECREF(zero);
+                if (z < 0) return NULL;
+                if (!z) Py_RETURN_NONE;
+            }
+            if (c == 0) xs[i] = v; else if (c == 1) ys[i] = v; else fw[i] = v;
+        }
+    }
+    {
+        double mx = xs[0], mn = xs[0], my = ys[0], ny = ys[0], top, rel, relw = 4 * u, exy, ew = 0.0;
+        for (i = 1; i < m; i++) {
+            if (xs[i] > mx) mx = xs[i];
+            if (xs[i] < mn) mn = xs[i];
+            if (ys[i] > my) my = ys[i];
+            if (ys[i] < ny) ny = ys[i];
+        }
+        top = mx; if (-mn > top) top = -mn; if (my > top) top = my; if (-ny > top) top = -ny;
+        if (top != 0.0) frexp(top, &e);
+        { /* floats.grain: the multiple of 64 at least e - 8 */
+            int q = 8 - e, fq = q >= 0 ? q / 64 : -((-q + 63) / 64);
+            e = -fq * 64;
+        }
+        if (poly) {
+            for (i = 0; i < m; i++) { xl[i] = ldexp(xs[i], -e); yl[i] = ldexp(ys[i], -e); }
+            rel = 4 * u;
+        } else {
+            double wmax = fw[0];
+            for (i = 1; i < m; i++) if (fw[i] > wmax) wmax = fw[i];
+            frexp(wmax, &f);
+            k = -(e + f);
+            for (i = 0; i < m; i++) { xl[i] = ldexp(fw[i] * xs[i], k); yl[i] = ldexp(fw[i] * ys[i], k); }
+            rel = 10 * u;
+        }
+        mx = xl[0]; mn = xl[0]; my = yl[0]; ny = yl[0];
+        for (i = 1; i < m; i++) {
+            if (xl[i] > mx) mx = xl[i];
+            if (xl[i] < mn) mn = xl[i];
+            if (yl[i] > my) my = yl[i];
+            if (yl[i] < ny) ny = yl[i];
+        }
+        top = mx; if (-mn > top) top = -mn; if (my > top) top = my; if (-ny > top) top = -ny;
+        exy = (rel * top + 2 * eta) * safe;
+        double g2 = (2 * u / (1 - 2 * u)) * safe, nn = (double)(m - 1), dxy, dw = 0.0;
+        dxy = nn * g2 * (top + exy) * safe + (double)(2 * (m - 1)) * eta;
+        if (!poly) {
+            double wmax;
+            for (i = 0; i < m; i++) wl[i] = ldexp(fw[i], -f);
+            wmax = wl[0];
+            for (i = 1; i < m; i++) if (wl[i] > wmax) wmax = wl[i];
+            ew = (relw * wmax + 2 * eta) * safe;
+            dw = nn * g2 * (wmax + ew) * safe + (double)(2 * (m - 1)) * eta;
+        }
+        lx = PyList_New(m); ly = PyList_New(m);
+        if (!lx || !ly) goto fail;
+        for (i = 0; i < m; i++) {
+            PyList_SET_ITEM(lx, i, PyFloat_FromDouble(xl[i]));
+            PyList_SET_ITEM(ly, i, PyFloat_FromDouble(yl[i]));
+        }
+        if (!poly) {
+            lw = PyList_New(m);
+            if (!lw) goto fail;
+            for (i = 0; i < m; i++) PyList_SET_ITEM(lw, i, PyFloat_FromDouble(wl[i]));
+        } else {
+            lw = Py_None;
+            Py_INCREF(lw);
+        }
+        res = Py_BuildValue("(niiiNNNdddd)", (Py_ssize_t)(m - 1), poly, e, f, lx, ly, lw, exy, ew, dxy, dw);
+        return res;
+    }
+fail:
+    Py_XDECREF(lx); Py_XDECREF(ly); Py_XDECREF(lw);
+    return NULL;
+}
+
 static PyMethodDef methods[] = {
     {"search", py_search, METH_VARARGS, "The float search of certify.intersect.floatsearch, in C."},
+    {"prepare", py_prepare, METH_VARARGS, "The fast path of certify.intersect.floats.FloatCurve, in C."},
     {NULL, NULL, 0, NULL}};
 
 static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_kernel", "Compiled float filter.", -1, methods};

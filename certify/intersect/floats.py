@@ -1,11 +1,11 @@
 """Float64 data of a curve for the fast search, with rigorous error bounds (computed once per curve).
 
 A curve a(t) = (X(t), Y(t)) / W(t) is kept as its homogeneous Bernstein coefficients (X_i, Y_i, W_i) =
-(w_i x_i, w_i y_i, w_i), *scaled* so that every number is at most 1 in magnitude: points by 2^-e (the same
-power of two for both curves of a pair, so parameters are unchanged), weights by 2^-f (a common factor of
-all weights does not change the curve). Scaling by a power of two is exact, so coordinates near 1e308 do
-not overflow. Each float is the exact scaled rational rounded to nearest, so it is within
-u |v| + eta of it (u = 2^-53, eta = 2^-1074 for the subnormal range).
+(w_i x_i, w_i y_i, w_i), *scaled*: points by 2^-e (e a multiple of 64 chosen so that every scaled
+coordinate is below 2^8, :func:`grain`; the same power of two for both curves of a pair, so parameters are
+unchanged), weights by 2^-f (a common factor of all weights does not change the curve). Scaling by a power
+of two is exact, so coordinates near 1e308 do not overflow. Each float is within a stated bound of the
+exact scaled rational (:class:`FloatCurve`: u |v| + 2 eta for one rounding, u = 2^-53, eta = 2^-1074).
 
 :func:`bernstein` evaluates a Bernstein polynomial and its derivative in float (Volk–Schumaker Horner in
 t/(1-t) or (1-t)/t, stable for t near [0, 1]); it serves Newton seeds only, never a decision.
@@ -57,24 +57,76 @@ _LOW, _HIGH = 2.0 ** -500, 2.0 ** 500  # the fast conversion is used inside this
 # products w_i x_i stay normal floats)
 
 
-def _fast_floats(curve, poly: bool):
-    """(xs, ys, ws) nearest floats of the coordinates and weights (ws None for a polynomial curve), or None
-    when some nonzero value lies outside [2^-500, 2^500] in magnitude (then the exact path is used)."""
-    try:
-        pts = curve.points
-        xs = [_nearest(p[0]) for p in pts]
-        ys = [_nearest(p[1]) for p in pts]
-        ws = None if poly else [_nearest(w) for w in curve.weights]
-    except OverflowError:
-        return None
-    for v in xs + ys + (ws or []):
-        a = abs(v)
-        if a != 0.0 and not _LOW <= a <= _HIGH:
-            return None
-    for p, x, y in zip(curve.points, xs, ys):  # a float zero only for an exact zero
-        if (x == 0.0 and p[0] != 0) or (y == 0.0 and p[1] != 0):
-            return None
-    return xs, ys, ws
+def _fast_data(curve):
+    """The fast path of :class:`FloatCurve` (the C kernel's ``prepare`` does exactly these operations):
+    (n, polynomial, e, f, X, Y, W or None, exy, ew), or None when some nonzero value lies outside
+    [2^-500, 2^500] in magnitude or converts to 0 (then the exact path is used)."""
+    pts, ws = curve.points, curve.weights
+    m = len(ws)
+    w0 = ws[0]
+    poly = all(ws[i] == w0 for i in range(1, m))
+    xs, ys, fw = [], [], []
+    for i in range(m):
+        p = pts[i]
+        for c, out in ((p[0], xs), (p[1], ys)) + (() if poly else ((ws[i], fw),)):
+            try:
+                v = _nearest(c)
+            except OverflowError:
+                return None
+            if v != 0.0:
+                if not _LOW <= (v if v > 0.0 else -v) <= _HIGH:
+                    return None
+            elif not c == 0:
+                return None
+            out.append(v)
+    ldexp = math.ldexp
+    top = max(max(xs), -min(xs), max(ys), -min(ys))
+    e = grain(math.frexp(top)[1]) if top != 0.0 else 0
+    f = 0
+    if poly:
+        xl = [ldexp(v, -e) for v in xs]
+        yl = [ldexp(v, -e) for v in ys]
+        rel = 4 * U
+    else:
+        f = math.frexp(max(fw))[1]
+        k = -(e + f)
+        xl = [ldexp(w * v, k) for v, w in zip(xs, fw)]
+        yl = [ldexp(w * v, k) for v, w in zip(ys, fw)]
+        rel = 10 * U
+    top = max(max(xl), -min(xl), max(yl), -min(yl))
+    exy = (rel * top + 2 * ETA) * SAFE
+    g2 = (2 * U / (1 - 2 * U)) * SAFE
+    n = m - 1
+    dxy = n * g2 * (top + exy) * SAFE + 2 * n * ETA
+    wl, ew, dw = None, 0.0, 0.0
+    if not poly:
+        wl = [ldexp(w, -f) for w in fw]
+        wmax = max(wl)
+        ew = (4 * U * wmax + 2 * ETA) * SAFE
+        dw = n * g2 * (wmax + ew) * SAFE + 2 * n * ETA
+    return n, poly, e, f, xl, yl, wl, exy, ew, dxy, dw
+
+
+def grain(e: int) -> int:
+    """The point exponent used for a curve whose coordinates are below 2^e: the least multiple of 64 that
+    is >= e - 8 (scaled coordinates stay below 2^8; curves of similar size share one exponent, so a pair
+    needs no rescaling)."""
+    return -((8 - e) // 64) * 64
+
+
+try:  # the same fast path in C (certify.intersect._kernel), when built
+    from ._kernel import prepare as _prepare
+except ImportError:  # pragma: no cover - depends on the build
+    _prepare = None
+
+
+def fast_data(curve, backend: str | None = None):
+    """:func:`_fast_data`, by the C kernel unless ``backend == "numpy"`` or it is not built."""
+    if _prepare is not None and backend != "numpy":
+        pts, ws = curve.points, curve.weights
+        if type(pts) is tuple and type(ws) is tuple:
+            return _prepare(pts, ws, U, ETA, SAFE)
+    return _fast_data(curve)
 
 
 class FloatCurve:
@@ -84,61 +136,49 @@ class FloatCurve:
     (W is None for a polynomial curve: W = 1 exactly), with error bounds ``exy``, ``ew`` of every entry.
 
     Two ways, the same guarantee (every float within the bound of the exact scaled rational):
-    * fast (magnitudes in [2^-500, 2^500]): x_i, w_i converted to floats (each within 4 u of itself),
-      X_i = fl(w_i x_i) scaled by a power of two (exact, or one more rounding below 2^-1022): within
-      (10 u |X_i| + 2 eta) SAFE, W_i within (4 u |W_i| + 2 eta) SAFE, taking |X_i| the largest entry;
+    * fast (magnitudes in [2^-500, 2^500], :func:`_fast_data`, or the same in C): x_i, w_i converted to
+      floats (each within 4 u of itself), X_i = fl(w_i x_i) scaled by a power of two (exact, or one more
+      rounding below 2^-1022): within (10 u M + 2 eta) SAFE, M the largest |entry|, and W_i within
+      (4 u max W + 2 eta) SAFE (for a polynomial curve X_i = x_i 2^-e: (4 u M + 2 eta) SAFE);
     * exact (otherwise): each entry is the exact scaled rational rounded once (integer arithmetic): within
       (u |v| + 2 eta) SAFE."""
 
-    __slots__ = ("n", "polynomial", "e", "f", "xl", "yl", "wl", "exy", "ew", "_arrays", "_tables", "scaled")
+    __slots__ = ("n", "polynomial", "e", "f", "xl", "yl", "wl", "exy", "ew", "dxy", "dw", "_arrays", "_tables",
+                 "scaled")
 
-    def __init__(self, curve):
-        self.n = curve.degree
-        self.polynomial = poly = curve.is_polynomial
-        fast = _fast_floats(curve, poly)
+    def __init__(self, curve, backend: str | None = None):
+        fast = fast_data(curve, backend)
         if fast is not None:
-            xs, ys, ws = fast
-            mags = [abs(v) for v in xs + ys if v != 0.0]
-            self.e = e = math.frexp(max(mags))[1] if mags else 0
-            if poly:
-                self.f = f = 0
-                self.xl = [math.ldexp(v, -e) for v in xs]
-                self.yl = [math.ldexp(v, -e) for v in ys]
-                rel = 4 * U
-            else:
-                self.f = f = math.frexp(max(ws))[1]
-                self.xl = [math.ldexp(w * v, -(e + f)) for v, w in zip(xs, ws)]
-                self.yl = [math.ldexp(w * v, -(e + f)) for v, w in zip(ys, ws)]
-                rel = 10 * U
+            (self.n, self.polynomial, self.e, self.f, self.xl, self.yl, self.wl, self.exy, self.ew, self.dxy,
+             self.dw) = fast
         else:
-            pts, wts = curve.points, curve.weights
-            coords = [c for p in pts for c in p if c != 0]
-            self.e = e = max((_exponent(c) for c in coords), default=0)
-            rel = U
-            if poly:
-                self.f = f = 0
-                self.xl = [_scaled_float(p[0], e) for p in pts]
-                self.yl = [_scaled_float(p[1], e) for p in pts]
-            else:
-                self.f = f = max(_exponent(w) for w in wts)
-                self.xl = [_scaled_float(w * p[0], e + f) for p, w in zip(pts, wts)]
-                self.yl = [_scaled_float(w * p[1], e + f) for p, w in zip(pts, wts)]
-        mx = max(max(map(abs, self.xl)), max(map(abs, self.yl)))
-        self.exy = (rel * mx + 2 * ETA) * SAFE
-        if poly:
-            self.wl, self.ew = None, 0.0
-        else:
-            if fast is not None:
-                wl = [math.ldexp(w, -f) for w in ws]
-                relw = 4 * U
-            else:
-                wl = [_scaled_float(w, f) for w in curve.weights]
-                relw = U
-            self.wl = wl
-            self.ew = (relw * max(wl) + 2 * ETA) * SAFE
+            self._exact(curve)
         self._arrays = None
         self._tables = None
         self.scaled: dict = {}  # (exponent, criterion) -> floatsearch.Scaled
+
+    def _exact(self, curve) -> None:
+        pts, wts = curve.points, curve.weights
+        self.n = curve.degree
+        self.polynomial = poly = curve.is_polynomial
+        coords = [c for p in pts for c in p if c != 0]
+        self.e = e = grain(max((_exponent(c) for c in coords), default=0))
+        if poly:
+            self.f = 0
+            self.xl = [_scaled_float(p[0], e) for p in pts]
+            self.yl = [_scaled_float(p[1], e) for p in pts]
+        else:
+            self.f = f = max(_exponent(w) for w in wts)
+            self.xl = [_scaled_float(w * p[0], e + f) for p, w in zip(pts, wts)]
+            self.yl = [_scaled_float(w * p[1], e + f) for p, w in zip(pts, wts)]
+        mx = max(max(map(abs, self.xl)), max(map(abs, self.yl)))
+        self.exy = (U * mx + 2 * ETA) * SAFE
+        if poly:
+            self.wl, self.ew = None, 0.0
+        else:
+            self.wl = [_scaled_float(w, self.f) for w in wts]
+            self.ew = (U * max(self.wl) + 2 * ETA) * SAFE
+        self.dxy = self.dw = None  # computed by floatsearch.Scaled
 
     def _np(self):
         if self._arrays is None:
@@ -166,7 +206,7 @@ class FloatCurve:
         X = [math.ldexp(v, k) for v in self.xl]
         Y = [math.ldexp(v, k) for v in self.yl]
         mx = max(max(map(abs, X)), max(map(abs, Y)))
-        return X, Y, self.wl, (self.exy + (U * mx + 2 * ETA)) * SAFE, self.ew
+        return X, Y, self.wl, (math.ldexp(self.exy, k) + (U * mx + 2 * ETA)) * SAFE, self.ew
 
     def tables(self, e: int) -> tuple:
         """Bernstein tables (:func:`bernstein_tables`) of X, Y (and W) at the point exponent ``e``."""

@@ -545,6 +545,14 @@ def _gamma(k: int) -> float:
 
 
 _THRESHOLDS: dict = {}
+_FLAT: dict = {}
+
+
+def _flat_polynomial(code: int, n: int) -> float:
+    got = _FLAT.get((code, n))
+    if got is None:
+        got = _FLAT[(code, n)] = flat_factor_polynomial(code, n)
+    return got
 
 
 def _thresholds(n: int) -> list:
@@ -565,17 +573,19 @@ class Scaled:
     def __init__(self, fc, e: int, crit: str):
         xl, yl, wl, exy, ew = fc.lists(e)
         n = fc.n
-        g2 = _gamma(2) * SAFE
-        mxy = max(max(map(abs, xl)), max(map(abs, yl))) + exy
         self.n, self.xl, self.yl, self.wl, self.e0, self.ew0 = n, xl, yl, wl, exy, ew
-        self.dxy = n * g2 * mxy * SAFE + 2 * n * ETA
-        code = CRITERION_CODES[crit]
         poly = wl is None
-        if poly:
-            self.dw, self.flat, self.thresholds = 0.0, flat_factor_polynomial(code, n), ()
+        if e == fc.e and fc.dxy is not None:
+            self.dxy, self.dw = fc.dxy, fc.dw  # computed with the floats (floats._fast_data)
         else:
-            mw = max(wl) + ew
-            self.dw = n * g2 * mw * SAFE + 2 * n * ETA
+            g2 = _gamma(2) * SAFE
+            mxy = max(max(map(abs, xl)), max(map(abs, yl))) + exy
+            self.dxy = n * g2 * mxy * SAFE + 2 * n * ETA
+            self.dw = 0.0 if poly else n * g2 * (max(wl) + ew) * SAFE + 2 * n * ETA
+        code = CRITERION_CODES[crit]
+        if poly:
+            self.flat, self.thresholds = _flat_polynomial(code, n), ()
+        else:
             self.flat, self.thresholds = code, _thresholds(n)
         bv, bd = binomials(n)
         self.spec = (n, int(poly), -1 if poly else int(self.flat), float(self.flat) if poly else 0.0,

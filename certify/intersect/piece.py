@@ -32,16 +32,22 @@ def up(x: arb) -> float:
 class CurveInfo:
     """Per-curve data shared by its pieces: the exact curve, degree, criterion, counters."""
 
-    __slots__ = ("curve", "n", "polynomial", "criterion", "stats", "_root", "_pieces")
+    __slots__ = ("curve", "n", "_polynomial", "criterion", "stats", "_root", "_pieces")
 
     def __init__(self, curve, criterion: str, stats: dict):
         self.curve = curve
         self.n = curve.degree
-        self.polynomial = curve.is_polynomial
+        self._polynomial = None
         self.criterion = effective_criterion(criterion, self.n)
         self.stats = stats
         self._root = None
         self._pieces: dict = {}
+
+    @property
+    def polynomial(self) -> bool:
+        if self._polynomial is None:
+            self._polynomial = self.curve.is_polynomial
+        return self._polynomial
 
     def piece(self, t0: float, t1: float) -> "Piece":
         """The piece on [t0, t1] (0 <= t0 < t1 <= 1, floats): the root restricted by two de Casteljau
