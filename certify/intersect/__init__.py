@@ -70,9 +70,10 @@ def intersect(a, b, *, tol: float = 2.0 ** -40, criterion: str = "best", max_dep
         from .exact import exact_result
 
         return exact_result(a, b, tol)
-    with ctx.workprec(max(128, cap + 80)):
-        if min(a.degree, b.degree) == 1 and max(a.degree, b.degree) <= 2:
-            res = segment_result(a, b, criterion, cap)  # exact closed forms (None: the curves share a line)
-            if res is not None:
-                return res
+    prec = max(128, cap + 80)
+    if min(a.degree, b.degree) == 1 and max(a.degree, b.degree) <= 2:
+        res = segment_result(a, b, criterion, cap, prec)  # exact closed forms (None: the curves share a line)
+        if res is not None:
+            return res
+    with ctx.workprec(prec):
         return Search(a, b, tol, criterion, leaf, cap).run()

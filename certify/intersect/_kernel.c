@@ -933,7 +933,90 @@ fail:
     return NULL;
 }
 
+/* line._separated: the float filter of a segment (points pa) against a curve (control points pb):
+ * separated(pa, pb, u) -> True when certainly disjoint, False otherwise (also when a value is outside
+ * [2^-500, 2^500] or converts to 0 while nonzero). The same tests as line._separated (see its module
+ * docstring for the error bounds). */
+static int to_floats(PyObject *pts, double *xy, Py_ssize_t *m) {
+    Py_ssize_t i, n;
+    if (!PyTuple_Check(pts)) return 0;
+    n = PyTuple_GET_SIZE(pts);
+    if (n < 2 || n > NMAX + 1) return 0;
+    for (i = 0; i < n; i++) {
+        PyObject *p = PyTuple_GET_ITEM(pts, i);
+        int c;
+        if (!PyTuple_Check(p) || PyTuple_GET_SIZE(p) != 2) return 0;
+        for (c = 0; c < 2; c++) {
+            PyObject *q = PyTuple_GET_ITEM(p, c), *fl = PyNumber_Float(q);
+            double v;
+            if (!fl) { PyErr_Clear(); return 0; }
+            v = PyFloat_AS_DOUBLE(fl);
+            Py_DECREF(fl);
+            if (v != 0.0) {
+                double a = v > 0.0 ? v : -v;
+                if (!(0x1p-500 <= a && a <= 0x1p500)) return 0;
+            } else {
+                PyObject *zero = PyLong_FromLong(0);
+                int z = PyObject_RichCompareBool(q, zero, Py_EQ);
+                Py_DECREF(zero);
+                if (z != 1) { PyErr_Clear(); return 0; }
+            }
+            xy[2 * i + c] = v;
+        }
+    }
+    *m = n;
+    return 1;
+}
+
+static int side(const double *P, const double *q, Py_ssize_t m, double orient) {
+    double x0 = P[0], y0 = P[1], x1 = P[2], y1 = P[3], B = y1 - y0, D = x1 - x0;
+    double SB = fabs(y1) + fabs(y0), SD = fabs(x1) + fabs(x0);
+    int sd = 0, k;
+    Py_ssize_t i;
+    for (i = 0; i < m; i++) {
+        double qx = q[2 * i], qy = q[2 * i + 1];
+        double c = (qx - x0) * B - (qy - y0) * D;
+        double bound = orient * ((fabs(qx) + fabs(x0)) * SB + (fabs(qy) + fabs(y0)) * SD);
+        if (c > bound) k = 1;
+        else if (-c > bound) k = -1;
+        else return 0;
+        if (sd && k != sd) return 0;
+        sd = k;
+    }
+    return sd;
+}
+
+static PyObject *py_separated(PyObject *self, PyObject *args) {
+    (void)self;
+    PyObject *pa, *pb;
+    double u, P[2 * (NMAX + 1)], Q[2 * (NMAX + 1)], box, orient;
+    Py_ssize_t mp, mq, i;
+    int k;
+    if (!PyArg_ParseTuple(args, "OOd", &pa, &pb, &u)) return NULL;
+    if (!to_floats(pa, P, &mp) || !to_floats(pb, Q, &mq) || mp != 2) Py_RETURN_FALSE;
+    box = 8 * u;
+    orient = 16 * u;
+    for (k = 0; k < 2; k++) {
+        double lp = INFINITY, hp = -INFINITY, lq = INFINITY, hq = -INFINITY;
+        for (i = 0; i < mp; i++) {
+            double v = P[2 * i + k], lo = v - box * fabs(v), hi = v + box * fabs(v);
+            if (lo < lp) lp = lo;
+            if (hi > hp) hp = hi;
+        }
+        for (i = 0; i < mq; i++) {
+            double v = Q[2 * i + k], lo = v - box * fabs(v), hi = v + box * fabs(v);
+            if (lo < lq) lq = lo;
+            if (hi > hq) hq = hi;
+        }
+        if (hp < lq || hq < lp) Py_RETURN_TRUE;
+    }
+    if (side(P, Q, mq, orient)) Py_RETURN_TRUE;
+    if (mq == 2 && side(Q, P, mp, orient)) Py_RETURN_TRUE;
+    Py_RETURN_FALSE;
+}
+
 static PyMethodDef methods[] = {
+    {"separated", py_separated, METH_VARARGS, "The float filter of certify.intersect.line, in C."},
     {"search", py_search, METH_VARARGS, "The float search of certify.intersect.floatsearch, in C."},
     {"prepare", py_prepare, METH_VARARGS, "The fast path of certify.intersect.floats.FloatCurve, in C."},
     {NULL, NULL, 0, NULL}};

@@ -15,6 +15,16 @@ against 0 and 1 is decided. An irrational root is never 0 or 1; an irrational ro
 the segment only when the minimal polynomial of s divides both coordinates of c(s) - P0 (or - P1), an
 exact test, and then t is exactly 0 (or 1).
 
+A float filter runs first (:func:`_separated`): when every control point of the curve lies certainly
+on one side of the segment's line (for two segments: or both ends of the segment on one side of the other's
+line), or the bounding boxes are certainly disjoint, there is no intersection (the curve lies in the convex
+hull of its control points, weights being positive). Coordinates are converted to floats within 4 u of
+themselves (:func:`.floats._nearest`, u = 2^-53), magnitudes in [2^-500, 2^500] (else no filter). For the
+orientation c = (q_x - x0)(y1 - y0) - (q_y - y0)(x1 - x0) of a point q, each difference of converted floats
+is within 5.01 u (|a| + |b|) of the exact one, each product within 11.03 u S1 S2 (S the sums of magnitudes)
+and the computed c within 12.1 u (S_A S_B + S_C S_D) of the exact value; the filter uses 16 u times the
+computed sum (which covers its own rounding), and a strict comparison.
+
 Transversality: p'(s) = W(s) grad L . c'(s) at a root, so a simple root is a transversal crossing
 (status ``unique``: exactly one solution, the exact point) and a double root (zero discriminant) a tangency
 or a turning point on the line (status ``cluster``, exact). When p vanishes identically the curve lies on
@@ -28,6 +38,7 @@ import time
 from flint import arb, ctx, fmpq, fmpq_poly
 
 from .criteria import effective_criterion
+from .floats import _nearest
 from .result import CLUSTER, UNIQUE, Intersection, IntersectionResult
 
 _PRECISIONS = (1, 2, 4, 8)
@@ -55,16 +66,23 @@ def _monomial(cs) -> fmpq_poly:
     return fmpq_poly([cs[0], 2 * (cs[1] - cs[0]), cs[0] - 2 * cs[1] + cs[2]])
 
 
+_USED: dict = {}
+
+
+def _used(criterion: str, n: int) -> str:
+    got = _USED.get((criterion, n))
+    if got is None:
+        u = effective_criterion(criterion, n)
+        got = _USED[(criterion, n)] = u if u == criterion else u + f" (fallback: the paper has no bound for degree {n})"
+    return got
+
+
 def _stats(criterion: str, a, b, max_depth: int) -> dict:
-    used = {}
-    for key, c in (("a", a), ("b", b)):
-        u = effective_criterion(criterion, c.degree)
-        used[key] = u if u == criterion else u + f" (fallback: the paper has no bound for degree {c.degree})"
     return {
-        "criterion": criterion, "criterion_used": used, "subdivisions": 0, "pieces_examined": 0,
-        "pairs_examined": 0, "pairs_pruned": 0, "pairs_excluded": 0, "krawczyk_calls": 0, "krawczyk_proved": 0,
-        "pairs_eliminated": 0, "endpoint_hits": 0, "depth_reached": 0, "max_depth": max_depth, "truncated": False,
-        "path": "segment (exact closed form)",
+        "criterion": criterion, "criterion_used": {"a": _used(criterion, a.degree), "b": _used(criterion, b.degree)},
+        "subdivisions": 0, "pieces_examined": 0, "pairs_examined": 0, "pairs_pruned": 0, "pairs_excluded": 0,
+        "krawczyk_calls": 0, "krawczyk_proved": 0, "pairs_eliminated": 0, "endpoint_hits": 0, "depth_reached": 0,
+        "max_depth": max_depth, "truncated": False, "path": "segment (exact closed form)",
     }
 
 
@@ -72,14 +90,22 @@ class _Undecided(Exception):
     pass
 
 
-def segment_result(a, b, criterion: str, max_depth: int) -> IntersectionResult | None:
-    """Every intersection of a and b (one of them of degree 1, the other of degree <= 2), exactly; None
-    when this fast path does not apply (the curves share their line, or a root stayed undecided)."""
+def segment_result(a, b, criterion: str, max_depth: int, prec: int = 128) -> IntersectionResult | None:
+    """Every intersection of a and b (one of them of degree 1, the other of degree <= 2), exactly, as balls
+    at ``prec`` bits; None when this fast path does not apply (the curves share their line, or a root
+    stayed undecided)."""
     t_start = time.perf_counter()
     swap = a.degree != 1
     seg, cur = (b, a) if swap else (a, b)
     if cur.degree > 2:
         return None
+    if separated(seg, cur):
+        return _result([], criterion, a, b, max_depth, t_start, filtered=True)
+    with ctx.workprec(prec):
+        return _exact(a, b, seg, cur, swap, criterion, max_depth, t_start)
+
+
+def _exact(a, b, seg, cur, swap, criterion, max_depth, t_start):
     (x0, y0), (x1, y1) = seg.points
     dx, dy = x1 - x0, y1 - y0
     w0, w1 = seg.weights if not seg.is_polynomial else (None, None)
@@ -104,8 +130,15 @@ def segment_result(a, b, criterion: str, max_depth: int) -> IntersectionResult |
         ts, ss = (s, t) if swap else (t, s)
         out.append(Intersection(t=_ball(ts), s=_ball(ss), point=tuple(_ball(v) for v in point),
                                 status=CLUSTER if double else UNIQUE))
-    out.sort(key=lambda x: (float(x.t.mid()), float(x.s.mid())))
+    return _result(out, criterion, a, b, max_depth, t_start)
+
+
+def _result(out, criterion, a, b, max_depth, t_start, filtered=False):
+    if len(out) > 1:
+        out.sort(key=lambda x: (float(x.t.mid()), float(x.s.mid())))
     stats = _stats(criterion, a, b, max_depth)
+    if filtered:
+        stats["float_filtered"] = True
     stats["unique"] = sum(1 for x in out if x.status == UNIQUE)
     stats["clusters"] = len(out) - stats["unique"]
     stats["overlaps"] = 0
@@ -114,6 +147,81 @@ def segment_result(a, b, criterion: str, max_depth: int) -> IntersectionResult |
     stats["seconds"] = time.perf_counter() - t_start
     stats["cpu"] = {"float": 0.0, "krawczyk": 0.0, "exact": stats["seconds"], "arb_search": 0.0}
     return IntersectionResult(intersections=out, overlaps=[], complete=True, stats=stats)
+
+
+_LOW, _HIGH = 2.0 ** -500, 2.0 ** 500
+_ORIENT = 16 * 2.0 ** -53  # the orientation error factor (module docstring)
+_BOX = 8 * 2.0 ** -53  # a converted coordinate is within 4.01 u |v| of the exact one; 8 u covers the rounding
+
+
+def _floats(points):
+    out = []
+    for p in points:
+        x, y = _nearest(p[0]), _nearest(p[1])
+        for v, q in ((x, p[0]), (y, p[1])):
+            if v != 0.0:
+                if not _LOW <= (v if v > 0.0 else -v) <= _HIGH:
+                    return None
+            elif not q == 0:
+                return None
+        out.append((x, y))
+    return out
+
+
+def _side(P0, P1, qs) -> int:
+    """+1 (-1) when every point of qs lies certainly left (right) of the line P0 P1, else 0."""
+    x0, y0 = P0
+    x1, y1 = P1
+    B, D = y1 - y0, x1 - x0
+    SB, SD = abs(y1) + abs(y0), abs(x1) + abs(x0)
+    side = 0
+    for qx, qy in qs:
+        c = (qx - x0) * B - (qy - y0) * D
+        bound = _ORIENT * ((abs(qx) + abs(x0)) * SB + (abs(qy) + abs(y0)) * SD)
+        if c > bound:
+            k = 1
+        elif -c > bound:
+            k = -1
+        else:
+            return 0
+        if side and k != side:
+            return 0
+        side = k
+    return side
+
+
+def separated(seg, cur, backend: str | None = None) -> bool:
+    """True when the float filter proves that the segment and the curve do not meet (module docstring);
+    the C kernel's copy of :func:`_separated` unless ``backend == "numpy"`` or it is not built."""
+    if _kernel_separated is not None and backend != "numpy":
+        return _kernel_separated(seg.points, cur.points, 2.0 ** -53)
+    return _separated(seg, cur)
+
+
+try:
+    from ._kernel import separated as _kernel_separated
+except ImportError:  # pragma: no cover - depends on the build
+    _kernel_separated = None
+
+
+def _separated(seg, cur) -> bool:
+    """True when the float filter proves that the segment and the curve do not meet (module docstring)."""
+    try:
+        ps, qs = _floats(seg.points), _floats(cur.points)
+    except OverflowError:
+        return False
+    if ps is None or qs is None:
+        return False
+    for k in (0, 1):  # bounding boxes, each coordinate widened by 8 u |v|
+        lo_p = min(p[k] - _BOX * abs(p[k]) for p in ps)
+        hi_p = max(p[k] + _BOX * abs(p[k]) for p in ps)
+        lo_q = min(q[k] - _BOX * abs(q[k]) for q in qs)
+        hi_q = max(q[k] + _BOX * abs(q[k]) for q in qs)
+        if hi_p < lo_q or hi_q < lo_p:
+            return True
+    if _side(ps[0], ps[1], qs):
+        return True
+    return len(qs) == 2 and _side(qs[0], qs[1], ps) != 0
 
 
 def _ball(v) -> arb:
