@@ -36,6 +36,98 @@ def invert(polys, point) -> tuple[list, bool]:
     return unit_roots(h)
 
 
+UNKNOWN = object()  # :func:`hit_in` could not decide
+
+
+def _fmpq(x: float) -> fmpq:
+    return fmpq(*x.as_integer_ratio())
+
+
+def hit_in(which: str, end: int, a, b, region: tuple, width: float = 0.0):
+    """The exact intersection with ``which`` ("a": t = end; "b": s = end) inside ``region`` = (t_lo, t_hi,
+    s_lo, s_hi) (floats), found without isolating any root elsewhere: an :class:`EndpointHit`, None when
+    there is certainly none in the region, or :data:`UNKNOWN`.
+
+    The end point P (exact) is an end point of the other curve (exact comparison), or lies on it at some u
+    in [lo, hi] iff the gcd h of X(u) - P_x W(u) and Y(u) - P_y W(u) has a root there: none when h is
+    constant or Descartes' rule counts no sign variation on (lo, hi) with h(lo), h(hi) != 0; exactly one
+    when the squarefree part counts one (then u is rational when that part is linear, else its isolating
+    interval is bisected exactly down to ``width``)."""
+    tlo, thi, slo, shi = region
+    if which == "a":
+        here, lo, hi, P, other = (tlo <= end <= thi), slo, shi, a.points[-1 if end else 0], b
+    else:
+        here, lo, hi, P, other = (slo <= end <= shi), tlo, thi, b.points[-1 if end else 0], a
+    if not here or lo > hi:
+        return None
+    for k, Q in ((0, other.points[0]), (1, other.points[-1])):
+        if Q == P and lo <= k <= hi:
+            u = fmpq(k)
+            return _hit(which, end, arb(u), u)
+    from .system import _monomial
+
+    n = other.degree
+    pts, ws = other.points, other.weights
+    if other.is_polynomial:
+        f = _monomial([q[0] - P[0] for q in pts], n)
+        g = _monomial([q[1] - P[1] for q in pts], n)
+    else:
+        f = _monomial([w * (q[0] - P[0]) for q, w in zip(pts, ws)], n)
+        g = _monomial([w * (q[1] - P[1]) for q, w in zip(pts, ws)], n)
+    if f.is_zero() and g.is_zero():
+        return UNKNOWN  # the other curve is the single point P (excluded by validation)
+    h = g if f.is_zero() else (f if g.is_zero() else f.gcd(g))
+    if h.degree() <= 0:
+        return None
+    q = h
+    d = h.gcd(h.derivative())
+    if d.degree() > 0:
+        q = h / d
+    L, H = _fmpq(max(lo, 0.0)), _fmpq(min(hi, 1.0))
+    for x in (L, H):
+        if q(x) == 0:
+            return _hit(which, end, arb(x), x)
+    if L >= H:
+        return None
+    from .exact import sign_variations
+
+    v = sign_variations(q, L, H)
+    if v == 0:
+        return None
+    if v == 1:
+        if q.degree() == 1:
+            c0, c1 = q.coeffs()
+            u = -fmpq(c0) / fmpq(c1)
+            return _hit(which, end, arb(u), u)
+        from .exact import AlgebraicReal
+
+        root = AlgebraicReal(poly=q, lo=L, hi=H)
+        w = _fmpq(width)
+        while root.exact is None and root.hi - root.lo > w:
+            root.bisect()
+        if root.exact is not None:
+            return _hit(which, end, arb(root.exact), root.exact)
+        return _hit(which, end, arb(root.lo).union(arb(root.hi)), None)
+    return UNKNOWN
+
+
+def _hit(which, end, u: arb, exact):
+    e = fmpq(end)
+    if which == "a":
+        return EndpointHit(arb(e), u, e, exact)
+    return EndpointHit(u, arb(e), exact, e)
+
+
+def end_hits(which: str, end: int, a, b, pa, pb) -> tuple[list[EndpointHit], bool]:
+    """The intersections at one end point: ``which`` "a" (t = end, the point a(end) on b) or "b"
+    (s = end, b(end) on a); the flag is True when the list is complete."""
+    if which == "a":
+        us, undecided = invert(pb.exact, a.points[-1 if end else 0])
+        return [EndpointHit(arb(end), ball, fmpq(end), q) for ball, q in us], not undecided
+    us, undecided = invert(pa.exact, b.points[-1 if end else 0])
+    return [EndpointHit(ball, arb(end), q, fmpq(end)) for ball, q in us], not undecided
+
+
 def endpoint_hits(a, b, pa, pb) -> tuple[list[EndpointHit], bool]:
     """Every intersection with t in {0, 1} or s in {0, 1}; the flag is True when the list is complete
     (no root left undecided next to 0 or 1)."""

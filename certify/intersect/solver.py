@@ -26,7 +26,7 @@ import time
 from flint import arb, ctx
 
 from .clusters import Rect, components, merge
-from .endpoints import endpoint_hits
+from .endpoints import UNKNOWN, end_hits, hit_in
 from .krawczyk import _inverse, krawczyk, krawczyk_step
 from .overlap import analyse
 from .floats import float_curve
@@ -101,6 +101,19 @@ def _within(enc: tuple, box: tuple) -> bool:
     return box[0] <= enc[0] and enc[1] <= box[1] and box[2] <= enc[2] and enc[3] <= box[3]
 
 
+def _touching_floats(elo: float, ehi: float, flo: float, fhi: float) -> list:
+    out = []
+    if elo <= 0.0:
+        out.append(("a", 0))
+    if ehi >= 1.0:
+        out.append(("a", 1))
+    if flo <= 0.0:
+        out.append(("b", 0))
+    if fhi >= 1.0:
+        out.append(("b", 1))
+    return out
+
+
 def _point_in(t: arb, s: arb, box: tuple) -> bool:
     return bool(box[0] <= t.lower() and t.upper() <= box[1] and box[2] <= s.lower() and s.upper() <= box[3])
 
@@ -144,6 +157,7 @@ class Search:
         self.filter = None
         self.settled: set = set()
         self._hits = None
+        self._ends: dict = {}
         self._coincidence = None
         self._pd = None
         self._scale_exp = 0
@@ -159,16 +173,46 @@ class Search:
         return self._system
 
     # -- lazily computed exact analyses ----------------------------------------------------------------
-    @property
-    def hits(self):
-        """Exact endpoint hits (:mod:`.endpoints`), computed on first use."""
-        if self._hits is None:
+    def _end_hits(self, key: tuple) -> tuple:
+        """Exact hits at one end point (:func:`.endpoints.end_hits`), computed on first use."""
+        got = self._ends.get(key)
+        if got is None:
             self.cpu.enter("exact")
             try:
-                self._hits = endpoint_hits(self.a, self.b, self.system.a, self.system.b)
+                got = self._ends[key] = end_hits(key[0], key[1], self.a, self.b, self.system.a, self.system.b)
             finally:
                 self.cpu.leave()
-            self.stats["endpoint_hits"] = len(self._hits[0])
+        return got
+
+    @staticmethod
+    def _touching(T: arb, S: arb) -> list:
+        """The end points a box may touch: ("a", 0) when T reaches t <= 0, and so on."""
+        out = []
+        if T.lower() <= 0:
+            out.append(("a", 0))
+        if T.upper() >= 1:
+            out.append(("a", 1))
+        if S.lower() <= 0:
+            out.append(("b", 0))
+        if S.upper() >= 1:
+            out.append(("b", 1))
+        return out
+
+    @property
+    def hits(self):
+        """Every exact endpoint hit (:mod:`.endpoints`), computed on first use."""
+        if self._hits is None:
+            out, seen, complete = [], set(), True
+            for key in (("a", 0), ("a", 1), ("b", 0), ("b", 1)):
+                hs, ok = self._end_hits(key)
+                complete &= ok
+                for h in hs:
+                    k = h.key()
+                    if k not in seen:
+                        seen.add(k)
+                        out.append(h)
+            self._hits = (out, complete)
+            self.stats["endpoint_hits"] = len(out)
         return self._hits[0]
 
     @property
@@ -251,11 +295,11 @@ class Search:
         return Y
 
     def _hit_in(self, T: arb, S: arb):
-        if T.lower() > 0 and T.upper() < 1 and S.lower() > 0 and S.upper() < 1:
-            return None  # no endpoint in the box: no need for the endpoint analysis
-        for h in self.hits:
-            if T.contains(h.t) and S.contains(h.s):
-                return h
+        """The exact endpoint hit in the box, if any (only the end points the box touches are looked at)."""
+        for key in self._touching(T, S):
+            for h in self._end_hits(key)[0]:
+                if T.contains(h.t) and S.contains(h.s):
+                    return h
         return None
 
     def _record(self, T: arb, S: arb, kt: arb, ks: arb) -> None:
@@ -317,7 +361,30 @@ class Search:
             self.stats["krawczyk_proved"] += 1
             self.boxes.append(box)
             return True  # the zero of the box lies outside the domain
-        # the zero may sit on the domain's boundary: the exact endpoint analysis decides (in Arb)
+        # the zero may sit on the domain's boundary: an exact test at the end points the box touches,
+        # inside the claim box (which lies in the proved box, so a hit there is its only zero)
+        region = (max(elo, tlo), min(ehi, thi), max(flo, slo), min(fhi, shi))
+        self.cpu.enter("exact")
+        try:
+            undecided = False
+            for key in _touching_floats(elo, ehi, flo, fhi):
+                h = hit_in(key[0], key[1], self.a, self.b, region, self.float_box)
+                if h is UNKNOWN:
+                    undecided = True
+                elif h is not None:
+                    self.stats["krawczyk_proved"] += 1
+                    self.stats["endpoint_hits"] += 1
+                    self.boxes.append(box)
+                    enc = (down(h.t), up(h.t), down(h.s), up(h.s))
+                    if self._new_unique(box, enc, h.t, h.s):
+                        P = self.a.points[-1 if h.t_exact == 1 else 0] if h.t_exact in (0, 1) and h.t.rad() == 0 \
+                            else self.b.points[-1 if h.s_exact == 1 else 0]
+                        point = (arb(P[0]), arb(P[1]))
+                        self.unique.append((Intersection(t=h.t, s=h.s, point=point, status=UNIQUE), box, enc))
+                    return True
+        finally:
+            self.cpu.leave()
+        # no end point there (or undecided): the exact endpoint analysis and refinement in Arb decide
         self.cpu.enter("krawczyk")
         try:
             T, S = arb(tlo).union(arb(thi)), arb(slo).union(arb(shi))
@@ -363,7 +430,7 @@ class Search:
 
     def _refine(self, kt: arb, ks: arb):
         """Shrink the enclosure of a zero that straddles the domain boundary, at higher precision."""
-        if not self.hits_complete:
+        if not all(self._end_hits(key)[1] for key in self._touching(kt, ks)):
             return kt, ks
         base = ctx.prec
         try:
