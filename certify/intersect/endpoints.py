@@ -45,19 +45,21 @@ def _fmpq(x: float) -> fmpq:
 
 def hit_in(which: str, end: int, a, b, region: tuple, width: float = 0.0):
     """The exact intersection with ``which`` ("a": t = end; "b": s = end) inside ``region`` = (t_lo, t_hi,
-    s_lo, s_hi) (floats), found without isolating any root elsewhere: an :class:`EndpointHit`, None when
-    there is certainly none in the region, or :data:`UNKNOWN`.
+    s_lo, s_hi) (floats), a box that the caller knows to hold *at most one* solution (it lies in a proved
+    Krawczyk box): an :class:`EndpointHit`, None when there is certainly none in the region, or
+    :data:`UNKNOWN`. No root outside the region is looked at.
 
     The end point P (exact) is an end point of the other curve (exact comparison), or lies on it at some u
-    in [lo, hi] iff the gcd h of X(u) - P_x W(u) and Y(u) - P_y W(u) has a root there: none when h is
-    constant or Descartes' rule counts no sign variation on (lo, hi) with h(lo), h(hi) != 0; exactly one
-    when the squarefree part counts one (then u is rational when that part is linear, else its isolating
-    interval is bisected exactly down to ``width``)."""
+    in [lo, hi] iff the squarefree part q of the gcd of X(u) - P_x W(u) and Y(u) - P_y W(u) has a root
+    there. Each such root is a solution in the region, so q has at most one root in [lo, hi]: it has one
+    iff q vanishes at an end or changes sign (exact evaluations). The root is then rational when q is
+    linear; otherwise its interval is bisected exactly (signs of q) down to ``width``."""
     tlo, thi, slo, shi = region
     if which == "a":
         here, lo, hi, P, other = (tlo <= end <= thi), slo, shi, a.points[-1 if end else 0], b
     else:
         here, lo, hi, P, other = (slo <= end <= shi), tlo, thi, b.points[-1 if end else 0], a
+    lo, hi = max(lo, 0.0), min(hi, 1.0)
     if not here or lo > hi:
         return None
     for k, Q in ((0, other.points[0]), (1, other.points[-1])):
@@ -83,32 +85,28 @@ def hit_in(which: str, end: int, a, b, region: tuple, width: float = 0.0):
     d = h.gcd(h.derivative())
     if d.degree() > 0:
         q = h / d
-    L, H = _fmpq(max(lo, 0.0)), _fmpq(min(hi, 1.0))
-    for x in (L, H):
-        if q(x) == 0:
-            return _hit(which, end, arb(x), x)
-    if L >= H:
-        return None
-    from .exact import sign_variations
+    if q.degree() == 1:
+        c0, c1 = q.coeffs()
+        u = -fmpq(c0) / fmpq(c1)
+        L, H = _fmpq(lo), _fmpq(hi)
+        return _hit(which, end, arb(u), u) if L <= u <= H else None
+    L, H = _fmpq(lo), _fmpq(hi)
+    qL, qH = q(L), q(H)
+    if qL == 0:
+        return _hit(which, end, arb(L), L)
+    if qH == 0:
+        return _hit(which, end, arb(H), H)
+    if (qL > 0) == (qH > 0):
+        return None  # no sign change: no root (at most one root lies in the region)
+    from .exact import AlgebraicReal
 
-    v = sign_variations(q, L, H)
-    if v == 0:
-        return None
-    if v == 1:
-        if q.degree() == 1:
-            c0, c1 = q.coeffs()
-            u = -fmpq(c0) / fmpq(c1)
-            return _hit(which, end, arb(u), u)
-        from .exact import AlgebraicReal
-
-        root = AlgebraicReal(poly=q, lo=L, hi=H)
-        w = _fmpq(width)
-        while root.exact is None and root.hi - root.lo > w:
-            root.bisect()
-        if root.exact is not None:
-            return _hit(which, end, arb(root.exact), root.exact)
-        return _hit(which, end, arb(root.lo).union(arb(root.hi)), None)
-    return UNKNOWN
+    root = AlgebraicReal(poly=q, lo=L, hi=H)
+    w = _fmpq(width)
+    while root.exact is None and root.hi - root.lo > w:
+        root.bisect()
+    if root.exact is not None:
+        return _hit(which, end, arb(root.exact), root.exact)
+    return _hit(which, end, arb(root.lo).union(arb(root.hi)), None)
 
 
 def _hit(which, end, u: arb, exact):

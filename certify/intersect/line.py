@@ -15,6 +15,9 @@ against 0 and 1 is decided. An irrational root is never 0 or 1; an irrational ro
 the segment only when the minimal polynomial of s divides both coordinates of c(s) - P0 (or - P1), an
 exact test, and then t is exactly 0 (or 1).
 
+Two segments are solved directly, P0 + lam d = Q0 + mu e by Cramer's rule (lam and mu exact rationals,
+both in [0, 1] for an intersection; a zero determinant means parallel lines, disjoint or one line).
+
 A float filter runs first (:func:`_separated`): when every control point of the curve lies certainly
 on one side of the segment's line (for two segments: or both ends of the segment on one side of the other's
 line), or the bounding boxes are certainly disjoint, there is no intersection (the curve lies in the convex
@@ -106,6 +109,8 @@ def segment_result(a, b, criterion: str, max_depth: int, prec: int = 128) -> Int
 
 
 def _exact(a, b, seg, cur, swap, criterion, max_depth, t_start):
+    if cur.degree == 1:
+        return _two_segments(a, b, criterion, max_depth, t_start)
     (x0, y0), (x1, y1) = seg.points
     dx, dy = x1 - x0, y1 - y0
     w0, w1 = seg.weights if not seg.is_polynomial else (None, None)
@@ -130,6 +135,28 @@ def _exact(a, b, seg, cur, swap, criterion, max_depth, t_start):
         ts, ss = (s, t) if swap else (t, s)
         out.append(Intersection(t=_ball(ts), s=_ball(ss), point=tuple(_ball(v) for v in point),
                                 status=CLUSTER if double else UNIQUE))
+    return _result(out, criterion, a, b, max_depth, t_start)
+
+
+def _two_segments(a, b, criterion, max_depth, t_start):
+    """Two segments: P0 + lam d = Q0 + mu e, solved by Cramer's rule (exact); parallel segments have no
+    intersection unless they share their line (None: overlaps, for the general search)."""
+    (x0, y0), (x1, y1) = a.points
+    (u0, v0), (u1, v1) = b.points
+    dx, dy, ex, ey = x1 - x0, y1 - y0, u1 - u0, v1 - v0
+    den = dx * ey - dy * ex
+    rx, ry = u0 - x0, v0 - y0
+    if den == 0:
+        if rx * dy - ry * dx == 0:
+            return None  # one line: overlaps
+        return _result([], criterion, a, b, max_depth, t_start)
+    lam = (rx * ey - ry * ex) / den
+    mu = (rx * dy - ry * dx) / den
+    out = []
+    if 0 <= lam <= 1 and 0 <= mu <= 1:
+        t = lam if a.is_polynomial else _t_of(lam, *a.weights)
+        s = mu if b.is_polynomial else _t_of(mu, *b.weights)
+        out.append(Intersection(t=arb(t), s=arb(s), point=(arb(x0 + lam * dx), arb(y0 + lam * dy)), status=UNIQUE))
     return _result(out, criterion, a, b, max_depth, t_start)
 
 

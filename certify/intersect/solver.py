@@ -409,23 +409,28 @@ class Search:
         return True
 
     def _float_point(self, proof) -> tuple:
-        """The point enclosure from a float proof's balls of X, Y, W (scaled: x = X / W 2^e), a's and b's
-        intersected."""
+        """The point enclosure from a float proof's balls of X, Y, W (scaled: x = X / W 2^e): per
+        coordinate a's or b's (the narrower, judged in floats; either encloses the point)."""
         scale = self._point_scale
         if scale is None:
             e = self._pd_exponent
             scale = self._point_scale = arb(2.0 ** e) if -1000 < e < 1000 else arb(2) ** e
         out = []
-        pa, pb = proof[4:10], proof[10:16]
         for k in (0, 2):
-            u = arb(pa[k], pa[k + 1])
-            v = arb(pb[k], pb[k + 1])
-            if pa[5] != 0.0 or pa[4] != 1.0:
-                u = u / arb(pa[4], pa[5])
-            if pb[5] != 0.0 or pb[4] != 1.0:
-                v = v / arb(pb[4], pb[5])
-            u, v = u * scale, v * scale
-            out.append(u.intersection(v) if u.overlaps(v) else u)
+            best = None
+            for p in (proof[4:10], proof[10:16]):
+                m, r, wm, wr = p[k], p[k + 1], p[4], p[5]
+                if wm > wr:
+                    width = (r + abs(m) * wr / (wm - wr)) / (wm - wr)  # about the width of X / W
+                    if best is None or width < best[0]:
+                        best = (width, m, r, wm, wr)
+            if best is None:  # cannot happen: proved boxes have positive weights
+                raise AssertionError("a float proof without positive weights")
+            _, m, r, wm, wr = best
+            v = arb(m, r)
+            if wr != 0.0 or wm != 1.0:
+                v = v / arb(wm, wr)
+            out.append(v * scale)
         return tuple(out)
 
     def _refine(self, kt: arb, ks: arb):
@@ -766,17 +771,19 @@ class Search:
                     left += comp
             if left:
                 self._subdivide(left)
-        elif any(_wide(r, self.tol) for r in self.rects):
+        elif self.rects and any(_wide(r, self.tol) for r in self.rects):
             self.stats["truncated"] = True
-        clusters = self._promote(merge(self.rects))
+        clusters = self._promote(merge(self.rects)) if self.rects else []
         inters = [u for u, *_ in self.unique] + [c for c in clusters if c.status == CLUSTER]
-        inters.sort(key=lambda x: (float(x.t.mid()), float(x.s.mid())))
-        self.stats["unique"] = sum(1 for x in inters if x.status == UNIQUE)
-        self.stats["clusters"] = sum(1 for x in inters if x.status == CLUSTER)
+        if len(inters) > 1:
+            inters.sort(key=lambda x: (float(x.t.mid()), float(x.s.mid())))
+        n_clusters = sum(1 for x in inters if x.status == CLUSTER)
+        self.stats["unique"] = len(inters) - n_clusters
+        self.stats["clusters"] = n_clusters
         self.stats["overlaps"] = len(overlaps)
         # what was reached: the widest cluster box (parameter width), <= tol unless stats["truncated"]
         self.stats["widest_cluster"] = max((float(2 * max(x.t.rad(), x.s.rad())) for x in inters
-                                            if x.status == CLUSTER), default=0.0)
+                                            if x.status == CLUSTER), default=0.0) if n_clusters else 0.0
         self.stats["seconds"] = time.perf_counter() - t_start
         self.stats["cpu"] = dict(self.cpu.acc)
         return IntersectionResult(intersections=inters, overlaps=overlaps, complete=True, stats=self.stats)
