@@ -358,3 +358,115 @@ def test_local_root_isolation():
     assert len(roots_in(p, fmpq(1, 2), fmpq(1), 80)) == 1  # the other roots are never looked at
     assert descartes_empty(p, 0.3, 0.7) and not descartes_empty(p, 0.7, 0.8)
     assert not descartes_empty(p, 0.25, 0.3)  # a root at an end
+
+
+# -------------------------------------------------------------------------------------------------
+# the exact segment path: a segment's end on a curve at an irrational parameter
+# -------------------------------------------------------------------------------------------------
+
+# b runs along a line and turns back (x = 6s - 5s^2 in its own frame, maximum 9/5 at s = 3/5), so it passes
+# through the rational point at x = 3/2 twice, at the irrational s = (6 -+ sqrt 6)/10 (roots of
+# 10 s^2 - 12 s + 3). The frame is a rational affine map, so nothing is axis-aligned.
+def _frame(x, y):
+    return (Q(3, 7) + Q(4, 5) * x - Q(3, 5) * y, Q(-2, 9) + Q(3, 5) * x + Q(4, 5) * y)
+
+
+FOLD = RationalBezier([_frame(0, 0), _frame(3, 0), _frame(1, 0)])
+FOLD_S = (arb(6) - arb(6).sqrt()) / 10, (arb(6) + arb(6).sqrt()) / 10
+
+
+def _segment(y0, y1, weights=None):
+    return RationalBezier([_frame(Q(3, 2), y0), _frame(Q(3, 2), y1)], weights)
+
+
+def _exact_path(a, b):
+    r = intersect(a, b)
+    assert r.stats["path"] == "segment (exact closed form)", r.stats["path"]
+    return r
+
+
+@pytest.mark.parametrize("reverse", [False, True])
+@pytest.mark.parametrize("weights", [None, [Q(1), Q(5, 2)]])
+def test_segment_end_on_the_curve_at_an_irrational_parameter(reverse, weights):
+    """The segment's end lies on FOLD at both irrational parameters: two intersections with t exactly 0
+    (or 1 for the reversed segment), the exact end point, and s enclosing (6 -+ sqrt 6)/10."""
+    seg = _segment(1, 0, weights) if reverse else _segment(0, 1, weights)
+    end = 1 if reverse else 0
+    for a, b, swap in ((seg, FOLD, False), (FOLD, seg, True)):
+        r = _exact_path(a, b)
+        o = oracle_intersect(a, b)
+        assert o.complete and len(o.points) == 2
+        assert not check_result(r, truth_from_oracle(o), TOL, name="end on the curve")
+        assert r.complete and len(r.intersections) == 2
+        for x, s_true in zip(sorted(r.intersections, key=lambda x: float((x.t if swap else x.s).mid())), FOLD_S):
+            t, s = (x.s, x.t) if swap else (x.t, x.s)
+            assert x.status == "unique" and t == end and s.rad() < 2.0 ** -100 and s.overlaps(s_true)
+            assert all(_contains(u, v) and u.rad() < 2.0 ** -100 for u, v in zip(x.point, seg.points[end]))
+
+
+@pytest.mark.parametrize("side", [-1, 1])
+def test_segment_end_just_misses_the_curve(side):
+    """The same segment moved by 10^-60 along itself: off the fold (side -1: no intersection) or just across
+    it (side +1: two crossings at t ~ 10^-60, never exactly 0). 10^-60 is below the first precision
+    (128 bits), so the position lam of the point on the segment first contains 0, the exact end-point test
+    must say no, and a higher precision decides."""
+    e = Q(1, 10 ** 60)
+    seg = _segment(-side * e, 1)
+    r = _exact_path(seg, FOLD)
+    o = oracle_intersect(seg, FOLD)
+    assert not check_result(r, truth_from_oracle(o), TOL, name="just misses")
+    if side < 0:
+        assert o.points == [] and r.intersections == []
+        return
+    assert len(o.points) == 2 and len(r.intersections) == 2
+    for x in r.intersections:
+        assert x.status == "unique" and x.t > 0 and x.t.upper() < 2 * 10.0 ** -60
+
+
+# -------------------------------------------------------------------------------------------------
+# overlap analysis: covered parameter ranges are maximal
+# -------------------------------------------------------------------------------------------------
+
+def test_covered_ranges_merge_across_a_breakpoint():
+    """f = s - 4 (t - 1/2)^2: the zero curve touches s = 0 at t = 1/2 (a breakpoint: a root of f(t, 0)) and
+    stays in [0, 1]^2 on both sides, so t in [0, 1] is one covered range, not two meeting at 1/2."""
+    from certify.intersect.overlap import _CTX, _covered_ranges
+
+    t, s = _CTX.gens()
+    f = s - 4 * (t - Q(1, 2)) ** 2
+    ranges, breaks = _covered_ranges(f, 0)
+    assert any(b.contains(arb(Q(1, 2))) for b in breaks)  # the interior breakpoint is there
+    (r,) = ranges
+    assert r.lo == 0 and r.hi == 1 and len(r.probes) == 2
+
+
+def test_covered_ranges_keep_a_gap():
+    """f = s - 16 (t - 1/2)^2 + 1/2: covered where 1/32 <= (t - 1/2)^2 <= 3/32 (s in [0, 1]); between, s < 0
+    around t = 1/2: two ranges, t = 1/2 in neither, each end a root of f(t, 0) or f(t, 1)."""
+    from certify.intersect.overlap import _CTX, _covered_ranges
+
+    t, s = _CTX.gens()
+    f = s - 16 * (t - Q(1, 2)) ** 2 + Q(1, 2)
+    ranges, _ = _covered_ranges(f, 0)
+    assert len(ranges) == 2
+    half = arb(Q(1, 2))
+    with ctx.workprec(200):
+        d1, d3 = (arb(1) / 32).sqrt(), (arb(3) / 32).sqrt()
+        want = [(half - d3, half - d1), (half + d1, half + d3)]
+    for r, (lo, hi) in zip(sorted(ranges, key=lambda r: float(r.lo.mid())), want):
+        assert r.lo.overlaps(lo) and r.hi.overlaps(hi) and not r.hull.contains(half)
+
+
+def test_repr_is_readable_and_rigorous():
+    """repr(result) prints each ball as an interval that contains it: t = 1/2 exactly, s = 1/3 inside."""
+    import re
+    from fractions import Fraction
+
+    r = intersect(RationalBezier([[0, 0], [2, 2]]), RationalBezier([[0, 2], [3, -1]]))
+    text = repr(r)
+    assert text.startswith("IntersectionResult(intersections=[Intersection(t=0.5, s=[") and "complete=True" in text
+    m = re.search(r"s=\[([-0-9.e]+) ± ([0-9.e-]+)\]", text)
+    mid, rad = Fraction(m.group(1)), Fraction(m.group(2))
+    assert mid - rad <= Fraction(1, 3) <= mid + rad and rad < Fraction(1, 10 ** 18)
+    ov = repr(intersect(RationalBezier([[0, 0], [2, 0]]), RationalBezier([[1, 0], [5, 0], [-3, 0], [3, 0]])))
+    assert ov.count("Overlap(t=[") == 2

@@ -289,7 +289,7 @@ def _roots(cs):
             if z.upper() < 0 or z.lower() > 1:
                 break
             if z.lower() > 0 and z.upper() < 1:
-                out.append((_Irrational(ball, base * extra), False, q))
+                out.append((_Irrational(ball, base * extra, z), False, q))
                 break
         else:
             raise _Undecided("an irrational root next to 0 or 1")
@@ -299,10 +299,17 @@ def _roots(cs):
 class _Irrational:
     """An irrational root: ``fn(prec)`` is its ball at ``prec`` bits, decided inside (0, 1) at ``prec``."""
 
-    __slots__ = ("fn", "prec")
+    __slots__ = ("fn", "prec", "_balls")
 
-    def __init__(self, fn, prec):
+    def __init__(self, fn, prec, z=None):
         self.fn, self.prec = fn, prec
+        self._balls = {} if z is None else {prec: z}
+
+    def ball(self, prec: int) -> arb:
+        got = self._balls.get(prec)
+        if got is None:
+            got = self._balls[prec] = self.fn(prec)
+        return got
 
 
 def _on_segment(s, poly, X, Y, W, P0, P1, dx, dy, dd, w0, w1):
@@ -314,23 +321,27 @@ def _on_segment(s, poly, X, Y, W, P0, P1, dx, dy, dd, w0, w1):
         if not 0 <= lam <= 1:
             return None
         return _t_of(lam, w0, w1), s, (px, py)
-    for end, P in ((0, P0), (1, P1)):  # an end of the segment on the curve at this irrational s: exact test
-        h1 = _monomial([xi - P[0] * wi for xi, wi in zip(X, W)])
-        h2 = _monomial([yi - P[1] * wi for yi, wi in zip(Y, W)])
-        if h1 % poly == 0 and h2 % poly == 0:
-            return fmpq(end), s.fn(s.prec), P
     base = ctx.prec
+    tested = set()
     for extra in _PRECISIONS:
         prec = max(base * extra, s.prec)
         with ctx.workprec(prec):
-            z = s.fn(prec)
+            z = s.ball(prec)
             w = _bernstein(W, z)
             px, py = _bernstein(X, z) / w, _bernstein(Y, z) / w
             lam = ((px - P0[0]) * dx + (py - P0[1]) * dy) / dd
             if lam.upper() < 0 or lam.lower() > 1:
                 return None
-            if lam.lower() >= 0 and lam.upper() <= 1:
+            if lam.lower() > 0 and lam.upper() < 1:
                 return _t_of(lam, w0, w1), z, (px, py)
+        for end, P in ((0, P0), (1, P1)):  # lam may be 0 or 1: is that end on the curve at s? (exact)
+            if end in tested or not lam.contains(end):
+                continue
+            tested.add(end)
+            h1 = _monomial([xi - P[0] * wi for xi, wi in zip(X, W)])
+            h2 = _monomial([yi - P[1] * wi for yi, wi in zip(Y, W)])
+            if h1 % poly == 0 and h2 % poly == 0:
+                return fmpq(end), s.ball(s.prec), P
     raise _Undecided("the point of an irrational root next to an end of the segment")
 
 

@@ -132,7 +132,7 @@ def _covered_ranges(f, var: int) -> tuple[list[Range], list[arb]]:
         if not roots:
             continue
         probe = (m, tuple(r[0] for r in roots), lo, hi)
-        if out and out[-1].hi is hi:
+        if out and out[-1].hi is lo:  # adjacent to the previous covered range: one range
             prev = out[-1]
             out[-1] = Range(prev.lo, hi, prev.probes + (probe,))
         else:

@@ -34,6 +34,17 @@ def _ball_interval(x: arb) -> list[str]:
         return interval(x)
 
 
+def _text(x: arb, digits: int = 20) -> str:
+    """A readable, rigorous text of a ball (:func:`certify.intervals.ball_repr`: at most ``digits`` digits,
+    fewer when the ball is wider; the printed interval contains the ball), at a precision that holds the
+    ball exactly."""
+    from ..intervals import ball_repr
+
+    m, _e = x.mid().man_exp()
+    with ctx.workprec(max(256, abs(int(m)).bit_length() + 64)):
+        return ball_repr(x, digits)
+
+
 def _range(ends) -> list[str]:
     """[lo, hi] of a parameter range from its (tight) endpoint balls, rounded outward."""
     return [_ball_interval(ends[0])[0], _ball_interval(ends[1])[1]]
@@ -83,6 +94,11 @@ class Intersection:
             out.update(ex)
         return out
 
+    def __repr__(self) -> str:
+        extra = f", exact={self.exact!r}" if self.exact else ""
+        return (f"Intersection(t={_text(self.t)}, s={_text(self.s)}, point=({_text(self.point[0], 15)}, "
+                f"{_text(self.point[1], 15)}), status={self.status!r}{extra})")
+
     def __reduce__(self):
         return _intersection, (arb_state(self.t), arb_state(self.s), tuple(arb_state(p) for p in self.point),
                                self.status, self.exact)
@@ -117,6 +133,11 @@ class Overlap:
             out.update(ex)
         return out
 
+    def __repr__(self) -> str:
+        (tl, th), (sl, sh) = self.t_interval(), self.s_interval()
+        extra = f", exact={self.exact!r}" if self.exact else ""
+        return f"Overlap(t=[{_text(tl)}, {_text(th)}], s=[{_text(sl)}, {_text(sh)}]{extra})"
+
     def __reduce__(self):
         return _overlap, (arb_state(self.t), arb_state(self.s), tuple(arb_state(v) for v in self.t_range),
                           tuple(arb_state(v) for v in self.s_range), self.exact)
@@ -142,6 +163,10 @@ class IntersectionResult:
 
     def __len__(self) -> int:
         return len(self.intersections)
+
+    def __repr__(self) -> str:
+        return (f"IntersectionResult(intersections={self.intersections!r}, overlaps={self.overlaps!r}, "
+                f"complete={self.complete}, stats=<{len(self.stats)} entries>)")
 
     def to_dict(self) -> dict:
         """The object ``certify intersect --json`` prints (every interval a rigorous ["lo", "hi"])."""
