@@ -470,3 +470,48 @@ def test_repr_is_readable_and_rigorous():
     assert mid - rad <= Fraction(1, 3) <= mid + rad and rad < Fraction(1, 10 ** 18)
     ov = repr(intersect(RationalBezier([[0, 0], [2, 0]]), RationalBezier([[1, 0], [5, 0], [-3, 0], [3, 0]])))
     assert ov.count("Overlap(t=[") == 2
+
+
+# -------------------------------------------------------------------------------------------------
+# property: on a coarse grid (shared end points, collinear pieces, tangencies, overlaps, T-junctions are
+# common there) every answer of the default method agrees with the exact oracle
+# -------------------------------------------------------------------------------------------------
+
+from hypothesis import HealthCheck, given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+_GRID = st.tuples(st.integers(-2, 2), st.integers(-2, 2)).map(lambda p: (Q(p[0], 2), Q(p[1], 2)))
+_WEIGHT = st.sampled_from([Q(1), Q(2), Q(1, 3)])
+
+
+@st.composite
+def _grid_curve(draw, degree):
+    pts = draw(st.lists(_GRID, min_size=degree + 1, max_size=degree + 1))
+    if len(set(pts)) == 1:
+        pts[-1] = (pts[0][0] + 1, pts[0][1])  # not a point
+    ws = draw(st.one_of(st.none(), st.lists(_WEIGHT, min_size=degree + 1, max_size=degree + 1)))
+    return RationalBezier(pts, ws)
+
+
+@st.composite
+def _grid_pair(draw):
+    da, db = draw(st.sampled_from([(1, 1), (1, 2), (2, 1), (2, 2), (1, 3), (3, 2), (4, 1)]))
+    a = draw(_grid_curve(da))
+    b = draw(st.one_of(_grid_curve(db), st.just(None)))
+    if b is None:  # a piece of a itself (overlaps with exact ends), or a reversed copy
+        k = draw(st.sampled_from([Q(1, 3), Q(1, 2)]))
+        left, right = a.subdivide(k)
+        b = draw(st.sampled_from([left, right, RationalBezier(a.points[::-1], a.weights[::-1])]))
+    return a, b
+
+
+@settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(_grid_pair())
+def test_grid_pairs_against_the_oracle(pair):
+    a, b = pair
+    o = oracle_intersect(a, b)
+    if not o.complete:
+        return  # the oracle itself undecided: no truth to compare with
+    r = intersect(a, b, tol=TOL)
+    fails = check_result(r, truth_from_oracle(o), TOL, name=f"{a.points} {a.weights} / {b.points} {b.weights}")
+    assert not fails, "\n".join(fails)
