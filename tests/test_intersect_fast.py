@@ -515,3 +515,51 @@ def test_grid_pairs_against_the_oracle(pair):
     r = intersect(a, b, tol=TOL)
     fails = check_result(r, truth_from_oracle(o), TOL, name=f"{a.points} {a.weights} / {b.points} {b.weights}")
     assert not fails, "\n".join(fails)
+
+
+# -------------------------------------------------------------------------------------------------
+# tangencies of low degree go to elimination early (a near-singular Jacobian, a small float budget)
+# -------------------------------------------------------------------------------------------------
+
+# y = 4 (x - 1/2)^2 against y = 4 (x - 1/2)^2 - 2 (x - 1/2)^4 ... as Bezier data: fixture 42's pair, tangent
+# with equal curvature at t = s = 1/2 (a triple root of the resultant), and two parabolas simply tangent.
+TRIPLE = (RationalBezier([(12, 4), (-4, -4), (-4, 4)]), RationalBezier([(6, 1), (-2, -1), (-2, 1)]))
+SIMPLE = (RationalBezier([(0, 0), (Q(1, 2), 1), (1, 0)]), RationalBezier([(0, 1), (Q(1, 2), 0), (1, 1)]))
+
+
+@pytest.mark.parametrize("pair", [TRIPLE, SIMPLE], ids=["equal curvature", "simple tangency"])
+def test_low_degree_tangency_is_settled_by_elimination(pair):
+    a, b = pair
+    o = oracle_intersect(a, b)
+    assert o.complete and len(o.points) == 1 and not o.points[0].transversal
+    r = intersect(a, b, tol=TOL)
+    assert not check_result(r, truth_from_oracle(o), TOL, name="tangency")
+    (x,) = r.intersections
+    assert x.status == "cluster" and 2 * x.t.rad() <= TOL and _contains(x.t, Q(1, 2)) and _contains(x.s, Q(1, 2))
+    st = r.stats
+    assert st["pairs_eliminated"] >= 1 and not st["truncated"]
+    assert st.get("near_singular", 0) >= 1 or st.get("float_budget_hit", 0) >= 1
+    assert "float_rounds" not in st  # no float rounds with smaller boxes at a singular point
+
+
+def test_small_float_budget_falls_back_when_elimination_cannot_be_used(monkeypatch):
+    """The small float budget counts on elimination; with the resultant filter unusable the floats must
+    search on with the full budget and the answer stay right."""
+    from certify.intersect import solver
+    from certify.intersect.resultants import ResultantFilter
+
+    class Unusable(ResultantFilter):
+        def __init__(self, *args, **kw):
+            super().__init__(*args, **kw)
+            self.ok = False
+
+    monkeypatch.setattr(solver, "ResultantFilter", Unusable)
+    a, b = TRIPLE
+    r = intersect(a, b, tol=TOL)
+    assert r.stats["resultant_filter"] is False and r.stats["float_budget_hit"] >= 1 and r.stats["float_rerun"]
+    o = oracle_intersect(a, b)
+    # sound (the point inside a returned box, no false unique) and honest: without elimination the Arb
+    # search stops at its pair budget, and a cluster wider than tol is flagged as truncated
+    assert not check_result(r, truth_from_oracle(o), 2.0 ** -10, name="no elimination")
+    assert r.complete and all(x.status == "cluster" for x in r.intersections)
+    assert r.stats["truncated"] == (r.stats["widest_cluster"] > TOL)

@@ -448,9 +448,11 @@ def _claim(pd: PairData, ga: Geometry, gb: Geometry, PA: Pieces, PB: Pieces, i, 
     return added
 
 
-def search_numpy(pd: PairData, prove: bool = False) -> Outcome:
+def search_numpy(pd: PairData, prove: bool = False, max_alive: int | None = None) -> Outcome:
     """The float search (numpy); see the module docstring. With ``prove``, every claim is also proved
-    in float64 ball arithmetic (:mod:`.floatproof`), as the C kernel does."""
+    in float64 ball arithmetic (:mod:`.floatproof`), as the C kernel does. ``max_alive``: the pair budget
+    per level (default :data:`MAX_FLOAT_ALIVE`)."""
+    max_alive = MAX_FLOAT_ALIVE if max_alive is None else max_alive
     st = {"float_pairs": 0, "float_pruned_box": 0, "float_pruned_strip": 0, "float_excluded": 0,
           "float_newton": 0, "float_claims": 0, "float_subdivisions": 0, "float_levels": 0}
     out = Outcome(stats=st)
@@ -512,7 +514,7 @@ def search_numpy(pd: PairData, prove: bool = False) -> Outcome:
         PB, fb, cb, cuts_b = _next(PB, j, spb, pd.thresholds[1])
         st["float_subdivisions"] += cuts_a + cuts_b
         ia, ib = _combine(i, j, fa, ca, fb, cb)
-        if len(ia) > MAX_FLOAT_ALIVE:
+        if len(ia) > max_alive:
             out.budget = True
             for p, q in zip(ia, ib):
                 out.stubborn.append((float(PA.t0[p]), float(PA.t1[p]), float(PB.t0[q]), float(PB.t1[q])))
@@ -643,22 +645,24 @@ KERNEL_MAX_DEGREE = 64  # NMAX of _kernel.c
 BACKEND = "c" if _kernel is not None else "numpy"
 
 
-def search(pd: PairData, backend: str | None = None, prove: bool = False) -> Outcome:
+def search(pd: PairData, backend: str | None = None, prove: bool = False, max_alive: int | None = None) -> Outcome:
     """Run the float search with ``backend`` ("c", "numpy"; default :data:`BACKEND`); with ``prove``,
-    each claim is also proved (``Outcome.proofs``)."""
+    each claim is also proved (``Outcome.proofs``). ``max_alive``: live pairs per level before the rest
+    is returned as stubborn (default :data:`MAX_FLOAT_ALIVE`)."""
+    max_alive = MAX_FLOAT_ALIVE if max_alive is None else max_alive
     backend = backend or BACKEND
     if backend == "c" and max(pd.n) > KERNEL_MAX_DEGREE:
         backend = "numpy"
     if backend == "c":
         if _kernel is None:
             raise RuntimeError("the C kernel certify.intersect._kernel is not built")
-        return _search_c(pd, prove)
-    return search_numpy(pd, prove)
+        return _search_c(pd, prove, max_alive)
+    return search_numpy(pd, prove, max_alive)
 
 
-def _search_c(pd: PairData, prove: bool = False) -> Outcome:
+def _search_c(pd: PairData, prove: bool = False, max_alive: int = MAX_FLOAT_ALIVE) -> Outcome:
     specs = pd.specs
     claims, left, stub, budget, proofs, st = _kernel.search(
         specs[0], specs[1], pd.leaf_w, pd.cap, [list(b) for b in pd.exclude], SAFE, U, ETA, FLAT,
-        FLOAT_MIN_WIDTH, _RESOLVE, MAX_FLOAT_ALIVE, pd.claim_scale, prove)
+        FLOAT_MIN_WIDTH, _RESOLVE, max_alive, pd.claim_scale, prove)
     return Outcome(claims=claims, leftovers=left, stubborn=stub, budget=budget, stats=st, proofs=proofs)

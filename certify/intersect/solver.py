@@ -6,7 +6,11 @@
 2. Every claim is proved in Arb (:mod:`.krawczyk`, centred-form Jacobian). A proved box holds exactly one
    zero of F; its enclosure is classified against the domain (endpoint hits, computed exactly only when a
    box touches t or s in {0, 1}: :mod:`.endpoints`). Boxes too large to prove get up to two more float
-   rounds with smaller boxes; what still fails is searched rigorously (step 4).
+   rounds with smaller boxes; what still fails is searched rigorously (step 4). When elimination is
+   affordable (step 4), a failed claim at a near-singular float Jacobian (a tangency, zeros close
+   together: no smaller box would be proved) goes to step 4 at once, and the float search stops at 256
+   live pairs per level instead of 4096 (a tangency's pairs multiply); if the resultant filter then
+   turns out unusable, the floats search on with the full budget.
 3. Only when regions are left (float resolution reached, too many live pairs, failed proofs, leaf
    rectangles) is the exact overlap analysis run (:mod:`.overlap`); its parameter rectangles are then
    excluded (the float search is re-run once when the pair budget was hit).
@@ -41,6 +45,8 @@ FLOAT_ROUNDS = 3  # float searches (with smaller boxes each time) before failed 
 FLOAT_BOX = 2.0 ** -4  # a float-proved unique box is kept when at most tol * FLOAT_BOX wide (else Arb)
 MAX_ALIVE = 1024  # pairs per level before the search stops and returns the region as clusters
 ELIMINATE_PAIRS = 256  # the pairs of an Arb level with more live pairs than this are settled by elimination
+ELIMINATE_FLOAT_ALIVE = 256  # the float search's pair budget per level when elimination is affordable
+NEAR_SINGULAR = 1e-4  # a failed claim with |det J| <= this (|J00| + |J10|)(|J01| + |J11|) at its seed
 _HIT_RADII = (2.0 ** -8, 2.0 ** -16, 2.0 ** -26, 2.0 ** -40)
 
 
@@ -149,6 +155,9 @@ class Search:
             if used != criterion:
                 used += f" (fallback: the paper has no bound for degree {info.n})"
             self.stats["criterion_used"][key] = used
+        self.eliminable = self.ia.n * self.ib.n <= MAX_DEGREE_PRODUCT
+        # elimination settles what the floats leave (tangencies, close zeros): stop the floats early
+        self._max_alive = ELIMINATE_FLOAT_ALIVE if self.eliminable else None
         self._system = None
         # (intersection, its proved Krawczyk box X as inward floats, its enclosure as outward floats)
         self.unique: list[tuple[Intersection, tuple, tuple]] = []
@@ -542,13 +551,9 @@ class Search:
         """Settle a stubborn rectangle exactly (:mod:`.resultants`): True when done. Every intersection in
         it has t among the root balls of Rt and s among those of Rs it contains; each such product box
         that may hold a zero (0 in F(box), Arb) is tested by Krawczyk, else returned as a (tiny) cluster."""
-        if self.ia.n * self.ib.n > MAX_DEGREE_PRODUCT:
+        if not self.eliminable:
             return False  # the resultants would be too costly (degree up to 2 n_a n_b, huge coefficients)
-        if self.filter is None:
-            prec = max(ROOT_PREC, math.ceil(-math.log2(self.tol)) + 40)
-            self.filter = ResultantFilter(self.coincidence, prec)
-            self.stats["resultant_filter"] = self.filter.ok
-        f = self.filter
+        f = self._resultant_filter()
         if not f.ok:
             return False
         cands = f.candidates(t0, t1, s0, s1)
@@ -578,6 +583,19 @@ class Search:
             else:
                 self._cluster_box(rt, rs)
         return True
+
+    def _resultant_filter(self) -> ResultantFilter:
+        if self.filter is None:
+            prec = max(ROOT_PREC, math.ceil(-math.log2(self.tol)) + 40)
+            self.filter = ResultantFilter(self.coincidence, prec)
+            self.stats["resultant_filter"] = self.filter.ok
+        return self.filter
+
+    def _near_singular(self, claim) -> bool:
+        """A failed claim at a (nearly) singular Jacobian: a tangency or zeros close together, which
+        smaller float boxes or Arb Krawczyk would not prove (only a choice of method, not a verdict)."""
+        a, b, c, d = float_jacobian(self._pd.bern, claim[0], claim[1])
+        return not abs(a * d - b * c) > NEAR_SINGULAR * (abs(a) + abs(c)) * (abs(b) + abs(d))
 
     # -- the search ---------------------------------------------------------------------------------
     def _leftover(self, p, q) -> None:
@@ -690,7 +708,9 @@ class Search:
     @_phase("float")
     def _float_search(self, exclude=(), claim_scale: float = 1.0):
         pd = self._float_data(exclude, claim_scale)
-        out = float_search(pd, self.backend, prove=True)
+        out = float_search(pd, self.backend, prove=True, max_alive=self._max_alive)
+        if out.budget:
+            self.stats["float_budget_hit"] = self.stats.get("float_budget_hit", 0) + 1
         for k, v in out.stats.items():
             self.stats[k] = self.stats.get(k, 0) + v
         return out
@@ -736,11 +756,20 @@ class Search:
             if self.coincidence.rects:
                 out = self._float_search(self.coincidence.rects)
                 self.stats["float_rerun"] = True
-        failed = []
+            if out.budget and self._max_alive is not None and not self._resultant_filter().ok:
+                # the small budget counted on elimination, which cannot be used here: on in floats
+                self._max_alive = None
+                out = self._float_search(self.coincidence.rects)
+                self.stats["float_rerun"] = True
+        failed, singular = [], []
         for rnd in range(FLOAT_ROUNDS):
             # every claim was proved (or not) in float64 ball arithmetic by the search itself
             failed = [c for c, pr in zip(out.claims, out.proofs) if not self._take_proof(c, pr)]
-            if not failed or rnd == FLOAT_ROUNDS - 1:
+            if not failed:
+                break
+            # a tangency or close zeros: elimination settles them, smaller boxes would not
+            singular = [c for c in failed if self._near_singular(c)] if self.eliminable else []
+            if singular or rnd == FLOAT_ROUNDS - 1:
                 break
             # some boxes were too large to prove: search again in floats, with every proved box (and
             # overlap) excluded and smaller boxes (cheap; the Arb search would be costly)
@@ -748,7 +777,9 @@ class Search:
             self.rects = []
             excl = list(self.boxes) + (self._coincidence.rects if self._coincidence is not None else [])
             out = self._float_search(excl, 0.125 ** (rnd + 1))
-        failed = [c for c in failed if not self._certify_claim(c)]  # last resort: Arb on what is left
+        self.stats["near_singular"] = len(singular)
+        # last resort: Arb on what is left, except where elimination will settle it
+        failed = singular + [c for c in failed if c not in singular and not self._certify_claim(c)]
         unresolved = list(out.stubborn) + [self._grid_rect(*c[2:]) for c in failed]
         for r in out.leftovers:
             self._rect(*r)
