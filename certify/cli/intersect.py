@@ -30,7 +30,8 @@ Curve files: {"points": [[x, y], ...], "weights": [...]} (weights optional), or 
 "3/7", "0.125", "0x1.8p-3".
 
 How: a float64 subdivision with rigorous rounding-error bounds prunes the pieces and proposes boxes;
-each box is proved in Arb (Krawczyk); exact algebra (endpoints, overlaps, resultants) only where
+each box is proved by a Krawczyk test in float64 ball arithmetic (every rounding error bounded), in Arb
+where that fails or a tighter box is needed; exact algebra (endpoints, overlaps, resultants) only where
 something is left. --exact instead solves the equations by exact algebra alone (resultants, exact root
 isolation): slower, and every t and s comes also as an algebraic number.
 
@@ -145,7 +146,8 @@ def _table(result, args) -> None:
     console.print(
         f"complete: [bold]{str(result.complete).lower()}[/bold]   criterion {st['criterion']}   "
         f"subdivisions {subs}   pairs {pairs} (pruned {pruned})   "
-        f"Krawczyk {st['krawczyk_proved']}/{st['krawczyk_calls']}   {st['seconds'] * 1e3:.1f} ms"
+        f"Krawczyk proved {st['krawczyk_proved']} (float {st.get('float_proved', 0)}, Arb calls "
+        f"{st['krawczyk_calls']})   {st['seconds'] * 1e3:.1f} ms"
         + ("   [yellow]truncated[/yellow]" if st.get("truncated") else ""))
     if args.plot:
         console.print(f"plot written to {args.plot}")
