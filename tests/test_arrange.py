@@ -132,7 +132,11 @@ def test_loop_double_point_exact():
     assert len(selfs) == 1 and selfs[0].status == "unique"
     x = selfs[0]
     assert x.t.overlaps(t) and x.s.overlaps(s) and x.t.upper() < x.s.lower()
-    assert x.t.rad() < 1e-20 and x.s.rad() < 1e-20
+    # unique boxes are as tight as tol asks (intersect keeps a float-proved box when <= tol / 16 wide)
+    assert 2 * x.t.rad() <= 2.0 ** -44 and 2 * x.s.rad() <= 2.0 ** -44
+    tight = arrange([c], tol=2.0 ** -70).self_intersections[0]
+    assert tight.status == "unique" and tight.t.overlaps(t) and tight.s.overlaps(s)
+    assert tight.t.rad() < 1e-20 and tight.s.rad() < 1e-20
     # the double point is (1, 9/7): inside the point enclosure
     with ctx.workprec(300):
         assert x.point[0].contains(arb(1)) and x.point[1].overlaps(arb(9) / 7)

@@ -563,3 +563,29 @@ def test_small_float_budget_falls_back_when_elimination_cannot_be_used(monkeypat
     assert not check_result(r, truth_from_oracle(o), 2.0 ** -10, name="no elimination")
     assert r.complete and all(x.status == "cluster" for x in r.intersections)
     assert r.stats["truncated"] == (r.stats["widest_cluster"] > TOL)
+
+
+# -------------------------------------------------------------------------------------------------
+# control-point boxes apart (polynomial curves): a rigorous early exit
+# -------------------------------------------------------------------------------------------------
+
+def test_control_point_boxes_apart():
+    a = RationalBezier([(0, 0), (1, 2), (2, -1), (3, 1)])
+    far = RationalBezier([(4, 0), (5, 2), (6, -1), (7, 1)])
+    r = intersect(a, far)
+    assert r.stats["path"] == "control-point boxes apart" and r.complete and not r.intersections
+    # boxes 10^-30 apart: floats cannot tell, so no early claim; the search proves it instead
+    e = Q(1, 10 ** 30)
+    near = RationalBezier([(3 + e, 0), (5, 2), (6, -1), (7, 1)])
+    r = intersect(a, near)
+    assert r.stats.get("path") != "control-point boxes apart" and r.complete and not r.intersections
+    assert oracle_intersect(a, near).points == []
+    # boxes that touch at a shared end point: the intersection is found, exactly
+    touch = RationalBezier([(3, 1), (5, 2), (6, -1), (7, 1)])
+    r = intersect(a, touch)
+    assert r.stats.get("path") != "control-point boxes apart"
+    (x,) = r.intersections
+    assert x.t == 1 and x.s == 0
+    # rational curves make no early claim (the box test is for polynomial data only)
+    ra = RationalBezier(a.points, [1, 2, 3, 1])
+    assert intersect(ra, far).stats.get("path") != "control-point boxes apart"

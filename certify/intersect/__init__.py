@@ -22,10 +22,13 @@ boxes), ``solver`` (the search), ``plot`` (the CLI's picture).
 """
 from __future__ import annotations
 
+import time
+
 from flint import ctx
 
 from .criteria import CRITERIA
-from .line import segment_result
+from .floats import float_curve
+from .line import apart_result, boxes_apart, segment_result
 from .solver import Search
 from .result import CLUSTER, UNIQUE, Intersection, IntersectionResult, Overlap
 from ..errors import InvalidCurveError
@@ -75,5 +78,9 @@ def intersect(a, b, *, tol: float = 2.0 ** -40, criterion: str = "best", max_dep
         res = segment_result(a, b, criterion, cap, prec)  # exact closed forms (None: the curves share a line)
         if res is not None:
             return res
+    elif a.is_polynomial and b.is_polynomial:
+        t_start = time.perf_counter()
+        if boxes_apart(float_curve(a), float_curve(b)):  # per-curve data the float search needs anyway
+            return apart_result(a, b, criterion, cap, t_start)
     with ctx.workprec(prec):
         return Search(a, b, tol, criterion, leaf, cap).run()

@@ -37,6 +37,7 @@ as it does when the roots cannot be placed at the highest precision tried.
 from __future__ import annotations
 
 import time
+from math import inf, nextafter
 
 from flint import arb, ctx, fmpq, fmpq_poly
 
@@ -80,12 +81,12 @@ def _used(criterion: str, n: int) -> str:
     return got
 
 
-def _stats(criterion: str, a, b, max_depth: int) -> dict:
+def _stats(criterion: str, a, b, max_depth: int, path: str = "segment (exact closed form)") -> dict:
     return {
         "criterion": criterion, "criterion_used": {"a": _used(criterion, a.degree), "b": _used(criterion, b.degree)},
         "subdivisions": 0, "pieces_examined": 0, "pairs_examined": 0, "pairs_pruned": 0, "pairs_excluded": 0,
         "krawczyk_calls": 0, "krawczyk_proved": 0, "pairs_eliminated": 0, "endpoint_hits": 0, "depth_reached": 0,
-        "max_depth": max_depth, "truncated": False, "path": "segment (exact closed form)",
+        "max_depth": max_depth, "truncated": False, "path": path,
     }
 
 
@@ -160,10 +161,10 @@ def _two_segments(a, b, criterion, max_depth, t_start):
     return _result(out, criterion, a, b, max_depth, t_start)
 
 
-def _result(out, criterion, a, b, max_depth, t_start, filtered=False):
+def _result(out, criterion, a, b, max_depth, t_start, filtered=False, path="segment (exact closed form)"):
     if len(out) > 1:
         out.sort(key=lambda x: (float(x.t.mid()), float(x.s.mid())))
-    stats = _stats(criterion, a, b, max_depth)
+    stats = _stats(criterion, a, b, max_depth, path)
     if filtered:
         stats["float_filtered"] = True
     stats["unique"] = sum(1 for x in out if x.status == UNIQUE)
@@ -349,3 +350,24 @@ def _t_of(lam, w0, w1):
     if w0 is None:
         return lam
     return lam * w0 / (lam * w0 + (1 - lam) * w1)
+
+
+def boxes_apart(fa, fb) -> bool:
+    """True when the control-point boxes of two polynomial curves are certainly disjoint, from their
+    per-curve float data (:class:`.floats.FloatCurve`: every scaled coordinate within ``exy`` of the exact
+    one), so the curves do not meet (each lies in the convex hull of its control points). Only for two
+    polynomial curves at one point exponent (else False: no claim). Each bound is one rounded sum moved one
+    ulp outward, so it bounds the exact coordinates; the comparison is strict."""
+    if not (fa.polynomial and fb.polynomial) or fa.e != fb.e:
+        return False
+    ea, eb = fa.exy, fb.exy
+    for ca, cb in ((fa.xl, fb.xl), (fa.yl, fb.yl)):
+        if nextafter(max(ca) + ea, inf) < nextafter(min(cb) - eb, -inf) or \
+                nextafter(max(cb) + eb, inf) < nextafter(min(ca) - ea, -inf):
+            return True
+    return False
+
+
+def apart_result(a, b, criterion: str, max_depth: int, t_start: float) -> IntersectionResult:
+    """The (empty, complete) result for curves proved apart by :func:`boxes_apart`."""
+    return _result([], criterion, a, b, max_depth, t_start, filtered=True, path="control-point boxes apart")
