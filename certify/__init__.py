@@ -20,3 +20,6 @@ __all__ += ["intersect", "IntersectionResult", "Intersection", "Overlap"]
 from .arrange import arrange, Arrangement  # noqa: E402
 
 __all__ += ["arrange", "Arrangement"]
+from .flatten import flatten, Flattening  # noqa: E402
+
+__all__ += ["flatten", "Flattening"]

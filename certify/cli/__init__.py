@@ -1,6 +1,8 @@
-"""The `certify` command line: `certify bound`, `certify verify`, `certify intersect`, `certify arrange`.
+"""The `certify` command line: `certify bound`, `certify verify`, `certify intersect`, `certify flatten`,
+`certify arrange`.
 
-Each subcommand lives in its own module of this package (`bound`, `verify`, `intersect`) exposing
+Each subcommand lives in its own module of this package (`bound`, `verify`, `intersect`, `flatten`, `arrange`)
+exposing
 `add_parser(subparsers)` and `run(args) -> int`. Bad input ends with one line on stderr and exit code 2.
 """
 from __future__ import annotations
@@ -11,7 +13,7 @@ import sys
 
 from ..errors import CertifyError, MissingDependency
 
-SUBCOMMANDS = ("bound", "verify", "intersect", "arrange")
+SUBCOMMANDS = ("bound", "verify", "intersect", "flatten", "arrange")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -38,7 +40,12 @@ def main(argv: list[str] | None = None) -> int:
         parser.print_help()
         return 2
     try:
-        return int(args.run(args) or 0)
+        code = int(args.run(args) or 0)
+        sys.stdout.flush()  # a closed pipe shows here, not in Python's flush at exit
+        return code
+    except BrokenPipeError:  # `certify ... | head`: the reader closed the pipe; no traceback, no more output
+        _silence_stdout()
+        return 1  # as rich does for its tables (Console.on_broken_pipe)
     except CertifyError as exc:
         print(f"certify {args.command}: error: {exc}", file=sys.stderr)
         return 2
@@ -56,3 +63,14 @@ def main(argv: list[str] | None = None) -> int:
         return 130
 
 
+
+
+def _silence_stdout() -> None:
+    """Point stdout at /dev/null, so that Python's flush at exit does not fail again on the closed pipe."""
+    import os
+
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError):
+        pass
