@@ -22,9 +22,14 @@ boxes), ``solver`` (the search), ``plot`` (the CLI's picture).
 """
 from __future__ import annotations
 
+import time
+
 from flint import ctx
 
 from .criteria import CRITERIA
+from .floats import float_curve
+from .line import apart_result, boxes_apart, segment_result
+from .solver import Search
 from .result import CLUSTER, UNIQUE, Intersection, IntersectionResult, Overlap
 from ..errors import InvalidCurveError
 from .validate import check_criterion, check_max_depth, check_tol, planar_curve
@@ -57,8 +62,6 @@ def intersect(a, b, *, tol: float = 2.0 ** -40, criterion: str = "best", max_dep
     overlap. Raises :class:`certify.InvalidCurveError` on 3-D or degenerate curves, bad tol/criterion/max_depth
     /method (a TypeError-compatible InvalidCurveError for arguments of the wrong type).
     """
-    from .solver import Search
-
     a = planar_curve(a, "a")
     b = planar_curve(b, "b")
     tol = check_tol(tol)
@@ -70,5 +73,14 @@ def intersect(a, b, *, tol: float = 2.0 ** -40, criterion: str = "best", max_dep
         from .exact import exact_result
 
         return exact_result(a, b, tol)
-    with ctx.workprec(max(128, cap + 80)):
+    prec = max(128, cap + 80)
+    if min(a.degree, b.degree) == 1 and max(a.degree, b.degree) <= 2:
+        res = segment_result(a, b, criterion, cap, prec)  # exact closed forms (None: the curves share a line)
+        if res is not None:
+            return res
+    elif a.is_polynomial and b.is_polynomial:
+        t_start = time.perf_counter()
+        if boxes_apart(float_curve(a), float_curve(b)):  # per-curve data the float search needs anyway
+            return apart_result(a, b, criterion, cap, t_start)
+    with ctx.workprec(prec):
         return Search(a, b, tol, criterion, leaf, cap).run()

@@ -6,7 +6,11 @@
 2. Every claim is proved in Arb (:mod:`.krawczyk`, centred-form Jacobian). A proved box holds exactly one
    zero of F; its enclosure is classified against the domain (endpoint hits, computed exactly only when a
    box touches t or s in {0, 1}: :mod:`.endpoints`). Boxes too large to prove get up to two more float
-   rounds with smaller boxes; what still fails is searched rigorously (step 4).
+   rounds with smaller boxes; what still fails is searched rigorously (step 4). When elimination is
+   affordable (step 4), a failed claim at a near-singular float Jacobian (a tangency, zeros close
+   together: no smaller box would be proved) goes to step 4 at once, and the float search stops at 256
+   live pairs per level instead of 4096 (a tangency's pairs multiply); if the resultant filter then
+   turns out unusable, the floats search on with the full budget.
 3. Only when regions are left (float resolution reached, too many live pairs, failed proofs, leaf
    rectangles) is the exact overlap analysis run (:mod:`.overlap`); its parameter rectangles are then
    excluded (the float search is re-run once when the pair budget was hit).
@@ -26,10 +30,11 @@ import time
 from flint import arb, ctx
 
 from .clusters import Rect, components, merge
-from .endpoints import endpoint_hits
+from .endpoints import UNKNOWN, end_hits, hit_in
 from .krawczyk import _inverse, krawczyk, krawczyk_step
 from .overlap import analyse
 from .floats import float_curve
+from .floatproof import ball_of
 from .floatsearch import _jacobian as float_jacobian, pair_data, search as float_search
 from .piece import CurveInfo, depth_of, down, up
 from .resultants import MAX_DEGREE_PRODUCT, ROOT_PREC, ResultantFilter
@@ -37,8 +42,11 @@ from .result import CLUSTER, UNIQUE, Intersection, IntersectionResult
 from .system import System
 
 FLOAT_ROUNDS = 3  # float searches (with smaller boxes each time) before failed boxes go to the Arb search
+FLOAT_BOX = 2.0 ** -4  # a float-proved unique box is kept when at most tol * FLOAT_BOX wide (else Arb)
 MAX_ALIVE = 1024  # pairs per level before the search stops and returns the region as clusters
 ELIMINATE_PAIRS = 256  # the pairs of an Arb level with more live pairs than this are settled by elimination
+ELIMINATE_FLOAT_ALIVE = 256  # the float search's pair budget per level when elimination is affordable
+NEAR_SINGULAR = 1e-4  # a failed claim with |det J| <= this (|J00| + |J10|)(|J01| + |J11|) at its seed
 _HIT_RADII = (2.0 ** -8, 2.0 ** -16, 2.0 ** -26, 2.0 ** -40)
 
 
@@ -94,12 +102,35 @@ def _out01(x: arb) -> bool:
     return bool(x.upper() < 0 or x.lower() > 1)
 
 
+def _within(enc: tuple, box: tuple) -> bool:
+    """The float box ``enc`` lies in the float box ``box`` (both (t_lo, t_hi, s_lo, s_hi))."""
+    return box[0] <= enc[0] and enc[1] <= box[1] and box[2] <= enc[2] and enc[3] <= box[3]
+
+
+def _touching_floats(elo: float, ehi: float, flo: float, fhi: float) -> list:
+    out = []
+    if elo <= 0.0:
+        out.append(("a", 0))
+    if ehi >= 1.0:
+        out.append(("a", 1))
+    if flo <= 0.0:
+        out.append(("b", 0))
+    if fhi >= 1.0:
+        out.append(("b", 1))
+    return out
+
+
+def _point_in(t: arb, s: arb, box: tuple) -> bool:
+    return bool(box[0] <= t.lower() and t.upper() <= box[1] and box[2] <= s.lower() and s.upper() <= box[3])
+
+
 class Search:
     def __init__(self, a, b, tol: float, criterion: str, leaf_depth: int, max_depth: int,
                  backend: str | None = None):
         self.a, self.b = a, b
         self.backend = backend
-        self.box_target = tol * 2.0 ** -30  # unique boxes are tightened to about this radius
+        self.box_target = tol * 2.0 ** -30  # unique boxes tightened in Arb go to about this radius
+        self.float_box = tol * FLOAT_BOX  # float-proved boxes at most this wide are kept as they are
         self.tol, self.leaf_depth, self.max_depth = tol, leaf_depth, max_depth
         self.stats = {
             "criterion": criterion,
@@ -124,29 +155,73 @@ class Search:
             if used != criterion:
                 used += f" (fallback: the paper has no bound for degree {info.n})"
             self.stats["criterion_used"][key] = used
-        self.system = System(a, b)
-        self.unique: list[tuple[Intersection, tuple]] = []  # (intersection, its Krawczyk box X)
+        self.eliminable = self.ia.n * self.ib.n <= MAX_DEGREE_PRODUCT
+        # elimination settles what the floats leave (tangencies, close zeros): stop the floats early
+        self._max_alive = ELIMINATE_FLOAT_ALIVE if self.eliminable else None
+        self._system = None
+        # (intersection, its proved Krawczyk box X as inward floats, its enclosure as outward floats)
+        self.unique: list[tuple[Intersection, tuple, tuple]] = []
         self.boxes: list[tuple[float, float, float, float]] = []  # inward float boxes, each fully handled
         self.rects: list[Rect] = []
         self.filter = None
         self.settled: set = set()
         self._hits = None
+        self._ends: dict = {}
         self._coincidence = None
         self._pd = None
         self._scale_exp = 0
+        self._pd_exponent = 0
+        self._point_scale = None
         self.cpu = CPU()
 
-    # -- lazily computed exact analyses ----------------------------------------------------------------
     @property
-    def hits(self):
-        """Exact endpoint hits (:mod:`.endpoints`), computed on first use."""
-        if self._hits is None:
+    def system(self) -> System:
+        """The equations in Arb (:mod:`.system`), built on first use (a float proof needs none)."""
+        if self._system is None:
+            self._system = System(self.a, self.b)
+        return self._system
+
+    # -- lazily computed exact analyses ----------------------------------------------------------------
+    def _end_hits(self, key: tuple) -> tuple:
+        """Exact hits at one end point (:func:`.endpoints.end_hits`), computed on first use."""
+        got = self._ends.get(key)
+        if got is None:
             self.cpu.enter("exact")
             try:
-                self._hits = endpoint_hits(self.a, self.b, self.system.a, self.system.b)
+                got = self._ends[key] = end_hits(key[0], key[1], self.a, self.b, self.system.a, self.system.b)
             finally:
                 self.cpu.leave()
-            self.stats["endpoint_hits"] = len(self._hits[0])
+        return got
+
+    @staticmethod
+    def _touching(T: arb, S: arb) -> list:
+        """The end points a box may touch: ("a", 0) when T reaches t <= 0, and so on."""
+        out = []
+        if T.lower() <= 0:
+            out.append(("a", 0))
+        if T.upper() >= 1:
+            out.append(("a", 1))
+        if S.lower() <= 0:
+            out.append(("b", 0))
+        if S.upper() >= 1:
+            out.append(("b", 1))
+        return out
+
+    @property
+    def hits(self):
+        """Every exact endpoint hit (:mod:`.endpoints`), computed on first use."""
+        if self._hits is None:
+            out, seen, complete = [], set(), True
+            for key in (("a", 0), ("a", 1), ("b", 0), ("b", 1)):
+                hs, ok = self._end_hits(key)
+                complete &= ok
+                for h in hs:
+                    k = h.key()
+                    if k not in seen:
+                        seen.add(k)
+                        out.append(h)
+            self._hits = (out, complete)
+            self.stats["endpoint_hits"] = len(out)
         return self._hits[0]
 
     @property
@@ -229,11 +304,11 @@ class Search:
         return Y
 
     def _hit_in(self, T: arb, S: arb):
-        if T.lower() > 0 and T.upper() < 1 and S.lower() > 0 and S.upper() < 1:
-            return None  # no endpoint in the box: no need for the endpoint analysis
-        for h in self.hits:
-            if T.contains(h.t) and S.contains(h.s):
-                return h
+        """The exact endpoint hit in the box, if any (only the end points the box touches are looked at)."""
+        for key in self._touching(T, S):
+            for h in self._end_hits(key)[0]:
+                if T.contains(h.t) and S.contains(h.s):
+                    return h
         return None
 
     def _record(self, T: arb, S: arb, kt: arb, ks: arb) -> None:
@@ -246,23 +321,130 @@ class Search:
             ks = hit.s if hit.s_exact is not None and hit.s.rad() == 0 else hit.s.intersection(ks)
         elif not (_in01(kt) and _in01(ks)) and not (_out01(kt) or _out01(ks)):
             kt, ks = self._refine(kt, ks)
-        self.boxes.append(self._box(T, S))
+        box = self._box(T, S)
+        self.boxes.append(box)
         if _out01(kt) or _out01(ks):
             return  # the single zero of X lies outside the domain: X holds no intersection
         if not (_in01(kt) and _in01(ks)):
             self._cluster_box(kt, ks)  # the zero may or may not be inside the domain
             return
-        for other, (OT, OS) in self.unique:
-            if (OT.contains(kt) and OS.contains(ks)) or (T.contains(other.t) and S.contains(other.s)):
-                return  # the same zero (each Krawczyk box holds only one)
-            if kt.overlaps(other.t) and ks.overlaps(other.s):
+        enc = (down(kt), up(kt), down(ks), up(ks))
+        if self._new_unique(box, enc, kt, ks):
+            self.unique.append((Intersection(t=kt, s=ks, point=self._point(kt, ks), status=UNIQUE), box, enc))
+
+    def _new_unique(self, box: tuple, enc: tuple, kt=None, ks=None) -> bool:
+        """False when the zero enclosed by ``enc`` (outward floats), the only zero of the proved box
+        ``box`` (inward floats), is one already recorded; a cluster box when it cannot be told apart."""
+        for _, obox, oenc in self.unique:
+            if _within(enc, obox) or _within(oenc, box):
+                return False  # the same zero (each Krawczyk box holds only one)
+            if enc[0] <= oenc[1] and oenc[0] <= enc[1] and enc[2] <= oenc[3] and oenc[2] <= enc[3]:
+                if kt is None:
+                    kt, ks = arb(enc[0]).union(arb(enc[1])), arb(enc[2]).union(arb(enc[3]))
                 self._cluster_box(kt, ks)  # cannot tell one zero from two: do not claim uniqueness
-                return
-        self.unique.append((Intersection(t=kt, s=ks, point=self._point(kt, ks), status=UNIQUE), (T, S)))
+                return False
+        return True
+
+    def _take_proof(self, claim, proof) -> bool:
+        """Use a float proof (:func:`.floatproof.prove`) of a claim: True when the claim box is settled
+        (its single zero recorded, or shown to lie outside the domain); False when the proof failed."""
+        if proof is None:
+            return False
+        self.stats["float_proved"] = self.stats.get("float_proved", 0) + 1
+        t, s, tlo, thi, slo, shi = claim
+        elo, ehi, flo, fhi = proof[:4]
+        box = (tlo, thi, slo, shi)  # inside the proved box: its pairs were all dropped by the search
+        if elo > 0.0 and ehi < 1.0 and flo > 0.0 and fhi < 1.0:
+            self.stats["krawczyk_proved"] += 1
+            self.boxes.append(box)
+            enc = (elo, ehi, flo, fhi)
+            if ehi - elo > self.float_box or fhi - flo > self.float_box:
+                return self._tighten(box, enc)
+            if self._new_unique(box, enc):
+                bt, bs = ball_of(elo, ehi), ball_of(flo, fhi)
+                kt, ks = arb(*bt), arb(*bs)
+                point = self._float_point(proof)
+                self.unique.append((Intersection(t=kt, s=ks, point=point, status=UNIQUE), box, enc))
+            return True
+        if ehi < 0.0 or elo > 1.0 or fhi < 0.0 or flo > 1.0:
+            self.stats["krawczyk_proved"] += 1
+            self.boxes.append(box)
+            return True  # the zero of the box lies outside the domain
+        # the zero may sit on the domain's boundary: an exact test at the end points the box touches,
+        # inside the claim box (which lies in the proved box, so a hit there is its only zero)
+        region = (max(elo, tlo), min(ehi, thi), max(flo, slo), min(fhi, shi))
+        self.cpu.enter("exact")
+        try:
+            undecided = False
+            for key in _touching_floats(elo, ehi, flo, fhi):
+                h = hit_in(key[0], key[1], self.a, self.b, region, self.float_box)
+                if h is UNKNOWN:
+                    undecided = True
+                elif h is not None:
+                    self.stats["krawczyk_proved"] += 1
+                    self.stats["endpoint_hits"] += 1
+                    self.boxes.append(box)
+                    enc = (down(h.t), up(h.t), down(h.s), up(h.s))
+                    if self._new_unique(box, enc, h.t, h.s):
+                        P = self.a.points[-1 if h.t_exact == 1 else 0] if h.t_exact in (0, 1) and h.t.rad() == 0 \
+                            else self.b.points[-1 if h.s_exact == 1 else 0]
+                        point = (arb(P[0]), arb(P[1]))
+                        self.unique.append((Intersection(t=h.t, s=h.s, point=point, status=UNIQUE), box, enc))
+                    return True
+        finally:
+            self.cpu.leave()
+        # no end point there (or undecided): the exact endpoint analysis and refinement in Arb decide
+        self.cpu.enter("krawczyk")
+        try:
+            T, S = arb(tlo).union(arb(thi)), arb(slo).union(arb(shi))
+            self._record(T, S, arb(elo).union(arb(ehi)), arb(flo).union(arb(fhi)))
+        finally:
+            self.cpu.leave()
+        return True
+
+    def _tighten(self, box: tuple, enc: tuple) -> bool:
+        """A float-proved enclosure wider than wanted (small tol, or an ill-conditioned zero): tighten it
+        in Arb (Krawczyk on the enclosure, which holds exactly the one zero of the proved box)."""
+        self.cpu.enter("krawczyk")
+        try:
+            T, S = arb(enc[0]).union(arb(enc[1])), arb(enc[2]).union(arb(enc[3]))
+            self.stats["krawczyk_calls"] += 1
+            res = krawczyk(self.system, T, S, target=self.box_target, precond=self._precond)
+            kt, ks = (res.t, res.s) if res is not None else (T, S)
+            if self._new_unique(box, enc, kt, ks):
+                self.unique.append((Intersection(t=kt, s=ks, point=self._point(kt, ks), status=UNIQUE), box, enc))
+        finally:
+            self.cpu.leave()
+        return True
+
+    def _float_point(self, proof) -> tuple:
+        """The point enclosure from a float proof's balls of X, Y, W (scaled: x = X / W 2^e): per
+        coordinate a's or b's (the narrower, judged in floats; either encloses the point)."""
+        scale = self._point_scale
+        if scale is None:
+            e = self._pd_exponent
+            scale = self._point_scale = arb(2.0 ** e) if -1000 < e < 1000 else arb(2) ** e
+        out = []
+        for k in (0, 2):
+            best = None
+            for p in (proof[4:10], proof[10:16]):
+                m, r, wm, wr = p[k], p[k + 1], p[4], p[5]
+                if wm > wr:
+                    width = (r + abs(m) * wr / (wm - wr)) / (wm - wr)  # about the width of X / W
+                    if best is None or width < best[0]:
+                        best = (width, m, r, wm, wr)
+            if best is None:  # cannot happen: proved boxes have positive weights
+                raise AssertionError("a float proof without positive weights")
+            _, m, r, wm, wr = best
+            v = arb(m, r)
+            if wr != 0.0 or wm != 1.0:
+                v = v / arb(wm, wr)
+            out.append(v * scale)
+        return tuple(out)
 
     def _refine(self, kt: arb, ks: arb):
         """Shrink the enclosure of a zero that straddles the domain boundary, at higher precision."""
-        if not self.hits_complete:
+        if not all(self._end_hits(key)[1] for key in self._touching(kt, ks)):
             return kt, ks
         base = ctx.prec
         try:
@@ -283,7 +465,7 @@ class Search:
     @_phase("krawczyk")
     def _certify_hits(self) -> None:
         for h in self.hits:
-            if any(T.contains(h.t) and S.contains(h.s) for _, (T, S) in self.unique):
+            if any(_point_in(h.t, h.s, box) for _, box, _ in self.unique):
                 continue
             for r in _HIT_RADII:
                 T, S = self._fit(h.t + arb(0, r), h.s + arb(0, r))
@@ -369,13 +551,9 @@ class Search:
         """Settle a stubborn rectangle exactly (:mod:`.resultants`): True when done. Every intersection in
         it has t among the root balls of Rt and s among those of Rs it contains; each such product box
         that may hold a zero (0 in F(box), Arb) is tested by Krawczyk, else returned as a (tiny) cluster."""
-        if self.ia.n * self.ib.n > MAX_DEGREE_PRODUCT:
+        if not self.eliminable:
             return False  # the resultants would be too costly (degree up to 2 n_a n_b, huge coefficients)
-        if self.filter is None:
-            prec = max(ROOT_PREC, math.ceil(-math.log2(self.tol)) + 40)
-            self.filter = ResultantFilter(self.coincidence, prec)
-            self.stats["resultant_filter"] = self.filter.ok
-        f = self.filter
+        f = self._resultant_filter()
         if not f.ok:
             return False
         cands = f.candidates(t0, t1, s0, s1)
@@ -405,6 +583,19 @@ class Search:
             else:
                 self._cluster_box(rt, rs)
         return True
+
+    def _resultant_filter(self) -> ResultantFilter:
+        if self.filter is None:
+            prec = max(ROOT_PREC, math.ceil(-math.log2(self.tol)) + 40)
+            self.filter = ResultantFilter(self.coincidence, prec)
+            self.stats["resultant_filter"] = self.filter.ok
+        return self.filter
+
+    def _near_singular(self, claim) -> bool:
+        """A failed claim at a (nearly) singular Jacobian: a tangency or zeros close together, which
+        smaller float boxes or Arb Krawczyk would not prove (only a choice of method, not a verdict)."""
+        a, b, c, d = float_jacobian(self._pd.bern, claim[0], claim[1])
+        return not abs(a * d - b * c) > NEAR_SINGULAR * (abs(a) + abs(c)) * (abs(b) + abs(d))
 
     # -- the search ---------------------------------------------------------------------------------
     def _leftover(self, p, q) -> None:
@@ -510,13 +701,16 @@ class Search:
                        exclude, claim_scale)
         if self._pd is None:
             self._pd = pd
+            self._pd_exponent = max(fa.e, fb.e)  # points are scaled by 2^-e
             self._scale_exp = max(fa.e, fb.e) + fa.f + fb.f  # F_scaled = F 2^-k, k = e + f_a + f_b
         return pd
 
     @_phase("float")
     def _float_search(self, exclude=(), claim_scale: float = 1.0):
         pd = self._float_data(exclude, claim_scale)
-        out = float_search(pd, self.backend)
+        out = float_search(pd, self.backend, prove=True, max_alive=self._max_alive)
+        if out.budget:
+            self.stats["float_budget_hit"] = self.stats.get("float_budget_hit", 0) + 1
         for k, v in out.stats.items():
             self.stats[k] = self.stats.get(k, 0) + v
         return out
@@ -562,10 +756,20 @@ class Search:
             if self.coincidence.rects:
                 out = self._float_search(self.coincidence.rects)
                 self.stats["float_rerun"] = True
-        failed = []
+            if out.budget and self._max_alive is not None and not self._resultant_filter().ok:
+                # the small budget counted on elimination, which cannot be used here: on in floats
+                self._max_alive = None
+                out = self._float_search(self.coincidence.rects)
+                self.stats["float_rerun"] = True
+        failed, singular = [], []
         for rnd in range(FLOAT_ROUNDS):
-            failed = [c for c in out.claims if not self._certify_claim(c)]
-            if not failed or rnd == FLOAT_ROUNDS - 1:
+            # every claim was proved (or not) in float64 ball arithmetic by the search itself
+            failed = [c for c, pr in zip(out.claims, out.proofs) if not self._take_proof(c, pr)]
+            if not failed:
+                break
+            # a tangency or close zeros: elimination settles them, smaller boxes would not
+            singular = [c for c in failed if self._near_singular(c)] if self.eliminable else []
+            if singular or rnd == FLOAT_ROUNDS - 1:
                 break
             # some boxes were too large to prove: search again in floats, with every proved box (and
             # overlap) excluded and smaller boxes (cheap; the Arb search would be costly)
@@ -573,6 +777,9 @@ class Search:
             self.rects = []
             excl = list(self.boxes) + (self._coincidence.rects if self._coincidence is not None else [])
             out = self._float_search(excl, 0.125 ** (rnd + 1))
+        self.stats["near_singular"] = len(singular)
+        # last resort: Arb on what is left, except where elimination will settle it
+        failed = singular + [c for c in failed if c not in singular and not self._certify_claim(c)]
         unresolved = list(out.stubborn) + [self._grid_rect(*c[2:]) for c in failed]
         for r in out.leftovers:
             self._rect(*r)
@@ -595,17 +802,19 @@ class Search:
                     left += comp
             if left:
                 self._subdivide(left)
-        elif any(_wide(r, self.tol) for r in self.rects):
+        elif self.rects and any(_wide(r, self.tol) for r in self.rects):
             self.stats["truncated"] = True
-        clusters = self._promote(merge(self.rects))
-        inters = [u for u, _ in self.unique] + [c for c in clusters if c.status == CLUSTER]
-        inters.sort(key=lambda x: (float(x.t.mid()), float(x.s.mid())))
-        self.stats["unique"] = sum(1 for x in inters if x.status == UNIQUE)
-        self.stats["clusters"] = sum(1 for x in inters if x.status == CLUSTER)
+        clusters = self._promote(merge(self.rects)) if self.rects else []
+        inters = [u for u, *_ in self.unique] + [c for c in clusters if c.status == CLUSTER]
+        if len(inters) > 1:
+            inters.sort(key=lambda x: (float(x.t.mid()), float(x.s.mid())))
+        n_clusters = sum(1 for x in inters if x.status == CLUSTER)
+        self.stats["unique"] = len(inters) - n_clusters
+        self.stats["clusters"] = n_clusters
         self.stats["overlaps"] = len(overlaps)
         # what was reached: the widest cluster box (parameter width), <= tol unless stats["truncated"]
         self.stats["widest_cluster"] = max((float(2 * max(x.t.rad(), x.s.rad())) for x in inters
-                                            if x.status == CLUSTER), default=0.0)
+                                            if x.status == CLUSTER), default=0.0) if n_clusters else 0.0
         self.stats["seconds"] = time.perf_counter() - t_start
         self.stats["cpu"] = dict(self.cpu.acc)
         return IntersectionResult(intersections=inters, overlaps=overlaps, complete=True, stats=self.stats)
