@@ -11,7 +11,7 @@ from ..errors import InvalidCurveError
 from ..numbers import to_fmpq
 from .criteria import check_criterion
 from .error import error_ball
-from .methods import Piece, Run, adaptive, greedy, uniform
+from .methods import FloatPiece, Piece, Run, adaptive, greedy, uniform
 from .prepared import Prepared
 from .result import Flattening, round_to_bits
 
@@ -59,12 +59,15 @@ def flatten_curve(curve, eps, method: str = "greedy", criterion: str = "best") -
         else:
             uniform(run, pieces)
         search_done = time.thread_time()
-        lo, hi = error_ball(pieces, prep.polynomial, stats)
+        lo, hi = error_ball(pieces, prep.polynomial, stats, degree=prep.n, dim=prep.dim)
     lo, hi = round_to_bits(lo, up=False), round_to_bits(hi, up=True)
     if hi > level:  # impossible unless a certified test is wrong: never return an uncertified polyline
         raise AssertionError(f"internal error: certified bound {hi} exceeds eps {eps}")
     params = [fmpq(0)] + [p.b for p in pieces]
-    points = tuple(prep.untranslate(v) for v in [pieces[0].frame.chord.A] + [p.frame.chord.B for p in pieces])
+    fast = [p.b for p in pieces if isinstance(p, FloatPiece)]
+    batch = iter(prep.vertices(fast, translated=False)) if fast else None
+    points = tuple([prep.untranslate(prep.vertex(fmpq(0)))] + [next(batch) if isinstance(p, FloatPiece) else
+                                                              prep.untranslate(p.B) for p in pieces])
     end = time.thread_time()
     stats["seconds"] = end - start
     stats["seconds_error"] = end - search_done

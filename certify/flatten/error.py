@@ -10,6 +10,8 @@ estimate first. The float estimates of many pieces are computed at once with num
 """
 from __future__ import annotations
 
+import heapq
+
 from flint import arb, fmpq
 
 from . import estimate as E
@@ -20,7 +22,7 @@ try:  # numpy is optional: without it the estimates are computed piece by piece 
 except ImportError:  # pragma: no cover - exercised by a test that hides numpy
     vectorised = None
 from .deviation import enclose, within
-from .methods import float_fmpq
+from .methods import FloatPiece, float_fmpq
 
 RTOL = 2.0 ** -9
 SMALL = 24
@@ -43,31 +45,53 @@ def _lower_at(frame, t: float) -> arb:
     return sum(((x - clamp * y) * (x - clamp * y) for x, y in zip(rel, v)), arb(0))
 
 
-def error_ball(pieces: list, polynomial: bool, stats: dict, rtol: float = RTOL) -> tuple[fmpq, fmpq]:
-    """Exact (lo, hi) with lo <= max over the pieces of their deviation <= hi."""
-    if all(p.frame.n == 1 for p in pieces):
+def error_ball(pieces: list, polynomial: bool, stats: dict, rtol: float = RTOL, *, degree: int | None = None,
+               dim: int | None = None) -> tuple[fmpq, fmpq]:
+    """Exact (lo, hi) with lo <= max over the pieces of their deviation <= hi. (``degree``, ``dim``: of the
+    curve, when known: then the pieces' Arb frames are built only for the pieces refined.)"""
+    if (degree == 1) if degree is not None else all(p.frame.n == 1 for p in pieces):
         stats["worst_piece"] = 0
         return fmpq(0), fmpq(0)
-    dim = pieces[0].frame.dim
-    floats = [p.hom_float if p.hom_float is not None else _float_lists(p.frame.hom) for p in pieces]
-    value = where = None
-    if len(pieces) > SMALL and vectorised is not None:  # below SMALL numpy's fixed cost exceeds Python's
-        v, w = vectorised.estimates(floats, dim, polynomial)
-        value, where = v.tolist(), w.tolist()
-    if value is None:
-        pairs = [E.deviation(h, dim, polynomial) for h in floats]
-        value, where = [v for v, _ in pairs], [t for _, t in pairs]
-    order = sorted(range(len(pieces)), key=lambda i: -value[i])
-    stats["worst_piece"] = order[0]
+    if dim is None:
+        dim = pieces[0].frame.dim
+    k = len(pieces)
+    value, where = [0.0] * k, [0.5] * k
+    rest = []
+    for i, p in enumerate(pieces):
+        dev = getattr(p, "dev", None)  # the float filter's pieces come with their estimate
+        if dev is None:
+            rest.append(i)
+        else:
+            value[i], where[i] = dev
+    if rest:
+        floats = [pieces[i].hom_float if pieces[i].hom_float is not None else _float_lists(pieces[i].frame.hom)
+                  for i in rest]
+        if len(rest) > SMALL and vectorised is not None:  # below SMALL numpy's fixed cost exceeds Python's
+            v, w = vectorised.estimates(floats, dim, polynomial)
+            pairs = zip(v.tolist(), w.tolist())
+        else:
+            pairs = [E.deviation(h.tolist() if hasattr(h, "tolist") else h, dim, polynomial) for h in floats]
+        for i, (v, t) in zip(rest, pairs):
+            value[i], where[i] = v, t
+    top3 = heapq.nlargest(3, range(k), key=value.__getitem__)
+    stats["worst_piece"] = top3[0]
     lower = arb(0)
-    for i in order[:3]:
+    for i in top3:
         lower = lower.max(_lower_at(pieces[i].frame, float(where[i])).lower())
     lo = lower.sqrt().lower() if lower > 0 else arb(0)
-    uppers = [p.verdict.upper for p in pieces]
+    exact = [None] * k  # exact upper bounds, made when compared
+
+    def upper(i):
+        if exact[i] is None:
+            exact[i] = pieces[i].verdict.upper
+        return exact[i]
+
+    uf = [p.upper_f if isinstance(p, FloatPiece) else float(upper(i)) for i, p in enumerate(pieces)]
     goal = _exact_lower(lo) * float_fmpq(1 + rtol)
     goal_f = float(goal)
-    for i in order:
-        if float(uppers[i]) < goal_f * (1 - 1e-12) or uppers[i] <= goal:
+    candidates = sorted((i for i in range(k) if uf[i] >= goal_f * (1 - 1e-12)), key=lambda i: -value[i])
+    for i in candidates:
+        if uf[i] < goal_f * (1 - 1e-12) or upper(i) <= goal:
             continue
         stats["error_refined"] += 1
         frame = pieces[i].frame
@@ -75,7 +99,7 @@ def error_ball(pieces: list, polynomial: bool, stats: dict, rtol: float = RTOL) 
             ok, boxes = within(frame, arb(goal), _hint(where[i]), max_boxes=48)
             stats["error_boxes"] += boxes
             if ok:
-                uppers[i] = goal
+                exact[i], uf[i] = goal, float(goal)
                 continue
         ball, boxes = enclose(frame, rtol, floor=arb(goal))
         stats["error_boxes"] += boxes
@@ -86,13 +110,13 @@ def error_ball(pieces: list, polynomial: bool, stats: dict, rtol: float = RTOL) 
             goal = _exact_lower(lo) * float_fmpq(1 + rtol)
             goal_f = float(goal)
         up = _exact_upper(ball)
-        if up < uppers[i]:
-            uppers[i] = up
-    top = max(range(len(uppers)), key=lambda i: float(uppers[i]))
-    hi = uppers[top]
-    for u in uppers:  # exact among the float ties
-        if float(u) >= float(hi) * (1 - 1e-12) and u > hi:
-            hi = u
+        if up < upper(i):
+            exact[i], uf[i] = up, float(up)
+    top = max(range(k), key=uf.__getitem__)
+    hi = upper(top)
+    for i in range(k):  # exact among the float ties
+        if uf[i] >= uf[top] * (1 - 1e-12) and upper(i) > hi:
+            hi = upper(i)
     return _exact_lower(lo), hi
 
 

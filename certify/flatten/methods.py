@@ -24,6 +24,7 @@ from flint import arb, fmpq
 from ..errors import CertifyError
 from . import apriori
 from . import estimate as E
+from . import floatfilter as FF
 from .bernstein import split
 from .criteria import Verdict, test
 from .frame import Chord, Frame
@@ -48,6 +49,48 @@ class Piece:
     def __init__(self, a, b, frame, verdict, estimate=None, hom_float=None):
         self.a, self.b, self.frame, self.verdict, self.estimate = a, b, frame, verdict, estimate
         self.hom_float = hom_float
+
+    @property
+    def B(self) -> tuple:
+        """The exact (translated) end vertex P(b)."""
+        return self.frame.chord.B
+
+
+class FloatPiece:
+    """A piece certified by the float filter (:mod:`.floatfilter`): parameters, the certified bound
+    ``upper_f`` (an exact float), the float estimates of its criterion and of its deviation (``dev``), its
+    float lists (row ``index`` of the kernel's array ``lists``). The :attr:`verdict` and the Arb
+    :attr:`frame` are built only when asked for (the error ball refines a few pieces)."""
+
+    __slots__ = ("a", "b", "upper_f", "estimate", "dev", "lists", "index", "_frame", "_run")
+
+    def __init__(self, run, a, b, upper_f, estimate, dev, lists, index):
+        self._run, self.a, self.b, self.upper_f, self.estimate, self.dev = run, a, b, upper_f, estimate, dev
+        self.lists, self.index, self._frame = lists, index, None
+
+    @property
+    def hom_float(self):
+        return self.lists[self.index]
+
+    @property
+    def verdict(self) -> Verdict:
+        return Verdict(True, FF.exact(self.upper_f), FF.BY)
+
+    @property
+    def B(self) -> tuple:
+        return self._run.vertex(self.b)
+
+    @property
+    def frame(self) -> Frame:
+        if self._frame is None:
+            run = self._run
+            hom = run.prep.hom_arb
+            if self.b < 1:
+                hom = split(hom, arb(self.b))[0]
+            if self.a > 0:
+                hom = split(hom, arb(self.a) / arb(self.b))[1]
+            self._frame = run.frame(run.vertex(self.a), run.vertex(self.b), hom)
+        return self._frame
 
 
 class Run:
@@ -213,22 +256,87 @@ def _grid(step: float) -> float:
 
 
 def greedy(run: Run, out: list) -> None:
-    """From each vertex, the next one as far along as the criterion allows (see the module docstring)."""
+    """From each vertex, the next one as far along as the criterion allows (see the module docstring).
+    With the float filter available (:func:`.floatfilter.available`) the search and the certificates run
+    in its C kernel, and a vertex whose piece it cannot certify comes back here, to the Arb path."""
+    if FF.available(run.prep, run.criterion):
+        return _greedy_float(run, out)
     prep = run.prep
     a = fmpq(0)
     A = run.vertex(a)
     right, right_f = prep.hom_arb, prep.hom_float
     guess, prev = 1.0, None
     while a < 1:
-        remaining = 1 - a
-        rem = float(remaining)
-        step, cached = _search(run, a, A, remaining, rem, right, right_f, guess)
-        piece, right, right_f = _certify_step(run, a, A, step, remaining, rem, right, right_f, cached)
+        piece, right, right_f = _greedy_arb_step(run, a, A, right, right_f, guess)
         out.append(piece)
-        d = float(piece.b - piece.a)
-        guess = d if prev is None else d * min(2.0, max(0.5, d / prev))  # steps change smoothly
-        prev = d
+        guess, prev = _next_guess(piece, prev)
         a, A = piece.b, piece.frame.chord.B
+
+
+def _next_guess(piece, prev):
+    d = float(piece.b - piece.a)
+    guess = d if prev is None else d * min(2.0, max(0.5, d / prev))  # steps change smoothly
+    return guess, d
+
+
+def _greedy_arb_step(run: Run, a, A, right, right_f, guess):
+    """One greedy step from the vertex a (exact P(a) = A; ``right``, ``right_f`` the Arb and float lists
+    of [a, 1]) with the certified tests: (piece, lists of the rest)."""
+    remaining = 1 - a
+    rem = float(remaining)
+    step, cached = _search(run, a, A, remaining, rem, right, right_f, guess)
+    return _certify_step(run, a, A, step, remaining, rem, right, right_f, cached)
+
+
+def _greedy_float(run: Run, out: list) -> None:
+    """The greedy method through the float filter; vertices the filter hands back go to the Arb path."""
+    import numpy as np
+
+    prep, stats = run.prep, run.stats
+    cd = FF.CurveData(prep)
+    args = cd.args(run.eps_float, TIGHT, BITS)
+    shape = (cd.dim + (0 if cd.poly else 1), cd.n + 1)
+    by = stats["certified_by"]
+    a = fmpq(0)
+    guess, prev = 1.0, None
+    while a < 1:
+        af = FF.nearest(a)
+        if FF.exact(af) == a:  # the kernel works on float parameters
+            (status, a_end, guess, p_end, bs, us, es, ts, dv, dt, hb, evals, boxes, backoffs) = _kernel_call(
+                args, af, guess, -1.0 if prev is None else prev)
+            prev = None if p_end < 0 else p_end
+            k = len(bs)
+            stats["estimates"] += evals
+            stats["search_evaluations"] += evals
+            stats["certified_tests"] += k
+            stats["certificate_boxes"] += boxes
+            stats["certification_backoffs"] += backoffs
+            stats["float_filter_pieces"] = stats.get("float_filter_pieces", 0) + k
+            if k:
+                by[FF.BY] = by.get(FF.BY, 0) + k
+                H = np.frombuffer(hb, dtype=float).reshape((k,) + shape)
+                lo = a
+                for i in range(k):
+                    p, q = bs[i].as_integer_ratio()
+                    b = fmpq(p, q)
+                    out.append(FloatPiece(run, lo, b, us[i], (es[i], ts[i]), (dv[i], dt[i]), H, i))
+                    lo = b
+                a = lo
+            if status == 0:
+                break
+        stats["float_filter_deferred"] = stats.get("float_filter_deferred", 0) + 1
+        right, right_f = prep.hom_arb, prep.hom_float
+        if a > 0:
+            right = split(right, arb(a))[1]
+            right_f = split(right_f, float(a))[1]
+        piece, _, _ = _greedy_arb_step(run, a, run.vertex(a), right, right_f, guess)
+        out.append(piece)
+        guess, prev = _next_guess(piece, prev)
+        a = piece.b
+
+
+def _kernel_call(args, a: float, guess: float, prev: float):
+    return FF._kernel.greedy(*args, a, guess, prev, 1 << 40)
 
 
 def _exact_step(step: float, rem: float, remaining: fmpq) -> fmpq:

@@ -36,6 +36,7 @@ class Prepared:
         else:
             exact = [[w * p[k] for p, w in zip(pts, ws)] for k in range(self.dim)] + [ws]
         self.hom_exact = exact
+        self.translated_points = pts
         self.size = max(math.sqrt(sum(float(x) ** 2 for x in p)) for p in pts)
         ratio = self.size / float(eps) if eps > 0 else 1.0
         self.prec = max(64, GUARD_BITS + max(0, math.ceil(math.log2(max(ratio, 1.0)))))
@@ -50,6 +51,16 @@ class Prepared:
         self._int_coords = ints[:self.dim]
         self._int_weight = None if self.polynomial else ints[self.dim]
         self._int_one = [fmpz(den * b) for b in binom]
+        self._power = [_to_power(row) for row in ints[:self.dim]] + [
+            _to_power(self._int_one if self._int_weight is None else self._int_weight)]
+        self._power_int = [[int(x) for x in row] for row in self._power]
+        # the same for the untranslated curve: X_k + C_k W (a common denominator for the centre)
+        cden = 1
+        for c in self.center:
+            cden = math.lcm(cden, int(c.q))
+        wrow = self._power_int[-1]
+        self._power_orig = [[x * cden + int((c * cden).p) * y for x, y in zip(row, wrow)]
+                            for row, c in zip(self._power_int[:-1], self.center)] + [[y * cden for y in wrow]]
         self.hom_arb = None  # set by arb_lists() inside the working precision
 
     def arb_lists(self) -> list:
@@ -76,9 +87,44 @@ class Prepared:
         w = _dot(self._int_one if self._int_weight is None else self._int_weight, terms)
         return tuple(fmpq(_dot(c, terms), w) for c in self._int_coords)
 
+    def vertices(self, ts, translated: bool = True) -> list:
+        """The exact points P(t) - C for the rationals ``ts`` (``translated=False``: the points P(t)), as
+        :meth:`vertex` gives them, all at once: with t = p/q, q^n X_k(t) = sum_m e_km p^m q^(n-m) by Horner on
+        the power-basis coefficients e_km, in Python integers held in numpy object arrays (each operation a
+        C call on exact integers), then one rational per coordinate."""
+        import numpy as np
+
+        if not ts:
+            return []
+        rows = self._power_int if translated else self._power_orig
+        n, k = self.n, len(ts)
+        p = np.array([int(t.p) for t in ts], dtype=object)
+        q = np.array([int(t.q) for t in ts], dtype=object)
+        qs = [np.ones(k, dtype=object)]
+        for _ in range(n):
+            qs.append(qs[-1] * q)
+        vals = []
+        for e in rows:
+            acc = np.full(k, e[n], dtype=object)
+            for m in range(n - 1, -1, -1):
+                acc = acc * p + qs[n - m] * e[m]
+            vals.append(acc.tolist())
+        return [tuple(fmpq(x, w) for x in xs) for *xs, w in zip(*vals)]
+
     def untranslate(self, point: tuple) -> tuple:
         return tuple(x + c for x, c in zip(point, self.center))
 
+
+
+def _to_power(bern: list) -> list:
+    """Power-basis coefficients e_m of sum_i b_i t^i (1 - t)^(n - i) (the b_i already times C(n, i))."""
+    n = len(bern) - 1
+    out = [fmpz(0)] * (n + 1)
+    for i, b in enumerate(bern):
+        for k in range(n - i + 1):  # t^i (1 - t)^(n - i) = sum_k (-1)^k C(n - i, k) t^(i + k)
+            term = b * math.comb(n - i, k)
+            out[i + k] += -term if k % 2 else term
+    return out
 
 
 def _dot(a: list, b: list) -> fmpz:

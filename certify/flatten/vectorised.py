@@ -60,9 +60,7 @@ SAMPLE_ROWS: dict = {}
 def estimates(hom_floats: list, dim: int, polynomial: bool) -> tuple[np.ndarray, np.ndarray]:
     """Float estimates (value, t) of every piece's deviation: 31 samples, then the vertex of the parabola
     through the best sample and its neighbours."""
-    k, L, m = len(hom_floats), len(hom_floats[0]), len(hom_floats[0][0])
-    H = np.fromiter((x for piece in hom_floats for row in piece for x in row), dtype=float,
-                    count=k * L * m).reshape(k, L, m)
+    H = np.array(hom_floats, dtype=float)  # (k, L, n + 1), from lists or arrays
     n = H.shape[2] - 1
     rows = SAMPLE_ROWS.setdefault(n, _bernstein_rows(n, SAMPLES))
     d = _deviation_samples(H, rows, dim, polynomial)  # (k, S)
