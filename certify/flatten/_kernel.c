@@ -207,22 +207,24 @@ static int make_box(const Curve *C, double lo, double hi, Box *bx) {
     blossom(C, lo, hi, h);
     bx->lo = lo;
     bx->hi = hi;
-    double g = C->gam, absn = 2.0 * (n + 1) * ETA, eq = 0.0;
+    double g = C->gam, absn = 4.0 * (n + 1) * ETA, eq = 0.0;
     for (j = 0; j <= n; j++) {
         if (C->poly) {
             for (k = 0; k < dim; k++) bx->q[k][j] = h[k][j];
             double e = g * C->R + absn; /* B1 with Sum |X_i| beta_i <= R */
+            if (!(e < INFINITY)) return 0;
             if (e > eq) eq = e;
         } else {
             double w = h[dim][j];
             double ew = g * w / (1 - g) + absn;         /* B1: |W - w| <= gamma W, W <= w / (1 - gamma) */
             double ex = g * C->R * w / (1 - g) + absn;  /* B1: |X - x| <= gamma R W */
-            if (!(w - ew > 0)) return 0;
+            if (!(w > 0x1p-900 && w - ew > 0)) return 0; /* (absn / w is then covered by SAFE) */
             for (k = 0; k < dim; k++) {
                 double x = h[k][j] / w;
                 bx->q[k][j] = x;
                 double ax = fabs(x) * (1 + 2 * U);
                 double e = (ex + ax * ew) / (w - ew) + U * fabs(x) + ETA; /* B2 */
+                if (!(e < INFINITY)) return 0;
                 if (e > eq) eq = e;
             }
         }
@@ -286,6 +288,7 @@ static double measure(const Curve *C, const Chord *ch, Box *bx) {
                 c2 = up1(c2 + up1(cu * cu));
             }
         }
+        if (!(c2 >= 0 && c2 < INFINITY)) c2 = INFINITY; /* NaN never passes for a small value */
         if (c2 > cm2) cm2 = c2;
         /* B5: p = r . v with its error; overshoot candidates -p and p - |v|^2 */
         p = 0.0;
@@ -300,6 +303,7 @@ static double measure(const Curve *C, const Chord *ch, Box *bx) {
         ep = (ep + (dim + 1) * U * sabs + 4 * ETA) * SAFE;
         double o1 = up1(ep - p);                /* >= -p */
         double o2 = up1(up1(p + ep) - ch->vvlo); /* >= p - |v|^2 */
+        if (!(o1 < INFINITY) || !(o2 < INFINITY)) om = INFINITY;
         if (o1 > om) om = o1;
         if (o2 > om) om = o2;
     }
@@ -396,11 +400,12 @@ static double next_step(const Curve *C, double s, double r, const Eval *lo, cons
     return x * (1 - RES / 2);
 }
 
-/* the end parameter of the step from a: 1 when the step reaches the end; -1 when a + step is not a float */
+/* the end parameter of the step from a: 1 when the step reaches the end, else fl(a + step) (any float in
+ * (a, 1) is a valid end: the piece certified is [a, b] for this b); -1 when there is none */
 static double end_of(double a, double step, double rem) {
     if (step >= rem) return 1.0;
     double b = a + step;
-    if (b - a != step || b - step != a || !(b < 1.0)) return -1.0;
+    if (!(b > a && b < 1.0)) return -1.0;
     return b;
 }
 
@@ -538,7 +543,7 @@ static PyObject *py_greedy(PyObject *self, PyObject *args) {
         o = PyFloat_FromDouble(dval); PyList_Append(dv, o); Py_DECREF(o);
         o = PyFloat_FromDouble(darg); PyList_Append(dt, o); Py_DECREF(o);
         count++;
-        double d = b - a; /* exact: b and a are floats of one binade range, b - a == the step */
+        double d = b - a; /* the step taken (as float(piece.b - piece.a) in methods.greedy) */
         guess = prev <= 0 ? d : d * fmin(2.0, fmax(0.5, d / prev));
         prev = d;
         a = b;

@@ -25,18 +25,21 @@ of Numerical Algorithms*, 2nd ed., Lemma 3.1 and sect. 3.1; the model fl(x op y)
 * **B1 (the control points of a box).** The prepared homogeneous coefficients H_i (translated, weights
   divided by their largest, :mod:`.prepared`) are rounded to nearest once (Python's correctly rounded
   int / int). A blossom value at arguments in [0, 1] is computed by n levels of (1 - t) x + t y, each
-  level at most three roundings on every path (1 - t, the product, the sum), so the computed value is
+  level at most three roundings on every path (1 - t, the product, the sum; the propagation of earlier
+  errors through a level is ledger ``flatten.float.convex_step``), so the computed value is
   sum_i H_i beta_i (1 + theta_i), |theta_i| <= gamma_{3n+1} (one more for the input), beta_i >= 0 the
   blossom basis (sum 1): the error is at most gamma_{3n+1} sum_i |H_i| beta_i, plus 2 (n + 1) eta for
   underflow. For the weights sum |W_i| beta_i = W (the exact weight), a *relative* bound; for a coordinate
   |X_i| = W_i |x_i| <= R W_i with R >= max |x_i| (exact), so |X - X~| <= gamma R W. The kernel uses
   gamma_{3n+2} (one spare rounding).
 * **B2 (the points Q = X / W).** |X~/W~ - X/W| <= (e_X + |X~/W~| e_W) / (W~ - e_W) (the exact identity
-  X/W - X~/W~ = ((X - X~) + (X~/W~)(W~ - W)) / W), plus u |fl(X~/W~)| for the division. So every
+  X/W - X~/W~ = ((X - X~) + (X~/W~)(W~ - W)) / W; ledger ``flatten.float.quotient_error``), plus
+  u |fl(X~/W~)| for the division. So every
   coordinate of every control point is known within e_Q ~ (2 gamma_{3n+2} + u) R, independent of the weights.
 * **B3 (differences).** r = Q_j - A and v = B - A are one subtraction of two such points: error
   e_Q(box) + e_Q(A) + u |r~| (+ eta), likewise for v.
-* **B4 (cross products).** |r~_0 v~_1 - r_0 v_1| <= e_r0 (|v~_1| + e_v1) + |r~_0| e_v1, and two products and a
+* **B4 (cross products).** |r~_0 v~_1 - r_0 v_1| <= e_r0 (|v~_1| + e_v1) + |r~_0| e_v1 (ledger
+  ``flatten.float.product_error``, summed by ``flatten.float.cross_error``), and two products and a
   difference round by at most (2u + u^2)(|m_1| + |m_2|) <= 3u (|m_1~| + |m_2~|); in space per component, and
   |c|^2 <= sum_k (|c~_k| + e_ck)^2.
 * **B5 (dot products).** |p~ - p| <= sum_k (e_rk (|v~_k| + e_vk) + |r~_k| e_vk) + gamma_d sum_k |r~_k v~_k|
@@ -72,9 +75,9 @@ BY = "float_filter"
 
 def available(prep, criterion: str) -> bool:
     """True when the float filter runs this flattening (the C kernel is built, criterion ``best``, degree 2
-    to 16, plane or space)."""
+    to 16, plane or space, every coefficient a finite float)."""
     return (_kernel is not None and criterion == "best" and 2 <= prep.n <= MAX_DEGREE
-            and prep.dim in (2, 3))
+            and prep.dim in (2, 3) and all(math.isfinite(nearest(x)) for row in prep.hom_exact for x in row))
 
 
 def nearest(q: fmpq) -> float:
