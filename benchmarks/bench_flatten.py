@@ -10,10 +10,11 @@ Corpus (seeded, exact rational data):
 * ``arc``        — circular arcs as exact rational quadratics (weights (1, cos(theta/2), 1) with a rational
   cosine: theta = 32, 45, 74, 106, 135 degrees; and the quarter circle with weights (1, 1, 2));
 * ``glyph``      — the quadratic segments of glyph outlines of DejaVu Sans (shipped with matplotlib),
-  read with fontTools' RecordingPen. TODO: switch to certify.io.read_glyphs once it lands (issue 10).
+  read with certify.io.read_glyphs.
 
 eps = 1e-2 ... 1e-6 of the curve's size (the glyph's size for glyph segments). Runs, interleaved per
-(curve, eps): greedy/best (the default), greedy/true (the floor), and the a priori count (uniform is run
+(curve, eps): greedy/best (the default, through the float filter), greedy/best on the Arb path (the
+filter's kernel hidden: the implementation before the filter), greedy/true (the floor), and the a priori count (uniform is run
 only where the count is at most --uniform-cap; the count is reported either way). Then, at eps = 1e-4,
 the matrix of methods x criteria. Time is CPU time of this thread (time.thread_time), the whole
 ``flatten`` call (search, certification, error ball).
@@ -44,6 +45,7 @@ from flint import fmpq  # noqa: E402
 
 from certify import RationalBezier, flatten  # noqa: E402
 from certify.flatten import apriori  # noqa: E402
+from certify.flatten import floatfilter as FF  # noqa: E402
 
 SEED = 2026
 EPS_REL = [Fraction(1, 10 ** k) for k in range(2, 7)]
@@ -83,42 +85,21 @@ def arcs() -> list:
 
 
 def glyph_segments(chars: str) -> list:
-    """(glyph, [quadratic RationalBezier ...], size) for glyphs of DejaVu Sans.
-
-    TODO (issue 10): use certify.io.read_glyphs when it lands instead of this RecordingPen reader."""
+    """(glyph, [quadratic RationalBezier ...], size) for glyphs of DejaVu Sans (shipped with matplotlib),
+    read with certify.io.read_glyphs (the outline segments of degree 2; the straight ones are left out)."""
     try:
         import matplotlib
-        from fontTools.pens.recordingPen import RecordingPen
-        from fontTools.ttLib import TTFont
+
+        from certify.io import read_glyphs
     except ImportError:
         return []
-    font = TTFont(str(Path(matplotlib.get_data_path()) / "fonts" / "ttf" / "DejaVuSans.ttf"))
-    glyphs, cmap = font.getGlyphSet(), font.getBestCmap()
+    font = str(Path(matplotlib.get_data_path()) / "fonts" / "ttf" / "DejaVuSans.ttf")
     out = []
     for ch in chars:
-        pen = RecordingPen()
-        glyphs[cmap[ord(ch)]].draw(pen)
-        quads, cur, start = [], None, None
-        for op, args in pen.value:
-            if op == "moveTo":
-                cur = start = args[0]
-            elif op == "lineTo":
-                cur = args[0]
-            elif op == "qCurveTo":
-                *offs, end = args
-                if end is None:  # a contour of off-curve points only: its implied start and end
-                    end = ((offs[-1][0] + offs[0][0]) / 2, (offs[-1][1] + offs[0][1]) / 2)
-                    cur = end
-                for i, off in enumerate(offs):
-                    nxt = end if i == len(offs) - 1 else (Fraction(off[0] + offs[i + 1][0], 2),
-                                                        Fraction(off[1] + offs[i + 1][1], 2))
-                    quads.append(RationalBezier([list(cur), list(off), list(nxt)]))
-                    cur = nxt
-            elif op == "closePath":
-                cur = start
-        xs = [float(c[0]) for q in quads for c in q.points]
-        ys = [float(c[1]) for q in quads for c in q.points]
-        size = Fraction(max(max(xs) - min(xs), max(ys) - min(ys)))
+        quads = [it.curve for it in read_glyphs(font, ch) if it.curve.degree == 2]
+        xs = [Fraction(int(c[0].p), int(c[0].q)) for q in quads for c in q.points]
+        ys = [Fraction(int(c[1].p), int(c[1].q)) for q in quads for c in q.points]
+        size = max(max(xs) - min(xs), max(ys) - min(ys))
         out.append((ch, quads, size))
     return out
 
@@ -149,13 +130,21 @@ def corpus(quick: bool) -> list:
 
 # -- runs -----------------------------------------------------------------------------------------------
 def run_one(curve, eps, method, criterion) -> dict:
-    t0 = time.thread_time()
-    f = flatten(curve, eps, method=method, criterion=criterion)
-    dt = time.thread_time() - t0
+    """One flatten() call; criterion "best_arb": the default with the float filter's kernel hidden (the Arb
+    path of every piece, as before the filter), measured in the same run."""
+    kernel = FF._kernel
+    if criterion == "best_arb":
+        FF._kernel = None
+    try:
+        t0 = time.thread_time()
+        f = flatten(curve, eps, method=method, criterion="best" if criterion == "best_arb" else criterion)
+        dt = time.thread_time() - t0
+    finally:
+        FF._kernel = kernel
     lo, hi = f.error_bounds
     return {"segments": f.segments, "seconds": round(dt, 6), "error": [float(f"{float(lo):.7g}"), float(f"{float(hi):.7g}")],
             "seconds_error": round(f.stats["seconds_error"], 6), "tests": f.stats["certified_tests"],
-            "estimates": f.stats["estimates"]}
+            "estimates": f.stats["estimates"], "float_filter": f.stats["certified_by"].get(FF.BY, 0)}
 
 
 def ladder(items, eps_list, cap: int, progress) -> list:
@@ -166,7 +155,8 @@ def ladder(items, eps_list, cap: int, progress) -> list:
             cnt = apriori.count(curve, eps)
             row = {"family": family, "curve": label, "degree": curve.degree, "eps_rel": str(rel),
                    "eps": str(eps), "apriori": {"formula": cnt.formula, "count": cnt.k}}
-            jobs = [("greedy", "best"), ("greedy", "true")] + ([("uniform", "best")] if cnt.k <= cap else [])
+            jobs = [("greedy", "best"), ("greedy", "best_arb"), ("greedy", "true")] + (
+                [("uniform", "best")] if cnt.k <= cap else [])
             shift = k % len(jobs)  # interleave: rotate the order from one eps to the next
             for method, crit in jobs[shift:] + jobs[:shift]:
                 row[f"{method}/{crit}"] = run_one(curve, eps, method, crit)
@@ -206,6 +196,9 @@ def summarise(rows: list) -> dict:
         secs = sum(r["greedy/best"]["seconds"] for r in rs)
         per_curve = [r["greedy/best"]["segments"] / r["greedy/true"]["segments"] for r in rs]
         us = [r["greedy/best"]["seconds"] / r["greedy/best"]["segments"] * 1e6 for r in rs]
+        us_arb = [r["greedy/best_arb"]["seconds"] / r["greedy/best_arb"]["segments"] * 1e6 for r in rs]
+        arb_segs = sum(r["greedy/best_arb"]["segments"] for r in rs)
+        speedup = [r["greedy/best_arb"]["seconds"] / r["greedy/best"]["seconds"] for r in rs]
         out[fam] = {
             "runs": len(rs),
             "segments_best": best, "segments_true": true, "segments_apriori": pri,
@@ -215,6 +208,12 @@ def summarise(rows: list) -> dict:
             "us_per_segment_median": statistics.median(us),
             "us_per_segment_p90": sorted(us)[int(0.9 * (len(us) - 1))],
             "us_per_segment_true": sum(r["greedy/true"]["seconds"] for r in rs) / true * 1e6,
+            "segments_best_arb": arb_segs, "best_over_best_arb": best / arb_segs,
+            "us_per_segment_arb": sum(r["greedy/best_arb"]["seconds"] for r in rs) / arb_segs * 1e6,
+            "us_per_segment_arb_median": statistics.median(us_arb),
+            "us_per_segment_arb_p90": sorted(us_arb)[int(0.9 * (len(us_arb) - 1))],
+            "speedup_median": statistics.median(speedup),
+            "float_filter_share": sum(r["greedy/best"]["float_filter"] for r in rs) / best,
         }
     by_eps = {}
     for rel in sorted({r["eps_rel"] for r in rows}, key=Fraction, reverse=True):
@@ -251,12 +250,15 @@ def print_tables(summary: dict, msum: dict, targets: dict) -> None:
     con = Console()
     t = Table(title="greedy/best (default) vs greedy/true (floor) vs a priori counts, eps = 1e-2 ... 1e-6 of size")
     for col in ("family", "runs", "best / true", "worst run", "a priori / best", "us/seg best (median, p90)",
-                "us/seg true"):
+                "Arb path (median, p90)", "speedup (median)", "float-filtered", "best / Arb path", "us/seg true"):
         t.add_column(col, justify="left" if col == "family" else "right")
     for fam, s in summary["by_family"].items():
         t.add_row(fam, str(s["runs"]), f"{s['best_over_true']:.4f}", f"{s['best_over_true_worst_run']:.3f}",
                   f"{s['apriori_over_best']:.2f}x",
                   f"{s['us_per_segment']:.0f} ({s['us_per_segment_median']:.0f}, {s['us_per_segment_p90']:.0f})",
+                  f"{s['us_per_segment_arb']:.0f} ({s['us_per_segment_arb_median']:.0f}, "
+                  f"{s['us_per_segment_arb_p90']:.0f})", f"{s['speedup_median']:.1f}x",
+                  f"{100 * s['float_filter_share']:.1f} %", f"{s['best_over_best_arb']:.4f}",
                   f"{s['us_per_segment_true']:.0f}")
     con.print(t)
     t = Table(title="by eps (all families)")

@@ -59,14 +59,15 @@ def flatten_curve(curve, eps, method: str = "greedy", criterion: str = "best") -
         else:
             uniform(run, pieces)
         search_done = time.thread_time()
-        lo, hi = error_ball(pieces, prep.polynomial, stats, degree=prep.n, dim=prep.dim)
+        fast = [p for p in pieces if isinstance(p, FloatPiece)]
+        for p, v in zip(fast, prep.vertices([p.b for p in fast], translated=False)):
+            p.P = v  # the exact vertex, computed in a batch
+        lo, hi = error_ball(pieces, prep.polynomial, stats, degree=prep.n, dim=prep.dim, prep=prep)
     lo, hi = round_to_bits(lo, up=False), round_to_bits(hi, up=True)
     if hi > level:  # impossible unless a certified test is wrong: never return an uncertified polyline
         raise AssertionError(f"internal error: certified bound {hi} exceeds eps {eps}")
     params = [fmpq(0)] + [p.b for p in pieces]
-    fast = [p.b for p in pieces if isinstance(p, FloatPiece)]
-    batch = iter(prep.vertices(fast, translated=False)) if fast else None
-    points = tuple([prep.untranslate(prep.vertex(fmpq(0)))] + [next(batch) if isinstance(p, FloatPiece) else
+    points = tuple([prep.untranslate(prep.vertex(fmpq(0)))] + [p.P if isinstance(p, FloatPiece) else
                                                               prep.untranslate(p.B) for p in pieces])
     end = time.thread_time()
     stats["seconds"] = end - start

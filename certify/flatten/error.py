@@ -45,10 +45,34 @@ def _lower_at(frame, t: float) -> arb:
     return sum(((x - clamp * y) * (x - clamp * y) for x, y in zip(rel, v)), arb(0))
 
 
+def _lower_exact(prep, pieces, i: int, t: float) -> arb:
+    """A ball containing dist(P(tau), [P(a), P(b)])^2 for piece i, exactly computed in rationals (from its
+    exact vertices), at tau = a + t (b - a) rounded to a float inside [a, b] (a value the curve attains)."""
+    piece = pieces[i]
+    a, b = piece.a, piece.b
+    tau = float_fmpq(float(a) + t * (float(b) - float(a)))
+    if not a <= tau <= b:
+        tau = (a + b) / 2
+    prev = pieces[i - 1] if i > 0 else None
+    A = prev.P if isinstance(prev, FloatPiece) and prev.P is not None else None
+    B = piece.P
+    pts = prep.vertices([t for t, have in ((a, A), (b, B), (tau, None)) if have is None], translated=False)
+    it = iter(pts)
+    A = A if A is not None else next(it)
+    B = B if B is not None else next(it)
+    X = next(it)
+    v = [q - p for p, q in zip(A, B)]
+    r = [q - p for p, q in zip(A, X)]
+    vv = sum((c * c for c in v), fmpq(0))
+    s = fmpq(0) if vv == 0 else min(max(sum((c * d for c, d in zip(r, v)), fmpq(0)) / vv, fmpq(0)), fmpq(1))
+    return arb(sum(((c - s * d) ** 2 for c, d in zip(r, v)), fmpq(0)))
+
+
 def error_ball(pieces: list, polynomial: bool, stats: dict, rtol: float = RTOL, *, degree: int | None = None,
-               dim: int | None = None) -> tuple[fmpq, fmpq]:
+               dim: int | None = None, prep=None) -> tuple[fmpq, fmpq]:
     """Exact (lo, hi) with lo <= max over the pieces of their deviation <= hi. (``degree``, ``dim``: of the
-    curve, when known: then the pieces' Arb frames are built only for the pieces refined.)"""
+    curve, when known; ``prep``: the prepared curve, for exact lower values on the float filter's pieces:
+    then their Arb frames are built only for the pieces refined.)"""
     if (degree == 1) if degree is not None else all(p.frame.n == 1 for p in pieces):
         stats["worst_piece"] = 0
         return fmpq(0), fmpq(0)
@@ -77,7 +101,10 @@ def error_ball(pieces: list, polynomial: bool, stats: dict, rtol: float = RTOL, 
     stats["worst_piece"] = top3[0]
     lower = arb(0)
     for i in top3:
-        lower = lower.max(_lower_at(pieces[i].frame, float(where[i])).lower())
+        if prep is not None and isinstance(pieces[i], FloatPiece):
+            lower = lower.max(_lower_exact(prep, pieces, i, float(where[i])).lower())
+        else:
+            lower = lower.max(_lower_at(pieces[i].frame, float(where[i])).lower())
     lo = lower.sqrt().lower() if lower > 0 else arb(0)
     exact = [None] * k  # exact upper bounds, made when compared
 

@@ -62,11 +62,12 @@ class FloatPiece:
     float lists (row ``index`` of the kernel's array ``lists``). The :attr:`verdict` and the Arb
     :attr:`frame` are built only when asked for (the error ball refines a few pieces)."""
 
-    __slots__ = ("a", "b", "upper_f", "estimate", "dev", "lists", "index", "_frame", "_run")
+    __slots__ = ("a", "b", "upper_f", "estimate", "dev", "lists", "index", "_frame", "_run", "P")
 
     def __init__(self, run, a, b, upper_f, estimate, dev, lists, index):
         self._run, self.a, self.b, self.upper_f, self.estimate, self.dev = run, a, b, upper_f, estimate, dev
         self.lists, self.index, self._frame = lists, index, None
+        self.P = None  # the exact vertex P(b) (untranslated), filled in by the caller in a batch
 
     @property
     def hom_float(self):

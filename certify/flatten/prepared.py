@@ -98,6 +98,8 @@ class Prepared:
             return []
         rows = self._power_int if translated else self._power_orig
         n, k = self.n, len(ts)
+        if k < 8:  # numpy's fixed cost exceeds the loop's
+            return [self._vertex_power(rows, t) for t in ts]
         p = np.array([int(t.p) for t in ts], dtype=object)
         q = np.array([int(t.q) for t in ts], dtype=object)
         qs = [np.ones(k, dtype=object)]
@@ -110,6 +112,17 @@ class Prepared:
                 acc = acc * p + qs[n - m] * e[m]
             vals.append(acc.tolist())
         return [tuple(fmpq(x, w) for x in xs) for *xs, w in zip(*vals)]
+
+    def _vertex_power(self, rows, t) -> tuple:
+        p, q, n = int(t.p), int(t.q), self.n
+        vals = []
+        for e in rows:
+            acc, qq = e[n], 1
+            for m in range(n - 1, -1, -1):
+                qq *= q
+                acc = acc * p + e[m] * qq
+            vals.append(acc)
+        return tuple(fmpq(x, vals[-1]) for x in vals[:-1])
 
     def untranslate(self, point: tuple) -> tuple:
         return tuple(x + c for x, c in zip(point, self.center))
