@@ -5,8 +5,9 @@ Modules: ``bernstein`` (de Casteljau on coefficient lists, the Bernstein sign ce
 (the curve translated and scaled, as exact / Arb / float lists), ``frame`` (a piece in the frame of its
 chord: the d_i, w_i*, projections), ``criteria`` (the certified tests, and why they are sound),
 ``deviation`` (the true distance of a piece from its segment), ``estimate`` (float estimates that steer
-the search), ``apriori`` (Wang, Zheng-Sederberg and this project's a priori counts), ``methods``
-(adaptive, greedy, uniform), ``error`` (the error ball), ``result`` (:class:`Flattening`), ``core``.
+the search), ``apriori`` (Wang, Zheng-Sederberg and this project's a priori counts), ``floatfilter`` and
+``_kernel.c`` (the rigorous float64 filter of the default flattening, in C), ``methods`` (adaptive, greedy,
+uniform), ``error`` (the error ball), ``result`` (:class:`Flattening`), ``core``.
 """
 from __future__ import annotations
 
@@ -38,6 +39,12 @@ def flatten(curve, eps, *, method: str = "greedy", criterion: str = "best") -> F
     <= eps^2, decided with Arb balls (exact rationals where possible). The ledger proves these steps
     (``proofs/claims/flatten.toml``). A piece whose chord degenerates to a point (a closed curve, P0 = Pn)
     is tested by the radius of the convex hull of its control points about that point.
+
+    For the default (``greedy``, ``best``) the search and the test of each piece run first in a compiled
+    float64 filter (:mod:`certify.flatten.floatfilter`): it splits the piece into a few boxes, bounds the
+    offsets c_j and projections p_j of their control points with proved forward error bounds, and accepts
+    only when the resulting upper bound sqrt(h^2 + o^2) is <= eps (ledger ``flatten.float.*``); a piece it
+    cannot decide goes to the Arb test above. ``stats["certified_by"]["float_filter"]`` counts its pieces.
 
     ``method``: ``"greedy"`` (default; each next vertex as far along as the criterion allows, by a search
     on the split parameter over dyadic rationals), ``"adaptive"`` (midpoint subdivision until the criterion

@@ -46,8 +46,8 @@ def _lower_at(frame, t: float) -> arb:
 
 
 def _lower_exact(prep, pieces, i: int, t: float) -> arb:
-    """A ball containing dist(P(tau), [P(a), P(b)])^2 for piece i, exactly computed in rationals (from its
-    exact vertices), at tau = a + t (b - a) rounded to a float inside [a, b] (a value the curve attains)."""
+    """A ball containing dist(P(tau), [P(a), P(b)])^2 for piece i, from the exact vertices (in Arb), at
+    tau = a + t (b - a) rounded to a float inside [a, b]: a value the curve attains."""
     piece = pieces[i]
     a, b = piece.a, piece.b
     tau = float_fmpq(float(a) + t * (float(b) - float(a)))
@@ -61,11 +61,14 @@ def _lower_exact(prep, pieces, i: int, t: float) -> arb:
     A = A if A is not None else next(it)
     B = B if B is not None else next(it)
     X = next(it)
+    A, B, X = ([arb(c) for c in P] for P in (A, B, X))  # balls containing the exact coordinates
     v = [q - p for p, q in zip(A, B)]
     r = [q - p for p, q in zip(A, X)]
-    vv = sum((c * c for c in v), fmpq(0))
-    s = fmpq(0) if vv == 0 else min(max(sum((c * d for c, d in zip(r, v)), fmpq(0)) / vv, fmpq(0)), fmpq(1))
-    return arb(sum(((c - s * d) ** 2 for c, d in zip(r, v)), fmpq(0)))
+    vv = sum((c * c for c in v), arb(0))
+    if not vv > 0:
+        return arb(0)  # a lower bound all the same (never for the float filter's pieces: their chords are proper)
+    s = (sum((c * d for c, d in zip(r, v)), arb(0)) / vv).max(arb(0)).min(arb(1))
+    return sum(((c - s * d) * (c - s * d) for c, d in zip(r, v)), arb(0))
 
 
 def error_ball(pieces: list, polynomial: bool, stats: dict, rtol: float = RTOL, *, degree: int | None = None,

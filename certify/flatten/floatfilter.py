@@ -75,9 +75,8 @@ BY = "float_filter"
 
 def available(prep, criterion: str) -> bool:
     """True when the float filter runs this flattening (the C kernel is built, criterion ``best``, degree 2
-    to 16, plane or space, every coefficient a finite float)."""
-    return (_kernel is not None and criterion == "best" and 2 <= prep.n <= MAX_DEGREE
-            and prep.dim in (2, 3) and all(math.isfinite(nearest(x)) for row in prep.hom_exact for x in row))
+    to 16, plane or space; the coefficients must also be finite floats: :attr:`CurveData.ok`)."""
+    return _kernel is not None and criterion == "best" and 2 <= prep.n <= MAX_DEGREE and prep.dim in (2, 3)
 
 
 def nearest(q: fmpq) -> float:
@@ -89,6 +88,12 @@ def above(q: fmpq) -> float:
     """A float >= q."""
     x = nearest(q)
     return math.nextafter(x, math.inf) if fmpq(*x.as_integer_ratio()) < q else x
+
+
+def at_most(q: fmpq) -> float:
+    """A float <= q (the level the kernel accepts at: its bound D <= this float <= q)."""
+    x = nearest(q)
+    return math.nextafter(x, -math.inf) if fmpq(*x.as_integer_ratio()) > q else x
 
 
 def gamma(k: int) -> float:
@@ -103,6 +108,7 @@ class CurveData:
         self.n, self.dim, self.poly = prep.n, prep.dim, prep.polynomial
         rows = prep.hom_exact
         self.H = [nearest(x) for row in rows for x in row]
+        self.ok = all(map(math.isfinite, self.H))
         pts = prep.translated_points
         self.R = above(max(abs(x) for p in pts for x in p)) or 2.0 ** -1000
         self.gamma = gamma(3 * self.n + 2)

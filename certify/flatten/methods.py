@@ -10,7 +10,9 @@ which parameters they try.
   squared) over dyadic steps with BITS + 1 = 11 significant bits, so a step is within 2^-BITS of the
   largest one found to pass. The search reads float estimates where the criterion has one (``optimal``, ``best``,
   ``true``) and the certified test otherwise; the step it settles on is then certified, and shortened by
-  grid steps until it is.
+  grid steps until it is. For the criterion ``best`` the search and the certificates run in the C kernel of
+  :mod:`.floatfilter` (same steps, a rigorous float64 test); a vertex it cannot decide comes back to the
+  Arb path here.
 * ``uniform`` — the a priori count of :mod:`.apriori` (Wang's formula, Zheng-Sederberg, or this project's
   count for rational curves), each piece then certified after the fact; a piece that fails is split by the
   adaptive method and reported in the statistics (the a priori count failed).
@@ -261,7 +263,9 @@ def greedy(run: Run, out: list) -> None:
     With the float filter available (:func:`.floatfilter.available`) the search and the certificates run
     in its C kernel, and a vertex whose piece it cannot certify comes back here, to the Arb path."""
     if FF.available(run.prep, run.criterion):
-        return _greedy_float(run, out)
+        cd = FF.CurveData(run.prep)
+        if cd.ok:
+            return _greedy_float(run, out, cd)
     prep = run.prep
     a = fmpq(0)
     A = run.vertex(a)
@@ -289,13 +293,12 @@ def _greedy_arb_step(run: Run, a, A, right, right_f, guess):
     return _certify_step(run, a, A, step, remaining, rem, right, right_f, cached)
 
 
-def _greedy_float(run: Run, out: list) -> None:
+def _greedy_float(run: Run, out: list, cd) -> None:
     """The greedy method through the float filter; vertices the filter hands back go to the Arb path."""
     import numpy as np
 
     prep, stats = run.prep, run.stats
-    cd = FF.CurveData(prep)
-    args = cd.args(run.eps_float, TIGHT, BITS)
+    args = cd.args(FF.at_most(run.eps), TIGHT, BITS)
     shape = (cd.dim + (0 if cd.poly else 1), cd.n + 1)
     by = stats["certified_by"]
     a = fmpq(0)

@@ -51,9 +51,8 @@ class Prepared:
         self._int_coords = ints[:self.dim]
         self._int_weight = None if self.polynomial else ints[self.dim]
         self._int_one = [fmpz(den * b) for b in binom]
-        self._power = [_to_power(row) for row in ints[:self.dim]] + [
-            _to_power(self._int_one if self._int_weight is None else self._int_weight)]
-        self._power_int = [[int(x) for x in row] for row in self._power]
+        self._power_int = [_to_power([int(x) for x in row]) for row in ints[:self.dim]] + [
+            _to_power([int(x) for x in (self._int_one if self._int_weight is None else self._int_weight)])]
         # the same for the untranslated curve: X_k + C_k W (a common denominator for the centre)
         cden = 1
         for c in self.center:
@@ -130,9 +129,10 @@ class Prepared:
 
 
 def _to_power(bern: list) -> list:
-    """Power-basis coefficients e_m of sum_i b_i t^i (1 - t)^(n - i) (the b_i already times C(n, i))."""
+    """Power-basis coefficients e_m of sum_i b_i t^i (1 - t)^(n - i) (the b_i already times C(n, i));
+    Python integers in and out."""
     n = len(bern) - 1
-    out = [fmpz(0)] * (n + 1)
+    out = [0] * (n + 1)
     for i, b in enumerate(bern):
         for k in range(n - i + 1):  # t^i (1 - t)^(n - i) = sum_k (-1)^k C(n - i, k) t^(i + k)
             term = b * math.comb(n - i, k)
