@@ -22,7 +22,7 @@ import heapq
 
 from flint import arb
 
-from .bernstein import _split_kernel, nonpositive
+from .bernstein import nonpositive, split as _split
 from .frame import Frame
 
 HALF = arb(0.5)
@@ -60,16 +60,6 @@ def _box(frame: Frame, lists: list) -> tuple[arb, arb]:
     for j in range(n + 1):
         up = up.max(_point_dist2(frame, lists, j).upper())
     return up, lo
-
-
-def _split(lists: list, t) -> tuple[list, list]:
-    kernel = _split_kernel(len(lists[0]) - 1)
-    lefts, rights = [], []
-    for c in lists:
-        left, right = kernel(c, t)
-        lefts.append(left)
-        rights.append(right)
-    return lefts, rights
 
 
 def within(frame: Frame, level: arb, hint=None, max_boxes: int = 96) -> tuple[bool | None, int]:
