@@ -96,3 +96,20 @@ def test_cli_svg_json(capsys):
     ids = [c["id"] for c in out["curves"]]
     assert ids == list(range(len(ids)))
     assert [(c["path"], c["segment"]) for c in out["curves"]] == sorted((c["path"], c["segment"]) for c in out["curves"])
+
+
+def test_records_are_sorted_by_curves_then_parameters():
+    """Arrangement.intersections is sorted by (a, b, t, s): checked on the exact midpoints of the balls."""
+    from fractions import Fraction
+
+    from certify import arrange
+    from certify.io import read_svg
+
+    def mid(x):
+        m, e = x.mid().man_exp()
+        return Fraction(int(m)) * Fraction(2) ** int(e)
+
+    res = arrange(read_svg(str(DATA / "shapes.svg")))
+    keys = [(x.a, x.b, mid(x.t), mid(x.s)) for x in res.intersections]
+    assert len(keys) > 10
+    assert keys == sorted(keys)

@@ -8,9 +8,8 @@ ball, bit for bit, so a parallel run gives exactly the sequential answer.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from fractions import Fraction
 
-from flint import arb, ctx
+from flint import arb, ctx, fmpq
 
 from ..intervals import interval
 
@@ -35,14 +34,20 @@ def ball(state: BallState) -> arb:
     return arb((m, e), (r, f))
 
 
-def _lo(state: BallState) -> Fraction:
+def _dyadic(m: int, e: int) -> fmpq:
+    """m 2^e, exactly."""
+    m, e = int(m), int(e)
+    return fmpq(m << e) if e >= 0 else fmpq(m, 1 << -e)
+
+
+def _lo(state: BallState) -> fmpq:
     m, e, r, f = state
-    return Fraction(m) * Fraction(2) ** e - Fraction(r) * Fraction(2) ** f
+    return _dyadic(m, e) - _dyadic(r, f)
 
 
-def _mid(state: BallState) -> Fraction:
+def _mid(state: BallState) -> fmpq:
     m, e, _, _ = state
-    return Fraction(m) * Fraction(2) ** e
+    return _dyadic(m, e)
 
 
 @dataclass(frozen=True)
