@@ -13,11 +13,12 @@ t/(1-t) or (1-t)/t, stable for t near [0, 1]); it serves Newton seeds only, neve
 from __future__ import annotations
 
 import math
-from collections import OrderedDict
 from math import comb
 
 import numpy as np
 from flint import fmpq
+
+from .percurve import per_curve
 
 U = 2.0 ** -53  # unit roundoff of float64 (round to nearest)
 ETA = 2.0 ** -1074  # smallest subnormal: the absolute error of an operation that underflows
@@ -219,22 +220,8 @@ class FloatCurve:
         return np.array(X), np.array(Y), None if W is None else np.array(W), exy, ew
 
 
-_CACHE: OrderedDict = OrderedDict()
-_CACHE_SIZE = 512
-
-
-def float_curve(curve) -> FloatCurve:
-    """FloatCurve of ``curve``, cached (LRU keyed by the object; many pairs share a curve)."""
-    key = id(curve)
-    got = _CACHE.get(key)
-    if got is not None and got[0] is curve:
-        _CACHE.move_to_end(key)
-        return got[1]
-    fc = FloatCurve(curve)
-    _CACHE[key] = (curve, fc)
-    if len(_CACHE) > _CACHE_SIZE:
-        _CACHE.popitem(last=False)
-    return fc
+#: FloatCurve of a curve, cached (LRU keyed by the object; many pairs share a curve).
+float_curve = per_curve(FloatCurve)
 
 
 _BINOMIALS: dict = {}

@@ -9,9 +9,10 @@ Arb versions enclose F and its Jacobian over boxes; float versions serve Newton 
 from __future__ import annotations
 
 import math
-from collections import OrderedDict
 
 from flint import arb, arb_poly, ctx, fmpq, fmpq_poly
+
+from .percurve import per_curve
 
 
 def _float(c) -> float:
@@ -183,22 +184,8 @@ class CurvePolys:
         return x, y, w, dx, dy, dw
 
 
-_CACHE: OrderedDict = OrderedDict()
-_CACHE_SIZE = 512
-
-
-def curve_polys(curve) -> CurvePolys:
-    """CurvePolys of ``curve``, cached (LRU keyed by the object): computed once per curve."""
-    key = id(curve)
-    got = _CACHE.get(key)
-    if got is not None and got[0] is curve:
-        _CACHE.move_to_end(key)
-        return got[1]
-    cp = CurvePolys(curve)
-    _CACHE[key] = (curve, cp)
-    if len(_CACHE) > _CACHE_SIZE:
-        _CACHE.popitem(last=False)
-    return cp
+#: CurvePolys of a curve, cached (LRU keyed by the object; many pairs share a curve).
+curve_polys = per_curve(CurvePolys)
 
 
 class System:
