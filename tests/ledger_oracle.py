@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import ast
 import copy
+from decimal import Decimal
 from fractions import Fraction
 
 import mpmath
@@ -56,6 +57,18 @@ def _sign(x, exact) -> int:
     raise Undecided(str(x))
 
 
+def literal(text: str, node: ast.Constant) -> Fraction:
+    """The exact value of a numeric literal: Python's own value for an integer (any base), the decimal text
+    (``ast.get_source_segment``, Python's line splitting) for a float."""
+    if type(node.value) is int:
+        return Fraction(node.value)
+    if type(node.value) is not float:
+        raise ValueError(f"oracle: not a real literal {node.value!r}")
+    segment = ast.get_source_segment(text, node)
+    assert float(segment) == node.value, (segment, node.value)
+    return Fraction(Decimal(segment))
+
+
 class _Eval:
     def __init__(self, text: str, env: dict, exact_env: dict):
         self.text = text.replace("^", "**").strip()
@@ -75,7 +88,7 @@ class _Eval:
 
     def num(self, node):
         if isinstance(node, ast.Constant):
-            return Fraction(ast.get_source_segment(self.text, node).replace("_", ""))
+            return literal(self.text, node)
         if isinstance(node, ast.Name):
             return self.value(node.id)
         if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.UAdd)):
@@ -208,7 +221,7 @@ class _RationalLiterals(ast.NodeTransformer):
 
     def visit_Constant(self, node):
         if isinstance(node.value, (int, float)) and not isinstance(node.value, bool):
-            f = Fraction(ast.get_source_segment(self.text, node).replace("_", ""))
+            f = literal(self.text, node)
             return ast.Call(ast.Name("Rational", ast.Load()), [ast.Constant(f.numerator), ast.Constant(f.denominator)],
                             [])
         return node

@@ -23,7 +23,7 @@ from sympy.logic.boolalg import BooleanAtom, BooleanFunction
 from ..errors import InvalidClaimError
 from . import terms
 from .definedness import definedness, pow_conditions
-from .syntax import LOGIC, Source, chain, check, literal_value, show, source_text
+from .syntax import LOGIC, Literals, chain, check, show
 
 #: Standard variable names of the ledger (SCHEMA.md, "Variable names").
 STANDARD_NAMES: frozenset[str] = frozenset(
@@ -52,11 +52,12 @@ class Parsed:
     conditions: tuple[sympy.Basic, ...]
 
 
-_tree_cache: dict[str, ast.expr | InvalidClaimError] = {}
+_tree_cache: dict[str, tuple[ast.expr, Literals] | InvalidClaimError] = {}
 
 
-def syntax_tree(text: object, where: str) -> ast.expr:
-    """The checked syntax tree of ``text`` (memoised; errors name ``where``)."""
+def checked(text: object, where: str) -> tuple[ast.expr, Literals]:
+    """The checked syntax tree of ``text`` and the exact values of its literals (memoised; errors name
+    ``where``)."""
     if not isinstance(text, str):
         raise InvalidClaimError(f"{where}: expected a string, got {type(text).__name__}")
     got = _tree_cache.get(text)
@@ -72,6 +73,11 @@ def syntax_tree(text: object, where: str) -> ast.expr:
     return got
 
 
+def syntax_tree(text: object, where: str) -> ast.expr:
+    """The checked syntax tree of ``text`` (memoised; errors name ``where``)."""
+    return checked(text, where)[0]
+
+
 @lru_cache(maxsize=50_000)
 def variables(tree: ast.expr) -> frozenset[str]:
     """Variable names used in a checked syntax tree (function names excluded; memoised per node)."""
@@ -84,7 +90,7 @@ _parse_cache: dict[tuple, Parsed | InvalidClaimError] = {}
 
 def parse_formula(text: str, where: str = "formula", node: ast.expr | None = None) -> Parsed:
     """Parse ``text`` (or only its subtree ``node``, e.g. the right side of a definition; memoised)."""
-    tree = syntax_tree(text, where)
+    tree, literals = checked(text, where)
     if node is not None:
         tree = node
     span = None if node is None else (node.lineno, node.col_offset, node.end_lineno, node.end_col_offset)
@@ -92,7 +98,7 @@ def parse_formula(text: str, where: str = "formula", node: ast.expr | None = Non
     got = _parse_cache.get(key)
     if got is None:
         try:
-            got = _Builder(text, "{where}").parsed(tree)
+            got = _Builder(text, literals, "{where}").parsed(tree)
         except InvalidClaimError as exc:
             got = exc
         if len(_parse_cache) < 20000:
@@ -141,9 +147,9 @@ _SMOOTH = (sympy.Add, sympy.Mul, sympy.Pow, sympy.Symbol, sympy.Number)
 class _Builder:
     """Checked syntax tree -> SymPy tree through :mod:`.terms`, collecting definedness conditions."""
 
-    def __init__(self, text: str, where: str):
+    def __init__(self, text: str, literals: Literals, where: str):
         self.text = text
-        self.source = Source(source_text(text))
+        self.literals = literals
         self.where = where
         self.conditions: list[sympy.Basic] = []
 
@@ -184,7 +190,7 @@ class _Builder:
         if isinstance(node, ast.Constant):
             if isinstance(node.value, bool):
                 return sympy.true if node.value else sympy.false
-            v = literal_value(self.source.segment(node), self.where)
+            v = self.literals[node.lineno, node.col_offset]
             return sympy.Rational(v.numerator, v.denominator)
         if isinstance(node, ast.Name):
             return real_symbol(node.id)

@@ -2,7 +2,8 @@
 
 A formula is parsed by :func:`ast.parse` and every node is checked *before anything is computed*:
 
-* allowed: numbers (integer and decimal literals, read exactly), names, ``+ - * / **`` (``^`` is ``**``),
+* allowed: numbers (every Python integer and decimal literal form, read exactly from its token: see
+  :func:`literal_values`), names, ``+ - * / **`` (``^`` is ``**``),
   unary ``-``/``+``, one comparison ``< <= > >=`` per relation, and calls of the functions in
   :data:`FUNCTIONS`;
 * rejected with a message saying what to write instead: Python ``==`` / ``!=`` / ``is`` / ``in`` (they would be
@@ -11,12 +12,16 @@ A formula is parsed by :func:`ast.parse` and every node is checked *before anyth
 * limits: text length, node count, nesting depth, literal size, exponent and root index, the bit size of
   every rational constant and an estimate of the polynomial degree (:data:`LIMITS`).
 
-:func:`check` returns the checked tree; :mod:`.parsing` turns it into SymPy.
+:func:`check` returns the checked tree and the exact values of its literals; :mod:`.parsing` turns them into
+SymPy.
 """
 from __future__ import annotations
 
 import ast
+import io
 import math
+import tokenize
+from decimal import Decimal
 from fractions import Fraction
 
 from ..errors import InvalidClaimError
@@ -76,12 +81,18 @@ def supported() -> str:
 
 
 def source_text(text: str) -> str:
-    """The text Python parses: ``^`` is the power ``**``, surrounding blanks dropped."""
-    return text.replace("^", "**").strip()
+    """The text Python parses: ``^`` is the power ``**``, the line ends ``\\r\\n`` and ``\\r`` are ``\\n`` (as
+    Python's tokenizer reads them), surrounding blanks dropped."""
+    return text.replace("^", "**").replace("\r\n", "\n").replace("\r", "\n").strip()
 
 
-def check(text: str, where: str) -> ast.expr:
-    """Parse ``text`` with Python's parser and check it against the language and the limits."""
+#: ``(lineno, col_offset)`` of a numeric literal's node -> its exact value
+Literals = dict[tuple[int, int], Fraction]
+
+
+def check(text: str, where: str) -> tuple[ast.expr, Literals]:
+    """Parse ``text`` with Python's parser and check it against the language and the limits; return the
+    checked tree and the exact values of its numeric literals (:func:`literal_values`)."""
     if len(text) > LIMITS["text"]:
         raise _err(where, f"formula too long ({len(text)} characters; the limit is {LIMITS['text']})")
     if not text.strip():
@@ -91,16 +102,68 @@ def check(text: str, where: str) -> ast.expr:
         tree = ast.parse(source, mode="eval")
     except (SyntaxError, ValueError, RecursionError, MemoryError) as exc:
         raise _err(where, _python_error(exc, text)) from None
-    _Checker(source, where).visit_tree(tree.body)
-    return tree.body
+    literals = literal_values(source, tree.body, where)
+    _Checker(source, literals, where).visit_tree(tree.body)
+    return tree.body, literals
+
+
+def literal_values(source: str, tree: ast.expr, where: str) -> Literals:
+    """The exact value of every numeric literal of ``tree`` (parsed from ``source``), by position.
+
+    The literals are read from the ``NUMBER`` tokens of Python's tokenizer, which come in the order of the
+    literal nodes in the text; each token's reading is checked against the value Python's parser gave its
+    node, so a token is never paired with another literal."""
+    nodes = sorted((n for n in ast.walk(tree) if isinstance(n, ast.Constant) and type(n.value) in (int, float, complex)),
+                   key=lambda n: (n.lineno, n.col_offset))
+    try:
+        tokens = [tok.string for tok in tokenize.generate_tokens(io.StringIO(source).readline)
+                  if tok.type == tokenize.NUMBER]
+    except (tokenize.TokenError, SyntaxError) as exc:
+        raise _err(where, f"cannot read the numeric literals of {show(source)}: {exc}") from None
+    if len(tokens) != len(nodes):
+        raise _err(where, f"cannot read the numeric literals of {show(source)} ({len(tokens)} number tokens for "
+                          f"{len(nodes)} literals)")
+    return {(node.lineno, node.col_offset): number_value(token, node.value, where)
+            for node, token in zip(nodes, tokens)}
+
+
+def number_value(token: str, python_value: int | float | complex, where: str) -> Fraction:
+    """The exact value of the numeric literal ``token`` (the text of a ``NUMBER`` token), which Python's parser
+    read as ``python_value``: an integer in any base, or a decimal (``2.97`` = 297/100, ``1e-3`` = 1/1000).
+
+    Refused: imaginary literals, and literals of more than ``LIMITS["literal_digits"]`` digits (in their own
+    base, underscores and prefix not counted) or with a decimal exponent beyond that limit."""
+    shown = token if len(token) <= 30 else token[:30] + "..."
+    if isinstance(python_value, complex):
+        raise _err(where, f"imaginary literal {shown} is not a real number")
+    plain = token.replace("_", "").lower()
+    if isinstance(python_value, int):
+        digits, exponent = len(plain[2:] if plain[:2] in ("0x", "0o", "0b") else plain), 0
+    else:
+        mantissa, _, exp = plain.partition("e")
+        digits = sum(c.isdigit() for c in mantissa) + len(exp.lstrip("+-"))
+        exponent = int(exp) if digits <= LIMITS["literal_digits"] and exp else 0
+    limit = LIMITS["literal_digits"]
+    if digits > limit or abs(exponent) > limit:
+        raise _err(where, f"numeric literal {shown} too large (the limit is {limit} digits, and exponents of at "
+                          f"most {limit})")
+    if isinstance(python_value, int):
+        value = Fraction(int(plain, 0))
+        same = value == python_value
+    else:
+        value = Fraction(Decimal(plain))
+        same = float(plain) == python_value
+    if not same:
+        raise _err(where, f"cannot read the numeric literal {shown}")
+    return value
 
 
 class _Checker:
     """Walks a syntax tree once: whitelist, limits, exact constant values and a degree estimate."""
 
-    def __init__(self, source: str, where: str):
+    def __init__(self, source: str, literals: Literals, where: str):
         self.text = source
-        self.source = Source(source)
+        self.literals = literals
         self.where = where
         self.nodes = 0
 
@@ -129,9 +192,9 @@ class _Checker:
     def visit_Constant(self, node: ast.Constant, depth):
         if isinstance(node.value, bool):
             return None, 0
-        if not isinstance(node.value, (int, float)) or isinstance(node.value, complex):
+        if type(node.value) not in (int, float):
             self.fail(f"unsupported literal {node.value!r}")
-        return literal_value(self.source.segment(node), self.where), 0
+        return self.literals[node.lineno, node.col_offset], 0
 
     def visit_Name(self, node: ast.Name, depth):
         name = node.id
@@ -316,31 +379,3 @@ def _unsupported(node: ast.AST) -> str:
              "Starred": "'*' arguments"}
     what = kinds.get(type(node).__name__, type(node).__name__)
     return f"{what} not allowed (the language is arithmetic, relations, And/Or/Not/Implies and {supported()})"
-
-
-class Source:
-    """The parsed text with fast access to the source segment of a node (``ast.get_source_segment`` rescans
-    the text on every call)."""
-
-    def __init__(self, text: str):
-        self.lines = [line.encode("utf-8") for line in text.split("\n")]
-
-    def segment(self, node: ast.AST) -> str:
-        """The source text of ``node`` (offsets are UTF-8 byte offsets)."""
-        if node.lineno == node.end_lineno:
-            return self.lines[node.lineno - 1][node.col_offset:node.end_col_offset].decode("utf-8")
-        parts = [self.lines[node.lineno - 1][node.col_offset:]] + self.lines[node.lineno:node.end_lineno - 1]
-        parts.append(self.lines[node.end_lineno - 1][:node.end_col_offset])
-        return b"\n".join(parts).decode("utf-8")
-
-
-def literal_value(text: str, where: str) -> Fraction:
-    """The exact rational value of a numeric literal's source text (``2.97`` = 297/100, ``1e-3`` = 1/1000)."""
-    digits = sum(c.isdigit() for c in text)
-    mantissa, _, exponent = text.lower().replace("_", "").partition("e")
-    if digits > LIMITS["literal_digits"] or (exponent and abs(int(exponent)) > LIMITS["literal_digits"]):
-        raise _err(where, f"numeric literal {text[:30]}{'...' if len(text) > 30 else ''} too large "
-                          f"(the limit is {LIMITS['literal_digits']} digits)")
-    if mantissa.startswith(("0x", "0o", "0b")):
-        return Fraction(int(mantissa, 0))
-    return Fraction(text.replace("_", ""))
