@@ -119,6 +119,14 @@ def test_box_values_are_read_exactly():
     assert bnb_prove(resolve(c), 200, 2.0).scope == "domain"  # the box [0, 1] covers the domain
 
 
+def test_box_values_must_be_exact():
+    # a TOML float (1e-400 is 0.0, 0.1 is not 1/10) is not an exact value: refused as for witnesses
+    for bad in (0.5, 1e-400, True):
+        with pytest.raises(InvalidClaimError, match="box.t must be exact rationals"):
+            claim("t <= 1", box={"t": [0, bad]}, methods=["bnb"])
+    assert parse_box(claim("t <= 1", box={"t": [0, 1]}, methods=["bnb"])) == {"t": (0, 1)}
+
+
 def test_witness_values_are_read_exactly():
     # 0x1e5 = 485 lies outside the domain: no witness (it used to be read as 1, a witness)
     c = claim("Eq(t, 1)", ["t >= 0", "t <= 2"], kind="exists", witness={"t": "0x1e5"})

@@ -20,6 +20,8 @@ REQUIRED = ("id", "where", "statement", "formula", "domain", "expected")
 SUBCLAIM_FIELDS = {"formula", "domain", "methods", "box", "compactify", "uses", "timeout", "budget", "witness",
                    "variables", "note", "statement"}
 DEFAULT_TIMEOUT = 10.0
+EXISTS_COUNTEREXAMPLE = ("an exists-claim has no counterexample (a point where the formula fails does not show "
+                         "that no point satisfies it): remove the 'counterexample' field")
 
 
 @dataclass
@@ -161,6 +163,8 @@ def claim_from_dict(data: Any, source: str = "", parent: Claim | None = None, ro
             bounds = list(bounds)
         if not isinstance(bounds, list) or len(bounds) != 2:
             raise InvalidClaimError(f"claim {cid!r}: box.{var} must be [\"lo\", \"hi\"]")
+        if any(isinstance(b, bool) or not isinstance(b, (str, int)) for b in bounds):
+            raise InvalidClaimError(f"claim {cid!r}: box.{var} must be exact rationals as strings like \"3/7\"")
         box[str(var)] = (str(bounds[0]), str(bounds[1]))
     compactify = inherit("compactify", {}) or {}
     if not isinstance(compactify, dict) or not all(isinstance(v, str) for v in compactify.values()):
@@ -171,6 +175,8 @@ def claim_from_dict(data: Any, source: str = "", parent: Claim | None = None, ro
     if "witness" in methods and witness is None:
         raise InvalidClaimError(f"claim {cid!r}: method 'witness' needs a witness")
     counterexample = _point(data.get("counterexample"), "counterexample", cid) if parent is None else None
+    if counterexample is not None and kind == "exists":
+        raise InvalidClaimError(f"claim {cid!r}: {EXISTS_COUNTEREXAMPLE}")
     uses = _strlist(inherit("uses", []), "uses", cid)
     if "lemmas" in methods and not uses:
         raise InvalidClaimError(f"claim {cid!r}: method 'lemmas' needs 'uses = [ids]'")

@@ -15,9 +15,10 @@ from typing import Callable
 from ..errors import InvalidClaimError
 from .bnb import DEFAULT_SECONDS as BNB_SECONDS, bnb_prove
 from .cex import PointEvaluator, point_to_strings, random_search
-from .claims import Claim
+from .claims import EXISTS_COUNTEREXAMPLE, Claim
 from .cpuwatch import CpuWatch
 from .exact import sympy_prove
+from .exists import from_negation, negation
 from .nonempty import domain_nonempty
 from .options import WALL_FACTOR, Budget, LemmaInfo, Options, claim_limit
 from .resolve import Resolved, resolve
@@ -65,6 +66,8 @@ def run_methods(claim: Claim, lemmas: dict[str, LemmaInfo], opts: Options, budge
         emit(role, "method", m)
 
     decided = ""
+    if claim.counterexample and claim.kind == "exists":
+        raise InvalidClaimError(f"claim {claim.id!r}: {EXISTS_COUNTEREXAMPLE}")
     if claim.counterexample:
         emit(role, "start", "counterexample")
         t0 = time.monotonic()
@@ -109,7 +112,7 @@ def run_methods(claim: Claim, lemmas: dict[str, LemmaInfo], opts: Options, budge
         share = left if name == "bnb" else max(left - reserve, left / 2)
         emit(role, "start", name)
         r = _run_one(name, res, claim, lemmas, share, opts)
-        if r.status == "proved" and name in ("sympy", "bnb"):
+        if r.status == "proved" and name in ("sympy", "bnb") and claim.kind != "exists":
             cpu = max(0.01, min(budget.left() - _MARGIN, 2.0))
             with CpuWatch(cpu):
                 ok, how = domain_nonempty(res, cpu * WALL_FACTOR)
@@ -139,6 +142,9 @@ def _run_one(name, res, claim, lemmas, timeout, opts) -> MethodResult:
 
 
 def _run_one_inner(name, res, claim, lemmas, timeout, opts) -> MethodResult:
+    if claim.kind == "exists" and name in ("sympy", "bnb", "lemmas"):
+        neg = negation(res)  # these methods prove "for all": they check that no point satisfies the formula
+        return from_negation(_run_one_inner(name, neg, neg.claim, lemmas, timeout, opts), res)
     t0 = time.monotonic()
     try:
         if name == "z3":
@@ -174,6 +180,9 @@ def _lemmas(res: Resolved, claim: Claim, lemmas: dict[str, LemmaInfo], timeout: 
             why = "not checked in this run" if info is None else f"verdict {info.verdict}"
             return MethodResult("lemmas", "undecided", time.monotonic() - t0,
                                 {"uses": claim.uses, "reason": f"used claim {u!r} is not proved ({why})"})
+        if info.claim.kind == "exists":
+            return MethodResult("lemmas", "undecided", time.monotonic() - t0,
+                                {"uses": claim.uses, "reason": f"used claim {u!r} is an exists-claim, not a lemma"})
         lr = resolve(info.claim)
         hyps.append((lr.domain, lr.formula))
     r = z3_prove(res, max(0.01, timeout - (time.process_time() - c0)), name="lemmas", lemmas=hyps)
