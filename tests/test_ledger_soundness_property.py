@@ -8,6 +8,9 @@ the tree *as written* supports.
 * Every method is sound: whatever a method refutes, the oracle confirms (a point where everything written is
   defined, the domain holds and the formula fails); whatever a method proves on the whole domain, dense
   sampling (a rational grid, the boundary, random points) finds no defined point where the formula fails.
+* The same for exists-claims, for every method (witness, z3, sympy, bnb, lemmas): a proof comes with a
+  witness the oracle confirms (defined, domain and formula hold); a refutation comes with no point, and dense
+  sampling finds no defined point of the domain where the formula holds.
 
 CI runs a derandomised profile (tests/conftest.py); ``LEDGER_HYPOTHESIS_EXAMPLES`` scales the example count.
 """
@@ -16,6 +19,7 @@ from __future__ import annotations
 import ast
 import os
 import random
+import re
 from fractions import Fraction
 
 import mpmath
@@ -25,7 +29,7 @@ from hypothesis import HealthCheck, assume, given, note, settings, strategies as
 
 from certify.ledger import claim_from_dict, verify_claim
 from certify.ledger.arbeval import compile_expr, compile_formula, precision
-from certify.ledger.engine import Options
+from certify.ledger.engine import LemmaInfo, Options
 from certify.ledger.parsing import parse_formula
 from ledger_oracle import Undecided, Undefined, _Eval, truth
 
@@ -183,3 +187,50 @@ def test_every_method_agrees_with_evaluation_as_written(formula):
             _assert_no_counterexample(d, m.name)
     if r.verdict == "refuted":
         _assert_refutation(d, "verdict", r.counterexample)
+
+
+# --- exists-claims: every method decides them by their meaning ---------------------------------------------------
+
+LEMMA = claim_from_dict({"id": "lemma", "where": "property", "statement": "s", "formula": "t <= 1", "domain": DOMAIN,
+                         "methods": ["z3"]}, "property", require_expected=False)
+
+
+def _assert_witness(claim: dict, method: str, witness: dict | None):
+    assert witness, (claim["formula"], method, "proved without a witness")
+    got = _oracle(claim, witness)
+    note(f"{method} witness {witness}: oracle {got}")
+    assert got is None or got == (True, True, True), (claim["formula"], method, witness, got)
+
+
+def _assert_no_witness(claim: dict, method: str):
+    for a, b in _dense_points(claim["formula"]):
+        got = _oracle(claim, {"t": a, "s": b})
+        assert got is None or got != (True, True, True), (claim["formula"], method, "refuted, but holds at",
+                                                           (str(a), str(b)))
+
+
+@settings(max_examples=EXAMPLES or 30, deadline=None,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+@given(formulas, points, st.booleans())
+def test_every_method_decides_exists_claims_as_written(formula, point, univariate):
+    domain, witness = DOMAIN, {"t": str(point[0]), "s": str(point[1])}
+    if univariate:  # one variable: the exact univariate decision of the sympy method applies
+        formula, domain, witness = re.sub(r"\bs\b", "t", formula), DOMAIN[:2], {"t": str(point[0])}
+    d = {"id": "rnd.exists", "where": "property", "statement": "s", "kind": "exists", "formula": formula,
+         "domain": domain, "methods": ["witness", "z3", "sympy", "bnb", "lemmas"], "uses": ["lemma"], "box": BOX,
+         "witness": witness, "timeout": 3.0, "budget": {"boxes": 150, "seconds": 0.4}}
+    try:
+        c = claim_from_dict(d, "property", require_expected=False)
+        r = verify_claim(c, {"lemma": LemmaInfo("proved", LEMMA)}, Options(samples=40, all_methods=True))
+    except Exception as exc:
+        assert type(exc).__name__ == "InvalidClaimError", exc
+        assume(False)
+    note(f"{formula}: {r.verdict} {[(m.name, m.status) for m in r.methods]}")
+    assert not any("inconsistent" in e for e in r.errors), r.errors
+    for m in r.methods:
+        if m.status == "proved":
+            _assert_witness(d, m.name, m.details.get("witness"))
+        if m.status == "refuted":
+            assert m.counterexample is None, (formula, m.name, m.counterexample)
+            _assert_no_witness(d, m.name)
+    assert r.counterexample is None
