@@ -5,7 +5,9 @@ recorded ones and those the engine returns, rational or algebraic — is checked
 
 The claims that once exposed defect classes 2 (definedness after SymPy's simplification: ``def.sqrt_sq``,
 ``def.exists_cancel``, ``def.or_sqrt``) and 8 (false only at an irrational point: ``irr.*``) are ordinary
-cases here, with their verdicts and counterexamples checked like every other.
+cases here, with their verdicts and counterexamples checked like every other; so are ``syntax.toml`` (every
+literal form, line ends ``\\n`` / ``\\r\\n`` / ``\\r`` and comments inside formulas) and ``exists.toml``
+(exists-claims decided by sympy, bnb, lemmas and z3, true and false).
 """
 from __future__ import annotations
 

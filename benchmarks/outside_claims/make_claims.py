@@ -8,10 +8,13 @@ field (that would hand the answer to the verifier).
     python benchmarks/outside_claims/make_claims.py            # check everything, rewrite the TOML files
     python benchmarks/outside_claims/make_claims.py --quick    # check only the false claims' points
 """
+import ast
 import json
 import os
 import random
 import sys
+from decimal import Decimal
+from fractions import Fraction
 from pathlib import Path
 
 import mpmath
@@ -57,8 +60,10 @@ REAL2 = []  # x0, y0 free reals (standard names)
 files: dict[str, list[dict]] = {}
 
 
-def add(file, cid, statement, formula, domain, truth, source, cex=None, kind="forall", no_point=None, **extra):
-    """One claim; ``truth`` True/False; ``cex`` {var: "sympy expr"} for a false claim."""
+def add(file, cid, statement, formula, domain, truth, source, cex=None, kind="forall", no_point=None,
+        witness_check=None, **extra):
+    """One claim; ``truth`` True/False; ``cex`` {var: "sympy expr"} for a false claim; ``witness_check``
+    {var: "sympy expr"}: a point checked here for a true exists-claim without a ``witness`` field."""
     d = {"id": cid, "where": next((v for k, v in SHORT.items() if source.startswith(k)), source[:60]),
          "statement": statement, "kind": kind, "formula": formula, "domain": domain,
          "expected": "proved" if truth else "refuted", **extra}
@@ -69,7 +74,7 @@ def add(file, cid, statement, formula, domain, truth, source, cex=None, kind="fo
         assert cex, cid
         note += " Known false: fails at " + ", ".join(f"{k} = {v}" for k, v in cex.items()) + "."
     d["note"] = note
-    d["_truth"], d["_cex"] = truth, cex
+    d["_truth"], d["_cex"], d["_witness"] = truth, cex, witness_check or extra.get("witness")
     files.setdefault(file, []).append(d)
 
 
@@ -529,12 +534,129 @@ add(F, "def.recip.nocond", "1/x + 1/y >= 4/(x + y) -- mutant: positivity dropped
     cex={"x0": "1", "y0": "-1/2"})
 
 
+# ---------------------------------------------------------------- syntax.toml: literal forms and line ends
+F = "syntax"
+LIT = ("Python language reference, 2.4.5 Integer literals, 2.4.6 Floating-point literals, 2.4.7 Imaginary "
+       "literals; proofs/SCHEMA.md, Numbers (issue 18, class 1)")
+EOL = ("Python language reference, 2.1.2 Physical lines (a line ends with \\n, \\r\\n or \\r) and 2.1.3 "
+       "Comments; proofs/SCHEMA.md, Numbers (issue 18, class 2)")
+SHORT.update({LIT: "Python reference: numeric literals", EOL: "Python reference: line structure"})
+mutants(F, "lit.hex_e", "485 t(1 - t) <= 485/4 on [0, 1], 485 written 0x1e5 (a hexadecimal e digit, not an exponent)",
+        "t*(1 - t)*0x1e5 <= 0x1e5/4", UNIT, LIT, [
+            ("exponent", "0x1e5 t <= t: only true if 0x1e5 were read as 1 (the e taken for an exponent)",
+             "t*0x1e5 <= t", None, {"t": "1"}),
+            ("c001pct", "bound lowered by 0.01 %", "t*(1 - t)*0x1e5 <= 0x1e5/4*9999/10000", None, {"t": "1/2"}),
+        ])
+mutants(F, "lit.hex_ae", "0xae t = 174 t for all t (0xae = 174)", "Eq(0xae*x0, 174*x0)", [], LIT, [
+    ("ten", "0xae t = 10 t: only true if 0xae were read as 10", "Eq(0xae*x0, 10*x0)", None, {"x0": "1"}),
+])
+mutants(F, "lit.hex_upper", "t * 0xE5 >= 229 t on [0, 1] (0xE5 = 229, upper case)", "t*0xE5 >= 229*t", UNIT, LIT, [
+    ("c1", "0XE5 t <= 228 t", "t*0XE5 <= 228*t", None, {"t": "1"}),
+])
+mutants(F, "lit.oct_bin", "15 t^2 <= 0o17 t <= 0b1111 on [0, 1] (0o17 = 0b1111 = 15)",
+        "And(15*t**2 <= 0o17*t, 0O17*t <= 0B1111)", UNIT, LIT, [
+            ("c1", "0b101 t <= 4 t (0b101 = 5)", "t*0b101 <= 4*t", None, {"t": "1"}),
+        ])
+mutants(F, "lit.underscore", "1_000 t <= 1e3 and 0_0 <= t on [0, 1]", "And(t*1_000 <= 1e3, 0_0 <= t)", UNIT, LIT, [
+    ("c1", "1_000 t <= 999", "t*1_000 <= 9_99", None, {"t": "1"}),
+    ("strict", "0_0 < t", "0_0 < t", None, {"t": "0"}),
+])
+mutants(F, "lit.dots", "t(1 - t) <= .25 and t <= 1. on [0, 1] (leading- and trailing-dot decimals)",
+        "And(t*(1 - t) <= .25, t <= 1.)", UNIT, LIT, [
+            ("c001pct", "bound .2499", "t*(1 - t) <= .2499", None, {"t": "1/2"}),
+            ("strict", "t < 1.", "t < 1.", None, {"t": "1"}),
+        ])
+mutants(F, "lit.exponents", "t(1 - t) <= 2.5E-1 = 25e-2 on [0, 1]", "t*(1 - t) <= 2.5E-1", UNIT, LIT, [
+    ("c001pct", "bound 2.4999e-1", "t*(1 - t) <= 2.4999e-1", None, {"t": "1/2"}),
+    ("big", "t(1 - t) <= 25e-2_0 (= 25/10^20)", "t*(1 - t) <= 25e-2_0", None, {"t": "1/2"}),
+])
+mutants(F, "lit.leading_zero", "9.5 t <= 09.5 on [0, 1] (a decimal may start with 0)", "t*9.5 <= 09.5", UNIT, LIT, [
+    ("c1", "9.51 t <= 09.5", "t*9.51 <= 09.5", None, {"t": "1"}),
+])
+mutants(F, "eol.cr_comment", "t(1 - t) <= 1/4 on [0, 1], written across lines with a bare \\r and a comment "
+        "holding a digit", "(t*(1 - t) <= 1\r/ 4\n# 8\n)", UNIT, EOL, [
+            ("tight", "t(1 - t) <= 2/9 (the 9 is code, the 8 a comment)", "(t*(1 - t) <= 2\r/ 9\n# 8\n)", None,
+             {"t": "1/2"}),
+        ])
+mutants(F, "eol.crlf", "t(1 - t) <= 1/4 on [0, 1], with \\r\\n line ends", "(t*(1 - t)\r\n<= 1/4\r\n)", UNIT, EOL, [
+    ("strict", "strict at t = 1/2", "(t*(1 - t)\r\n< 1/4\r\n)", None, {"t": "1/2"}),
+])
+mutants(F, "eol.cr", "t^2 - t <= 0 on [0, 1], with bare \\r line ends", "(t**2\r- t\r<= 0)", UNIT, EOL, [
+    ("strict", "strict at t = 0", "(t**2\r- t\r< 0)", None, {"t": "0"}),
+])
+mutants(F, "eol.comment_digits", "2 t <= 2 on [0, 1]; a comment ended by \\r holds other numbers",
+        "(2*t # 1 <= 9\r<= 2)", UNIT, EOL, [
+            ("c1", "2 t <= 1 (the comment says 9)", "(2*t # 9\r<= 1)", None, {"t": "1"}),
+        ])
+mutants(F, "eol.mixed", "t(1 - t) <= 0.25 on [0, 1], with \\n, \\r\\n and \\r and a comment between relation and bound",
+        "(t\r\n*\r(1 - t)\n<= # 0.2\r\n 0.25)", ["(t\r>= 0)", "(t\r\n<= 1)"], EOL, [
+            ("c001pct", "bound 0.2499", "(t\r\n*\r(1 - t)\n<= # 0.25\r\n 0.2499)", None, {"t": "1/2"}),
+        ])
+
+
+# ---------------------------------------------------------------- exists.toml: exists-claims, every method
+F = "exists"
+EXI = ("proofs/SCHEMA.md, Semantics: an exists-claim is proved by a point that counts where the formula holds and "
+       "refuted only when there is none (issue 18, classes 3 and 4)")
+SHORT[EXI] = "SCHEMA.md: exists-claims"
+add(F, "ex.lemma.unit", "t <= 1 on [0, 1] (used as a lemma below)", "t <= 1", UNIT, True, EXI, methods=["z3"])
+add(F, "ex.sqrt2.sympy", "some x in [1, 2] has x^2 = 2 (x = sqrt 2), by sympy", "Eq(x0**2, 2)", ["x0 >= 1", "x0 <= 2"],
+    True, EXI, kind="exists", methods=["sympy"], witness_check={"x0": "sqrt(2)"})
+for m in ("sympy", "bnb", "lemmas", "z3"):
+    extra = {"box": {"t": ["0", "1"]}} if m == "bnb" else ({"uses": ["ex.lemma.unit"]} if m == "lemmas" else {})
+    add(F, f"ex.half.{m}", f"some t in [0, 1] has t > 1/2 (t = 1), by {m}", "t > 1/2", UNIT, True, EXI, kind="exists",
+        methods=[m], witness_check={"t": "1"}, **extra)
+    add(F, f"ex.above.{m}", f"some t in [0, 1] has t > 2 (false: no t in [0, 1] exceeds 1), by {m}", "t > 2", UNIT,
+        False, EXI, kind="exists", methods=[m], no_point="every t in [0, 1] has t <= 1 < 2", **extra)
+add(F, "ex.quarter.z3", "some t in [0, 1] has 4 t (1 - t) = 1 (t = 1/2), by a Z3 model", "Eq(4*t*(1 - t), 1)", UNIT,
+    True, EXI, kind="exists", methods=["z3"], witness_check={"t": "1/2"})
+add(F, "ex.quarter.sympy", "some t in [0, 1] has 4 t (1 - t) = 1 (t = 1/2), by sympy", "Eq(4*t*(1 - t), 1)", UNIT,
+    True, EXI, kind="exists", methods=["sympy"], witness_check={"t": "1/2"})
+add(F, "ex.neg_square.sympy", "some real x has x^2 = -1 (false)", "Eq(x0**2, -1)", [], False, EXI, kind="exists",
+    methods=["sympy"], no_point="x^2 >= 0 > -1 for every real x")
+add(F, "ex.cancel.sympy", "some t in [0, 1] has t^2/t = 0 (false: undefined at t = 0, t elsewhere), by sympy",
+    "Eq(t**2/t, 0)", UNIT, False, EXI, kind="exists", methods=["sympy"],
+    no_point="t^2/t is undefined at t = 0 and equals t != 0 elsewhere")
+add(F, "ex.cancel.lemmas", "some t in [0, 1] has t^2/t = 0 (false), by lemmas", "Eq(t**2/t, 0)", UNIT, False, EXI,
+    kind="exists", methods=["lemmas"], uses=["ex.lemma.unit"],
+    no_point="t^2/t is undefined at t = 0 and equals t != 0 elsewhere")
+add(F, "ex.two_vars.bnb", "some (x, y) in [0, 1]^2 has x + y >= 3/2 and x y <= 3/4 (x = 1, y = 1/2), by bnb",
+    "And(x0 + y0 >= 3/2, x0*y0 <= 3/4)", ["x0 >= 0", "x0 <= 1", "y0 >= 0", "y0 <= 1"], True, EXI, kind="exists",
+    methods=["bnb"], box={"x0": ["0", "1"], "y0": ["0", "1"]}, witness_check={"x0": "1", "y0": "1/2"})
+add(F, "ex.two_vars.bnb.mut", "some (x, y) in [0, 1]^2 has x + y >= 3/2 and x y <= 1/4 (false: then x y >= 1/2), by bnb",
+    "And(x0 + y0 >= 3/2, x0*y0 <= 1/4)", ["x0 >= 0", "x0 <= 1", "y0 >= 0", "y0 <= 1"], False, EXI, kind="exists",
+    methods=["bnb"], box={"x0": ["0", "1"], "y0": ["0", "1"]},
+    no_point="x + y >= 3/2 with x, y <= 1 gives x y >= x + y - 1 >= 1/2 > 1/4")
+
+
 # ---------------------------------------------------------------- independent truth checks (SymPy, not certify)
 def sym(name):
     return sympy.Symbol(name, real=True)
 
 
+def python_reading(text):
+    """``text`` as Python reads it (line ends ``\\n``, ``\\r\\n``, ``\\r``, comments, every literal form), on one line
+    with every number an exact ``Rational(p, q)``: integers at Python's own value, decimals at the exact value
+    of their text (``ast.get_source_segment``)."""
+    source = text.replace("^", "**").strip()
+    tree = ast.parse(source, mode="eval")
+
+    class Exact(ast.NodeTransformer):
+        def visit_Constant(self, node):
+            if type(node.value) is int:
+                q = Fraction(node.value)
+            elif type(node.value) is float:
+                q = Fraction(Decimal(ast.get_source_segment(source, node)))
+            else:
+                return node
+            return ast.Call(ast.Name("Rational", ast.Load()), [ast.Constant(q.numerator), ast.Constant(q.denominator)],
+                            [])
+
+    return ast.unparse(Exact().visit(tree))
+
+
 def parse(text, names):
+    text = python_reading(text)
     local = {n: sym(n) for n in names}
     local.update(sqrt=sympy.sqrt, root=sympy.root, Max=sympy.Max, Min=sympy.Min, Abs=sympy.Abs, Eq=sympy.Eq,
                  Ne=sympy.Ne, And=sympy.And, Or=sympy.Or, Not=sympy.Not, Implies=sympy.Implies, diff=sympy.diff,
@@ -550,8 +672,8 @@ def defined_conditions(text, names):
                  root=lambda e, k, **kw: sympy.Pow(e, sympy.Rational(1, int(k)), evaluate=False),
                  Max=sympy.Max, Min=sympy.Min, Abs=sympy.Abs, Eq=sympy.Eq, Ne=sympy.Ne, And=sympy.And, Or=sympy.Or,
                  Not=sympy.Not, Implies=sympy.Implies, diff=sympy.diff, Rational=sympy.Rational)
-    tree = parse_expr(text, local_dict=local, transformations=standard_transformations + (rationalize, convert_xor),
-                      evaluate=False)
+    tree = parse_expr(python_reading(text), local_dict=local,
+                      transformations=standard_transformations + (rationalize, convert_xor), evaluate=False)
     out = []
     for node in sympy.preorder_traversal(tree):
         if isinstance(node, sympy.Pow) and node.exp.is_Rational:
@@ -563,11 +685,11 @@ def defined_conditions(text, names):
 
 
 def names_of(d):
-    import re
-    text = " ".join([d["formula"]] + d["domain"])
-    words = set(re.findall(r"[A-Za-z_][A-Za-z0-9_]*", text)) - {"sqrt", "root", "Max", "Min", "Abs", "Eq", "Ne",
-                                                                "And", "Or", "Not", "Implies", "diff", "Rational"}
-    return sorted(words)
+    words = set()
+    for text in [d["formula"]] + d["domain"]:
+        words |= {n.id for n in ast.walk(ast.parse(python_reading(text), mode="eval")) if isinstance(n, ast.Name)}
+    return sorted(words - {"sqrt", "root", "Max", "Min", "Abs", "Eq", "Ne", "And", "Or", "Not", "Implies", "diff",
+                           "Rational"})
 
 
 def truth_at(expr, point):
@@ -596,8 +718,10 @@ def check(d):
     if d["kind"] == "exists" and not d["_truth"]:
         return  # argued in the note
     if d["kind"] == "exists":
-        pt = {sym(k): sympy.Rational(v) for k, v in d["witness"].items()}
+        pt = {sym(k): sympy.sympify(v, rational=True) for k, v in d["_witness"].items()}
         assert all(truth_at(x, pt) for x in dom) and truth_at(f, pt), d["id"]
+        conds = [c for text in [d["formula"]] + d["domain"] for c in defined_conditions(text, names)]
+        assert all(truth_at(sympy.Ge(e, 0) if kind == "ge" else sympy.Ne(e, 0), pt) for kind, e in conds), d["id"]
         return
     if d["kind"] == "identity":
         lhs, rhs = f.args
@@ -654,6 +778,8 @@ HEADERS = {
     "flatness": "Flatness bounds of polynomial Bezier curves (Wang 1984, Lane-Riesenfeld 1980) and their mutants.",
     "special": "Claims false only at an irrational point or on a tiny region, and logic connectives.",
     "semantics": "Formulas only partly defined on their domain, checked where defined as written (SCHEMA.md).",
+    "syntax": "Every Python form of a numeric literal, and line ends \\n, \\r\\n, \\r and comments inside formulas.",
+    "exists": "Exists-claims decided by every method (witness, z3, sympy, bnb, lemmas), true and false.",
 }
 
 def render() -> dict[str, str]:
@@ -667,8 +793,8 @@ def render() -> dict[str, str]:
                  ""]
         for d in claims:
             lines.append("[[claim]]")
-            for k in ("id", "where", "statement", "kind", "formula", "domain", "variables", "methods", "box", "witness",
-                      "expected", "note"):
+            for k in ("id", "where", "statement", "kind", "formula", "domain", "variables", "methods", "uses", "box",
+                      "witness", "expected", "note"):
                 if k in d and not (k == "kind" and d[k] == "forall"):
                     lines.append(f"{k} = {toml_value(d[k])}")
             lines.append("")
