@@ -131,7 +131,9 @@ def test_overlap_of_a_curve_doubling_back():
     o = oracle_intersect(a, b)
     r = intersect(a, b)
     assert not check_result(r, truth_from_oracle(o), TOL, name="doubling back")
-    assert len(r.overlaps) == 2
+    # one overlap per pass of b over a: right to x = 2, back left from x = 2 to its turning point, right again
+    assert len(r.overlaps) == 3
+    assert [ov.reversed for ov in sorted(r.overlaps, key=lambda v: float(v.s.mid()))] == [False, True, False]
     fifth = arb(fmpq(1, 5))  # b(1/5) = (2.2, 0) is not on a: no overlap may claim s = 1/5
     assert not any(ov.s.contains(fifth) for ov in r.overlaps)
     assert b.evaluate(fmpq(1, 5))[0] > 2
@@ -424,37 +426,38 @@ def test_segment_end_just_misses_the_curve(side):
 
 
 # -------------------------------------------------------------------------------------------------
-# overlap analysis: covered parameter ranges are maximal
+# overlap analysis: maximal monotone branches
 # -------------------------------------------------------------------------------------------------
 
-def test_covered_ranges_merge_across_a_breakpoint():
-    """f = s - 4 (t - 1/2)^2: the zero curve touches s = 0 at t = 1/2 (a breakpoint: a root of f(t, 0)) and
-    stays in [0, 1]^2 on both sides, so t in [0, 1] is one covered range, not two meeting at 1/2."""
-    from certify.intersect.overlap import _CTX, _covered_ranges
+def test_branches_split_where_the_correspondence_turns_back():
+    """f = s - 4 (t - 1/2)^2: the zero curve comes down from (0, 1), touches s = 0 at t = 1/2 (there s(t)
+    turns back) and goes up to (1, 1): two monotone branches meeting at (1/2, 0), not one."""
+    from certify.intersect.overlap import _CTX, branches
 
     t, s = _CTX.gens()
     f = s - 4 * (t - Q(1, 2)) ** 2
-    ranges, breaks = _covered_ranges(f, 0)
-    assert any(b.contains(arb(Q(1, 2))) for b in breaks)  # the interior breakpoint is there
-    (r,) = ranges
-    assert r.lo == 0 and r.hi == 1 and len(r.probes) == 2
+    found, taus, _ = branches(f)
+    assert any(x.compare(Q(1, 2)) == 0 for x in taus)
+    got = sorted((float(a), float(b), float(c), float(d), up) for a, b, c, d, up in found)
+    assert got == [(0.0, 0.5, 1.0, 0.0, False), (0.5, 1.0, 0.0, 1.0, True)]
 
 
-def test_covered_ranges_keep_a_gap():
-    """f = s - 16 (t - 1/2)^2 + 1/2: covered where 1/32 <= (t - 1/2)^2 <= 3/32 (s in [0, 1]); between, s < 0
-    around t = 1/2: two ranges, t = 1/2 in neither, each end a root of f(t, 0) or f(t, 1)."""
-    from certify.intersect.overlap import _CTX, _covered_ranges
+def test_branches_keep_a_gap():
+    """f = s - 16 (t - 1/2)^2 + 1/2: in [0, 1]^2 where 1/32 <= (t - 1/2)^2 <= 3/32; between, s < 0 around
+    t = 1/2: two branches, each from s = 1 to s = 0 (or back), t = 1/2 in neither."""
+    from certify.intersect.overlap import _CTX, branches
 
     t, s = _CTX.gens()
     f = s - 16 * (t - Q(1, 2)) ** 2 + Q(1, 2)
-    ranges, _ = _covered_ranges(f, 0)
-    assert len(ranges) == 2
+    found, _, _ = branches(f)
+    assert len(found) == 2
     half = arb(Q(1, 2))
     with ctx.workprec(200):
         d1, d3 = (arb(1) / 32).sqrt(), (arb(3) / 32).sqrt()
-        want = [(half - d3, half - d1), (half + d1, half + d3)]
-    for r, (lo, hi) in zip(sorted(ranges, key=lambda r: float(r.lo.mid())), want):
-        assert r.lo.overlaps(lo) and r.hi.overlaps(hi) and not r.hull.contains(half)
+        want = [(half - d3, half - d1, 1, 0), (half + d1, half + d3, 0, 1)]
+        for (a, b, c, d, up), (lo, hi, s0, s1) in zip(sorted(found, key=lambda r: float(r[0])), want):
+            assert a.ball(150).overlaps(lo) and b.ball(150).overlaps(hi) and not a.ball(150).union(b.ball(150)).contains(half)
+            assert c.compare(s0) == 0 and d.compare(s1) == 0 and up == (s1 > s0)
 
 
 def test_repr_is_readable_and_rigorous():
@@ -469,7 +472,7 @@ def test_repr_is_readable_and_rigorous():
     mid, rad = Fraction(m.group(1)), Fraction(m.group(2))
     assert mid - rad <= Fraction(1, 3) <= mid + rad and rad < Fraction(1, 10 ** 18)
     ov = repr(intersect(RationalBezier([[0, 0], [2, 0]]), RationalBezier([[1, 0], [5, 0], [-3, 0], [3, 0]])))
-    assert ov.count("Overlap(t=[") == 2
+    assert ov.count("Overlap(t=[") == 3
 
 
 # -------------------------------------------------------------------------------------------------

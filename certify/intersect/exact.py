@@ -390,16 +390,17 @@ class OraclePoint:
 
 @dataclass
 class OracleOverlap:
-    """A shared stretch: a(t) = b(s) along a connected piece of the common component, whose projections
-    are t in [t_lo, t_hi] and s in [s_lo, s_hi]. For a bilinear (Moebius) component the bounds are exact
-    rationals; for a component linear in only one variable they are outward rational bounds within
-    2^-150 of the algebraic endpoints (``exact`` False)."""
+    """A shared stretch: a(t) = b(s) along a monotone piece of the common component (s a strictly
+    monotone function of t, decreasing when ``reversed``), whose projections are t in [t_lo, t_hi] and s
+    in [s_lo, s_hi]. For a bilinear (Moebius) component the bounds are exact rationals; for a component
+    linear in only one variable they are outward rational bounds within 2^-150 of the algebraic endpoints
+    (``exact`` False), and a piece ends where the function turns back."""
 
     t_lo: fmpq
     t_hi: fmpq
     s_lo: fmpq
     s_hi: fmpq
-    reversed: bool | None  # s decreases as t increases (None: not monotone)
+    reversed: bool | None  # s decreases as t increases
     component: str  # the factor, as text
     exact: bool = True
 
@@ -735,20 +736,25 @@ def _linear_pieces(H, linear: str):
     for i0, i1 in pieces:
         us = brk[i0:i1 + 1]
         vs = [value(x) for x in us]
-        ulo, uhi = outer(us[0])[0], outer(us[-1])[1]
-        vb = [outer(v) for v in vs]
-        vlo, vhi = min(b[0] for b in vb), max(b[1] for b in vb)
         incr = [_alg_lt(p, q) for p, q in zip(vs, vs[1:])]
-        mono = None  # "reversed": s decreases as t increases, either way round of (u, v)
-        if all(i is True for i in incr):
-            mono = False
-        elif all(i is False for i in incr):
-            mono = True
-        exact = all(x.exact is not None for x in us + vs)
-        if linear == "s":  # u = t, v = s
-            ovs.append(OracleOverlap(ulo, uhi, vlo, vhi, reversed=mono, component=str(H), exact=exact))
-        else:  # u = s, v = t
-            ovs.append(OracleOverlap(vlo, vhi, ulo, uhi, reversed=mono, component=str(H), exact=exact))
+        # one overlap per monotone run: where v turns back the stretch is traced again
+        runs, k0 = [], 0
+        for k in range(1, len(incr) + 1):
+            if k == len(incr) or incr[k] != incr[k0]:
+                runs.append((k0, k))
+                k0 = k
+        for k0, k1 in runs:
+            ru, rv = us[k0:k1 + 1], vs[k0:k1 + 1]
+            ulo, uhi = outer(ru[0])[0], outer(ru[-1])[1]
+            vb = [outer(v) for v in (rv[0], rv[-1])]
+            vlo, vhi = min(b[0] for b in vb), max(b[1] for b in vb)
+            # "reversed": s decreases as t increases, either way round of (u, v)
+            mono = None if incr[k0] is None else not incr[k0]
+            exact = all(x.exact is not None for x in (ru[0], ru[-1], rv[0], rv[-1]))
+            if linear == "s":  # u = t, v = s
+                ovs.append(OracleOverlap(ulo, uhi, vlo, vhi, reversed=mono, component=str(H), exact=exact))
+            else:  # u = s, v = t
+                ovs.append(OracleOverlap(vlo, vhi, ulo, uhi, reversed=mono, component=str(H), exact=exact))
     pts = []
     for k, x in enumerate(brk):
         if any(i0 <= k <= i1 for i0, i1 in pieces):
@@ -1152,11 +1158,14 @@ def exact_result(a: RationalBezier, b: RationalBezier, tol: float):
     overlaps = []
     for v in o.overlaps:
         with ctx.workprec(bits + 64):
-            ends = [arb(q) for q in (v.t_lo, v.t_hi, v.s_lo, v.s_hi)]
+            # inexact ends are outward rational bounds within 2^-150 of the algebraic ends
+            pad = arb(0) if v.exact else arb(0, arb(2) ** -150)
+            ends = [arb(q) + pad for q in (v.t_lo, v.t_hi, v.s_lo, v.s_hi)]
         overlaps.append(Overlap(t=ends[0].union(ends[1]), s=ends[2].union(ends[3]), t_range=(ends[0], ends[1]),
                                 s_range=(ends[2], ends[3]),
                                 exact={"t_exact": [str(v.t_lo), str(v.t_hi)], "s_exact": [str(v.s_lo), str(v.s_hi)],
-                                       "exact_ends": bool(v.exact), "reversed": v.reversed}))
+                                       "exact_ends": bool(v.exact), "reversed": v.reversed},
+                                reversed=v.reversed))
     inters.sort(key=lambda x: (float(x.t.mid()), float(x.s.mid())))
     stats = {"method": "exact", "unique": sum(1 for x in inters if x.status == UNIQUE),
              "clusters": sum(1 for x in inters if x.status == CLUSTER), "overlaps": len(overlaps),

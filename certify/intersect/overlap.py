@@ -3,44 +3,42 @@
 With g1 = Xa(t) Wb(s) - Xb(s) Wa(t) and g2 = Ya(t) Wb(s) - Yb(s) Wa(t) (exact polynomials in Q[t, s]), the
 solutions of a(t) = b(s) in [0, 1]^2 are the common zeros of g1 and g2. The curves can share infinitely many
 points only when g1 and g2 have a common factor f(t, s) involving both variables (a gcd computed exactly by
-FLINT; factors in one variable only vanish where a weight does, outside [0, 1]). The zero set of such a
-factor in [0, 1]^2 is the parameter correspondence of the shared stretches (possibly just points: curves
-touching along one algebraic curve).
+FLINT; factors in one variable only vanish where a weight does, outside [0, 1]). The zero set Z of such an
+irreducible factor in [0, 1]^2 is the parameter correspondence of the shared stretches; it can be
+multi-valued (a curve that turns back covers a stretch more than once) and it can have isolated points.
 
-Its projection on the t axis changes only where the zero curve of f meets s = 0 or s = 1 (roots of f(t, 0),
-f(t, 1)), has a vertical tangent or a branch at infinity (roots of the discriminant and of the leading
-coefficient of f in s), or at t = 0, 1. Between consecutive such breakpoints, f(t_m, s) is tested exactly at
-one rational t_m: if it has a root s in (0, 1), the whole open sub-interval maps into b([0, 1]). So the zeros
-of f in [0, 1]^2 lie over covered ranges (the overlaps) or at products of breakpoints (isolated touching
-points), which :mod:`.resultants` uses. Nothing here uses a tolerance.
+Z is cut into monotone branches. The critical parameters t are 0, 1 and the roots in (0, 1) of lc_s(f),
+f(t, 0), f(t, 1), Res_s(f, f_s) and Res_s(f, f_t). Over an open interval between two consecutive critical
+parameters the s-roots of f(t, .) in (0, 1) are simple, keep their number and order, and satisfy
+f_s != 0 and f_t != 0: each is a branch s(t), continuous and strictly monotone (ds/dt = -f_t/f_s has a fixed
+sign, read at one rational probe). At a critical parameter tau every point of Z lies in the fiber
+{tau} x S, S the roots in [0, 1] of f(tau, s) (of Res_t(m, f) when tau is irrational with minimal
+polynomial m: a finite superset). A branch's limit at tau is the element of S in whose strip (between
+rationals c separating the elements of S) it lies at a rational t' near tau, once exact root counting
+(Descartes' rule) shows that no f(., c) vanishes between tau and t': no branch crosses a separator there.
+
+Branches are joined at a fiber point reached by exactly one branch from each side, both running the same
+way (then the joined curve is still strictly monotone); every other limit point ends its branches: there
+a parametrisation turns back (f_s = 0 or f_t = 0 with a change of direction), branches cross, or Z meets
+the boundary of the square. Each maximal joined branch is reported as an overlap: its ends are exact
+algebraic numbers that correspond (a(t_lo) = b(s_lo), or b(s_hi) when reversed), and a restricted to the
+t-range and b to the s-range are the same point set, matched by a strictly monotone continuous map. Every
+zero of f in [0, 1]^2 lies on such a branch or on a fiber over a critical parameter (the breakpoints,
+which :mod:`.resultants` uses). Nothing here uses a tolerance; where a step cannot be decided the factor is
+reported as not analysed.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-from flint import arb, fmpq, fmpq_mpoly_ctx, fmpq_poly
+from flint import arb, arb_poly, ctx, fmpq, fmpq_mpoly_ctx, fmpq_poly
 
+from .exact import AlgebraicReal, _alg_sorted_unique, _rational_between, real_roots_in_unit_interval, \
+    sign_variations
 from .result import Overlap
-from .roots import unit_roots
 
 _CTX = fmpq_mpoly_ctx.get(("t", "s"), "lex")
-
-
-@dataclass(frozen=True)
-class Range:
-    """A covered parameter range: endpoints are balls (exact when rational); ``inner`` is a float
-    interval inside the range (safe for discarding pieces)."""
-
-    lo: arb
-    hi: arb
-    probes: tuple  # (t_m, roots of the other parameter at t_m, lo, hi of its elementary interval)
-
-    @property
-    def hull(self) -> arb:
-        return self.lo.union(self.hi)
-
-    def inner(self) -> tuple[float, float]:
-        return _inner_up(self.lo), _inner_down(self.hi)
+_APPROACH = 64  # halvings of the distance from a critical parameter before its fiber counts as undecided
 
 
 def _inner_up(x: arb) -> float:
@@ -89,85 +87,154 @@ def _leading(f, keep: int) -> fmpq_poly:
 
 
 class Undecided(Exception):
-    """A root could not be placed relative to 0 or 1; the caller then claims no overlap."""
+    """A step of the analysis could not be decided; the caller then claims nothing about the factor."""
 
 
-def _covered_ranges(f, var: int) -> tuple[list[Range], list[arb]]:
-    """Maximal ranges of parameter ``var`` (0: t, 1: s) over which the zero set of f meets [0, 1] in the
-    other parameter, and the breakpoints (balls, including 0 and 1). A zero of f in [0, 1]^2 whose ``var``
-    coordinate is not a breakpoint lies over the interior of a covered range."""
-    other = 1 - var
-    polys = [_univariate(f, var, fmpq(0)), _univariate(f, var, fmpq(1)), _leading(f, var)]
-    if f.degrees()[other] >= 2:
-        polys.append(_univariate(f.discriminant(_CTX.names()[other]), var, None))
-    points = [(arb(0), fmpq(0)), (arb(1), fmpq(1))]
+def _roots01(p: fmpq_poly) -> list[AlgebraicReal]:
+    """The distinct real roots of the nonzero p in [0, 1], exactly, in increasing order."""
+    if p.is_zero():
+        raise Undecided("a polynomial vanished identically")
+    if p.degree() <= 0:
+        return []
+    return _alg_sorted_unique([r for r, _m in real_roots_in_unit_interval(p)])
+
+
+def _sign_at(p: fmpq_poly, y: AlgebraicReal) -> int:
+    """The exact sign of p(y)."""
+    if y.exact is not None:
+        v = p(y.exact)
+        return (v > 0) - (v < 0)
+    if (p % y.poly).is_zero():  # y.poly is irreducible (a factor over Q)
+        return 0
+    poly = arb_poly([arb(c) for c in p.coeffs()])
+    bits = 64
+    while bits <= 1 << 14:
+        with ctx.workprec(bits + 30):
+            v = poly(y.ball(bits))
+        if v > 0:
+            return 1
+        if v < 0:
+            return -1
+        bits *= 2
+    raise Undecided("sign not decided")
+
+
+def _critical(f) -> list[AlgebraicReal]:
+    """0, 1 and the critical parameters t in (0, 1) (see the module docstring), sorted."""
+    ft = f.derivative("t")
+    polys = [_leading(f, 0), _univariate(f, 0, fmpq(0)), _univariate(f, 0, fmpq(1)),
+             _univariate(f.resultant(ft, "s"), 0, None)]
+    if f.degrees()[1] >= 2:
+        polys.append(_univariate(f.discriminant("s"), 0, None))
+    xs = [AlgebraicReal.rational(0), AlgebraicReal.rational(1)]
     for p in polys:
-        if p.is_zero():
-            raise Undecided("degenerate correspondence")
-        rs, undecided = unit_roots(p, open_interval=True)
-        if undecided:
-            raise Undecided("root next to 0 or 1")
-        points += rs
-    points.sort(key=lambda r: float(r[0].mid()))
-    merged = [points[0]]
-    for r in points[1:]:
-        last = merged[-1]
-        if last[1] is not None and r[1] is not None and last[1] == r[1]:
-            continue
-        if last[0].overlaps(r[0]):
-            if last[1] is not None and r[1] is not None:
-                merged.append(r)
-                continue
-            merged[-1] = (last[0].union(r[0]), None)  # not separated: one wider breakpoint
-            continue
-        merged.append(r)
-    out: list[Range] = []
-    for (lo, _), (hi, _) in zip(merged, merged[1:]):
-        m = _between(lo, hi)
-        if m is None:
-            raise Undecided("breakpoints not separated")
-        roots, undecided = unit_roots(_univariate(f, other, m), open_interval=True)
-        if undecided:
-            raise Undecided("root next to 0 or 1")
-        if not roots:
-            continue
-        probe = (m, tuple(r[0] for r in roots), lo, hi)
-        if out and out[-1].hi is lo:  # adjacent to the previous covered range: one range
-            prev = out[-1]
-            out[-1] = Range(prev.lo, hi, prev.probes + (probe,))
+        xs += _roots01(p)
+    return _alg_sorted_unique(xs)
+
+
+def _fiber(f, tau: AlgebraicReal) -> list[AlgebraicReal]:
+    """A finite superset of the s in [0, 1] with f(tau, s) = 0, sorted."""
+    if tau.exact is not None:
+        return _roots01(_univariate(f, 1, tau.exact))
+    return _roots01(_univariate(f.resultant(_mpoly(tau.poly, 0), "t"), 1, None))
+
+
+@dataclass
+class _Branch:
+    """The k-th s-root of f(t, .) in (0, 1) over the i-th open interval between critical parameters."""
+
+    i: int
+    k: int
+    up: bool  # s increases with t
+    start: int = -1  # index in the fiber at the left critical parameter of the limit there
+    end: int = -1  # same at the right one
+    next: "_Branch | None" = None
+    joined: bool = False  # some branch continues into this one
+
+
+def _limits(f, tau: AlgebraicReal, fiber: list, t_far: fmpq, side: int, count: int) -> list[int]:
+    """For the ``count`` branches over the interval on ``side`` (+1: right, -1: left) of tau, which holds
+    the rational t_far: the index in ``fiber`` of each branch's limit at tau."""
+    if count == 0:
+        return []
+    if not fiber:
+        raise Undecided("branches without a limit point")
+    seps = [_rational_between(x, y) for x, y in zip(fiber, fiber[1:])]
+    qs = [_univariate(f, 0, c) for c in seps]
+    near = t_far
+    for _ in range(_APPROACH):
+        if tau.exact is not None:
+            lo = hi = tau.exact
         else:
-            out.append(Range(lo, hi, (probe,)))
-    return out, [b for b, _ in merged]
+            while tau.exact is None and tau.hi - tau.lo > abs(near - (tau.hi if side > 0 else tau.lo)) / 4:
+                tau.bisect()
+            if tau.exact is not None:
+                raise Undecided("an irrational critical parameter came out rational")
+            lo, hi = tau.lo, tau.hi
+        a, b = (lo, near) if side > 0 else (near, hi)
+        if all(q(a) != 0 and q(b) != 0 and sign_variations(q, a, b) == 0 for q in qs):
+            ys = _roots01(_univariate(f, 1, near))
+            if len(ys) != count:
+                raise Undecided("branch count changed inside an interval")
+            return [sum(1 for c in seps if y.compare(c) > 0) for y in ys]
+        near = (near + (hi if side > 0 else lo)) / 2
+    raise Undecided("branches not separated near a critical parameter")
 
 
-def _between(lo: arb, hi: arb) -> fmpq | None:
-    """A rational strictly between the balls lo < hi."""
-    a, b = lo.upper(), hi.lower()
-    if not a < b:
-        return None
-    m = (a + b) / 2
-    q = _to_fmpq(m.mid())
-    if a < q and q < b:
-        return q
-    return None
-
-
-def _to_fmpq(x: arb) -> fmpq:
-    man, exp = x.man_exp()
-    man, exp = int(man), int(exp)
-    return fmpq(man * 2 ** exp) if exp >= 0 else fmpq(man, 2 ** -exp)
+def branches(f) -> tuple[list[tuple], list[AlgebraicReal], list[AlgebraicReal]]:
+    """The maximal monotone branches of the zero set of the irreducible f in [0, 1]^2, each as
+    (t_lo, t_hi, s_start, s_end) exact ends (s_start at t_lo), with the critical parameters and the fiber
+    points over them. Raises :class:`Undecided`."""
+    taus = _critical(f)
+    fibers = [_fiber(f, tau) for tau in taus]
+    ft, fs = f.derivative("t"), f.derivative("s")
+    rows: list[list[_Branch]] = []
+    for i, (u, v) in enumerate(zip(taus, taus[1:])):
+        m = _rational_between(u, v)
+        ys = _roots01(_univariate(f, 1, m))
+        pt, ps = _univariate(ft, 1, m), _univariate(fs, 1, m)
+        row = []
+        for k, y in enumerate(ys):
+            d = _sign_at(pt, y) * _sign_at(ps, y)
+            if d == 0:
+                raise Undecided("a probe lies on a critical point")
+            row.append(_Branch(i, k, up=d < 0))
+        for br, j in zip(row, _limits(f, u, fibers[i], m, +1, len(row))):
+            br.start = j
+        for br, j in zip(row, _limits(f, v, fibers[i + 1], m, -1, len(row))):
+            br.end = j
+        rows.append(row)
+    for left, right in zip(rows, rows[1:]):
+        for j in {br.end for br in left}:
+            ls = [br for br in left if br.end == j]
+            rs = [br for br in right if br.start == j]
+            if len(ls) == 1 and len(rs) == 1 and ls[0].up == rs[0].up:
+                ls[0].next = rs[0]
+                rs[0].joined = True
+    out = []
+    for row in rows:
+        for br in row:
+            if br.joined:
+                continue
+            last = br
+            while last.next is not None:
+                last = last.next
+            out.append((taus[br.i], taus[last.i + 1], fibers[br.i][br.start], fibers[last.i + 1][last.end],
+                        br.up))
+    return out, taus, [x for fib in fibers for x in fib]
 
 
 @dataclass
 class Coincidence:
     """What the exact common-factor analysis found.
 
-    ``overlaps`` and ``rects`` (inner float parameter rectangles of the overlaps, safe to skip in the search);
-    ``residual``: (g1/G, g2/G), G = gcd(g1, g2), whose common zeros are the solutions off the common factor;
-    ``G``: the factors of G in both variables (None when there are none); ``t_breaks``, ``s_breaks``: the
-    breakpoints of all those factors. Every zero of G in [0, 1]^2 lies in the parameter rectangle of a
-    reported overlap or in a product of a t-breakpoint and an s-breakpoint. ``complete`` is False when some
-    factor could not be analysed (then nothing about its zeros is claimed)."""
+    ``overlaps`` (the maximal monotone branches of the common factors, :class:`~.result.Overlap`) and
+    ``rects`` (inner float parameter rectangles of the overlaps, safe to skip in the search); ``residual``:
+    (g1/G, g2/G), G = gcd(g1, g2), whose common zeros are the solutions off the common factor; ``G``: the
+    factors of G in both variables (None when there are none); ``t_breaks``, ``s_breaks``: the critical
+    parameters of those factors and the fiber points over them. Every zero of G in [0, 1]^2 lies in the
+    parameter rectangle of a reported overlap or in a product of a t-breakpoint and an s-breakpoint.
+    ``complete`` is False when some factor could not be analysed (then nothing about its zeros is claimed)."""
 
     overlaps: list
     rects: list
@@ -194,60 +261,20 @@ def analyse(pa, pb) -> Coincidence:
     both = [f for f, _ in g.factor()[1] if all(d > 0 for d in f.degrees())]
     overlaps, rects, t_breaks, s_breaks, complete = [], [], [], [], True
     G = None
+    bits = ctx.prec
     for f in both:
         G = f if G is None else G * f
         try:
-            tr, bt = _covered_ranges(f, 0)
-            sr, bs = _covered_ranges(f, 1)
+            found, taus, points = branches(f)
         except Undecided:
             complete = False
             continue
-        t_breaks += bt
-        s_breaks += bs
-        # one overlap per connected stretch (issue 9, item 5: a curve that doubles back covers a range
-        # more than once; the hull of the passes is not an overlap). Branch pieces: the roots of a probe
-        # of an elementary interval (between breakpoints no branch turns back across the probed
-        # variable, so each root is one branch, a graph over the whole interval). An interval with a
-        # single root holds one branch: every branch piece of the other variable whose root lies in
-        # that interval is the same stretch. Stretches are the classes of that relation.
-        tp = [(lo, hi, zs) for r in tr for _, zs, lo, hi in r.probes]
-        sp = [(lo, hi, zs) for r in sr for _, zs, lo, hi in r.probes]
-        nodes = [("t", k, i) for k, (_, _, zs) in enumerate(tp) for i in range(len(zs))]
-        nodes += [("s", k, i) for k, (_, _, zs) in enumerate(sp) for i in range(len(zs))]
-        parent = {v: v for v in nodes}
-
-        def find(v):
-            while parent[v] != v:
-                parent[v] = parent[parent[v]]
-                v = parent[v]
-            return v
-
-        for mine, other, tag, otag in ((tp, sp, "t", "s"), (sp, tp, "s", "t")):
-            for k, (lo, hi, zs) in enumerate(mine):
-                if len(zs) != 1:
-                    continue
-                span = lo.union(hi)
-                for k2, (_, _, zs2) in enumerate(other):
-                    for i2, z in enumerate(zs2):
-                        if span.contains(z):
-                            parent[find((otag, k2, i2))] = find((tag, k, 0))
-        groups: dict = {}
-        for v in nodes:
-            groups.setdefault(find(v), []).append(v)
-        for members in groups.values():
-            ts = sorted({k for tag, k, _ in members if tag == "t"})
-            ss = sorted({k for tag, k, _ in members if tag == "s"})
-            if not ts or not ss:
-                complete = False  # a branch not tied to the other variable: claim nothing about it
-                continue
-            t_lo = min((tp[k][0] for k in ts), key=lambda x: float(x.mid()))
-            t_hi = max((tp[k][1] for k in ts), key=lambda x: float(x.mid()))
-            s_lo = min((sp[k][0] for k in ss), key=lambda x: float(x.mid()))
-            s_hi = max((sp[k][1] for k in ss), key=lambda x: float(x.mid()))
-            overlaps.append(Overlap(t=t_lo.union(t_hi), s=s_lo.union(s_hi), t_range=(t_lo, t_hi),
-                                    s_range=(s_lo, s_hi)))
-            for k in ts:
-                for k2 in ss:
-                    rects.append((_inner_up(tp[k][0]), _inner_down(tp[k][1]), _inner_up(sp[k2][0]),
-                                  _inner_down(sp[k2][1])))
+        t_breaks += [x.ball(bits) for x in taus]
+        s_breaks += [x.ball(bits) for x in points]
+        for t_lo, t_hi, s0, s1, up in found:
+            tl, th, sa, sb = (x.ball(bits) for x in (t_lo, t_hi, s0, s1))
+            sl, sh = (sa, sb) if up else (sb, sa)
+            overlaps.append(Overlap(t=tl.union(th), s=sl.union(sh), t_range=(tl, th), s_range=(sl, sh),
+                                    reversed=not up))
+            rects.append((_inner_up(tl), _inner_down(th), _inner_up(sl), _inner_down(sh)))
     return Coincidence(overlaps, rects, (g1 / g, g2 / g), G, t_breaks, s_breaks, complete)

@@ -55,9 +55,9 @@ def _intersection(t, s, point, status, extra=None):
                         status=status, exact=extra)
 
 
-def _overlap(t, s, t_range, s_range, extra=None):
+def _overlap(t, s, t_range, s_range, extra=None, rev=None):
     return Overlap(t=arb_from_state(t), s=arb_from_state(s), t_range=tuple(arb_from_state(v) for v in t_range),
-                   s_range=tuple(arb_from_state(v) for v in s_range), exact=extra)
+                   s_range=tuple(arb_from_state(v) for v in s_range), exact=extra, reversed=rev)
 
 
 @dataclass(frozen=True)
@@ -106,17 +106,29 @@ class Intersection:
 
 @dataclass(frozen=True)
 class Overlap:
-    """Parameter ranges where the curves coincide: a(t-range) and b(s-range) are the same point set.
+    """A stretch where the curves coincide, matched point by point.
+
+    What a record guarantees: with [t_lo, t_hi] = ``t_range`` and [s_lo, s_hi] = ``s_range`` (the true
+    ends, each inside its tight ball), there is a strictly monotone continuous map phi of [t_lo, t_hi] onto
+    [s_lo, s_hi] with a(t) = b(phi(t)) for every t: increasing (phi(t_lo) = s_lo) unless ``reversed``
+    (then phi(t_lo) = s_hi). So a([t_lo, t_hi]) and b([s_lo, s_hi]) are the same point set and the ends
+    correspond. The record is one branch of the parameter correspondence, maximal between points where
+    one parametrisation turns back against the other (phi would change direction), branches cross or the
+    correspondence leaves [0, 1]^2: a curve that doubles back over a stretch the other traces once gives
+    one record per pass. Every solution (t, s) of a(t) = b(s) on a common component lies in the
+    rectangle t_range x s_range of some record (or is an isolated point, in an intersection box).
 
     ``t`` and ``s`` are arb balls enclosing the ranges (their endpoints are algebraic numbers found exactly).
     An Arb radius has a 30-bit mantissa, so a ball can overshoot a range like [1/5, 1] by ~1e-10;
-    ``t_range`` and ``s_range`` give the endpoints as tight balls (lo, hi)."""
+    ``t_range`` and ``s_range`` give the endpoints as tight balls (lo, hi). ``reversed`` is None when the
+    direction is not known (a record built without it)."""
 
     t: arb
     s: arb
     t_range: tuple = ()
     s_range: tuple = ()
     exact: dict | None = field(default=None, compare=False)  # method="exact": the exact ends
+    reversed: bool | None = None
 
     def t_interval(self) -> tuple:
         """(lower, upper) endpoint balls of the t-range (tight)."""
@@ -126,8 +138,11 @@ class Overlap:
         return self.s_range or (self.s, self.s)
 
     def to_dict(self) -> dict:
-        """The ``--json`` object: {"t": I, "s": I} from the tight endpoint balls (rounded outward)."""
+        """The ``--json`` object: {"t": I, "s": I} from the tight endpoint balls (rounded outward), and
+        "reversed" when the direction is known."""
         out = {"t": _range(self.t_interval()), "s": _range(self.s_interval())}
+        if self.reversed is not None:
+            out["reversed"] = bool(self.reversed)
         ex = self.exact
         if ex:
             out.update(ex)
@@ -140,7 +155,7 @@ class Overlap:
 
     def __reduce__(self):
         return _overlap, (arb_state(self.t), arb_state(self.s), tuple(arb_state(v) for v in self.t_range),
-                          tuple(arb_state(v) for v in self.s_range), self.exact)
+                          tuple(arb_state(v) for v in self.s_range), self.exact, self.reversed)
 
 
 @dataclass
