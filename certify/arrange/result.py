@@ -101,7 +101,8 @@ class CurveIntersection:
 @dataclass(frozen=True)
 class CurveOverlap:
     """Curves ``a`` and ``b`` coincide on a stretch: a(t) for t in [t_lo, t_hi] and b(s) for s in
-    [s_lo, s_hi] are the same point set (found exactly). Each end is a tight ball."""
+    [s_lo, s_hi] are the same point set, matched by a strictly monotone map of the t-range onto the
+    s-range (one branch, as :class:`certify.intersect.Overlap`; found exactly). Each end is a tight ball."""
 
     a: int
     b: int

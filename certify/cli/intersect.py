@@ -18,8 +18,9 @@ Each intersection is a box of parameters (t on curve A, s on curve B) and an enc
            tangency, a near-tangency, a high-multiplicity contact, or a region left when --max-depth
            stopped the work (then wider, and stats.truncated is true). Nothing is claimed about how
            many, only that none lies outside the returned boxes.
-Overlaps are stretches where the curves coincide, found exactly (common factor of the equations); a
-curve that doubles back gives one overlap per pass.
+Overlaps are stretches where the curves coincide, found exactly (common factor of the equations), each
+matched point by point (s runs with t, or against it when "reversed"); a curve that doubles back gives
+one overlap per pass.
 "complete: true" means every common point lies in a returned box or overlap: pieces of the curves are
 discarded only when their rigorous enclosures (convex hull of the control points cut by the fat strip
 of a height bound of Zhang & Wang 2003, chosen by --criterion) are disjoint, or when exact algebra
@@ -42,7 +43,7 @@ examples:
   certify intersect a.json b.json --exact --json
 
 --json prints {"intersections": [{"t": I, "s": I, "point": [I, I], "status": "unique"|"cluster"}],
-"overlaps": [{"t": I, "s": I}], "complete": true|false, "stats": {...}} with every I = ["lo", "hi"]
+"overlaps": [{"t": I, "s": I, "reversed": bool}], "complete": true|false, "stats": {...}} with every I = ["lo", "hi"]
 decimal strings rounded outward (rigorous bounds). With --exact every intersection also has
 "t_exact" and "s_exact": {"root_of": "<minimal polynomial in x>", "interval": ["lo", "hi"]} (exact
 rationals between which that polynomial has exactly one root; a rational number also has "rational":
@@ -129,7 +130,8 @@ def _table(result, args) -> None:
     console.print(table)
     for o in result.overlaps:
         (tl, th), (sl, sh) = _range(o.t_interval()), _range(o.s_interval())
-        console.print(f"[magenta]overlap[/magenta]: t in [{tl}, {th}], s in [{sl}, {sh}] (same point set)")
+        how = ", s against t" if o.reversed else ""
+        console.print(f"[magenta]overlap[/magenta]: t in [{tl}, {th}], s in [{sl}, {sh}] (same point set{how})")
     st = result.stats
     if st.get("method") == "exact":
         for i, x in enumerate(result.intersections, 1):
