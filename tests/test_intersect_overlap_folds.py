@@ -48,6 +48,8 @@ CASES = {
     "once against twice, on y = x": (_on_line(FOLD, 1, 0), _on_line(CUBIC, 1, 0)),
     "twice against twice": (CUBIC, RationalBezier([(3, 0), (-1, 0), (4, 0), (F(1, 2), 0)])),
     "twice against twice, other weights": (RationalBezier(CUBIC.points, [1, 2, F(1, 2), 1]), CUBIC),
+    "both turn back at one point (branches cross)": (FOLD, RationalBezier([(F(4, 5), 0), (F(14, 5), 0), (F(4, 5), 0)])),
+    "branches cross, partial copy": (FOLD, RationalBezier([(F(4, 5), 0), (F(14, 5), 0), (F(4, 5), 0)]).restrict(F(1, 5), 1)),
     "three times against once": (RationalBezier([(0, 0), (4, 0), (-2, 0), (3, 0), (1, 0)]), FOLD),
     "subdivision copy": (CUBIC, CUBIC.restrict(F(1, 5), F(9, 10))),
     "degree-raised subdivision copy": (CUBIC, _elevated(CUBIC.restrict(F(1, 10), F(19, 20)))),

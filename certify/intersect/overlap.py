@@ -183,8 +183,8 @@ def _limits(f, tau: AlgebraicReal, fiber: list, t_far: fmpq, side: int, count: i
 
 def branches(f) -> tuple[list[tuple], list[AlgebraicReal], list[AlgebraicReal]]:
     """The maximal monotone branches of the zero set of the irreducible f in [0, 1]^2, each as
-    (t_lo, t_hi, s_start, s_end) exact ends (s_start at t_lo), with the critical parameters and the fiber
-    points over them. Raises :class:`Undecided`."""
+    (t_lo, t_hi, s_start, s_end, up): exact ends, s_start at t_lo, ``up`` when s increases with t; with
+    the critical parameters and the fiber points over them. Raises :class:`Undecided`."""
     taus = _critical(f)
     fibers = [_fiber(f, tau) for tau in taus]
     ft, fs = f.derivative("t"), f.derivative("s")
