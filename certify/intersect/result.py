@@ -115,8 +115,9 @@ class Overlap:
     correspond. The record is one branch of the parameter correspondence, maximal between points where
     one parametrisation turns back against the other (phi would change direction), branches cross or the
     correspondence leaves [0, 1]^2: a curve that doubles back over a stretch the other traces once gives
-    one record per pass. Every solution (t, s) of a(t) = b(s) on a common component lies in the
-    rectangle t_range x s_range of some record (or is an isolated point, in an intersection box).
+    one record per pass. With ``complete``, every solution (t, s) of a(t) = b(s) lies in an intersection
+    box or in the rectangle t_range x s_range of some record (a solution inside a record's rectangle has
+    no box of its own: its point is on the stretch).
 
     ``t`` and ``s`` are arb balls enclosing the ranges (their endpoints are algebraic numbers found exactly).
     An Arb radius has a 30-bit mantissa, so a ball can overshoot a range like [1/5, 1] by ~1e-10;
