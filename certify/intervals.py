@@ -49,11 +49,98 @@ def decimal_string(q: Fraction, digits: int, up: bool) -> str:
     return f"{sign}{mant}e{point - 1}"
 
 
-def interval(x: arb, digits: int = 20) -> list[str]:
-    """``[lo, hi]``: decimal strings with lo <= every point of the ball ``x`` <= hi."""
+def ends(x: arb) -> tuple[Fraction, Fraction]:
+    """The exact ends mid - rad, mid + rad of a finite ball (independent of ctx.prec)."""
     if not x.is_finite():
         raise ValueError("ball is not finite")
-    return [decimal_string(_exact(x.lower()), digits, up=False), decimal_string(_exact(x.upper()), digits, up=True)]
+    m, r = _exact(x.mid()), _exact(x.rad())
+    return m - r, m + r
+
+
+def rounded(q: Fraction, digits: int | None, up: bool) -> Fraction:
+    """``q`` rounded to ``digits`` significant decimal digits toward +inf (``up``) or -inf; ``digits``
+    None: q itself (for printing a dyadic number exactly)."""
+    if digits is None or q == 0:
+        return q
+    shift = digits - 1 - _magnitude(abs(q))
+    scale = Fraction(10) ** shift
+    scaled = q * scale
+    n = scaled.numerator // scaled.denominator
+    if up and n != scaled:
+        n += 1
+    return Fraction(n) / scale
+
+
+def exact_decimal(q: Fraction) -> str:
+    """A number with a finite decimal expansion (a dyadic rational: every arb end point), written exactly."""
+    if q == 0:
+        return "0"
+    den, k = q.denominator, 0
+    for p in (2, 5):
+        e = 0
+        while den % p == 0:
+            den //= p
+            e += 1
+        k = max(k, e)
+    if den != 1:
+        raise ValueError(f"{q} has no finite decimal expansion")
+    n = abs(q) * 10 ** k  # an integer
+    return decimal_string(q, _digits10(int(n)), up=True)
+
+
+def interval(x: arb, digits: int | None = 20) -> list[str]:
+    """``[lo, hi]``: decimal strings with lo <= every point of the ball ``x`` <= hi, each with at most
+    ``digits`` significant digits (``None``: the ball's own ends, exactly)."""
+    lo, hi = ends(x)
+    if digits is None:
+        return [exact_decimal(lo), exact_decimal(hi)]
+    return [decimal_string(lo, digits, up=False), decimal_string(hi, digits, up=True)]
+
+
+def separating_digits(items: list, digits: int = 20, exact=frozenset()) -> list:
+    """Significant digits per item for printing it rounded outward (:func:`interval`) without making it
+    meet an item it does not meet. An item is ``(kind, ranges)``: ``ranges`` one (lo, hi) pair of balls
+    per coordinate, the range [lower end of lo, upper end of hi] (a ball x is (x, x)); ``kind`` "box" or
+    "range" — two "range" items are never compared. Every item starts at ``digits`` (those whose index
+    is in ``exact``: printed exactly, ``None``); both items of a pair whose printed boxes meet while
+    their exact boxes do not get twice the digits, up to their exact value (``None``). The printed boxes
+    of the result meet exactly when the exact ones do."""
+    boxes = [[(ends(lo)[0], ends(hi)[1]) for lo, hi in ranges] for _kind, ranges in items]
+    kinds = [kind for kind, _ranges in items]
+    n = len(boxes)
+    dig = [None if k in exact else digits for k in range(n)]
+
+    def printed(k):
+        d = dig[k]
+        return [(rounded(lo, d, False), rounded(hi, d, True)) for lo, hi in boxes[k]]
+
+    def apart(p, q):
+        return any(a[1] < b[0] or b[1] < a[0] for a, b in zip(p, q))
+
+    def more(k) -> bool:
+        if dig[k] is None:
+            return False
+        if printed(k) == boxes[k]:
+            dig[k] = None  # exact already: say so
+        else:
+            dig[k] *= 2
+        return True
+
+    while True:
+        shown = [printed(k) for k in range(n)]
+        order = sorted(range(n), key=lambda k: shown[k][0][0])
+        changed = False
+        active: list[int] = []
+        for k in order:
+            active = [j for j in active if shown[j][0][1] >= shown[k][0][0]]
+            for j in active:
+                if kinds[j] == kinds[k] == "range" or apart(shown[j], shown[k]) or not apart(boxes[j], boxes[k]):
+                    continue
+                for m in (j, k):
+                    changed |= more(m)
+            active.append(k)
+        if not changed:
+            return dig
 
 
 def interval_of_rational(q: fmpq, digits: int = 20) -> list[str]:

@@ -91,11 +91,13 @@ class CurveIntersection:
         return (f"CurveIntersection(a={self.a}, b={self.b}, t={_show(self.t)}, s={_show(self.s)}, "
                 f"point=({_show(self.point[0])}, {_show(self.point[1])}), status={self.status!r}, join={self.join})")
 
-    def to_dict(self) -> dict:
-        with ctx.workprec(256):
-            return {"a": self.a, "b": self.b, "t": interval(self.t), "s": interval(self.s),
-                    "point": [interval(self.point[0]), interval(self.point[1])], "status": self.status,
-                    "join": bool(self.join)}
+    def to_dict(self, digits: int | None = 20) -> dict:
+        """{"a", "b", "t", "s", "point", "status", "join"}, intervals rounded outward to ``digits``
+        significant digits (None: exactly; :meth:`Arrangement.to_dict` picks digits that keep the boxes
+        of one pair of curves apart)."""
+        return {"a": self.a, "b": self.b, "t": interval(self.t, digits), "s": interval(self.s, digits),
+                "point": [interval(self.point[0]), interval(self.point[1])], "status": self.status,
+                "join": bool(self.join)}
 
 
 @dataclass(frozen=True)
@@ -127,10 +129,9 @@ class CurveOverlap:
             s = f"[{interval(self.s_lo, 12)[0]}, {interval(self.s_hi, 12)[1]}]"
         return f"CurveOverlap(a={self.a}, b={self.b}, t={t}, s={s})"
 
-    def to_dict(self) -> dict:
-        with ctx.workprec(256):
-            return {"a": self.a, "b": self.b, "t": [interval(self.t_lo)[0], interval(self.t_hi)[1]],
-                    "s": [interval(self.s_lo)[0], interval(self.s_hi)[1]]}
+    def to_dict(self, digits: int | None = 20) -> dict:
+        return {"a": self.a, "b": self.b, "t": [interval(self.t_lo, digits)[0], interval(self.t_hi, digits)[1]],
+                "s": [interval(self.s_lo, digits)[0], interval(self.s_hi, digits)[1]]}
 
 
 def _show(x: arb) -> str:
@@ -178,6 +179,28 @@ class Arrangement:
     def __len__(self) -> int:
         return len(self.intersections)
 
+    def print_digits(self) -> tuple[list, list]:
+        """Digits per record and per overlap for printing rounded outward without making two records
+        (or a record and an overlap) of one pair of curves meet when they do not
+        (:func:`certify.intervals.separating_digits`); ``unique`` records exactly when not complete."""
+        from ..intervals import separating_digits
+
+        groups: dict = {}
+        for k, x in enumerate(self.intersections):
+            groups.setdefault((x.a, x.b), []).append(("x", k, ("box", ((x.t, x.t), (x.s, x.s)))))
+        for k, o in enumerate(self.overlaps):
+            groups.setdefault((o.a, o.b), []).append(("o", k, ("range", ((o.t_lo, o.t_hi), (o.s_lo, o.s_hi)))))
+        di, do = [20] * len(self.intersections), [20] * len(self.overlaps)
+        for members in groups.values():
+            if len(members) < 2 and self.complete:
+                continue
+            exact = set() if self.complete else {
+                n for n, (what, k, _item) in enumerate(members) if what == "x" and self.intersections[k].is_unique}
+            dig = separating_digits([item for _w, _k, item in members], exact=exact)
+            for (what, k, _item), d in zip(members, dig):
+                (di if what == "x" else do)[k] = d
+        return di, do
+
     def curve_records(self) -> list[dict]:
         out = []
         for i, c in enumerate(self.curves):
@@ -188,10 +211,11 @@ class Arrangement:
     def to_dict(self) -> dict:
         """The ``certify arrange --json`` object: {"curves", "intersections", "overlaps", "complete",
         "stats"}, every interval ["lo", "hi"] decimal strings rounded outward."""
+        di, do = self.print_digits()
         return {
             "curves": self.curve_records(),
-            "intersections": [x.to_dict() for x in self.intersections],
-            "overlaps": [o.to_dict() for o in self.overlaps],
+            "intersections": [x.to_dict(d) for x, d in zip(self.intersections, di)],
+            "overlaps": [o.to_dict(d) for o, d in zip(self.overlaps, do)],
             "complete": bool(self.complete),
             "stats": dict(self.stats),
         }

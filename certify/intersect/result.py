@@ -25,13 +25,11 @@ def arb_from_state(state: tuple) -> arb:
     return arb((m, e), (r, f))
 
 
-def _ball_interval(x: arb) -> list[str]:
-    """[lo, hi] decimal strings rounded outward (at a precision that holds the ball's endpoints)."""
+def _ball_interval(x: arb, digits: int | None = 20) -> list[str]:
+    """[lo, hi] decimal strings rounded outward (:func:`certify.intervals.interval`)."""
     from ..intervals import interval
 
-    m, _e = x.mid().man_exp()
-    with ctx.workprec(max(256, abs(int(m)).bit_length() + 64)):
-        return interval(x)
+    return interval(x, digits)
 
 
 def _text(x: arb, digits: int = 20) -> str:
@@ -45,9 +43,9 @@ def _text(x: arb, digits: int = 20) -> str:
         return ball_repr(x, digits)
 
 
-def _range(ends) -> list[str]:
+def _range(ends, digits: int | None = 20) -> list[str]:
     """[lo, hi] of a parameter range from its (tight) endpoint balls, rounded outward."""
-    return [_ball_interval(ends[0])[0], _ball_interval(ends[1])[1]]
+    return [_ball_interval(ends[0], digits)[0], _ball_interval(ends[1], digits)[1]]
 
 
 def _intersection(t, s, point, status, extra=None):
@@ -84,10 +82,12 @@ class Intersection:
     def is_unique(self) -> bool:
         return self.status == UNIQUE
 
-    def to_dict(self) -> dict:
+    def to_dict(self, digits: int | None = 20) -> dict:
         """The ``--json`` object: {"t": I, "s": I, "point": [I, I], "status": ...}, I = ["lo", "hi"]
-        rounded outward; with ``method="exact"`` also "t_exact", "s_exact" (see :mod:`.exact`)."""
-        out = {"t": _ball_interval(self.t), "s": _ball_interval(self.s),
+        rounded outward to ``digits`` significant digits (None: exactly); with ``method="exact"`` also
+        "t_exact", "s_exact" (see :mod:`.exact`). Rounding widens the box: the answer's own
+        :meth:`IntersectionResult.to_dict` picks digits that keep the boxes apart."""
+        out = {"t": _ball_interval(self.t, digits), "s": _ball_interval(self.s, digits),
                "point": [_ball_interval(c) for c in self.point], "status": self.status}
         ex = self.exact
         if ex:
@@ -125,9 +125,9 @@ class Overlap:
     def s_interval(self) -> tuple:
         return self.s_range or (self.s, self.s)
 
-    def to_dict(self) -> dict:
+    def to_dict(self, digits: int | None = 20) -> dict:
         """The ``--json`` object: {"t": I, "s": I} from the tight endpoint balls (rounded outward)."""
-        out = {"t": _range(self.t_interval()), "s": _range(self.s_interval())}
+        out = {"t": _range(self.t_interval(), digits), "s": _range(self.s_interval(), digits)}
         ex = self.exact
         if ex:
             out.update(ex)
@@ -141,6 +141,17 @@ class Overlap:
     def __reduce__(self):
         return _overlap, (arb_state(self.t), arb_state(self.s), tuple(arb_state(v) for v in self.t_range),
                           tuple(arb_state(v) for v in self.s_range), self.exact)
+
+
+def print_digits(intersections, overlaps, complete: bool) -> list:
+    """Digits for printing each intersection box, then each overlap, without making disjoint ones meet
+    (:func:`certify.intervals.separating_digits`); ``unique`` boxes exactly when not ``complete``."""
+    from ..intervals import separating_digits
+
+    items = [("box", ((x.t, x.t), (x.s, x.s))) for x in intersections]
+    items += [("range", (o.t_interval(), o.s_interval())) for o in overlaps]
+    exact = set() if complete else {k for k, x in enumerate(intersections) if x.status == UNIQUE}
+    return separating_digits(items, exact=exact)
 
 
 @dataclass
@@ -169,10 +180,17 @@ class IntersectionResult:
                 f"complete={self.complete}, stats=<{len(self.stats)} entries>)")
 
     def to_dict(self) -> dict:
-        """The object ``certify intersect --json`` prints (every interval a rigorous ["lo", "hi"])."""
+        """The object ``certify intersect --json`` prints (every interval a rigorous ["lo", "hi"]).
+
+        Intervals have 20 significant digits, more where rounding would make two boxes (or a box and an
+        overlap) meet that do not: then a printed ``unique`` box still holds exactly its one solution
+        (every other solution lies in another box or an overlap, each apart from it). When the answer
+        is not complete that argument fails, and ``unique`` boxes are printed exactly."""
+        dig = print_digits(self.intersections, self.overlaps, self.complete)
+        n = len(self.intersections)
         return {
-            "intersections": [x.to_dict() for x in self.intersections],
-            "overlaps": [o.to_dict() for o in self.overlaps],
+            "intersections": [x.to_dict(d) for x, d in zip(self.intersections, dig)],
+            "overlaps": [o.to_dict(d) for o, d in zip(self.overlaps, dig[n:])],
             "complete": bool(self.complete),
             "stats": self.stats,
         }
