@@ -46,6 +46,7 @@ from .floats import _nearest
 from .result import CLUSTER, UNIQUE, Intersection, IntersectionResult
 
 _PRECISIONS = (1, 2, 4, 8)
+MAX_PREC = 1 << 16  # boxes of roots closer than about 2^-(MAX_PREC / 2) go to the general search
 
 
 def _homogeneous(c):
@@ -112,6 +113,29 @@ def segment_result(a, b, criterion: str, max_depth: int, prec: int = 128) -> Int
 def _exact(a, b, seg, cur, swap, criterion, max_depth, t_start):
     if cur.degree == 1:
         return _two_segments(a, b, criterion, max_depth, t_start)
+    prec = ctx.prec
+    while True:  # close roots: balls at a higher precision until the boxes are apart
+        with ctx.workprec(prec):
+            try:
+                out = _solve(seg, cur, swap)
+            except _Undecided:
+                return None
+        if out is None:
+            return None
+        if _apart(out):
+            return _result(out, criterion, a, b, max_depth, t_start)
+        prec *= 2
+        if prec > MAX_PREC:
+            return None
+
+
+def _apart(boxes) -> bool:
+    """No two of the boxes meet."""
+    return not any(p.t.overlaps(q.t) and p.s.overlaps(q.s) for i, p in enumerate(boxes) for q in boxes[i + 1:])
+
+
+def _solve(seg, cur, swap):
+    """The intersections as balls at the current precision (None: the curve lies on the segment's line)."""
     (x0, y0), (x1, y1) = seg.points
     dx, dy = x1 - x0, y1 - y0
     w0, w1 = seg.weights if not seg.is_polynomial else (None, None)
@@ -119,24 +143,18 @@ def _exact(a, b, seg, cur, swap, criterion, max_depth, t_start):
     cs = [(xi - x0 * wi) * dy - (yi - y0 * wi) * dx for xi, yi, wi in zip(X, Y, W)]
     if all(c == 0 for c in cs):
         return None  # the curve lies on the segment's line: overlaps, for the general search
-    try:
-        found = _roots(cs)
-    except _Undecided:
-        return None
+    found = _roots(cs)
     dd = dx * dx + dy * dy
     out = []
     for s, double, poly in found:
-        try:
-            hit = _on_segment(s, poly, X, Y, W, (x0, y0), (x1, y1), dx, dy, dd, w0, w1)
-        except _Undecided:
-            return None
+        hit = _on_segment(s, poly, X, Y, W, (x0, y0), (x1, y1), dx, dy, dd, w0, w1)
         if hit is None:
             continue
         t, s, point = hit
         ts, ss = (s, t) if swap else (t, s)
         out.append(Intersection(t=_ball(ts), s=_ball(ss), point=tuple(_ball(v) for v in point),
                                 status=CLUSTER if double else UNIQUE))
-    return _result(out, criterion, a, b, max_depth, t_start)
+    return out
 
 
 def _two_segments(a, b, criterion, max_depth, t_start):
