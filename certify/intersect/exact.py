@@ -356,6 +356,15 @@ class OraclePoint:
     resultant_multiplicity: int | None = None
     gcd_multiplicity: int = 1
     on_overlap: bool = False
+    s_lazy: object = field(default=None, repr=False)  # callable() -> s_in_t (computed when needed)
+    s_roots_of: tuple | None = field(default=None, repr=False)  # (K, sqf): s0 is the root of sqf(t0, .) in its balls
+    components: list = field(default_factory=list, repr=False)  # the common components it is proved to lie on
+
+    def s_exact(self) -> fmpq_poly | None:
+        """h with s0 = h(t0) exactly (t0 irrational), when s is given that way or can be computed so."""
+        if self.s_in_t is None and self.s_lazy is not None:
+            self.s_in_t, self.s_lazy = self.s_lazy(), None
+        return self.s_in_t
 
     def ball(self, bits: int = 200) -> tuple[arb, arb]:
         with ctx.workprec(bits + 40):
@@ -402,6 +411,7 @@ class OracleOverlap:
     reversed: bool | None  # s decreases as t increases (None: not monotone)
     component: str  # the factor, as text
     exact: bool = True
+    H: object = field(default=None, compare=False, repr=False)  # the factor (fmpq_mpoly in t, s)
 
     def __repr__(self) -> str:
         return f"OracleOverlap(t in [{self.t_lo}, {self.t_hi}], s in [{self.s_lo}, {self.s_hi}]{', reversed' if self.reversed else ''})"
@@ -415,6 +425,7 @@ class OracleResult:
     degenerate: bool  # Res_s(F1, F2) vanished identically (common component)
     notes: list[str] = field(default_factory=list)
     resultant: fmpq_poly | None = None
+    components: list = field(default_factory=list)  # the factors of G = gcd(F1, F2) (fmpq_mpoly), if any
 
     def as_tuples(self, bits: int = 128) -> list[tuple]:
         """[(t ball, s ball, info)], info = {"transversal", "resultant_multiplicity", "on_overlap"}."""
@@ -427,13 +438,17 @@ class OracleResult:
 
     @property
     def isolated(self) -> list[OraclePoint]:
-        """The points not lying on an overlap of positive length (touching points are kept)."""
+        """The points not lying on an overlap of positive length (touching points are kept): a point is
+        left out only when it is proved to lie on the overlap's component with t and s in its ranges."""
         out = []
         for p in self.points:
             inside = False
             if p.on_overlap:
                 for v in self.overlaps:
-                    if p.t.compare(v.t_lo) >= 0 and p.t.compare(v.t_hi) <= 0:
+                    if v.H is not None and not any(v.H == H for H in p.components):
+                        continue
+                    if p.t.compare(v.t_lo) >= 0 and p.t.compare(v.t_hi) <= 0 and \
+                            _s_sign(p, v.s_lo) in (0, 1) and _s_sign(p, v.s_hi) in (0, -1):
                         inside = True
             if not inside:
                 out.append(p)
@@ -485,13 +500,16 @@ def intersect(a: RationalBezier, b: RationalBezier, prec: int = 64) -> OracleRes
             if dt == 1 and ds == 1:
                 components.append(H)
                 ov, pts = _bilinear_pieces(H)
+                for v in ov:
+                    v.H = H
                 overlaps.extend(ov)
                 notes.append(f"common component {H}: {len(ov)} overlap(s), {len(pts)} touching point(s)")
                 for tq, sq in pts:
                     touch.append(OraclePoint(t=AlgebraicReal.rational(tq), s=AlgebraicReal.rational(sq),
-                                             transversal=False, on_overlap=True))
+                                             transversal=False, on_overlap=True, components=[H]))
             elif (dt, ds) in ((1, 0), (0, 1)):
                 # H = t - t0 (or s - s0): F1(t0, s) = F2(t0, s) = 0 for all s: b (or a) would be a point
+                components.append(H)
                 if _has_points_in_square(H):
                     complete = False
                     notes.append(f"unresolved common component {H} (a straight parameter line)")
@@ -500,10 +518,12 @@ def intersect(a: RationalBezier, b: RationalBezier, prec: int = 64) -> OracleRes
             elif dt == 1 or ds == 1:
                 components.append(H)
                 ov, pts = _linear_pieces(H, "t" if dt == 1 else "s")
+                for v in ov:
+                    v.H = H
                 overlaps.extend(ov)
                 notes.append(f"common component {H}: {len(ov)} overlap(s), {len(pts)} touching point(s)")
                 for tp, sp in pts:
-                    touch.append(OraclePoint(t=tp, s=sp, transversal=False, on_overlap=True))
+                    touch.append(OraclePoint(t=tp, s=sp, transversal=False, on_overlap=True, components=[H]))
             else:
                 complete = False
                 components.append(H)
@@ -519,15 +539,24 @@ def intersect(a: RationalBezier, b: RationalBezier, prec: int = 64) -> OracleRes
         points.extend(_solve(F1, F2, Rt, prec))
     else:
         Rt = None
-    # flag isolated points on a component
+    # flag the points on a component (exactly; a point that cannot be placed is not called transversal)
     for p in points:
-        if not p.on_overlap and any(_on_component(H, p) for H in components):
-            p.on_overlap = True
-    # merge duplicates (a touching point also found as an isolated solution)
-    points = _dedupe(points)
+        for H in components:
+            if any(H == K for K in p.components):
+                continue
+            on = _on_component(H, p)
+            if on:
+                p.components.append(H)
+                p.on_overlap = True
+            elif on is None:
+                p.transversal = None
+    # merge duplicates (a touching point also found as an isolated solution): proved equal points only;
+    # the solutions of the residual system are distinct by construction
+    if touch:
+        points = _dedupe(points)
     points.sort(key=functools.cmp_to_key(_cmp_points))
     return OracleResult(points=points, overlaps=overlaps, complete=complete, degenerate=degenerate, notes=notes,
-                        resultant=Rt)
+                        resultant=Rt, components=components)
 
 
 def _has_points_in_square(H) -> bool:
@@ -608,18 +637,19 @@ def _alg_lt(x: AlgebraicReal, y: AlgebraicReal) -> bool | None:
         y.bisect()
 
 
+def _alg_cmp(x: AlgebraicReal, y: AlgebraicReal) -> int:
+    lt = _alg_lt(x, y)
+    return 0 if lt is None else (-1 if lt else 1)
+
+
 def _alg_sorted_unique(xs: list[AlgebraicReal]) -> list[AlgebraicReal]:
+    """The distinct values of xs in increasing order (exact comparisons: values are merged only when
+    proved equal)."""
     out: list[AlgebraicReal] = []
-    for x in sorted(xs, key=float):
+    for x in sorted(xs, key=functools.cmp_to_key(_alg_cmp)):
         if out and _alg_lt(out[-1], x) is None:
             continue
         out.append(x)
-    # float sorting may misorder values closer than 1e-16: fix with exact comparisons (insertion sort)
-    for i in range(1, len(out)):
-        j = i
-        while j > 0 and _alg_lt(out[j], out[j - 1]):
-            out[j], out[j - 1] = out[j - 1], out[j]
-            j -= 1
     return out
 
 
@@ -761,10 +791,33 @@ def _linear_pieces(H, linear: str):
     return ovs, pts
 
 
-def _on_component(H, p: OraclePoint) -> bool:
-    """Does the point lie on the component H = 0? Exact whenever t and s are exact numbers in a common
-    field (both rational; one rational and the other algebraic; or s = h(t0)); otherwise a ball test at
-    high precision (used only as a flag)."""
+def _eval_K(p: list, t0: AlgebraicReal, x: arb, bits: int) -> arb:
+    """A ball of p(t0, x) for p in K[s] (coefficients fmpq_poly in t) at a ball x."""
+    with ctx.workprec(bits + 64):
+        tb = t0.ball(bits)
+        acc = arb(0)
+        for c in reversed(p):
+            acc = acc * x + _arb_poly_eval(c, tb)
+    return acc
+
+
+def _H_in_K(H, K: _Field) -> list:
+    """H(t0, s) as a polynomial in s over K = Q(t0)."""
+    ds = H.degrees()[1]
+    rows = [fmpq_poly([]) for _ in range(ds + 1)]
+    x = fmpq_poly([0, 1])
+    for (et, es), c in H.terms():
+        rows[es] += c * x ** et
+    return K.trim(rows)
+
+
+_BALL_BITS = (160, 320, 640, 1280, 2560)
+
+
+def _on_component(H, p: OraclePoint) -> bool | None:
+    """Does the point lie on the component H = 0? Exact (t and s in a common field; or s0 one root of a
+    polynomial over Q(t0), told from the others by its isolating balls); otherwise a ball test that can
+    only say no: None when it stays undecided."""
     t, s = p.t, p.s
     if t.exact is not None and s is not None and s.exact is not None:
         return H.subs({"t": t.exact, "s": s.exact}).is_zero()
@@ -777,17 +830,108 @@ def _on_component(H, p: OraclePoint) -> bool:
         return (univariate({"s": s.exact}, "t") % t.poly).is_zero()
     if t.exact is not None and s is not None and s.exact is None:
         return (univariate({"t": t.exact}, "s") % s.poly).is_zero()
-    if t.exact is None and p.s_in_t is not None:
+    if t.exact is None and s is None and p.s_exact() is not None:
         K = _Field(t.poly)
         acc = fmpq_poly([])
         for (et, es), c in H.terms():
             acc += c * fmpq_poly([0, 1]) ** et * p.s_in_t ** es
         return K.red(acc).is_zero()
-    tb, sb = p.ball(160)
-    val = arb(0)
-    for (et, es), c in H.terms():
-        val += arb(c) * pow_ball(tb, et) * pow_ball(sb, es)
-    return bool(val.contains(0))
+    if t.exact is None and s is None and p.s_roots_of is not None:
+        K, sqf = p.s_roots_of
+        Hs = _H_in_K(H, K)
+        if not Hs:
+            return True
+        d = K.gcd(sqf, Hs)
+        if len(d) <= 1:
+            return False
+        if len(d) == len(sqf):
+            return True
+        e, _r = K.divmod(sqf, d)  # s0 is a root of exactly one of d, e (sqf is square-free)
+        for bits in _BALL_BITS:
+            sb = p.ball(bits)[1]
+            if not _eval_K(e, t, sb, bits).contains(0):
+                return True
+            if not _eval_K(d, t, sb, bits).contains(0):
+                return False
+        return None
+    for bits in _BALL_BITS:
+        tb, sb = p.ball(bits)
+        with ctx.workprec(bits + 64):
+            val = arb(0)
+            for (et, es), c in H.terms():
+                val += arb(c) * pow_ball(tb, et) * pow_ball(sb, es)
+        if not val.contains(0):
+            return False
+    return None
+
+
+def _s_sign(p: OraclePoint, q) -> int | None:
+    """The exact sign of s0 - q (q rational); None when it could not be decided."""
+    q = fmpq(q)
+    if p.s is not None:
+        return p.s.compare(q)
+    t0 = p.t
+    if p.s_exact() is not None:
+        K = _Field(t0.poly)
+        v = K.red(p.s_in_t - q)
+        if v.is_zero():
+            return 0
+        bits = 64
+        while True:  # v(t0) != 0 (v is a nonzero element of the field Q(t0))
+            with ctx.workprec(bits + 64):
+                val = _arb_poly_eval(v, t0.ball(bits))
+            if val > 0:
+                return 1
+            if val < 0:
+                return -1
+            bits *= 2
+    if p.s_roots_of is not None:
+        K, sqf = p.s_roots_of
+        if not K.trim([K.evaluate(sqf, fmpq_poly([q]))]):  # q is a root of sqf(t0, .): is it s0?
+            for bits in _BALL_BITS:
+                if not p.ball(bits)[1].contains(arb(q)):
+                    break
+            else:
+                return 0  # the balls isolate s0 among the roots of sqf(t0, .)
+    for bits in _BALL_BITS:
+        sb = p.ball(bits)[1]
+        if sb > q:
+            return 1
+        if sb < q:
+            return -1
+    return None
+
+
+def _same_point(p: OraclePoint, q: OraclePoint) -> bool | None:
+    """Are the two points equal? Exact where the representations allow it; None when undecided."""
+    if _alg_lt(p.t, q.t) is not None:
+        return False
+    if p.s is not None and q.s is not None:
+        return _alg_lt(p.s, q.s) is None
+    if p.s is not None:
+        p, q = q, p  # now p.s is None
+    if q.s is not None and q.s.exact is not None:
+        sign = _s_sign(p, q.s.exact)
+        return None if sign is None else sign == 0
+    if q.s is not None and p.s_exact() is not None:  # s_q algebraic with minimal polynomial g; s_p = h(t0)
+        g, h, K = q.s.poly, p.s_in_t, _Field(p.t.poly)
+        acc = fmpq_poly([])
+        for c in reversed(g.coeffs()):
+            acc = K.red(acc * h + c)
+        if not acc.is_zero():
+            return False  # h(t0) is not a root of g
+        for bits in _BALL_BITS:  # a root of g: inside the isolating interval of s_q or not
+            sb = p.ball(bits)[1]
+            if sb > arb(q.s.lo) and sb < arb(q.s.hi):
+                return True
+            if sb < arb(q.s.lo) or sb > arb(q.s.hi):
+                return False
+        return None
+    for bits in _BALL_BITS:
+        (ta, sa), (tb, sb) = p.ball(bits), q.ball(bits)
+        if not (ta.overlaps(tb) and sa.overlaps(sb)):
+            return False
+    return None
 
 
 def _cmp_points(p: OraclePoint, q: OraclePoint) -> int:
@@ -803,20 +947,24 @@ def _cmp_points(p: OraclePoint, q: OraclePoint) -> int:
 
 
 def _dedupe(points: list[OraclePoint]) -> list[OraclePoint]:
+    """One point per solution: a point is merged into another only when they are proved equal (then the
+    informative one is kept; a touching point on a component is never transversal). Points whose
+    equality stays undecided are both kept, and neither is called transversal."""
     out: list[OraclePoint] = []
     for p in points:
-        tb, sb = p.ball(120)
         dup = None
         for q in out:
-            tq, sq = q.ball(120)
-            if tb.overlaps(tq) and sb.overlaps(sq):
+            same = _same_point(p, q)
+            if same:
                 dup = q
                 break
+            if same is None:
+                p.transversal = q.transversal = None
         if dup is None:
             out.append(p)
         else:
-            # keep the exact, informative one; a touching point on a component is never transversal
             dup.on_overlap = dup.on_overlap or p.on_overlap
+            dup.components += [H for H in p.components if not any(H == K for K in dup.components)]
             if p.on_overlap:
                 dup.transversal = False
     return out
@@ -964,7 +1112,7 @@ def _general_s_roots(K: _Field, sqf: list, Jt: list, t0: AlgebraicReal, mult: in
 
             out.append(OraclePoint(t=t0, s=None, s_ball_fn=fn,
                                    transversal=None if not (all_tangent or none_tangent) else none_tangent,
-                                   resultant_multiplicity=mult, gcd_multiplicity=gmult))
+                                   resultant_multiplicity=mult, gcd_multiplicity=gmult, s_roots_of=(K, sqf)))
     return out
 
 
@@ -1043,7 +1191,12 @@ def _simple_s_root(f: fmpq_poly, P: list, Q: list, t0: AlgebraicReal) -> OracleP
             cache[b] = z.real
         return cache[b]
 
-    return OraclePoint(t=t0, s=None, s_ball_fn=fn, transversal=True, resultant_multiplicity=1)
+    def lazy():  # s0 = h(t0) in K = Q(t0): the gcd of F1(t0, .) and F2(t0, .) is s - s0
+        K = _Field(f)
+        g = K.gcd(P, Q)
+        return K.red(-g[0]) if len(g) == 2 else None
+
+    return OraclePoint(t=t0, s=None, s_ball_fn=fn, transversal=True, resultant_multiplicity=1, s_lazy=lazy)
 
 
 # ---------------------------------------------------------------------------------------------------
@@ -1103,12 +1256,79 @@ def algebraic_json(x: AlgebraicReal) -> dict:
 
 
 def _s_algebraic(p: OraclePoint, swapped: list) -> AlgebraicReal | None:
-    """The s of a point as an AlgebraicReal: given, or the t of the matching point of intersect(b, a)."""
+    """The s of a point as an AlgebraicReal: given, or the t of the matching point of intersect(b, a) (the
+    only one whose box meets the point's box, at a precision raised until one does)."""
     if p.s is not None:
         return p.s
-    tb, sb = p.ball(160)
-    hits = [q for q in swapped if q.ball(160)[0].overlaps(sb) and q.ball(160)[1].overlaps(tb)]
-    return hits[0].t if len(hits) == 1 else None
+    for bits in _BALL_BITS:
+        tb, sb = p.ball(bits)
+        hits = [q for q in swapped if q.ball(bits)[0].overlaps(sb) and q.ball(bits)[1].overlaps(tb)]
+        if len(hits) == 1:
+            return hits[0].t
+        if not hits:
+            return None
+    return None
+
+
+MAX_BITS = 1 << 15  # boxes of points closer than about 2^-MAX_BITS are merged into one cluster box
+
+
+def _meets(x: tuple, y: tuple) -> bool:
+    return bool(x[0].overlaps(y[0]) and x[1].overlaps(y[1]))
+
+
+def _component_free(H, box: tuple, bits: int) -> bool:
+    """H certainly has no zero in the box (t, s)."""
+    tb, sb = box
+    with ctx.workprec(bits + 64):
+        val = arb(0)
+        for (et, es), c in H.terms():
+            val += arb(c) * pow_ball(tb, et) * pow_ball(sb, es)
+    return not val.contains(0)
+
+
+def separate(points: list, components: list, bits: int) -> tuple[list, list, list, list]:
+    """Boxes (t, s) for the points, each refined until it meets no other point's box: (boxes, bits per
+    box, free, groups). ``groups``: the points whose boxes still meet at 2^-MAX_BITS, together (one group
+    per point otherwise). ``free[k]``: the box of the transversal point k is proved to hold no zero of a
+    common component (refined until it does)."""
+    n = len(points)
+    nbits = [bits] * n
+    boxes = [p.ball(bits) for p in points]
+    free = [p.transversal is True and not p.on_overlap for p in points]
+    for k, p in enumerate(points):
+        if not free[k]:
+            continue
+        for H in components:
+            while not _component_free(H, boxes[k], nbits[k]):
+                if nbits[k] >= MAX_BITS:
+                    free[k] = False
+                    break
+                nbits[k] *= 2
+                boxes[k] = p.ball(nbits[k])
+    while True:
+        meet = {k for i in range(n) for j in range(i + 1, n) if _meets(boxes[i], boxes[j]) for k in (i, j)}
+        grow = [k for k in meet if nbits[k] < MAX_BITS]
+        if not grow:
+            break
+        for k in grow:
+            nbits[k] *= 2
+            boxes[k] = points[k].ball(nbits[k])
+    parent = list(range(n))
+
+    def find(i):
+        while parent[i] != i:
+            i = parent[i]
+        return i
+
+    for i in range(n):
+        for j in range(i + 1, n):
+            if _meets(boxes[i], boxes[j]):
+                parent[find(i)] = find(j)
+    groups: dict = {}
+    for k in range(n):
+        groups.setdefault(find(k), []).append(k)
+    return boxes, nbits, free, sorted(groups.values())
 
 
 EXACT_MAX_PRODUCT = 64  # deg a * deg b: degree 8 x 8 takes about a second (resultant + root isolation)
@@ -1135,20 +1355,30 @@ def exact_result(a: RationalBezier, b: RationalBezier, tol: float):
     o = intersect(a, b)
     bits = max(128, math.ceil(-math.log2(tol)) + 24)
     swapped = None
+    points = o.isolated
+    boxes, nbits, free, groups = separate(points, o.components, bits)
     inters = []
-    for p in o.isolated:
-        tb, sb = p.ball(bits)
-        with ctx.workprec(bits + 64):
+    for group in groups:
+        parts = []
+        for k in group:
+            p = points[k]
+            if p.s is None and swapped is None:
+                swapped = intersect(b, a).points
+            s_alg = _s_algebraic(p, swapped or [])
+            extra = {"t_exact": algebraic_json(p.t), "transversal": p.transversal}
+            if s_alg is not None:
+                extra["s_exact"] = algebraic_json(s_alg)
+            parts.append(extra)
+        tb, sb = boxes[group[0]]
+        for k in group[1:]:
+            tb, sb = tb.union(boxes[k][0]), sb.union(boxes[k][1])
+        with ctx.workprec(max(nbits[k] for k in group) + 64):
             pa, pb = a.evaluate_arb(tb), b.evaluate_arb(sb)
             point = tuple(u.intersection(v) if u.overlaps(v) else u for u, v in zip(pa, pb))
-        if p.s is None and swapped is None:
-            swapped = intersect(b, a).points
-        s_alg = _s_algebraic(p, swapped or [])
-        extra = {"t_exact": algebraic_json(p.t), "transversal": p.transversal}
-        if s_alg is not None:
-            extra["s_exact"] = algebraic_json(s_alg)
-        inters.append(Intersection(t=tb, s=sb, point=point, status=UNIQUE if p.transversal else CLUSTER,
-                                   exact=extra))
+        # one point, a simple zero (transversal), whose box meets no other point's and no common component
+        unique = len(group) == 1 and free[group[0]]
+        extra = parts[0] if len(group) == 1 else {"cluster_of": parts}
+        inters.append(Intersection(t=tb, s=sb, point=point, status=UNIQUE if unique else CLUSTER, exact=extra))
     overlaps = []
     for v in o.overlaps:
         with ctx.workprec(bits + 64):
