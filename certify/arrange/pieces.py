@@ -53,14 +53,25 @@ class Piece:
         return self._box
 
     def global_param(self, u: arb) -> arb:
-        """The whole curve's parameter of the piece's parameter u (an enclosure, exact when it can be)."""
+        """The whole curve's parameter of the piece's parameter u (an enclosure, exact when it can be), at a
+        precision that keeps the rounding far below the ball's own radius (or its last bit)."""
         if self.lo == 0 and self.hi == 1:
             return u
-        with ctx.workprec(PREC):
+        with ctx.workprec(max(PREC, _bits_below_point(u) + 64)):
             return arb(self.lo) + arb(self.width) * u
 
     def __repr__(self) -> str:
         return f"Piece([{self.lo}, {self.hi}], good={self.good})"
+
+
+def _bits_below_point(u: arb) -> int:
+    """How far below the binary point the ball's midpoint and radius reach (0 if not at all)."""
+    _m, e = u.mid().man_exp()
+    out = -int(e)
+    if u.rad() != 0:
+        _r, f = u.rad().man_exp()
+        out = max(out, -int(f))
+    return max(out, 0)
 
 
 class Box:

@@ -33,8 +33,13 @@ _UNIT = arb((1, -1), (1, -1))  # [1/2 +- 1/2] = [0, 1], exactly
 
 
 def _clip(x: arb) -> arb:
-    """A parameter box cut to the curve's domain [0, 1] (it holds parameters of points of the curve)."""
-    return x if (x.lower() >= 0 and x.upper() <= 1) else x.intersection(_UNIT)
+    """A parameter box cut to the curve's domain [0, 1] (it holds parameters of points of the curve); the
+    box itself when the cut ball, rounded outward, would reach beyond it."""
+    if x.lower() >= 0 and x.upper() <= 1:
+        return x
+    with ctx.workprec(max(ctx.prec, 64 + max(0, -int(x.mid().man_exp()[1]), -int(x.rad().man_exp()[1])))):
+        y = x.intersection(_UNIT)
+    return y if x.contains(y) else x
 
 
 def _records(i: int, j: int, boxes, overlaps) -> tuple[list, list]:

@@ -37,6 +37,17 @@ def preconditioner(system, t: float, s: float) -> tuple | None:
     return tuple(arb(v) for v in Y)
 
 
+def arb_preconditioner(system, t: arb, s: arb) -> tuple | None:
+    """Y: the midpoints of an Arb inverse of J(t, s) (t, s balls, usually exact points), as four exact arb
+    numbers; None when the enclosure of det J contains 0. For boxes below float resolution, where the
+    float Jacobian is too coarse (close zeros: J nearly singular)."""
+    a, b, c, d = system.J(t, s)
+    det = a * d - b * c
+    if det.contains(0):
+        return None
+    return tuple(arb(v.mid()) for v in (d / det, -b / det, -c / det, a / det))
+
+
 def krawczyk_step(system, T: arb, S: arb, Y: tuple | None = None):
     """One Krawczyk step: (proved, K_t, K_s), or None when no preconditioner exists. ``Y`` (from
     :func:`preconditioner`) defaults to the inverse Jacobian at the midpoint."""

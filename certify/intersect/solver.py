@@ -27,17 +27,19 @@ from __future__ import annotations
 import math
 import time
 
-from flint import arb, ctx
+from flint import arb, ctx, fmpq
 
 from .clusters import Rect, components, merge
 from .endpoints import UNKNOWN, end_hits, hit_in
-from .krawczyk import _inverse, krawczyk, krawczyk_step
+from .exact import arb_endpoints
+from .krawczyk import _inverse, arb_preconditioner, krawczyk, krawczyk_step
 from .overlap import analyse
 from .floats import float_curve
-from .floatproof import ball_of
+from .floatproof import ball_of, up as float_up
 from .floatsearch import _jacobian as float_jacobian, pair_data, search as float_search
 from .piece import CurveInfo, depth_of, down, up
 from .resultants import MAX_DEGREE_PRODUCT, ROOT_PREC, ResultantFilter
+from .roots import unit_roots
 from .result import CLUSTER, UNIQUE, Intersection, IntersectionResult
 from .system import System
 
@@ -102,11 +104,6 @@ def _out01(x: arb) -> bool:
     return bool(x.upper() < 0 or x.lower() > 1)
 
 
-def _within(enc: tuple, box: tuple) -> bool:
-    """The float box ``enc`` lies in the float box ``box`` (both (t_lo, t_hi, s_lo, s_hi))."""
-    return box[0] <= enc[0] and enc[1] <= box[1] and box[2] <= enc[2] and enc[3] <= box[3]
-
-
 def _touching_floats(elo: float, ehi: float, flo: float, fhi: float) -> list:
     out = []
     if elo <= 0.0:
@@ -118,6 +115,84 @@ def _touching_floats(elo: float, ehi: float, flo: float, fhi: float) -> list:
     if fhi >= 1.0:
         out.append(("b", 1))
     return out
+
+
+def _region(T: arb, S: arb) -> tuple:
+    """The exact rational ends (t_lo, t_hi, s_lo, s_hi) of the ball box T x S."""
+    return arb_endpoints(T) + arb_endpoints(S)
+
+
+def _claim_region(claim) -> tuple:
+    """The box a float proof of the claim (t, s, t_lo, t_hi, s_lo, s_hi) tests, exactly: (t +- rt) x
+    (s +- rs), the radii computed as :func:`.floatproof.prove` computes them."""
+    t, s, tlo, thi, slo, shi = claim
+    a1, a2 = t - tlo, thi - t
+    rt = float_up(a1 if a1 > a2 else a2)
+    a1, a2 = s - slo, shi - s
+    rs = float_up(a1 if a1 > a2 else a2)
+    t, s, rt, rs = (fmpq(*v.as_integer_ratio()) for v in (t, s, rt, rs))
+    return t - rt, t + rt, s - rs, s + rs
+
+
+def _inside(t: arb, s: arb, region: tuple) -> bool:
+    """The ball box t x s lies in the exact box ``region``."""
+    tl, th = arb_endpoints(t)
+    if tl < region[0] or th > region[1]:
+        return False
+    sl, sh = arb_endpoints(s)
+    return region[2] <= sl and sh <= region[3]
+
+
+def _shrink(system, kt: arb, ks: arb) -> tuple[arb, arb]:
+    """kt x ks intersected with its Krawczyk image (every zero of F in the box stays), the preconditioner
+    from the Jacobian at the midpoint in Arb (no float inverse: the box may be far below float
+    resolution). The box itself when no step can be made."""
+    Y = arb_preconditioner(system, kt.mid(), ks.mid())
+    if Y is None:
+        return kt, ks
+    step = krawczyk_step(system, kt, ks, Y)
+    if step is None or not (kt.overlaps(step[1]) and ks.overlaps(step[2])):
+        return kt, ks
+    return kt.intersection(step[1]), ks.intersection(step[2])
+
+
+CLOSE = 2.0 ** -20  # root balls whose midpoints are closer than this are close roots
+
+
+def _crowded(balls: list, others: list) -> bool:
+    """Some ball of ``balls`` has a different ball of ``others`` within CLOSE of its midpoint."""
+    for x in balls:
+        for y in others:
+            if y is not x and abs(float((x.mid() - y.mid()).mid())) < CLOSE:
+                return True
+    return False
+
+
+def _isolated(p, lo: fmpq, hi: fmpq, bits: int) -> list | None:
+    """The real roots of p in [0, 1] that may lie in [lo, hi], as (ball, g): balls (python-flint's root
+    isolation of the factors over Q, :func:`.roots.unit_roots`) at least 1024 times narrower than g, a float
+    below the distance to the nearest other root ball (inf for a single root); at a precision raised
+    until so. None when some root stays undecided or the roots are closer than about 2^-(2^14)."""
+    while bits <= 1 << 14:
+        with ctx.workprec(bits):
+            roots, undecided = unit_roots(p)
+        if undecided:
+            return None
+        ends = sorted((arb_endpoints(z), z) for z, _q in roots)
+        gaps = [math.inf] * len(ends)
+        ok = True
+        for k in range(len(ends) - 1):
+            (xlo, xhi), (ylo, yhi) = ends[k][0], ends[k + 1][0]
+            d = ylo - xhi
+            if not d > 1024 * max(xhi - xlo, yhi - ylo):
+                ok = False
+                break
+            g = math.nextafter(float(d), 0.0)
+            gaps[k], gaps[k + 1] = min(gaps[k], g), g
+        if ok and all(g > 0.0 for g in gaps):
+            return [(z, g) for ((zlo, zhi), z), g in zip(ends, gaps) if zlo <= hi and lo <= zhi]
+        bits *= 2
+    return None
 
 
 def _point_in(t: arb, s: arb, box: tuple) -> bool:
@@ -303,19 +378,23 @@ class Search:
                 return Y
         return Y
 
-    def _hit_in(self, T: arb, S: arb):
-        """The exact endpoint hit in the box, if any (only the end points the box touches are looked at)."""
+    def _hit_in(self, T: arb, S: arb, region: tuple):
+        """The exact endpoint hit in the exact box ``region`` (within T x S), if any (only the end points the
+        box touches are looked at)."""
         for key in self._touching(T, S):
             for h in self._end_hits(key)[0]:
-                if T.contains(h.t) and S.contains(h.s):
+                if _inside(h.t, h.s, region):
                     return h
         return None
 
-    def _record(self, T: arb, S: arb, kt: arb, ks: arb) -> None:
-        """Krawczyk proved exactly one zero of F in X = T x S, lying in kt x ks. Classify it against the
-        domain [0, 1]^2 and the unique zeros already recorded."""
+    def _record(self, T: arb, S: arb, kt: arb, ks: arb, region: tuple | None = None) -> Intersection | None:
+        """Krawczyk proved exactly one zero of F in the box ``region`` (exact rational ends; default the
+        ball box T x S), lying in kt x ks. Classify it against the domain [0, 1]^2 and the unique zeros
+        already recorded; the new unique Intersection, if one is added."""
         self.stats["krawczyk_proved"] += 1
-        hit = self._hit_in(T, S)
+        if region is None:
+            region = _region(T, S)
+        hit = self._hit_in(T, S, region)
         if hit is not None:  # the zero is this exact endpoint hit
             kt = hit.t if hit.t_exact is not None and hit.t.rad() == 0 else hit.t.intersection(kt)
             ks = hit.s if hit.s_exact is not None and hit.s.rad() == 0 else hit.s.intersection(ks)
@@ -324,26 +403,59 @@ class Search:
         box = self._box(T, S)
         self.boxes.append(box)
         if _out01(kt) or _out01(ks):
-            return  # the single zero of X lies outside the domain: X holds no intersection
+            return None  # the single zero of X lies outside the domain: X holds no intersection
         if not (_in01(kt) and _in01(ks)):
             self._cluster_box(kt, ks)  # the zero may or may not be inside the domain
-            return
-        enc = (down(kt), up(kt), down(ks), up(ks))
-        if self._new_unique(box, enc, kt, ks):
-            self.unique.append((Intersection(t=kt, s=ks, point=self._point(kt, ks), status=UNIQUE), box, enc))
+            return None
+        if not _inside(kt, ks, region):  # an outward rounding left the proved box: return the box itself
+            kt, ks = T, S
+        return self._add_unique(kt, ks, region, box)
 
-    def _new_unique(self, box: tuple, enc: tuple, kt=None, ks=None) -> bool:
-        """False when the zero enclosed by ``enc`` (outward floats), the only zero of the proved box
-        ``box`` (inward floats), is one already recorded; a cluster box when it cannot be told apart."""
-        for _, obox, oenc in self.unique:
-            if _within(enc, obox) or _within(oenc, box):
-                return False  # the same zero (each Krawczyk box holds only one)
-            if enc[0] <= oenc[1] and oenc[0] <= enc[1] and enc[2] <= oenc[3] and oenc[2] <= enc[3]:
-                if kt is None:
-                    kt, ks = arb(enc[0]).union(arb(enc[1])), arb(enc[2]).union(arb(enc[3]))
-                self._cluster_box(kt, ks)  # cannot tell one zero from two: do not claim uniqueness
-                return False
-        return True
+    def _add_unique(self, kt: arb, ks: arb, region: tuple, box: tuple, point=None) -> Intersection | None:
+        """Record the zero enclosed by kt x ks, the only zero of the exact box ``region``, unless it is one
+        already recorded (its enclosure lies in the other's region, or the other's in this one). Enclosures
+        that meet otherwise are tightened at a higher precision until they are apart or shown to be of one
+        zero; if neither, both stay and the final check of the answer merges them into a cluster."""
+        enc = (down(kt), up(kt), down(ks), up(ks))
+        for k, (ox, _obox, oenc, oregion) in enumerate(self.unique):
+            if enc[1] < oenc[0] or oenc[1] < enc[0] or enc[3] < oenc[2] or oenc[3] < enc[2]:
+                continue  # certainly two zeros
+            if _inside(kt, ks, oregion) or _inside(ox.t, ox.s, region):
+                return None  # the same zero (each region holds only one)
+            told = self._tell_apart(kt, ks, region, k)
+            if told is None:
+                return None
+            if told is not False:
+                kt, ks = told
+                point = None
+                enc = (down(kt), up(kt), down(ks), up(ks))
+        x = Intersection(t=kt, s=ks, point=point if point is not None else self._point(kt, ks), status=UNIQUE)
+        self.unique.append((x, box, enc, region))
+        return x
+
+    def _tell_apart(self, kt: arb, ks: arb, region: tuple, k: int):
+        """Two proved zeros whose enclosures meet (the new kt x ks in ``region``, and unique[k]): each is
+        tightened by Krawczyk steps (every zero of a box stays in K(box)) at rising precision. Returns the
+        new enclosure when the two are apart (unique[k] tightened too), None when they are one zero, False
+        when undecided."""
+        ox, obox, _oenc, oregion = self.unique[k]
+        okt, oks = ox.t, ox.s
+        base = ctx.prec
+        try:
+            for scale in (2, 4, 8, 16, 32):
+                with ctx.workprec(base * scale):
+                    for _ in range(4):
+                        kt, ks = _shrink(self.system, kt, ks)
+                        okt, oks = _shrink(self.system, okt, oks)
+                        if not (kt.overlaps(okt) and ks.overlaps(oks)):
+                            x = Intersection(t=okt, s=oks, point=self._point(okt, oks), status=UNIQUE)
+                            self.unique[k] = (x, obox, (down(okt), up(okt), down(oks), up(oks)), oregion)
+                            return kt, ks
+                        if _inside(kt, ks, oregion) or _inside(okt, oks, region):
+                            return None
+        finally:
+            self.system.reset()
+        return False
 
     def _take_proof(self, claim, proof) -> bool:
         """Use a float proof (:func:`.floatproof.prove`) of a claim: True when the claim box is settled
@@ -354,17 +466,18 @@ class Search:
         t, s, tlo, thi, slo, shi = claim
         elo, ehi, flo, fhi = proof[:4]
         box = (tlo, thi, slo, shi)  # inside the proved box: its pairs were all dropped by the search
+        region = _claim_region(claim)  # the box the float Krawczyk test proved (holding one zero)
         if elo > 0.0 and ehi < 1.0 and flo > 0.0 and fhi < 1.0:
             self.stats["krawczyk_proved"] += 1
             self.boxes.append(box)
             enc = (elo, ehi, flo, fhi)
             if ehi - elo > self.float_box or fhi - flo > self.float_box:
-                return self._tighten(box, enc)
-            if self._new_unique(box, enc):
-                bt, bs = ball_of(elo, ehi), ball_of(flo, fhi)
-                kt, ks = arb(*bt), arb(*bs)
-                point = self._float_point(proof)
-                self.unique.append((Intersection(t=kt, s=ks, point=point, status=UNIQUE), box, enc))
+                return self._tighten(box, enc, region)
+            bt, bs = ball_of(elo, ehi), ball_of(flo, fhi)
+            kt, ks = arb(*bt), arb(*bs)
+            if not _inside(kt, ks, region):
+                return self._tighten(box, enc, region)
+            self._add_unique(kt, ks, region, box, self._float_point(proof))
             return True
         if ehi < 0.0 or elo > 1.0 or fhi < 0.0 or flo > 1.0:
             self.stats["krawczyk_proved"] += 1
@@ -372,24 +485,21 @@ class Search:
             return True  # the zero of the box lies outside the domain
         # the zero may sit on the domain's boundary: an exact test at the end points the box touches,
         # inside the claim box (which lies in the proved box, so a hit there is its only zero)
-        region = (max(elo, tlo), min(ehi, thi), max(flo, slo), min(fhi, shi))
+        look = (max(elo, tlo), min(ehi, thi), max(flo, slo), min(fhi, shi))
         self.cpu.enter("exact")
         try:
             undecided = False
             for key in _touching_floats(elo, ehi, flo, fhi):
-                h = hit_in(key[0], key[1], self.a, self.b, region, self.float_box)
+                h = hit_in(key[0], key[1], self.a, self.b, look, self.float_box)
                 if h is UNKNOWN:
                     undecided = True
                 elif h is not None:
                     self.stats["krawczyk_proved"] += 1
                     self.stats["endpoint_hits"] += 1
                     self.boxes.append(box)
-                    enc = (down(h.t), up(h.t), down(h.s), up(h.s))
-                    if self._new_unique(box, enc, h.t, h.s):
-                        P = self.a.points[-1 if h.t_exact == 1 else 0] if h.t_exact in (0, 1) and h.t.rad() == 0 \
-                            else self.b.points[-1 if h.s_exact == 1 else 0]
-                        point = (arb(P[0]), arb(P[1]))
-                        self.unique.append((Intersection(t=h.t, s=h.s, point=point, status=UNIQUE), box, enc))
+                    P = self.a.points[-1 if h.t_exact == 1 else 0] if h.t_exact in (0, 1) and h.t.rad() == 0 \
+                        else self.b.points[-1 if h.s_exact == 1 else 0]
+                    self._add_unique(h.t, h.s, region, box, (arb(P[0]), arb(P[1])))
                     return True
         finally:
             self.cpu.leave()
@@ -397,22 +507,29 @@ class Search:
         self.cpu.enter("krawczyk")
         try:
             T, S = arb(tlo).union(arb(thi)), arb(slo).union(arb(shi))
-            self._record(T, S, arb(elo).union(arb(ehi)), arb(flo).union(arb(fhi)))
+            self._record(T, S, arb(elo).union(arb(ehi)), arb(flo).union(arb(fhi)), region)
         finally:
             self.cpu.leave()
         return True
 
-    def _tighten(self, box: tuple, enc: tuple) -> bool:
+    def _tighten(self, box: tuple, enc: tuple, region: tuple) -> bool:
         """A float-proved enclosure wider than wanted (small tol, or an ill-conditioned zero): tighten it
-        in Arb (Krawczyk on the enclosure, which holds exactly the one zero of the proved box)."""
+        in Arb (Krawczyk on the enclosure, which holds exactly the one zero of the proved ``region``)."""
         self.cpu.enter("krawczyk")
         try:
             T, S = arb(enc[0]).union(arb(enc[1])), arb(enc[2]).union(arb(enc[3]))
             self.stats["krawczyk_calls"] += 1
             res = krawczyk(self.system, T, S, target=self.box_target, precond=self._precond)
-            kt, ks = (res.t, res.s) if res is not None else (T, S)
-            if self._new_unique(box, enc, kt, ks):
-                self.unique.append((Intersection(t=kt, s=ks, point=self._point(kt, ks), status=UNIQUE), box, enc))
+            if res is not None:  # T x S is proved to hold exactly one zero as well
+                kt, ks = res.t, res.s
+                if not _inside(kt, ks, _region(T, S)):
+                    kt, ks = T, S
+                if _inside(kt, ks, region):
+                    self._add_unique(kt, ks, region, box)
+                else:
+                    self._add_unique(kt, ks, _region(T, S), box)
+            else:
+                self._add_unique(T, S, region, box)
         finally:
             self.cpu.leave()
         return True
@@ -465,7 +582,7 @@ class Search:
     @_phase("krawczyk")
     def _certify_hits(self) -> None:
         for h in self.hits:
-            if any(_point_in(h.t, h.s, box) for _, box, _ in self.unique):
+            if any(_point_in(h.t, h.s, box) for _, box, _, _ in self.unique):
                 continue
             for r in _HIT_RADII:
                 T, S = self._fit(h.t + arb(0, r), h.s + arb(0, r))
@@ -560,6 +677,7 @@ class Search:
         if cands is None:
             return False
         self.stats["pairs_eliminated"] += 1
+        failed = []
         for rt, rs in cands:
             key = (id(rt), id(rs))
             if key in self.settled:
@@ -581,8 +699,78 @@ class Search:
                     self._record(T, S, res.t, res.s)
                     break
             else:
+                failed.append((rt, rs))
+        if failed:
+            self._cands = cands
+            for rt, rs in self._close_roots(f, (t0, t1, s0, s1), failed):
                 self._cluster_box(rt, rs)
         return True
+
+    def _close_roots(self, f: ResultantFilter, rect: tuple, failed: list) -> list:
+        """Products of root balls (rt, rs) where Krawczyk failed, next to other roots (closer than 2^-20):
+        zeros closer than the fixed Krawczyk boxes, which the working precision cannot tell apart. The
+        roots of Rt and Rs are isolated again until every ball is far narrower than its distance g to the
+        next; each product that may hold a zero is settled by :meth:`_close_pair`. Returns the failed
+        products it did not settle (for the caller's clusters)."""
+        if f.rt is None:
+            return failed
+        breaks = {id(b) for _lo, _hi, b in f.t_breaks} | {id(b) for _lo, _hi, b in f.s_breaks}
+        keep = [(rt, rs) for rt, rs in failed if id(rt) in breaks or id(rs) in breaks]  # zeros of G
+        failed = [(rt, rs) for rt, rs in failed if id(rt) not in breaks and id(rs) not in breaks]
+        ts0 = {id(rt): rt for rt, _ in failed}
+        ss0 = {id(rs): rs for _, rs in failed}
+        near = _crowded(list(ts0.values()), [rt for rt, _ in self._cands]) or \
+            _crowded(list(ss0.values()), [rs for _, rs in self._cands])
+        if not near:
+            return keep + failed
+        q = [fmpq(*x.as_integer_ratio()) for x in rect]
+        ts = _isolated(f.rt, q[0], q[1], f.prec)
+        ss = _isolated(f.rs, q[2], q[3], f.prec)
+        if ts is None or ss is None:
+            return keep + failed
+        left, done = keep, set()
+        self.system.centered = True
+        try:
+            for rt, rs in failed:
+                for t, gt in ts:
+                    if not t.overlaps(rt):
+                        continue
+                    for s, gs in ss:
+                        if s.overlaps(rs) and (id(t), id(s)) not in done:
+                            done.add((id(t), id(s)))
+                            if not self._close_pair(t, s, gt, gs):
+                                left.append((t, s))
+        finally:
+            self.system.centered = False
+            self.system.reset()
+        self.stats["close_roots"] = self.stats.get("close_roots", 0) + 1
+        return left
+
+    def _close_pair(self, t: arb, s: arb, gt: float, gs: float) -> bool:
+        """Settle the product t x s of isolated root balls (gt, gs: their distances to the next roots): no
+        zero there (F in Arb), or one zero proved by Krawczyk on a box of radius g/8, g/64 or g/512. The
+        precision covers det J, which is as small as g^2 (three zeros within g)."""
+        bits = int(-math.log2(min(gt, gs, 2.0 ** -30))) + 8
+        base = max(ctx.prec, 3 * bits + 64)
+        for prec in (base, 2 * base):
+            with ctx.workprec(prec):
+                f1, f2 = self.system.F(t, s)
+                if not (f1.contains(0) and f2.contains(0)):
+                    return True  # no zero in this product
+                for shrink in (8, 64, 512):
+                    T = arb(t.mid()) + arb(0, arb(min(gt, 2.0 ** -30) / shrink))
+                    S = arb(s.mid()) + arb(0, arb(min(gs, 2.0 ** -30) / shrink))
+                    if not (T.contains(t) and S.contains(s)):
+                        break
+                    Y = arb_preconditioner(self.system, T.mid(), S.mid())
+                    if Y is None:
+                        break
+                    self.stats["krawczyk_calls"] += 1
+                    res = krawczyk(self.system, T, S, precond=lambda _t, _s: Y)
+                    if res is not None:
+                        self._record(T, S, res.t, res.s)
+                        return True
+        return False
 
     def _resultant_filter(self) -> ResultantFilter:
         if self.filter is None:
@@ -670,18 +858,49 @@ class Search:
                 res = krawczyk(self.system, T, S, precond=self._precond)
                 if res is None or not (T.contains(c.t) and S.contains(c.s)):
                     continue
-                before = len(self.unique)
                 self.rects = []
-                self._record(T, S, res.t, res.s)
+                got = self._record(T, S, res.t, res.s)
                 if self.rects:  # still undecided at the domain boundary
                     break
                 done = True
-                if len(self.unique) > before:
-                    out.append(self.unique[-1][0])
+                if got is not None:
+                    out.append(got)
                 break
             if not done:
                 out.append(c)
         return out
+
+    def _apart(self, inters: list) -> list:
+        """The answer with no two boxes meeting (each zero then lies in one box only, and a unique box holds
+        no zero of another box): a cluster inside a unique box's proved region is dropped (its zeros are
+        that one zero); other boxes that meet are merged into a cluster holding both."""
+        regions = {id(x): region for x, _box, _enc, region in self.unique}
+        while True:
+            order = sorted(range(len(inters)), key=lambda k: down(inters[k].t))
+            pair = None
+            active: list[int] = []
+            for k in order:
+                lo = down(inters[k].t)
+                active = [j for j in active if up(inters[j].t) >= lo]
+                for j in active:
+                    if inters[j].t.overlaps(inters[k].t) and inters[j].s.overlaps(inters[k].s):
+                        pair = (j, k)
+                        break
+                if pair:
+                    break
+                active.append(k)
+            if pair is None:
+                return inters
+            x, y = inters[pair[0]], inters[pair[1]]
+            keep = None
+            for u, c in ((x, y), (y, x)):
+                if u.status == UNIQUE and c.status == CLUSTER and _inside(c.t, c.s, regions[id(u)]):
+                    keep = u
+            if keep is None:
+                point = tuple(p.union(q) for p, q in zip(x.point, y.point))
+                keep = Intersection(t=x.t.union(y.t), s=x.s.union(y.s), point=point, status=CLUSTER)
+                self.stats["merged"] = self.stats.get("merged", 0) + 1
+            inters = [z for k, z in enumerate(inters) if k not in pair] + [keep]
 
     # -- the fast path: float filter, then Arb certificates -----------------------------------------
     def _precond(self, t: float, s: float):
@@ -805,7 +1024,7 @@ class Search:
         elif self.rects and any(_wide(r, self.tol) for r in self.rects):
             self.stats["truncated"] = True
         clusters = self._promote(merge(self.rects)) if self.rects else []
-        inters = [u for u, *_ in self.unique] + [c for c in clusters if c.status == CLUSTER]
+        inters = self._apart([u for u, *_ in self.unique] + [c for c in clusters if c.status == CLUSTER])
         if len(inters) > 1:
             inters.sort(key=lambda x: (float(x.t.mid()), float(x.s.mid())))
         n_clusters = sum(1 for x in inters if x.status == CLUSTER)

@@ -165,9 +165,12 @@ class CurvePolys:
         wt = w(t)
         return x(t) / wt, y(t) / wt
 
-    def values(self, t: arb):
-        """Enclosures of X, Y, W and their derivatives over the ball t (centered form for a wide ball)."""
-        if self.degree <= 2 or not t.rad() > _NARROW:  # a point or a narrow ball: Horner is tight enough
+    def values(self, t: arb, centered: bool = False):
+        """Enclosures of X, Y, W and their derivatives over the ball t (centered form for a wide ball, or
+        for any ball that is not a point when ``centered``: Horner's rule on monomial coefficients overestimates
+        a value that cancels, such as a derivative near two close zeros, by about |coefficients| times the
+        radius)."""
+        if not (t.rad() > _NARROW and self.degree > 2 or centered and t.rad() > 0):  # Horner is tight enough
             (x, y, w), (dx, dy, dw) = self.arbs()
             if self.polynomial:
                 return x(t), y(t), arb(1), dx(t), dy(t), arb(0)
@@ -193,20 +196,21 @@ class System:
 
     def __init__(self, a, b):
         self.a, self.b = curve_polys(a), curve_polys(b)
+        self.centered = False  # centered forms on every box (see CurvePolys.values)
 
     def reset(self):
         self.a.reset()
         self.b.reset()
 
     def F(self, t: arb, s: arb) -> tuple[arb, arb]:
-        xa, ya, wa, _, _, _ = self.a.values(t)
-        xb, yb, wb, _, _, _ = self.b.values(s)
+        xa, ya, wa, _, _, _ = self.a.values(t, self.centered)
+        xb, yb, wb, _, _, _ = self.b.values(s, self.centered)
         return xa * wb - xb * wa, ya * wb - yb * wa
 
     def J(self, t: arb, s: arb) -> tuple[arb, arb, arb, arb]:
         """(dF1/dt, dF1/ds, dF2/dt, dF2/ds) enclosed over the box t x s."""
-        xa, ya, wa, dxa, dya, dwa = self.a.values(t)
-        xb, yb, wb, dxb, dyb, dwb = self.b.values(s)
+        xa, ya, wa, dxa, dya, dwa = self.a.values(t, self.centered)
+        xb, yb, wb, dxb, dyb, dwb = self.b.values(s, self.centered)
         return (dxa * wb - xb * dwa, xa * dwb - dxb * wa,
                 dya * wb - yb * dwa, ya * dwb - dyb * wa)
 
