@@ -12,6 +12,7 @@ from __future__ import annotations
 from flint import arb, ctx, fmpq
 
 from .broad import control_box
+from ..intersect.result import stable
 from .result import CLUSTER, UNIQUE
 
 PREC = 256  # precision of the parameter maps (the boxes stay enclosures; tight boxes stay tight)
@@ -81,7 +82,8 @@ class Box:
     __slots__ = ("t", "s", "point", "status", "tags")
 
     def __init__(self, t, s, point, status, tags=()):
-        self.t, self.s, self.point, self.status, self.tags = t, s, tuple(point), status, set(tags)
+        self.t, self.s = stable(t), stable(s)  # the balls the answer's states rebuild exactly
+        self.point, self.status, self.tags = tuple(point), status, set(tags)
 
     def meets(self, other: "Box") -> bool:
         return bool(self.t.overlaps(other.t) and self.s.overlaps(other.s))

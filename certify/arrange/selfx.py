@@ -26,6 +26,7 @@ from flint import arb, fmpq
 
 from .broad import boxes_meet, hulls_disjoint
 from .monotone import Hodograph, open_half_plane
+from ..intersect.result import stable
 from .pieces import CLUSTER, UNIQUE, Box, Piece, merge, solve
 
 MAX_BISECT = 64  # a free interval is bisected at most this deep before its pieces count as bad
@@ -263,7 +264,7 @@ def _finish(boxes: list[Box]) -> list[Box]:
     """A cusp cluster covers both parameters: t and s become the same interval (their hull)."""
     for b in boxes:
         if "cusp" in b.tags:
-            h = b.t.union(b.s)
+            h = stable(b.t.union(b.s))
             b.t = b.s = h
             b.status = CLUSTER
     return boxes

@@ -14,6 +14,7 @@ import time
 from flint import arb, ctx
 
 from ..curve import RationalBezier
+from ..intersect.result import stable
 from .monotone import Hodograph
 from .pairs import pair_intersections
 from .result import CLUSTER, ball_state
@@ -38,7 +39,7 @@ def _clip(x: arb) -> arb:
     if x.lower() >= 0 and x.upper() <= 1:
         return x
     with ctx.workprec(max(ctx.prec, 64 + max(0, -int(x.mid().man_exp()[1]), -int(x.rad().man_exp()[1])))):
-        y = x.intersection(_UNIT)
+        y = stable(x.intersection(_UNIT))
     return y if x.contains(y) else x
 
 

@@ -1292,9 +1292,15 @@ def separate(points: list, components: list, bits: int) -> tuple[list, list, lis
     box, free, groups). ``groups``: the points whose boxes still meet at 2^-MAX_BITS, together (one group
     per point otherwise). ``free[k]``: the box of the transversal point k is proved to hold no zero of a
     common component (refined until it does)."""
+    from .result import stable
+
+    def box(p, b):
+        t, s = p.ball(b)
+        return stable(t), stable(s)
+
     n = len(points)
     nbits = [bits] * n
-    boxes = [p.ball(bits) for p in points]
+    boxes = [box(p, bits) for p in points]
     free = [p.transversal is True and not p.on_overlap for p in points]
     for k, p in enumerate(points):
         if not free[k]:
@@ -1305,7 +1311,7 @@ def separate(points: list, components: list, bits: int) -> tuple[list, list, lis
                     free[k] = False
                     break
                 nbits[k] *= 2
-                boxes[k] = p.ball(nbits[k])
+                boxes[k] = box(p, nbits[k])
     while True:
         meet = {k for i in range(n) for j in range(i + 1, n) if _meets(boxes[i], boxes[j]) for k in (i, j)}
         grow = [k for k in meet if nbits[k] < MAX_BITS]
@@ -1313,7 +1319,7 @@ def separate(points: list, components: list, bits: int) -> tuple[list, list, lis
             break
         for k in grow:
             nbits[k] *= 2
-            boxes[k] = points[k].ball(nbits[k])
+            boxes[k] = box(points[k], nbits[k])
     parent = list(range(n))
 
     def find(i):
@@ -1372,6 +1378,8 @@ def exact_result(a: RationalBezier, b: RationalBezier, tol: float):
         tb, sb = boxes[group[0]]
         for k in group[1:]:
             tb, sb = tb.union(boxes[k][0]), sb.union(boxes[k][1])
+        if len(group) > 1:
+            tb, sb = stable(tb), stable(sb)
         with ctx.workprec(max(nbits[k] for k in group) + 64):
             pa, pb = a.evaluate_arb(tb), b.evaluate_arb(sb)
             point = tuple(u.intersection(v) if u.overlaps(v) else u for u, v in zip(pa, pb))

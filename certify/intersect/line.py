@@ -43,7 +43,7 @@ from flint import arb, ctx, fmpq, fmpq_poly
 
 from .criteria import effective_criterion
 from .floats import _nearest
-from .result import CLUSTER, UNIQUE, Intersection, IntersectionResult
+from .result import CLUSTER, UNIQUE, Intersection, IntersectionResult, boxes_meet, float_hull
 
 _PRECISIONS = (1, 2, 4, 8)
 MAX_PREC = 1 << 16  # boxes of roots closer than about 2^-(MAX_PREC / 2) go to the general search
@@ -130,8 +130,16 @@ def _exact(a, b, seg, cur, swap, criterion, max_depth, t_start):
 
 
 def _apart(boxes) -> bool:
-    """No two of the boxes meet."""
-    return not any(p.t.overlaps(q.t) and p.s.overlaps(q.s) for i, p in enumerate(boxes) for q in boxes[i + 1:])
+    """No two of the boxes meet (as they are or as rebuilt from a pickle: :func:`.result.float_hull`)."""
+    if len(boxes) < 2:
+        return True
+    hulls = [float_hull(x.t, x.s) for x in boxes]
+    for i, p in enumerate(boxes):
+        for j in range(i + 1, len(boxes)):
+            h, g = hulls[i], hulls[j]
+            if h[0] <= g[1] and g[0] <= h[1] and h[2] <= g[3] and g[2] <= h[3] and boxes_meet(p, boxes[j]):
+                return False
+    return True
 
 
 def _solve(seg, cur, swap):

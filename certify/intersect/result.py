@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from math import inf, nextafter
 
 from flint import arb, ctx
 
@@ -23,6 +24,31 @@ def arb_from_state(state: tuple) -> arb:
     of Arb's 30-bit radius mantissa (so the ball always contains the original)."""
     m, e, r, f = state
     return arb((m, e), (r, f))
+
+
+def stable(x: arb) -> arb:
+    """The smallest ball containing x that :func:`arb_from_state` rebuilds exactly (a pickled ball is
+    rebuilt with its radius rounded up when its mantissa has 30 bits): x itself, or x with its radius one
+    unit of its last bit larger. A box that is returned as proved is given in this form, so that pickling
+    does not widen it."""
+    r, f = x.rad().man_exp()
+    if int(r).bit_length() < 30:
+        return x
+    return arb_from_state(arb_state(x))
+
+
+def float_hull(t: arb, s: arb) -> tuple[float, float, float, float]:
+    """Floats (t_lo, t_hi, s_lo, s_hi) around the ball box t x s and around the box it becomes when
+    pickled (:func:`stable`: a radius larger by at most 2^-29 of itself)."""
+    tlo, thi = nextafter(float(t.lower()), -inf), nextafter(float(t.upper()), inf)
+    slo, shi = nextafter(float(s.lower()), -inf), nextafter(float(s.upper()), inf)
+    gt, gs = (thi - tlo) * 2.0 ** -27, (shi - slo) * 2.0 ** -27
+    return nextafter(tlo - gt, -inf), nextafter(thi + gt, inf), nextafter(slo - gs, -inf), nextafter(shi + gs, inf)
+
+
+def boxes_meet(x, y) -> bool:
+    """The boxes of two Intersections meet, as they are or as rebuilt from a pickle."""
+    return bool(stable(x.t).overlaps(stable(y.t)) and stable(x.s).overlaps(stable(y.s)))
 
 
 def _ball_interval(x: arb, digits: int | None = 20) -> list[str]:

@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import math
 import time
+from math import inf as _INF, nextafter as _nextafter
 
 from flint import arb, ctx, fmpq
 
@@ -40,7 +41,7 @@ from .floatsearch import _jacobian as float_jacobian, pair_data, search as float
 from .piece import CurveInfo, depth_of, down, up
 from .resultants import MAX_DEGREE_PRODUCT, ROOT_PREC, ResultantFilter
 from .roots import unit_roots
-from .result import CLUSTER, UNIQUE, Intersection, IntersectionResult
+from .result import CLUSTER, UNIQUE, Intersection, IntersectionResult, boxes_meet, float_hull, stable
 from .system import System
 
 FLOAT_ROUNDS = 3  # float searches (with smaller boxes each time) before failed boxes go to the Arb search
@@ -117,14 +118,18 @@ def _touching_floats(elo: float, ehi: float, flo: float, fhi: float) -> list:
     return out
 
 
-def _region(T: arb, S: arb) -> tuple:
-    """The exact rational ends (t_lo, t_hi, s_lo, s_hi) of the ball box T x S."""
-    return arb_endpoints(T) + arb_endpoints(S)
+def _region(box: tuple, T: arb | None = None, S: arb | None = None, claim=None) -> tuple:
+    """A box proved to hold exactly one zero: ``box``, inward floats inside it (empty when the box is below
+    float resolution), and what gives its exact ends (:func:`_region_ends`): the balls T x S, or a float
+    claim as :func:`.floatproof.prove` tests it."""
+    return box, T, S, claim
 
 
-def _claim_region(claim) -> tuple:
-    """The box a float proof of the claim (t, s, t_lo, t_hi, s_lo, s_hi) tests, exactly: (t +- rt) x
-    (s +- rs), the radii computed as :func:`.floatproof.prove` computes them."""
+def _region_ends(region: tuple) -> tuple:
+    """The exact rational ends (t_lo, t_hi, s_lo, s_hi) of a :func:`_region`."""
+    _box, T, S, claim = region
+    if claim is None:
+        return arb_endpoints(T) + arb_endpoints(S)
     t, s, tlo, thi, slo, shi = claim
     a1, a2 = t - tlo, thi - t
     rt = float_up(a1 if a1 > a2 else a2)
@@ -134,13 +139,19 @@ def _claim_region(claim) -> tuple:
     return t - rt, t + rt, s - rs, s + rs
 
 
-def _inside(t: arb, s: arb, region: tuple) -> bool:
-    """The ball box t x s lies in the exact box ``region``."""
+def _holds(region: tuple, t: arb, s: arb, enc: tuple | None = None) -> bool:
+    """The ball box t x s lies in the region (``enc``: floats around it, if known)."""
+    b = region[0]
+    if enc is None:
+        enc = (down(t), up(t), down(s), up(s))
+    if b[0] <= enc[0] and enc[1] <= b[1] and b[2] <= enc[2] and enc[3] <= b[3]:
+        return True
+    r = _region_ends(region)
     tl, th = arb_endpoints(t)
-    if tl < region[0] or th > region[1]:
+    if tl < r[0] or th > r[1]:
         return False
     sl, sh = arb_endpoints(s)
-    return region[2] <= sl and sh <= region[3]
+    return r[2] <= sl and sh <= r[3]
 
 
 def _shrink(system, kt: arb, ks: arb) -> tuple[arb, arb]:
@@ -156,6 +167,7 @@ def _shrink(system, kt: arb, ks: arb) -> tuple[arb, arb]:
     return kt.intersection(step[1]), ks.intersection(step[2])
 
 
+_MAG = 1.0 + 2.0 ** -25
 CLOSE = 2.0 ** -20  # root balls whose midpoints are closer than this are close roots
 
 
@@ -192,6 +204,32 @@ def _isolated(p, lo: fmpq, hi: fmpq, bits: int) -> list | None:
         if ok and all(g > 0.0 for g in gaps):
             return [(z, g) for ((zlo, zhi), z), g in zip(ends, gaps) if zlo <= hi and lo <= zhi]
         bits *= 2
+    return None
+
+
+def _meeting(inters: list, hulls: list) -> tuple | None:
+    """Two Intersections whose boxes meet (:func:`.result.boxes_meet`), or None; ``hulls``: floats around
+    each (compared first, by a sweep in t)."""
+    n = len(inters)
+    if n <= 8:
+        for j in range(n):
+            hj = hulls[j]
+            for k in range(j + 1, n):
+                hk = hulls[k]
+                if hj[0] <= hk[1] and hk[0] <= hj[1] and hj[2] <= hk[3] and hk[2] <= hj[3] and \
+                        boxes_meet(inters[j], inters[k]):
+                    return j, k
+        return None
+    order = sorted(range(n), key=lambda k: hulls[k][0])
+    active: list[int] = []
+    for k in order:
+        hk = hulls[k]
+        active = [j for j in active if hulls[j][1] >= hk[0]]
+        for j in active:
+            hj = hulls[j]
+            if hj[2] <= hk[3] and hk[2] <= hj[3] and boxes_meet(inters[j], inters[k]):
+                return j, k
+        active.append(k)
     return None
 
 
@@ -379,48 +417,53 @@ class Search:
         return Y
 
     def _hit_in(self, T: arb, S: arb, region: tuple):
-        """The exact endpoint hit in the exact box ``region`` (within T x S), if any (only the end points the
+        """The exact endpoint hit in the proved ``region`` (within T x S), if any (only the end points the
         box touches are looked at)."""
         for key in self._touching(T, S):
             for h in self._end_hits(key)[0]:
-                if _inside(h.t, h.s, region):
+                if _holds(region, h.t, h.s):
                     return h
         return None
 
     def _record(self, T: arb, S: arb, kt: arb, ks: arb, region: tuple | None = None) -> Intersection | None:
-        """Krawczyk proved exactly one zero of F in the box ``region`` (exact rational ends; default the
-        ball box T x S), lying in kt x ks. Classify it against the domain [0, 1]^2 and the unique zeros
-        already recorded; the new unique Intersection, if one is added."""
+        """Krawczyk proved exactly one zero of F in ``region`` (default the ball box T x S), lying in kt x ks.
+        Classify it against the domain [0, 1]^2 and the unique zeros already recorded; the new unique
+        Intersection, if one is added."""
         self.stats["krawczyk_proved"] += 1
+        box = self._box(T, S)
         if region is None:
-            region = _region(T, S)
+            region = _region(box, T, S)
         hit = self._hit_in(T, S, region)
         if hit is not None:  # the zero is this exact endpoint hit
             kt = hit.t if hit.t_exact is not None and hit.t.rad() == 0 else hit.t.intersection(kt)
             ks = hit.s if hit.s_exact is not None and hit.s.rad() == 0 else hit.s.intersection(ks)
         elif not (_in01(kt) and _in01(ks)) and not (_out01(kt) or _out01(ks)):
             kt, ks = self._refine(kt, ks)
-        box = self._box(T, S)
         self.boxes.append(box)
         if _out01(kt) or _out01(ks):
             return None  # the single zero of X lies outside the domain: X holds no intersection
         if not (_in01(kt) and _in01(ks)):
             self._cluster_box(kt, ks)  # the zero may or may not be inside the domain
             return None
-        if not _inside(kt, ks, region):  # an outward rounding left the proved box: return the box itself
-            kt, ks = T, S
-        return self._add_unique(kt, ks, region, box)
+        enc = float_hull(kt, ks)
+        if not _holds(region, kt, ks, enc):  # an outward rounding left the proved box: return the box itself
+            kt, ks, enc = T, S, None
+        return self._add_unique(kt, ks, region, box, enc=enc)
 
-    def _add_unique(self, kt: arb, ks: arb, region: tuple, box: tuple, point=None) -> Intersection | None:
-        """Record the zero enclosed by kt x ks, the only zero of the exact box ``region``, unless it is one
-        already recorded (its enclosure lies in the other's region, or the other's in this one). Enclosures
-        that meet otherwise are tightened at a higher precision until they are apart or shown to be of one
-        zero; if neither, both stay and the final check of the answer merges them into a cluster."""
-        enc = (down(kt), up(kt), down(ks), up(ks))
+    def _add_unique(self, kt: arb, ks: arb, region: tuple, box: tuple, point=None,
+                    enc: tuple | None = None) -> Intersection | None:
+        """Record the zero enclosed by kt x ks (``enc``: floats around it and around its pickled form,
+        :func:`.result.float_hull`, if known), the only zero of the
+        proved ``region``, unless it is one already recorded (its enclosure lies in the other's region, or
+        the other's in this one). Enclosures that meet otherwise are tightened at a higher precision until
+        they are apart or shown to be of one zero; if neither, both stay and the final check of the answer
+        (:meth:`_apart`) merges them into a cluster."""
+        if enc is None:
+            enc = float_hull(kt, ks)
         for k, (ox, _obox, oenc, oregion) in enumerate(self.unique):
             if enc[1] < oenc[0] or oenc[1] < enc[0] or enc[3] < oenc[2] or oenc[3] < enc[2]:
                 continue  # certainly two zeros
-            if _inside(kt, ks, oregion) or _inside(ox.t, ox.s, region):
+            if _holds(oregion, kt, ks, enc) or _holds(region, ox.t, ox.s, oenc):
                 return None  # the same zero (each region holds only one)
             told = self._tell_apart(kt, ks, region, k)
             if told is None:
@@ -428,7 +471,7 @@ class Search:
             if told is not False:
                 kt, ks = told
                 point = None
-                enc = (down(kt), up(kt), down(ks), up(ks))
+                enc = float_hull(kt, ks)
         x = Intersection(t=kt, s=ks, point=point if point is not None else self._point(kt, ks), status=UNIQUE)
         self.unique.append((x, box, enc, region))
         return x
@@ -447,11 +490,11 @@ class Search:
                     for _ in range(4):
                         kt, ks = _shrink(self.system, kt, ks)
                         okt, oks = _shrink(self.system, okt, oks)
-                        if not (kt.overlaps(okt) and ks.overlaps(oks)):
+                        if not (stable(kt).overlaps(stable(okt)) and stable(ks).overlaps(stable(oks))):
                             x = Intersection(t=okt, s=oks, point=self._point(okt, oks), status=UNIQUE)
-                            self.unique[k] = (x, obox, (down(okt), up(okt), down(oks), up(oks)), oregion)
+                            self.unique[k] = (x, obox, float_hull(okt, oks), oregion)
                             return kt, ks
-                        if _inside(kt, ks, oregion) or _inside(okt, oks, region):
+                        if _holds(oregion, kt, ks) or _holds(region, okt, oks):
                             return None
         finally:
             self.system.reset()
@@ -466,18 +509,23 @@ class Search:
         t, s, tlo, thi, slo, shi = claim
         elo, ehi, flo, fhi = proof[:4]
         box = (tlo, thi, slo, shi)  # inside the proved box: its pairs were all dropped by the search
-        region = _claim_region(claim)  # the box the float Krawczyk test proved (holding one zero)
+        region = (box, None, None, claim)  # the float Krawczyk test proved one zero in it (see _region)
         if elo > 0.0 and ehi < 1.0 and flo > 0.0 and fhi < 1.0:
             self.stats["krawczyk_proved"] += 1
             self.boxes.append(box)
             enc = (elo, ehi, flo, fhi)
             if ehi - elo > self.float_box or fhi - flo > self.float_box:
                 return self._tighten(box, enc, region)
-            bt, bs = ball_of(elo, ehi), ball_of(flo, fhi)
-            kt, ks = arb(*bt), arb(*bs)
-            if not _inside(kt, ks, region):
+            (mt, rt), (ms, rs) = ball_of(elo, ehi), ball_of(flo, fhi)
+            kt, ks = arb(mt, rt), arb(ms, rs)
+            # floats around the balls (an Arb radius is the float rounded up to 30 bits) and their pickled
+            # form (:func:`.result.float_hull`)
+            wt, ws = rt * _MAG, rs * _MAG
+            outer = (_nextafter(mt - wt, -_INF), _nextafter(mt + wt, _INF), _nextafter(ms - ws, -_INF),
+                     _nextafter(ms + ws, _INF))
+            if not _holds(region, kt, ks, outer):
                 return self._tighten(box, enc, region)
-            self._add_unique(kt, ks, region, box, self._float_point(proof))
+            self._add_unique(kt, ks, region, box, self._float_point(proof), enc=outer)
             return True
         if ehi < 0.0 or elo > 1.0 or fhi < 0.0 or flo > 1.0:
             self.stats["krawczyk_proved"] += 1
@@ -522,12 +570,14 @@ class Search:
             res = krawczyk(self.system, T, S, target=self.box_target, precond=self._precond)
             if res is not None:  # T x S is proved to hold exactly one zero as well
                 kt, ks = res.t, res.s
-                if not _inside(kt, ks, _region(T, S)):
-                    kt, ks = T, S
-                if _inside(kt, ks, region):
-                    self._add_unique(kt, ks, region, box)
+                enc = float_hull(kt, ks)
+                if _holds(region, kt, ks, enc):
+                    self._add_unique(kt, ks, region, box, enc=enc)
                 else:
-                    self._add_unique(kt, ks, _region(T, S), box)
+                    own = _region(self._box(T, S), T, S)
+                    if not _holds(own, kt, ks, enc):
+                        kt, ks, enc = T, S, None
+                    self._add_unique(kt, ks, own, box, enc=enc)
             else:
                 self._add_unique(T, S, region, box)
         finally:
@@ -870,37 +920,33 @@ class Search:
                 out.append(c)
         return out
 
-    def _apart(self, inters: list) -> list:
-        """The answer with no two boxes meeting (each zero then lies in one box only, and a unique box holds
-        no zero of another box): a cluster inside a unique box's proved region is dropped (its zeros are
-        that one zero); other boxes that meet are merged into a cluster holding both."""
-        regions = {id(x): region for x, _box, _enc, region in self.unique}
+    def _apart(self, clusters: list) -> list:
+        """The unique boxes and ``clusters``, no two meeting as they are or as rebuilt from a pickle (each
+        zero then lies in one box only, and a unique box holds no zero of another box): a cluster inside a
+        unique box's proved region is dropped (its zeros are that one zero); other boxes that meet are
+        merged into a cluster holding both. Boxes are compared in floats first (:func:`.result.float_hull`)."""
+        uniq = self.unique
+        inters = [u[0] for u in uniq] + clusters
+        if len(inters) < 2:
+            return inters
+        hulls = [u[2] for u in uniq] + [float_hull(c.t, c.s) for c in clusters]
         while True:
-            order = sorted(range(len(inters)), key=lambda k: down(inters[k].t))
-            pair = None
-            active: list[int] = []
-            for k in order:
-                lo = down(inters[k].t)
-                active = [j for j in active if up(inters[j].t) >= lo]
-                for j in active:
-                    if inters[j].t.overlaps(inters[k].t) and inters[j].s.overlaps(inters[k].s):
-                        pair = (j, k)
-                        break
-                if pair:
-                    break
-                active.append(k)
+            pair = _meeting(inters, hulls)
             if pair is None:
                 return inters
             x, y = inters[pair[0]], inters[pair[1]]
+            regions = {id(u): region for u, _box, _enc, region in self.unique}
             keep = None
             for u, c in ((x, y), (y, x)):
-                if u.status == UNIQUE and c.status == CLUSTER and _inside(c.t, c.s, regions[id(u)]):
+                if u.status == UNIQUE and c.status == CLUSTER and _holds(regions[id(u)], c.t, c.s):
                     keep = u
             if keep is None:
                 point = tuple(p.union(q) for p, q in zip(x.point, y.point))
                 keep = Intersection(t=x.t.union(y.t), s=x.s.union(y.s), point=point, status=CLUSTER)
                 self.stats["merged"] = self.stats.get("merged", 0) + 1
-            inters = [z for k, z in enumerate(inters) if k not in pair] + [keep]
+            rest = [k for k in range(len(inters)) if k not in pair]
+            inters = [inters[k] for k in rest] + [keep]
+            hulls = [hulls[k] for k in rest] + [float_hull(keep.t, keep.s)]
 
     # -- the fast path: float filter, then Arb certificates -----------------------------------------
     def _precond(self, t: float, s: float):
@@ -1024,7 +1070,7 @@ class Search:
         elif self.rects and any(_wide(r, self.tol) for r in self.rects):
             self.stats["truncated"] = True
         clusters = self._promote(merge(self.rects)) if self.rects else []
-        inters = self._apart([u for u, *_ in self.unique] + [c for c in clusters if c.status == CLUSTER])
+        inters = self._apart([c for c in clusters if c.status == CLUSTER])
         if len(inters) > 1:
             inters.sort(key=lambda x: (float(x.t.mid()), float(x.s.mid())))
         n_clusters = sum(1 for x in inters if x.status == CLUSTER)

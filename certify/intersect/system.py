@@ -170,7 +170,7 @@ class CurvePolys:
         for any ball that is not a point when ``centered``: Horner's rule on monomial coefficients overestimates
         a value that cancels, such as a derivative near two close zeros, by about |coefficients| times the
         radius)."""
-        if not (t.rad() > _NARROW and self.degree > 2 or centered and t.rad() > 0):  # Horner is tight enough
+        if (not t.rad() > 0) if centered else (self.degree <= 2 or not t.rad() > _NARROW):  # Horner is tight enough
             (x, y, w), (dx, dy, dw) = self.arbs()
             if self.polynomial:
                 return x(t), y(t), arb(1), dx(t), dy(t), arb(0)
