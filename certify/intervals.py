@@ -13,7 +13,27 @@ def _exact(x: arb) -> Fraction:
 
 
 def _digits10(n: int) -> int:
-    return len(str(abs(n)))
+    """The number of decimal digits of |n| (1 for 0), for integers of any size."""
+    n = abs(n)
+    if n.bit_length() < 13000:
+        return len(str(n))
+    k = int(n.bit_length() * 0.30102999566398120)  # log10(2); exact up to a correction of one digit
+    while 10 ** k <= n:
+        k += 1
+    while k > 1 and 10 ** (k - 1) > n:
+        k -= 1
+    return k
+
+
+def int_str(n: int) -> str:
+    """str(n) for integers of any size (Python refuses more than 4300 digits by default)."""
+    if n < 0:
+        return "-" + int_str(-n)
+    if n.bit_length() < 13000:
+        return str(n)
+    half = _digits10(n) // 2
+    hi, lo = divmod(n, 10 ** half)
+    return int_str(hi) + int_str(lo).rjust(half, "0")
 
 
 def decimal_string(q: Fraction, digits: int, up: bool) -> str:
@@ -32,7 +52,7 @@ def decimal_string(q: Fraction, digits: int, up: bool) -> str:
     if up and Fraction(n) != scaled:
         n += 1
     sign = "-" if n < 0 else ""
-    s = str(abs(n))
+    s = int_str(abs(n))
     exp = -shift  # value = n * 10^exp
     point = len(s) + exp  # position of the decimal point within s
     if -6 <= point - 1 < 21:

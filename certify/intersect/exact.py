@@ -48,7 +48,8 @@ from fractions import Fraction
 from flint import acb, acb_poly, arb, ctx, fmpq, fmpq_mpoly_ctx, fmpq_poly
 
 from ..curve import RationalBezier
-from ..intervals import pow_ball
+from ..intervals import _digits10, int_str, pow_ball
+from .roots import quadratic_roots
 
 _CTX = fmpq_mpoly_ctx.get(("t", "s"), "lex")
 _T, _S = _CTX.gens()
@@ -127,8 +128,11 @@ class AlgebraicReal:
 
     def _jump(self, bits: int) -> None:
         """Shrink the interval with a high-precision root isolation (validated by an exact sign change)."""
-        for z in _real_root_balls(self.poly, bits + 16):
-            lo, hi = arb_endpoints(z)
+        if self.poly.degree() == 2:
+            spans = quadratic_roots(self.poly, bits + 16)
+        else:
+            spans = [arb_endpoints(z) for z in _real_root_balls(self.poly, bits + 16)]
+        for lo, hi in spans:
             lo, hi = max(lo, self.lo), min(hi, self.hi)
             if lo < hi and _sign(self.poly, lo) * _sign(self.poly, hi) < 0:
                 self.lo, self.hi = lo, hi
@@ -208,13 +212,12 @@ def _irreducible_roots_01(f: fmpq_poly, prec: int = 64) -> list[AlgebraicReal]:
         r = -f[0] / f[1]
         return [AlgebraicReal.rational(r)] if 0 <= r <= 1 else []
     out = []
-    with ctx.workprec(prec):
-        roots = f.numer().complex_roots()
-    for z, _m in roots:
-        if not z.imag.is_zero():
-            continue
-        x = z.real
-        lo, hi = arb_endpoints(x)
+    if f.degree() == 2:
+        spans = quadratic_roots(f, prec)
+    else:
+        with ctx.workprec(prec):
+            spans = [arb_endpoints(z.real) for z, _m in f.numer().complex_roots() if z.imag.is_zero()]
+    for lo, hi in spans:
         if hi < 0 or lo > 1:
             continue
         if lo == hi:  # cannot happen for an irrational root; be safe
@@ -1214,23 +1217,34 @@ def sign_variations(p: fmpq_poly, lo: fmpq, hi: fmpq) -> int:
 
 def _decimal(q: fmpq, digits: int, up: bool) -> fmpq:
     f = Fraction(int(q.p), int(q.q))
-    scale = Fraction(10) ** (digits - 1 - (len(str(abs(f.numerator))) - len(str(f.denominator))))
+    scale = Fraction(10) ** (digits - 1 - (_digits10(f.numerator) - _digits10(f.denominator)))
     n = f * scale
     k = n.numerator // n.denominator + (1 if up and n.denominator != 1 else 0)
     out = Fraction(k) / scale
     return fmpq(out.numerator, out.denominator)
 
 
-def algebraic_json(x: AlgebraicReal) -> dict:
+def algebraic_json(x: AlgebraicReal, within: tuple | None = None) -> dict:
     """{"root_of": the minimal polynomial (integer coefficients, variable x), "interval": [lo, hi]}: exact
     rational strings, short decimals where possible, between which the polynomial has exactly one root
-    (lo == hi for a rational number, then also "rational": "p/q")."""
+    (lo == hi for a rational number, then also "rational": "p/q"). ``within``: rational bounds (lo, hi)
+    around x that the interval must not leave (the point's certified box, so that the intervals of two
+    points never meet when their boxes do not); x is refined until its isolating interval lies inside."""
     if x.exact is not None:
         q = x.exact
         return {"root_of": str(fmpq_poly([-q.p, q.q]).numer()), "interval": [str(q), str(q)], "rational": str(q)}
+    if within is not None:
+        bits = 64
+        while x.exact is None and not (within[0] <= x.lo and x.hi <= within[1]):
+            x.refine(bits)
+            bits *= 2
+        if x.exact is not None:
+            return algebraic_json(x)
     lo, hi = x.lo, x.hi
-    for digits in (20, 40, 80):
+    for digits in (20, 40, 80, 160, 320):
         a, b = _decimal(x.lo, digits, up=False), _decimal(x.hi, digits, up=True)
+        if within is not None and not (within[0] <= a and b <= within[1]):
+            continue
         if x.poly(a) != 0 and x.poly(b) != 0 and sign_variations(x.poly, a, b) == 1:
             lo, hi = a, b
             break
@@ -1238,17 +1252,17 @@ def algebraic_json(x: AlgebraicReal) -> dict:
     def text(q):
         f = Fraction(int(q.p), int(q.q))
         d = f.denominator
-        while d % 2 == 0:
-            d //= 2
+        e2 = (d & -d).bit_length() - 1  # the power of 2 in d
+        d >>= e2
+        e5 = 0
         while d % 5 == 0:
             d //= 5
+            e5 += 1
         if d == 1:  # a finite decimal
-            digits = 0
-            while (f * 10 ** digits).denominator != 1:
-                digits += 1
+            digits = max(e2, e5)
             n = f * 10 ** digits
             sgn = "-" if n < 0 else ""
-            body = str(abs(n.numerator)).rjust(digits + 1, "0")
+            body = int_str(abs(n.numerator)).rjust(digits + 1, "0")
             return sgn + (body[:-digits] + "." + body[-digits:] if digits else body)
         return str(q)
 
@@ -1371,9 +1385,10 @@ def exact_result(a: RationalBezier, b: RationalBezier, tol: float):
             if p.s is None and swapped is None:
                 swapped = intersect(b, a).points
             s_alg = _s_algebraic(p, swapped or [])
-            extra = {"t_exact": algebraic_json(p.t), "transversal": p.transversal}
+            tbox, sbox = boxes[k]
+            extra = {"t_exact": algebraic_json(p.t, arb_endpoints(tbox)), "transversal": p.transversal}
             if s_alg is not None:
-                extra["s_exact"] = algebraic_json(s_alg)
+                extra["s_exact"] = algebraic_json(s_alg, arb_endpoints(sbox))
             parts.append(extra)
         tb, sb = boxes[group[0]]
         for k in group[1:]:

@@ -3,9 +3,29 @@ Q), irrational ones as certified Arb balls (python-flint's root isolation), refi
 relative to 0 and 1 is decided."""
 from __future__ import annotations
 
+from math import isqrt
+
 from flint import arb, ctx, fmpq, fmpq_poly
 
 _REFINE = (1, 2, 4, 8)
+
+
+def quadratic_roots(f: fmpq_poly, bits: int) -> list[tuple[fmpq, fmpq]]:
+    """The real roots of an irreducible quadratic f, each in a rational interval (lo, hi) of width at most
+    2^-bits that holds no other root, from the quadratic formula with exact integer square roots: with
+    f = a x^2 + b x + c (integers), D = b^2 - 4ac and s = isqrt(D 4^k), sqrt(D) lies in [s, s + 1] / 2^k.
+    (Arb's root finder is slow on quadratics whose coefficients have thousands of digits.)"""
+    c, b, a = (int(x) for x in f.numer().coeffs())
+    D = b * b - 4 * a * c
+    if D <= 0:
+        return []
+    k = max(bits, 0) + 2
+    r = isqrt(D << (2 * k))
+    out = []
+    for sign in (-1, 1):
+        ends = [fmpq(-b * 2 ** k + sign * v, 2 * a * 2 ** k) for v in (r, r + 1)]
+        out.append((min(ends), max(ends)))
+    return sorted(out)
 
 
 def _factor_roots(fac: fmpq_poly) -> tuple[list[arb], bool]:
@@ -13,7 +33,10 @@ def _factor_roots(fac: fmpq_poly) -> tuple[list[arb], bool]:
     base = ctx.prec
     for scale in _REFINE:
         with ctx.workprec(base * scale):
-            balls = [z.real for z, _ in fac.complex_roots() if z.imag.is_zero()]
+            if fac.degree() == 2:
+                balls = [arb(lo).union(arb(hi)) for lo, hi in quadratic_roots(fac, ctx.prec)]
+            else:
+                balls = [z.real for z, _ in fac.complex_roots() if z.imag.is_zero()]
         inside, pending = [], False
         for z in balls:
             if z.lower() > 0 and z.upper() < 1:
