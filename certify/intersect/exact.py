@@ -213,7 +213,7 @@ def _irreducible_roots_01(f: fmpq_poly, prec: int = 64) -> list[AlgebraicReal]:
         return [AlgebraicReal.rational(r)] if 0 <= r <= 1 else []
     out = []
     if f.degree() == 2:
-        spans = quadratic_roots(f, prec)
+        spans = quadratic_roots(f, 2 * prec)  # as narrow as Arb's isolation at prec tends to give
     else:
         with ctx.workprec(prec):
             spans = [arb_endpoints(z.real) for z, _m in f.numer().complex_roots() if z.imag.is_zero()]
