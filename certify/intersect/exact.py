@@ -49,7 +49,7 @@ from flint import acb, acb_poly, arb, ctx, fmpq, fmpq_mpoly_ctx, fmpq_poly
 
 from ..curve import RationalBezier
 from ..intervals import _digits10, int_str, pow_ball
-from .roots import quadratic_roots
+from .roots import quadratic_roots, tall_quadratic
 
 _CTX = fmpq_mpoly_ctx.get(("t", "s"), "lex")
 _T, _S = _CTX.gens()
@@ -128,7 +128,7 @@ class AlgebraicReal:
 
     def _jump(self, bits: int) -> None:
         """Shrink the interval with a high-precision root isolation (validated by an exact sign change)."""
-        if self.poly.degree() == 2:
+        if tall_quadratic(self.poly):
             spans = quadratic_roots(self.poly, bits + 16)
         else:
             spans = [arb_endpoints(z) for z in _real_root_balls(self.poly, bits + 16)]
@@ -212,8 +212,8 @@ def _irreducible_roots_01(f: fmpq_poly, prec: int = 64) -> list[AlgebraicReal]:
         r = -f[0] / f[1]
         return [AlgebraicReal.rational(r)] if 0 <= r <= 1 else []
     out = []
-    if f.degree() == 2:
-        spans = quadratic_roots(f, 2 * prec)  # as narrow as Arb's isolation at prec tends to give
+    if tall_quadratic(f):
+        spans = quadratic_roots(f, 2 * prec)
     else:
         with ctx.workprec(prec):
             spans = [arb_endpoints(z.real) for z, _m in f.numer().complex_roots() if z.imag.is_zero()]

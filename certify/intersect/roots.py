@@ -14,7 +14,7 @@ def quadratic_roots(f: fmpq_poly, bits: int) -> list[tuple[fmpq, fmpq]]:
     """The real roots of an irreducible quadratic f, each in a rational interval (lo, hi) of width at most
     2^-bits that holds no other root, from the quadratic formula with exact integer square roots: with
     f = a x^2 + b x + c (integers), D = b^2 - 4ac and s = isqrt(D 4^k), sqrt(D) lies in [s, s + 1] / 2^k.
-    (Arb's root finder is slow on quadratics whose coefficients have thousands of digits.)"""
+    (Arb's root finder takes seconds on quadratics whose coefficients have hundreds of digits.)"""
     c, b, a = (int(x) for x in f.numer().coeffs())
     D = b * b - 4 * a * c
     if D <= 0:
@@ -28,12 +28,18 @@ def quadratic_roots(f: fmpq_poly, bits: int) -> list[tuple[fmpq, fmpq]]:
     return sorted(out)
 
 
+def tall_quadratic(f: fmpq_poly) -> bool:
+    """f is a quadratic whose integer coefficients have more than 512 bits (where :func:`quadratic_roots`
+    is used instead of Arb's root finder)."""
+    return f.degree() == 2 and max(abs(int(c)) for c in f.numer().coeffs()).bit_length() > 512
+
+
 def _factor_roots(fac: fmpq_poly) -> tuple[list[arb], bool]:
     """Irrational real roots of an irreducible factor (degree >= 2) lying in (0, 1); flag if undecided."""
     base = ctx.prec
     for scale in _REFINE:
         with ctx.workprec(base * scale):
-            if fac.degree() == 2:
+            if tall_quadratic(fac):
                 balls = [arb(lo).union(arb(hi)) for lo, hi in quadratic_roots(fac, ctx.prec)]
             else:
                 balls = [z.real for z, _ in fac.complex_roots() if z.imag.is_zero()]
