@@ -1224,12 +1224,12 @@ def _decimal(q: fmpq, digits: int, up: bool) -> fmpq:
     return fmpq(out.numerator, out.denominator)
 
 
-def algebraic_json(x: AlgebraicReal, within: tuple | None = None) -> dict:
+def algebraic_json(x: AlgebraicReal, digits: int | None = 20, within: tuple | None = None) -> dict:
     """{"root_of": the minimal polynomial (integer coefficients, variable x), "interval": [lo, hi]}: exact
-    rational strings, short decimals where possible, between which the polynomial has exactly one root
-    (lo == hi for a rational number, then also "rational": "p/q"). ``within``: rational bounds (lo, hi)
-    around x that the interval must not leave (the point's certified box, so that the intervals of two
-    points never meet when their boxes do not); x is refined until its isolating interval lies inside."""
+    rational strings, short decimals where possible (``digits``, 2 ``digits`` or 4 ``digits`` significant
+    digits; None: the isolating interval itself), between which the polynomial has exactly one root (lo ==
+    hi for a rational number, then also "rational": "p/q"). ``within``: rational bounds (lo, hi) around x
+    that the isolating interval is refined to lie in first."""
     if x.exact is not None:
         q = x.exact
         return {"root_of": str(fmpq_poly([-q.p, q.q]).numer()), "interval": [str(q), str(q)], "rational": str(q)}
@@ -1241,10 +1241,8 @@ def algebraic_json(x: AlgebraicReal, within: tuple | None = None) -> dict:
         if x.exact is not None:
             return algebraic_json(x)
     lo, hi = x.lo, x.hi
-    for digits in (20, 40, 80, 160, 320):
-        a, b = _decimal(x.lo, digits, up=False), _decimal(x.hi, digits, up=True)
-        if within is not None and not (within[0] <= a and b <= within[1]):
-            continue
+    for d in (digits, 2 * digits, 4 * digits) if digits is not None else ():
+        a, b = _decimal(x.lo, d, up=False), _decimal(x.hi, d, up=True)
         if x.poly(a) != 0 and x.poly(b) != 0 and sign_variations(x.poly, a, b) == 1:
             lo, hi = a, b
             break
@@ -1282,6 +1280,43 @@ def _s_algebraic(p: OraclePoint, swapped: list) -> AlgebraicReal | None:
         if not hits:
             return None
     return None
+
+
+def _exact_parts(points: list, s_algs: list, boxes: list) -> list[dict]:
+    """Per point {"t_exact", "transversal", "s_exact"} (:func:`algebraic_json`), with digits raised where
+    the boxes t_exact x s_exact of two points would meet: then printed exactly, inside the points' certified
+    boxes, which are apart."""
+    n = len(points)
+    digits: list = [20] * n
+
+    def part(k):
+        p, s_alg, (tb, sb) = points[k], s_algs[k], boxes[k]
+        d = digits[k]
+        out = {"t_exact": algebraic_json(p.t, d, None if d else arb_endpoints(tb)), "transversal": p.transversal}
+        if s_alg is not None:
+            out["s_exact"] = algebraic_json(s_alg, d, None if d else arb_endpoints(sb))
+        return out
+
+    def box(k, part):
+        sl, sh = arb_endpoints(boxes[k][1])
+        tl, th = (Fraction(v) for v in part["t_exact"]["interval"])
+        if "s_exact" in part:
+            sl, sh = (Fraction(v) for v in part["s_exact"]["interval"])
+        else:
+            sl, sh = (Fraction(int(v.p), int(v.q)) for v in (sl, sh))
+        return tl, th, sl, sh
+
+    parts = [part(k) for k in range(n)]
+    while True:
+        shown = [box(k, parts[k]) for k in range(n)]
+        bump = {k for i in range(n) for j in range(i + 1, n)
+                if shown[i][0] <= shown[j][1] and shown[j][0] <= shown[i][1] and shown[i][2] <= shown[j][3]
+                and shown[j][2] <= shown[i][3] for k in (i, j) if digits[k] is not None}
+        if not bump:
+            return parts
+        for k in bump:
+            digits[k] = digits[k] * 2 if digits[k] < 640 else None
+            parts[k] = part(k)
 
 
 MAX_BITS = 1 << 15  # boxes of points closer than about 2^-MAX_BITS are merged into one cluster box
@@ -1377,19 +1412,15 @@ def exact_result(a: RationalBezier, b: RationalBezier, tol: float):
     swapped = None
     points = o.isolated
     boxes, nbits, free, groups = separate(points, o.components, bits)
+    s_algs = []
+    for p in points:
+        if p.s is None and swapped is None:
+            swapped = intersect(b, a).points
+        s_algs.append(_s_algebraic(p, swapped or []))
+    exact = _exact_parts(points, s_algs, boxes)
     inters = []
     for group in groups:
-        parts = []
-        for k in group:
-            p = points[k]
-            if p.s is None and swapped is None:
-                swapped = intersect(b, a).points
-            s_alg = _s_algebraic(p, swapped or [])
-            tbox, sbox = boxes[k]
-            extra = {"t_exact": algebraic_json(p.t, arb_endpoints(tbox)), "transversal": p.transversal}
-            if s_alg is not None:
-                extra["s_exact"] = algebraic_json(s_alg, arb_endpoints(sbox))
-            parts.append(extra)
+        parts = [exact[k] for k in group]
         tb, sb = boxes[group[0]]
         for k in group[1:]:
             tb, sb = tb.union(boxes[k][0]), sb.union(boxes[k][1])
