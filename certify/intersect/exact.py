@@ -34,10 +34,12 @@ common points with (t, s) in [0, 1]^2 are exactly the common zeros of
    variables) is reported as unresolved (``complete=False``): the oracle says so instead of guessing. The
    isolated solutions come from F1/G, F2/G as above.
 
-Rigour: every statement is exact except (a) the ``on_overlap`` flag for points without exact coordinates
-in a common field (a ball test) and (b) the rare case of two or more common s above one irrational t0,
-whose s-balls come from Arb root isolation (proved real by conjugate-disjointness). Balls are refinable to
-any precision (``OraclePoint.ball(bits)``).
+Rigour: every statement is exact except the rare case of two or more common s above one irrational t0,
+whose s-balls come from Arb root isolation (proved real by conjugate-disjointness). Whether a point lies on
+a common component is decided exactly (in a common field, or by splitting a polynomial over Q(t0)); a ball
+test may only say no, and a point it leaves undecided is not called transversal. Two points are merged only
+when proved equal. Balls are refinable to any precision (``OraclePoint.ball(bits)``); :func:`exact_result`
+refines them until no two points' boxes meet (:func:`separate`).
 """
 from __future__ import annotations
 

@@ -180,11 +180,13 @@ def _crowded(balls: list, others: list) -> bool:
     return False
 
 
-def _isolated(p, lo: fmpq, hi: fmpq, bits: int) -> list | None:
-    """The real roots of p in [0, 1] that may lie in [lo, hi], as (ball, g): balls (python-flint's root
-    isolation of the factors over Q, :func:`.roots.unit_roots`) at least 1024 times narrower than g, a float
-    below the distance to the nearest other root ball (inf for a single root); at a precision raised
-    until so. None when some root stays undecided or the roots are closer than about 2^-(2^14)."""
+def _isolated(p, lo: fmpq, hi: fmpq, bits: int) -> tuple | None:
+    """(roots, precision): the real roots of p in [0, 1] that may lie in [lo, hi], as (ball, g): balls
+    (python-flint's root isolation of the factors over Q, :func:`.roots.unit_roots`) at least 2^20 times
+    narrower than g, a float below the distance to the nearest other root ball (inf for a single root); at
+    a precision (from ``bits`` on) raised until so. None when some root stays undecided or the roots are closer than about
+    2^-(2^14)."""
+    bits = max(bits, 2)
     while bits <= 1 << 14:
         with ctx.workprec(bits):
             roots, undecided = unit_roots(p)
@@ -196,13 +198,13 @@ def _isolated(p, lo: fmpq, hi: fmpq, bits: int) -> list | None:
         for k in range(len(ends) - 1):
             (xlo, xhi), (ylo, yhi) = ends[k][0], ends[k + 1][0]
             d = ylo - xhi
-            if not d > 1024 * max(xhi - xlo, yhi - ylo):
+            if not d > 2 ** 20 * max(xhi - xlo, yhi - ylo):
                 ok = False
                 break
             g = math.nextafter(float(d), 0.0)
             gaps[k], gaps[k + 1] = min(gaps[k], g), g
         if ok and all(g > 0.0 for g in gaps):
-            return [(z, g) for ((zlo, zhi), z), g in zip(ends, gaps) if zlo <= hi and lo <= zhi]
+            return [(z, g) for ((zlo, zhi), z), g in zip(ends, gaps) if zlo <= hi and lo <= zhi], bits
         bits *= 2
     return None
 
@@ -774,45 +776,60 @@ class Search:
         if not near:
             return keep + failed
         q = [fmpq(*x.as_integer_ratio()) for x in rect]
-        ts = _isolated(f.rt, q[0], q[1], f.prec)
-        ss = _isolated(f.rs, q[2], q[3], f.prec)
-        if ts is None or ss is None:
-            return keep + failed
-        left, done = keep, set()
+        self.stats["close_roots"] = self.stats.get("close_roots", 0) + 1
+        bits_t = bits_s = f.prec
         self.system.centered = True
         try:
-            for rt, rs in failed:
-                for t, gt in ts:
-                    if not t.overlaps(rt):
-                        continue
-                    for s, gs in ss:
-                        if s.overlaps(rs) and (id(t), id(s)) not in done:
-                            done.add((id(t), id(s)))
-                            if not self._close_pair(t, s, gt, gs):
-                                left.append((t, s))
+            for _level in range(4):  # narrower balls and more precision when Krawczyk still fails
+                got_t, got_s = _isolated(f.rt, q[0], q[1], bits_t), _isolated(f.rs, q[2], q[3], bits_s)
+                if got_t is None or got_s is None:
+                    break
+                (ts, bits_t), (ss, bits_s) = got_t, got_s
+                left, done = [], set()
+                for rt, rs in failed:
+                    for t, gt in ts:
+                        if not t.overlaps(rt):
+                            continue
+                        for s, gs in ss:
+                            if s.overlaps(rs) and (id(t), id(s)) not in done:
+                                done.add((id(t), id(s)))
+                                if not self._close_pair(t, s, gt, gs, max(bits_t, bits_s)):
+                                    left.append((t, s))
+                if not left:
+                    return keep
+                failed = left
+                bits_t, bits_s = 4 * bits_t, 4 * bits_s
         finally:
             self.system.centered = False
             self.system.reset()
-        self.stats["close_roots"] = self.stats.get("close_roots", 0) + 1
-        return left
+        return keep + failed
 
-    def _close_pair(self, t: arb, s: arb, gt: float, gs: float) -> bool:
-        """Settle the product t x s of isolated root balls (gt, gs: their distances to the next roots): no
-        zero there (F in Arb), or one zero proved by Krawczyk on a box of radius g/8, g/64 or g/512. The
-        precision covers det J, which is as small as g^2 (three zeros within g)."""
+    def _close_pair(self, t: arb, s: arb, gt: float, gs: float, ball_bits: int) -> bool:
+        """Settle the product t x s of isolated root balls (gt, gs: their distances to the next roots, far
+        above the balls' radii): no zero there (F in Arb, or the product's Krawczyk image misses it), or one
+        zero proved by Krawczyk on the product inflated 16 or 256 times (a box far inside the gaps, where J varies little; the zero of the product
+        lies in it), else on a box of radius g/64. The precision covers det J, as small as g^2 (three zeros
+        within g), and the balls' own precision ``ball_bits``."""
         bits = int(-math.log2(min(gt, gs, 2.0 ** -30))) + 8
-        base = max(ctx.prec, 3 * bits + 64)
+        base = max(ctx.prec, 3 * bits + 64, 2 * ball_bits + 64)
         for prec in (base, 2 * base):
             with ctx.workprec(prec):
                 f1, f2 = self.system.F(t, s)
                 if not (f1.contains(0) and f2.contains(0)):
                     return True  # no zero in this product
-                for shrink in (8, 64, 512):
-                    T = arb(t.mid()) + arb(0, arb(min(gt, 2.0 ** -30) / shrink))
-                    S = arb(s.mid()) + arb(0, arb(min(gs, 2.0 ** -30) / shrink))
+                mt, ms = arb(t.mid()), arb(s.mid())
+                Y = arb_preconditioner(self.system, mt, ms)
+                if Y is not None:
+                    step = krawczyk_step(self.system, t, s, Y)
+                    if step is not None and not (step[1].overlaps(t) and step[2].overlaps(s)):
+                        return True  # every zero of the product lies in K(product), which misses it: none
+                floor = arb(2) ** -ball_bits  # an exact (rational) root has a ball of radius 0
+                radii = [(arb(t.rad()).max(floor) * k, arb(s.rad()).max(floor) * k) for k in (16, 256)]
+                radii.append((arb(min(gt, 2.0 ** -30) / 64), arb(min(gs, 2.0 ** -30) / 64)))
+                for rt, rs in radii:
+                    T, S = mt + arb(0, rt), ms + arb(0, rs)
                     if not (T.contains(t) and S.contains(s)):
-                        break
-                    Y = arb_preconditioner(self.system, T.mid(), S.mid())
+                        continue
                     if Y is None:
                         break
                     self.stats["krawczyk_calls"] += 1
