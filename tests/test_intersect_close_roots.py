@@ -67,7 +67,8 @@ def family(name: str, k: int):
         "cubic-cubic": lambda: (_cubic(d), _cubic(d, 2)),
         "rational-parabola-segment": lambda: (([(-1, 1), (0, -1), (1, 1)], [1, 3, 9]), (line[0], [1, F(1, 5)])),
         "huge-parabola-segment": lambda: (_affine(parabola, big, shift), _affine(line, big, shift)),
-        "tiny-cubic-segment": lambda: (_affine(_cubic(d), 1 / big, (1, 0)), _affine(([(-2, 0), (2, 0)], None), 1 / big, (1, 0))),
+        "tiny-cubic-segment": lambda: (_affine(_cubic(d), 1 / big, (1, 0)),
+                                       _affine(([(-2, 0), (2, 0)], None), 1 / big, (1, 0))),
     }[name]()
 
 

@@ -27,10 +27,9 @@ def arb_from_state(state: tuple) -> arb:
 
 
 def stable(x: arb) -> arb:
-    """The smallest ball containing x that :func:`arb_from_state` rebuilds exactly (a pickled ball is
-    rebuilt with its radius rounded up when its mantissa has 30 bits): x itself, or x with its radius one
-    unit of its last bit larger. A box that is returned as proved is given in this form, so that pickling
-    does not widen it."""
+    """The ball a pickle of x rebuilds (:func:`arb_from_state` rounds a radius with a 30-bit mantissa up by
+    one unit of its last bit; anything else comes back exactly, and so does the result): x itself, or x
+    with that larger radius. Boxes are compared for meeting in this form (:func:`boxes_meet`)."""
     r, f = x.rad().man_exp()
     if int(r).bit_length() < 30:
         return x

@@ -184,8 +184,8 @@ def _isolated(p, lo: fmpq, hi: fmpq, bits: int) -> tuple | None:
     """(roots, precision): the real roots of p in [0, 1] that may lie in [lo, hi], as (ball, g): balls
     (python-flint's root isolation of the factors over Q, :func:`.roots.unit_roots`) at least 2^20 times
     narrower than g, a float below the distance to the nearest other root ball (inf for a single root); at
-    a precision (from ``bits`` on) raised until so. None when some root stays undecided or the roots are closer than about
-    2^-(2^14)."""
+    a precision (from ``bits`` on) raised until so. None when some root stays undecided or the roots are
+    closer than about 2^-(2^14)."""
     bits = max(bits, 2)
     while bits <= 1 << 14:
         with ctx.workprec(bits):
@@ -807,9 +807,9 @@ class Search:
     def _close_pair(self, t: arb, s: arb, gt: float, gs: float, ball_bits: int) -> bool:
         """Settle the product t x s of isolated root balls (gt, gs: their distances to the next roots, far
         above the balls' radii): no zero there (F in Arb, or the product's Krawczyk image misses it), or one
-        zero proved by Krawczyk on the product inflated 16 or 256 times (a box far inside the gaps, where J varies little; the zero of the product
-        lies in it), else on a box of radius g/64. The precision covers det J, as small as g^2 (three zeros
-        within g), and the balls' own precision ``ball_bits``."""
+        zero proved by Krawczyk on the product inflated 16 or 256 times (a box far inside the gaps, where J
+        varies little; the zero of the product lies in it), else on a box of radius g/64. The precision
+        covers det J, as small as g^2 (three zeros within g), and the balls' own precision ``ball_bits``."""
         bits = int(-math.log2(min(gt, gs, 2.0 ** -30))) + 8
         base = max(ctx.prec, 3 * bits + 64, 2 * ball_bits + 64)
         for prec in (base, 2 * base):
