@@ -17,7 +17,7 @@ import pytest
 from flint import arb, ctx
 from hypothesis import HealthCheck, given, settings, strategies as st
 
-from close_roots_truth import check_arrangement, check_result, solutions
+from close_roots_truth import ball_ends, check_arrangement, check_result, solutions
 
 from certify import RationalBezier, arrange, intersect
 from certify.intersect.result import UNIQUE, Intersection, IntersectionResult
@@ -144,8 +144,9 @@ def test_printed_boxes_of_close_balls_stay_apart():
     xs = [Intersection(t=t, s=t, point=(t, t), status=UNIQUE) for t in (t1, t2)]
     d = IntersectionResult(intersections=xs).to_dict()
     (lo1, hi1), (lo2, hi2) = (tuple(map(F, x["t"])) for x in d["intersections"])
-    assert hi1 < lo2
-    assert [len(x["t"][0]) for x in d["intersections"]] != [22, 22]  # more than the usual 20 digits
+    (a1, b1), (a2, b2) = ball_ends(t1), ball_ends(t2)
+    assert lo1 <= a1 and b1 <= hi1 and lo2 <= a2 and b2 <= hi2  # rounded outward
+    assert hi1 < lo2  # and still apart
 
 
 # ------------------------------------------------------------------------------------------------------

@@ -43,7 +43,7 @@ from flint import arb, ctx, fmpq, fmpq_poly
 
 from .criteria import effective_criterion
 from .floats import _nearest
-from .result import CLUSTER, UNIQUE, Intersection, IntersectionResult, boxes_meet, float_hull
+from .result import CLUSTER, UNIQUE, Intersection, IntersectionResult, boxes_meet
 
 _PRECISIONS = (1, 2, 4, 8)
 MAX_PREC = 1 << 16  # boxes of roots closer than about 2^-(MAX_PREC / 2) go to the general search
@@ -130,16 +130,8 @@ def _exact(a, b, seg, cur, swap, criterion, max_depth, t_start):
 
 
 def _apart(boxes) -> bool:
-    """No two of the boxes meet (as they are or as rebuilt from a pickle: :func:`.result.float_hull`)."""
-    if len(boxes) < 2:
-        return True
-    hulls = [float_hull(x.t, x.s) for x in boxes]
-    for i, p in enumerate(boxes):
-        for j in range(i + 1, len(boxes)):
-            h, g = hulls[i], hulls[j]
-            if h[0] <= g[1] and g[0] <= h[1] and h[2] <= g[3] and g[2] <= h[3] and boxes_meet(p, boxes[j]):
-                return False
-    return True
+    """No two of the boxes (at most two: p has degree <= 2) meet, as they are or as rebuilt from a pickle."""
+    return not any(boxes_meet(p, q) for i, p in enumerate(boxes) for q in boxes[i + 1:])
 
 
 def _solve(seg, cur, swap):
