@@ -63,6 +63,8 @@ def family(name: str, k: int):
         "parabola-slanted-segment": lambda: (parabola, ([(-2, d * d - 2 * d), (2, d * d + 2 * d)], None)),
         "parabola-line-of-degree-2": lambda: (parabola, ([(-2, d * d), (0, d * d), (2, d * d)], None)),
         "parabola-parabola": lambda: (parabola, ([(-1, 2 * d * d - 1), (0, 2 * d * d + 1), (1, 2 * d * d - 1)], None)),
+        # the line from the crossing x = -d on, as a curve of degree 2: a crossing at its end point s = 0
+        "parabola-line-from-a-crossing": lambda: (parabola, ([(-d, d * d), ((2 - d) / 2, d * d), (2, d * d)], None)),
         "cubic-segment": lambda: (_cubic(d), ([(-2, 0), (2, 0)], None)),
         "cubic-cubic": lambda: (_cubic(d), _cubic(d, 2)),
         "rational-parabola-segment": lambda: (([(-1, 1), (0, -1), (1, 1)], [1, 3, 9]), (line[0], [1, F(1, 5)])),
@@ -123,6 +125,16 @@ def test_close_crossings_swapped_and_reversed(name, k, how, method):
 def test_close_crossings_in_an_arrangement(name, k):
     a, b, sols = truth(name, k, "as given")
     check_arrangement(arrange(list(_curves(a, b))), sols, f"arrange {name} 1e-{k}", all_unique=True)
+
+
+@pytest.mark.parametrize("how", ("as given", "swapped", "a reversed", "b reversed"))
+@pytest.mark.parametrize("k", (20, 60, 150, 300))
+def test_close_crossing_at_an_end_point(k, how):
+    """One of the two close crossings is an end point of one curve (an exact endpoint hit): the default
+    method and arrange (the exact method and the segment closed form already told these apart)."""
+    a, b, sols = truth("parabola-line-from-a-crossing", k, how)
+    check_result(intersect(*_curves(a, b)), sols, f"end point 1e-{k} {how}", all_unique=True)
+    check_arrangement(arrange(list(_curves(a, b))), sols, f"arrange end point 1e-{k} {how}", all_unique=True)
 
 
 def test_oracle_keeps_close_points_apart():

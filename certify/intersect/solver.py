@@ -423,7 +423,15 @@ class Search:
         box touches are looked at)."""
         for key in self._touching(T, S):
             for h in self._end_hits(key)[0]:
-                if _holds(region, h.t, h.s):
+                t, s = h.t, h.s
+                if h.t_exact is not None and h.s_exact is not None:  # the point itself, not its ball
+                    t, s = arb(h.t_exact), arb(h.s_exact)
+                    if t.rad() != 0 or s.rad() != 0:
+                        r = _region_ends(region)
+                        if r[0] <= h.t_exact <= r[1] and r[2] <= h.s_exact <= r[3]:
+                            return h
+                        continue
+                if _holds(region, t, s):
                     return h
         return None
 
