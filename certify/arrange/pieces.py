@@ -12,6 +12,7 @@ from __future__ import annotations
 from flint import arb, ctx, fmpq
 
 from .broad import control_box
+from ..intersect.result import stable
 from .result import CLUSTER, UNIQUE
 
 PREC = 256  # precision of the parameter maps (the boxes stay enclosures; tight boxes stay tight)
@@ -53,14 +54,25 @@ class Piece:
         return self._box
 
     def global_param(self, u: arb) -> arb:
-        """The whole curve's parameter of the piece's parameter u (an enclosure, exact when it can be)."""
+        """The whole curve's parameter of the piece's parameter u (an enclosure, exact when it can be), at a
+        precision that keeps the rounding far below the ball's own radius (or its last bit)."""
         if self.lo == 0 and self.hi == 1:
             return u
-        with ctx.workprec(PREC):
+        with ctx.workprec(max(PREC, _bits_below_point(u) + 64)):
             return arb(self.lo) + arb(self.width) * u
 
     def __repr__(self) -> str:
         return f"Piece([{self.lo}, {self.hi}], good={self.good})"
+
+
+def _bits_below_point(u: arb) -> int:
+    """How far below the binary point the ball's midpoint and radius reach (0 if not at all)."""
+    _m, e = u.mid().man_exp()
+    out = -int(e)
+    if u.rad() != 0:
+        _r, f = u.rad().man_exp()
+        out = max(out, -int(f))
+    return max(out, 0)
 
 
 class Box:
@@ -70,7 +82,8 @@ class Box:
     __slots__ = ("t", "s", "point", "status", "tags")
 
     def __init__(self, t, s, point, status, tags=()):
-        self.t, self.s, self.point, self.status, self.tags = t, s, tuple(point), status, set(tags)
+        self.t, self.s = stable(t), stable(s)  # the balls the answer's states rebuild exactly
+        self.point, self.status, self.tags = tuple(point), status, set(tags)
 
     def meets(self, other: "Box") -> bool:
         return bool(self.t.overlaps(other.t) and self.s.overlaps(other.s))

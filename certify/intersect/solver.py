@@ -26,19 +26,22 @@ from __future__ import annotations
 
 import math
 import time
+from math import inf as _INF, nextafter as _nextafter
 
-from flint import arb, ctx
+from flint import arb, ctx, fmpq
 
 from .clusters import Rect, components, merge
 from .endpoints import UNKNOWN, end_hits, hit_in
-from .krawczyk import _inverse, krawczyk, krawczyk_step
+from .exact import arb_endpoints
+from .krawczyk import _inverse, arb_preconditioner, krawczyk, krawczyk_step
 from .overlap import analyse
 from .floats import float_curve
-from .floatproof import ball_of
+from .floatproof import ball_of, up as float_up
 from .floatsearch import _jacobian as float_jacobian, pair_data, search as float_search
 from .piece import CurveInfo, depth_of, down, up
 from .resultants import MAX_DEGREE_PRODUCT, ROOT_PREC, ResultantFilter
-from .result import CLUSTER, UNIQUE, Intersection, IntersectionResult
+from .roots import unit_roots
+from .result import CLUSTER, UNIQUE, Intersection, IntersectionResult, boxes_meet, float_hull, stable
 from .system import System
 
 FLOAT_ROUNDS = 3  # float searches (with smaller boxes each time) before failed boxes go to the Arb search
@@ -102,11 +105,6 @@ def _out01(x: arb) -> bool:
     return bool(x.upper() < 0 or x.lower() > 1)
 
 
-def _within(enc: tuple, box: tuple) -> bool:
-    """The float box ``enc`` lies in the float box ``box`` (both (t_lo, t_hi, s_lo, s_hi))."""
-    return box[0] <= enc[0] and enc[1] <= box[1] and box[2] <= enc[2] and enc[3] <= box[3]
-
-
 def _touching_floats(elo: float, ehi: float, flo: float, fhi: float) -> list:
     out = []
     if elo <= 0.0:
@@ -118,6 +116,123 @@ def _touching_floats(elo: float, ehi: float, flo: float, fhi: float) -> list:
     if fhi >= 1.0:
         out.append(("b", 1))
     return out
+
+
+def _region(box: tuple, T: arb | None = None, S: arb | None = None, claim=None) -> tuple:
+    """A box proved to hold exactly one zero: ``box``, inward floats inside it (empty when the box is below
+    float resolution), and what gives its exact ends (:func:`_region_ends`): the balls T x S, or a float
+    claim as :func:`.floatproof.prove` tests it."""
+    return box, T, S, claim
+
+
+def _region_ends(region: tuple) -> tuple:
+    """The exact rational ends (t_lo, t_hi, s_lo, s_hi) of a :func:`_region`."""
+    _box, T, S, claim = region
+    if claim is None:
+        return arb_endpoints(T) + arb_endpoints(S)
+    t, s, tlo, thi, slo, shi = claim
+    a1, a2 = t - tlo, thi - t
+    rt = float_up(a1 if a1 > a2 else a2)
+    a1, a2 = s - slo, shi - s
+    rs = float_up(a1 if a1 > a2 else a2)
+    t, s, rt, rs = (fmpq(*v.as_integer_ratio()) for v in (t, s, rt, rs))
+    return t - rt, t + rt, s - rs, s + rs
+
+
+def _holds(region: tuple, t: arb, s: arb, enc: tuple | None = None) -> bool:
+    """The ball box t x s lies in the region (``enc``: floats around it, if known)."""
+    b = region[0]
+    if enc is None:
+        enc = (down(t), up(t), down(s), up(s))
+    if b[0] <= enc[0] and enc[1] <= b[1] and b[2] <= enc[2] and enc[3] <= b[3]:
+        return True
+    r = _region_ends(region)
+    tl, th = arb_endpoints(t)
+    if tl < r[0] or th > r[1]:
+        return False
+    sl, sh = arb_endpoints(s)
+    return r[2] <= sl and sh <= r[3]
+
+
+def _shrink(system, kt: arb, ks: arb) -> tuple[arb, arb]:
+    """kt x ks intersected with its Krawczyk image (every zero of F in the box stays), the preconditioner
+    from the Jacobian at the midpoint in Arb (no float inverse: the box may be far below float
+    resolution). The box itself when no step can be made."""
+    Y = arb_preconditioner(system, kt.mid(), ks.mid())
+    if Y is None:
+        return kt, ks
+    step = krawczyk_step(system, kt, ks, Y)
+    if step is None or not (kt.overlaps(step[1]) and ks.overlaps(step[2])):
+        return kt, ks
+    return kt.intersection(step[1]), ks.intersection(step[2])
+
+
+_MAG = 1.0 + 2.0 ** -25
+CLOSE = 2.0 ** -20  # root balls whose midpoints are closer than this are close roots
+
+
+def _crowded(balls: list, others: list) -> bool:
+    """Some ball of ``balls`` has a different ball of ``others`` within CLOSE of its midpoint."""
+    for x in balls:
+        for y in others:
+            if y is not x and abs(float((x.mid() - y.mid()).mid())) < CLOSE:
+                return True
+    return False
+
+
+def _isolated(p, lo: fmpq, hi: fmpq, bits: int) -> tuple | None:
+    """(roots, precision): the real roots of p in [0, 1] that may lie in [lo, hi], as (ball, g): balls
+    (python-flint's root isolation of the factors over Q, :func:`.roots.unit_roots`) at least 2^20 times
+    narrower than g, a float below the distance to the nearest other root ball (inf for a single root); at
+    a precision (from ``bits`` on) raised until so. None when some root stays undecided or the roots are
+    closer than about 2^-(2^14)."""
+    bits = max(bits, 2)
+    while bits <= 1 << 14:
+        with ctx.workprec(bits):
+            roots, undecided = unit_roots(p)
+        if undecided:
+            return None
+        ends = sorted((arb_endpoints(z), z) for z, _q in roots)
+        gaps = [math.inf] * len(ends)
+        ok = True
+        for k in range(len(ends) - 1):
+            (xlo, xhi), (ylo, yhi) = ends[k][0], ends[k + 1][0]
+            d = ylo - xhi
+            if not d > 2 ** 20 * max(xhi - xlo, yhi - ylo):
+                ok = False
+                break
+            g = math.nextafter(float(d), 0.0)
+            gaps[k], gaps[k + 1] = min(gaps[k], g), g
+        if ok and all(g > 0.0 for g in gaps):
+            return [(z, g) for ((zlo, zhi), z), g in zip(ends, gaps) if zlo <= hi and lo <= zhi], bits
+        bits *= 2
+    return None
+
+
+def _meeting(inters: list, hulls: list) -> tuple | None:
+    """Two Intersections whose boxes meet (:func:`.result.boxes_meet`), or None; ``hulls``: floats around
+    each (compared first, by a sweep in t)."""
+    n = len(inters)
+    if n <= 8:
+        for j in range(n):
+            hj = hulls[j]
+            for k in range(j + 1, n):
+                hk = hulls[k]
+                if hj[0] <= hk[1] and hk[0] <= hj[1] and hj[2] <= hk[3] and hk[2] <= hj[3] and \
+                        boxes_meet(inters[j], inters[k]):
+                    return j, k
+        return None
+    order = sorted(range(n), key=lambda k: hulls[k][0])
+    active: list[int] = []
+    for k in order:
+        hk = hulls[k]
+        active = [j for j in active if hulls[j][1] >= hk[0]]
+        for j in active:
+            hj = hulls[j]
+            if hj[2] <= hk[3] and hk[2] <= hj[3] and boxes_meet(inters[j], inters[k]):
+                return j, k
+        active.append(k)
+    return None
 
 
 def _point_in(t: arb, s: arb, box: tuple) -> bool:
@@ -303,47 +418,97 @@ class Search:
                 return Y
         return Y
 
-    def _hit_in(self, T: arb, S: arb):
-        """The exact endpoint hit in the box, if any (only the end points the box touches are looked at)."""
+    def _hit_in(self, T: arb, S: arb, region: tuple):
+        """The exact endpoint hit in the proved ``region`` (within T x S), if any (only the end points the
+        box touches are looked at)."""
         for key in self._touching(T, S):
             for h in self._end_hits(key)[0]:
-                if T.contains(h.t) and S.contains(h.s):
+                t, s = h.t, h.s
+                if h.t_exact is not None and h.s_exact is not None:  # the point itself, not its ball
+                    t, s = arb(h.t_exact), arb(h.s_exact)
+                    if t.rad() != 0 or s.rad() != 0:
+                        r = _region_ends(region)
+                        if r[0] <= h.t_exact <= r[1] and r[2] <= h.s_exact <= r[3]:
+                            return h
+                        continue
+                if _holds(region, t, s):
                     return h
         return None
 
-    def _record(self, T: arb, S: arb, kt: arb, ks: arb) -> None:
-        """Krawczyk proved exactly one zero of F in X = T x S, lying in kt x ks. Classify it against the
-        domain [0, 1]^2 and the unique zeros already recorded."""
+    def _record(self, T: arb, S: arb, kt: arb, ks: arb, region: tuple | None = None) -> Intersection | None:
+        """Krawczyk proved exactly one zero of F in ``region`` (default the ball box T x S), lying in kt x ks.
+        Classify it against the domain [0, 1]^2 and the unique zeros already recorded; the new unique
+        Intersection, if one is added."""
         self.stats["krawczyk_proved"] += 1
-        hit = self._hit_in(T, S)
+        box = self._box(T, S)
+        if region is None:
+            region = _region(box, T, S)
+        hit = self._hit_in(T, S, region)
         if hit is not None:  # the zero is this exact endpoint hit
             kt = hit.t if hit.t_exact is not None and hit.t.rad() == 0 else hit.t.intersection(kt)
             ks = hit.s if hit.s_exact is not None and hit.s.rad() == 0 else hit.s.intersection(ks)
         elif not (_in01(kt) and _in01(ks)) and not (_out01(kt) or _out01(ks)):
             kt, ks = self._refine(kt, ks)
-        box = self._box(T, S)
         self.boxes.append(box)
         if _out01(kt) or _out01(ks):
-            return  # the single zero of X lies outside the domain: X holds no intersection
+            return None  # the single zero of X lies outside the domain: X holds no intersection
         if not (_in01(kt) and _in01(ks)):
             self._cluster_box(kt, ks)  # the zero may or may not be inside the domain
-            return
-        enc = (down(kt), up(kt), down(ks), up(ks))
-        if self._new_unique(box, enc, kt, ks):
-            self.unique.append((Intersection(t=kt, s=ks, point=self._point(kt, ks), status=UNIQUE), box, enc))
+            return None
+        enc = float_hull(kt, ks)
+        if not _holds(region, kt, ks, enc):  # an outward rounding left the proved box: return the box itself
+            kt, ks, enc = T, S, None
+        return self._add_unique(kt, ks, region, box, enc=enc)
 
-    def _new_unique(self, box: tuple, enc: tuple, kt=None, ks=None) -> bool:
-        """False when the zero enclosed by ``enc`` (outward floats), the only zero of the proved box
-        ``box`` (inward floats), is one already recorded; a cluster box when it cannot be told apart."""
-        for _, obox, oenc in self.unique:
-            if _within(enc, obox) or _within(oenc, box):
-                return False  # the same zero (each Krawczyk box holds only one)
-            if enc[0] <= oenc[1] and oenc[0] <= enc[1] and enc[2] <= oenc[3] and oenc[2] <= enc[3]:
-                if kt is None:
-                    kt, ks = arb(enc[0]).union(arb(enc[1])), arb(enc[2]).union(arb(enc[3]))
-                self._cluster_box(kt, ks)  # cannot tell one zero from two: do not claim uniqueness
-                return False
-        return True
+    def _add_unique(self, kt: arb, ks: arb, region: tuple, box: tuple, point=None,
+                    enc: tuple | None = None) -> Intersection | None:
+        """Record the zero enclosed by kt x ks (``enc``: floats around it and around its pickled form,
+        :func:`.result.float_hull`, if known), the only zero of the
+        proved ``region``, unless it is one already recorded (its enclosure lies in the other's region, or
+        the other's in this one). Enclosures that meet otherwise are tightened at a higher precision until
+        they are apart or shown to be of one zero; if neither, both stay and the final check of the answer
+        (:meth:`_apart`) merges them into a cluster."""
+        if enc is None:
+            enc = float_hull(kt, ks)
+        for k, (ox, _obox, oenc, oregion) in enumerate(self.unique):
+            if enc[1] < oenc[0] or oenc[1] < enc[0] or enc[3] < oenc[2] or oenc[3] < enc[2]:
+                continue  # certainly two zeros
+            if _holds(oregion, kt, ks, enc) or _holds(region, ox.t, ox.s, oenc):
+                return None  # the same zero (each region holds only one)
+            told = self._tell_apart(kt, ks, region, k)
+            if told is None:
+                return None
+            if told is not False:
+                kt, ks = told
+                point = None
+                enc = float_hull(kt, ks)
+        x = Intersection(t=kt, s=ks, point=point if point is not None else self._point(kt, ks), status=UNIQUE)
+        self.unique.append((x, box, enc, region))
+        return x
+
+    def _tell_apart(self, kt: arb, ks: arb, region: tuple, k: int):
+        """Two proved zeros whose enclosures meet (the new kt x ks in ``region``, and unique[k]): each is
+        tightened by Krawczyk steps (every zero of a box stays in K(box)) at rising precision. Returns the
+        new enclosure when the two are apart (unique[k] tightened too), None when they are one zero, False
+        when undecided."""
+        ox, obox, _oenc, oregion = self.unique[k]
+        okt, oks = ox.t, ox.s
+        base = ctx.prec
+        try:
+            for scale in (2, 4, 8, 16, 32):
+                with ctx.workprec(base * scale):
+                    for _ in range(4):
+                        kt, ks = _shrink(self.system, kt, ks)
+                        okt, oks = _shrink(self.system, okt, oks)
+                        if not (stable(kt).overlaps(stable(okt)) and stable(ks).overlaps(stable(oks))):
+                            x = Intersection(t=okt, s=oks, point=self._point(okt, oks), status=UNIQUE)
+                            self.unique[k] = (x, obox, float_hull(okt, oks), oregion)
+                            return kt, ks
+                        if _holds(oregion, kt, ks) or _holds(region, okt, oks):
+                            return None
+        finally:
+            self.system.reset()
+        return False
 
     def _take_proof(self, claim, proof) -> bool:
         """Use a float proof (:func:`.floatproof.prove`) of a claim: True when the claim box is settled
@@ -354,17 +519,23 @@ class Search:
         t, s, tlo, thi, slo, shi = claim
         elo, ehi, flo, fhi = proof[:4]
         box = (tlo, thi, slo, shi)  # inside the proved box: its pairs were all dropped by the search
+        region = (box, None, None, claim)  # the float Krawczyk test proved one zero in it (see _region)
         if elo > 0.0 and ehi < 1.0 and flo > 0.0 and fhi < 1.0:
             self.stats["krawczyk_proved"] += 1
             self.boxes.append(box)
             enc = (elo, ehi, flo, fhi)
             if ehi - elo > self.float_box or fhi - flo > self.float_box:
-                return self._tighten(box, enc)
-            if self._new_unique(box, enc):
-                bt, bs = ball_of(elo, ehi), ball_of(flo, fhi)
-                kt, ks = arb(*bt), arb(*bs)
-                point = self._float_point(proof)
-                self.unique.append((Intersection(t=kt, s=ks, point=point, status=UNIQUE), box, enc))
+                return self._tighten(box, enc, region)
+            (mt, rt), (ms, rs) = ball_of(elo, ehi), ball_of(flo, fhi)
+            kt, ks = arb(mt, rt), arb(ms, rs)
+            # floats around the balls (an Arb radius is the float rounded up to 30 bits) and their pickled
+            # form (:func:`.result.float_hull`)
+            wt, ws = rt * _MAG, rs * _MAG
+            outer = (_nextafter(mt - wt, -_INF), _nextafter(mt + wt, _INF), _nextafter(ms - ws, -_INF),
+                     _nextafter(ms + ws, _INF))
+            if not _holds(region, kt, ks, outer):
+                return self._tighten(box, enc, region)
+            self._add_unique(kt, ks, region, box, self._float_point(proof), enc=outer)
             return True
         if ehi < 0.0 or elo > 1.0 or fhi < 0.0 or flo > 1.0:
             self.stats["krawczyk_proved"] += 1
@@ -372,24 +543,21 @@ class Search:
             return True  # the zero of the box lies outside the domain
         # the zero may sit on the domain's boundary: an exact test at the end points the box touches,
         # inside the claim box (which lies in the proved box, so a hit there is its only zero)
-        region = (max(elo, tlo), min(ehi, thi), max(flo, slo), min(fhi, shi))
+        look = (max(elo, tlo), min(ehi, thi), max(flo, slo), min(fhi, shi))
         self.cpu.enter("exact")
         try:
             undecided = False
             for key in _touching_floats(elo, ehi, flo, fhi):
-                h = hit_in(key[0], key[1], self.a, self.b, region, self.float_box)
+                h = hit_in(key[0], key[1], self.a, self.b, look, self.float_box)
                 if h is UNKNOWN:
                     undecided = True
                 elif h is not None:
                     self.stats["krawczyk_proved"] += 1
                     self.stats["endpoint_hits"] += 1
                     self.boxes.append(box)
-                    enc = (down(h.t), up(h.t), down(h.s), up(h.s))
-                    if self._new_unique(box, enc, h.t, h.s):
-                        P = self.a.points[-1 if h.t_exact == 1 else 0] if h.t_exact in (0, 1) and h.t.rad() == 0 \
-                            else self.b.points[-1 if h.s_exact == 1 else 0]
-                        point = (arb(P[0]), arb(P[1]))
-                        self.unique.append((Intersection(t=h.t, s=h.s, point=point, status=UNIQUE), box, enc))
+                    P = self.a.points[-1 if h.t_exact == 1 else 0] if h.t_exact in (0, 1) and h.t.rad() == 0 \
+                        else self.b.points[-1 if h.s_exact == 1 else 0]
+                    self._add_unique(h.t, h.s, region, box, (arb(P[0]), arb(P[1])))
                     return True
         finally:
             self.cpu.leave()
@@ -397,22 +565,31 @@ class Search:
         self.cpu.enter("krawczyk")
         try:
             T, S = arb(tlo).union(arb(thi)), arb(slo).union(arb(shi))
-            self._record(T, S, arb(elo).union(arb(ehi)), arb(flo).union(arb(fhi)))
+            self._record(T, S, arb(elo).union(arb(ehi)), arb(flo).union(arb(fhi)), region)
         finally:
             self.cpu.leave()
         return True
 
-    def _tighten(self, box: tuple, enc: tuple) -> bool:
+    def _tighten(self, box: tuple, enc: tuple, region: tuple) -> bool:
         """A float-proved enclosure wider than wanted (small tol, or an ill-conditioned zero): tighten it
-        in Arb (Krawczyk on the enclosure, which holds exactly the one zero of the proved box)."""
+        in Arb (Krawczyk on the enclosure, which holds exactly the one zero of the proved ``region``)."""
         self.cpu.enter("krawczyk")
         try:
             T, S = arb(enc[0]).union(arb(enc[1])), arb(enc[2]).union(arb(enc[3]))
             self.stats["krawczyk_calls"] += 1
             res = krawczyk(self.system, T, S, target=self.box_target, precond=self._precond)
-            kt, ks = (res.t, res.s) if res is not None else (T, S)
-            if self._new_unique(box, enc, kt, ks):
-                self.unique.append((Intersection(t=kt, s=ks, point=self._point(kt, ks), status=UNIQUE), box, enc))
+            if res is not None:  # T x S is proved to hold exactly one zero as well
+                kt, ks = res.t, res.s
+                enc = float_hull(kt, ks)
+                if _holds(region, kt, ks, enc):
+                    self._add_unique(kt, ks, region, box, enc=enc)
+                else:
+                    own = _region(self._box(T, S), T, S)
+                    if not _holds(own, kt, ks, enc):
+                        kt, ks, enc = T, S, None
+                    self._add_unique(kt, ks, own, box, enc=enc)
+            else:
+                self._add_unique(T, S, region, box)
         finally:
             self.cpu.leave()
         return True
@@ -465,7 +642,7 @@ class Search:
     @_phase("krawczyk")
     def _certify_hits(self) -> None:
         for h in self.hits:
-            if any(_point_in(h.t, h.s, box) for _, box, _ in self.unique):
+            if any(_point_in(h.t, h.s, box) for _, box, _, _ in self.unique):
                 continue
             for r in _HIT_RADII:
                 T, S = self._fit(h.t + arb(0, r), h.s + arb(0, r))
@@ -560,6 +737,7 @@ class Search:
         if cands is None:
             return False
         self.stats["pairs_eliminated"] += 1
+        failed = []
         for rt, rs in cands:
             key = (id(rt), id(rs))
             if key in self.settled:
@@ -581,8 +759,93 @@ class Search:
                     self._record(T, S, res.t, res.s)
                     break
             else:
+                failed.append((rt, rs))
+        if failed:
+            self._cands = cands
+            for rt, rs in self._close_roots(f, (t0, t1, s0, s1), failed):
                 self._cluster_box(rt, rs)
         return True
+
+    def _close_roots(self, f: ResultantFilter, rect: tuple, failed: list) -> list:
+        """Products of root balls (rt, rs) where Krawczyk failed, next to other roots (closer than 2^-20):
+        zeros closer than the fixed Krawczyk boxes, which the working precision cannot tell apart. The
+        roots of Rt and Rs are isolated again until every ball is far narrower than its distance g to the
+        next; each product that may hold a zero is settled by :meth:`_close_pair`. Returns the failed
+        products it did not settle (for the caller's clusters)."""
+        if f.rt is None:
+            return failed
+        breaks = {id(b) for _lo, _hi, b in f.t_breaks} | {id(b) for _lo, _hi, b in f.s_breaks}
+        keep = [(rt, rs) for rt, rs in failed if id(rt) in breaks or id(rs) in breaks]  # zeros of G
+        failed = [(rt, rs) for rt, rs in failed if id(rt) not in breaks and id(rs) not in breaks]
+        ts0 = {id(rt): rt for rt, _ in failed}
+        ss0 = {id(rs): rs for _, rs in failed}
+        near = _crowded(list(ts0.values()), [rt for rt, _ in self._cands]) or \
+            _crowded(list(ss0.values()), [rs for _, rs in self._cands])
+        if not near:
+            return keep + failed
+        q = [fmpq(*x.as_integer_ratio()) for x in rect]
+        self.stats["close_roots"] = self.stats.get("close_roots", 0) + 1
+        bits_t = bits_s = f.prec
+        self.system.centered = True
+        try:
+            for _level in range(4):  # narrower balls and more precision when Krawczyk still fails
+                got_t, got_s = _isolated(f.rt, q[0], q[1], bits_t), _isolated(f.rs, q[2], q[3], bits_s)
+                if got_t is None or got_s is None:
+                    break
+                (ts, bits_t), (ss, bits_s) = got_t, got_s
+                left, done = [], set()
+                for rt, rs in failed:
+                    for t, gt in ts:
+                        if not t.overlaps(rt):
+                            continue
+                        for s, gs in ss:
+                            if s.overlaps(rs) and (id(t), id(s)) not in done:
+                                done.add((id(t), id(s)))
+                                if not self._close_pair(t, s, gt, gs, max(bits_t, bits_s)):
+                                    left.append((t, s))
+                if not left:
+                    return keep
+                failed = left
+                bits_t, bits_s = 4 * bits_t, 4 * bits_s
+        finally:
+            self.system.centered = False
+            self.system.reset()
+        return keep + failed
+
+    def _close_pair(self, t: arb, s: arb, gt: float, gs: float, ball_bits: int) -> bool:
+        """Settle the product t x s of isolated root balls (gt, gs: their distances to the next roots, far
+        above the balls' radii): no zero there (F in Arb, or the product's Krawczyk image misses it), or one
+        zero proved by Krawczyk on the product inflated 16 or 256 times (a box far inside the gaps, where J
+        varies little; the zero of the product lies in it), else on a box of radius g/64. The precision
+        covers det J, as small as g^2 (three zeros within g), and the balls' own precision ``ball_bits``."""
+        bits = int(-math.log2(min(gt, gs, 2.0 ** -30))) + 8
+        base = max(ctx.prec, 3 * bits + 64, 2 * ball_bits + 64)
+        for prec in (base, 2 * base):
+            with ctx.workprec(prec):
+                f1, f2 = self.system.F(t, s)
+                if not (f1.contains(0) and f2.contains(0)):
+                    return True  # no zero in this product
+                mt, ms = arb(t.mid()), arb(s.mid())
+                Y = arb_preconditioner(self.system, mt, ms)
+                if Y is not None:
+                    step = krawczyk_step(self.system, t, s, Y)
+                    if step is not None and not (step[1].overlaps(t) and step[2].overlaps(s)):
+                        return True  # every zero of the product lies in K(product), which misses it: none
+                floor = arb(2) ** -ball_bits  # an exact (rational) root has a ball of radius 0
+                radii = [(arb(t.rad()).max(floor) * k, arb(s.rad()).max(floor) * k) for k in (16, 256)]
+                radii.append((arb(min(gt, 2.0 ** -30) / 64), arb(min(gs, 2.0 ** -30) / 64)))
+                for rt, rs in radii:
+                    T, S = mt + arb(0, rt), ms + arb(0, rs)
+                    if not (T.contains(t) and S.contains(s)):
+                        continue
+                    if Y is None:
+                        break
+                    self.stats["krawczyk_calls"] += 1
+                    res = krawczyk(self.system, T, S, precond=lambda _t, _s: Y)
+                    if res is not None:
+                        self._record(T, S, res.t, res.s)
+                        return True
+        return False
 
     def _resultant_filter(self) -> ResultantFilter:
         if self.filter is None:
@@ -670,18 +933,45 @@ class Search:
                 res = krawczyk(self.system, T, S, precond=self._precond)
                 if res is None or not (T.contains(c.t) and S.contains(c.s)):
                     continue
-                before = len(self.unique)
                 self.rects = []
-                self._record(T, S, res.t, res.s)
+                got = self._record(T, S, res.t, res.s)
                 if self.rects:  # still undecided at the domain boundary
                     break
                 done = True
-                if len(self.unique) > before:
-                    out.append(self.unique[-1][0])
+                if got is not None:
+                    out.append(got)
                 break
             if not done:
                 out.append(c)
         return out
+
+    def _apart(self, clusters: list) -> list:
+        """The unique boxes and ``clusters``, no two meeting as they are or as rebuilt from a pickle (each
+        zero then lies in one box only, and a unique box holds no zero of another box): a cluster inside a
+        unique box's proved region is dropped (its zeros are that one zero); other boxes that meet are
+        merged into a cluster holding both. Boxes are compared in floats first (:func:`.result.float_hull`)."""
+        uniq = self.unique
+        inters = [u[0] for u in uniq] + clusters
+        if len(inters) < 2:
+            return inters
+        hulls = [u[2] for u in uniq] + [float_hull(c.t, c.s) for c in clusters]
+        while True:
+            pair = _meeting(inters, hulls)
+            if pair is None:
+                return inters
+            x, y = inters[pair[0]], inters[pair[1]]
+            regions = {id(u): region for u, _box, _enc, region in self.unique}
+            keep = None
+            for u, c in ((x, y), (y, x)):
+                if u.status == UNIQUE and c.status == CLUSTER and _holds(regions[id(u)], c.t, c.s):
+                    keep = u
+            if keep is None:
+                point = tuple(p.union(q) for p, q in zip(x.point, y.point))
+                keep = Intersection(t=x.t.union(y.t), s=x.s.union(y.s), point=point, status=CLUSTER)
+                self.stats["merged"] = self.stats.get("merged", 0) + 1
+            rest = [k for k in range(len(inters)) if k not in pair]
+            inters = [inters[k] for k in rest] + [keep]
+            hulls = [hulls[k] for k in rest] + [float_hull(keep.t, keep.s)]
 
     # -- the fast path: float filter, then Arb certificates -----------------------------------------
     def _precond(self, t: float, s: float):
@@ -805,7 +1095,7 @@ class Search:
         elif self.rects and any(_wide(r, self.tol) for r in self.rects):
             self.stats["truncated"] = True
         clusters = self._promote(merge(self.rects)) if self.rects else []
-        inters = [u for u, *_ in self.unique] + [c for c in clusters if c.status == CLUSTER]
+        inters = self._apart([c for c in clusters if c.status == CLUSTER])
         if len(inters) > 1:
             inters.sort(key=lambda x: (float(x.t.mid()), float(x.s.mid())))
         n_clusters = sum(1 for x in inters if x.status == CLUSTER)
