@@ -32,7 +32,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
 from certify import RationalBezier, arrange  # noqa: E402
-from certify.arrange.broad import control_box, strtree_pairs, sweep_pairs  # noqa: E402
+from certify.arrangement.broad import strtree_pairs, sweep_pairs  # noqa: E402
 
 PANGRAM = "Sphinx of black quartz, judge my vow! 0123456789 &@%"
 

@@ -44,8 +44,8 @@ sys.path.insert(0, str(ROOT))
 from flint import fmpq  # noqa: E402
 
 from certify import RationalBezier, flatten  # noqa: E402
-from certify.flatten import apriori  # noqa: E402
-from certify.flatten import floatfilter as FF  # noqa: E402
+from certify.flattening import apriori  # noqa: E402
+from certify.flattening import floatfilter as FF  # noqa: E402
 
 SEED = 2026
 EPS_REL = [Fraction(1, 10 ** k) for k in range(2, 7)]

@@ -16,7 +16,7 @@ nothing between calls either). Corpora:
 when many pairs share curves (certify.arrange); the targets are judged on the cold time.
 
 Per corpus: median and p90 of our time, of bezier's, and of the per-pair ratio ours / bezier-Fortran; the
-worst pair; pairs right (ours: checked against the exact oracle, :mod:`certify.intersect.exact`, where it
+worst pair; pairs right (ours: checked against the exact oracle, :mod:`certify.oracle`, where it
 is affordable; bezier: its (t, s) pairs match the oracle's within 1e-8). The profile summary is the share
 of our CPU time by phase (``stats["cpu"]``): the float filter, Krawczyk proofs in Arb, exact algebra
 (endpoints, overlaps, elimination), the Arb subdivision, and the rest (validation, result assembly).
@@ -45,9 +45,9 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 from flint import fmpq, fmpq_poly  # noqa: E402
 
 from certify.curve import RationalBezier  # noqa: E402
-from certify.intersect import intersect  # noqa: E402
-from certify.intersect import floatsearch  # noqa: E402
-from certify.intersect.exact import intersect as oracle_intersect  # noqa: E402
+from certify.intersection import intersect  # noqa: E402
+from certify.intersection import floatsearch  # noqa: E402
+from certify.oracle import intersect as oracle_intersect  # noqa: E402
 
 import peer_bezier  # noqa: E402
 from intersect_helpers import check_result, load_peer, random_curve, random_pairs, truth_from_oracle  # noqa: E402

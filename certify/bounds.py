@@ -17,8 +17,8 @@ from math import comb
 from .curve import RationalBezier, as_curve
 from .errors import CurveTypeError, InvalidCurveError
 from .height import check_prec
-from .intervals import pow_ball, sqrt_nonnegative
-from .maximize import maximize
+from .kernel.balls import pow_ball, sqrt_nonnegative
+from .kernel.maximize import maximize
 
 SEVEN_THIRDS = fmpq(7, 3)
 

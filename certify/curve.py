@@ -11,7 +11,7 @@ from math import comb
 from flint import arb, fmpq, fmpq_poly
 
 from .errors import CurveTypeError, InvalidCurveError
-from .numbers import exact_root, short_repr, to_fmpq
+from .kernel.numbers import exact_root, short_repr, to_fmpq
 
 Point = tuple  # a tuple of fmpq (exact) or arb (enclosure)
 
@@ -21,7 +21,7 @@ class RationalBezier:
 
     ``points``: n+1 points, each 2 or 3 numbers — a list/tuple of lists/tuples, or a numpy array of shape
     (n+1, dim); ``weights``: n+1 positive numbers (a list, tuple or numpy array of shape (n+1,); default all 1,
-    a polynomial curve). Numbers are anything :func:`certify.numbers.to_fmpq` takes: ints, floats and numpy
+    a polynomial curve). Numbers are anything :func:`certify.kernel.numbers.to_fmpq` takes: ints, floats and numpy
     floats at their exact binary value, Fractions, exact decimal strings ... Nothing is rounded.
 
     Raises :class:`~certify.errors.InvalidCurveError` on bad data (NaN, infinities, weights <= 0, ragged

@@ -22,7 +22,8 @@ from flint import arb, ctx, fmpq, fmpq_poly
 
 from .curve import RationalBezier, as_curve
 from .errors import CurveTypeError
-from .intervals import ball_repr, pow_ball, sqrt_nonnegative
+from .kernel.decimals import ball_repr
+from .kernel.balls import pow_ball, sqrt_nonnegative
 
 
 @dataclass(frozen=True)

@@ -17,7 +17,7 @@ from flint import arb, ctx, fmpq, fmpq_poly
 
 from certify.curve import RationalBezier
 from certify.io import curve_from_dict
-from certify.intersect.exact import AlgebraicReal, OracleResult, real_roots_in_unit_interval
+from certify.oracle import AlgebraicReal, OracleResult, real_roots_in_unit_interval
 
 #: the peer fixtures, vendored with their licence and notice (tests/data/peers/bezier/NOTICE.md)
 PEER_DIR = Path(__file__).resolve().parent / "data" / "peers" / "bezier"
@@ -131,7 +131,7 @@ def width(x: arb) -> float:
 
 
 def _lohi(x: arb) -> tuple[fmpq, fmpq]:
-    from certify.intersect.exact import arb_endpoints
+    from certify.kernel.balls import endpoints as arb_endpoints
 
     return arb_endpoints(x)
 

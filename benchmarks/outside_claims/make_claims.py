@@ -10,7 +10,6 @@ field (that would hand the answer to the verifier).
 """
 import ast
 import json
-import os
 import random
 import sys
 from decimal import Decimal

@@ -119,7 +119,7 @@ def _executor(args):
 
 
 def run(args) -> int:
-    from ..arrange import arrange
+    from ..arrangement import arrange
 
     tol = _tol(args.tol)
     _check_executor_args(args)
@@ -144,7 +144,7 @@ def run(args) -> int:
     if args.scheduler:
         result.stats["scheduler"] = args.scheduler
     if args.plot:
-        from ..arrange.plot import plot
+        from ..arrangement.plot import plot
 
         plot(result, args.plot, title=source.name, y_down=str(source.name).lower().endswith(".svg"))
     if args.json:

@@ -10,7 +10,7 @@ from flint import ctx
 from ..bounds import PAPER_BOUNDS, PROJECT_BOUNDS, all_bounds, curve_data
 from ..height import max_height
 from ..errors import CertifyError
-from ..intervals import interval
+from ..kernel.decimals import interval
 from .inputs import INPUT_HELP, add_input_options, read_input, split_selector
 
 EQUATIONS = {
@@ -152,7 +152,7 @@ def _many(drawing, args) -> int:
 
 
 def _short_hi(text: str) -> str:
-    from ..intervals import decimal_string
+    from ..kernel.decimals import decimal_string
 
     return decimal_string(Fraction(text), 8, up=True)
 

@@ -47,7 +47,7 @@ HELP = HELP.replace("{inputs}", INPUT_HELP)
 
 
 def add_parser(sub) -> None:
-    from ..flatten import CRITERIA, METHODS
+    from ..flattening import CRITERIA, METHODS
 
     p = sub.add_parser(
         "flatten",
@@ -68,7 +68,7 @@ def add_parser(sub) -> None:
 
 
 def _eps(text: str):
-    from ..flatten import check_eps
+    from ..flattening import check_eps
 
     try:
         return check_eps(text)
@@ -77,7 +77,7 @@ def _eps(text: str):
 
 
 def run(args) -> int:
-    from ..flatten import flatten
+    from ..flattening import flatten
 
     curve = read_one(args.input, args)[0]
     eps = _eps(args.eps)
@@ -93,12 +93,12 @@ def run(args) -> int:
         with Console(stderr=True).status(f"flattening {args.input} ({args.method}, {args.criterion}) ..."):
             flat = flatten(curve, eps, method=args.method, criterion=args.criterion)
     if args.svg:
-        from ..flatten.output import svg
+        from ..flattening.output import svg
 
         with open(args.svg, "w") as fh:
             fh.write(svg(flat))
     if args.plot:
-        from ..flatten.output import plot
+        from ..flattening.output import plot
 
         plot(curve, flat, args.plot)
     if args.json:
@@ -120,9 +120,9 @@ def _table(flat, args) -> None:
     from rich.console import Console
     from rich.table import Table
 
-    from ..flatten.result import decimal_up_within
-    from ..intervals import decimal_string
-    from ..numbers import fmpq_to_fraction
+    from ..flattening.result import decimal_up_within
+    from ..kernel.decimals import decimal_string
+    from ..kernel.numbers import fmpq_to_fraction
 
     d = flat.to_dict()
     st = flat.stats

@@ -31,7 +31,7 @@ def add_input_options(p, *, several: bool = False) -> None:
 
 
 def _tolerance(text):
-    from ..numbers import to_fmpq
+    from ..kernel.numbers import to_fmpq
     from ..io.svg import DEFAULT_TOLERANCE
 
     if text is None:
@@ -47,7 +47,7 @@ def _tolerance(text):
 def read_input(name: str, args, *, stdin=None):
     """The :class:`certify.io.Drawing` of the input ``name`` ("-" reads standard input)."""
     from ..io import read
-    from ..io.read import kind_of
+    from ..io.dispatch import kind_of
     from ..io.svg import read_svg
 
     text, glyphs = getattr(args, "text", None), getattr(args, "glyphs", None)

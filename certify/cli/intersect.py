@@ -5,7 +5,7 @@ import argparse
 import json
 
 from ..errors import InvalidCurveError
-from ..intervals import interval
+from ..kernel.decimals import interval
 from .inputs import add_input_options, read_one
 
 HELP = """\
@@ -55,7 +55,7 @@ exit codes: 0 ok; 2 bad input (one line on stderr)."""
 
 
 def add_parser(sub) -> None:
-    from ..intersect import CRITERIA
+    from ..intersection import CRITERIA
 
     p = sub.add_parser(
         "intersect",
@@ -98,14 +98,14 @@ def _range(ends) -> list[str]:
 
 
 def run(args) -> int:
-    from ..intersect import intersect
+    from ..intersection import intersect
 
     a = read_one(args.a, args)[0]
     b = read_one(args.b, args)[0]
     result = intersect(a, b, tol=_tol(args.tol), criterion=args.criterion, max_depth=args.max_depth,
                        method="exact" if args.exact else "subdivision")
     if args.plot:
-        from ..intersect.plot import plot
+        from ..intersection.plot import plot
 
         plot(a, b, result, args.plot, names=(args.a, args.b))
     if args.json:

@@ -14,7 +14,7 @@ from .bezier_package import from_bezier
 from .drawing import Drawing, PathCurve
 from .json_file import curve_from_dict, load_curve, read_json
 from .nurbs import from_nurbs
-from .read import read
+from .dispatch import read
 from .svg import read_svg
 from .fonts import read_glyphs
 

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from ..curve import RationalBezier
 from ..errors import CurveTypeError, InvalidCurveError
-from ..numbers import short_repr
+from ..kernel.numbers import short_repr
 
 
 def from_bezier(curve) -> RationalBezier:

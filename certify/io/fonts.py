@@ -20,7 +20,7 @@ from flint import fmpq
 
 from ..curve import RationalBezier
 from ..errors import CurveTypeError, InvalidCurveError
-from ..numbers import short_repr
+from ..kernel.numbers import short_repr
 from .drawing import Drawing, PathCurve
 
 _MAX_COMPONENT_DEPTH = 32

@@ -17,7 +17,7 @@ from pathlib import Path
 
 from ..curve import RationalBezier
 from ..errors import CurveTypeError, InvalidCurveError
-from ..numbers import short_repr
+from ..kernel.numbers import short_repr
 from .drawing import Drawing, single
 
 MAX_DEPTH = 64  # deeper JSON than this cannot be a curve file (a curve nests 3 levels)

@@ -13,9 +13,9 @@ from collections.abc import Sequence
 
 from flint import fmpq
 
-from ..curve import RationalBezier, _is_array, _rows
+from ..curve import RationalBezier, _rows
 from ..errors import CurveTypeError, InvalidCurveError
-from ..numbers import short_repr, to_fmpq
+from ..kernel.numbers import short_repr, to_fmpq
 from .drawing import Drawing, PathCurve
 
 

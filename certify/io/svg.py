@@ -44,8 +44,8 @@ from flint import arb, ctx, fmpq
 
 from ..curve import RationalBezier
 from ..errors import CurveTypeError, InvalidCurveError
-from ..intervals import pow_ball, sqrt_nonnegative
-from ..numbers import exact_root, short_repr, to_fmpq
+from ..kernel.balls import pow_ball, sqrt_nonnegative
+from ..kernel.numbers import exact_root, short_repr, to_fmpq
 from .drawing import Drawing, PathCurve
 
 DEFAULT_TOLERANCE = fmpq(1, 2 ** 40)
@@ -801,6 +801,6 @@ def _nice_upper(x: fmpq) -> fmpq:
     """``x`` rounded up to 3 significant binary-decimal digits (a short number for an error bound)."""
     if x == 0:
         return x
-    from ..intervals import decimal_string
+    from ..kernel.decimals import decimal_string
 
     return to_fmpq(decimal_string(Fraction(int(x.p), int(x.q)), 3, up=True))

@@ -1,5 +1,5 @@
-"""Arb balls: exact endpoints, exact (de)serialisation, outward conversions to floats and to decimal text,
-and the powers and roots that Arb leaves undefined on balls holding 0.
+"""Arb balls: exact endpoints, exact (de)serialisation, outward conversions to floats, and the powers and
+roots that Arb leaves undefined on balls holding 0 (decimal text: :mod:`.decimals`).
 
 Every function states what its output encloses. An arb ball's midpoint and radius are dyadic numbers, so
 its endpoints are exact rationals (:func:`endpoints`), independent of the working precision.
@@ -64,100 +64,14 @@ def float_up(x: arb) -> float:
     return math.nextafter(float(x.upper()), math.inf)
 
 
-# -- decimal text -----------------------------------------------------------------------------------------
-def _digits10(n: int) -> int:
-    return len(str(abs(n)))
-
-
-def _magnitude(q: Fraction) -> int:
-    """floor(log10(q)) for q > 0."""
-    e = _digits10(q.numerator) - _digits10(q.denominator)
-    while Fraction(10) ** e > q:
-        e -= 1
-    while Fraction(10) ** (e + 1) <= q:
-        e += 1
-    return e
-
-
-def decimal_string(q, digits: int, up: bool) -> str:
-    """The rational ``q`` rounded to ``digits`` significant decimal digits, toward +inf if ``up`` else toward
-    -inf (plain notation for exponents -6..20, else ``1.5e-30``)."""
-    q = Fraction(q) if not hasattr(q, "p") else Fraction(int(q.p), int(q.q))
-    if q == 0:
-        return "0"
-    shift = digits - 1 - _magnitude(abs(q))
-    scaled = q * Fraction(10) ** shift
-    n = scaled.numerator // scaled.denominator  # floor
-    if up and Fraction(n) != scaled:
-        n += 1
-    sign = "-" if n < 0 else ""
-    s = str(abs(n))
-    exp = -shift  # value = n * 10^exp
-    point = len(s) + exp  # position of the decimal point within s
-    if -6 <= point - 1 < 21:
-        if point <= 0:
-            body = "0." + "0" * (-point) + s
-        elif point >= len(s):
-            body = s + "0" * (point - len(s))
-        else:
-            body = s[:point] + "." + s[point:]
-        if "." in body:
-            body = body.rstrip("0").rstrip(".")
-        return sign + body
-    mant = s[0] + ("." + s[1:].rstrip("0") if s[1:].rstrip("0") else "")
-    return f"{sign}{mant}e{point - 1}"
-
-
-def interval(x: arb, digits: int = 20) -> list[str]:
-    """``[lo, hi]``: decimal strings with lo <= every point of the ball ``x`` <= hi."""
-    if not x.is_finite():
-        raise ValueError("ball is not finite")
-    lo, hi = endpoints(x)
-    return [decimal_string(lo, digits, up=False), decimal_string(hi, digits, up=True)]
-
-
-def interval_of_rational(q, digits: int = 20) -> list[str]:
-    """``[lo, hi]`` decimal strings with lo <= q <= hi."""
-    return [decimal_string(q, digits, up=False), decimal_string(q, digits, up=True)]
-
-
-def _nearest(q: Fraction, digits: int) -> Fraction:
-    if q == 0:
-        return q
-    shift = digits - 1 - _magnitude(abs(q))
-    scale = Fraction(10) ** shift
-    return Fraction(round(q * scale)) / scale
-
-
-def ball_repr(x, digits: int = 10) -> str:
-    """A readable, rigorous text for a ball: ``"[0.3333333333 ± 3.4e-11]"``, or ``"0.5"`` when exact.
-
-    The midpoint is printed with at most ``digits`` significant digits (fewer when the ball is wide), and the
-    printed radius is rounded up so that the printed interval [mid - rad, mid + rad] contains the whole ball.
-    Exact values that fit in 30 digits are printed alone. Accepts an arb or an fmpq."""
-    if isinstance(x, fmpq):
-        lo = hi = Fraction(int(x.p), int(x.q))
-    else:
-        x = arb(x)
-        if x.is_nan():
-            return "[nan]"
-        if not x.is_finite():
-            return "[± inf]"
-        a, b = endpoints(x)
-        lo, hi = Fraction(int(a.p), int(a.q)), Fraction(int(b.p), int(b.q))
-    mid = (lo + hi) / 2
-    width = hi - lo
-    if width == 0:
-        text = decimal_string(mid, 30, up=True)
-        if Fraction(text) == mid:
-            return text
-    if width and mid:  # no digits beyond the ball's accuracy
-        digits = max(1, min(digits, _magnitude(abs(mid) / width) + 2))
-    m = _nearest(mid, digits)
-    rad = max(hi - m, m - lo)
-    if rad == 0:
-        return decimal_string(m, digits + 1, up=True)
-    return f"[{decimal_string(m, digits + 1, up=True)} ± {decimal_string(rad, 2, up=True)}]"
+def stable(x: arb) -> arb:
+    """The ball a pickle of x rebuilds (:func:`from_state` rounds a radius with a 30-bit mantissa up by one
+    unit of its last bit; anything else comes back exactly, and so does the result): x itself, or x with that
+    larger radius. Boxes are compared for meeting in this form."""
+    r, _f = x.rad().man_exp()
+    if int(r).bit_length() < 30:
+        return x
+    return from_state(state(x))
 
 
 def holding_precision(x: arb) -> int:

@@ -4,7 +4,7 @@ Modules, one job each:
 
 * :mod:`.parsing` — exact SymPy parsing of formulas (real symbols, no floats)
 * :mod:`.claims` — the :class:`Claim` record and field validation
-* :mod:`.resolve` — auxiliary definitions, free variables
+* :mod:`.resolved` — auxiliary definitions, free variables
 * :mod:`.loader` — TOML / Python / built-in ledger loading, ``uses`` order
 * :mod:`.arbeval` — SymPy -> python-flint (fmpq / arb) evaluator, three-valued formulas
 * :mod:`.cex` — counterexample checker and random search
@@ -18,32 +18,19 @@ The names below are imported on first use, so that ``certify verify``'s main pro
 files and schedules workers) does not import SymPy and the solvers.
 """
 import importlib
-import sys
-import types
 
 _EXPORTS = {
-    "Claim": "claims", "claim_from_dict": "claims", "Options": "options", "verify_all": "engine",
-    "verify_claim": "engine", "load_claims": "loader", "load_file": "loader", "resolve": "resolve",
+    "Claim": "claims", "claim_from_dict": "claims", "Options": "options", "verify_all": "worker",
+    "verify_claim": "engine", "load_claims": "loader", "load_file": "loader", "resolve": "resolved",
 }
 
 __all__ = sorted(_EXPORTS)
 
 
-class _Package(types.ModuleType):
-    """``certify.ledger`` with its exports imported on first use.  ``resolve`` is both a submodule and the
-    exported function: as before, the package attribute is the function."""
-
-    def __getattr__(self, name):
-        if name in _EXPORTS:
-            value = getattr(importlib.import_module(f".{_EXPORTS[name]}", __name__), name)
-            super().__setattr__(name, value)
-            return value
+def __getattr__(name: str):
+    module = _EXPORTS.get(name)
+    if module is None:
         raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-    def __setattr__(self, name, value):
-        if name in _EXPORTS and isinstance(value, types.ModuleType) and value.__name__ == f"{__name__}.{name}":
-            value = getattr(value, name)  # the import system binding the submodule: bind the function instead
-        super().__setattr__(name, value)
-
-
-sys.modules[__name__].__class__ = _Package
+    value = getattr(importlib.import_module(f".{module}", __name__), name)
+    globals()[name] = value
+    return value

@@ -29,7 +29,7 @@ from .budget import within_budget
 from .cex import PointEvaluator, point_to_strings, simple_bounds
 from .parsing import parse, real_symbol
 from .results import MethodResult
-from .resolve import Resolved, parse_box
+from .resolved import Resolved, parse_box
 
 DEFAULT_BOXES = 4000
 DEFAULT_SECONDS = 3.0  # CPU seconds (of the thread running the search), like every budget below

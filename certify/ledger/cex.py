@@ -11,7 +11,7 @@ import sympy
 from .algebraic import REFINE_BITS, AlgebraicReal, is_algebraic_point, sign_at, value_to_json
 from .arbeval import atom_parts, compile_expr, compile_formula, exact_env, precision, to_fmpq
 from .definedness import definedness  # noqa: F401  (re-exported: the one definedness collector)
-from .resolve import Resolved, parse_box
+from .resolved import Resolved, parse_box
 
 PRECISIONS = (128, 512)
 

@@ -3,7 +3,7 @@ in dependency order.
 
 One time limit bounds all of a claim's checks (its ``timeout``, or ``--timeout``; CPU seconds, see
 :class:`~.options.Budget`): the methods share it — each solver call gets what is left (less a reserve for a
-``bnb`` after it), a method that finds no time left is undecided — and :func:`verify_all` runs each claim
+``bnb`` after it), a method that finds no time left is undecided — and :func:`.worker.verify_all` runs each claim
 in a worker process that is killed once the limit is passed (:mod:`.worker`), so parsing, sampling and
 every method are bounded, not only solver calls.
 """
@@ -21,13 +21,13 @@ from .exact import sympy_prove
 from .exists import from_negation, negation
 from .nonempty import domain_nonempty
 from .options import WALL_FACTOR, Budget, LemmaInfo, Options, claim_limit
-from .resolve import Resolved, resolve
+from .resolved import Resolved, resolve
 from .results import ClaimResult, MethodResult
 from .verdict import decide, decide_sub, evidence, mark_stopped, proved_by, refuted_by
 from .witness import check_witness
 from .z3check import z3_exists, z3_prove
 
-__all__ = ["Options", "LemmaInfo", "run_methods", "check_subclaim", "verify_claim", "verify_all", "evidence"]
+__all__ = ["Options", "LemmaInfo", "run_methods", "check_subclaim", "verify_claim", "evidence"]
 
 #: ``on_event(role, kind, payload)``: ``("start", method name)`` before a method, ``("method", MethodResult)``
 #: after it; role ``""`` for the claim itself, ``"correction"`` / ``"condition"`` for its sub-claims.
@@ -207,7 +207,7 @@ def verify_claim(claim: Claim, lemmas: dict[str, LemmaInfo] | None = None, opts:
                  budget: Budget | None = None, on_event: EventHook | None = None) -> ClaimResult:
     """Check one claim in this process and decide its verdict (``refuted``/``erratum``/``conditional``/
     ``proved``/``open``).  The claim's limit (``budget``, default: starting now) is shared cooperatively by
-    its checks and its correction / condition; only :func:`verify_all` (a worker process per claim) also
+    its checks and its correction / condition; only :func:`.worker.verify_all` (a worker process per claim) also
     stops a check that does not return."""
     lemmas = lemmas or {}
     opts = opts or Options()
@@ -231,14 +231,3 @@ def _timed_out(m: MethodResult) -> bool:
     """A method that gave up because its share of the time limit ran out (Z3: reason ``timeout``/``canceled``)."""
     reason = str(m.details.get("reason", ""))
     return m.status == "undecided" and ("timeout" in reason or "canceled" in reason)
-
-
-def verify_all(claims: list[Claim], opts: Options | None = None, jobs: int = 1, progress=None,
-               isolate: bool = True) -> list[ClaimResult]:
-    """Check ``claims`` in dependency order; results keep the input order.
-
-    ``isolate`` (default): in ``jobs`` worker processes, each claim killed at its time limit (verdict
-    ``open``, reason ``timeout``); ``isolate=False``: in this process, one claim after the other."""
-    from .worker import run_claims
-
-    return run_claims(claims, opts or Options(), jobs=jobs, progress=progress, isolate=isolate)

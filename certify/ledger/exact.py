@@ -21,7 +21,7 @@ from .arbeval import atom_parts
 from .budget import within_budget
 from .cex import simple_bounds
 from .results import MethodResult
-from .resolve import Resolved
+from .resolved import Resolved
 
 MAX_DEGREE = 60  # exact real-root isolation beyond this degree is left to the other methods
 

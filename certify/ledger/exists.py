@@ -15,7 +15,7 @@ import sympy
 from ..errors import InvalidClaimError
 from . import terms
 from .cex import PointEvaluator
-from .resolve import Resolved
+from .resolved import Resolved
 from .results import MethodResult
 
 

@@ -85,7 +85,7 @@ def load_file(path, ledger: bool = False) -> list[Claim]:
 def validate_claim(c: Claim) -> None:
     """Parse and resolve every formula of ``c`` (and of its correction / condition), its witness,
     counterexample and box; raise :class:`InvalidClaimError` on the first problem."""
-    from .resolve import parse_box, resolve
+    from .resolved import parse_box, resolve
 
     res = resolve(c)
     if c.witness:

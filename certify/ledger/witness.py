@@ -10,7 +10,7 @@ import time
 from ..errors import InvalidClaimError
 from .cex import PointEvaluator, point_to_strings
 from .results import MethodResult
-from .resolve import Resolved
+from .resolved import Resolved
 
 
 def check_witness(res: Resolved) -> MethodResult:

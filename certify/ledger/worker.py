@@ -453,3 +453,12 @@ def shutdown() -> None:
         forkserver._forkserver._stop()
     except (AttributeError, OSError, ChildProcessError):
         pass
+
+
+def verify_all(claims: list[Claim], opts: Options | None = None, jobs: int = 1, progress=None,
+               isolate: bool = True) -> list[ClaimResult]:
+    """Check ``claims`` in dependency order; results keep the input order.
+
+    ``isolate`` (default): in ``jobs`` worker processes, each claim killed at its time limit (verdict
+    ``open``, reason ``timeout``); ``isolate=False``: in this process, one claim after the other."""
+    return run_claims(claims, opts or Options(), jobs=jobs, progress=progress, isolate=isolate)

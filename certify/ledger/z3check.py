@@ -24,7 +24,7 @@ from .cpuwatch import CpuWatch
 from .definedness import Knowledge, definedness
 from .options import WALL_FACTOR
 from .results import MethodResult
-from .resolve import Resolved
+from .resolved import Resolved
 from .z3enc import Encoder, model_value
 
 LOGIC = "QF_NRA"

@@ -1,0 +1,99 @@
+"""The narrow phase as picklable tasks, so that any ``concurrent.futures.Executor`` (a process pool, a Dask
+cluster's executor) can run it.
+
+A batch is ``(tol, curves, tasks)``: ``curves`` maps a curve number to its exact data (tuples of
+``fmpq``, which pickle), ``tasks`` is a list of ``("self", i, closed)`` (the self-intersections of curve i,
+:mod:`.selfx`) and ``("pair", i, j, joins)`` (curves i < j, :mod:`.pairs`). :func:`run_batch` returns, per
+task, ``(records, overlaps, complete, counters)`` with every ball as its exact integer state
+(:mod:`.result`), so the answer crosses process boundaries unchanged.
+"""
+from __future__ import annotations
+
+import time
+
+from flint import arb, ctx
+
+from ..curve import RationalBezier
+from ..intersection.result import stable
+from .monotone import Hodograph
+from .pairs import pair_intersections
+from .result import CLUSTER, ball_state
+from .selfx import self_intersections
+
+
+def curve_state(c: RationalBezier) -> tuple:
+    return (c.points, c.weights)
+
+
+def curve_of(state: tuple) -> RationalBezier:
+    points, weights = state
+    return RationalBezier(points, weights)
+
+
+_UNIT = arb((1, -1), (1, -1))  # [1/2 +- 1/2] = [0, 1], exactly
+
+
+def _clip(x: arb) -> arb:
+    """A parameter box cut to the curve's domain [0, 1] (it holds parameters of points of the curve); the
+    box itself when the cut ball, rounded outward, would reach beyond it."""
+    if x.lower() >= 0 and x.upper() <= 1:
+        return x
+    with ctx.workprec(max(ctx.prec, 64 + max(0, -int(x.mid().man_exp()[1]), -int(x.rad().man_exp()[1])))):
+        y = stable(x.intersection(_UNIT))
+    return y if x.contains(y) else x
+
+
+def _records(i: int, j: int, boxes, overlaps) -> tuple[list, list]:
+    recs = []
+    for b in boxes:
+        status = b.status if "cusp" not in b.tags else CLUSTER
+        recs.append((i, j, ball_state(_clip(b.t)), ball_state(_clip(b.s)), ball_state(b.point[0]),
+                     ball_state(b.point[1]), status, "join" in b.tags))
+    ovs = [(i, j) + tuple(ball_state(x) for x in o) for o in overlaps]
+    return recs, ovs
+
+
+def run_task(tol: float, curves: dict, task: tuple, hodographs: dict | None = None) -> tuple:
+    """Run one task; ``hodographs`` caches each curve's Hodograph across the tasks of a batch."""
+    counters: dict = {}
+    cache = hodographs if hodographs is not None else {}
+
+    def hodo(i):
+        if i not in cache:
+            cache[i] = Hodograph(curves[i])
+        return cache[i]
+
+    t0 = time.thread_time()
+    with ctx.workprec(53):  # the same starting precision in every process
+        if task[0] == "self":
+            _, i, closed = task
+            boxes, overlaps, ok = self_intersections(curves[i], tol, closed, counters, hodo(i))
+            recs, ovs = _records(i, i, boxes, overlaps)
+        else:
+            _, i, j, joins = task
+            hs = (hodo(i), hodo(j)) if joins else None
+            boxes, overlaps, ok = pair_intersections(curves[i], curves[j], tol, joins, counters, hs)
+            recs, ovs = _records(i, j, boxes, overlaps)
+    counters["cpu_seconds"] = time.thread_time() - t0
+    return recs, ovs, ok, counters
+
+
+def run_batch(batch: tuple) -> list[tuple]:
+    """Run every task of a batch (in this process); the result pickles."""
+    tol, states, tasks = batch
+    curves = {i: curve_of(st) for i, st in states.items()}
+    cache: dict = {}
+    return [run_task(tol, curves, task, cache) for task in tasks]
+
+
+def _curves_of(task: tuple) -> tuple:
+    return (task[1],) if task[0] == "self" else (task[1], task[2])
+
+
+def make_batches(tol: float, curves: list, tasks: list, size: int) -> list[tuple]:
+    out = []
+    for k in range(0, len(tasks), size):
+        chunk = tasks[k:k + size]
+        needed = sorted({i for task in chunk for i in _curves_of(task)})
+        out.append((tol, {i: curve_state(curves[i]) for i in needed}, chunk))
+    return out

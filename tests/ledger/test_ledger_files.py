@@ -1,0 +1,28 @@
+"""The built-in ledger and the examples load and validate (ids unique, every formula parses, every `uses`
+resolves, witnesses/counterexamples name every free variable).  Verdicts are checked by `certify verify`."""
+from __future__ import annotations
+
+from pathlib import Path
+
+from certify.ledger import load_claims, load_file
+from certify.ledger.loader import default_ledger_files
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def test_default_ledger_loads():
+    files = default_ledger_files()
+    claims = load_claims()
+    if not files:
+        assert claims == []
+        return
+    assert len({c.id for c in claims}) == len(claims)
+    assert all(c.expected is not None for c in claims)
+
+
+def test_examples_load():
+    for name in ("user_claims.toml", "user_claims.py"):
+        claims = load_file(ROOT / "proofs" / "examples" / name)
+        assert len(claims) >= 3
+        assert {"proved", "refuted"} <= {c.expected for c in claims}
+        assert any(c.kind == "exists" for c in claims)
