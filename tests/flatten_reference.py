@@ -1,4 +1,4 @@
-"""An independent check of a flattening (used by tests/test_flatten*.py).
+"""An independent check of a flattening (used by tests/flattening/).
 
 Nothing here calls certify's flattening code. A curve is plain data (control points and weights as
 ``Fraction``); a polyline is its parameters and vertices. The checks:

@@ -24,7 +24,7 @@ strip by more than the sum of both errors. Every computed bound is a short sum o
 non-negative floats, so its own relative rounding error is below 10 u; each is multiplied by
 SAFE = 1 + 2^-40 (and compared with a strict inequality after one more rounding), which makes the
 comparisons true of the exact quantities. Without the error terms a pair of curves touching within
-rounding (see tests/test_intersect_fast.py) would be wrongly pruned.
+rounding (see tests/intersection/test_intersect_fast.py) would be wrongly pruned.
 
 Everything else is a heuristic that only chooses *what to prove*: flatness (a float estimate of the
 criterion's height bound, :func:`flat_factor`), Newton seeds, and the tentative Krawczyk boxes

@@ -1,7 +1,7 @@
 """proofs/claims/flatten.toml: the claims that make certify.flatten sound load, the key ones are proved, and
 their mutants (the overshoot term dropped, the Peano constant or the Green function changed, the in-range
 condition dropped, the count's 8 made 9) are refuted with confirmed counterexamples.
-The whole file is also checked with the rest of the ledger by tests/test_paper_ledger.py."""
+The whole file is also checked with the rest of the ledger by tests/ledger/test_paper_ledger.py."""
 from __future__ import annotations
 
 from pathlib import Path

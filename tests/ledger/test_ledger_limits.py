@@ -155,7 +155,7 @@ def test_claim_limit_counts_cpu_time(monkeypatch):
 
 
 # hostile inputs of issue 7 (defect class 7): all true on [0, 1].  The parser's size limits refuse each of
-# them before anything is computed (tests/test_ledger_soundness_parsing.py checks every one in-process);
+# them before anything is computed (tests/ledger/test_ledger_soundness_parsing.py checks every one in-process);
 # through the CLI a file of them is bad input: exit 2, one line, at once.
 HOSTILE = {
     "pow2000": "t**2000 <= 1",

@@ -1,7 +1,7 @@
 """The whole claims ledger of the paper, as CI runs it: every verdict must equal the recorded expectation.
 
 This is `certify verify` inside the test run, so a proof that breaks turns CI red. The checks that the
-verifier *can* fail (mutants refuted, vacuous proofs rejected) are in tests/test_ledger_engine.py.
+verifier *can* fail (mutants refuted, vacuous proofs rejected) are in tests/ledger/test_ledger_engine.py.
 """
 from __future__ import annotations
 
