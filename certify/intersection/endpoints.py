@@ -7,6 +7,9 @@ from dataclasses import dataclass
 
 from flint import arb, fmpq
 
+from ..kernel.bernstein import to_fmpq_poly
+from ..kernel.numbers import to_fmpq
+
 
 @dataclass(frozen=True)
 class EndpointHit:
@@ -39,10 +42,6 @@ def invert(polys, point) -> tuple[list, bool]:
 UNKNOWN = object()  # :func:`hit_in` could not decide
 
 
-def _fmpq(x: float) -> fmpq:
-    return fmpq(*x.as_integer_ratio())
-
-
 def hit_in(which: str, end: int, a, b, region: tuple, width: float = 0.0):
     """The exact intersection with ``which`` ("a": t = end; "b": s = end) inside ``region`` = (t_lo, t_hi,
     s_lo, s_hi) (floats), a box that the caller knows to hold *at most one* solution (it lies in a proved
@@ -66,16 +65,13 @@ def hit_in(which: str, end: int, a, b, region: tuple, width: float = 0.0):
         if Q == P and lo <= k <= hi:
             u = fmpq(k)
             return _hit(which, end, arb(u), u)
-    from .system import _monomial
-
-    n = other.degree
     pts, ws = other.points, other.weights
     if other.is_polynomial:
-        f = _monomial([q[0] - P[0] for q in pts], n)
-        g = _monomial([q[1] - P[1] for q in pts], n)
+        f = to_fmpq_poly([q[0] - P[0] for q in pts])
+        g = to_fmpq_poly([q[1] - P[1] for q in pts])
     else:
-        f = _monomial([w * (q[0] - P[0]) for q, w in zip(pts, ws)], n)
-        g = _monomial([w * (q[1] - P[1]) for q, w in zip(pts, ws)], n)
+        f = to_fmpq_poly([w * (q[0] - P[0]) for q, w in zip(pts, ws)])
+        g = to_fmpq_poly([w * (q[1] - P[1]) for q, w in zip(pts, ws)])
     if f.is_zero() and g.is_zero():
         return UNKNOWN  # the other curve is the single point P (excluded by validation)
     h = g if f.is_zero() else (f if g.is_zero() else f.gcd(g))
@@ -88,9 +84,9 @@ def hit_in(which: str, end: int, a, b, region: tuple, width: float = 0.0):
     if q.degree() == 1:
         c0, c1 = q.coeffs()
         u = -fmpq(c0) / fmpq(c1)
-        L, H = _fmpq(lo), _fmpq(hi)
+        L, H = to_fmpq(lo), to_fmpq(hi)
         return _hit(which, end, arb(u), u) if L <= u <= H else None
-    L, H = _fmpq(lo), _fmpq(hi)
+    L, H = to_fmpq(lo), to_fmpq(hi)
     qL, qH = q(L), q(H)
     if qL == 0:
         return _hit(which, end, arb(L), L)
@@ -101,7 +97,7 @@ def hit_in(which: str, end: int, a, b, region: tuple, width: float = 0.0):
     from ..kernel.roots import AlgebraicReal
 
     root = AlgebraicReal(poly=q, lo=L, hi=H)
-    w = _fmpq(width)
+    w = to_fmpq(width)
     while root.exact is None and root.hi - root.lo > w:
         root.bisect()
     if root.exact is not None:

@@ -1,24 +1,13 @@
 """The Krawczyk test in float64 ball arithmetic: a rigorous proof of a claim box without Arb.
 
-:mod:`._kernel` runs this very algorithm in C, operation for operation (so both backends prove the same
+:mod:`certify.kernel._cintersect` runs this very algorithm in C, operation for operation (so both backends prove the same
 boxes with the same floats); this module is the pure-Python version and the statement of the argument.
 
-**Balls.** A ball (m, r) of floats stands for the real interval [m - r, m + r]. With u = 2^-53 and
-eta = 2^-1074, IEEE binary64 round-to-nearest gives, for floats x, y and o in {+, -, *}: |fl(x o y) - x o y|
-<= u |fl(x o y)| + eta/2, and the eta term is 0 for + and - (Higham, *Accuracy and Stability of Numerical
-Algorithms*, 2nd ed., section 2.1; sums are exact in the subnormal range). Hence, for balls a, b:
-
-* a + b: m = fl(a.m + b.m), r >= a.r + b.r + u |m|;
-* a * b: m = fl(a.m b.m), r >= |a.m| b.r + a.r |b.m| + a.r b.r + u |m| + eta;
-
-and every real x in a, y in b has x + y (resp. x y) in the result. A radius is computed in round-to-nearest
-and then passed through ``up(x) = fl(fl(x + C) K)``, C = 2^-1060, K = 1 + 2^-48. *Lemma:* if x is the
-round-to-nearest value of an expression E that adds and multiplies at most 12 non-negative floats (or
-absolute values of one rounded difference), each product used only in sums, then up(x) >= E. Proof: each
-sum is >= (1 - u) times its exact value, each product >= (1 - u) times its exact value minus eta/2, so
-x >= (1 - u)^12 E - 3 eta, i.e. E <= (x + 3 eta)(1 + 13 u); and up(x) >= (x + C)(1 - u)^2 K - eta/2
->= (x + C)(1 + 29 u) - eta/2 >= (x + 3 eta)(1 + 13 u) since C = 2^14 eta. (An overflow gives inf or NaN;
-every decision below is a strict comparison that is false for NaN, so it then fails safely.)
+**Balls.** A ball (m, r) of floats stands for [m - r, m + r]; :func:`certify.kernel.fp.badd`, ``bsub``,
+``bmul`` enclose the exact sum, difference and product of any points of two balls, with every radius passed
+through ``up`` (the error model and its lemma: :mod:`certify.kernel.fp`; ledger claims ``intersect.fp.*``).
+An overflow gives inf or NaN; every decision below is a strict comparison that is false for NaN, so it then
+fails safely.
 
 **Polynomials.** A curve's scaled homogeneous Bernstein coefficients (:mod:`.floats`) are floats within e
 of the exact ones, so each is the ball (c_i, e). De Casteljau in ball arithmetic at a float t (the ball
@@ -43,38 +32,10 @@ X <- K(X) intersected with X while it shrinks (no proof needed: every zero of X 
 """
 from __future__ import annotations
 
-import math
+from ..kernel.fp import ONE, ZERO, badd, ball_hi, ball_lo, ball_of, bmul, bsub, up
 
-U = 2.0 ** -53
-ETA = 2.0 ** -1074
-UP_C = 2.0 ** -1060
-UP_K = 1.0 + 2.0 ** -48
 JUMP = 2.0 ** -40  # radius of the box around the seed tried after the claim box is proved
 TIGHTEN = 4  # at most this many K(X) intersected with X steps
-_INF = math.inf
-_nextafter = math.nextafter
-ONE = (1.0, 0.0)
-ZERO = (0.0, 0.0)
-
-
-def up(x: float) -> float:
-    """An upper bound of the exact value of a radius expression evaluated in round-to-nearest (lemma)."""
-    return (x + UP_C) * UP_K
-
-
-def badd(a, b):
-    m = a[0] + b[0]
-    return m, up((a[1] + b[1]) + U * abs(m))
-
-
-def bsub(a, b):
-    m = a[0] - b[0]
-    return m, up((a[1] + b[1]) + U * abs(m))
-
-
-def bmul(a, b):
-    m = a[0] * b[0]
-    return m, up(((abs(a[0]) * b[1] + a[1] * abs(b[0])) + a[1] * b[1]) + (U * abs(m) + ETA))
 
 
 def _finite(*xs) -> bool:
@@ -168,23 +129,8 @@ def kstep(A: BallCurve, B: BallCurve, mt: float, rt: float, ms: float, rs: float
     return bool(wpos and inside), kt, ks
 
 
-def lo_of(b) -> float:
-    return _nextafter(b[0] - b[1], -_INF)
-
-
-def hi_of(b) -> float:
-    return _nextafter(b[0] + b[1], _INF)
-
-
-def ball_of(lo: float, hi: float):
-    """A ball containing [lo, hi]."""
-    m = 0.5 * lo + 0.5 * hi
-    a, b = hi - m, m - lo
-    return m, up(a if a > b else b)
-
-
 def _meet(lo: float, hi: float, k) -> tuple[float, float]:
-    klo, khi = lo_of(k), hi_of(k)
+    klo, khi = ball_lo(k), ball_hi(k)
     return (klo if klo > lo else lo), (khi if khi < hi else hi)
 
 
@@ -215,16 +161,16 @@ def prove(A: BallCurve, B: BallCurve, jacobian, claim):
     ok, kt, ks = kstep(A, B, t, rt, s, rs, Y)
     if not ok:
         return None
-    elo, ehi = _meet(lo_of((t, rt)), hi_of((t, rt)), kt)
-    flo, fhi = _meet(lo_of((s, rs)), hi_of((s, rs)), ks)
+    elo, ehi = _meet(ball_lo((t, rt)), ball_hi((t, rt)), kt)
+    flo, fhi = _meet(ball_lo((s, rs)), ball_hi((s, rs)), ks)
     # the jump: a tiny proved box around the seed, inside the enclosure, holds the same (only) zero
     if ehi - elo > 2 * JUMP or fhi - flo > 2 * JUMP:
         jt, js = (t, JUMP), (s, JUMP)
-        if elo < lo_of(jt) and hi_of(jt) < ehi and flo < lo_of(js) and hi_of(js) < fhi:
+        if elo < ball_lo(jt) and ball_hi(jt) < ehi and flo < ball_lo(js) and ball_hi(js) < fhi:
             ok, kt, ks = kstep(A, B, t, JUMP, s, JUMP, Y)
             if ok:
-                elo, ehi = _meet(lo_of(jt), hi_of(jt), kt)
-                flo, fhi = _meet(lo_of(js), hi_of(js), ks)
+                elo, ehi = _meet(ball_lo(jt), ball_hi(jt), kt)
+                flo, fhi = _meet(ball_lo(js), ball_hi(js), ks)
     for _ in range(TIGHTEN):
         bt, bs = ball_of(elo, ehi), ball_of(flo, fhi)
         _, kt, ks = kstep(A, B, bt[0], bt[1], bs[0], bs[1], Y)

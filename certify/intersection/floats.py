@@ -5,55 +5,19 @@ A curve a(t) = (X(t), Y(t)) / W(t) is kept as its homogeneous Bernstein coeffici
 coordinate is below 2^8, :func:`grain`; the same power of two for both curves of a pair, so parameters are
 unchanged), weights by 2^-f (a common factor of all weights does not change the curve). Scaling by a power
 of two is exact, so coordinates near 1e308 do not overflow. Each float is within a stated bound of the
-exact scaled rational (:class:`FloatCurve`: u |v| + 2 eta for one rounding, u = 2^-53, eta = 2^-1074).
-
-:func:`bernstein` evaluates a Bernstein polynomial and its derivative in float (Volk–Schumaker Horner in
-t/(1-t) or (1-t)/t, stable for t near [0, 1]); it serves Newton seeds only, never a decision.
+exact scaled rational (:class:`FloatCurve`: u |v| + 2 eta for one rounding, u = 2^-53, eta = 2^-1074; the
+error model is :mod:`certify.kernel.fp`, the bounds are the ledger's claims ``intersect.floats.*``).
 """
 from __future__ import annotations
 
 import math
-from math import comb
 
 import numpy as np
-from flint import fmpq
 
 from ..kernel.backend import intersect_kernel as _kernel
+from ..kernel.bernstein import horner_tables
+from ..kernel.fp import ETA, GAMMA2, SAFE, U, exponent, nearest, scaled_nearest
 from .percurve import per_curve
-
-U = 2.0 ** -53  # unit roundoff of float64 (round to nearest)
-ETA = 2.0 ** -1074  # smallest subnormal: the absolute error of an operation that underflows
-SAFE = 1.0 + 2.0 ** -40  # covers the O(10 u) relative rounding of every computed error bound
-
-
-def _exponent(q: fmpq) -> int:
-    """An integer e with |q| < 2^e (q != 0), from exact integer sizes."""
-    p, d = abs(int(q.p)), int(q.q)
-    return p.bit_length() - d.bit_length() + 1
-
-
-def _scaled_float(q: fmpq, e: int) -> float:
-    """The float nearest to q * 2^-e (exact integer arithmetic, one rounding)."""
-    p, d = int(q.p), int(q.q)
-    if e >= 0:
-        d <<= e
-    else:
-        p <<= -e
-    return p / d  # Python's int/int division is correctly rounded
-
-
-def _nearest(q: fmpq) -> float:
-    """A float within 4 u |q| of q (python-flint's float(fmpq) divides the integers, correctly rounded;
-    the bound also covers a conversion that truncates or rounds twice). Raises OverflowError beyond the
-    float range."""
-    return float(q)
-
-
-try:
-    _nearest(fmpq(1, 3))
-except TypeError:  # pragma: no cover - python-flint without float(fmpq)
-    def _nearest(q: fmpq) -> float:  # noqa: F811
-        return int(q.p) / int(q.q)
 
 _LOW, _HIGH = 2.0 ** -500, 2.0 ** 500  # the fast conversion is used inside this magnitude range (so that
 # products w_i x_i stay normal floats)
@@ -72,7 +36,7 @@ def _fast_data(curve):
         p = pts[i]
         for c, out in ((p[0], xs), (p[1], ys)) + (() if poly else ((ws[i], fw),)):
             try:
-                v = _nearest(c)
+                v = nearest(c)
             except OverflowError:
                 return None
             if v != 0.0:
@@ -97,15 +61,14 @@ def _fast_data(curve):
         rel = 10 * U
     top = max(max(xl), -min(xl), max(yl), -min(yl))
     exy = (rel * top + 2 * ETA) * SAFE
-    g2 = (2 * U / (1 - 2 * U)) * SAFE
     n = m - 1
-    dxy = n * g2 * (top + exy) * SAFE + 2 * n * ETA
+    dxy = n * GAMMA2 * (top + exy) * SAFE + 2 * n * ETA
     wl, ew, dw = None, 0.0, 0.0
     if not poly:
         wl = [ldexp(w, -f) for w in fw]
         wmax = max(wl)
         ew = (4 * U * wmax + 2 * ETA) * SAFE
-        dw = n * g2 * (wmax + ew) * SAFE + 2 * n * ETA
+        dw = n * GAMMA2 * (wmax + ew) * SAFE + 2 * n * ETA
     return n, poly, e, f, xl, yl, wl, exy, ew, dxy, dw
 
 
@@ -124,7 +87,7 @@ def fast_data(curve, backend: str | None = None):
     if _prepare is not None and backend != "numpy":
         pts, ws = curve.points, curve.weights
         if type(pts) is tuple and type(ws) is tuple:
-            return _prepare(pts, ws, U, ETA, SAFE)
+            return _prepare(pts, ws)
     return _fast_data(curve)
 
 
@@ -161,21 +124,21 @@ class FloatCurve:
         self.n = curve.degree
         self.polynomial = poly = curve.is_polynomial
         coords = [c for p in pts for c in p if c != 0]
-        self.e = e = grain(max((_exponent(c) for c in coords), default=0))
+        self.e = e = grain(max((exponent(c) for c in coords), default=0))
         if poly:
             self.f = 0
-            self.xl = [_scaled_float(p[0], e) for p in pts]
-            self.yl = [_scaled_float(p[1], e) for p in pts]
+            self.xl = [scaled_nearest(p[0], e) for p in pts]
+            self.yl = [scaled_nearest(p[1], e) for p in pts]
         else:
-            self.f = f = max(_exponent(w) for w in wts)
-            self.xl = [_scaled_float(w * p[0], e + f) for p, w in zip(pts, wts)]
-            self.yl = [_scaled_float(w * p[1], e + f) for p, w in zip(pts, wts)]
+            self.f = f = max(exponent(w) for w in wts)
+            self.xl = [scaled_nearest(w * p[0], e + f) for p, w in zip(pts, wts)]
+            self.yl = [scaled_nearest(w * p[1], e + f) for p, w in zip(pts, wts)]
         mx = max(max(map(abs, self.xl)), max(map(abs, self.yl)))
         self.exy = (U * mx + 2 * ETA) * SAFE
         if poly:
             self.wl, self.ew = None, 0.0
         else:
-            self.wl = [_scaled_float(w, self.f) for w in wts]
+            self.wl = [scaled_nearest(w, self.f) for w in wts]
             self.ew = (U * max(self.wl) + 2 * ETA) * SAFE
         self.dxy = self.dw = None  # computed by floatsearch.Scaled
 
@@ -208,9 +171,10 @@ class FloatCurve:
         return X, Y, self.wl, (math.ldexp(self.exy, k) + (U * mx + 2 * ETA)) * SAFE, self.ew
 
     def tables(self, e: int) -> tuple:
-        """Bernstein tables (:func:`bernstein_tables`) of X, Y (and W) at the point exponent ``e``."""
+        """Bernstein tables (:func:`certify.kernel.bernstein.horner_tables`) of X, Y (and W) at the point
+        exponent ``e``."""
         X, Y, W, _, _ = self.lists(e)
-        return (bernstein_tables(X), bernstein_tables(Y), None if W is None else bernstein_tables(W))
+        return (horner_tables(X), horner_tables(Y), None if W is None else horner_tables(W))
 
     def arrays(self, e: int) -> tuple:
         """:meth:`lists` as numpy arrays."""
@@ -220,56 +184,3 @@ class FloatCurve:
 
 #: FloatCurve of a curve, cached (LRU keyed by the object; many pairs share a curve).
 float_curve = per_curve(FloatCurve)
-
-
-_BINOMIALS: dict = {}
-
-
-def binomials(n: int) -> tuple[list, list]:
-    """([C(n, i)], [n C(n-1, i)]) as floats (nearest; exact below 2^53), cached: the C kernel gets these."""
-    got = _BINOMIALS.get(n)
-    if got is None:
-        got = _BINOMIALS[n] = ([float(comb(n, i)) for i in range(n + 1)],
-                               [float(n * comb(n - 1, i)) for i in range(n)])
-    return got
-
-
-def bernstein_tables(c) -> tuple[list, list]:
-    """Coefficients for :func:`bernstein`: C(n, i) c_i and n C(n-1, i) (c_{i+1} - c_i) (the C kernel
-    computes the same products from :func:`binomials`)."""
-    if not isinstance(c, list):
-        c = c.tolist()
-    bv, bd = binomials(len(c) - 1)
-    val = [k * v for k, v in zip(bv, c)]
-    der = [k * (c[i + 1] - c[i]) for i, k in enumerate(bd)]
-    return val, der
-
-
-def bernstein(coeffs: list, t: float) -> float:
-    """sum_i coeffs[i] t^i (1-t)^(m-i), m = len(coeffs) - 1 (coeffs already times the binomials):
-    Horner in t/(1-t) times (1-t)^m for t <= 1/2, in (1-t)/t times t^m otherwise (the power by repeated
-    multiplication, so that the C kernel computes the very same float)."""
-    m = len(coeffs) - 1
-    if m == 0:
-        return coeffs[0]
-    r = 1.0 - t
-    if t <= 0.5:
-        u = t / r
-        acc = coeffs[m]
-        for i in range(1, m + 1):
-            acc = acc * u + coeffs[m - i]
-        base = r
-    else:
-        u = r / t
-        acc = coeffs[0]
-        for i in range(1, m + 1):
-            acc = acc * u + coeffs[i]
-        base = t
-    p = base
-    for _ in range(m - 1):
-        p = p * base
-    return acc * p
-
-
-def isfinite(*xs) -> bool:
-    return all(math.isfinite(x) for x in xs)

@@ -44,7 +44,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import floatproof
-from .floats import ETA, SAFE, U, bernstein, bernstein_tables, binomials
+from ..kernel.bernstein import float_binomials, horner, horner_tables, split_batch
+from ..kernel.fp import ETA, GAMMA2, SAFE, U
 
 FLAT = 2.0 ** -6  # a piece is flat (treated as its chord) when height <= FLAT * |chord|
 FLOAT_MIN_WIDTH = 2.0 ** -26  # float pieces are not split below this width (where height ~ width^2 ~ u)
@@ -229,10 +230,10 @@ def _rational_factor(W: np.ndarray, n: int, code: int) -> np.ndarray:
 
 def _values(tab, t: float):
     (cx, dx), (cy, dy), w = tab
-    X, Y, Xd, Yd = bernstein(cx, t), bernstein(cy, t), bernstein(dx, t), bernstein(dy, t)
+    X, Y, Xd, Yd = horner(cx, t), horner(cy, t), horner(dx, t), horner(dy, t)
     if w is None:
         return X, Y, 1.0, Xd, Yd, 0.0
-    return X, Y, bernstein(w[0], t), Xd, Yd, bernstein(w[1], t)
+    return X, Y, horner(w[0], t), Xd, Yd, horner(w[1], t)
 
 
 def newton(bern, t: float, s: float, wa: float, wb: float):
@@ -308,7 +309,7 @@ def _radius(tab, t: float, width: float) -> float:
     w = tab[2]
     if w is None:
         return width
-    W, dW = bernstein(w[0], t), bernstein(w[1], t)
+    W, dW = horner(w[0], t), horner(w[1], t)
     if dW != 0 and W > 0:
         return min(width, 0.25 * W / abs(dW))
     return width
@@ -336,24 +337,13 @@ def _split_ratio(P: Pieces, thr) -> np.ndarray:
     return np.where((w0 > 0) & (wn > 0), sig, 0.5)
 
 
-def _casteljau(C: np.ndarray, sig: np.ndarray):
-    r, s = (1.0 - sig)[:, None], sig[:, None]
-    left, right, row = [C[:, 0]], [C[:, -1]], C
-    for _ in range(C.shape[1] - 1):
-        row = r * row[:, :-1] + s * row[:, 1:]
-        left.append(row[:, 0])
-        right.append(row[:, -1])
-    right.reverse()
-    return np.stack(left, axis=1), np.stack(right, axis=1)
-
-
 def _children(P: Pieces, thr) -> Pieces:
     """Both children of every piece: rows 2k (left) and 2k + 1 (right)."""
     sig = _split_ratio(P, thr)
     tm = P.t0 + sig * (P.t1 - P.t0)
     parts = []
     for C in (P.X, P.Y) + (() if P.W is None else (P.W,)):
-        L, R = _casteljau(C, sig)
+        L, R = split_batch(C, sig)
         parts.append(np.stack([L, R], axis=1).reshape(-1, C.shape[1]))
     t0 = np.stack([P.t0, tm], axis=1).reshape(-1)
     t1 = np.stack([tm, P.t1], axis=1).reshape(-1)
@@ -542,10 +532,6 @@ def ball_curves(pd: PairData):
 # setting up a pair, and the entry point
 # -------------------------------------------------------------------------------------------------
 
-def _gamma(k: int) -> float:
-    return k * U / (1 - k * U)
-
-
 _THRESHOLDS: dict = {}
 _FLAT: dict = {}
 
@@ -580,16 +566,15 @@ class Scaled:
         if e == fc.e and fc.dxy is not None:
             self.dxy, self.dw = fc.dxy, fc.dw  # computed with the floats (floats._fast_data)
         else:
-            g2 = _gamma(2) * SAFE
             mxy = max(max(map(abs, xl)), max(map(abs, yl))) + exy
-            self.dxy = n * g2 * mxy * SAFE + 2 * n * ETA
-            self.dw = 0.0 if poly else n * g2 * (max(wl) + ew) * SAFE + 2 * n * ETA
+            self.dxy = n * GAMMA2 * mxy * SAFE + 2 * n * ETA
+            self.dw = 0.0 if poly else n * GAMMA2 * (max(wl) + ew) * SAFE + 2 * n * ETA
         code = CRITERION_CODES[crit]
         if poly:
             self.flat, self.thresholds = _flat_polynomial(code, n), ()
         else:
             self.flat, self.thresholds = code, _thresholds(n)
-        bv, bd = binomials(n)
+        bv, bd = float_binomials(n)
         self.spec = (n, int(poly), -1 if poly else int(self.flat), float(self.flat) if poly else 0.0,
                      self.e0, self.ew0, self.dxy, self.dw, self.thresholds, xl, yl, wl, bv, bd)
         self._np = self._bern = self._balls = None
@@ -602,8 +587,8 @@ class Scaled:
     @property
     def bern(self) -> tuple:
         if self._bern is None:
-            self._bern = (bernstein_tables(self.xl), bernstein_tables(self.yl),
-                          None if self.wl is None else bernstein_tables(self.wl))
+            self._bern = (horner_tables(self.xl), horner_tables(self.yl),
+                          None if self.wl is None else horner_tables(self.wl))
         return self._bern
 
     @property
@@ -658,6 +643,5 @@ def search(pd: PairData, backend: str | None = None, prove: bool = False, max_al
 def _search_c(pd: PairData, prove: bool = False, max_alive: int = MAX_FLOAT_ALIVE) -> Outcome:
     specs = pd.specs
     claims, left, stub, budget, proofs, st = _kernel.search(
-        specs[0], specs[1], pd.leaf_w, pd.cap, [list(b) for b in pd.exclude], SAFE, U, ETA, FLAT,
-        FLOAT_MIN_WIDTH, _RESOLVE, max_alive, pd.claim_scale, prove)
+        specs[0], specs[1], pd.leaf_w, pd.cap, [list(b) for b in pd.exclude], FLAT, FLOAT_MIN_WIDTH, _RESOLVE, max_alive, pd.claim_scale, prove)
     return Outcome(claims=claims, leftovers=left, stubborn=stub, budget=budget, stats=st, proofs=proofs)

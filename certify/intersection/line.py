@@ -22,7 +22,7 @@ A float filter runs first (:func:`_separated`): when every control point of the 
 on one side of the segment's line (for two segments: or both ends of the segment on one side of the other's
 line), or the bounding boxes are certainly disjoint, there is no intersection (the curve lies in the convex
 hull of its control points, weights being positive). Coordinates are converted to floats within 4 u of
-themselves (:func:`.floats._nearest`, u = 2^-53), magnitudes in [2^-500, 2^500] (else no filter). For the
+themselves (:func:`certify.kernel.fp.nearest`, u = 2^-53), magnitudes in [2^-500, 2^500] (else no filter). For the
 orientation c = (q_x - x0)(y1 - y0) - (q_y - y0)(x1 - x0) of a point q, each difference of converted floats
 is within 5.01 u (|a| + |b|) of the exact one, each product within 11.03 u S1 S2 (S the sums of magnitudes)
 and the computed c within 12.1 u (S_A S_B + S_C S_D) of the exact value; the filter uses 16 u times the
@@ -42,9 +42,10 @@ from math import inf, nextafter
 from flint import arb, ctx, fmpq, fmpq_poly
 
 from .criteria import effective_criterion
-from .floats import _nearest
 from .result import CLUSTER, UNIQUE, Intersection, IntersectionResult, boxes_meet
 from ..kernel.backend import intersect_kernel
+from ..kernel.bernstein import evaluate, to_fmpq_poly
+from ..kernel.fp import U, nearest
 
 _PRECISIONS = (1, 2, 4, 8)
 MAX_PREC = 1 << 16  # boxes of roots closer than about 2^-(MAX_PREC / 2) go to the general search
@@ -56,20 +57,6 @@ def _homogeneous(c):
         one = fmpq(1)
         return [p[0] for p in pts], [p[1] for p in pts], [one] * len(pts)
     return [w * p[0] for p, w in zip(pts, ws)], [w * p[1] for p, w in zip(pts, ws)], list(ws)
-
-
-def _bernstein(cs, s):
-    """sum_i cs[i] B_i^n(s) for n = len(cs) - 1 <= 2 (exact for fmpq, an enclosure for arb)."""
-    if len(cs) == 2:
-        return cs[0] * (1 - s) + cs[1] * s
-    r = 1 - s
-    return cs[0] * r * r + 2 * cs[1] * r * s + cs[2] * s * s
-
-
-def _monomial(cs) -> fmpq_poly:
-    if len(cs) == 2:
-        return fmpq_poly([cs[0], cs[1] - cs[0]])
-    return fmpq_poly([cs[0], 2 * (cs[1] - cs[0]), cs[0] - 2 * cs[1] + cs[2]])
 
 
 _USED: dict = {}
@@ -197,14 +184,14 @@ def _result(out, criterion, a, b, max_depth, t_start, filtered=False, path="segm
 
 
 _LOW, _HIGH = 2.0 ** -500, 2.0 ** 500
-_ORIENT = 16 * 2.0 ** -53  # the orientation error factor (module docstring)
-_BOX = 8 * 2.0 ** -53  # a converted coordinate is within 4.01 u |v| of the exact one; 8 u covers the rounding
+_ORIENT = 16 * U  # the orientation error factor (module docstring)
+_BOX = 8 * U  # a converted coordinate is within 4.01 u |v| of the exact one; 8 u covers the rounding
 
 
 def _floats(points):
     out = []
     for p in points:
-        x, y = _nearest(p[0]), _nearest(p[1])
+        x, y = nearest(p[0]), nearest(p[1])
         for v, q in ((x, p[0]), (y, p[1])):
             if v != 0.0:
                 if not _LOW <= (v if v > 0.0 else -v) <= _HIGH:
@@ -241,7 +228,7 @@ def separated(seg, cur, backend: str | None = None) -> bool:
     """True when the float filter proves that the segment and the curve do not meet (module docstring);
     the C kernel's copy of :func:`_separated` unless ``backend == "numpy"`` or it is not built."""
     if _kernel_separated is not None and backend != "numpy":
-        return _kernel_separated(seg.points, cur.points, 2.0 ** -53)
+        return _kernel_separated(seg.points, cur.points)
     return _separated(seg, cur)
 
 
@@ -275,7 +262,7 @@ def _ball(v) -> arb:
 def _roots(cs):
     """Roots of p = sum cs_i B_i (not identically 0) in [0, 1]: (s, double root?, minimal polynomial or
     None) with s an fmpq, or a function prec -> arb ball for an irrational root (with its quadratic)."""
-    q = _monomial(cs)
+    q = to_fmpq_poly(cs)
     co = q.coeffs() + [fmpq(0)] * 3
     a0, a1, a2 = fmpq(co[0]), fmpq(co[1]), fmpq(co[2])
     if a2 == 0:
@@ -332,8 +319,8 @@ class _Irrational:
 def _on_segment(s, poly, X, Y, W, P0, P1, dx, dy, dd, w0, w1):
     """(t, s, point) when c(s) lies on the segment (t in [0, 1]), else None (s: a ball when irrational)."""
     if not isinstance(s, _Irrational):  # everything exact
-        w = _bernstein(W, s)
-        px, py = _bernstein(X, s) / w, _bernstein(Y, s) / w
+        w = evaluate(W, s)
+        px, py = evaluate(X, s) / w, evaluate(Y, s) / w
         lam = ((px - P0[0]) * dx + (py - P0[1]) * dy) / dd
         if not 0 <= lam <= 1:
             return None
@@ -344,8 +331,8 @@ def _on_segment(s, poly, X, Y, W, P0, P1, dx, dy, dd, w0, w1):
         prec = max(base * extra, s.prec)
         with ctx.workprec(prec):
             z = s.ball(prec)
-            w = _bernstein(W, z)
-            px, py = _bernstein(X, z) / w, _bernstein(Y, z) / w
+            w = evaluate(W, z)
+            px, py = evaluate(X, z) / w, evaluate(Y, z) / w
             lam = ((px - P0[0]) * dx + (py - P0[1]) * dy) / dd
             if lam.upper() < 0 or lam.lower() > 1:
                 return None
@@ -355,8 +342,8 @@ def _on_segment(s, poly, X, Y, W, P0, P1, dx, dy, dd, w0, w1):
             if end in tested or not lam.contains(end):
                 continue
             tested.add(end)
-            h1 = _monomial([xi - P[0] * wi for xi, wi in zip(X, W)])
-            h2 = _monomial([yi - P[1] * wi for yi, wi in zip(Y, W)])
+            h1 = to_fmpq_poly([xi - P[0] * wi for xi, wi in zip(X, W)])
+            h2 = to_fmpq_poly([yi - P[1] * wi for yi, wi in zip(Y, W)])
             if h1 % poly == 0 and h2 % poly == 0:
                 return fmpq(end), s.ball(s.prec), P
     raise _Undecided("the point of an irrational root next to an end of the segment")

@@ -33,6 +33,7 @@ from dataclasses import dataclass
 
 from flint import arb, arb_poly, ctx, fmpq, fmpq_mpoly_ctx, fmpq_poly
 
+from ..kernel.balls import float_down, float_up
 from ..kernel.roots import (AlgebraicReal, sorted_unique, rational_between, real_roots_in_unit_interval, sign_variations)
 from .result import Overlap
 
@@ -41,17 +42,13 @@ _APPROACH = 64  # halvings of the distance from a critical parameter before its 
 
 
 def _inner_up(x: arb) -> float:
-    from .piece import up
-
     f = float(x.mid())
-    return f if x.rad() == 0 and arb(f) == x else up(x)
+    return f if x.rad() == 0 and arb(f) == x else float_up(x)
 
 
 def _inner_down(x: arb) -> float:
-    from .piece import down
-
     f = float(x.mid())
-    return f if x.rad() == 0 and arb(f) == x else down(x)
+    return f if x.rad() == 0 and arb(f) == x else float_down(x)
 
 
 def _mpoly(p: fmpq_poly, var: int):

@@ -12,21 +12,11 @@ import math
 
 from flint import arb
 
+from ..kernel.balls import float_down as down, float_up as up
+from ..kernel.bernstein import halves, restrict, split
 from .criteria import ball_curve_data, effective_criterion, height_bound
 
-HALF = arb(0.5)
 FLAT = 2.0 ** -6  # a piece is flat (treated as its chord) when height <= FLAT * |chord|
-_NEG, _POS = -math.inf, math.inf
-
-
-def down(x: arb) -> float:
-    """A float <= every point of the ball x."""
-    return math.nextafter(float(x.lower()), _NEG)
-
-
-def up(x: arb) -> float:
-    """A float >= every point of the ball x."""
-    return math.nextafter(float(x.upper()), _POS)
 
 
 class CurveInfo:
@@ -61,15 +51,9 @@ class CurveInfo:
         r = self._root
         if t0 == 0.0 and t1 == 1.0:
             return r
-        X, Y, W = r.X, r.Y, r.W
-        if t1 < 1.0:
-            s1 = arb(t1)
-            X, Y = _split(X, s1)[0], _split(Y, s1)[0]
-            W = None if W is None else _split(W, s1)[0]
-        if t0 > 0.0:
-            s0 = arb(t0) / arb(t1)
-            X, Y = _split(X, s0)[1], _split(Y, s0)[1]
-            W = None if W is None else _split(W, s0)[1]
+        a, b = arb(t0), arb(t1)
+        X, Y = restrict(r.X, a, b), restrict(r.Y, a, b)
+        W = None if r.W is None else restrict(r.W, a, b)
         got = Piece(self, t0, t1, depth_of(t1 - t0), X, Y, W)
         self._pieces[key] = got
         return got
@@ -84,34 +68,6 @@ class CurveInfo:
         ys = [arb(w * p[1]) for p, w in zip(c.points, c.weights)]
         ws = [arb(w) for w in c.weights]
         return Piece(self, 0.0, 1.0, 0, xs, ys, ws)
-
-
-def _halves(c: list) -> tuple[list, list]:
-    """De Casteljau at t = 1/2 of one coordinate list: (left, right) control values."""
-    left, right, row = [c[0]], [c[-1]], c
-    for _ in range(len(c) - 1):
-        row = [(row[i] + row[i + 1]) * HALF for i in range(len(row) - 1)]
-        left.append(row[0])
-        right.append(row[-1])
-    right.reverse()
-    return left, right
-
-
-def _split(c: list, sigma) -> tuple[list, list]:
-    """De Casteljau at t = sigma (a dyadic float, or an arb ball) of one coordinate list."""
-    if isinstance(sigma, arb):
-        s, r = sigma, 1 - sigma
-    elif sigma == 0.5:
-        return _halves(c)
-    else:
-        s, r = arb(sigma), arb(1.0 - sigma)
-    left, right, row = [c[0]], [c[-1]], c
-    for _ in range(len(c) - 1):
-        row = [row[i] * r + row[i + 1] * s for i in range(len(row) - 1)]
-        left.append(row[0])
-        right.append(row[-1])
-    right.reverse()
-    return left, right
 
 
 SPLITS = (1 / 16, 1 / 8, 1 / 4, 1 / 2, 3 / 4, 7 / 8, 15 / 16)
@@ -274,12 +230,16 @@ class Piece:
             if tm is None:
                 self._kids = ()
                 return None
-            xl, xr = _split(self.X, sigma)
-            yl, yr = _split(self.Y, sigma)
-            if self.W is None:
-                wl = wr = None
+            if sigma == 0.5:
+                cut = halves
             else:
-                wl, wr = _split(self.W, sigma)
+                at = arb(sigma)
+
+                def cut(c):
+                    return split(c, at)
+            xl, xr = cut(self.X)
+            yl, yr = cut(self.Y)
+            wl, wr = (None, None) if self.W is None else cut(self.W)
             self._kids = (Piece(self.info, self.t0, tm, depth_of(tm - self.t0), xl, yl, wl),
                           Piece(self.info, tm, self.t1, depth_of(self.t1 - tm), xr, yr, wr))
             self.info.stats["subdivisions"] += 1

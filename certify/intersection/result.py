@@ -6,34 +6,10 @@ from math import inf, nextafter
 
 from flint import arb, ctx
 
+from ..kernel.balls import from_state, holding_precision, stable, state
+
 UNIQUE = "unique"
 CLUSTER = "cluster"
-
-
-# -- exact (de)serialisation of arb balls: python-flint's arb does not pickle ------------------------
-
-def arb_state(x: arb) -> tuple:
-    """(mid mantissa, mid exponent, rad mantissa, rad exponent) as Python ints: the ball exactly."""
-    m, e = x.mid().man_exp()
-    r, f = x.rad().man_exp()
-    return int(m), int(e), int(r), int(f)
-
-
-def arb_from_state(state: tuple) -> arb:
-    """The ball of :func:`arb_state`: the midpoint exactly, the radius exactly or rounded up by one unit
-    of Arb's 30-bit radius mantissa (so the ball always contains the original)."""
-    m, e, r, f = state
-    return arb((m, e), (r, f))
-
-
-def stable(x: arb) -> arb:
-    """The ball a pickle of x rebuilds (:func:`arb_from_state` rounds a radius with a 30-bit mantissa up by
-    one unit of its last bit; anything else comes back exactly, and so does the result): x itself, or x
-    with that larger radius. Boxes are compared for meeting in this form (:func:`boxes_meet`)."""
-    r, f = x.rad().man_exp()
-    if int(r).bit_length() < 30:
-        return x
-    return arb_from_state(arb_state(x))
 
 
 def float_hull(t: arb, s: arb) -> tuple[float, float, float, float]:
@@ -63,8 +39,7 @@ def _text(x: arb, digits: int = 20) -> str:
     ball exactly."""
     from ..kernel.decimals import ball_repr
 
-    m, _e = x.mid().man_exp()
-    with ctx.workprec(max(256, abs(int(m)).bit_length() + 64)):
+    with ctx.workprec(holding_precision(x)):
         return ball_repr(x, digits)
 
 
@@ -74,13 +49,13 @@ def _range(ends, digits: int | None = 20) -> list[str]:
 
 
 def _intersection(t, s, point, status, extra=None):
-    return Intersection(t=arb_from_state(t), s=arb_from_state(s), point=tuple(arb_from_state(p) for p in point),
+    return Intersection(t=from_state(t), s=from_state(s), point=tuple(from_state(p) for p in point),
                         status=status, exact=extra)
 
 
 def _overlap(t, s, t_range, s_range, extra=None, rev=None):
-    return Overlap(t=arb_from_state(t), s=arb_from_state(s), t_range=tuple(arb_from_state(v) for v in t_range),
-                   s_range=tuple(arb_from_state(v) for v in s_range), exact=extra, reversed=rev)
+    return Overlap(t=from_state(t), s=from_state(s), t_range=tuple(from_state(v) for v in t_range),
+                   s_range=tuple(from_state(v) for v in s_range), exact=extra, reversed=rev)
 
 
 @dataclass(frozen=True)
@@ -125,7 +100,7 @@ class Intersection:
                 f"{_text(self.point[1], 15)}), status={self.status!r}{extra})")
 
     def __reduce__(self):
-        return _intersection, (arb_state(self.t), arb_state(self.s), tuple(arb_state(p) for p in self.point),
+        return _intersection, (state(self.t), state(self.s), tuple(state(p) for p in self.point),
                                self.status, self.exact)
 
 
@@ -180,8 +155,8 @@ class Overlap:
         return f"Overlap(t=[{_text(tl)}, {_text(th)}], s=[{_text(sl)}, {_text(sh)}]{extra})"
 
     def __reduce__(self):
-        return _overlap, (arb_state(self.t), arb_state(self.s), tuple(arb_state(v) for v in self.t_range),
-                          tuple(arb_state(v) for v in self.s_range), self.exact, self.reversed)
+        return _overlap, (state(self.t), state(self.s), tuple(state(v) for v in self.t_range),
+                          tuple(state(v) for v in self.s_range), self.exact, self.reversed)
 
 
 def print_digits(intersections, overlaps, complete: bool) -> list:

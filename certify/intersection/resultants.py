@@ -22,16 +22,16 @@ from __future__ import annotations
 from flint import arb, ctx, fmpq
 
 from .overlap import _univariate
-from .piece import down, up
+from ..kernel.balls import float_down, float_up, pow_ball
+from ..kernel.numbers import to_fmpq
 from ..kernel.roots import descartes_empty, roots_in, unit_roots
-from ..kernel.balls import pow_ball
 
 ROOT_PREC = 64
 MAX_DEGREE_PRODUCT = 25  # elimination only when deg a * deg b <= this (Res has degree <= 2 deg a deg b)
 
 
 def _balls(bs: list[arb]) -> list[tuple[float, float, arb]]:
-    return [(down(b), up(b), b) for b in bs]
+    return [(float_down(b), float_up(b), b) for b in bs]
 
 
 class ResultantFilter:
@@ -94,7 +94,7 @@ class ResultantFilter:
         could not all be isolated; the caller then cannot use the filter)."""
         out = []
         if self.rt is not None and not (descartes_empty(self.rt, t0, t1) or descartes_empty(self.rs, s0, s1)):
-            q = [fmpq(*x.as_integer_ratio()) for x in (t0, t1, s0, s1)]
+            q = [to_fmpq(x) for x in (t0, t1, s0, s1)]
             ts = roots_in(self.rt, q[0], q[1], self.prec)
             ss = roots_in(self.rs, q[2], q[3], self.prec) if ts else []
             if ts is None or ss is None:

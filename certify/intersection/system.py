@@ -12,6 +12,7 @@ import math
 
 from flint import arb, arb_poly, ctx, fmpq_poly
 
+from ..kernel.bernstein import basis, evaluate_power, to_fmpq_poly
 from .percurve import per_curve
 
 
@@ -26,50 +27,18 @@ def _float_coeffs(p: fmpq_poly) -> list[float]:
     return [_float(c) for c in p.coeffs()] or [0.0]
 
 
-def _horner(cs: list[float], x: float) -> float:
-    v = 0.0
-    for c in reversed(cs):
-        v = v * x + c
-    return v
-
-
 _NARROW = 2.0 ** -20  # balls narrower than this are evaluated by Horner directly (overestimation ~ radius)
-_BASIS: dict = {}
-
-
-def _basis(n: int) -> list:
-    """The Bernstein basis polynomials C(n, i) t^i (1 - t)^(n - i), i = 0..n, in monomial form (cached)."""
-    got = _BASIS.get(n)
-    if got is None:
-        from math import comb
-
-        one_minus = [fmpq_poly([1])]
-        for _ in range(n):
-            one_minus.append(one_minus[-1] * fmpq_poly([1, -1]))
-        got = [fmpq_poly([0] * i + [comb(n, i)]) * one_minus[n - i] for i in range(n + 1)]
-        _BASIS[n] = got
-    return got
-
-
 _ARB_BASIS: dict = {}
 
 
 def _arb_basis(n: int) -> list:
-    """:func:`_basis` as arb_poly at the current precision (exact: integer coefficients), cached."""
+    """The Bernstein basis (:func:`certify.kernel.bernstein.basis`) as arb_poly at the current precision
+    (exact: integer coefficients), cached per precision."""
     key = (n, ctx.prec)
     got = _ARB_BASIS.get(key)
     if got is None:
-        got = _ARB_BASIS[key] = [arb_poly(B) for B in _basis(n)]
+        got = _ARB_BASIS[key] = [arb_poly(B) for B in basis(n)]
     return got
-
-
-def _monomial(b: list, n: int) -> fmpq_poly:
-    """The monomial form of sum_i b_i B_i^n(t) (exact)."""
-    acc = fmpq_poly([])
-    for bi, B in zip(b, _basis(n)):
-        if bi != 0:
-            acc += B * bi
-    return acc
 
 
 class CurvePolys:
@@ -95,8 +64,8 @@ class CurvePolys:
     def exact(self):
         if self._exact is None:
             bx, by, bw = self.bern
-            x, y = _monomial(bx, self.n), _monomial(by, self.n)
-            w = fmpq_poly([1]) if bw is None else _monomial(bw, self.n)
+            x, y = to_fmpq_poly(bx), to_fmpq_poly(by)
+            w = fmpq_poly([1]) if bw is None else to_fmpq_poly(bw)
             self._exact = ((x, y, w), (x.derivative(), y.derivative(), w.derivative()))
         return self._exact[0]
 
@@ -182,8 +151,8 @@ class CurvePolys:
         return vals[0], vals[1], vals[2], vals[3], vals[4], vals[5]
 
     def fvalues(self, t: float):
-        x, y, w = (_horner(c, t) for c in self.fl)
-        dx, dy, dw = (_horner(c, t) for c in self.dfl)
+        x, y, w = (evaluate_power(c, t) for c in self.fl)
+        dx, dy, dw = (evaluate_power(c, t) for c in self.dfl)
         return x, y, w, dx, dy, dw
 
 

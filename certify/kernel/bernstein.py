@@ -15,6 +15,7 @@ its radius is the combination of the radii (x + t (y - x) would multiply them by
 """
 from __future__ import annotations
 
+from fractions import Fraction
 from functools import lru_cache
 from math import comb
 
@@ -59,6 +60,25 @@ def split(c, t):
     """``(left, right)``: the coefficient lists of p restricted to [0, t] and to [t, 1], each reparametrised
     to [0, 1] (de Casteljau at t)."""
     return _kernel(len(c) - 1)(c, t)
+
+
+def halves(c):
+    """:func:`split` at t = 1/2 with each step computed as (a + b) * 1/2: one rounding (the sum) per entry,
+    the halving exact (exact for fmpq, Fraction and int lists)."""
+    x = c[0]
+    if isinstance(x, (int, Fraction)):
+        half = Fraction(1, 2)
+    elif hasattr(x, "p"):  # fmpq
+        half = type(x)(1, 2)
+    else:  # float, arb
+        half = 0.5
+    left, right, row = [c[0]], [c[-1]], c
+    for _ in range(len(c) - 1):
+        row = [(row[i] + row[i + 1]) * half for i in range(len(row) - 1)]
+        left.append(row[0])
+        right.append(row[-1])
+    right.reverse()
+    return left, right
 
 
 def split_lists(lists, t):
@@ -150,12 +170,13 @@ def from_power(a) -> list:
     return out
 
 
-def basis(n: int):
-    """The Bernstein basis B_0^n, ..., B_n^n as python-flint ``fmpq_poly``."""
+@lru_cache(maxsize=128)
+def basis(n: int) -> tuple:
+    """The Bernstein basis B_0^n, ..., B_n^n as python-flint ``fmpq_poly`` (exact; cached, a tuple)."""
     from flint import fmpq_poly
 
     t, s = fmpq_poly([0, 1]), fmpq_poly([1, -1])
-    return [fmpq_poly([comb(n, i)]) * t ** i * s ** (n - i) for i in range(n + 1)]
+    return tuple(fmpq_poly([comb(n, i)]) * t ** i * s ** (n - i) for i in range(n + 1))
 
 
 def to_fmpq_poly(c):
@@ -163,6 +184,15 @@ def to_fmpq_poly(c):
     from flint import fmpq, fmpq_poly
 
     return fmpq_poly([fmpq(x) if not hasattr(x, "p") else x for x in to_power(list(c))])
+
+
+def evaluate_power(a, t):
+    """sum_k a_k t^k (Horner's rule on monomial coefficients a_0..a_n, e.g. from :func:`to_power`); exact
+    for exact inputs, an estimate for floats."""
+    v = 0
+    for c in reversed(a):
+        v = v * t + c
+    return v
 
 
 # -- numpy -----------------------------------------------------------------------------------------------

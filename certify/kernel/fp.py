@@ -13,7 +13,12 @@ k U / (1 - k U) (Higham, Lemma 3.1): :func:`gamma` returns a float >= gamma_k.
 ETA / 2, so the neighbouring float in the outward direction (``nextafter``) bounds z (:func:`next_up`,
 :func:`next_down`). A nonnegative *radius expression* computed in round to nearest (sums and products of at
 most 12 nonnegative floats) is bounded above by :func:`up`: up(x) = fl(fl(x + UP_C) UP_K), UP_C = 2^-1060,
-UP_K = 1 + 2^-48 (proof in :mod:`certify.intersection.floatproof`). Error bounds computed in float are
+UP_K = 1 + 2^-48. *Lemma:* if x is the round-to-nearest value of an expression E that adds and multiplies at
+most 12 nonnegative floats (or absolute values of one rounded difference), each product used only in sums,
+then up(x) >= E. Proof: each sum is >= (1 - U) times its exact value, each product >= (1 - U) times its
+exact value minus ETA/2, so x >= (1 - U)^12 E - 3 ETA, i.e. E <= (x + 3 ETA)(1 + 13 U); and up(x) >=
+(x + UP_C)(1 - U)^2 UP_K - ETA/2 >= (x + UP_C)(1 + 29 U) - ETA/2 >= (x + 3 ETA)(1 + 13 U) since UP_C =
+2^14 ETA (ledger claims ``intersect.fp.up.*``). Error bounds computed in float are
 multiplied by SAFE = 1 + 2^-40, which covers their own relative rounding (O(10 U)).
 
 **Balls.** A float ball (m, r) stands for [m - r, m + r]; :func:`badd`, :func:`bsub`, :func:`bmul` enclose
@@ -126,16 +131,19 @@ ZERO = (0.0, 0.0)
 
 
 def badd(a, b):
+    """The ball sum: m = fl(a.m + b.m), r = up(a.r + b.r + U |m|) (holds x + y for x in a, y in b)."""
     m = a[0] + b[0]
     return m, up((a[1] + b[1]) + U * abs(m))
 
 
 def bsub(a, b):
+    """The ball difference: m = fl(a.m - b.m), r = up(a.r + b.r + U |m|)."""
     m = a[0] - b[0]
     return m, up((a[1] + b[1]) + U * abs(m))
 
 
 def bmul(a, b):
+    """The ball product: m = fl(a.m b.m), r = up(|a.m| b.r + a.r |b.m| + a.r b.r + U |m| + ETA)."""
     m = a[0] * b[0]
     return m, up(((abs(a[0]) * b[1] + a[1] * abs(b[0])) + a[1] * b[1]) + (U * abs(m) + ETA))
 
@@ -160,8 +168,10 @@ def ball_of(lo: float, hi: float):
 # -- the C header ---------------------------------------------------------------------------------------
 MAX_DEGREE = 64  # the degree cap of the C kernels (:mod:`.backend`; beyond it the Python paths run)
 
+GAMMA2 = gamma(2)  # the rounding of one de Casteljau step r a + s b (two products and a sum)
+
 _C_CONSTANTS = (("CERTIFY_U", U), ("CERTIFY_ETA", ETA), ("CERTIFY_SAFE", SAFE), ("CERTIFY_UP_C", UP_C),
-                ("CERTIFY_UP_K", UP_K))
+                ("CERTIFY_UP_K", UP_K), ("CERTIFY_GAMMA2", GAMMA2))
 
 
 def c_header() -> str:

@@ -127,3 +127,34 @@ def test_basis_matrix_is_the_basis():
     for j, t in enumerate(ts):
         for i in range(n + 1):
             assert M[j, i] == float(polys[i](fmpq(Fraction(t).numerator, Fraction(t).denominator)))
+
+
+@given(coeff_lists)
+def test_halves_is_the_split_at_one_half(c):
+    exact = [q(x) for x in c]
+    assert B.halves(exact) == B.split(exact, fmpq(1, 2))
+    assert B.halves(list(c)) == B.split(list(c), Fraction(1, 2))
+
+
+@given(coeff_lists, st.integers(24, 80))
+def test_halves_of_balls_contain_the_exact_values(c, prec):
+    from flint import ctx
+
+    exact_l, exact_r = B.split([q(x) for x in c], fmpq(1, 2))
+    with ctx.workprec(prec):
+        balls_l, balls_r = B.halves([arb(q(x)) / 3 for x in c])
+    for e, b in zip(exact_l + exact_r, balls_l + balls_r):
+        lo, hi = endpoints(b)
+        assert lo <= e / 3 <= hi
+
+
+@given(coeff_lists, params)
+def test_evaluate_power_is_the_polynomial(c, t):
+    a = [q(x) for x in c]
+    assert B.evaluate_power(a, q(t)) == fmpq_poly(a)(q(t))
+    assert B.evaluate_power(B.to_power(a), q(t)) == B.evaluate(a, q(t))
+
+
+def test_evaluate_power_in_floats_is_horner_left_to_right():
+    a, t = [0.1, -2.5, 3.25, 1e-3], 0.37
+    assert B.evaluate_power(a, t) == ((a[3] * t + a[2]) * t + a[1]) * t + a[0]

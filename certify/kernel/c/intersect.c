@@ -50,7 +50,9 @@ typedef struct {
     long nd, capd;
 } Table;
 
-static double P_SAFE, P_U, P_ETA, P_FLAT, P_MINW, P_RESOLVE, P_CLAIM;
+/* the error model (certify.kernel.fp, via the generated fp.h) */
+static const double P_SAFE = CERTIFY_SAFE, P_U = CERTIFY_U, P_ETA = CERTIFY_ETA, P_GAMMA2 = CERTIFY_GAMMA2;
+static double P_FLAT, P_MINW, P_RESOLVE, P_CLAIM;
 static long P_MAXALIVE;
 static const double SPLITS[7] = {1.0 / 16, 1.0 / 8, 1.0 / 4, 1.0 / 2, 3.0 / 4, 7.0 / 8, 15.0 / 16};
 
@@ -634,7 +636,7 @@ static PyObject *py_search(PyObject *self, PyObject *args) {
     long st_pairs = 0, st_box = 0, st_strip = 0, st_excl = 0, st_newton = 0, st_claims = 0, st_sub = 0,
          st_levels = 0;
     int budget = 0;
-    if (!PyArg_ParseTuple(args, "OOdiOddddddld|p", &specA, &specB, &leaf_w, &cap, &excl, &P_SAFE, &P_U, &P_ETA,
+    if (!PyArg_ParseTuple(args, "OOdiOdddld|p", &specA, &specB, &leaf_w, &cap, &excl,
                           &P_FLAT, &P_MINW, &P_RESOLVE, &P_MAXALIVE, &P_CLAIM, &do_prove))
         return NULL;
     if (parse_curve(specA, &TA) || parse_curve(specB, &TB)) goto fail;
@@ -823,17 +825,18 @@ done:
     return res;
 }
 
-/* floats.FloatCurve's fast path: prepare(points, weights, u, eta, safe) -> (n, poly, e, f, X, Y, W or None,
+/* floats.FloatCurve's fast path: prepare(points, weights) -> (n, poly, e, f, X, Y, W or None,
  * exy, ew, dxy, dw), or None when the fast path does not apply (a value outside [2^-500, 2^500], an overflow, a
  * float 0 of a nonzero rational). The same operations as floats._fast_data, in the same order. */
 static PyObject *py_prepare(PyObject *self, PyObject *args) {
     (void)self;
     PyObject *pts, *ws, *res = NULL, *lx = NULL, *ly = NULL, *lw = NULL;
-    double u, eta, safe, xs[NMAX + 1], ys[NMAX + 1], fw[NMAX + 1], xl[NMAX + 1], yl[NMAX + 1], wl[NMAX + 1];
+    const double u = P_U, eta = P_ETA, safe = P_SAFE;
+    double xs[NMAX + 1], ys[NMAX + 1], fw[NMAX + 1], xl[NMAX + 1], yl[NMAX + 1], wl[NMAX + 1];
     const double LOW = 0x1p-500, HIGH = 0x1p500;
     Py_ssize_t m, i;
     int poly = 1, e = 0, f = 0, k;
-    if (!PyArg_ParseTuple(args, "O!O!ddd", &PyTuple_Type, &pts, &PyTuple_Type, &ws, &u, &eta, &safe)) return NULL;
+    if (!PyArg_ParseTuple(args, "O!O!", &PyTuple_Type, &pts, &PyTuple_Type, &ws)) return NULL;
     m = PyTuple_GET_SIZE(ws);
     if (m < 2 || m > NMAX + 1 || PyTuple_GET_SIZE(pts) != m) Py_RETURN_NONE;
     for (i = 1; i < m; i++) {
@@ -902,7 +905,7 @@ static PyObject *py_prepare(PyObject *self, PyObject *args) {
         }
         top = mx; if (-mn > top) top = -mn; if (my > top) top = my; if (-ny > top) top = -ny;
         exy = (rel * top + 2 * eta) * safe;
-        double g2 = (2 * u / (1 - 2 * u)) * safe, nn = (double)(m - 1), dxy, dw = 0.0;
+        double g2 = P_GAMMA2, nn = (double)(m - 1), dxy, dw = 0.0;
         dxy = nn * g2 * (top + exy) * safe + (double)(2 * (m - 1)) * eta;
         if (!poly) {
             double wmax;
@@ -935,7 +938,7 @@ fail:
 }
 
 /* line._separated: the float filter of a segment (points pa) against a curve (control points pb):
- * separated(pa, pb, u) -> True when certainly disjoint, False otherwise (also when a value is outside
+ * separated(pa, pb) -> True when certainly disjoint, False otherwise (also when a value is outside
  * [2^-500, 2^500] or converts to 0 while nonzero). The same tests as line._separated (see its module
  * docstring for the error bounds). */
 static int to_floats(PyObject *pts, double *xy, Py_ssize_t *m) {
@@ -990,10 +993,11 @@ static int side(const double *P, const double *q, Py_ssize_t m, double orient) {
 static PyObject *py_separated(PyObject *self, PyObject *args) {
     (void)self;
     PyObject *pa, *pb;
-    double u, P[2 * (NMAX + 1)], Q[2 * (NMAX + 1)], box, orient;
+    const double u = P_U;
+    double P[2 * (NMAX + 1)], Q[2 * (NMAX + 1)], box, orient;
     Py_ssize_t mp, mq, i;
     int k;
-    if (!PyArg_ParseTuple(args, "OOd", &pa, &pb, &u)) return NULL;
+    if (!PyArg_ParseTuple(args, "OO", &pa, &pb)) return NULL;
     if (!to_floats(pa, P, &mp) || !to_floats(pb, Q, &mq) || mp != 2) Py_RETURN_FALSE;
     box = 8 * u;
     orient = 16 * u;
