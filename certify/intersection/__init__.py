@@ -8,17 +8,20 @@ one or more intersections: tangencies, near-tangencies, unresolved regions), plu
 
 Design (issue 9): a float64 filter with rigorous rounding-error bounds (numpy, or the same algorithm in C)
 prunes pairs of pieces and proposes Krawczyk boxes; Arb proves each box; exact algebra (endpoints,
-overlaps, local elimination) and the Arb subdivision run only on what is left (see :mod:`.solver`). A pair
+overlaps, local elimination) and the Arb subdivision run only on what is left (see :mod:`.search`). A pair
 of pieces is discarded only when their enclosures are certainly disjoint, when it lies in a proved
 Krawczyk box, in the parameter rectangle of an exact overlap, or when exact root isolation shows it holds
 no solution. ``method="exact"`` (:mod:`.exact`) solves by exact algebra alone instead.
 
-Modules: ``result`` (the returned types), ``validate`` (arguments), ``floats`` / ``floatsearch`` /
-``_kernel.c`` (the float filter), ``criteria`` (height bounds of ball pieces), ``piece`` (Arb de Casteljau
-pieces and their enclosures), ``system`` (the equations F(t, s) = 0), ``exact`` (the exact method),
-``krawczyk`` (the uniqueness test), ``roots`` / ``endpoints`` (exact endpoint hits), ``overlap`` (exact
-coincidence), ``resultants`` (exact elimination of stubborn regions), ``clusters`` (merging unresolved
-boxes), ``solver`` (the search), ``plot`` (the CLI's picture).
+Modules: ``result`` (the returned types), ``stats`` (the stats record), ``validate`` (arguments),
+``floats`` / ``floatsearch`` / ``floatproof`` (the float filter and its float64 proofs; in C in
+``certify.kernel._cintersect``), ``criteria`` (height bounds of ball pieces), ``piece`` (Arb de Casteljau
+pieces and their enclosures), ``system`` (the equations F(t, s) = 0), ``krawczyk`` (the uniqueness test),
+``endpoints`` (exact endpoint hits), ``overlap`` (exact coincidence), ``resultants`` (exact elimination of
+stubborn regions), ``clusters`` (merging unresolved boxes), ``line`` (closed forms for segments),
+``exact_method`` (the exact method); the search: ``search`` (the coordinator) with its phases ``seeding``,
+``proved``, ``ends``, ``elimination``, ``subdivision`` and the shared ``regions``; ``plot`` (the CLI's
+picture).
 """
 from __future__ import annotations
 
@@ -29,7 +32,7 @@ from flint import ctx
 from .criteria import CRITERIA
 from .floats import float_curve
 from .line import apart_result, boxes_apart, segment_result
-from .solver import Search
+from .search import Search
 from .result import CLUSTER, UNIQUE, Intersection, IntersectionResult, Overlap
 from ..errors import InvalidCurveError
 from .validate import check_criterion, check_max_depth, check_tol, planar_curve

@@ -24,6 +24,13 @@ class Rect:
     balls: tuple | None = None  # (t, s, x, y) arb balls, tighter than the floats, when known
 
 
+def wide(r: Rect, tol: float) -> bool:
+    """The rectangle is wider than ``tol`` in t or s (its balls' widths when known)."""
+    if r.balls is not None:
+        return bool(2 * r.balls[0].rad() > tol or 2 * r.balls[1].rad() > tol)
+    return r.t1 - r.t0 > tol or r.s1 - r.s0 > tol
+
+
 def _span(lo: float, hi: float) -> arb:
     return arb(lo).union(arb(hi))
 

@@ -39,10 +39,11 @@ from __future__ import annotations
 import time
 from math import inf, nextafter
 
-from flint import arb, ctx, fmpq, fmpq_poly
+from flint import arb, ctx, fmpq
 
 from .criteria import effective_criterion
 from .result import CLUSTER, UNIQUE, Intersection, IntersectionResult, boxes_meet
+from .stats import SearchStats, criterion_used
 from ..kernel.backend import intersect_kernel
 from ..kernel.bernstein import evaluate, to_fmpq_poly
 from ..kernel.fp import U, nearest
@@ -65,18 +66,8 @@ _USED: dict = {}
 def _used(criterion: str, n: int) -> str:
     got = _USED.get((criterion, n))
     if got is None:
-        u = effective_criterion(criterion, n)
-        got = _USED[(criterion, n)] = u if u == criterion else u + f" (fallback: the paper has no bound for degree {n})"
+        got = _USED[(criterion, n)] = criterion_used(criterion, effective_criterion(criterion, n), n)
     return got
-
-
-def _stats(criterion: str, a, b, max_depth: int, path: str = "segment (exact closed form)") -> dict:
-    return {
-        "criterion": criterion, "criterion_used": {"a": _used(criterion, a.degree), "b": _used(criterion, b.degree)},
-        "subdivisions": 0, "pieces_examined": 0, "pairs_examined": 0, "pairs_pruned": 0, "pairs_excluded": 0,
-        "krawczyk_calls": 0, "krawczyk_proved": 0, "pairs_eliminated": 0, "endpoint_hits": 0, "depth_reached": 0,
-        "max_depth": max_depth, "truncated": False, "path": path,
-    }
 
 
 class _Undecided(Exception):
@@ -170,17 +161,12 @@ def _two_segments(a, b, criterion, max_depth, t_start):
 def _result(out, criterion, a, b, max_depth, t_start, filtered=False, path="segment (exact closed form)"):
     if len(out) > 1:
         out.sort(key=lambda x: (float(x.t.mid()), float(x.s.mid())))
-    stats = _stats(criterion, a, b, max_depth, path)
-    if filtered:
-        stats["float_filtered"] = True
-    stats["unique"] = sum(1 for x in out if x.status == UNIQUE)
-    stats["clusters"] = len(out) - stats["unique"]
-    stats["overlaps"] = 0
-    stats["widest_cluster"] = max((float(2 * max(x.t.rad(), x.s.rad())) for x in out if x.status == CLUSTER),
-                                  default=0.0)
-    stats["seconds"] = time.perf_counter() - t_start
-    stats["cpu"] = {"float": 0.0, "krawczyk": 0.0, "exact": stats["seconds"], "arb_search": 0.0}
-    return IntersectionResult(intersections=out, overlaps=[], complete=True, stats=stats)
+    st = SearchStats(criterion=criterion, criterion_used={"a": _used(criterion, a.degree), "b": _used(criterion, b.degree)},
+                     max_depth=max_depth, path=path, float_filtered=True if filtered else None)
+    st.summarise(out, 0, CLUSTER)
+    st.seconds = time.perf_counter() - t_start
+    st.cpu = {"float": 0.0, "krawczyk": 0.0, "exact": st.seconds, "arb_search": 0.0}
+    return IntersectionResult(intersections=out, overlaps=[], complete=True, stats=st.to_dict())
 
 
 _LOW, _HIGH = 2.0 ** -500, 2.0 ** 500

@@ -20,7 +20,8 @@ FLAT = 2.0 ** -6  # a piece is flat (treated as its chord) when height <= FLAT *
 
 
 class CurveInfo:
-    """Per-curve data shared by its pieces: the exact curve, degree, criterion, counters."""
+    """Per-curve data shared by its pieces: the exact curve, degree, criterion, counters (``stats``: a
+    :class:`.stats.SearchStats`)."""
 
     __slots__ = ("curve", "n", "_polynomial", "criterion", "stats", "_root", "_pieces")
 
@@ -215,7 +216,7 @@ class Piece:
     def geo(self) -> Geometry:
         if self._geo is None:
             self._geo = Geometry(self)
-            self.info.stats["pieces_examined"] += 1
+            self.info.stats.pieces_examined += 1
         return self._geo
 
     def children(self) -> tuple["Piece", "Piece"] | None:
@@ -242,5 +243,5 @@ class Piece:
             wl, wr = (None, None) if self.W is None else cut(self.W)
             self._kids = (Piece(self.info, self.t0, tm, depth_of(tm - self.t0), xl, yl, wl),
                           Piece(self.info, tm, self.t1, depth_of(self.t1 - tm), xr, yr, wr))
-            self.info.stats["subdivisions"] += 1
+            self.info.stats.subdivisions += 1
         return self._kids or None

@@ -19,7 +19,7 @@ then reused), at a precision chosen from ``tol``.
 """
 from __future__ import annotations
 
-from flint import arb, ctx, fmpq
+from flint import arb, ctx
 
 from .overlap import _univariate
 from ..kernel.balls import float_down, float_up, pow_ball

@@ -104,9 +104,6 @@ class CurvePolys:
             self._arbs[ctx.prec] = got
         return got
 
-    def reset(self):
-        """Nothing to do (the Arb images are kept per precision); kept for callers."""
-
     def _centered(self, t: arb):
         """The polynomials re-expanded at the midpoint m of the ball t (exact composition with m + x, in
         Arb), to be evaluated at x in [-r, r]: ranges over a box without the huge overestimation of
@@ -166,10 +163,6 @@ class System:
     def __init__(self, a, b):
         self.a, self.b = curve_polys(a), curve_polys(b)
         self.centered = False  # centered forms on every box (see CurvePolys.values)
-
-    def reset(self):
-        self.a.reset()
-        self.b.reset()
 
     def F(self, t: arb, s: arb) -> tuple[arb, arb]:
         xa, ya, wa, _, _, _ = self.a.values(t, self.centered)
