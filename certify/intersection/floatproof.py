@@ -1,7 +1,7 @@
 """The Krawczyk test in float64 ball arithmetic: a rigorous proof of a claim box without Arb.
 
-:mod:`certify.kernel._cintersect` runs this very algorithm in C, operation for operation (so both backends prove the same
-boxes with the same floats); this module is the pure-Python version and the statement of the argument.
+:mod:`certify.kernel._cintersect` runs this very algorithm in C, operation for operation (so both backends
+prove the same boxes with the same floats); this module is the pure-Python version and the statement of the argument.
 
 **Balls.** A ball (m, r) of floats stands for [m - r, m + r]; :func:`certify.kernel.fp.badd`, ``bsub``,
 ``bmul`` enclose the exact sum, difference and product of any points of two balls, with every radius passed

@@ -5,10 +5,12 @@ Soundness. A piece is the homogeneous control polygon (X_i, Y_i, W_i) of the cur
 by de Casteljau from the curve's floats (:mod:`.floats`). Let u = 2^-53 and gamma_k = k u / (1 - k u)
 (Higham, *Accuracy and Stability of Numerical Algorithms*, 2nd ed., Lemma 3.1). Each float of the curve is
 within e_0 = u M + 2 eta of the exact value (M the largest magnitude, eta = 2^-1074). One split computes
-n rounds of r a + s b with r + s = 1, r, s >= 0: each output has rounding error <= gamma_2 (r|a| + s|b|)
-<= gamma_2 M (all exact control values lie in the convex hull, so within M + e of 0), and carries the
-input errors with weights r + s = 1. So a piece after g splits has every entry within
-e(g) = e_0 + g n gamma_2 M of the exact control value: one bound per generation, not per number.
+n rounds of r a + s b with r + s = 1, r, s >= 0: each output has rounding error <= gamma_2 (r|a| + s|b|) +
+2 eta <= gamma_2 (M + E) + 2 eta (all exact control values lie in the convex hull, so within M of 0; E the
+input error), and carries the input errors with weights r + s = 1. So a piece after g splits has every
+entry within e(g) = (e_0 + g n (gamma_2 M + 2 eta)) SAFE of the exact control value while g n <= MAX_LEVELS
+(:data:`certify.kernel.fp.MAX_LEVELS`: the compounding (1 + gamma_2)^(g n) stays below SAFE; a deeper
+piece decides nothing): one bound per generation, not per number.
 
 For a rational piece the points are x_i = X_i / W_i. With |X_i - X^_i| <= e, |W_i - W^_i| <= e_w and
 W_i > e_w (checked; otherwise the piece is not boxed and never pruned),
@@ -17,12 +19,13 @@ The exact piece lies in the convex hull of its exact points x^_i (positive weigh
 * its box [min x_i - ex, max x_i + ex] x [...], rounded outward with ``nextafter``;
 * the strip {c(p) in [c_min - err, c_max + err]} across any line: c(p) = vx (p_y - y_0) - vy (p_x - x_0)
   with (x_0, y_0), (vx, vy) any floats (we take the piece's own chord), c_i its float value at x_i and
-  err = (|vx| + |vy|) ex + gamma_3 max_i (|vx| |y_i - y_0| + |vy| |x_i - x_0|) (the float c_i has error
-  <= gamma_3 times that sum; the exact point moves c by <= (|vx| + |vy|) ex).
+  err = (|vx| + |vy|) ex + 4 u max_i (|vx| |y_i - y_0| + |vy| |x_i - x_0|) + 2 eta (the float c_i has error
+  <= gamma_3 times that sum, plus eta for products that underflow; the exact point moves c by
+  <= (|vx| + |vy|) ex).
 Two pieces are pruned only when their boxes are disjoint or one piece's points lie beyond the other's
-strip by more than the sum of both errors. Every computed bound is a short sum of products of
-non-negative floats, so its own relative rounding error is below 10 u; each is multiplied by
-SAFE = 1 + 2^-40 (and compared with a strict inequality after one more rounding), which makes the
+strip by more than the sum of both errors (ledger claims ``intersect.floatsearch.*``). Every computed bound
+is a short sum of products of non-negative floats, so its own relative rounding error is below 10 u; each is
+multiplied by SAFE = 1 + 2^-40 (and compared with a strict inequality after one more rounding), which makes the
 comparisons true of the exact quantities. Without the error terms a pair of curves touching within
 rounding (see tests/intersection/test_intersect_fast.py) would be wrongly pruned.
 
@@ -33,8 +36,8 @@ claim with Arb (:mod:`.krawczyk`) and searches the box again, rigorously, when t
 floats cannot settle (a piece whose error is no longer small beside its size, weights not certainly
 positive, too many live pairs) are returned as ``stubborn`` for the Arb search.
 
-:mod:`._kernel` (a C extension, when built) runs this same algorithm with the same float operations in
-the same order; :func:`search` picks it when available. Both return identical :class:`Outcome` s.
+:mod:`certify.kernel._cintersect` (a C extension, when built) runs this same algorithm with the same float
+operations in the same order; :func:`search` picks it when available. Both return identical :class:`Outcome` s.
 """
 from __future__ import annotations
 
@@ -45,7 +48,7 @@ import numpy as np
 
 from . import floatproof
 from ..kernel.bernstein import float_binomials, horner, horner_tables, split_batch
-from ..kernel.fp import ETA, GAMMA2, SAFE, U
+from ..kernel.fp import ETA, GAMMA2, MAX_LEVELS, SAFE, U
 
 FLAT = 2.0 ** -6  # a piece is flat (treated as its chord) when height <= FLAT * |chord|
 FLOAT_MIN_WIDTH = 2.0 ** -26  # float pieces are not split below this width (where height ~ width^2 ~ u)
@@ -174,14 +177,15 @@ class Geometry:
         n = pd.n[k]
         e = _err(pd.e0[k], pd.dxy[k], P.gen)
         with np.errstate(all="ignore"):
+            shallow = P.gen * n <= MAX_LEVELS  # deeper pieces: the error bounds do not hold, no decision
             if P.W is None:
                 x, y = P.X, P.Y
-                ex = e
-                valid = np.ones(len(P.t0), dtype=bool)
+                ex = np.where(shallow, e, np.inf)
+                valid = shallow
             else:
                 ew = _err(pd.ew0[k], pd.dw[k], P.gen)
                 den = P.W - ew[:, None]
-                valid = np.all(den > 0, axis=1)
+                valid = np.all(den > 0, axis=1) & shallow
                 x, y = P.X / P.W, P.Y / P.W
                 ax = np.maximum(np.abs(x), np.abs(y))
                 exi = (e[:, None] + ax * ew[:, None]) / den + U * ax
@@ -200,7 +204,7 @@ class Geometry:
             c = vx[:, None] * dy - vy[:, None] * dx
             S = np.abs(vx)[:, None] * np.abs(dy) + np.abs(vy)[:, None] * np.abs(dx)
             self.cmin, self.cmax = np.min(c, axis=1), np.max(c, axis=1)
-            self.cerr = (self.av * ex + 4 * U * np.max(S, axis=1)) * SAFE
+            self.cerr = (self.av * ex + 4 * U * np.max(S, axis=1) + 2 * ETA) * SAFE
             v2 = vx * vx + vy * vy
             extent = np.maximum(self.xhi - self.xlo, self.yhi - self.ylo)
             self.resolved = valid & (ex * _RESOLVE <= extent) & (P.t1 - P.t0 >= FLOAT_MIN_WIDTH)
@@ -365,7 +369,7 @@ def _strip_prune(ga: Geometry, gb: Geometry, i: np.ndarray, j: np.ndarray) -> np
     dx, dy = gb.x[j] - x0, gb.y[j] - y0
     c = vx * dy - vy * dx
     S = np.abs(vx) * np.abs(dy) + np.abs(vy) * np.abs(dx)
-    err_b = (ga.av[i] * gb.ex[j] + 4 * U * np.max(S, axis=1)) * SAFE
+    err_b = (ga.av[i] * gb.ex[j] + 4 * U * np.max(S, axis=1) + 2 * ETA) * SAFE
     margin = (ga.cerr[i] + err_b) * SAFE
     lo, hi = np.min(c, axis=1), np.max(c, axis=1)
     with np.errstate(all="ignore"):

@@ -161,8 +161,9 @@ def _two_segments(a, b, criterion, max_depth, t_start):
 def _result(out, criterion, a, b, max_depth, t_start, filtered=False, path="segment (exact closed form)"):
     if len(out) > 1:
         out.sort(key=lambda x: (float(x.t.mid()), float(x.s.mid())))
-    st = SearchStats(criterion=criterion, criterion_used={"a": _used(criterion, a.degree), "b": _used(criterion, b.degree)},
-                     max_depth=max_depth, path=path, float_filtered=True if filtered else None)
+    used = {"a": _used(criterion, a.degree), "b": _used(criterion, b.degree)}
+    st = SearchStats(criterion=criterion, criterion_used=used, max_depth=max_depth, path=path,
+                     float_filtered=True if filtered else None)
     st.summarise(out, 0, CLUSTER)
     st.seconds = time.perf_counter() - t_start
     st.cpu = {"float": 0.0, "krawczyk": 0.0, "exact": st.seconds, "arb_search": 0.0}

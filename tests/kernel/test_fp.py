@@ -70,3 +70,11 @@ def test_ball_operations_enclose(am, ar, bm, br, sa, sb):
 
 def test_the_c_header_is_generated_from_the_model():
     assert HEADER.read_text() == fp.c_header()
+
+
+def test_max_levels_keep_the_compounding_below_safe():
+    g = Fraction(fp.GAMMA2)
+    assert g >= Fraction(2, 2 ** 53) / (1 - Fraction(2, 2 ** 53))  # gamma_2, rounded up
+    L = fp.MAX_LEVELS
+    assert L * g < 1 and 1 / (1 - L * g) <= Fraction(fp.SAFE)
+    assert (1 + g) ** L <= Fraction(fp.SAFE)

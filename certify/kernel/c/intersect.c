@@ -77,11 +77,11 @@ static void geometry(Table *T, long i) {
     int n = c->n, m = n + 1, k;
     double *X = X_of(T, i), *Y = X + m, *W = Y + m, *x = W + m, *y = x + m;
     double e = (c->e0 + P->gen * c->dxy) * P_SAFE;
-    int valid = 1;
+    int valid = P->gen * n <= CERTIFY_MAX_LEVELS; /* deeper pieces: the error bounds do not hold */
     double ex;
     if (c->poly) {
         for (k = 0; k < m; k++) { x[k] = X[k]; y[k] = Y[k]; }
-        ex = e;
+        ex = valid ? e : INFINITY;
     } else {
         double ew = (c->ew0 + P->gen * c->dw) * P_SAFE;
         double mx = 0;
@@ -135,7 +135,7 @@ static void geometry(Table *T, long i) {
         if (k == 0 || fabs(cc) > dm) dm = fabs(cc);
     }
     P->cmin = cmin; P->cmax = cmax;
-    P->cerr = (P->av * ex + 4 * P_U * smax) * P_SAFE;
+    P->cerr = (P->av * ex + 4 * P_U * smax + 2 * P_ETA) * P_SAFE;
     double v2 = vx * vx + vy * vy;
     double extent = fmax(P->xhi - P->xlo, P->yhi - P->ylo);
     P->resolved = (ex * P_RESOLVE <= extent) && (P->t1 - P->t0 >= P_MINW);
@@ -510,7 +510,7 @@ static int strip_prune(Table *TA, long i, Table *TB, long j) {
         if (k == 0 || c > hi) hi = c;
         if (k == 0 || S > smax) smax = S;
     }
-    double err_b = (A->av * B->ex + 4 * P_U * smax) * P_SAFE;
+    double err_b = (A->av * B->ex + 4 * P_U * smax + 2 * P_ETA) * P_SAFE;
     double margin = (A->cerr + err_b) * P_SAFE;
     return ((lo - A->cmax) > margin) || ((A->cmin - hi) > margin);
 }
