@@ -548,7 +548,7 @@ def test_low_degree_tangency_is_settled_by_elimination(pair):
 def test_small_float_budget_falls_back_when_elimination_cannot_be_used(monkeypatch):
     """The small float budget counts on elimination; with the resultant filter unusable the floats must
     search on with the full budget and the answer stay right."""
-    from certify.intersection import solver
+    from certify.intersection import elimination
     from certify.intersection.resultants import ResultantFilter
 
     class Unusable(ResultantFilter):
@@ -556,7 +556,7 @@ def test_small_float_budget_falls_back_when_elimination_cannot_be_used(monkeypat
             super().__init__(*args, **kw)
             self.ok = False
 
-    monkeypatch.setattr(solver, "ResultantFilter", Unusable)
+    monkeypatch.setattr(elimination, "ResultantFilter", Unusable)
     a, b = TRIPLE
     r = intersect(a, b, tol=TOL)
     assert r.stats["resultant_filter"] is False and r.stats["float_budget_hit"] >= 1 and r.stats["float_rerun"]

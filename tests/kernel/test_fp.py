@@ -76,5 +76,5 @@ def test_max_levels_keep_the_compounding_below_safe():
     g = Fraction(fp.GAMMA2)
     assert g >= Fraction(2, 2 ** 53) / (1 - Fraction(2, 2 ** 53))  # gamma_2, rounded up
     L = fp.MAX_LEVELS
-    assert L * g < 1 and 1 / (1 - L * g) <= Fraction(fp.SAFE)
+    assert L * g < 1 and 1 / (1 - L * g) <= Fraction(fp.SAFE) * (1 - Fraction(1, 2 ** 53)) ** 3
     assert (1 + g) ** L <= Fraction(fp.SAFE)

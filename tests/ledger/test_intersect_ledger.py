@@ -1,0 +1,96 @@
+"""proofs/claims/intersect.toml: the float error bounds of certify.intersect load, are in the built-in ledger,
+every recorded verdict is "proved" and holds, and their mutants (the underflow term of the strip test dropped,
+more de Casteljau levels than MAX_LEVELS, up() without its offset, the interior test without up()) are refuted
+with confirmed counterexamples. The whole file is also checked with the rest of the ledger by
+tests/ledger/test_paper_ledger.py."""
+from __future__ import annotations
+
+from fractions import Fraction
+from pathlib import Path
+
+import pytest
+import sympy
+
+from certify.kernel import fp
+from certify.ledger import claim_from_dict, load_claims, load_file, resolve, verify_all, verify_claim
+from certify.ledger.engine import Options
+
+FILE = Path(__file__).resolve().parents[2] / "proofs" / "claims" / "intersect.toml"
+FAST = Options(samples=200)
+
+
+@pytest.fixture(scope="module")
+def claims():
+    return {c.id: c for c in load_file(FILE)}
+
+
+def _mutant(c, **changes):
+    d = dict(c.raw)
+    d.update(changes)
+    d["id"] = c.id + ".mutant"
+    return claim_from_dict(d, "test")
+
+
+def test_file_covers_the_float_arguments(claims):
+    ids = set(claims)
+    for needed in ("intersect.fp.up.lemma", "intersect.fp.ball.add", "intersect.fp.ball.mul", "intersect.fp.ball.ends",
+                   "intersect.fp.ball.of", "intersect.floats.exy.fast", "intersect.floats.exy.fast_rational",
+                   "intersect.floats.exy.exact", "intersect.floats.bound_rounding", "intersect.floats.rescale",
+                   "intersect.floatsearch.casteljau_step", "intersect.floatsearch.levels",
+                   "intersect.floatsearch.levels.cap", "intersect.floatsearch.point_error",
+                   "intersect.floatsearch.hull", "intersect.floatsearch.strip.rounding",
+                   "intersect.floatsearch.strip.move", "intersect.floatsearch.strip.prune",
+                   "intersect.floatproof.interior", "intersect.floatproof.weights"):
+        assert needed in ids
+    assert all(c.expected == "proved" for c in claims.values())
+
+
+def test_the_built_in_ledger_includes_the_file():
+    ids = {c.id for c in load_claims(parse=False)}
+    assert {c.id for c in load_file(FILE)} <= ids
+
+
+def test_every_verdict_as_recorded(claims):
+    results = verify_all(list(claims.values()), jobs=2)
+    wrong = [(r.id, r.verdict, r.expected) for r in results if r.verdict != r.expected]
+    assert not wrong
+
+
+def test_the_cap_is_the_kernel_s_constants(claims):
+    dom = claims["intersect.floatsearch.levels.cap"].raw["domain"]
+    assert f"Eq(L, {fp.MAX_LEVELS})" in dom
+    g2 = [d for d in dom if d.startswith("Eq(g2, ")]
+    assert len(g2) == 1 and Fraction(int(g2[0][7:].split("/")[0]), 2 ** 104) == Fraction(fp.GAMMA2)
+    assert "Eq(SAFE, 1 + 2**-40)" in dom and Fraction(fp.SAFE) == 1 + Fraction(1, 2 ** 40)
+
+
+def _refuted_with_confirmed_counterexample(c):
+    r = verify_claim(c, opts=FAST)
+    assert r.verdict == "refuted", (c.id, r.verdict)
+    res = resolve(c)
+    point = {s: sympy.Rational(r.counterexample[s.name]) for s in res.free}
+    assert all(bool(d.xreplace(point)) for d in res.domain)
+    assert not bool(res.formula.xreplace(point))
+
+
+def test_the_strip_rounding_without_its_underflow_term_is_refuted(claims):
+    c = claims["intersect.floatsearch.strip.products"]
+    _refuted_with_confirmed_counterexample(_mutant(c, formula="Abs(ch - (P1 - P2)) <= 5/2*u*S"))
+
+
+def test_more_levels_than_the_cap_are_refuted(claims):
+    c = claims["intersect.floatsearch.levels.cap"]
+    r = verify_claim(_mutant(c, domain=[d.replace("Eq(L, 4000)", "Eq(L, 5000)") for d in c.raw["domain"]]), opts=FAST)
+    assert r.verdict == "refuted"
+
+
+def test_up_without_its_offset_is_refuted(claims):
+    c = claims["intersect.fp.up.rounding"]
+    _refuted_with_confirmed_counterexample(
+        _mutant(c, domain=[d.replace("Eq(C, 2**-1060)", "Eq(C, 0)") for d in c.raw["domain"]]))
+
+
+def test_the_interior_test_without_up_is_refuted(claims):
+    c = claims["intersect.floatproof.interior"]
+    _refuted_with_confirmed_counterexample(
+        _mutant(c, domain=[d.replace("R >= (x + 3*eta)*(1 + 13*u)", "R >= x") for d in c.raw["domain"]]))
