@@ -121,6 +121,14 @@ class Search:
 
     # -- the search ---------------------------------------------------------------------------------
     def run(self) -> IntersectionResult:
+        """The search, once: the answer (the phases are released afterwards, so that no reference cycle
+        keeps this search's data alive)."""
+        try:
+            return self._run()
+        finally:
+            self.seeding = self.proved = self.ends = self.elimination = self.subdivision = None
+
+    def _run(self) -> IntersectionResult:
         t_start = time.perf_counter()
         st, ends, proved = self.stats, self.ends, self.proved
         out, failed, singular = self.seeding.rounds()

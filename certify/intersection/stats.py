@@ -24,7 +24,7 @@ def criterion_used(criterion: str, effective: str, degree: int) -> str:
     return effective + f" (fallback: the paper has no bound for degree {degree})"
 
 
-@dataclass
+@dataclass(slots=True)
 class SearchStats:
     criterion: str
     criterion_used: dict
@@ -59,10 +59,11 @@ class SearchStats:
     cpu: dict | None = field(default=None)
 
     def add_float(self, counts: dict) -> None:
-        """Add the counters of one float search."""
-        if self.float_counts is None:
-            self.float_counts = dict.fromkeys(FLOAT_COUNTERS, 0)
+        """Add the counters of one float search (:data:`FLOAT_COUNTERS`)."""
         got = self.float_counts
+        if got is None:
+            self.float_counts = dict(counts)
+            return
         for k, v in counts.items():
             got[k] = got.get(k, 0) + v
 
@@ -80,15 +81,31 @@ class SearchStats:
                                   default=0.0)
 
     def to_dict(self) -> dict:
-        out = {}
-        for f in fields(self):
-            v = getattr(self, f.name)
-            if f.name == "float_counts":
-                if v is not None:
-                    out.update(v)
-            elif v is not None:
-                out[f.name] = v
-        return out
+        """The ``stats`` dict: every field in order, those that are None left out, the float counters flat."""
+        return _to_dict(self)
+
+
+_ALWAYS = ("criterion", "criterion_used", "subdivisions", "pieces_examined", "pairs_examined", "pairs_pruned",
+           "pairs_excluded", "krawczyk_calls", "krawczyk_proved", "pairs_eliminated", "endpoint_hits", "depth_reached",
+           "max_depth", "truncated")  # fields that are never None
+
+
+def _to_dict_source() -> str:
+    """:meth:`SearchStats.to_dict` as straight-line code (generated once from the field list)."""
+    names = [f.name for f in fields(SearchStats)]
+    assert list(_ALWAYS) == names[:len(_ALWAYS)]
+    lines = ["def to_dict(self):", "    out = {" + ", ".join(f"{n!r}: self.{n}" for n in _ALWAYS) + "}"]
+    for n in names[len(_ALWAYS):]:
+        lines.append(f"    v = self.{n}")
+        lines.append("    if v is not None:")
+        lines.append("        out.update(v)" if n == "float_counts" else f"        out[{n!r}] = v")
+    lines.append("    return out")
+    return "\n".join(lines)
+
+
+_namespace: dict = {}
+exec(_to_dict_source(), _namespace)  # generated from the dataclass's own field names, never from input
+_to_dict = _namespace["to_dict"]
 
 
 class CPU:

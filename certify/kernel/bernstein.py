@@ -70,8 +70,8 @@ def halves(c):
         half = Fraction(1, 2)
     elif hasattr(x, "p"):  # fmpq
         half = type(x)(1, 2)
-    else:  # float, arb
-        half = 0.5
+    else:  # float, arb (converted once)
+        half = type(x)(0.5)
     left, right, row = [c[0]], [c[-1]], c
     for _ in range(len(c) - 1):
         row = [(row[i] + row[i + 1]) * half for i in range(len(row) - 1)]
@@ -180,10 +180,15 @@ def basis(n: int) -> tuple:
 
 
 def to_fmpq_poly(c):
-    """p as a python-flint ``fmpq_poly`` (exact; ``c`` of fmpq, Fraction or int)."""
+    """p as a python-flint ``fmpq_poly`` (exact; ``c`` of fmpq, Fraction or int): sum_i c_i B_i^n over the
+    cached :func:`basis`."""
     from flint import fmpq, fmpq_poly
 
-    return fmpq_poly([fmpq(x) if not hasattr(x, "p") else x for x in to_power(list(c))])
+    acc = fmpq_poly([])
+    for x, B in zip(c, basis(len(c) - 1)):
+        if x != 0:
+            acc += B * (x if hasattr(x, "p") else fmpq(x.numerator, x.denominator))
+    return acc
 
 
 def evaluate_power(a, t):
