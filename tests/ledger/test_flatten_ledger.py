@@ -7,25 +7,16 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-import sympy
 
-from certify.ledger import claim_from_dict, load_file, resolve, verify_claim
-from certify.ledger.engine import Options
+from certify.ledger import load_file, verify_claim
+from ledger_mutants import FAST, mutant, refuted_with_confirmed_counterexample
 
 FILE = Path(__file__).resolve().parents[2] / "proofs" / "claims" / "flatten.toml"
-FAST = Options(samples=200)
 
 
 @pytest.fixture(scope="module")
 def claims():
     return {c.id: c for c in load_file(FILE)}
-
-
-def _mutant(c, **changes):
-    d = dict(c.raw)
-    d.update(changes)
-    d["id"] = c.id + ".mutant"
-    return claim_from_dict(d, "test")
 
 
 def test_file_covers_the_soundness_argument(claims):
@@ -47,39 +38,30 @@ def test_key_claims_are_proved(claims, cid):
     assert verify_claim(claims[cid], opts=FAST).verdict == "proved"
 
 
-def _refuted_with_confirmed_counterexample(c):
-    r = verify_claim(c, opts=FAST)
-    assert r.verdict == "refuted", (c.id, r.verdict)
-    res = resolve(c)
-    point = {s: sympy.Rational(r.counterexample[s.name]) for s in res.free}
-    assert all(bool(d.xreplace(point)) for d in res.domain)
-    assert not bool(res.formula.xreplace(point))
-
-
 def test_overshoot_without_its_term_is_refuted(claims):
     c = claims["flatten.segment.scalar.overshoot"]
-    _refuted_with_confirmed_counterexample(_mutant(c, formula=c.raw["formula"].replace(" + o**2", "")))
+    refuted_with_confirmed_counterexample(mutant(c, formula=c.raw["formula"].replace(" + o**2", "")))
 
 
 def test_in_range_without_the_projection_test_is_refuted(claims):
     c = claims["flatten.segment.scalar.in_range"]
     dom = [d for d in c.raw["domain"] if d not in ("0 <= p", "p <= vv")]
-    _refuted_with_confirmed_counterexample(_mutant(c, domain=dom))
+    refuted_with_confirmed_counterexample(mutant(c, domain=dom))
 
 
 def test_a_smaller_peano_constant_is_refuted(claims):
     c = claims["flatten.apriori.kernel.n3"]
-    _refuted_with_confirmed_counterexample(_mutant(c, formula=c.raw["formula"].replace("<= 3/4", "<= 7/10")))
+    refuted_with_confirmed_counterexample(mutant(c, formula=c.raw["formula"].replace("<= 3/4", "<= 7/10")))
 
 
 def test_a_wrong_green_function_is_refuted(claims):
     c = claims["flatten.apriori.peano.n3"]
     dom = [d.replace("Eq(g0, ", "Eq(g0, 11/10*") if d.startswith("Eq(g0,") else d for d in c.raw["domain"]]
-    r = verify_claim(_mutant(c, domain=dom), opts=FAST)
+    r = verify_claim(mutant(c, domain=dom), opts=FAST)
     assert r.verdict == "refuted"
 
 
 def test_the_count_with_a_weaker_constant_is_refuted(claims):
     c = claims["flatten.apriori.count"]
-    _refuted_with_confirmed_counterexample(
-        _mutant(c, domain=[d.replace("8*eps", "9*eps") for d in c.raw["domain"]]))
+    refuted_with_confirmed_counterexample(
+        mutant(c, domain=[d.replace("8*eps", "9*eps") for d in c.raw["domain"]]))

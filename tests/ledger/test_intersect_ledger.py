@@ -9,26 +9,17 @@ from fractions import Fraction
 from pathlib import Path
 
 import pytest
-import sympy
 
 from certify.kernel import fp
-from certify.ledger import claim_from_dict, load_claims, load_file, resolve, verify_all, verify_claim
-from certify.ledger.engine import Options
+from certify.ledger import load_claims, load_file, verify_all, verify_claim
+from ledger_mutants import FAST, mutant, refuted_with_confirmed_counterexample
 
 FILE = Path(__file__).resolve().parents[2] / "proofs" / "claims" / "intersect.toml"
-FAST = Options(samples=200)
 
 
 @pytest.fixture(scope="module")
 def claims():
     return {c.id: c for c in load_file(FILE)}
-
-
-def _mutant(c, **changes):
-    d = dict(c.raw)
-    d.update(changes)
-    d["id"] = c.id + ".mutant"
-    return claim_from_dict(d, "test")
 
 
 def test_file_covers_the_float_arguments(claims):
@@ -64,33 +55,24 @@ def test_the_cap_is_the_kernel_s_constants(claims):
     assert "Eq(SAFE, 1 + 2**-40)" in dom and Fraction(fp.SAFE) == 1 + Fraction(1, 2 ** 40)
 
 
-def _refuted_with_confirmed_counterexample(c):
-    r = verify_claim(c, opts=FAST)
-    assert r.verdict == "refuted", (c.id, r.verdict)
-    res = resolve(c)
-    point = {s: sympy.Rational(r.counterexample[s.name]) for s in res.free}
-    assert all(bool(d.xreplace(point)) for d in res.domain)
-    assert not bool(res.formula.xreplace(point))
-
-
 def test_the_strip_rounding_without_its_underflow_term_is_refuted(claims):
     c = claims["intersect.floatsearch.strip.products"]
-    _refuted_with_confirmed_counterexample(_mutant(c, formula="Abs(ch - (P1 - P2)) <= 5/2*u*S"))
+    refuted_with_confirmed_counterexample(mutant(c, formula="Abs(ch - (P1 - P2)) <= 5/2*u*S"))
 
 
 def test_more_levels_than_the_cap_are_refuted(claims):
     c = claims["intersect.floatsearch.levels.cap"]
-    r = verify_claim(_mutant(c, domain=[d.replace("Eq(L, 4000)", "Eq(L, 5000)") for d in c.raw["domain"]]), opts=FAST)
+    r = verify_claim(mutant(c, domain=[d.replace("Eq(L, 4000)", "Eq(L, 5000)") for d in c.raw["domain"]]), opts=FAST)
     assert r.verdict == "refuted"
 
 
 def test_up_without_its_offset_is_refuted(claims):
     c = claims["intersect.fp.up.rounding"]
-    _refuted_with_confirmed_counterexample(
-        _mutant(c, domain=[d.replace("Eq(C, 2**-1060)", "Eq(C, 0)") for d in c.raw["domain"]]))
+    refuted_with_confirmed_counterexample(
+        mutant(c, domain=[d.replace("Eq(C, 2**-1060)", "Eq(C, 0)") for d in c.raw["domain"]]))
 
 
 def test_the_interior_test_without_up_is_refuted(claims):
     c = claims["intersect.floatproof.interior"]
-    _refuted_with_confirmed_counterexample(
-        _mutant(c, domain=[d.replace("R >= (x + 3*eta)*(1 + 13*u)", "R >= x") for d in c.raw["domain"]]))
+    refuted_with_confirmed_counterexample(
+        mutant(c, domain=[d.replace("R >= (x + 3*eta)*(1 + 13*u)", "R >= x") for d in c.raw["domain"]]))
