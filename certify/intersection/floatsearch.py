@@ -5,10 +5,12 @@ Soundness. A piece is the homogeneous control polygon (X_i, Y_i, W_i) of the cur
 by de Casteljau from the curve's floats (:mod:`.floats`). Let u = 2^-53 and gamma_k = k u / (1 - k u)
 (Higham, *Accuracy and Stability of Numerical Algorithms*, 2nd ed., Lemma 3.1). Each float of the curve is
 within e_0 = u M + 2 eta of the exact value (M the largest magnitude, eta = 2^-1074). One split computes
-n rounds of r a + s b with r + s = 1, r, s >= 0: each output has rounding error <= gamma_2 (r|a| + s|b|)
-<= gamma_2 M (all exact control values lie in the convex hull, so within M + e of 0), and carries the
-input errors with weights r + s = 1. So a piece after g splits has every entry within
-e(g) = e_0 + g n gamma_2 M of the exact control value: one bound per generation, not per number.
+n rounds of r a + s b with r + s = 1, r, s >= 0: each output has rounding error <= gamma_2 (r|a| + s|b|) +
+2 eta <= gamma_2 (M + E) + 2 eta (all exact control values lie in the convex hull, so within M of 0; E the
+input error), and carries the input errors with weights r + s = 1. So a piece after g splits has every
+entry within e(g) = (e_0 + g n (gamma_2 M + 2 eta)) SAFE of the exact control value while g n <= MAX_LEVELS
+(:data:`certify.kernel.fp.MAX_LEVELS`: the compounding (1 + gamma_2)^(g n) stays below SAFE; a deeper
+piece decides nothing): one bound per generation, not per number.
 
 For a rational piece the points are x_i = X_i / W_i. With |X_i - X^_i| <= e, |W_i - W^_i| <= e_w and
 W_i > e_w (checked; otherwise the piece is not boxed and never pruned),
@@ -17,12 +19,13 @@ The exact piece lies in the convex hull of its exact points x^_i (positive weigh
 * its box [min x_i - ex, max x_i + ex] x [...], rounded outward with ``nextafter``;
 * the strip {c(p) in [c_min - err, c_max + err]} across any line: c(p) = vx (p_y - y_0) - vy (p_x - x_0)
   with (x_0, y_0), (vx, vy) any floats (we take the piece's own chord), c_i its float value at x_i and
-  err = (|vx| + |vy|) ex + gamma_3 max_i (|vx| |y_i - y_0| + |vy| |x_i - x_0|) (the float c_i has error
-  <= gamma_3 times that sum; the exact point moves c by <= (|vx| + |vy|) ex).
+  err = (|vx| + |vy|) ex + 4 u max_i (|vx| |y_i - y_0| + |vy| |x_i - x_0|) + 2 eta (the float c_i has error
+  <= gamma_3 times that sum, plus eta for products that underflow; the exact point moves c by
+  <= (|vx| + |vy|) ex).
 Two pieces are pruned only when their boxes are disjoint or one piece's points lie beyond the other's
-strip by more than the sum of both errors. Every computed bound is a short sum of products of
-non-negative floats, so its own relative rounding error is below 10 u; each is multiplied by
-SAFE = 1 + 2^-40 (and compared with a strict inequality after one more rounding), which makes the
+strip by more than the sum of both errors (ledger claims ``intersect.floatsearch.*``). Every computed bound
+is a short sum of products of non-negative floats, so its own relative rounding error is below 10 u; each is
+multiplied by SAFE = 1 + 2^-40 (and compared with a strict inequality after one more rounding), which makes the
 comparisons true of the exact quantities. Without the error terms a pair of curves touching within
 rounding (see tests/intersection/test_intersect_fast.py) would be wrongly pruned.
 
@@ -33,8 +36,8 @@ claim with Arb (:mod:`.krawczyk`) and searches the box again, rigorously, when t
 floats cannot settle (a piece whose error is no longer small beside its size, weights not certainly
 positive, too many live pairs) are returned as ``stubborn`` for the Arb search.
 
-:mod:`._kernel` (a C extension, when built) runs this same algorithm with the same float operations in
-the same order; :func:`search` picks it when available. Both return identical :class:`Outcome` s.
+:mod:`certify.kernel._cintersect` (a C extension, when built) runs this same algorithm with the same float
+operations in the same order; :func:`search` picks it when available. Both return identical :class:`Outcome` s.
 """
 from __future__ import annotations
 
@@ -44,7 +47,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import floatproof
-from .floats import ETA, SAFE, U, bernstein, bernstein_tables, binomials
+from ..kernel.bernstein import float_binomials, horner, horner_tables, split_batch
+from ..kernel.fp import ETA, GAMMA2, MAX_LEVELS, SAFE, U
 
 FLAT = 2.0 ** -6  # a piece is flat (treated as its chord) when height <= FLAT * |chord|
 FLOAT_MIN_WIDTH = 2.0 ** -26  # float pieces are not split below this width (where height ~ width^2 ~ u)
@@ -173,14 +177,15 @@ class Geometry:
         n = pd.n[k]
         e = _err(pd.e0[k], pd.dxy[k], P.gen)
         with np.errstate(all="ignore"):
+            shallow = P.gen * n <= MAX_LEVELS  # deeper pieces: the error bounds do not hold, no decision
             if P.W is None:
                 x, y = P.X, P.Y
-                ex = e
-                valid = np.ones(len(P.t0), dtype=bool)
+                ex = np.where(shallow, e, np.inf)
+                valid = shallow
             else:
                 ew = _err(pd.ew0[k], pd.dw[k], P.gen)
                 den = P.W - ew[:, None]
-                valid = np.all(den > 0, axis=1)
+                valid = np.all(den > 0, axis=1) & shallow
                 x, y = P.X / P.W, P.Y / P.W
                 ax = np.maximum(np.abs(x), np.abs(y))
                 exi = (e[:, None] + ax * ew[:, None]) / den + U * ax
@@ -199,7 +204,7 @@ class Geometry:
             c = vx[:, None] * dy - vy[:, None] * dx
             S = np.abs(vx)[:, None] * np.abs(dy) + np.abs(vy)[:, None] * np.abs(dx)
             self.cmin, self.cmax = np.min(c, axis=1), np.max(c, axis=1)
-            self.cerr = (self.av * ex + 4 * U * np.max(S, axis=1)) * SAFE
+            self.cerr = (self.av * ex + 4 * U * np.max(S, axis=1) + 2 * ETA) * SAFE
             v2 = vx * vx + vy * vy
             extent = np.maximum(self.xhi - self.xlo, self.yhi - self.ylo)
             self.resolved = valid & (ex * _RESOLVE <= extent) & (P.t1 - P.t0 >= FLOAT_MIN_WIDTH)
@@ -229,10 +234,10 @@ def _rational_factor(W: np.ndarray, n: int, code: int) -> np.ndarray:
 
 def _values(tab, t: float):
     (cx, dx), (cy, dy), w = tab
-    X, Y, Xd, Yd = bernstein(cx, t), bernstein(cy, t), bernstein(dx, t), bernstein(dy, t)
+    X, Y, Xd, Yd = horner(cx, t), horner(cy, t), horner(dx, t), horner(dy, t)
     if w is None:
         return X, Y, 1.0, Xd, Yd, 0.0
-    return X, Y, bernstein(w[0], t), Xd, Yd, bernstein(w[1], t)
+    return X, Y, horner(w[0], t), Xd, Yd, horner(w[1], t)
 
 
 def newton(bern, t: float, s: float, wa: float, wb: float):
@@ -308,7 +313,7 @@ def _radius(tab, t: float, width: float) -> float:
     w = tab[2]
     if w is None:
         return width
-    W, dW = bernstein(w[0], t), bernstein(w[1], t)
+    W, dW = horner(w[0], t), horner(w[1], t)
     if dW != 0 and W > 0:
         return min(width, 0.25 * W / abs(dW))
     return width
@@ -336,24 +341,13 @@ def _split_ratio(P: Pieces, thr) -> np.ndarray:
     return np.where((w0 > 0) & (wn > 0), sig, 0.5)
 
 
-def _casteljau(C: np.ndarray, sig: np.ndarray):
-    r, s = (1.0 - sig)[:, None], sig[:, None]
-    left, right, row = [C[:, 0]], [C[:, -1]], C
-    for _ in range(C.shape[1] - 1):
-        row = r * row[:, :-1] + s * row[:, 1:]
-        left.append(row[:, 0])
-        right.append(row[:, -1])
-    right.reverse()
-    return np.stack(left, axis=1), np.stack(right, axis=1)
-
-
 def _children(P: Pieces, thr) -> Pieces:
     """Both children of every piece: rows 2k (left) and 2k + 1 (right)."""
     sig = _split_ratio(P, thr)
     tm = P.t0 + sig * (P.t1 - P.t0)
     parts = []
     for C in (P.X, P.Y) + (() if P.W is None else (P.W,)):
-        L, R = _casteljau(C, sig)
+        L, R = split_batch(C, sig)
         parts.append(np.stack([L, R], axis=1).reshape(-1, C.shape[1]))
     t0 = np.stack([P.t0, tm], axis=1).reshape(-1)
     t1 = np.stack([tm, P.t1], axis=1).reshape(-1)
@@ -375,7 +369,7 @@ def _strip_prune(ga: Geometry, gb: Geometry, i: np.ndarray, j: np.ndarray) -> np
     dx, dy = gb.x[j] - x0, gb.y[j] - y0
     c = vx * dy - vy * dx
     S = np.abs(vx) * np.abs(dy) + np.abs(vy) * np.abs(dx)
-    err_b = (ga.av[i] * gb.ex[j] + 4 * U * np.max(S, axis=1)) * SAFE
+    err_b = (ga.av[i] * gb.ex[j] + 4 * U * np.max(S, axis=1) + 2 * ETA) * SAFE
     margin = (ga.cerr[i] + err_b) * SAFE
     lo, hi = np.min(c, axis=1), np.max(c, axis=1)
     with np.errstate(all="ignore"):
@@ -542,10 +536,6 @@ def ball_curves(pd: PairData):
 # setting up a pair, and the entry point
 # -------------------------------------------------------------------------------------------------
 
-def _gamma(k: int) -> float:
-    return k * U / (1 - k * U)
-
-
 _THRESHOLDS: dict = {}
 _FLAT: dict = {}
 
@@ -580,16 +570,15 @@ class Scaled:
         if e == fc.e and fc.dxy is not None:
             self.dxy, self.dw = fc.dxy, fc.dw  # computed with the floats (floats._fast_data)
         else:
-            g2 = _gamma(2) * SAFE
             mxy = max(max(map(abs, xl)), max(map(abs, yl))) + exy
-            self.dxy = n * g2 * mxy * SAFE + 2 * n * ETA
-            self.dw = 0.0 if poly else n * g2 * (max(wl) + ew) * SAFE + 2 * n * ETA
+            self.dxy = n * GAMMA2 * mxy * SAFE + 2 * n * ETA
+            self.dw = 0.0 if poly else n * GAMMA2 * (max(wl) + ew) * SAFE + 2 * n * ETA
         code = CRITERION_CODES[crit]
         if poly:
             self.flat, self.thresholds = _flat_polynomial(code, n), ()
         else:
             self.flat, self.thresholds = code, _thresholds(n)
-        bv, bd = binomials(n)
+        bv, bd = float_binomials(n)
         self.spec = (n, int(poly), -1 if poly else int(self.flat), float(self.flat) if poly else 0.0,
                      self.e0, self.ew0, self.dxy, self.dw, self.thresholds, xl, yl, wl, bv, bd)
         self._np = self._bern = self._balls = None
@@ -602,8 +591,8 @@ class Scaled:
     @property
     def bern(self) -> tuple:
         if self._bern is None:
-            self._bern = (bernstein_tables(self.xl), bernstein_tables(self.yl),
-                          None if self.wl is None else bernstein_tables(self.wl))
+            self._bern = (horner_tables(self.xl), horner_tables(self.yl),
+                          None if self.wl is None else horner_tables(self.wl))
         return self._bern
 
     @property
@@ -658,6 +647,5 @@ def search(pd: PairData, backend: str | None = None, prove: bool = False, max_al
 def _search_c(pd: PairData, prove: bool = False, max_alive: int = MAX_FLOAT_ALIVE) -> Outcome:
     specs = pd.specs
     claims, left, stub, budget, proofs, st = _kernel.search(
-        specs[0], specs[1], pd.leaf_w, pd.cap, [list(b) for b in pd.exclude], SAFE, U, ETA, FLAT,
-        FLOAT_MIN_WIDTH, _RESOLVE, max_alive, pd.claim_scale, prove)
+        specs[0], specs[1], pd.leaf_w, pd.cap, [list(b) for b in pd.exclude], FLAT, FLOAT_MIN_WIDTH, _RESOLVE, max_alive, pd.claim_scale, prove)
     return Outcome(claims=claims, leftovers=left, stubborn=stub, budget=budget, stats=st, proofs=proofs)
