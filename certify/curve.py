@@ -6,11 +6,12 @@ control points P_i in R^2 or R^3 and weights w_i > 0, all stored exactly as pyth
 from __future__ import annotations
 
 from collections.abc import Sequence
-from math import comb
 
 from flint import arb, fmpq, fmpq_poly
 
 from .errors import CurveTypeError, InvalidCurveError
+from .kernel import bernstein
+from .kernel.bernstein import lists_to_rows, rows_to_lists
 from .kernel.numbers import exact_root, short_repr, to_fmpq
 
 Point = tuple  # a tuple of fmpq (exact) or arb (enclosure)
@@ -91,13 +92,13 @@ class RationalBezier:
     def evaluate(self, t) -> tuple[fmpq, ...]:
         """The exact point P(t) at a rational ``t`` (homogeneous de Casteljau)."""
         t = to_fmpq(t, "t")
-        row = _de_casteljau(self._homogeneous(), t)[0][-1]
+        row = [bernstein.evaluate(c, t) for c in rows_to_lists(self._homogeneous())]
         return tuple(c / row[-1] for c in row[:-1])
 
     def evaluate_arb(self, t: arb) -> tuple[arb, ...]:
         """An enclosure of {P(t) : t in the ball ``t``} (meaningful for t within [0, 1])."""
         t = arb(t)
-        row = _de_casteljau([tuple(arb(c) for c in h) for h in self._homogeneous()], t)[0][-1]
+        row = [bernstein.evaluate([arb(x) for x in c], t) for c in rows_to_lists(self._homogeneous())]
         return tuple(c / row[-1] for c in row[:-1])
 
     def subdivide(self, t=fmpq(1, 2)) -> tuple["RationalBezier", "RationalBezier"]:
@@ -105,26 +106,21 @@ class RationalBezier:
         t = to_fmpq(t, "t")
         if not 0 < t < 1:
             raise InvalidCurveError(f"subdivision parameter must lie in (0, 1), got {t}")
-        left, right = _de_casteljau(self._homogeneous(), t)
-        return _from_homogeneous(left), _from_homogeneous(right)
+        left, right = bernstein.split_lists(rows_to_lists(self._homogeneous()), t)
+        return _from_homogeneous(lists_to_rows(left)), _from_homogeneous(lists_to_rows(right))
 
     def restrict(self, a, b) -> "RationalBezier":
         """The exact curve on [a, b] (rational 0 <= a < b <= 1), reparametrised to [0, 1]: its control points
-        and weights are those of the de Casteljau splits at a and then at (b - a) / (1 - a)."""
+        and weights are those of the de Casteljau splits at b and then at a / b."""
         a, b = to_fmpq(a, "a"), to_fmpq(b, "b")
         if not 0 <= a < b <= 1:
             raise InvalidCurveError(f"restriction needs 0 <= a < b <= 1, got a = {a}, b = {b}")
-        hom = self._homogeneous()
-        if a > 0:
-            hom = _de_casteljau(hom, a)[1]
-        if b < 1:
-            hom = _de_casteljau(hom, (b - a) / (1 - a))[0]
-        return _from_homogeneous(hom)
+        return _from_homogeneous(lists_to_rows(bernstein.restrict_lists(rows_to_lists(self._homogeneous()), a, b)))
 
     def polynomials(self) -> tuple[list[fmpq_poly], fmpq_poly]:
         """Exact monomial-basis polynomials (X_1(t), ..., X_d(t)), w(t) with P(t) = X(t) / w(t)."""
         n = self.degree
-        basis = [fmpq_poly([comb(n, i)]) * fmpq_poly([0, 1]) ** i * fmpq_poly([1, -1]) ** (n - i) for i in range(n + 1)]
+        basis = bernstein.basis(n)
         hom = self._homogeneous()
         coords = [sum((basis[i] * hom[i][k] for i in range(n + 1)), fmpq_poly([])) for k in range(self.dimension)]
         weight = sum((basis[i] * hom[i][-1] for i in range(n + 1)), fmpq_poly([]))
@@ -255,18 +251,6 @@ def _cross_norm2(a, b):
         return c * c
     c = (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
     return _dot(c, c)
-
-
-def _de_casteljau(hom: list[tuple], t):
-    """Left and right homogeneous control polygons of the split at t."""
-    rows = [list(hom)]
-    s = 1 - t
-    while len(rows[-1]) > 1:
-        prev = rows[-1]
-        rows.append([tuple(s * a + t * b for a, b in zip(prev[i], prev[i + 1])) for i in range(len(prev) - 1)])
-    left = [r[0] for r in rows]
-    right = [r[-1] for r in reversed(rows)]
-    return left, right
 
 
 def _from_homogeneous(hom: list[tuple]) -> RationalBezier:

@@ -16,14 +16,13 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from math import comb
-
 from flint import arb, ctx, fmpq, fmpq_poly
 
 from .curve import RationalBezier, as_curve
 from .errors import CurveTypeError
 from .kernel.decimals import ball_repr
 from .kernel.balls import pow_ball, sqrt_nonnegative
+from .kernel.bernstein import basis_terms
 
 
 @dataclass(frozen=True)
@@ -87,7 +86,7 @@ def _height(terms, t: arb) -> arb:
     s = 1 - t
     if inside:  # a ball for 1 - t may still reach below 0 (a ball is not an interval): clip both
         s = _clip(s)
-    basis = [comb(n, i) * pow_ball(t, i) * pow_ball(s, n - i) * arb(w) for i, w in enumerate(ws)]
+    basis = [b * arb(w) for b, w in zip(basis_terms(n, t, s, pow_ball), ws)]
     if inside:  # B_i(t) w_i >= 0 on [0, 1], and sum_i B_i(t) w_i >= min_i w_i as sum_i B_i = 1
         basis = [b.nonnegative_part() for b in basis]
     den = sum(basis, arb(0))

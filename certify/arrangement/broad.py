@@ -18,50 +18,11 @@ sizes measured and needs no dependency).
 """
 from __future__ import annotations
 
-import math
 from bisect import bisect_right
 
+from ..kernel.fp import float_down, float_up
+
 Box = tuple  # (xlo, ylo, xhi, yhi) floats
-
-
-_MAX = 1.7976931348623157e308
-
-
-def _nearest(p: int, q: int) -> float:
-    """The float nearest to p / q, q > 0 (CPython's int true division is correctly rounded); +-inf
-    beyond the float range."""
-    try:
-        return p / q
-    except OverflowError:
-        return math.inf if p > 0 else -math.inf
-
-
-def _le(x: float, p: int, q: int) -> bool:
-    """x <= p / q exactly (x finite, q > 0)."""
-    a, b = x.as_integer_ratio()
-    return a * q <= p * b
-
-
-def _down(r) -> float:
-    """The largest float <= the rational r (-inf below the float range)."""
-    p, q = int(r.p), int(r.q)
-    x = _nearest(p, q)
-    if x == math.inf:
-        return _MAX
-    if x == -math.inf or _le(x, p, q):
-        return x
-    return math.nextafter(x, -math.inf)
-
-
-def _up(r) -> float:
-    """The smallest float >= the rational r (+inf above the float range)."""
-    p, q = int(r.p), int(r.q)
-    x = _nearest(p, q)
-    if x == -math.inf:
-        return -_MAX
-    if x == math.inf or _le(-x, -p, q):
-        return x
-    return math.nextafter(x, math.inf)
 
 
 def control_box(curve) -> Box:
@@ -69,7 +30,7 @@ def control_box(curve) -> Box:
     outward."""
     xs = [p[0] for p in curve.points]
     ys = [p[1] for p in curve.points]
-    return _down(min(xs)), _down(min(ys)), _up(max(xs)), _up(max(ys))
+    return float_down(min(xs)), float_down(min(ys)), float_up(max(xs)), float_up(max(ys))
 
 
 def _axes(pa, pb):

@@ -17,19 +17,11 @@ below tol. When a condition fails (q has another root near t*, n not accurate en
 """
 from __future__ import annotations
 
-from flint import arb, arb_poly, ctx, fmpq
+from flint import arb, ctx, fmpq
+
+from ..kernel.balls import arb_poly_of, exact
 
 BITS = 110  # accuracy of the direction n
-
-
-def _arb_poly(p) -> arb_poly:
-    return arb_poly([arb(p[i]) for i in range(p.degree() + 1)])
-
-
-def _rational(x: arb) -> fmpq:
-    m, e = x.mid().man_exp()
-    m, e = int(m), int(e)
-    return fmpq(m * 2 ** e) if e >= 0 else fmpq(m, 2 ** -e)
 
 
 class CuspCertificate:
@@ -43,10 +35,10 @@ class CuspCertificate:
         self.ok = False
         with ctx.workprec(BITS + 60):
             T = arb(c_lo).union(arb(c_hi))
-            ex, ey = _arb_poly(hodo.ex)(T), _arb_poly(hodo.ey)(T)
+            ex, ey = arb_poly_of(hodo.ex)(T), arb_poly_of(hodo.ey)(T)
             if not (ex.is_finite() and ey.is_finite()):
                 return
-            self.n = (-_rational(ey), _rational(ex))
+            self.n = (-exact(ey.mid()), exact(ex.mid()))
         (x, y), w = curve.polynomials()
         self.x, self.y, self.w = x, y, w
         g = hodo.g
@@ -73,13 +65,13 @@ class CuspCertificate:
         self.far_lo, self.far_hi = far_lo, far_hi  # J must lie strictly between these
         with ctx.workprec(BITS + 60):
             M = arb(self.m0).union(arb(self.m1))
-            fx = _arb_poly(x)(M) / _arb_poly(w)(M)
-            fy = _arb_poly(y)(M) / _arb_poly(w)(M)
+            fx = arb_poly_of(x)(M) / arb_poly_of(w)(M)
+            fy = arb_poly_of(y)(M) / arb_poly_of(w)(M)
             fm = fx * arb(self.n[0]) + fy * arb(self.n[1])
             if not fm.is_finite():
                 return
-            self.fmin = _rational(fm.lower()) if fm.lower().rad() == 0 else None
-            self.fmax = _rational(fm.upper()) if fm.upper().rad() == 0 else None
+            self.fmin = exact(fm.lower()) if fm.lower().rad() == 0 else None
+            self.fmax = exact(fm.upper()) if fm.upper().rad() == 0 else None
         if self.fmin is None or self.fmax is None:
             return
         self.ok = True

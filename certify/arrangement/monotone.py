@@ -22,9 +22,9 @@ Everything here is exact rational arithmetic; the only test is :func:`open_half_
 """
 from __future__ import annotations
 
-from math import comb
-
 from flint import fmpq, fmpq_poly
+
+from ..kernel.bernstein import from_power
 
 Vector = tuple  # (fmpq, fmpq)
 
@@ -64,8 +64,7 @@ def open_half_plane(vectors) -> bool:
 def bernstein(p: fmpq_poly, a: fmpq, b: fmpq, m: int) -> list:
     """The degree-m Bernstein coefficients of the polynomial p (degree <= m) on [a, b] (exact)."""
     q = p(fmpq_poly([a, b - a]))  # q(u) = p(a + (b - a) u), u in [0, 1]
-    mono = [q[i] for i in range(m + 1)]
-    return [sum((fmpq(comb(k, i), comb(m, i)) * mono[i] for i in range(k + 1)), fmpq(0)) for k in range(m + 1)]
+    return from_power([q[i] for i in range(m + 1)])
 
 
 class Hodograph:

@@ -11,21 +11,11 @@ from __future__ import annotations
 
 from flint import arb, ctx, fmpq
 
+from ..kernel.balls import bits_below_point, endpoints, stable
 from .broad import control_box
-from ..intersection.result import stable
 from .result import CLUSTER, UNIQUE
 
 PREC = 256  # precision of the parameter maps (the boxes stay enclosures; tight boxes stay tight)
-
-
-def sub_curve(curve, lo: fmpq, hi: fmpq):
-    """The exact restriction of ``curve`` to [lo, hi], reparametrised to [0, 1]."""
-    c = curve
-    if hi < 1:
-        c = c.subdivide(hi)[0]
-    if lo > 0:
-        c = c.subdivide(lo / hi)[1]
-    return c
 
 
 class Piece:
@@ -45,7 +35,7 @@ class Piece:
 
     def curve(self):
         if self._curve is None:
-            self._curve = sub_curve(self.whole, self.lo, self.hi)
+            self._curve = self.whole.restrict(self.lo, self.hi)
         return self._curve
 
     def box(self):
@@ -58,21 +48,11 @@ class Piece:
         precision that keeps the rounding far below the ball's own radius (or its last bit)."""
         if self.lo == 0 and self.hi == 1:
             return u
-        with ctx.workprec(max(PREC, _bits_below_point(u) + 64)):
+        with ctx.workprec(max(PREC, bits_below_point(u) + 64)):
             return arb(self.lo) + arb(self.width) * u
 
     def __repr__(self) -> str:
         return f"Piece([{self.lo}, {self.hi}], good={self.good})"
-
-
-def _bits_below_point(u: arb) -> int:
-    """How far below the binary point the ball's midpoint and radius reach (0 if not at all)."""
-    _m, e = u.mid().man_exp()
-    out = -int(e)
-    if u.rad() != 0:
-        _r, f = u.rad().man_exp()
-        out = max(out, -int(f))
-    return max(out, 0)
 
 
 class Box:
@@ -98,8 +78,6 @@ def _exactly(x: arb, v: int) -> bool:
 
 def _exact_ends(x: arb) -> tuple[fmpq, fmpq]:
     """Rationals lo <= x <= hi, clipped to [0, 1]."""
-    from ..kernel.balls import endpoints
-
     lo, hi = endpoints(x)
     return max(lo, fmpq(0)), min(hi, fmpq(1))
 
@@ -116,9 +94,9 @@ def _point_from_pieces(pa: Piece, pb: Piece, t: arb, s: arb) -> tuple:
     boxes = []
     for p, lo, hi in ((pa, ta, tb), (pb, sa, sb)):
         if lo < hi:
-            boxes.append(control_box(sub_curve(p.curve(), lo, hi)))
+            boxes.append(control_box(p.curve().restrict(lo, hi)))
         else:
-            boxes.append(control_box(sub_curve(p.curve(), fmpq(0), fmpq(1))))
+            boxes.append(control_box(p.curve()))
     (ax0, ay0, ax1, ay1), (bx0, by0, bx1, by1) = boxes
     x0, x1, y0, y1 = max(ax0, bx0), min(ax1, bx1), max(ay0, by0), min(ay1, by1)
     if x0 > x1 or y0 > y1:  # cannot happen for a box holding a zero; keep an honest enclosure
@@ -216,4 +194,4 @@ def merge(boxes: list[Box]) -> list[Box]:
     return out
 
 
-__all__ = ["Piece", "Box", "solve", "merge", "sub_curve", "UNIQUE", "CLUSTER"]
+__all__ = ["Piece", "Box", "solve", "merge", "UNIQUE", "CLUSTER"]

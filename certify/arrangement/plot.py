@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from fractions import Fraction
 
-from ..errors import CertifyError
+from ..kernel.optional import pyplot
 
 
 def _samples(curve, k: int):
@@ -19,12 +19,7 @@ def _samples(curve, k: int):
 
 def plot(result, path: str, title: str | None = None, y_down: bool = False) -> None:
     """Write a PNG of the arrangement ``result`` to ``path`` (``y_down``: SVG coordinates, y pointing down)."""
-    try:
-        import matplotlib
-    except ImportError:
-        raise CertifyError('--plot needs matplotlib: pip install "certify[plot]"') from None
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot("--plot")
 
     fig, ax = plt.subplots(figsize=(8, 7))
     k = 8 if len(result.curves) > 2000 else 40

@@ -11,43 +11,20 @@ from dataclasses import dataclass, field
 
 from flint import arb, ctx, fmpq
 
+from ..kernel.balls import BallState, dyadic, from_state as ball, state as ball_state
 from ..kernel.decimals import interval
 
 UNIQUE = "unique"
 CLUSTER = "cluster"
 
-BallState = tuple  # (int, int, int, int)
-
-
-def ball_state(x: arb) -> BallState:
-    """The exact state of a finite ball (see the module docstring)."""
-    m, e = x.mid().man_exp()
-    r, f = x.rad().man_exp()
-    return int(m), int(e), int(r), int(f)
-
-
-def ball(state: BallState) -> arb:
-    """The ball of a state, exactly (independent of ctx.prec)."""
-    m, e, r, f = state
-    if r == 0:
-        return arb((m, e))
-    return arb((m, e), (r, f))
-
-
-def _dyadic(m: int, e: int) -> fmpq:
-    """m 2^e, exactly."""
-    m, e = int(m), int(e)
-    return fmpq(m << e) if e >= 0 else fmpq(m, 1 << -e)
-
-
 def _lo(state: BallState) -> fmpq:
     m, e, r, f = state
-    return _dyadic(m, e) - _dyadic(r, f)
+    return dyadic(m, e) - dyadic(r, f)
 
 
 def _mid(state: BallState) -> fmpq:
     m, e, _, _ = state
-    return _dyadic(m, e)
+    return dyadic(m, e)
 
 
 @dataclass(frozen=True)

@@ -24,9 +24,9 @@ from fractions import Fraction
 
 from flint import arb, fmpq
 
+from ..kernel.balls import stable
 from .broad import boxes_meet, hulls_disjoint
 from .monotone import Hodograph, open_half_plane
-from ..intersection.result import stable
 from .pieces import CLUSTER, UNIQUE, Box, Piece, merge, solve
 
 MAX_BISECT = 64  # a free interval is bisected at most this deep before its pieces count as bad

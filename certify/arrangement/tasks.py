@@ -14,7 +14,7 @@ import time
 from flint import arb, ctx
 
 from ..curve import RationalBezier
-from ..intersection.result import stable
+from ..kernel.balls import bits_below_point, stable
 from .monotone import Hodograph
 from .pairs import pair_intersections
 from .result import CLUSTER, ball_state
@@ -38,7 +38,7 @@ def _clip(x: arb) -> arb:
     box itself when the cut ball, rounded outward, would reach beyond it."""
     if x.lower() >= 0 and x.upper() <= 1:
         return x
-    with ctx.workprec(max(ctx.prec, 64 + max(0, -int(x.mid().man_exp()[1]), -int(x.rad().man_exp()[1])))):
+    with ctx.workprec(max(ctx.prec, 64 + bits_below_point(x))):
         y = stable(x.intersection(_UNIT))
     return y if x.contains(y) else x
 

@@ -8,26 +8,13 @@ from fractions import Fraction
 from flint import ctx
 
 from ..bounds import PAPER_BOUNDS, PROJECT_BOUNDS, all_bounds, curve_data
+from ..bounds.registry import labels
 from ..height import max_height
 from ..errors import CertifyError
 from ..kernel.decimals import interval
 from .inputs import INPUT_HELP, add_input_options, read_input, split_selector
 
-EQUATIONS = {
-    "lane_riesenfeld": "(2)",
-    "wang_xu": "(5) Thm A",
-    "eq7": "(7) corollary",
-    "eq12": "(12) Thm 2",
-    "eq13": "(13) Thm 3a",
-    "eq14": "(14) Thm 3b",
-    "eq15": "(15) Thm 3c, m<=7/3",
-    "eq16": "(16) Thm 3c, m>=7/3",
-    "eq17": "(17) Thm 4",
-    "eq18": "(18) Thm 4",
-    "general_n": "n>=2 pattern",
-    "optimal": "max of (11)",
-    "best": "smallest",
-}
+EQUATIONS = labels()  # name -> the paper column, from the registry of bounds
 
 JSON_KEYS = list(EQUATIONS)  # the contract of --json: these keys, present exactly when they apply
 

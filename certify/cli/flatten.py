@@ -5,6 +5,7 @@ import argparse
 import json
 
 from ..errors import InvalidCurveError
+from ..kernel.optional import pyplot
 from .inputs import INPUT_HELP, add_input_options, read_one
 
 HELP = """\
@@ -38,7 +39,7 @@ examples:
 strings (integers as "n"); error is an outward interval of the largest deviation with hi <= eps.
 --svg writes the polyline as an SVG path (exact decimals where a coordinate terminates, else 17
 significant digits). --plot draws the curve, the polyline and the worst piece (needs matplotlib:
-pip install "certify[plot]").
+pip install matplotlib).
 
 {inputs}
 
@@ -83,8 +84,8 @@ def run(args) -> int:
     eps = _eps(args.eps)
     if (args.svg or args.plot) and curve.dimension != 2:
         raise InvalidCurveError("--svg and --plot draw planar curves only; this curve is 3-D")
-    if args.plot and not _have_matplotlib():
-        raise InvalidCurveError('--plot needs matplotlib: pip install "certify[plot]"')
+    if args.plot:
+        pyplot("--plot")  # before the work: MissingDependency when matplotlib is not installed
     if args.json:
         flat = flatten(curve, eps, method=args.method, criterion=args.criterion)
     else:
@@ -108,20 +109,11 @@ def run(args) -> int:
     return 0
 
 
-def _have_matplotlib() -> bool:
-    try:
-        import matplotlib  # noqa: F401  (imported only to see that it is there)
-    except ImportError:
-        return False
-    return True
-
-
 def _table(flat, args) -> None:
     from rich.console import Console
     from rich.table import Table
 
-    from ..flattening.result import decimal_up_within
-    from ..kernel.decimals import decimal_string
+    from ..kernel.decimals import decimal_string, decimal_up_within
     from ..kernel.numbers import fmpq_to_fraction
 
     d = flat.to_dict()

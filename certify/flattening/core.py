@@ -8,12 +8,13 @@ from flint import ctx, fmpq
 
 from ..curve import RationalBezier
 from ..errors import InvalidCurveError
+from ..kernel.balls import round_to_bits
 from ..kernel.numbers import to_fmpq
 from .criteria import check_criterion
 from .error import error_ball
 from .methods import FloatPiece, Piece, Run, adaptive, greedy, uniform
 from .prepared import Prepared
-from .result import Flattening, round_to_bits
+from .result import Flattening
 
 METHODS = ("adaptive", "greedy", "uniform")
 

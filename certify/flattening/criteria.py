@@ -24,17 +24,16 @@ from __future__ import annotations
 
 from flint import arb, fmpq
 
-from .. import bounds as B
+from ..bounds.registry import BY_NAME, CLOSED_FORMS, PAPER_BOUNDS, PROVED_RULE, criteria_names, evaluate, smallest
 from ..curve import RationalBezier
 from ..errors import InvalidCurveError
-from .bernstein import nonpositive
+from ..kernel.balls import exact
+from ..kernel.bernstein import nonpositive
 from .deviation import HALF, within
 from .frame import Frame
 
-PAPER = ("lane_riesenfeld", "wang_xu", "eq7", "eq12", "eq13", "eq14", "eq15", "eq16", "eq17", "eq18",
-         "zhang_wang")
-CRITERIA = PAPER + ("general_n", "optimal", "best", "true")
-_DEGREE = {"eq12": 2, "eq13": 3, "eq14": 3, "eq15": 3, "eq16": 3, "eq17": 4, "eq18": 4}
+CRITERIA = criteria_names(every_curve_only=False) + ("true",)
+PAPER = CRITERIA[:CRITERIA.index("zhang_wang") + 1]  # the paper's bounds (2), (5), (7), (12)-(18), zhang_wang
 
 
 def check_criterion(name, curve: RationalBezier) -> str:
@@ -46,89 +45,37 @@ def check_criterion(name, curve: RationalBezier) -> str:
     n = curve.degree
     if n == 1:
         return name
-    if name in _DEGREE and n != _DEGREE[name]:
-        raise InvalidCurveError(f"criterion {name} applies to degree {_DEGREE[name]} curves only; this curve "
+    lo, hi = BY_NAME[name].degree if name in BY_NAME else (None, None)
+    if lo is not None and lo == hi and n != lo:
+        raise InvalidCurveError(f"criterion {name} applies to degree {lo} curves only; this curve "
                                 f"has degree {n}")
     if name == "zhang_wang" and not 2 <= n <= 4:
         raise InvalidCurveError(f"criterion zhang_wang ((12)-(18)) applies to degrees 2-4; this curve has "
                                 f"degree {n} (use general_n, optimal or best)")
-    if name == "eq7" and not curve.is_polynomial:
+    if name in BY_NAME and BY_NAME[name].equal_weights and not curve.is_polynomial:
         raise InvalidCurveError("criterion eq7 applies to polynomial curves (all weights equal) only")
     return name
 
 
-def _wang_xu(c: B.CurveData) -> arb:
-    """Eq (5) on ball weights: {1 - [1 + max(w0, wn) max_inner w_i / (w0 wn) (2^(n-1) - 1)]^-1} d."""
-    if c.polynomial:
-        return B.wang_xu(c)
-    w = [arb(x) for x in c.weights]
-    inner = w[1]
-    for x in w[2:-1]:
-        inner = inner.max(x)
-    k = w[0].max(w[-1]) * inner / (w[0] * w[-1]) * (2 ** (c.n - 1) - 1)
-    return k / (1 + k) * c.dmax()
-
-
-def _paper_forms(frame: Frame, c: B.CurveData) -> dict:
-    """The paper's own bounds (12)-(18) that apply to this piece."""
-    n = frame.n
-    out = {}
-    if n == 2:
-        out["eq12"] = B.eq12(c)
-    elif n == 3:
-        out["eq13"] = B.eq13(c)
-        out["eq14"] = B.eq14(c)
-        if frame.m_at_most_seven_thirds():
-            out["eq15"] = B.eq15(c)
-        if frame.m_above_third():
-            out["eq16"] = B.eq16(c)
-    elif n == 4:
-        out["eq17"] = B.eq17(c)
-        out["eq18"] = B.eq18(c)
-    return out
-
-
-def _smallest(values) -> arb | None:
-    best = None
-    for v in values:
-        if v is not None and v.is_finite() and (best is None or v.upper() < best.upper()):
-            best = v
-    return best
-
-
 def height_bound(frame: Frame, name: str) -> arb | None:
     """A ball whose upper end bounds the distance of the piece from its chord line by the closed-form
-    criterion ``name`` (None when it does not apply to this piece, e.g. (15) where m > 7/3)."""
+    criterion ``name`` (None when it does not apply to this piece, e.g. (15) where m > 7/3). Each bound
+    applies wherever the ledger proves it: (16) for m > 1/3 (``split.16_all``)."""
     c = frame.curve_data()
-    if name == "lane_riesenfeld":
-        return B.lane_riesenfeld(c)
-    if name == "wang_xu":
-        return _wang_xu(c)
-    if name == "eq7":
-        return B.eq7(c)
-    if name == "general_n":
-        return B.general_n(c)
-    if name in _DEGREE:
-        return _paper_forms(frame, c).get(name)
     if name == "zhang_wang":
-        return _smallest(_paper_forms(frame, c).values())
+        return smallest(c, PAPER_BOUNDS, PROVED_RULE)[0]
     if name == "best":
         return best_form(frame)[0]
+    if name in PAPER_BOUNDS:
+        return evaluate(c, (name,), PROVED_RULE).get(name)
+    if name in BY_NAME and name != "optimal":
+        return BY_NAME[name].formula(c)
     raise ValueError(name)
 
 
 def best_form(frame: Frame) -> tuple[arb | None, str | None]:
     """The smallest closed-form bound that applies to the piece, and its name."""
-    c = frame.curve_data()
-    forms = {"lane_riesenfeld": B.lane_riesenfeld(c), "wang_xu": _wang_xu(c), "general_n": B.general_n(c)}
-    if frame.w is None:
-        forms["eq7"] = B.eq7(c)
-    forms.update(_paper_forms(frame, c))
-    best = _smallest(forms.values())
-    for k, v in forms.items():
-        if v is best:
-            return best, k
-    return None, None
+    return smallest(frame.curve_data(), CLOSED_FORMS, PROVED_RULE)
 
 
 def optimal_within(frame: Frame, level: arb, hint=None, max_boxes: int = 64) -> tuple[bool | None, int]:
@@ -163,11 +110,7 @@ def _square(x: arb) -> arb:
 
 def upper_of(x: arb) -> fmpq | None:
     """The upper end of a ball as an exact rational (None when not finite)."""
-    if not x.is_finite():
-        return None
-    man, exp = x.upper().man_exp()
-    man, exp = int(man), int(exp)
-    return fmpq(man * 2 ** exp) if exp >= 0 else fmpq(man, 2 ** -exp)
+    return exact(x.upper()) if x.is_finite() else None
 
 
 def test(frame: Frame, name: str, level: fmpq, hint=None, budget: int | None = None) -> Verdict:

@@ -14,7 +14,7 @@ the curve). In the chord frame (:mod:`.frame`) with E_j = max(0, -p_j, p_j - w_j
 
 (ledger ``flatten.segment.overshoot``: the nearest point of the segment is A + clamp(s_j, 0, 1) v). When the
 piece projects into the segment (every E_j = 0) in the plane, the test at level eps is two Bernstein sign
-certificates, c_j/|v| -/+ eps w_j <= 0 (:func:`.bernstein.nonpositive`).
+certificates, c_j/|v| -/+ eps w_j <= 0 (:func:`certify.kernel.bernstein.nonpositive`).
 """
 from __future__ import annotations
 
@@ -22,7 +22,7 @@ import heapq
 
 from flint import arb
 
-from .bernstein import nonpositive, split as _split
+from ..kernel.bernstein import nonpositive, prove_on_boxes, split_lists
 from .frame import Frame
 
 HALF = arb(0.5)
@@ -87,31 +87,11 @@ def within(frame: Frame, level: arb, hint=None, max_boxes: int = 96) -> tuple[bo
 
 
 def _within_hull(frame: Frame, level2: arb, hint, max_boxes: int):
-    stack = []
-    lists = _lists(frame)
-    if hint:
-        prev = None
-        for u in hint:
-            local = u if prev is None else (u - prev) / (1 - prev)
-            left, lists = _split(lists, local)
-            stack.append(left)
-            prev = u
-    stack.append(lists)
-    boxes = 0
-    while stack:
-        box = stack.pop()
-        boxes += 1
+    def decide(box):
         up, lo = _box(frame, box)
-        if up <= level2:
-            continue
-        if lo > level2:
-            return False, boxes
-        if boxes >= max_boxes:
-            return None, boxes
-        left, right = _split(box, HALF)
-        stack.append(right)
-        stack.append(left)
-    return True, boxes
+        return True if up <= level2 else (False if lo > level2 else None)
+
+    return prove_on_boxes(_lists(frame), decide, split_lists, HALF, max_boxes, hint)
 
 
 def enclose(frame: Frame, rtol: float = 2.0 ** -10, floor: arb | None = None, max_boxes: int = 400
@@ -135,7 +115,7 @@ def enclose(frame: Frame, rtol: float = 2.0 ** -10, floor: arb | None = None, ma
         if boxes >= max_boxes:
             break
         heapq.heappop(heap)
-        for half in _split(box, HALF):
+        for half in split_lists(box, HALF):
             boxes += 1
             u, lo = _box(frame, half)
             best_lo = best_lo.max(lo)

@@ -15,14 +15,16 @@ import heapq
 from flint import arb, fmpq
 
 from . import estimate as E
-from .bernstein import evaluate
+from ..kernel.balls import exact
+from ..kernel.bernstein import evaluate
+from ..kernel.numbers import exact_float
 
 try:  # numpy is optional: without it the estimates are computed piece by piece in Python
     from . import vectorised
 except ImportError:  # pragma: no cover - exercised by a test that hides numpy
     vectorised = None
 from .deviation import enclose, within
-from .methods import FloatPiece, float_fmpq
+from .methods import FloatPiece
 
 RTOL = 2.0 ** -9
 SMALL = 24
@@ -50,7 +52,7 @@ def _lower_exact(prep, pieces, i: int, t: float) -> arb:
     tau = a + t (b - a) rounded to a float inside [a, b]: a value the curve attains."""
     piece = pieces[i]
     a, b = piece.a, piece.b
-    tau = float_fmpq(float(a) + t * (float(b) - float(a)))
+    tau = exact_float(float(a) + t * (float(b) - float(a)))
     if not a <= tau <= b:
         tau = (a + b) / 2
     prev = pieces[i - 1] if i > 0 else None
@@ -109,15 +111,15 @@ def error_ball(pieces: list, polynomial: bool, stats: dict, rtol: float = RTOL, 
         else:
             lower = lower.max(_lower_at(pieces[i].frame, float(where[i])).lower())
     lo = lower.sqrt().lower() if lower > 0 else arb(0)
-    exact = [None] * k  # exact upper bounds, made when compared
+    uppers = [None] * k  # exact upper bounds, made when compared
 
     def upper(i):
-        if exact[i] is None:
-            exact[i] = pieces[i].verdict.upper
-        return exact[i]
+        if uppers[i] is None:
+            uppers[i] = pieces[i].verdict.upper
+        return uppers[i]
 
     uf = [p.upper_f if isinstance(p, FloatPiece) else float(upper(i)) for i, p in enumerate(pieces)]
-    goal = _exact_lower(lo) * float_fmpq(1 + rtol)
+    goal = exact(lo.lower()) * exact_float(1 + rtol)
     goal_f = float(goal)
     candidates = sorted((i for i in range(k) if uf[i] >= goal_f * (1 - 1e-12)), key=lambda i: -value[i])
     for i in candidates:
@@ -129,7 +131,7 @@ def error_ball(pieces: list, polynomial: bool, stats: dict, rtol: float = RTOL, 
             ok, boxes = within(frame, arb(goal), _hint(where[i]), max_boxes=48)
             stats["error_boxes"] += boxes
             if ok:
-                exact[i], uf[i] = goal, float(goal)
+                uppers[i], uf[i] = goal, float(goal)
                 continue
         ball, boxes = enclose(frame, rtol, floor=arb(goal))
         stats["error_boxes"] += boxes
@@ -137,30 +139,18 @@ def error_ball(pieces: list, polynomial: bool, stats: dict, rtol: float = RTOL, 
             continue
         if ball.lower() > lo:
             lo = ball.lower()
-            goal = _exact_lower(lo) * float_fmpq(1 + rtol)
+            goal = exact(lo.lower()) * exact_float(1 + rtol)
             goal_f = float(goal)
-        up = _exact_upper(ball)
+        up = exact(ball.upper())
         if up < upper(i):
-            exact[i], uf[i] = up, float(up)
+            uppers[i], uf[i] = up, float(up)
     top = max(range(k), key=uf.__getitem__)
     hi = upper(top)
     for i in range(k):  # exact among the float ties
         if uf[i] >= uf[top] * (1 - 1e-12) and upper(i) > hi:
             hi = upper(i)
-    return _exact_lower(lo), hi
+    return exact(lo.lower()), hi
 
 
 def _hint(t: float):
     return (arb(float(t)),) if 0.02 < t < 0.98 else None
-
-
-def _exact_lower(x: arb) -> fmpq:
-    man, exp = x.lower().man_exp()
-    man, exp = int(man), int(exp)
-    return fmpq(man * 2 ** exp) if exp >= 0 else fmpq(man, 2 ** -exp)
-
-
-def _exact_upper(x: arb) -> fmpq:
-    man, exp = x.upper().man_exp()
-    man, exp = int(man), int(exp)
-    return fmpq(man * 2 ** exp) if exp >= 0 else fmpq(man, 2 ** -exp)

@@ -18,6 +18,8 @@ from __future__ import annotations
 import math
 from functools import lru_cache
 
+from ..kernel.bernstein import float_basis
+
 SAMPLES = (1 / 4, 2 / 4, 3 / 4)
 STEP = 1 / 4
 
@@ -25,26 +27,7 @@ STEP = 1 / 4
 @lru_cache(maxsize=None)
 def _basis(n: int) -> tuple:
     """B_j^n(t_k) for the sample parameters t_k, as rows."""
-    return tuple(_basis_at(n, t) for t in SAMPLES)
-
-
-@lru_cache(maxsize=None)
-def _binomials(n: int) -> tuple:
-    return tuple(math.comb(n, j) for j in range(n + 1))
-
-
-def _basis_at(n: int, t: float) -> list:
-    s = 1 - t
-    out = list(_binomials(n))
-    p = 1.0
-    for j in range(n + 1):  # t^j
-        out[j] *= p
-        p *= t
-    p = 1.0
-    for j in range(n, -1, -1):  # s^(n-j)
-        out[j] *= p
-        p *= s
-    return out
+    return tuple(float_basis(n, t) for t in SAMPLES)
 
 
 def _chord(hom: list, dim: int, W) -> tuple:
@@ -144,7 +127,7 @@ def optimal(hom: list, dim: int, polynomial: bool) -> tuple[float, float]:
             values.append(num / den)
 
     def f(t):
-        row = _basis_at(n, t)
+        row = float_basis(n, t)
         num = den = 0.0
         for b, x, y in zip(row, a, W or ONES[n]):
             num += b * x
@@ -186,7 +169,7 @@ def deviation(hom: list, dim: int, polynomial: bool) -> tuple[float, float]:
             return math.sqrt(sum((x - s * y) ** 2 for x, y in zip(r, v)))
 
     values = [f(row) for row in _basis(n)]
-    return _refine(values, lambda t: f(_basis_at(n, t)))
+    return _refine(values, lambda t: f(float_basis(n, t)))
 
 
 def _refine(values: list, f) -> tuple[float, float]:

@@ -58,11 +58,9 @@ from __future__ import annotations
 
 import math
 
-from flint import fmpq
-
-
 from ..kernel.backend import MAX_DEGREE, flatten_kernel as _kernel
-from ..kernel.fp import U
+from ..kernel.fp import float_up, gamma, nearest
+
 BUDGET = 12  # boxes of a float certificate
 BY = "float_filter"
 
@@ -71,28 +69,6 @@ def available(prep, criterion: str) -> bool:
     """True when the float filter runs this flattening (the C kernel is built, criterion ``best``, degree 2
     to 16, plane or space; the coefficients must also be finite floats: :attr:`CurveData.ok`)."""
     return _kernel is not None and criterion == "best" and 2 <= prep.n <= MAX_DEGREE and prep.dim in (2, 3)
-
-
-def nearest(q: fmpq) -> float:
-    """The float nearest to q (Python's int / int is correctly rounded)."""
-    return int(q.p) / int(q.q)
-
-
-def above(q: fmpq) -> float:
-    """A float >= q."""
-    x = nearest(q)
-    return math.nextafter(x, math.inf) if fmpq(*x.as_integer_ratio()) < q else x
-
-
-def at_most(q: fmpq) -> float:
-    """A float <= q (the level the kernel accepts at: its bound D <= this float <= q)."""
-    x = nearest(q)
-    return math.nextafter(x, -math.inf) if fmpq(*x.as_integer_ratio()) > q else x
-
-
-def gamma(k: int) -> float:
-    """A float >= gamma_k = k u / (1 - k u)."""
-    return math.nextafter(k * U / (1 - k * U) * (1 + 2.0 ** -40), math.inf)
 
 
 class CurveData:
@@ -104,7 +80,7 @@ class CurveData:
         self.H = [nearest(x) for row in rows for x in row]
         self.ok = all(map(math.isfinite, self.H))
         pts = prep.translated_points
-        self.R = above(max(abs(x) for p in pts for x in p)) or 2.0 ** -1000
+        self.R = float_up(max(abs(x) for p in pts for x in p)) or 2.0 ** -1000
         self.gamma = gamma(3 * self.n + 2)
 
     def args(self, eps: float, tight: float, bits: int):
@@ -119,8 +95,3 @@ def certify_piece(prep, eps: float, a: float, b: float, hint: float = -1.0, targ
     cd = CurveData(prep)
     return _kernel.certify_piece(cd.H, cd.n, cd.dim, int(cd.poly), cd.R, cd.gamma, eps, BUDGET, a, b, hint,
                                  eps if target is None else target)
-
-
-def exact(x: float) -> fmpq:
-    p, q = x.as_integer_ratio()
-    return fmpq(p, q)

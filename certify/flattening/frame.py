@@ -19,9 +19,7 @@ from __future__ import annotations
 
 from flint import arb, fmpq
 
-from ..bounds import SEVEN_THIRDS, CurveData
-
-ONE_THIRD = fmpq(1, 3)
+from ..bounds import CurveData, piece_data
 
 
 class Chord:
@@ -64,14 +62,14 @@ class Frame:
     ``hom``: the homogeneous coefficient lists the frame was made from.
     """
 
-    __slots__ = ("n", "dim", "chord", "w", "c", "p", "r", "hom", "_d", "_in_range")
+    __slots__ = ("n", "dim", "chord", "w", "c", "p", "r", "hom", "_d", "_in_range", "_data")
 
     def __init__(self, hom: list, chord: Chord, polynomial: bool):
         self.hom, self.chord = hom, chord
         self.dim = chord.dim
         self.n = len(hom[0]) - 1
         self.w = None if polynomial else hom[-1]
-        self._d = self._in_range = None
+        self._d = self._in_range = self._data = None
         n, ch = self.n, chord
         W = self.w
         self.c = self.p = self.r = None
@@ -173,48 +171,9 @@ class Frame:
             out = out.max(sum((x * x for x in r), arb(0)).nonnegative_part().sqrt() / self.weight(j))
         return out
 
-    def standard_weights(self) -> list:
-        """Balls containing the standard-form weights w_j* of eq (10) of the piece (all 1 when polynomial)."""
-        n = self.n
-        if self.w is None:
-            return [arb(1)] * (n + 1)
-        w = self.w
-        rho = (w[0] / w[n]).root(n)
-        out = [arb(1)]
-        power = arb(1)
-        for j in range(1, n):
-            power = power * rho
-            out.append(w[j] / w[0] * power)
-        out.append(arb(1))
-        return out
-
     def curve_data(self) -> CurveData:
         """The piece's data in the form :mod:`certify.bounds` evaluates its bounds on (balls; for a polynomial
         piece the weights are exactly 1)."""
-        n = self.n
-        if self.w is None:
-            one = fmpq(1)
-            return CurveData(n=n, w=self.standard_weights(), d=self.distances(), weights=(one,) * (n + 1),
-                             polynomial=True, m_cmp=-1 if n >= 2 else None)
-        ws = self.standard_weights()
-        m_cmp = None
-        if n >= 2:
-            m = ws[1]
-            for x in ws[2:-1]:
-                m = m.min(x)
-            m_cmp = -1 if m < SEVEN_THIRDS else (1 if m > SEVEN_THIRDS else None)
-        return CurveData(n=n, w=ws, d=self.distances(), weights=tuple(self.w), polynomial=False, m_cmp=m_cmp)
-
-    def m_above_third(self) -> bool:
-        """True when m = min inner w_j* is certainly > 1/3 (where (16) holds: ledger ``split.16_all``)."""
-        if self.w is None:
-            return True
-        ws = self.standard_weights()
-        return all(x > ONE_THIRD for x in ws[1:-1])
-
-    def m_at_most_seven_thirds(self) -> bool:
-        """True when m = min inner w_j* is certainly <= 7/3 (where (15) holds: Theorem 3 (c))."""
-        if self.w is None:
-            return True
-        ws = self.standard_weights()
-        return any(x <= SEVEN_THIRDS for x in ws[1:-1])
+        if self._data is None:
+            self._data = piece_data(self.n, self.distances(), self.w)
+        return self._data

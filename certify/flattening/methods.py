@@ -27,7 +27,9 @@ from ..errors import CertifyError
 from . import apriori
 from . import estimate as E
 from . import floatfilter as FF
-from .bernstein import split
+from ..kernel.bernstein import restrict_lists, split_lists
+from ..kernel.fp import float_down, nearest
+from ..kernel.numbers import exact_float
 from .criteria import Verdict, test
 from .frame import Chord, Frame
 
@@ -77,7 +79,7 @@ class FloatPiece:
 
     @property
     def verdict(self) -> Verdict:
-        return Verdict(True, FF.exact(self.upper_f), FF.BY)
+        return Verdict(True, exact_float(self.upper_f), FF.BY)
 
     @property
     def B(self) -> tuple:
@@ -87,11 +89,7 @@ class FloatPiece:
     def frame(self) -> Frame:
         if self._frame is None:
             run = self._run
-            hom = run.prep.hom_arb
-            if self.b < 1:
-                hom = split(hom, arb(self.b))[0]
-            if self.a > 0:
-                hom = split(hom, arb(self.a) / arb(self.b))[1]
+            hom = restrict_lists(run.prep.hom_arb, arb(self.a), arb(self.b))
             self._frame = run.frame(run.vertex(self.a), run.vertex(self.b), hom)
         return self._frame
 
@@ -142,7 +140,7 @@ class Run:
             value, t = est
             hint = _hint(t, value, self.eps_float)
             if 0 < value and value * (1 + TIGHT) < self.eps_float:
-                v = test(frame, self.criterion, float_fmpq(value * (1 + TIGHT)), hint, TIGHT_BOXES)
+                v = test(frame, self.criterion, exact_float(value * (1 + TIGHT)), hint, TIGHT_BOXES)
                 self.stats["certificate_boxes"] += v.boxes
                 if v.ok:
                     self._count(v)
@@ -156,12 +154,6 @@ class Run:
     def _count(self, v: Verdict) -> None:
         by = self.stats["certified_by"]
         by[v.by] = by.get(v.by, 0) + 1
-
-
-def float_fmpq(x: float) -> fmpq:
-    """The exact value of a float."""
-    p, q = x.as_integer_ratio()
-    return fmpq(p, q)
 
 
 def _hint(t: float, value: float, eps: float):
@@ -195,10 +187,10 @@ def adaptive(run: Run, a: fmpq, b: fmpq, hom: list, hom_float: list | None, out:
         run.stats["splits"] += 1
         m = (a + b) / 2
         M = run.vertex(m)
-        left, right = split(hom, half)
+        left, right = split_lists(hom, half)
         fl = fr = None
         if hf is not None:
-            fl, fr = split(hf, 0.5)
+            fl, fr = split_lists(hf, 0.5)
         stack.append((m, b, M, B, right, fr))
         stack.append((a, m, A, M, left, fl))
 
@@ -224,8 +216,8 @@ def uniform(run: Run, pieces: list) -> None:
             hom, hf, rest, rest_f = right, right_f, None, None
         else:
             tau = (b - a) / (1 - a)
-            hom, rest = split(right, arb(tau))
-            hf, rest_f = split(right_f, float(tau))
+            hom, rest = split_lists(right, arb(tau))
+            hf, rest_f = split_lists(right_f, float(tau))
         frame = run.frame(A, B, hom)
         est = run.estimate(hf)
         verdict = run.certify(frame, est)
@@ -298,14 +290,14 @@ def _greedy_float(run: Run, out: list, cd) -> None:
     import numpy as np
 
     prep, stats = run.prep, run.stats
-    args = cd.args(FF.at_most(run.eps), TIGHT, BITS)
+    args = cd.args(float_down(run.eps), TIGHT, BITS)
     shape = (cd.dim + (0 if cd.poly else 1), cd.n + 1)
     by = stats["certified_by"]
     a = fmpq(0)
     guess, prev = 1.0, None
     while a < 1:
-        af = FF.nearest(a)
-        if FF.exact(af) == a:  # the kernel works on float parameters
+        af = nearest(a)
+        if exact_float(af) == a:  # the kernel works on float parameters
             (status, a_end, guess, p_end, bs, us, es, ts, dv, dt, hb, evals, boxes, backoffs) = _kernel_call(
                 args, af, guess, -1.0 if prev is None else prev)
             prev = None if p_end < 0 else p_end
@@ -331,8 +323,8 @@ def _greedy_float(run: Run, out: list, cd) -> None:
         stats["float_filter_deferred"] = stats.get("float_filter_deferred", 0) + 1
         right, right_f = prep.hom_arb, prep.hom_float
         if a > 0:
-            right = split(right, arb(a))[1]
-            right_f = split(right_f, float(a))[1]
+            right = split_lists(right, arb(a))[1]
+            right_f = split_lists(right_f, float(a))[1]
         piece, _, _ = _greedy_arb_step(run, a, run.vertex(a), right, right_f, guess)
         out.append(piece)
         guess, prev = _next_guess(piece, prev)
@@ -354,7 +346,7 @@ def _split_arb(right, step, rem, remaining):
     """(left, rest) of the exact split of the remaining curve at the step (Arb balls)."""
     if step >= rem:
         return right, None
-    return split(right, arb(_exact_step(step, rem, remaining) / remaining))
+    return split_lists(right, arb(_exact_step(step, rem, remaining) / remaining))
 
 
 def _evaluate(run: Run, a, A, step, remaining, rem, right, right_f):
@@ -362,7 +354,7 @@ def _evaluate(run: Run, a, A, step, remaining, rem, right, right_f):
     criterion has one (cached as (estimate, (float left lists, float rest))), else the certified test
     (cached as (frame, verdict, rest))."""
     if run.estimator is not None:
-        parts = (right_f, None) if step >= rem else split(right_f, step / rem)
+        parts = (right_f, None) if step >= rem else split_lists(right_f, step / rem)
         est = run.estimate(parts[0])
         return est[0] / run.eps_float, est[0] <= run.eps_float, (est, parts)
     hom, rest = _split_arb(right, step, rem, remaining)
@@ -451,7 +443,7 @@ def _certify_step(run: Run, a, A, step, remaining, rem, right, right_f, cached):
             elif step >= rem:
                 left_f, rest_f = right_f, None
             else:
-                left_f, rest_f = split(right_f, step / rem)
+                left_f, rest_f = split_lists(right_f, step / rem)
             piece = Piece(a, b, frame, verdict, est)
             piece.hom_float = left_f
             return piece, rest, rest_f
@@ -465,7 +457,7 @@ def _certify_step(run: Run, a, A, step, remaining, rem, right, right_f, cached):
         if step <= 2.0 ** -200:
             raise FlattenFailure(f"could not certify a piece from t = {a} at eps = {run.eps}")
         if run.estimator is not None:
-            parts = (right_f, None) if step >= rem else split(right_f, step / rem)
+            parts = (right_f, None) if step >= rem else split_lists(right_f, step / rem)
             cached = (run.estimate(parts[0]), parts)
         else:
             cached = None

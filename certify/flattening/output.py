@@ -10,35 +10,18 @@ from __future__ import annotations
 
 from fractions import Fraction
 
-from ..kernel.decimals import decimal_string
+from ..kernel.bernstein import basis_matrix
+from ..kernel.decimals import decimal_nearest, exact_decimal, terminates
 from ..kernel.numbers import fmpq_to_fraction
+from ..kernel.optional import pyplot
 
 SVG_DIGITS = 17
-
-
-def _terminating(q: Fraction) -> bool:
-    d = q.denominator
-    for p in (2, 5):
-        while d % p == 0:
-            d //= p
-    return d == 1
 
 
 def svg_number(x) -> str:
     """The decimal of an exact rational: exact when it terminates, else 17 significant digits (nearest)."""
     q = fmpq_to_fraction(x) if not isinstance(x, Fraction) else x
-    if q == 0:
-        return "0"
-    if _terminating(q):
-        digits = 1
-        while True:
-            s = decimal_string(q, digits, up=False)
-            if Fraction(s) == q:
-                return s
-            digits += 1
-    lo = decimal_string(q, SVG_DIGITS, up=False)
-    hi = decimal_string(q, SVG_DIGITS, up=True)
-    return lo if abs(Fraction(lo) - q) <= abs(Fraction(hi) - q) else hi
+    return exact_decimal(q) if terminates(q) else decimal_nearest(q, SVG_DIGITS)
 
 
 def svg(flat, stroke: str = "black") -> str:
@@ -68,23 +51,14 @@ def _curve_samples(curve, a: float = 0.0, b: float = 1.0, k: int = 400):
 
     pts = np.array([[float(c) for c in p] for p in curve.points])
     w = np.array([float(x) for x in curve.weights])
-    n = curve.degree
-    t = np.linspace(a, b, k + 1)[:, None]
-    j = np.arange(n + 1)
-    from math import comb
-
-    basis = np.array([comb(n, i) for i in j]) * t ** j * (1 - t) ** (n - j) * w
+    basis = basis_matrix(curve.degree, np.linspace(a, b, k + 1)) * w
     return (basis @ pts) / basis.sum(axis=1, keepdims=True)
 
 
 def plot(curve, flat, path: str, title: str | None = None) -> None:
     """A PNG of the curve (blue), the polyline with its vertices (black) and an inset zoomed on the piece
     with the largest deviation (``stats["worst_piece"]``)."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    plt = pyplot("--plot")
     if flat.dimension != 2:
         raise ValueError("--plot draws planar curves only (this flattening is 3-D)")
     fig, ax = plt.subplots(figsize=(7, 6))

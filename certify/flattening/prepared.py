@@ -12,6 +12,7 @@ import math
 from flint import arb, fmpq, fmpz
 
 from ..curve import RationalBezier  # noqa: F401 (the type prepared)
+from ..kernel.bernstein import to_power
 
 GUARD_BITS = 48
 
@@ -51,8 +52,10 @@ class Prepared:
         self._int_coords = ints[:self.dim]
         self._int_weight = None if self.polynomial else ints[self.dim]
         self._int_one = [fmpz(den * b) for b in binom]
-        self._power_int = [_to_power([int(x) for x in row]) for row in ints[:self.dim]] + [
-            _to_power([int(x) for x in (self._int_one if self._int_weight is None else self._int_weight)])]
+        plain = [[int(c * den) for c in row] for row in exact]  # D X_k,i and D W_i (all D when polynomial)
+        if self.polynomial:
+            plain.append([den] * (self.n + 1))
+        self._power_int = [to_power(row) for row in plain]
         # the same for the untranslated curve: X_k + C_k W (a common denominator for the centre)
         cden = 1
         for c in self.center:
@@ -126,18 +129,6 @@ class Prepared:
     def untranslate(self, point: tuple) -> tuple:
         return tuple(x + c for x, c in zip(point, self.center))
 
-
-
-def _to_power(bern: list) -> list:
-    """Power-basis coefficients e_m of sum_i b_i t^i (1 - t)^(n - i) (the b_i already times C(n, i));
-    Python integers in and out."""
-    n = len(bern) - 1
-    out = [0] * (n + 1)
-    for i, b in enumerate(bern):
-        for k in range(n - i + 1):  # t^i (1 - t)^(n - i) = sum_k (-1)^k C(n - i, k) t^(i + k)
-            term = b * math.comb(n - i, k)
-            out[i + k] += -term if k % 2 else term
-    return out
 
 
 def _dot(a: list, b: list) -> fmpz:

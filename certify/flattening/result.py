@@ -2,31 +2,18 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from fractions import Fraction
 
 from flint import arb, ctx, fmpq
 
-from ..kernel.decimals import decimal_string
+from ..kernel.balls import exact
+from ..kernel.decimals import decimal_string, decimal_up_within
+from ..kernel.numbers import fmpq_to_fraction
 
 
 def rational_string(q) -> str:
     """An exact rational as "p/q" ("n" for an integer)."""
     q = fmpq(q)
     return str(q.p) if q.q == 1 else f"{q.p}/{q.q}"
-
-
-def exact_value(x: arb) -> fmpq:
-    """The exact value of an exact ball (a dyadic rational)."""
-    man, exp = x.man_exp()
-    man, exp = int(man), int(exp)
-    return fmpq(man * 2 ** exp) if exp >= 0 else fmpq(man, 2 ** -exp)
-
-
-def round_to_bits(q: fmpq, up: bool, bits: int = 53) -> fmpq:
-    """q rounded outward (up or down) to a dyadic with ``bits`` significant bits."""
-    with ctx.workprec(bits):
-        x = arb(q)
-        return exact_value(x.upper() if up else x.lower())
 
 
 def ball(lo: fmpq, hi: fmpq) -> arb:
@@ -37,19 +24,8 @@ def ball(lo: fmpq, hi: fmpq) -> arb:
         if lo == hi:
             return arb(hi)
         radius = arb(0, (hi - lo) / 2)  # a centred ball; Arb rounds its radius up to 30 bits (and one ulp)
-        r = exact_value(radius.rad())
+        r = exact(radius.rad())
         return radius + arb(hi - r)  # shifting an exact centre keeps that radius: mid + rad = hi exactly
-
-
-def decimal_up_within(q: fmpq, bound: fmpq, digits: int = 20) -> str:
-    """A decimal string >= q and <= bound (for q <= bound), with ``digits`` significant digits or as many
-    more as that needs."""
-    f, b = Fraction(int(q.p), int(q.q)), Fraction(int(bound.p), int(bound.q))
-    while True:
-        s = decimal_string(f, digits, up=True)
-        if Fraction(s) <= b or digits > 4000:
-            return s
-        digits *= 2
 
 
 @dataclass(frozen=True, eq=False)
@@ -90,18 +66,18 @@ class Flattening:
         """The vertices as a float array of shape (segments + 1, dimension) (rounded to nearest)."""
         import numpy as np
 
-        return np.array([[float(Fraction(int(x.p), int(x.q))) for x in p] for p in self.points], dtype=float)
+        return np.array([[float(fmpq_to_fraction(x)) for x in p] for p in self.points], dtype=float)
 
     def params_numpy(self):
         import numpy as np
 
-        return np.array([float(Fraction(int(t.p), int(t.q))) for t in self.params], dtype=float)
+        return np.array([float(fmpq_to_fraction(t)) for t in self.params], dtype=float)
 
     def to_dict(self) -> dict:
         """The JSON-ready form (the ``certify flatten --json`` object): exact rationals as "p/q" strings,
         ``error`` as an outward interval ["lo", "hi"] (decimal strings) with hi <= eps."""
         lo, hi = self.error_bounds
-        err = [decimal_string(Fraction(int(lo.p), int(lo.q)), 20, up=False), decimal_up_within(hi, self.eps)]
+        err = [decimal_string(fmpq_to_fraction(lo), 20, up=False), decimal_up_within(hi, self.eps)]
         return {
             "eps": rational_string(self.eps),
             "method": self.method,
@@ -114,7 +90,7 @@ class Flattening:
         }
 
     def __repr__(self) -> str:
-        lo = decimal_string(Fraction(int(self.error_bounds[0].p), int(self.error_bounds[0].q)), 4, up=False)
+        lo = decimal_string(fmpq_to_fraction(self.error_bounds[0]), 4, up=False)
         hi = decimal_up_within(self.error_bounds[1], self.eps, 4)
         return (f"Flattening({self.segments} segments, error in [{lo}, {hi}] <= eps = {rational_string(self.eps)}, "
                 f"method={self.method!r}, criterion={self.criterion!r})")

@@ -3,19 +3,11 @@ bounds are certified in :mod:`.error`): 15 samples per piece, then the vertex of
 best sample and its neighbours."""
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
+from ..kernel.bernstein import basis_matrix
+
 SAMPLES = np.linspace(0, 1, 17)[1:-1]
-
-
-def _bernstein_rows(n: int, t: np.ndarray) -> np.ndarray:
-    """B_j^n(t) as an array of shape t.shape + (n + 1,)."""
-    j = np.arange(n + 1)
-    binom = np.array([math.comb(n, i) for i in range(n + 1)], dtype=float)
-    t = t[..., None]
-    return binom * t ** j * (1 - t) ** (n - j)
 
 
 def _ends(H: np.ndarray, dim: int, polynomial: bool):
@@ -62,7 +54,7 @@ def estimates(hom_floats: list, dim: int, polynomial: bool) -> tuple[np.ndarray,
     through the best sample and its neighbours."""
     H = np.array(hom_floats, dtype=float)  # (k, L, n + 1), from lists or arrays
     n = H.shape[2] - 1
-    rows = SAMPLE_ROWS.setdefault(n, _bernstein_rows(n, SAMPLES))
+    rows = SAMPLE_ROWS.setdefault(n, basis_matrix(n, SAMPLES))
     d = _deviation_samples(H, rows, dim, polynomial)  # (k, S)
     k = np.clip(np.argmax(d, axis=1), 1, len(SAMPLES) - 2)
     idx = np.arange(len(H))
@@ -71,7 +63,7 @@ def estimates(hom_floats: list, dim: int, polynomial: bool) -> tuple[np.ndarray,
     step = SAMPLES[1] - SAMPLES[0]
     shift = np.where(den < 0, (a - c) / np.where(den < 0, 2 * den, 1.0), 0.0)
     t = np.clip(SAMPLES[k] + np.clip(shift, -1, 1) * step, 1e-6, 1 - 1e-6)
-    dt = _deviation_points(H, _bernstein_rows(n, t), dim, polynomial)
+    dt = _deviation_points(H, basis_matrix(n, t), dim, polynomial)
     best = np.max(d, axis=1)
     tbest = SAMPLES[np.argmax(d, axis=1)]
     use = dt > best

@@ -44,8 +44,9 @@ from flint import arb, ctx, fmpq
 
 from ..curve import RationalBezier
 from ..errors import CurveTypeError, InvalidCurveError
-from ..kernel.balls import pow_ball, sqrt_nonnegative
-from ..kernel.numbers import exact_root, short_repr, to_fmpq
+from ..kernel.balls import exact, pow_ball, sqrt_nonnegative
+from ..kernel.decimals import decimal_string
+from ..kernel.numbers import exact_root, fmpq_to_fraction, short_repr, to_fmpq
 from .drawing import Drawing, PathCurve
 
 DEFAULT_TOLERANCE = fmpq(1, 2 ** 40)
@@ -268,20 +269,14 @@ def _one_transform(kind: str, v: list, what: str) -> Affine:
 # -- rounding balls to rationals -----------------------------------------------------------------------------
 def _upper(x: arb) -> fmpq:
     """A rational >= every point of the ball ``x``."""
-    return _exact(x.upper())
-
-
-def _exact(x: arb) -> fmpq:
-    man, exp = x.mid().man_exp()
-    man, exp = int(man), int(exp)
-    return fmpq(man * 2 ** exp) if exp >= 0 else fmpq(man, 2 ** -exp)
+    return exact(x.upper())
 
 
 def _round(x, grid: fmpq) -> fmpq:
     """The grid point nearest the midpoint of ``x`` (fmpq values are returned as they are)."""
     if isinstance(x, fmpq):
         return x
-    m = _exact(x)
+    m = exact(x.mid())
     k = m / grid
     return fmpq(int((k.p * 2 + k.q) // (2 * k.q))) * grid
 
@@ -508,7 +503,7 @@ def _unit_point_near(v):
     q = round(ang / (math.pi / 2))
     w = _turn(v, -q % 4)
     m = arb(w[1]) / (1 + arb(w[0]))
-    return _turn(_stereo(_exact(m)), q)
+    return _turn(_stereo(exact(m.mid())), q)
 
 
 # -- path data ---------------------------------------------------------------------------------------------
@@ -801,6 +796,4 @@ def _nice_upper(x: fmpq) -> fmpq:
     """``x`` rounded up to 3 significant binary-decimal digits (a short number for an error bound)."""
     if x == 0:
         return x
-    from ..kernel.decimals import decimal_string
-
-    return to_fmpq(decimal_string(Fraction(int(x.p), int(x.q)), 3, up=True))
+    return to_fmpq(decimal_string(fmpq_to_fraction(x), 3, up=True))

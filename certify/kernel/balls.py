@@ -9,16 +9,20 @@ from __future__ import annotations
 import math
 from fractions import Fraction
 
-from flint import arb, fmpq
+from flint import arb, ctx, fmpq
 
 BallState = tuple  # (mid mantissa, mid exponent, rad mantissa, rad exponent), Python ints
 
 
-def exact(x: arb) -> fmpq:
-    """The exact value of an exact ball (a dyadic rational), e.g. ``x.mid()`` or ``x.upper()``."""
-    man, exp = x.man_exp()
+def dyadic(man: int, exp: int) -> fmpq:
+    """man 2^exp, exactly."""
     man, exp = int(man), int(exp)
     return fmpq(man << exp) if exp >= 0 else fmpq(man, 1 << -exp)
+
+
+def exact(x: arb) -> fmpq:
+    """The exact value of an exact ball (a dyadic rational), e.g. ``x.mid()`` or ``x.upper()``."""
+    return dyadic(*x.man_exp())
 
 
 def exact_fraction(x: arb) -> Fraction:
@@ -31,6 +35,14 @@ def endpoints(x: arb) -> tuple[fmpq, fmpq]:
     """The exact rational endpoints mid - rad, mid + rad of a finite ball."""
     m, r = exact(x.mid()), exact(x.rad())
     return m - r, m + r
+
+
+def round_to_bits(q: fmpq, up: bool, bits: int = 53) -> fmpq:
+    """``q`` rounded outward (toward +inf if ``up``, else toward -inf) to a dyadic rational with ``bits``
+    significant bits."""
+    with ctx.workprec(bits):
+        x = arb(q)
+        return exact(x.upper() if up else x.lower())
 
 
 def between(lo, hi) -> arb:
@@ -72,6 +84,23 @@ def stable(x: arb) -> arb:
     if int(r).bit_length() < 30:
         return x
     return from_state(state(x))
+
+
+def bits_below_point(x: arb) -> int:
+    """How far below the binary point the ball's midpoint and radius reach (0 if not at all): a working
+    precision that many bits above the ball's magnitude keeps arithmetic with it exact to its last bit."""
+    out = -int(x.mid().man_exp()[1])
+    if x.rad() != 0:
+        out = max(out, -int(x.rad().man_exp()[1]))
+    return max(out, 0)
+
+
+def arb_poly_of(p) -> "arb_poly":
+    """The rational polynomial ``p`` (an ``fmpq_poly``) as an ``arb_poly``, each coefficient a ball containing
+    it at the working precision."""
+    from flint import arb_poly
+
+    return arb_poly([arb(p[i]) for i in range(p.degree() + 1)])
 
 
 def holding_precision(x: arb) -> int:

@@ -158,11 +158,81 @@ def basis(n: int):
     return [fmpq_poly([comb(n, i)]) * t ** i * s ** (n - i) for i in range(n + 1)]
 
 
+def basis_terms(n: int, t, s=None, power=pow) -> list:
+    """The values C(n, i) t^i s^(n - i), i = 0..n, of the Bernstein basis at t (s = 1 - t unless given,
+    e.g. clipped to [0, 1]), for sums term by term: every term is >= 0 for 0 <= t <= 1, so a sum of
+    nonnegative coefficients does not cancel, as de Casteljau's differences or the monomial form may on
+    balls. ``power(x, k)``: the power taken (:func:`certify.kernel.balls.pow_ball` for balls that may hold
+    0, whose ``**`` python-flint leaves NaN)."""
+    if s is None:
+        s = 1 - t
+    return [comb(n, i) * power(t, i) * power(s, n - i) for i in range(n + 1)]
+
+
 def to_fmpq_poly(c):
     """p as a python-flint ``fmpq_poly`` (exact; ``c`` of fmpq, Fraction or int)."""
     from flint import fmpq, fmpq_poly
 
     return fmpq_poly([fmpq(x) if not hasattr(x, "p") else x for x in to_power(list(c))])
+
+
+def prove_on_boxes(c, decide, split, half, max_boxes: int, first=None) -> tuple[bool | None, int]:
+    """Decide a property of [0, 1] box by box: ``decide(box)`` of the coefficients of a box is True (holds
+    on the box), False (fails there: the whole claim fails) or None (split the box at ``half`` and decide
+    both halves). The boxes are first cut at the parameters ``first`` (a sorted tuple in (0, 1)), if given;
+    ``split(c, t)`` is :func:`split` or :func:`split_lists`, as ``c`` is one list or several.
+
+    Returns ``(True, boxes)`` (proved on every box), ``(False, boxes)`` or ``(None, boxes)`` (the budget
+    ``max_boxes`` ran out: not proved)."""
+    stack = []
+    if first:
+        rest, prev = c, None
+        for u in first:  # split at first[0], then the right part at the image of first[1], ...
+            local = u if prev is None else (u - prev) / (1 - prev)
+            left, rest = split(rest, local)
+            stack.append(left)
+            prev = u
+        stack.append(rest)
+    else:
+        stack.append(c)
+    boxes = 0
+    while stack:
+        box = stack.pop()
+        boxes += 1
+        verdict = decide(box)
+        if verdict:
+            continue
+        if verdict is False:
+            return False, boxes
+        if boxes >= max_boxes:
+            return None, boxes
+        left, right = split(box, half)
+        stack.append(right)
+        stack.append(left)
+    return True, boxes
+
+
+def _nonpositive_box(box) -> bool | None:
+    if all(x <= 0 for x in box):
+        return True
+    if box[0] > 0 or box[-1] > 0:
+        return False
+    return None
+
+
+def nonpositive(c, half, max_boxes: int = 64, first=None) -> tuple[bool | None, int]:
+    """Certify sum_i c_i B_i^n(t) <= 0 for every t in [0, 1], for a list of Arb balls ``c``.
+
+    On a box the polynomial lies in the convex hull of its Bernstein coefficients (they are the control
+    values of the restriction), so a box whose coefficients are all certainly <= 0 is done; an endpoint
+    coefficient certainly > 0 is a value of the polynomial, a certified failure. Other boxes are split at
+    ``half`` (the ball 1/2), or first at the parameters in ``first`` (a sorted tuple of Arb balls in (0, 1),
+    e.g. just around the float estimate of the maximiser, where the coefficients converge fastest).
+
+    Returns ``(True, boxes)`` (proved), ``(False, boxes)`` (a certified positive value) or
+    ``(None, boxes)`` (the budget ran out: not proved).
+    """
+    return prove_on_boxes(c, _nonpositive_box, split, half, max_boxes, first)
 
 
 # -- numpy -----------------------------------------------------------------------------------------------
@@ -196,6 +266,22 @@ def basis_matrix(n: int, ts):
 def float_binomials(n: int) -> tuple[tuple, tuple]:
     """((C(n, i)), (n C(n-1, i))) as floats (nearest; exact below 2^53)."""
     return (tuple(float(comb(n, i)) for i in range(n + 1)), tuple(float(n * comb(n - 1, i)) for i in range(n)))
+
+
+def float_basis(n: int, t: float) -> list:
+    """B_i^n(t), i = 0..n, for a float t: C(n, i) times t^i times (1 - t)^(n - i), the powers by repeated
+    multiplication. An estimate."""
+    s = 1 - t
+    out = list(float_binomials(n)[0])
+    p = 1.0
+    for j in range(n + 1):  # t^j
+        out[j] *= p
+        p *= t
+    p = 1.0
+    for j in range(n, -1, -1):  # s^(n-j)
+        out[j] *= p
+        p *= s
+    return out
 
 
 def horner_tables(c) -> tuple[list, list]:

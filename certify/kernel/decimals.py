@@ -90,10 +90,9 @@ def rounded(q: Fraction, digits: int | None, up: bool) -> Fraction:
         n += 1
     return Fraction(n) / scale
 
-def exact_decimal(q: Fraction) -> str:
-    """A number with a finite decimal expansion (a dyadic rational: every arb end point), written exactly."""
-    if q == 0:
-        return "0"
+def _decimal_scale(q: Fraction) -> tuple[int, int]:
+    """(k, r): q's denominator is 2^a 5^b r with r free of 2 and 5, k = max(a, b) (q 10^k is an integer
+    when r = 1)."""
     den, k = q.denominator, 0
     for p in (2, 5):
         e = 0
@@ -101,6 +100,26 @@ def exact_decimal(q: Fraction) -> str:
             den //= p
             e += 1
         k = max(k, e)
+    return k, den
+
+
+def terminates(q: Fraction) -> bool:
+    """Whether the rational ``q`` has a finite decimal expansion."""
+    return _decimal_scale(q)[1] == 1
+
+
+def decimal_nearest(q: Fraction, digits: int) -> str:
+    """``q`` rounded to the nearest decimal with ``digits`` significant digits (the lower one on a tie)."""
+    lo = decimal_string(q, digits, up=False)
+    hi = decimal_string(q, digits, up=True)
+    return lo if abs(Fraction(lo) - q) <= abs(Fraction(hi) - q) else hi
+
+
+def exact_decimal(q: Fraction) -> str:
+    """A number with a finite decimal expansion (a dyadic rational: every arb end point), written exactly."""
+    if q == 0:
+        return "0"
+    k, den = _decimal_scale(q)
     if den != 1:
         raise ValueError(f"{q} has no finite decimal expansion")
     n = abs(q) * 10 ** k  # an integer
@@ -159,9 +178,24 @@ def separating_digits(items: list, digits: int = 20, exact=frozenset()) -> list:
         if not changed:
             return dig
 
+def decimal_up_within(q, bound, digits: int = 20) -> str:
+    """A decimal string >= q and <= bound (rationals, q <= bound), with ``digits`` significant digits or as
+    many more as that needs (doubling, up to 4000 and then the last rounding up)."""
+    f, b = _fraction(q), _fraction(bound)
+    while True:
+        s = decimal_string(f, digits, up=True)
+        if Fraction(s) <= b or digits > 4000:
+            return s
+        digits *= 2
+
+
+def _fraction(q) -> Fraction:
+    return Fraction(int(q.p), int(q.q)) if hasattr(q, "p") else Fraction(q)
+
+
 def interval_of_rational(q, digits: int = 20) -> list[str]:
     """``[lo, hi]`` decimal strings with lo <= q <= hi (q an fmpq or Fraction)."""
-    f = Fraction(int(q.p), int(q.q)) if hasattr(q, "p") else Fraction(q)
+    f = _fraction(q)
     return [decimal_string(f, digits, up=False), decimal_string(f, digits, up=True)]
 
 def ball_repr(x, digits: int = 10) -> str:

@@ -41,8 +41,7 @@ def to_fmpq(value, what: str = "value") -> fmpq:
     if isinstance(value, float):
         if not math.isfinite(value):
             raise InvalidCurveError(f"{what} must be finite, got {value!r}")
-        frac = Fraction(value)
-        return fmpq(frac.numerator, frac.denominator)
+        return exact_float(value)
     if isinstance(value, str):
         return _parse_string(value, what)
     if isinstance(value, numbers.Integral):
@@ -111,6 +110,12 @@ def _parse_hex(low: str) -> Fraction | None:
         return None
     value = value * 2 ** e if e >= 0 else value / 2 ** -e
     return -value if sign == "-" else value
+
+
+def exact_float(x: float) -> fmpq:
+    """The exact value of a finite float."""
+    p, q = x.as_integer_ratio()
+    return fmpq(p, q)
 
 
 def fmpq_to_fraction(q: fmpq) -> Fraction:

@@ -454,14 +454,14 @@ def test_hulls_disjoint_matches_shapely(pa, pb):
 
 @settings(max_examples=300, deadline=None)
 @given(st.integers(-10 ** 40, 10 ** 40), st.integers(1, 10 ** 40))
-def test_outward_rounding_is_tight(p, q):
+def test_control_box_rounds_outward_tightly(p, q):
     import math
 
-    from certify.arrangement.broad import _down, _up
+    from certify.arrangement.broad import control_box
 
     r = fmpq(p, q)
     f = Fraction(p, q)
-    lo, hi = _down(r), _up(r)
+    lo, _, hi, _ = control_box(RationalBezier([(r, 0), (r, 1)]))
     assert Fraction(lo) <= f <= Fraction(hi)
     assert Fraction(lo) == f or Fraction(math.nextafter(lo, math.inf)) > f  # the largest float below
     assert Fraction(hi) == f or Fraction(math.nextafter(hi, -math.inf)) < f

@@ -132,7 +132,7 @@ def test_plot_without_matplotlib_is_one_line(cubic, tmp_path, capsys, monkeypatc
 
     monkeypatch.setattr(builtins, "__import__", no_matplotlib)
     code, out, err = run(["flatten", str(cubic), "--eps", "1/50", "--plot", str(tmp_path / "x.png")], capsys)
-    assert code == 2 and err.count("\n") == 1 and 'pip install "certify[plot]"' in err
+    assert code == 2 and err.count("\n") == 1 and "pip install matplotlib" in err
 
 
 def test_help_teaches(capsys):
