@@ -37,14 +37,15 @@ def _min(xs):
     return out
 
 
-@dataclass(frozen=True, eq=False)
+@dataclass(eq=False, slots=True)
 class CurveData:
     """The data (w_i*, d_i, w_i) of a curve or of a piece, as balls; see the module docstring.
 
     ``n`` the degree; ``w`` the standard weights w_0* .. w_n* (w_0* = w_n* = 1); ``d`` the distances
     d_0 .. d_n (d_0 = d_n = 0); ``weights`` the original weights w_0 .. w_n; ``exact_weights`` the same as
     exact rationals when they are known (whole curves; polynomial pieces, whose weights are all 1), else
-    None; ``polynomial``: all weights equal (eq (1)); ``m_power``: m^n exactly, when the data are exact."""
+    None; ``polynomial``: all weights equal (eq (1)); ``m_power``: m^n exactly, when the data are exact.
+    Not to be changed once made: the quantities derived from it are kept."""
 
     n: int
     w: list
@@ -53,7 +54,11 @@ class CurveData:
     exact_weights: tuple | None
     polynomial: bool
     m_power: fmpq | None = None
-    _m_range: list = field(default_factory=list, init=False, repr=False)  # exact [lo, hi] of m on ball data
+    # computed when first asked: m, d, the w_i* d_i, and m_signs(q) of ball data as (q, signs) pairs
+    _m: arb | None = field(default=None, init=False, repr=False)
+    _dmax: arb | None = field(default=None, init=False, repr=False)
+    _wd: list | None = field(default=None, init=False, repr=False)
+    _m_signs: list = field(default_factory=list, init=False, repr=False)
 
     @property
     def inner_w(self):
@@ -70,30 +75,48 @@ class CurveData:
 
     def m(self) -> arb:
         """A ball containing m = min_{1<=i<=n-1} w_i* (degree >= 2)."""
-        return _min(self.inner_w)
+        if self._m is None:
+            self._m = _min(self.inner_w)
+        return self._m
 
     def dmax(self) -> arb:
         """A ball containing d = max_{1<=i<=n-1} d_i (0 for a segment)."""
-        return _max(self.inner_d) if self.n >= 2 else arb(0)
+        if self._dmax is None:
+            self._dmax = _max(self.inner_d) if self.n >= 2 else arb(0)
+        return self._dmax
 
     def wd(self) -> list:
         """The products w_i* d_i, i = 1 .. n-1."""
-        return [w * d for w, d in zip(self.inner_w, self.inner_d)]
+        if self._wd is None:
+            self._wd = [w * d for w, d in zip(self.inner_w, self.inner_d)]
+        return list(self._wd)
 
     # -- conditions on m, decided exactly --------------------------------------------------------------
     def m_signs(self, q: fmpq) -> tuple[int, int]:
         """(sign(m_lo - q), sign(m_hi - q)) for the range [m_lo, m_hi] of m over the data (degree >= 2):
-        m_lo = m_hi = m for exact data (compared through m^n and q^n, both exact), the exact ends of the
-        balls w_i* otherwise."""
+        m_lo = m_hi = m for exact data (compared through m^n and q^n, both exact); on ball data the least of
+        the balls' lower and of their upper ends, each compared with q exactly (a ball certainly on one
+        side of Arb's ball of q is decided without its ends)."""
         if self.m_power is not None:
             qn = q ** self.n
             s = (self.m_power > qn) - (self.m_power < qn)
             return s, s
-        if not self._m_range:
-            lows, highs = zip(*(endpoints(x) for x in self.inner_w))
-            self._m_range.extend((min(lows), min(highs)))
-        lo, hi = self._m_range
-        return (lo > q) - (lo < q), (hi > q) - (hi < q)
+        for key, signs in self._m_signs:
+            if key is q or key == q:
+                return signs
+        qb = arb(q)
+        lo = hi = 1
+        for x in self.inner_w:
+            if x < qb:
+                a = b = -1
+            elif x > qb:
+                a = b = 1
+            else:
+                xl, xh = endpoints(x)
+                a, b = (xl > q) - (xl < q), (xh > q) - (xh < q)
+            lo, hi = min(lo, a), min(hi, b)
+        self._m_signs.append((q, (lo, hi)))
+        return lo, hi
 
     def m_at_most(self, q: fmpq) -> bool | None:
         """m <= q: True for every m of the data, False for none, None undecided."""

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import lru_cache
 
 from flint import arb, fmpq
 
@@ -140,6 +141,7 @@ REGISTRY: tuple[Bound, ...] = (
 )
 
 BY_NAME: dict[str, Bound] = {b.name: b for b in REGISTRY}
+_NAMES = tuple(BY_NAME)
 PAPER_BOUNDS = tuple(b.name for b in REGISTRY if b.source == "paper")  # (12)-(18)
 PROJECT_BOUNDS = tuple(b.name for b in REGISTRY if b.source == "beyond")
 #: the closed forms, in the order a criterion takes them: on equal upper ends the earlier is kept (general_n
@@ -165,22 +167,38 @@ def record(name: str) -> Bound:
     return BY_NAME[name]
 
 
+@lru_cache(maxsize=None)
+def _plan(names: tuple, n: int, polynomial: bool, rule: str) -> tuple:
+    """(name, formula, condition on m or None) for the bounds among ``names`` that apply to degree-n data
+    (``polynomial``: equal weights) but for a condition on m."""
+    out = []
+    for name in names:
+        b = BY_NAME[name]
+        lo, hi = b.degree
+        if n < lo or (hi is not None and n > hi) or (b.equal_weights and not polynomial):
+            continue
+        cond = b.m_proved if rule == PROVED_RULE and b.m_proved is not None else b.m_paper
+        out.append((name, b.formula, cond))
+    return tuple(out)
+
+
+def _candidates(c: CurveData, names, rule: str):
+    for name, formula, cond in _plan(names, c.n, c.polynomial, rule):
+        if cond is None or cond.decide(c) is True:
+            yield name, formula
+
+
 def applicable(c: CurveData, rule: str = PAPER_RULE) -> list[str]:
     """Names of the bounds that certainly apply to the data, in registry order (on exact data: by degree;
     eq7 only for equal weights; eq15 when m <= 7/3 and eq16 when m >= 7/3, decided exactly, both at
     m = 7/3)."""
-    return [b.name for b in REGISTRY if b.applies(c, rule) is True]
+    return [name for name, _ in _candidates(c, _NAMES, rule)]
 
 
 def evaluate(c: CurveData, names, rule: str = PAPER_RULE, prec: int = 128) -> dict[str, arb]:
     """{name: ball} of the bounds among ``names`` that certainly apply to the data, in the order of
     ``names`` (``prec``: the precision of ``optimal``'s branch-and-bound)."""
-    out = {}
-    for name in names:
-        b = BY_NAME[name]
-        if b.applies(c, rule) is True:
-            out[name] = b.formula(c, prec) if name == "optimal" else b.formula(c)
-    return out
+    return {name: formula(c, prec) if name == "optimal" else formula(c) for name, formula in _candidates(c, names, rule)}
 
 
 def least_upper(values: dict) -> tuple[arb | None, str | None]:
@@ -201,14 +219,20 @@ def enclose_min(values) -> arb | None:
 
 def smallest(c: CurveData, names, rule: str = PAPER_RULE, polynomial_shortcut: bool = False
              ) -> tuple[arb | None, str | None]:
-    """The smallest (by upper end) of the bounds among ``names`` that apply to the data, and its name.
-    ``polynomial_shortcut``: on polynomial data take the one formula :data:`POLYNOMIAL_SMALLEST` proves
-    smallest (eq7 for n >= 5) when it is among ``names``, without evaluating the others."""
+    """The smallest (by upper end, as :func:`least_upper`) of the closed-form bounds among ``names`` (a tuple)
+    that apply to the data, and its name. ``polynomial_shortcut``: on polynomial data take the one formula :data:`POLYNOMIAL_SMALLEST`
+    proves smallest (eq7 for n >= 5) when it is among ``names``, without evaluating the others."""
     if polynomial_shortcut and c.polynomial:
         name = POLYNOMIAL_SMALLEST.get(c.n, "eq7")
         if name in names:
             return BY_NAME[name].formula(c), name
-    return least_upper(evaluate(c, names, rule))
+    best = found = None
+    for name, formula, cond in _plan(names, c.n, c.polynomial, rule):
+        if cond is None or cond.decide(c) is True:
+            v = formula(c)
+            if v.is_finite() and (best is None or v.upper() < best.upper()):
+                best, found = v, name
+    return best, found
 
 
 def criteria_names(every_curve_only: bool) -> tuple[str, ...]:

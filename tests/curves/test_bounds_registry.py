@@ -3,6 +3,7 @@ with exact rationals, and against what is produced from it: the criteria lists, 
 table, the ledger claims it cites."""
 from __future__ import annotations
 
+import dataclasses
 import random
 import re
 import tomllib
@@ -200,7 +201,7 @@ def test_ball_decision_is_exact_at_the_ends():
         ball = arb((man - 2 ** (-10 - exp), exp), (1, -10))  # [hi - 2^-9, hi]: its upper end exactly hi
     assert balls_upper(ball) == balls_exact(hi) < fmpq(7, 3)
     assert not ball.upper() < arb(fmpq(7, 3))  # at 53 bits the balls of hi and 7/3 overlap
-    c = _piece([arb(1), ball, arb(5), arb(1)])
+    c = dataclasses.replace(_piece(None), w=[arb(1), ball, arb(5), arb(1)], polynomial=False, exact_weights=None)
     assert c.m_at_most(fmpq(7, 3)) is True and c.m_at_least(fmpq(7, 3)) is False
 
 
