@@ -11,6 +11,7 @@ from flint import arb, fmpq, fmpq_poly
 
 from .errors import CurveTypeError, InvalidCurveError
 from .kernel import bernstein
+from .kernel.balls import ball_min
 from .kernel.bernstein import lists_to_rows, rows_to_lists
 from .kernel.numbers import exact_root, short_repr, to_fmpq
 
@@ -191,11 +192,7 @@ class RationalBezier:
         """A ball containing m = min_{1<=i<=n-1} w_i* (Theorems 3 and 4); needs degree >= 2."""
         if self.degree < 2:
             raise InvalidCurveError("m = min of the inner standard weights needs degree >= 2")
-        inner = self.standard_weights()[1:-1]
-        out = inner[0]
-        for x in inner[1:]:
-            out = out.min(x)
-        return out
+        return ball_min(self.standard_weights()[1:-1])
 
     def compare_m(self, q) -> int:
         """Exact sign of m - q for rational q > 0 (m^n is compared through the rational (w_i*)^n)."""

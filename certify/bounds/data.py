@@ -17,24 +17,10 @@ from dataclasses import dataclass, field
 from flint import arb, fmpq
 
 from ..curve import RationalBezier, as_curve
-from ..kernel.balls import endpoints, pow_ball
+from ..kernel.balls import ball_max, ball_min, endpoints, pow_ball
 
 SEVEN_THIRDS = fmpq(7, 3)  # the case split of Theorem 3 (c): (15) for m <= 7/3, (16) for m >= 7/3
 ONE_THIRD = fmpq(1, 3)  # (16) holds for every m > 1/3 (ledger ``split.16_all``)
-
-
-def _max(xs):
-    out = xs[0]
-    for x in xs[1:]:
-        out = out.max(x)
-    return out
-
-
-def _min(xs):
-    out = xs[0]
-    for x in xs[1:]:
-        out = out.min(x)
-    return out
 
 
 @dataclass(eq=False, slots=True)
@@ -76,13 +62,13 @@ class CurveData:
     def m(self) -> arb:
         """A ball containing m = min_{1<=i<=n-1} w_i* (degree >= 2)."""
         if self._m is None:
-            self._m = _min(self.inner_w)
+            self._m = ball_min(self.inner_w)
         return self._m
 
     def dmax(self) -> arb:
         """A ball containing d = max_{1<=i<=n-1} d_i (0 for a segment)."""
         if self._dmax is None:
-            self._dmax = _max(self.inner_d) if self.n >= 2 else arb(0)
+            self._dmax = ball_max(self.inner_d) if self.n >= 2 else arb(0)
         return self._dmax
 
     def wd(self) -> list:

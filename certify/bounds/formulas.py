@@ -11,10 +11,10 @@ from __future__ import annotations
 from flint import arb, arb_poly, fmpq
 
 from ..errors import InvalidCurveError
-from ..kernel.balls import pow_ball, sqrt_nonnegative
+from ..kernel.balls import ball_max, ball_min, pow_ball, sqrt_nonnegative
 from ..kernel.bernstein import basis, basis_terms, split_lists
 from ..kernel.maximize import maximize
-from .data import CurveData, _max, _min
+from .data import CurveData
 
 
 def _need(c: CurveData, degree: int | None = None, at_least: int | None = None, name: str = ""):
@@ -41,7 +41,7 @@ def wang_xu(c: CurveData) -> arb:
         k = max(w[0], w[-1]) * max(w[1:-1]) / (w[0] * w[-1]) * (2 ** (c.n - 1) - 1)
         return arb(k / (1 + k)) * c.dmax()
     w = c.weights
-    k = _max([w[0], w[-1]]) * _max(w[1:-1]) / (w[0] * w[-1]) * (2 ** (c.n - 1) - 1)
+    k = ball_max([w[0], w[-1]]) * ball_max(w[1:-1]) / (w[0] * w[-1]) * (2 ** (c.n - 1) - 1)
     return k / (1 + k) * c.dmax()
 
 
@@ -64,7 +64,7 @@ def eq12(c: CurveData) -> arb:
 def eq13(c: CurveData) -> arb:
     """Eq (13) (Theorem 3a, n = 3): h_3 <= 3 / (1 + 3m) max(w1* d1, w2* d2)."""
     _need(c, 3, name="eq (13)")
-    return 3 / (1 + 3 * c.m()) * _max(c.wd())
+    return 3 / (1 + 3 * c.m()) * ball_max(c.wd())
 
 
 def eq14(c: CurveData) -> arb:
@@ -94,7 +94,7 @@ def eq16(c: CurveData) -> arb:
 def eq17(c: CurveData) -> arb:
     """Eq (17) (Theorem 4, n = 4): h_4 <= 7 / (1 + 7m) max(w1* d1, w2* d2, w3* d3)."""
     _need(c, 4, name="eq (17)")
-    return 7 / (1 + 7 * c.m()) * _max(c.wd())
+    return 7 / (1 + 7 * c.m()) * ball_max(c.wd())
 
 
 def eq18(c: CurveData) -> arb:
@@ -113,7 +113,7 @@ def general_n(c: CurveData) -> arb:
     ``beyond.general_n.abstract`` and, per degree, t^n + (1-t)^n >= 2^(1-n) and two termwise comparisons)."""
     _need(c, at_least=2, name="general_n")
     k = 2 ** (c.n - 1) - 1
-    return k / (1 + k * c.m()) * _max(c.wd())
+    return k / (1 + k * c.m()) * ball_max(c.wd())
 
 
 def optimal(c: CurveData, prec: int = 128) -> arb:
@@ -139,7 +139,7 @@ def optimal(c: CurveData, prec: int = 128) -> arb:
 
     da = [n * (a[i + 1] - a[i]) for i in range(n)]
     dw = [n * (c.w[i + 1] - c.w[i]) for i in range(n)]
-    wmin = _min(c.w).lower()  # D(t) = sum B_i(t) w_i* >= min w_i* on [0, 1], as sum B_i = 1
+    wmin = ball_min(c.w).lower()  # D(t) = sum B_i(t) w_i* >= min w_i* on [0, 1], as sum B_i = 1
 
     def df(t):
         q = den(t)

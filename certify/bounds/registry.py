@@ -21,8 +21,9 @@ from functools import lru_cache
 
 from flint import arb, fmpq
 
+from ..kernel.balls import ball_min
 from . import formulas as F
-from .data import ONE_THIRD, SEVEN_THIRDS, CurveData, _min
+from .data import ONE_THIRD, SEVEN_THIRDS, CurveData
 
 PAPER_RULE = "paper"  # a bound applies where the paper states it
 PROVED_RULE = "proved"  # ... or wherever the ledger proves it (eq16 for m > 1/3)
@@ -214,7 +215,7 @@ def least_upper(values: dict) -> tuple[arb | None, str | None]:
 def enclose_min(values) -> arb | None:
     """A ball containing the smallest of the exact values the balls ``values`` contain (None if empty)."""
     values = list(values)
-    return _min(values) if values else None
+    return ball_min(values) if values else None
 
 
 def smallest(c: CurveData, names, rule: str = PAPER_RULE, polynomial_shortcut: bool = False

@@ -10,31 +10,19 @@ from __future__ import annotations
 
 from fractions import Fraction
 
-from ..errors import MissingDependency
+from ..kernel.balls import exact_fraction
+from ..kernel.numbers import fmpq_to_fraction
+from ..kernel.optional import pyplot
 
 MAX_INSETS = 4
 
 
-def pyplot():
-    """matplotlib.pyplot on the Agg backend, or MissingDependency with the line to install it."""
-    try:
-        import matplotlib
-    except ImportError:
-        raise MissingDependency('plotting needs matplotlib: pip install "certify[plot]"') from None
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
-
-
 def _f(q) -> Fraction:
-    return Fraction(int(q.p), int(q.q)) if hasattr(q, "p") else Fraction(q)
+    return fmpq_to_fraction(q) if hasattr(q, "p") else Fraction(q)
 
 
 def _ball_mid(x) -> Fraction:
-    man, exp = x.mid().man_exp()
-    man, exp = int(man), int(exp)
-    return Fraction(man * 2 ** exp) if exp >= 0 else Fraction(man, 2 ** -exp)
+    return exact_fraction(x.mid())
 
 
 def _samples(curve, k: int = 400, lo=Fraction(0), hi=Fraction(1), origin=(0, 0), scale=Fraction(1)):

@@ -45,6 +45,22 @@ def round_to_bits(q: fmpq, up: bool, bits: int = 53) -> fmpq:
         return exact(x.upper() if up else x.lower())
 
 
+def ball_max(xs) -> arb:
+    """A ball containing max(x_0, x_1, ...) for every choice of the x_i in their balls (left to right)."""
+    out = xs[0]
+    for x in xs[1:]:
+        out = out.max(x)
+    return out
+
+
+def ball_min(xs) -> arb:
+    """A ball containing min(x_0, x_1, ...) for every choice of the x_i in their balls (left to right)."""
+    out = xs[0]
+    for x in xs[1:]:
+        out = out.min(x)
+    return out
+
+
 def between(lo, hi) -> arb:
     """A ball containing the rational interval [lo, hi]."""
     return arb(lo).union(arb(hi))

@@ -10,11 +10,8 @@ from fractions import Fraction
 
 from flint import arb, fmpq
 
-def _exact(x: arb) -> Fraction:
-    """The exact value of an exact ball (a dyadic rational)."""
-    man, exp = x.man_exp()
-    man, exp = int(man), int(exp)
-    return Fraction(man * 2 ** exp) if exp >= 0 else Fraction(man, 2 ** -exp)
+from .balls import exact_fraction as _exact
+
 
 def _digits10(n: int) -> int:
     """The number of decimal digits of |n| (1 for 0), for integers of any size."""

@@ -10,7 +10,7 @@ def pyplot(what: str = "plotting"):
     try:
         import matplotlib
     except ImportError:
-        raise MissingDependency(f"{what} needs matplotlib: pip install matplotlib") from None
+        raise MissingDependency(f'{what} needs matplotlib: pip install matplotlib (or pip install "certify[plot]")') from None
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 

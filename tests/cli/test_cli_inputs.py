@@ -94,18 +94,11 @@ def test_intersect_reads_svg_curves(tmp_path):
 
 
 def test_plot_without_matplotlib(tmp_path, monkeypatch, capsys):
-    import builtins
+    from hidden_module import hide
 
     from certify.intersection import plot as plot_module
 
-    real = builtins.__import__
-
-    def fake(name, *a, **k):
-        if name == "matplotlib" or name.startswith("matplotlib."):
-            raise ImportError("no matplotlib")
-        return real(name, *a, **k)
-
-    monkeypatch.setattr(builtins, "__import__", fake)
+    hide(monkeypatch, "matplotlib")
     with pytest.raises(ImportError, match=r'pip install "certify\[plot\]"'):
         plot_module.pyplot()
     a = tmp_path / "a.json"

@@ -121,16 +121,9 @@ def test_plot(cubic, tmp_path, capsys):
 
 
 def test_plot_without_matplotlib_is_one_line(cubic, tmp_path, capsys, monkeypatch):
-    import builtins
+    from hidden_module import hide
 
-    real = builtins.__import__
-
-    def no_matplotlib(name, *args, **kw):
-        if name == "matplotlib" or name.startswith("matplotlib."):
-            raise ImportError("no matplotlib")
-        return real(name, *args, **kw)
-
-    monkeypatch.setattr(builtins, "__import__", no_matplotlib)
+    hide(monkeypatch, "matplotlib")
     code, out, err = run(["flatten", str(cubic), "--eps", "1/50", "--plot", str(tmp_path / "x.png")], capsys)
     assert code == 2 and err.count("\n") == 1 and "pip install matplotlib" in err
 

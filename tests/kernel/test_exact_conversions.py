@@ -90,3 +90,14 @@ def test_decimal_up_within(x, gap, digits):
     s = decimals.decimal_up_within(q(x), q(bound), digits)
     assert x <= Fraction(s) <= bound
     assert decimals.decimal_up_within(x, bound, digits) == s  # Fractions too
+
+
+@given(st.lists(st.tuples(st.integers(-50, 50), st.integers(0, 8)), min_size=1, max_size=6))
+def test_ball_min_and_max_contain_every_choice(items):
+    xs = [arb(fmpq(m, 4), fmpq(r, 8)) for m, r in items]
+    lo, hi = balls.ball_min(xs), balls.ball_max(xs)
+    ends = [balls.endpoints(x) for x in xs]
+    for pick in (0, 1):  # every ball at its lower, then at its upper end
+        vals = [e[pick] for e in ends]
+        with ctx.workprec(200):
+            assert lo.contains(arb(min(vals))) and hi.contains(arb(max(vals)))
