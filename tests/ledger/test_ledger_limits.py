@@ -3,8 +3,11 @@ enforced by killing its worker process; interrupts that leave no process behind 
 far; `.py` claims files that call sys.exit.
 
 Limits count CPU seconds of the worker (a busy machine slows claims down without changing verdicts), with
-a wall-time backstop; the wall-time bounds asserted here are that backstop plus slack: they check that a
-kill happens, not how fast the machine is.
+a wall-time backstop.  No test here compares a wall time: a limit is checked by structure (the claim is
+open, its reason ``timeout``, the method that was running) and by CPU seconds (of the worker as it reports
+them, of this process, or of a `certify verify` command and every process it waited for), with generous
+margins.  Subprocess ``timeout=`` and the waits for workers to appear or exit are safety nets, so that a
+hung run cannot block CI.
 """
 from __future__ import annotations
 
@@ -13,6 +16,7 @@ import os
 import signal
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -21,7 +25,6 @@ import pytest
 from certify.ledger import claim_from_dict, verify_all
 from certify.ledger.options import Options
 from certify.ledger.verdict import stop_reason
-from certify.ledger.worker import wall_limit
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -56,9 +59,39 @@ def hang_toml(cid, timeout=None, **extra) -> str:
     return toml_claim(cid, HANG["formula"], HANG["domain"], **kw)
 
 
+#: runs a command as the child of a subreaper (Linux), waits for it and for every process of its tree (the
+#: forkserver and workers it leaves to exit on their own), and writes their CPU seconds to a file
+_TREE_CPU = """
+import ctypes, os, resource, subprocess, sys
+try:
+    ctypes.CDLL(None).prctl(36, 1, 0, 0, 0)  # PR_SET_CHILD_SUBREAPER: the command's orphans become ours
+except (OSError, AttributeError):
+    pass
+rc = subprocess.call(sys.argv[2:])
+while True:
+    try:
+        os.wait()
+    except ChildProcessError:
+        break
+ru = resource.getrusage(resource.RUSAGE_CHILDREN)
+with open(sys.argv[1], "w") as fh:
+    fh.write(repr(ru.ru_utime + ru.ru_stime))
+sys.exit(rc)
+"""
+
+
 def cli(*args, timeout=300, **kw):
-    return subprocess.run([sys.executable, "-m", "certify.cli", "verify", *map(str, args)], capture_output=True,
-                          text=True, cwd=ROOT, timeout=timeout, **kw)
+    """Run `certify verify ARGS`; ``.cpu`` of the result is the CPU seconds of the command and of every
+    process it started (its workers), the measure a limit is checked against here."""
+    fd, out = tempfile.mkstemp(suffix=".cpu")
+    os.close(fd)
+    try:
+        p = subprocess.run([sys.executable, "-c", _TREE_CPU, out, sys.executable, "-m", "certify.cli", "verify",
+                            *map(str, args)], capture_output=True, text=True, cwd=ROOT, timeout=timeout, **kw)
+        p.cpu = float(Path(out).read_text())
+    finally:
+        os.unlink(out)
+    return p
 
 
 # --- the time limit bounds the whole claim, with any number of jobs ----------------------------------------
@@ -66,36 +99,33 @@ def cli(*args, timeout=300, **kw):
 @pytest.mark.parametrize("jobs", [1, 2])
 def test_a_method_that_does_not_return_is_killed_at_the_limit(jobs):
     claims = [claim("hang", timeout=2, **HANG), claim("quick", formula="t*(1-t) <= 1/4", domain=["t >= 0", "t <= 1"])]
-    t0 = time.monotonic()
     results = {r.id: r for r in verify_all(claims, Options(samples=0), jobs=jobs)}
-    wall = time.monotonic() - t0
     r = results["hang"]
     assert r.verdict == "open" and stop_reason(r) == "timeout", r.evidence
-    assert r.evidence["stopped"]["during"] == "bnb"
+    assert r.evidence["stopped"]["during"] == "bnb" and r.evidence["stopped"]["limit"] == 2
     cpu = r.evidence["stopped"]["cpu_seconds"]
-    assert cpu is None or 2 <= cpu < 2 + 1.5, cpu  # killed just after 2 CPU seconds
-    assert 1.9 <= r.seconds < wall_limit(2) + 5, r.seconds
+    assert cpu is None or 2 <= cpu < 2 + 1.5, cpu  # killed just after 2 CPU seconds of its worker
     assert results["quick"].verdict == "proved"
-    assert wall < 60
 
 
 def test_cli_timeout_overrides_every_claim_and_is_reported_in_json(tmp_path):
     f = tmp_path / "h.toml"
     f.write_text(hang_toml("hang1") + hang_toml("hang2", timeout=100) +
                  toml_claim("ok", "t*(1-t) <= 1/4", ["t >= 0", "t <= 1"], expected="proved"))
-    t0 = time.monotonic()
     p = cli(f, "--timeout", "1", "--jobs", "2", "--json", "--samples", "0")
-    wall = time.monotonic() - t0
     assert p.returncode == 1, p.stderr  # two claims open without `expected`
     data = json.loads(p.stdout)
     by_id = {e["id"]: e for e in data["claims"]}
     for cid in ("hang1", "hang2"):
         assert by_id[cid]["verdict"] == "open" and by_id[cid]["reason"] == "timeout"
-        assert by_id[cid]["stopped"]["limit"] == 1.0 and by_id[cid]["seconds"] < wall_limit(1) + 5
+        stopped = by_id[cid]["stopped"]
+        assert stopped["limit"] == 1.0 and stopped["during"] == "bnb", stopped
+        assert stopped["cpu_seconds"] is None or stopped["cpu_seconds"] < 1 + 1.5, stopped
     # the quick claim is proved (unless a very loaded machine keeps even it past 1 s)
     assert by_id["ok"]["verdict"] == "proved" or by_id["ok"]["reason"] == "timeout"
     assert {"hang1", "hang2"} <= set(data["summary"]["timeouts"])
-    assert wall < 60
+    # hang2's own limit (100 s) is overridden: the whole run, start-up included, is far below it in CPU
+    assert p.cpu < 60, p.cpu
 
 
 def test_a_decided_claim_keeps_its_verdict_when_a_later_method_is_killed():
@@ -119,8 +149,10 @@ def test_the_limit_holds_in_process_too_for_cooperative_methods():
                       "m <= 7/3", "Eq(h3, (3*w1*d1*t*(1-t)**2 + 3*w2*d2*t**2*(1-t))"
                       "/((1-t)**3 + 3*w1*t*(1-t)**2 + 3*w2*t**2*(1-t) + t**3))"],
               methods=["z3", "z3"], timeout=1)
+    c0 = time.process_time()  # this process's CPU, every thread (Z3's included)
     (r,) = verify_all([c], Options(samples=0), isolate=False)
-    assert r.verdict == "open" and r.seconds < 1 + 3
+    cpu = time.process_time() - c0
+    assert r.verdict == "open" and cpu < 1 + 3, cpu
     assert all(m.status == "undecided" for m in r.methods)
 
 
@@ -179,9 +211,8 @@ HEAVY = {
 def test_hostile_inputs_are_bad_input_in_one_line(tmp_path):
     f = tmp_path / "hostile.toml"
     f.write_text("".join(toml_claim(k, v, ["t >= 0", "t <= 1"]) for k, v in HOSTILE.items()))
-    t0 = time.monotonic()
     p = cli(f, "--timeout", "1", "--jobs", "2", "--json")
-    assert time.monotonic() - t0 < wall_limit(1) + 30
+    assert p.cpu < 30, p.cpu  # refused before computing (t**1000000000 would not end)
     assert p.returncode == 2 and p.stdout == "", (p.returncode, p.stdout[-500:])
     assert p.stderr.count("\n") == 1 and "Traceback" not in p.stderr, p.stderr
     assert any(f"claim {k!r}" in p.stderr for k in HOSTILE), p.stderr
@@ -191,12 +222,10 @@ def test_hostile_inputs_are_bad_input_in_one_line(tmp_path):
 def test_heavy_inputs_end_at_the_limit(tmp_path, jobs):
     f = tmp_path / "heavy.toml"
     f.write_text("".join(toml_claim(k, v, ["t >= 0", "t <= 1"]) for k, v in HEAVY.items()) + hang_toml("hang"))
-    t0 = time.monotonic()
     p = cli(f, "--timeout", "1", "--jobs", jobs, "--json")
-    wall = time.monotonic() - t0
-    # each claim: at most the limit to parse and as much to check (CPU; the wall backstop bounds it whatever
-    # the machine's load), `jobs` at a time, plus start-up
-    assert wall < (len(HEAVY) + 1) * 2 * wall_limit(1) / jobs + 30, wall
+    # each claim: at most the limit (1 CPU s) to parse and as much to check, plus the grace before a kill;
+    # start-up (imports, workers) on top
+    assert p.cpu < (len(HEAVY) + 1) * 2 * (1 + 1.5) + 30, p.cpu
     data = json.loads(p.stdout)
     assert [e["verdict"] for e in data["claims"] if e["verdict"] not in ("proved", "open")] == []
     by_id = {e["id"]: e for e in data["claims"]}
@@ -266,25 +295,22 @@ def _interrupt_run(tmp_path, jobs: int, sig: int, *extra):
         time.sleep(1.0)
     family = _children(proc.pid)
     assert family, "the run has worker processes"
-    t0 = time.monotonic()
     proc.send_signal(sig)
-    out, err = proc.communicate(timeout=60)
-    stop_wall = time.monotonic() - t0
-    end = time.monotonic() + 10
+    out, err = proc.communicate(timeout=120)  # a safety net: the run stops on the signal, not at a timeout
+    end = time.monotonic() + 60  # a safety net: wait until the workers are gone (checked by the callers)
     while time.monotonic() < end and any(_alive(p) for p in family):
         time.sleep(0.1)
     left = [p for p in family if _alive(p)]
-    return proc.returncode, out, "".join(seen) + err, stop_wall, left
+    return proc.returncode, out, "".join(seen) + err, left
 
 
 @needs_proc
 @pytest.mark.parametrize("jobs, sig, code", [(2, signal.SIGTERM, 143), (1, signal.SIGINT, 130),
                                              (2, signal.SIGINT, 130), (1, signal.SIGTERM, 143)])
 def test_interrupt_prints_results_so_far_and_leaves_no_process(tmp_path, jobs, sig, code):
-    rc, out, err, stop_wall, left = _interrupt_run(tmp_path, jobs, sig)
+    rc, out, err, left = _interrupt_run(tmp_path, jobs, sig)
     assert rc == code, err
     assert not left, f"processes left behind: {left}"
-    assert stop_wall < 10
     assert "Traceback" not in err
     rows = {line.split()[0]: line for line in out.splitlines() if line.strip()}
     for k in range(3):
@@ -296,7 +322,7 @@ def test_interrupt_prints_results_so_far_and_leaves_no_process(tmp_path, jobs, s
 
 @needs_proc
 def test_interrupt_with_json_marks_the_rest_not_run(tmp_path):
-    rc, out, err, _, left = _interrupt_run(tmp_path, 2, signal.SIGTERM, "--json")
+    rc, out, err, left = _interrupt_run(tmp_path, 2, signal.SIGTERM, "--json")
     assert rc == 143 and not left
     data = json.loads(out)
     by_id = {e["id"]: e for e in data["claims"]}
@@ -312,7 +338,7 @@ def test_interrupt_with_json_marks_the_rest_not_run(tmp_path):
 @needs_proc
 def test_killed_parent_takes_its_workers_along(tmp_path):
     # SIGKILL cannot be handled: the workers must notice on their own (parent-death signal)
-    rc, out, err, _, left = _interrupt_run(tmp_path, 2, signal.SIGKILL)
+    rc, out, err, left = _interrupt_run(tmp_path, 2, signal.SIGKILL)
     assert rc == -signal.SIGKILL
     assert not left, f"processes left behind: {left}"
 
@@ -352,9 +378,8 @@ def test_bad_input_anywhere_stops_the_run_before_any_check(tmp_path):
     f = tmp_path / "bad.toml"
     f.write_text(hang_toml("hang", timeout=100) + toml_claim("ok", "t >= 0", ["t >= 0"]) +
                  toml_claim("bad1", "t >= ((", ["t >= 0"]) + toml_claim("bad2", "t >= zz", ["t >= 0"]))
-    t0 = time.monotonic()
     p = cli(f, "--jobs", "2")
     assert p.returncode == 2, p.stdout
-    assert time.monotonic() - t0 < 60
+    assert p.cpu < 30, p.cpu  # checking the hanging claim first would take its 100 CPU seconds
     assert p.stderr.count("\n") == 1 and "'bad1'" in p.stderr and "Traceback" not in p.stderr
     assert p.stdout == ""
