@@ -1,6 +1,7 @@
 """The whole claims ledger of the paper, as CI runs it: every verdict must equal the recorded expectation.
 
-This is `certify verify` inside the test run, so a proof that breaks turns CI red. The checks that the
+This is `certify verify` inside the test run, so a proof that breaks turns CI red: the whole ledger under
+``-m slow`` (as `.ci/run` runs it), a few claims of every kind in the default run. The checks that the
 verifier *can* fail (mutants refuted, vacuous proofs rejected) are in tests/ledger/test_ledger_engine.py.
 """
 from __future__ import annotations
@@ -10,15 +11,24 @@ from fractions import Fraction
 import pytest
 
 from certify.ledger import load_claims, verify_all
+from certify.ledger.loader import with_dependencies
 from ledger_oracle import Undecided, truth
 
 VERDICTS = {"proved", "refuted", "erratum", "conditional", "open"}
 
 
-@pytest.fixture(scope="module")
-def ledger():
-    claims = load_claims()
-    return claims, verify_all(claims, jobs=2)
+#: the default run checks these claims (with every claim they use); the whole ledger runs under -m slow.
+#: Theorems proved by Z3 directly (eq12) and through the paper's lemma chain (eq16), a SymPy certificate, a
+#: witness, and one claim of each verdict that is not ``proved``.
+FEW = ["eq12", "eq16", "beyond.sharp_16", "cmp.14_best", "split.unneeded", "T3.case1.at_quarter",
+       "cmp.14_vs_5.displayed_if"]
+
+
+@pytest.fixture(scope="module", params=[pytest.param(FEW, id="few"), pytest.param(None, id="all", marks=pytest.mark.slow)])
+def ledger(request):
+    claims = load_claims(parse=request.param is None)  # the workers parse what they check
+    checked = claims if request.param is None else with_dependencies(claims, request.param)
+    return claims, verify_all(checked, jobs=2)
 
 
 def test_ledger_is_complete_in_size(ledger):
