@@ -14,6 +14,9 @@ are re-checked with cvc5 (``--recheck``) where a route needs it.  A route is an 
 Two routes are independent when they differ in argument or in engine.  Every statement needs two, and no
 method and no cvc5 answer may contradict it.  cvc5 is asked only what a route needs (lazily), which keeps
 the test to a few minutes.
+
+The default run checks two statements (:data:`QUICK`: routes Z3 + cvc5, and SymPy + Z3); every statement and
+the checks over all of them run under ``-m slow``.
 """
 from __future__ import annotations
 
@@ -25,6 +28,7 @@ from certify.ledger.loader import load_claims, with_dependencies
 from certify.ledger.options import Options
 from certify.ledger.smt import cvc5_check
 from certify.ledger.worker import run_claims
+from subsets import selected_params
 
 #: (2), (5), (7), (8)-(19) as theorems; Theorem A = (5), Theorem 1, Theorem 2 = (12), Theorem 3 = (13)-(16),
 #: Theorem 4 = (17), (18), the corollary = (7); (5) and (7) also for n = 2 and n = 4
@@ -44,6 +48,8 @@ ONE_ROUTE = {
     "eq16": "(16): Z3 lemma chain only (direct Z3 > 150 CPU s); cvc5 unknown on T3.p15.cauchy",
     "eq19": "(19): direct Z3 only; cvc5 unknown on its query",
 }
+#: checked in the default run (the others under -m slow)
+QUICK = ("eq12", "eq9")
 ENGINE = {"z3": "z3", "lemmas": "z3", "sympy": "sympy", "bnb": "arb", "witness": "witness"}
 
 
@@ -105,25 +111,33 @@ class Routes:
 
 
 @pytest.fixture(scope="module")
-def routes():
-    claims = with_dependencies(load_claims(parse=False), STATEMENTS)
+def routes(request):
+    wanted = selected_params(request, "cid")  # the statements of the selected tests (None: all)
+    statements = [c for c in STATEMENTS if wanted is None or c in wanted]
+    claims = with_dependencies(load_claims(parse=False), statements)
     results = run_claims(claims, Options(all_methods=True), jobs=2)
     return Routes(results)
 
 
-@pytest.mark.parametrize("cid", [pytest.param(c, marks=pytest.mark.xfail(strict=True, reason=ONE_ROUTE[c]))
-                                 if c in ONE_ROUTE else c for c in STATEMENTS])
+def _marks(c):
+    return ([pytest.mark.xfail(strict=True, reason=ONE_ROUTE[c])] if c in ONE_ROUTE else []) + \
+        ([] if c in QUICK else [pytest.mark.slow])
+
+
+@pytest.mark.parametrize("cid", [pytest.param(c, marks=_marks(c)) for c in STATEMENTS])
 def test_numbered_statement_has_two_independent_routes(routes, cid):
     assert routes.by_id[cid].verdict == "proved", routes.by_id[cid].verdict
     found = routes.of(cid)
     assert len(found) >= 2, f"{cid}: routes {sorted(found)}"
 
 
+@pytest.mark.slow
 def test_every_numbered_statement_is_proved_by_one_route_at_least(routes):
     for cid in STATEMENTS:
         assert routes.by_id[cid].verdict == "proved" and routes.of(cid), cid
 
 
+@pytest.mark.slow
 def test_no_route_contradicts_a_statement(routes):
     for cid in STATEMENTS:
         routes.of(cid)
