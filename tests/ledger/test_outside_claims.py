@@ -8,6 +8,9 @@ The claims that once exposed defect classes 2 (definedness after SymPy's simplif
 cases here, with their verdicts and counterexamples checked like every other; so are ``syntax.toml`` (every
 literal form, line ends ``\\n`` / ``\\r\\n`` / ``\\r`` and comments inside formulas) and ``exists.toml``
 (exists-claims decided by sympy, bnb, lemmas and z3, true and false).
+
+The default run checks the first true and the first false claim of every file (:data:`QUICK`); the whole
+corpus runs under ``-m slow``.
 """
 from __future__ import annotations
 
@@ -17,10 +20,11 @@ from pathlib import Path
 
 import pytest
 
-from certify.ledger.loader import load_claims
+from certify.ledger.loader import load_claims, with_dependencies
 from certify.ledger.options import Options
 from certify.ledger.worker import run_claims
 from ledger_oracle import Undecided, truth  # the engine-independent evaluator of claim texts (tests/)
+from subsets import selected_params
 
 ROOT = Path(__file__).resolve().parents[2]
 DIR = ROOT / "benchmarks" / "outside_claims"
@@ -39,14 +43,32 @@ def _source():
 
 
 @pytest.fixture(scope="module")
-def outcome():
+def outcome(request):
     claims = load_claims([str(f) for f in FILES], parse=False)
-    results = run_claims(claims, Options(), jobs=2)
+    wanted = selected_params(request, "cid")  # the claims of the selected tests (None: all)
+    results = run_claims(claims if wanted is None else with_dependencies(claims, sorted(wanted)), Options(), jobs=2)
     return {r.id: r for r in results}, {c.id: c for c in claims}
 
 
 def _ids():
     return [c.id for c in load_claims([str(f) for f in FILES], parse=False)]
+
+
+def _quick():
+    """The first true and the first false claim of every file."""
+    out = set()
+    for f in FILES:
+        claims = load_claims([str(f)], parse=False)
+        for truth in ("proved", "refuted"):
+            out.add(next(c.id for c in claims if c.expected == truth))
+    return out
+
+
+QUICK = _quick()
+
+
+def _cids(ids):
+    return [pytest.param(c, marks=() if c in QUICK else pytest.mark.slow) for c in ids]
 
 
 def test_corpus_size_and_balance():
@@ -77,7 +99,7 @@ def test_recorded_points_falsify_the_false_claims():
     assert checked >= 60
 
 
-@pytest.mark.parametrize("cid", _ids())
+@pytest.mark.parametrize("cid", _cids(_ids()))
 def test_no_wrong_verdict(outcome, cid):
     results, claims = outcome
     r, truth = results[cid], claims[cid].expected
@@ -87,7 +109,7 @@ def test_no_wrong_verdict(outcome, cid):
         assert r.verdict in ("refuted", "open"), f"false claim {cid} proved by {r.decided_by}"
 
 
-@pytest.mark.parametrize("cid", _ids())
+@pytest.mark.parametrize("cid", _cids(_ids()))
 def test_verdict_is_the_truth(outcome, cid):
     results, claims = outcome
     assert results[cid].verdict == claims[cid].expected, (results[cid].verdict, results[cid].decided_by)
@@ -97,6 +119,7 @@ def _point(cex: dict) -> dict:
     return {k: (v if isinstance(v, dict) else Fraction(v)) for k, v in cex.items()}
 
 
+@pytest.mark.slow
 def test_every_counterexample_the_engine_returns_falsifies_the_claim(outcome):
     results, claims = outcome
     checked = undecided = 0
@@ -115,7 +138,7 @@ def test_every_counterexample_the_engine_returns_falsifies_the_claim(outcome):
     assert checked >= 100 and undecided <= 5, (checked, undecided)
 
 
-@pytest.mark.parametrize("cid", IRRATIONAL)
+@pytest.mark.parametrize("cid", _cids(IRRATIONAL))
 def test_false_only_at_an_irrational_point_is_refuted_algebraically(outcome, cid):
     results, _ = outcome
     r = results[cid]
