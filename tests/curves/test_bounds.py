@@ -5,6 +5,8 @@ Bulk: 10,000 seeded random curves per degree 2, 3, 4 (exact rational data, weigh
 planar, on the chord, m = 7/3), each bound's upper endpoint checked against exact rational values of
 h^2 at an independently located maximiser and at certify's argmax. A subset of a few hundred is checked
 in full against mpmath at 60 digits: each bound's formula from w_i*, d_i, and the true max height.
+The default run checks the first 300 curves of each bulk corpus and 40 of each mpmath subset; the full
+sizes run under ``-m slow``.
 """
 from __future__ import annotations
 
@@ -24,6 +26,7 @@ from certify.bounds import BOUNDS, applicable, curve_data  # noqa: E402
 
 BULK = int(os.environ.get("CERTIFY_BULK", "10000"))
 MP_SUBSET = int(os.environ.get("CERTIFY_MP_SUBSET", "150"))
+QUICK_BULK, QUICK_MP = min(300, BULK), min(40, MP_SUBSET)  # the default run's prefixes of the same corpora
 SLACK = fmpq(1000001, 1000000) ** 2  # the float-located maximiser is within 1e-6 of the peak's height
 
 
@@ -63,14 +66,15 @@ def _bulk_check(pts, ws, fam, opt_prec=24):
     return hb, vals
 
 
+@pytest.mark.parametrize("size", [QUICK_BULK, pytest.param(BULK, marks=pytest.mark.slow)])
 @pytest.mark.parametrize("n", [2, 3, 4])
-def test_every_bound_at_least_true_max_bulk(n):
-    corpus = R.corpus(2026, n, BULK)
+def test_every_bound_at_least_true_max_bulk(n, size):
+    corpus = R.corpus(2026, n, size)
     fams = {}
     for pts, ws, fam in corpus:
         _bulk_check(pts, ws, fam)
         fams[fam] = fams.get(fam, 0) + 1
-    assert len(corpus) >= BULK
+    assert len(corpus) >= size
     assert {"generic", "close_ends", "near_chord", "same_side", "polynomial", "on_chord", "m_boundary"} <= set(fams)
     dims = {len(p[0]) for p, _, _ in corpus}
     assert dims == {2, 3}
@@ -109,9 +113,10 @@ def _mp_check(pts, ws, fam):
             assert R.contains(got["zhang_wang"], min(paper))
 
 
+@pytest.mark.parametrize("size", [QUICK_MP, pytest.param(MP_SUBSET, marks=pytest.mark.slow)])
 @pytest.mark.parametrize("n", [2, 3, 4])
-def test_bounds_against_mpmath(n):
-    corpus = R.corpus(7, n, MP_SUBSET)
+def test_bounds_against_mpmath(n, size):
+    corpus = R.corpus(7, n, size)
     for pts, ws, fam in corpus:
         _mp_check(pts, ws, fam)
 
