@@ -26,6 +26,11 @@ METHODS = ("subdivision", "exact")
 SEPARATIONS = (20, 50, 100, 150, 200, 300)  # crossings 10^-k apart
 
 
+def quick(values, fast):
+    """``values`` as parameters, those not in ``fast`` marked slow (the default run checks ``fast``)."""
+    return [pytest.param(v, marks=() if v in fast else pytest.mark.slow) for v in values]
+
+
 def _bernstein(coeffs, n):
     """Bernstein coefficients (degree n) of the polynomial with power coefficients ``coeffs``."""
     a = list(coeffs) + [0] * (n + 1 - len(coeffs))
@@ -99,7 +104,7 @@ def _curves(a, b):
 
 
 @pytest.mark.parametrize("method", METHODS)
-@pytest.mark.parametrize("k", SEPARATIONS)
+@pytest.mark.parametrize("k", quick(SEPARATIONS, (20, 100)))
 @pytest.mark.parametrize("name", FAMILIES)
 def test_close_crossings(name, k, method):
     a, b, sols = truth(name, k, "as given")
@@ -112,7 +117,7 @@ def test_close_crossings(name, k, method):
 
 @pytest.mark.parametrize("method", METHODS)
 @pytest.mark.parametrize("how", ("swapped", "a reversed", "b reversed"))
-@pytest.mark.parametrize("k", (40, 300))
+@pytest.mark.parametrize("k", quick((40, 300), (40,)))
 @pytest.mark.parametrize("name", FAMILIES)
 def test_close_crossings_swapped_and_reversed(name, k, how, method):
     a, b, sols = truth(name, k, how)
@@ -120,7 +125,7 @@ def test_close_crossings_swapped_and_reversed(name, k, how, method):
     check_result(res, sols, f"{name} 1e-{k} {how} {method}", all_unique=True)
 
 
-@pytest.mark.parametrize("k", (30, 300))
+@pytest.mark.parametrize("k", quick((30, 300), (30,)))
 @pytest.mark.parametrize("name", FAMILIES)
 def test_close_crossings_in_an_arrangement(name, k):
     a, b, sols = truth(name, k, "as given")
@@ -128,7 +133,7 @@ def test_close_crossings_in_an_arrangement(name, k):
 
 
 @pytest.mark.parametrize("how", ("as given", "swapped", "a reversed", "b reversed"))
-@pytest.mark.parametrize("k", (20, 60, 150, 300))
+@pytest.mark.parametrize("k", quick((20, 60, 150, 300), (20, 60)))
 def test_close_crossing_at_an_end_point(k, how):
     """One of the two close crossings is an end point of one curve (an exact endpoint hit): the default
     method and arrange (the exact method and the segment closed form already told these apart)."""

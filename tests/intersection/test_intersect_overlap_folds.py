@@ -63,7 +63,11 @@ CASES = {
 }
 
 
-@pytest.mark.parametrize("name", list(CASES))
+#: the default run's cases (every case runs under -m slow)
+QUICK = ("turns back once each", "Moebius copy", "a circle traced back against an arc of it")
+
+
+@pytest.mark.parametrize("name", [pytest.param(n, marks=() if n in QUICK else pytest.mark.slow) for n in CASES])
 def test_folded_overlaps_against_sympy(name):
     a, b = CASES[name]
     for x, y in ((a, b), (b, a)):
@@ -121,7 +125,7 @@ def _arrange_fails(curves) -> list[str]:
     return fails
 
 
-@pytest.mark.parametrize("curves", [[FOLD, FOLD_B], [CUBIC], [CUBIC, FOLD]],
+@pytest.mark.parametrize("curves", [[FOLD, FOLD_B], [CUBIC], pytest.param([CUBIC, FOLD], marks=pytest.mark.slow)],
                          ids=["the instance", "a curve over its own folded pieces", "both"])
 def test_arrange_folded_overlaps_against_sympy(curves):
     fails = _arrange_fails(curves)
