@@ -181,7 +181,7 @@ def test_ledger_transcript_counts_are_the_recorded_verdicts():
 
     assert len(LEDGER) == 1
     (line, body), = LEDGER
-    expected = Counter(c.expected for c in load_claims())
+    expected = Counter(c.expected for c in load_claims(parse=False))
     total, counts = summary_counts(body)
     assert total == sum(expected.values()), f"README.md:{line}: {total} claims, the ledger has {sum(expected.values())}"
     assert counts == {v: n for v, n in expected.items() if n}, (counts, dict(expected))

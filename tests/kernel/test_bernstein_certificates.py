@@ -6,6 +6,7 @@ import random
 from fractions import Fraction
 from math import comb
 
+import pytest
 import sympy
 from flint import arb, ctx, fmpq
 from hypothesis import given, strategies as st
@@ -60,11 +61,12 @@ def _max_on_unit_interval(p: sympy.Expr) -> sympy.Expr:
     return max(candidates, key=lambda v: sympy.N(v, 50))
 
 
-def test_nonpositive_against_the_exact_maximum():
+@pytest.mark.parametrize("count", [40, pytest.param(150, marks=pytest.mark.slow)])
+def test_nonpositive_against_the_exact_maximum(count):
     rng = random.Random(5)
     half = arb(fmpq(1, 2))
     decided = 0
-    for _ in range(150):
+    for _ in range(count):
         n = rng.randint(1, 6)
         c = [Fraction(rng.randint(-40, 10), rng.randint(1, 9)) for _ in range(n + 1)]
         top = _max_on_unit_interval(sympy.expand(_poly(c)))
@@ -77,7 +79,7 @@ def test_nonpositive_against_the_exact_maximum():
         decided += ok is not None
         if ok is None:
             assert boxes >= 64
-    assert decided > 120
+    assert decided > 0.8 * count
 
 
 def test_nonpositive_splits_first_at_the_hint():

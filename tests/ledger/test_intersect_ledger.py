@@ -41,8 +41,21 @@ def test_the_built_in_ledger_includes_the_file():
     assert {c.id for c in load_file(FILE)} <= ids
 
 
+# Z3 needs about 30 s CPU for this one (and the lemma on it waits for it): checked under -m slow only
+SLOW = {"intersect.floatsearch.casteljau_step.rounding", "intersect.floatsearch.casteljau_step"}
+
+
+@pytest.mark.slow
 def test_every_verdict_as_recorded(claims):
     results = verify_all(list(claims.values()), jobs=2)
+    wrong = [(r.id, r.verdict, r.expected) for r in results if r.verdict != r.expected]
+    assert not wrong
+
+
+def test_every_quick_verdict_as_recorded(claims):
+    quick = [c for c in claims.values() if c.id not in SLOW and not set(c.raw.get("uses", ())) & SLOW]
+    assert len(quick) >= len(claims) - len(SLOW)
+    results = verify_all(quick, jobs=1)
     wrong = [(r.id, r.verdict, r.expected) for r in results if r.verdict != r.expected]
     assert not wrong
 
