@@ -3,7 +3,9 @@
 
 Each subcommand lives in its own module of this package (`bound`, `verify`, `intersect`, `flatten`, `arrange`)
 exposing
-`add_parser(subparsers)` and `run(args) -> int`. Bad input ends with one line on stderr and exit code 2.
+`add_parser(subparsers)` and `run(args) -> int`, printing through :mod:`.output`. Bad input ends with one
+line on stderr and exit code 2; Ctrl-C with one line and exit 130 (SIGTERM 143); a closed pipe exits with
+the command's own code (0), as `certify verify`.
 """
 from __future__ import annotations
 
@@ -11,7 +13,8 @@ import argparse
 import importlib
 import sys
 
-from ..errors import CertifyError, MissingDependency
+from ..errors import CertifyError
+from .output import MAX_DIGITS, limit_message, silence_stdout
 
 SUBCOMMANDS = ("bound", "verify", "intersect", "flatten", "arrange")
 
@@ -39,38 +42,52 @@ def main(argv: list[str] | None = None) -> int:
     if not getattr(args, "command", None):
         parser.print_help()
         return 2
+    from .signals import exit_code, handle_signals
+
+    old_digits = sys.get_int_max_str_digits()
+    sys.set_int_max_str_digits(MAX_DIGITS)  # 10 000-digit integers are input; the limit is said, not leaked
+    try:
+        with handle_signals():
+            return _run(args)
+    except KeyboardInterrupt as exc:  # Ctrl-C (or SIGTERM) anywhere, also outside a command's own handling
+        code, name = exit_code(exc)
+        _error(args, f"interrupted by {name}", prefix="")
+        return code
+    finally:
+        sys.set_int_max_str_digits(old_digits)
+
+
+def _run(args) -> int:
     try:
         code = int(args.run(args) or 0)
         sys.stdout.flush()  # a closed pipe shows here, not in Python's flush at exit
         return code
-    except BrokenPipeError:  # `certify ... | head`: the reader closed the pipe; no traceback, no more output
-        _silence_stdout()
-        return 1  # as rich does for its tables (Console.on_broken_pipe)
-    except CertifyError as exc:
-        print(f"certify {args.command}: error: {exc}", file=sys.stderr)
-        return 2
-    except (OSError, ValueError) as exc:
-        print(f"certify {args.command}: error: {exc}", file=sys.stderr)
+    except BrokenPipeError:  # `certify ... | head`: the reader has what it wanted (as `certify verify`)
+        silence_stdout()
+        return 0
+    except SystemExit as exc:  # rich's Console.on_broken_pipe: stdout already on /dev/null, exit 1
+        if exc.code == 1 and _stdout_is_devnull():
+            return 0
+        raise
+    except (CertifyError, OSError, ValueError, OverflowError) as exc:
+        _error(args, limit_message(exc))
         return 2
     except RecursionError:
-        print(f"certify {args.command}: error: the input nests too deeply", file=sys.stderr)
+        _error(args, "the input nests too deeply")
         return 2
-    except MissingDependency as exc:
-        print(f"certify {args.command}: error: {exc}", file=sys.stderr)
-        return 2
-    except KeyboardInterrupt:
-        print("certify: interrupted", file=sys.stderr)
-        return 130
 
 
+def _error(args, text: str, prefix: str = "error: ") -> None:
+    try:
+        print(f"certify {args.command}: {prefix}{text}", file=sys.stderr, flush=True)
+    except (OSError, ValueError):
+        pass
 
 
-def _silence_stdout() -> None:
-    """Point stdout at /dev/null, so that Python's flush at exit does not fail again on the closed pipe."""
+def _stdout_is_devnull() -> bool:
     import os
 
     try:
-        devnull = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(devnull, sys.stdout.fileno())
+        return os.path.samestat(os.fstat(sys.stdout.fileno()), os.stat(os.devnull))
     except (OSError, ValueError):
-        pass
+        return False

@@ -2,10 +2,10 @@
 from __future__ import annotations
 
 import argparse
-import json
-import sys
 
-from ..errors import CertifyError, InvalidCurveError
+from ..errors import CertifyError
+from .inputs import parse_tol
+from .output import Output, ball_text, context, progress
 
 HELP = """\
 Find every intersection among a set of planar rational Bezier curves, each certified: crossings and
@@ -31,14 +31,18 @@ examples:
   certify arrange drawing.svg
   certify arrange DejaVuSans.ttf --text "Hello" --json
   certify arrange curves.json --jobs 2 --plot out.png
-  certify arrange curves.json --scheduler tcp://10.0.0.5:8786     (pip install "certify[dask]")
+  certify arrange curves.json --scheduler tcp://10.0.0.5:8786     (needs Dask: pip install distributed)
 
 --json prints exactly {"curves": [{"id", "path", "segment", "degree"}], "intersections": [{"a", "b", "t", "s",
 "point": [x, y], "status": "unique"|"cluster", "join": bool}], "overlaps": [{"a", "b", "t", "s"}],
 "complete": bool, "stats": {...}} with a <= b (a = b: self-intersection, t before s), t on curve a, s on
 curve b, and every interval ["lo", "hi"] decimal strings rounded outward (rigorous bounds).
 
-exit codes: 0 ok; 2 bad input (one line on stderr)."""
+output: a table on a terminal; otherwise (a file, a pipe) plain columns that never cut a number; one line
+when there is no intersection; progress on stderr for a long run (a bar on a terminal, else a line every
+ten seconds). --plot keeps the input's orientation: an SVG drawing with y pointing down, as it is seen.
+
+exit codes: 0 ok; 2 bad input (one line on stderr, naming the file); 130 interrupted (Ctrl-C)."""
 
 
 def add_parser(sub) -> None:
@@ -62,13 +66,6 @@ def add_parser(sub) -> None:
                    help="parameter width of the smallest boxes, in (0, 1) (default 2^-40)")
     p.add_argument("--all", action="store_true", help="list the joins in the table too (they are always in --json)")
     p.set_defaults(run=run)
-
-
-def _tol(text: str) -> float:
-    try:
-        return float(text)
-    except ValueError:
-        raise InvalidCurveError(f"--tol must be a number, got {text!r}") from None
 
 
 class Source:
@@ -104,7 +101,9 @@ def _executor(args):
         try:
             from distributed import Client
         except ImportError:
-            raise CertifyError('--scheduler needs Dask distributed: pip install "certify[dask]"') from None
+            from ..kernel.optional import missing
+
+            raise missing("--scheduler", "dask") from None
         try:
             client = Client(args.scheduler, timeout="10s")
         except (OSError, TimeoutError) as exc:
@@ -114,50 +113,49 @@ def _executor(args):
         from concurrent.futures import ProcessPoolExecutor
 
         ex = ProcessPoolExecutor(args.jobs)
-        return ex, ex.shutdown
+        return ex, lambda: ex.shutdown(wait=False, cancel_futures=True)
     return None, lambda: None
 
 
 def run(args) -> int:
     from ..arrangement import arrange
 
-    tol = _tol(args.tol)
+    tol = parse_tol(args.tol)
     _check_executor_args(args)
     source = read_source(args.input, args)
+    if args.plot:
+        from ..kernel.optional import pyplot
+
+        pyplot("--plot")  # before the work: MissingDependency when matplotlib is not installed
     executor, close = _executor(args)
     try:
-        show = not args.json and sys.stderr.isatty() and source.count > 50
-        if show:
-            from rich.console import Console
-            from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
-
-            with Progress(TextColumn("arrange"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
-                          console=Console(stderr=True), transient=True) as prog:
-                task = prog.add_task("", total=None)
-                result = arrange(source.data, tol=tol, executor=executor,
-                                 progress=lambda done, total: prog.update(task, completed=done, total=total))
-        else:
-            result = arrange(source.data, tol=tol, executor=executor)
+        with context(source.name), progress("arrange", f"{source.name}: pairs", enabled=not args.json) as update:
+            result = arrange(source.data, tol=tol, executor=executor,
+                             progress=lambda done, total: update(done, total))
     finally:
         close()
     result.stats["jobs"] = args.jobs
     if args.scheduler:
         result.stats["scheduler"] = args.scheduler
-    if args.plot:
-        from ..arrangement.plot import plot
+    with context(source.name):
+        if args.plot:
+            from ..arrangement.plot import plot
 
-        plot(result, args.plot, title=source.name, y_down=str(source.name).lower().endswith(".svg"))
+            plot(result, args.plot, title=source.name, y_down=getattr(source.data, "kind", None) == "svg")
+        doc = result.to_dict() if args.json else None
+    out = Output()
     if args.json:
-        print(json.dumps(result.to_dict(), indent=2))
+        out.json(doc)
     else:
-        _table(result, args, source)
+        _table(result, args, source, out)
     return 0
 
 
 def _short(x) -> str:
     """Midpoint to 10 digits, the radius only when it shows at that precision (--json is rigorous)."""
-    mid, rad = float(x.mid()), float(x.rad())
-    return f"{mid:.10g}" if rad < 1e-11 * max(1.0, abs(mid)) else f"{mid:.10g}±{rad:.0e}"
+    if x.is_finite() and x.rad() < abs(x.mid()).max(1) * 1e-11:
+        return ball_text(x.mid(), 10)
+    return ball_text(x, 10)
 
 
 def _name(result, i: int, with_labels: bool) -> str:
@@ -167,39 +165,30 @@ def _name(result, i: int, with_labels: bool) -> str:
     return f"{i} ({path}:{segment})"
 
 
-def _table(result, args, source) -> None:
-    from rich.console import Console
-    from rich.table import Table
-
-    console = Console()
+def _table(result, args, source, out) -> None:
     rows = [x for x in result.intersections if args.all or not x.join]
     labels = any(lab != (i, 0) for i, lab in enumerate(result.labels))
-    table = Table(title=f"intersections among the {len(result.curves)} curves of {source.name}")
-    heads = ("#", "a (path:seg)" if labels else "a", "b (path:seg)" if labels else "b", "status", "t on a",
+    heads = ("a (path:seg)" if labels else "a", "b (path:seg)" if labels else "b", "status", "t on a",
              "s on b", "x", "y")
-    for col in heads:
-        table.add_column(col, justify="right" if col == "#" else "left")
+    table = []
     for k, x in enumerate(rows, 1):
         style = "green" if x.status == "unique" else "red"
         kind = " join" if x.join else (" self" if x.a == x.b else "")
-        table.add_row(str(k), _name(result, x.a, labels), _name(result, x.b, labels),
-                      f"[{style}]{x.status}[/{style}]{kind}", _short(x.t), _short(x.s), _short(x.point[0]),
-                      _short(x.point[1]))
-    if rows:
-        console.print(table)
-    else:
-        console.print("no intersections" + ("" if args.all else " other than joins"))
+        table.append([str(k), _name(result, x.a, labels), _name(result, x.b, labels), (x.status + kind, style),
+                      _short(x.t), _short(x.s), _short(x.point[0]), _short(x.point[1])])
+    out.table(f"intersections among the {len(result.curves)} curves of {source.name}",
+              [("#", "right")] + [(h, "left") for h in heads], table,
+              empty="no intersections" + ("" if args.all else " other than joins"))
     for o in result.overlaps:
         d = o.to_dict()
-        console.print(f"[magenta]overlap[/magenta] curve {_name(result, o.a, labels)} t in [{d['t'][0]}, "
-                      f"{d['t'][1]}] and curve {_name(result, o.b, labels)} s in [{d['s'][0]}, {d['s'][1]}] "
-                      "(same point set)")
+        out.line(("overlap", "magenta"), f" curve {_name(result, o.a, labels)} t in [{d['t'][0]}, {d['t'][1]}] "
+                 f"and curve {_name(result, o.b, labels)} s in [{d['s'][0]}, {d['s'][1]}] (same point set)")
     st = result.stats
     joins = result.joins
-    console.print(
-        f"complete: [bold]{str(result.complete).lower()}[/bold]   {len(result.crossings)} intersection(s), "
-        f"{len(joins)} join(s) ({sum(1 for j in joins if j.status == 'unique')} proved unique)   "
-        f"pairs compared {st['candidate_pairs']} of {st['all_pairs']}   intersect calls {st['intersect_calls']}   "
-        f"{st['seconds']:.2f} s")
+    out.line("complete: ", (str(result.complete).lower(), "bold"),
+             f"   {len(result.crossings)} intersection(s), "
+             f"{len(joins)} join(s) ({sum(1 for j in joins if j.status == 'unique')} proved unique)   "
+             f"pairs compared {st['candidate_pairs']} of {st['all_pairs']}   intersect calls {st['intersect_calls']}   "
+             f"{st['seconds']:.2f} s")
     if args.plot:
-        console.print(f"plot written to {args.plot}")
+        out.line(f"plot written to {args.plot}")

@@ -19,18 +19,25 @@ FILE#ID picks curve ID of it."""
 
 
 def add_input_options(p, *, several: bool = False) -> None:
-    """--text, --glyphs, --tolerance (and --curve unless the command takes every curve)."""
+    """--text, --glyphs, --svg-error (and --curve unless the command takes every curve).
+
+    ``--svg-error`` is a distance in the drawing's units, not a parameter width like ``--tol``; its old
+    spelling ``--tolerance`` still works (hidden from the help)."""
+    import argparse
+
     p.add_argument("--text", metavar="STRING", help="for a font: the glyphs of this text (laid out by advance widths)")
     p.add_argument("--glyphs", nargs="+", metavar="NAME", help="for a font: these glyph names")
-    p.add_argument("--tolerance", default=None, metavar="X",
+    p.add_argument("--svg-error", dest="svg_error", default=None, metavar="X",
                    help="for SVG data that cannot be exact (an arc or rotation with irrational cosines): the "
-                        "largest error allowed, in user units (default 2^-40); 'exact' refuses any approximation")
+                        "largest distance allowed between the curves read and the drawing, in user units "
+                        "(default 2^-40); 'exact' refuses any approximation")
+    p.add_argument("--tolerance", dest="svg_error", default=None, help=argparse.SUPPRESS)
     if not several:
         p.add_argument("--curve", type=int, default=None, metavar="ID",
                        help="which curve of a file that holds several (ids as listed by the table)")
 
 
-def _tolerance(text):
+def _svg_error(text):
     from ..kernel.numbers import to_fmpq
     from ..io.svg import DEFAULT_TOLERANCE
 
@@ -38,20 +45,42 @@ def _tolerance(text):
         return DEFAULT_TOLERANCE
     if text.strip().lower() == "exact":
         return None
-    value = to_fmpq(text, "--tolerance")
+    value = to_fmpq(text, "--svg-error")
     if value <= 0:
-        raise InvalidCurveError("--tolerance must be > 0 (or 'exact')")
+        raise InvalidCurveError(f"--svg-error must be > 0 (or 'exact'), got {text}")
+    return value
+
+
+def parse_tol(text: str) -> float:
+    """``--tol X``: the parameter width of the smallest boxes, a float in (0, 1); errors quote ``X`` as typed."""
+    import math
+
+    try:
+        value = float(text)
+    except ValueError:
+        raise InvalidCurveError(f"--tol must be a number, got {text!r}") from None
+    if not math.isfinite(value) or not 0 < value < 1:
+        extra = " (below the smallest float, it rounds to 0)" if value == 0 and text.strip() not in ("0", "0.0") else ""
+        raise InvalidCurveError(f"--tol must be a parameter width in (0, 1), got {text}{extra}")
     return value
 
 
 def read_input(name: str, args, *, stdin=None):
-    """The :class:`certify.io.Drawing` of the input ``name`` ("-" reads standard input)."""
+    """The :class:`certify.io.Drawing` of the input ``name`` ("-" reads standard input); its attribute
+    ``kind`` says what was read ("json", "svg", "font": an SVG keeps y pointing down in plots)."""
+    from .output import context
+
+    with context(name if name != "-" else "<stdin>"):
+        return _read_input(name, args, stdin)
+
+
+def _read_input(name: str, args, stdin):
     from ..io import read
     from ..io.dispatch import kind_of
     from ..io.svg import read_svg
 
     text, glyphs = getattr(args, "text", None), getattr(args, "glyphs", None)
-    tol = _tolerance(getattr(args, "tolerance", None))
+    tol = _svg_error(getattr(args, "svg_error", None))
     if name == "-":
         data = (stdin or sys.stdin.buffer).read()
         if not data:
@@ -69,6 +98,7 @@ def read_input(name: str, args, *, stdin=None):
         drawing = read_svg(name, tolerance=tol) if kind == "svg" else read(name, text=text, glyphs=glyphs)
     if not len(drawing):
         raise InvalidCurveError(f"{drawing.source}: holds no curve")
+    drawing.kind = kind
     _announce(drawing)
     return drawing
 
@@ -94,13 +124,16 @@ def _announce(drawing) -> None:
 
 
 def split_selector(name: str) -> tuple[str, int | None]:
-    """``"drawing.svg#3"`` -> ("drawing.svg", 3): a file name may end with #ID to pick one of its curves."""
+    """``"drawing.svg#3"`` -> ("drawing.svg", 3): a file name may end with #ID to pick one of its curves
+    (a file whose own name has a # is read as it is)."""
     import os
 
     base, sep, tail = name.rpartition("#")
-    if sep and tail.isdigit() and (base == "-" or os.path.exists(base)) and not os.path.exists(name):
-        return base, int(tail)
-    return name, None
+    if not sep or os.path.exists(name) or not (base == "-" or os.path.exists(base)):
+        return name, None
+    if not tail.strip().isdigit():
+        raise InvalidCurveError(f"{name}: FILE#ID picks a curve by its number (0, 1, ...); {tail!r} is not one")
+    return base, int(tail)
 
 
 def read_one(name: str, args, *, stdin=None):

@@ -2,11 +2,10 @@
 from __future__ import annotations
 
 import argparse
-import json
 
-from ..errors import InvalidCurveError
 from ..kernel.decimals import interval
-from .inputs import add_input_options, read_one
+from .inputs import add_input_options, parse_tol, read_one
+from .output import Output, ball_text, context
 
 HELP = """\
 Find every intersection of two planar rational Bezier curves, with certificates.
@@ -51,7 +50,11 @@ rationals between which that polynomial has exactly one root; a rational number 
 (rational strings; "exact_ends": false when an end is irrational, then they are outward bounds within
 2^-150) and "reversed". The keys "t", "s", "point" keep their meaning in both modes.
 
-exit codes: 0 ok; 2 bad input (one line on stderr)."""
+output: a table on a terminal; otherwise (a file, a pipe) plain columns that never cut a number; "no
+intersections" when there is none; a point enclosure that is not finite shows as "unbounded" (the box of
+t and s still holds the intersection).
+
+exit codes: 0 ok; 2 bad input (one line on stderr, naming the file); 130 interrupted (Ctrl-C)."""
 
 
 def add_parser(sub) -> None:
@@ -80,13 +83,6 @@ def add_parser(sub) -> None:
     p.set_defaults(run=run)
 
 
-def _tol(text: str) -> float:
-    try:
-        return float(text)
-    except ValueError:
-        raise InvalidCurveError(f"--tol must be a number, got {text!r}") from None
-
-
 def to_json(result) -> dict:
     """The --json object of an IntersectionResult (:meth:`IntersectionResult.to_dict`)."""
     return result.to_dict()
@@ -100,62 +96,87 @@ def _range(ends) -> list[str]:
 def run(args) -> int:
     from ..intersection import intersect
 
+    tol = parse_tol(args.tol)
     a = read_one(args.a, args)[0]
     b = read_one(args.b, args)[0]
-    result = intersect(a, b, tol=_tol(args.tol), criterion=args.criterion, max_depth=args.max_depth,
-                       method="exact" if args.exact else "subdivision")
     if args.plot:
-        from ..intersection.plot import plot
+        from ..kernel.optional import pyplot
 
-        plot(a, b, result, args.plot, names=(args.a, args.b))
+        pyplot("--plot")  # before the work: MissingDependency when matplotlib is not installed
+    with context(f"{args.a} and {args.b}"):
+        result = intersect(a, b, tol=tol, criterion=args.criterion, max_depth=args.max_depth,
+                           method="exact" if args.exact else "subdivision")
+        if args.plot:
+            from ..intersection.plot import plot
+
+            plot(a, b, result, args.plot, names=(args.a, args.b), y_down=_y_down(args))
+        doc = to_json(result) if args.json else None
+    out = Output()
     if args.json:
-        print(json.dumps(to_json(result), indent=2))
+        out.json(doc)
     else:
-        _table(result, args)
+        _table(result, args, out)
     return 0
 
 
-def _table(result, args) -> None:
-    from rich.console import Console
-    from rich.table import Table
+def _y_down(args) -> bool:
+    """Whether the curves come from SVG (y pointing down, as the drawing is seen)."""
+    from .inputs import split_selector
+    from ..io.dispatch import kind_of
 
-    console = Console()
-    table = Table(title=f"intersections of {args.a} (t) and {args.b} (s)")
-    for col in ("#", "status", "t", "s", "x", "y"):
-        table.add_column(col, justify="right" if col == "#" else "left")
+    kinds = set()
+    for name in (args.a, args.b):
+        base = split_selector(name)[0]
+        try:
+            kinds.add(kind_of(None if base == "-" else base))
+        except Exception:
+            kinds.add("json")
+    return kinds == {"svg"}
+
+
+def _table(result, args, out) -> None:
+    rows = []
     for i, x in enumerate(result.intersections, 1):
         style = "green" if x.status == "unique" else "red"
-        table.add_row(str(i), f"[{style}]{x.status}[/{style}]", _short(x.t), _short(x.s),
-                      _short(x.point[0]), _short(x.point[1]))
-    console.print(table)
+        rows.append([str(i), (x.status, style), _short(x.t), _short(x.s), _short(x.point[0]), _short(x.point[1])])
+    out.table(f"intersections of {args.a} (t) and {args.b} (s)",
+              [("#", "right")] + [(c, "left") for c in ("status", "t", "s", "x", "y")], rows,
+              empty="no intersections" + (" other than the overlaps below" if result.overlaps else ""))
     for o in result.overlaps:
         (tl, th), (sl, sh) = _range(o.t_interval()), _range(o.s_interval())
         how = ", s against t" if o.reversed else ""
-        console.print(f"[magenta]overlap[/magenta]: t in [{tl}, {th}], s in [{sl}, {sh}] (same point set{how})")
+        out.line(("overlap", "magenta"), f": t in [{tl}, {th}], s in [{sl}, {sh}] (same point set{how})")
     st = result.stats
+    complete = ("complete: ", ("true" if result.complete else "false", "bold"))
     if st.get("method") == "exact":
         for i, x in enumerate(result.intersections, 1):
             te, se = x.exact.get("t_exact"), x.exact.get("s_exact")
-            console.print(f"#{i}: t = root of {te['root_of']} in [{te['interval'][0]}, {te['interval'][1]}]"
-                          + (f", s = root of {se['root_of']} in [{se['interval'][0]}, {se['interval'][1]}]"
-                             if se else ""))
-        console.print(f"complete: [bold]{str(result.complete).lower()}[/bold]   exact algebra   "
-                      f"{st['seconds'] * 1e3:.1f} ms")
+            out.line(f"#{i}: t = {_algebraic(te)}" + (f", s = {_algebraic(se)}" if se else ""))
+        out.line(*complete, f"   exact algebra   {st['seconds'] * 1e3:.1f} ms")
         return
     pairs = st.get("float_pairs", 0) + st["pairs_examined"]
     pruned = st.get("float_pruned_box", 0) + st.get("float_pruned_strip", 0) + st["pairs_pruned"]
     subs = st.get("float_subdivisions", 0) + st["subdivisions"]
-    console.print(
-        f"complete: [bold]{str(result.complete).lower()}[/bold]   criterion {st['criterion']}   "
-        f"subdivisions {subs}   pairs {pairs} (pruned {pruned})   "
-        f"Krawczyk proved {st['krawczyk_proved']} (float {st.get('float_proved', 0)}, Arb calls "
-        f"{st['krawczyk_calls']})   {st['seconds'] * 1e3:.1f} ms"
-        + ("   [yellow]truncated[/yellow]" if st.get("truncated") else ""))
+    out.line(*complete,
+             f"   criterion {st['criterion']}   subdivisions {subs}   pairs {pairs} (pruned {pruned})   "
+             f"Krawczyk proved {st['krawczyk_proved']} (float {st.get('float_proved', 0)}, Arb calls "
+             f"{st['krawczyk_calls']})   {st['seconds'] * 1e3:.1f} ms",
+             ("   truncated", "yellow") if st.get("truncated") else "")
     if args.plot:
-        console.print(f"plot written to {args.plot}")
+        out.line(f"plot written to {args.plot}")
+
+
+def _algebraic(e: dict, longest: int = 240) -> str:
+    """``root of POLY in [lo, hi]``; a polynomial too long for a table line is summarised (--json has it)."""
+    poly = e["root_of"]
+    if len(poly) > longest:
+        poly = f"a polynomial of {len(poly)} characters (in --json)"
+    lo, hi = e["interval"]
+    if len(lo) + len(hi) > 2 * longest:
+        return f"root of {poly} in an interval of {len(lo) + len(hi)} characters (in --json)"
+    return f"root of {poly} in [{lo}, {hi}]"
 
 
 def _short(x) -> str:
     """Midpoint ± radius, short (the --json output gives rigorous [lo, hi] strings)."""
-    mid, rad = float(x.mid()), float(x.rad())
-    return f"{mid:.15g}" if rad == 0 else f"{mid:.12g} ± {rad:.1e}"
+    return ball_text(x, 12)

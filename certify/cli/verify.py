@@ -8,6 +8,8 @@ import signal
 import sys
 import time
 
+from .output import silence_stdout
+
 DESCRIPTION = """\
 Check claims mechanically and print a verdict per claim.
 
@@ -133,16 +135,6 @@ class _PlainProgress:
         self._say(f"[{self.n}/{self.total}] {r.id} {r.verdict} ({r.decided_by or why_open(r)}, {r.seconds:.2f} s)")
 
 
-def _silence_stdout() -> None:
-    """After a closed pipe: point stdout at /dev/null so that the final flush does not fail."""
-    try:
-        devnull = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(devnull, sys.stdout.fileno())
-        os.close(devnull)
-    except (OSError, ValueError):
-        pass
-
-
 def run(args) -> int:
     """Run ``certify verify``; returns the exit code."""
     from ..ledger.worker import Interrupted
@@ -233,7 +225,7 @@ def _run(args) -> int:
         _print(args, results, summ)
         sys.stdout.flush()
     except BrokenPipeError:  # `certify verify | head`: the reader has what it wanted
-        _silence_stdout()
+        silence_stdout()
     return code
 
 

@@ -30,7 +30,9 @@ def _load(font, font_number: int):
     try:
         from fontTools.ttLib import TTFont, TTLibError
     except ImportError:
-        raise InvalidCurveError('reading fonts needs fontTools: pip install "certify[fonts]"') from None
+        from ..kernel.optional import install_hint
+
+        raise InvalidCurveError(f"reading fonts needs fontTools: {install_hint('fonts')}") from None
     if isinstance(font, TTFont):
         return font, "<font>"
     if isinstance(font, (bytes, bytearray)):

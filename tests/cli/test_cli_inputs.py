@@ -71,7 +71,7 @@ def test_bound_font(capsys):
     (["bound", "-", "--text", "a"], b'{"points": [[0, 0], [1, 1]]}', "for fonts"),
     (["bound", "-"], SVG.encode(), "choose one|holds 6 curves"),
     (["bound", "-", "--curve", "9"], SVG.encode(), "holds curves 0..5"),
-    (["bound", "-", "--tolerance", "-1"], SVG.encode(), "tolerance"),
+    (["bound", "-", "--tolerance", "-1"], SVG.encode(), "--svg-error must be > 0"),
 ])
 def test_errors_one_line(args, stdin, message):
     if args[1] == "-" and "--curve" not in args and "choose" in message:
@@ -99,7 +99,7 @@ def test_plot_without_matplotlib(tmp_path, monkeypatch, capsys):
     from certify.intersection import plot as plot_module
 
     hide(monkeypatch, "matplotlib")
-    with pytest.raises(ImportError, match=r'pip install "certify\[plot\]"'):
+    with pytest.raises(ImportError, match=r'pip install matplotlib \(in a clone of certify: pip install -e "\.\[plot\]"\)'):
         plot_module.pyplot()
     a = tmp_path / "a.json"
     a.write_text('{"points": [[0, 0], [1, 1]]}')
@@ -107,17 +107,24 @@ def test_plot_without_matplotlib(tmp_path, monkeypatch, capsys):
     b.write_text('{"points": [[0, 1], [1, 0]]}')
     assert main(["intersect", str(a), str(b), "--plot", str(tmp_path / "p.png")]) == 2
     err = capsys.readouterr().err
-    assert 'pip install "certify[plot]"' in err and err.count("\n") == 1
+    assert 'pip install matplotlib' in err and 'pip install -e ".[plot]"' in err and err.count("\n") == 1
+    assert 'certify[plot]' not in err  # not on PyPI: fails for a user of a clone
 
 
 @pytest.mark.parametrize("args", [
     ["bound", "examples/arrange.json", "--json"],
+    ["bound", "examples/arrange.json"],
+    ["bound", "examples/cubic.json"],
+    ["intersect", "examples/quarter_circle.json", "examples/wave.json"],
+    ["arrange", "examples/arrange.json", "--json"],
+    ["verify", "--only", "eq12", "--samples", "0"],
     ["intersect", "examples/arrange.json#0", "examples/arrange.json#1", "--json"],
     ["flatten", "examples/cubic.json", "--eps", "1e-6", "--json"],
     ["arrange", "examples/arrange.json"],
 ])
 def test_a_closed_pipe_ends_quietly(args):
-    """`certify ... | head -c 0`: no traceback and no 'Broken pipe' message, exit 1 (the output was lost)."""
+    """`certify ... | head -c 0`: no traceback and no 'Broken pipe' message, and every command exits as
+    `certify verify` does: with the code it would have had (0), the reader having taken what it wanted."""
     root = os.path.dirname(os.path.dirname(os.path.dirname(__file__)))
     r, w = os.pipe()
     os.close(r)  # the reader is gone before the first write: every write fails (EPIPE)
@@ -128,4 +135,4 @@ def test_a_closed_pipe_ends_quietly(args):
         os.close(w)
     err = proc.stderr.decode()
     assert "Traceback" not in err and "Broken pipe" not in err and "BrokenPipe" not in err, err
-    assert proc.returncode == 1, (proc.returncode, err)
+    assert proc.returncode == 0, (proc.returncode, err)
