@@ -5,16 +5,143 @@ numbers of the CLI table) with its certified box, and the overlaps. Boxes are us
 (1e-30 wide is common), so each group of close intersections also gets an inset zoomed on it: coordinates
 there are taken relative to the group's centre in exact arithmetic before they become floats (a float
 cannot tell x from x + 1e-37), and the inset's title says the true size of the boxes.
+
+Conventions shared with the arrangement plot (:mod:`certify.arrangement.plot` uses these helpers): the
+legend lists every kind drawn (overlaps too) at one fixed place, outside the axes at the right
+(:func:`finish_legend`); numbers are placed so that they do not collide (:func:`place_labels`); ``y_down``
+keeps an SVG's own orientation (y pointing down), font and JSON input have y up. An intersection whose
+point enclosure is not finite (weights near 1e300) is drawn at the curve's point for the middle of its
+parameter box, without a box.
 """
 from __future__ import annotations
 
 from fractions import Fraction
 
+from ..errors import InvalidCurveError
 from ..kernel.balls import exact_fraction
 from ..kernel.numbers import fmpq_to_fraction
 from ..kernel.optional import pyplot
 
 MAX_INSETS = 4
+#: at most this many numbers are placed on one plot (text is the slow part of matplotlib)
+MAX_LABELS = 300
+
+
+def curve_samples(curves, k: int, lo: float = 0.0, hi: float = 1.0) -> list:
+    """(k+1) x 2 float arrays of the points of each curve at k+1 equally spaced parameters in [lo, hi]
+    (float64, one matrix product per degree: a picture, not a certificate). Raises InvalidCurveError when a
+    coordinate is beyond the float range (|x| > 1.8e308), which no plot can show."""
+    import numpy as np
+
+    from ..kernel.bernstein import basis_matrix
+
+    ts = np.linspace(lo, hi, k + 1)
+    out = [None] * len(curves)
+    by_degree: dict = {}
+    for i, c in enumerate(curves):
+        by_degree.setdefault(c.degree, []).append(i)
+    for n, ids in by_degree.items():
+        basis = basis_matrix(n, ts)
+        hom = np.array([_float_homogeneous(curves[i], i) for i in ids])  # (m, n+1, 3): x w, y w, w
+        vals = np.einsum("ki,mij->mkj", basis, hom)
+        for j, i in enumerate(ids):
+            out[i] = vals[j, :, :2] / vals[j, :, 2:3]
+    return out
+
+
+def _float_homogeneous(curve, index: int) -> list:
+    """[(x w, y w, w)] in floats, the weights scaled exactly by the largest first (1e300 stays finite)."""
+    top = max(curve.weights)
+    try:
+        rows = []
+        for p, w in zip(curve.points, curve.weights):
+            ws = float(w / top)
+            rows.append((float(p[0]) * ws, float(p[1]) * ws, ws))
+    except OverflowError:
+        raise InvalidCurveError(f"--plot draws coordinates within the float range (|x| < 1.8e308); curve {index} "
+                                "has larger ones") from None
+    return rows
+
+
+def save(fig, path: str, dpi: int) -> None:
+    """Write the figure (matplotlib's overflow warnings for coordinates near 1e308 are not shown: the
+    picture is drawn all the same) and close it."""
+    import warnings
+
+    import matplotlib.pyplot as plt
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        fig.savefig(path, dpi=dpi)
+    plt.close(fig)
+
+
+def finish_legend(ax, fontsize: int = 8, below: bool = False) -> None:
+    """The legend at a fixed place outside the axes: at the top right, or centred below them (``below``,
+    when the right holds insets) — never matplotlib's "best", which is slow with many lines and moves
+    from plot to plot."""
+    handles, labels = ax.get_legend_handles_labels()
+    if not handles:
+        return
+    if below:
+        ax.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, -0.07), borderaxespad=0.0,
+                  fontsize=fontsize, ncol=2)
+    else:
+        ax.legend(handles, labels, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0,
+                  fontsize=fontsize)
+
+
+def place_labels(fig, ax, points, texts, colors, fontsize: int = 8, limit: int = MAX_LABELS) -> int:
+    """Annotate each point with its text where the text collides with no label placed before it nor with a
+    marker (a few sides of the marker are tried, in display coordinates); the others are left out. Returns
+    how many were placed."""
+    import numpy as np
+
+    if not points:
+        return 0
+    fig.tight_layout()
+    ax.apply_aspect()
+    disp = ax.transData.transform(np.asarray(points, dtype=float))
+    px = fig.dpi / 72.0
+    h = 1.25 * fontsize * px
+    cell = 2 * h
+    grid: dict = {}
+
+    def boxes_near(b):
+        x0, y0, x1, y1 = b
+        for gx in range(int(x0 // cell) - 1, int(x1 // cell) + 2):
+            for gy in range(int(y0 // cell) - 1, int(y1 // cell) + 2):
+                yield from grid.get((gx, gy), ())
+
+    def add(b):
+        grid.setdefault((int(b[0] // cell), int(b[1] // cell)), []).append(b)
+
+    def free(b):
+        return all(b[2] <= o[0] or o[2] <= b[0] or b[3] <= o[1] or o[3] <= b[1] for o in boxes_near(b))
+
+    r = 3.5 * px  # a marker's half size
+    if len(disp) <= limit:  # labels keep off the markers too (with more markers than labels: off each other)
+        for x, y in disp:
+            if np.isfinite(x) and np.isfinite(y):
+                add((x - r, y - r, x + r, y + r))
+    placed = 0
+    inverse = ax.transData.inverted()
+    for (x, y), text, color in zip(disp, texts, colors):
+        if placed >= limit:
+            break
+        if not (np.isfinite(x) and np.isfinite(y)):
+            continue
+        w = 0.62 * fontsize * px * len(text)
+        for dx, dy in ((r, r), (r, -r - h), (-r - w, r), (-r - w, -r - h)):
+            b = (x + dx, y + dy, x + dx + w, y + dy + h)
+            if free(b):
+                add(b)
+                ax.annotate(text, inverse.transform((x, y)), xytext=(dx / px, dy / px),
+                            textcoords="offset points", ha="left", va="bottom", fontsize=fontsize, color=color,
+                            weight="bold", annotation_clip=False)
+                placed += 1
+                break
+    return placed
 
 
 def _f(q) -> Fraction:
@@ -63,33 +190,48 @@ def groups(points: list[tuple[float, float]], radius: float) -> list[list[int]]:
     return sorted(out.values(), key=lambda g: g[0])
 
 
-def plot(a, b, result, path: str, title: str | None = None, names: tuple[str, str] = ("a", "b")) -> None:
+def plot(a, b, result, path: str, title: str | None = None, names: tuple[str, str] = ("a", "b"),
+         y_down: bool = False) -> None:
     """Write a PNG: curve a (blue) and b (orange) labelled by ``names``, the point enclosures of unique boxes
     (green) and cluster boxes (red) numbered 1, 2, ... as in the CLI table, the overlaps (thick purple), and
-    up to four insets zoomed on groups of close intersections."""
+    up to four insets zoomed on groups of close intersections. ``y_down``: SVG input, y pointing down."""
     from flint import ctx
 
     with ctx.workprec(1024):  # box endpoints exactly as the result holds them (~1e-38 wide needs > 53 bits)
-        _plot(a, b, result, path, title, names)
+        _plot(a, b, result, path, title, names, y_down)
 
 
-def _plot(a, b, result, path, title, names) -> None:
+def _finite(x) -> bool:
+    return x.point[0].is_finite() and x.point[1].is_finite()
+
+
+def _centre(a, x) -> tuple[float, float]:
+    """The midpoint of the point enclosure, or (not finite) the point of a at the middle of the t box."""
+    if _finite(x):
+        return float(x.point[0].mid()), float(x.point[1].mid())
+    t = min(Fraction(1), max(Fraction(0), exact_fraction(x.t.mid()))) if x.t.is_finite() else Fraction(1, 2)
+    p = a.evaluate(t)
+    return float(_f(p[0])), float(_f(p[1]))
+
+
+def _plot(a, b, result, path, title, names, y_down) -> None:
     plt = pyplot()
     from matplotlib.patches import Rectangle
 
     xs_all, ys_all = [], []
     sampled = []
-    for curve in (a, b):
-        xs, ys = _samples(curve)
+    for xy in curve_samples((a, b), 400):
+        xs, ys = list(xy[:, 0]), list(xy[:, 1])
         sampled.append((xs, ys))
         xs_all += xs
         ys_all += ys
     extent = max(max(xs_all) - min(xs_all), max(ys_all) - min(ys_all)) or 1.0
     inter = list(result.intersections)
-    centres = [(float(x.point[0].mid()), float(x.point[1].mid())) for x in inter]
-    grouped = groups(centres, 0.03 * extent) if inter else []
+    centres = [_centre(a, x) for x in inter]
+    boxed = [x for x in inter if _finite(x)]
+    grouped = groups([_centre(a, x) for x in boxed], 0.03 * extent) if boxed else []
     n_insets = min(MAX_INSETS, len(grouped))
-    fig = plt.figure(figsize=(7 + (3.2 if n_insets else 0) * (1 + (n_insets > 2)), 6.4))
+    fig = plt.figure(figsize=(7 + (3.2 if n_insets else 0) * (1 + (n_insets > 2)), 7.2))
     cols = 2 + (n_insets > 0) * (1 + (n_insets > 2))
     gs = fig.add_gridspec(2, cols, width_ratios=[1.1, 1.1] + [0.9] * (cols - 2))
     ax = fig.add_subplot(gs[:, :2])
@@ -98,37 +240,44 @@ def _plot(a, b, result, path, title, names) -> None:
         ax.plot(xs, ys, color=color, label=f"{label} (degree {curve.degree})", lw=1.5)
         ax.plot([float(p[0]) for p in curve.points], [float(p[1]) for p in curve.points], color=color, lw=0.6,
                 ls=":", marker="o", ms=3, alpha=0.6)
-    for ov in result.overlaps:
+    for n, ov in enumerate(result.overlaps):
         xs, ys = _range(a, ov.t_interval())
-        ax.plot(xs, ys, color="tab:purple", lw=5, alpha=0.5, label="overlap")
+        ax.plot(xs, ys, color="tab:purple", lw=5, alpha=0.5,
+                label=f"{len(result.overlaps)} overlap(s)" if n == 0 else None)
+    counts = {s: sum(1 for x in inter if x.status == s) for s in ("unique", "cluster")}
     labelled = set()
+    colors = []
     for k, x in enumerate(inter, 1):
-        px, py = x.point
-        x0, x1, y0, y1 = float(px.lower()), float(px.upper()), float(py.lower()), float(py.upper())
         color = "tab:green" if x.status == "unique" else "tab:red"
-        lab = None if x.status in labelled else x.status
+        colors.append(color)
+        lab = None if x.status in labelled else f"{counts[x.status]} {x.status}"
         labelled.add(x.status)
-        ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, fill=False, ec=color, lw=1.5))
-        ax.plot([(x0 + x1) / 2], [(y0 + y1) / 2], marker="x" if x.status == "unique" else "s", color=color,
+        cx, cy = centres[k - 1]
+        if _finite(x):
+            px, py = x.point
+            x0, x1, y0, y1 = float(px.lower()), float(px.upper()), float(py.lower()), float(py.upper())
+            ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, fill=False, ec=color, lw=1.5))
+        ax.plot([cx], [cy], marker="x" if x.status == "unique" else "s", color=color,
                 ms=8, mfc="none", ls="none", label=lab)
-        ax.annotate(str(k), ((x0 + x1) / 2, (y0 + y1) / 2), xytext=(5, 5), textcoords="offset points",
-                    fontsize=9, color=color, weight="bold")
     ax.set_aspect("equal", adjustable="datalim")
-    ax.legend(loc="best", fontsize=8)
-    n_u = sum(1 for x in inter if x.status == "unique")
+    if y_down:
+        ax.invert_yaxis()
+    finish_legend(ax, below=True)
+    n_u = counts["unique"]
     ax.set_title(title or f"{n_u} unique, {len(inter) - n_u} cluster, {len(result.overlaps)} overlap(s)"
-                 f" — complete={result.complete}", fontsize=10)
+                 f" — complete={result.complete}" + ("   (y down, as in the SVG)" if y_down else ""), fontsize=10)
     slots = [(0, 2), (1, 2), (0, 3), (1, 3)]
+    index = {id(x): i for i, x in enumerate(inter)}
     for g, (row, col) in zip(grouped[:n_insets], slots):
-        _inset(fig.add_subplot(gs[row, col]), a, b, [inter[i] for i in g], [i + 1 for i in g], colours)
+        items = [boxed[i] for i in g]
+        _inset(fig.add_subplot(gs[row, col]), a, b, items, [index[id(x)] + 1 for x in items], colours, y_down)
     if len(grouped) > n_insets:
         fig.text(0.99, 0.01, f"insets: {n_insets} of {len(grouped)} groups", ha="right", fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    place_labels(fig, ax, centres, [str(k) for k in range(1, len(inter) + 1)], colors, fontsize=9)
+    save(fig, path, 120)
 
 
-def _inset(ax, a, b, items, numbers, colours) -> None:
+def _inset(ax, a, b, items, numbers, colours, y_down: bool = False) -> None:
     """A panel zoomed on a group of intersections, in coordinates relative to its centre (exact until then)."""
     from matplotlib.patches import Rectangle
 
@@ -155,7 +304,7 @@ def _inset(ax, a, b, items, numbers, colours) -> None:
         ax.annotate(str(k), ((x0 + x1) / 2, (y0 + y1) / 2), xytext=(4, 4), textcoords="offset points",
                     fontsize=8, color=color, weight="bold")
     ax.set_xlim(-1, 1)
-    ax.set_ylim(-1, 1)
+    ax.set_ylim((1, -1) if y_down else (-1, 1))
     ax.set_aspect("equal")
     ax.tick_params(labelsize=6)
     ax.set_xlabel(f"(x - x0) / {float(scale):.0e}", fontsize=7)
