@@ -16,6 +16,14 @@ from ..kernel.optional import pyplot
 
 def plot(result, path: str, title: str | None = None, y_down: bool = False) -> None:
     """Write a PNG of the arrangement ``result`` to ``path`` (``y_down``: SVG coordinates, y pointing down)."""
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # matplotlib's overflow warnings near 1e308: drawn anyway
+        _plot(result, path, title, y_down)
+
+
+def _plot(result, path, title, y_down) -> None:
     plt = pyplot("--plot")
     from matplotlib.collections import LineCollection
 

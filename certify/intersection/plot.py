@@ -25,12 +25,14 @@ from ..kernel.optional import pyplot
 MAX_INSETS = 4
 #: at most this many numbers are placed on one plot (text is the slow part of matplotlib)
 MAX_LABELS = 300
+#: the largest coordinate a plot shows (float64 reaches 1.8e308; matplotlib's axis arithmetic needs room)
+PLOT_RANGE = 1e306
 
 
 def curve_samples(curves, k: int, lo: float = 0.0, hi: float = 1.0) -> list:
     """(k+1) x 2 float arrays of the points of each curve at k+1 equally spaced parameters in [lo, hi]
     (float64, one matrix product per degree: a picture, not a certificate). Raises InvalidCurveError when a
-    coordinate is beyond the float range (|x| > 1.8e308), which no plot can show."""
+    point is beyond :data:`PLOT_RANGE`, which no plot can show."""
     import numpy as np
 
     from ..kernel.bernstein import basis_matrix
@@ -46,6 +48,10 @@ def curve_samples(curves, k: int, lo: float = 0.0, hi: float = 1.0) -> list:
         vals = np.einsum("ki,mij->mkj", basis, hom)
         for j, i in enumerate(ids):
             out[i] = vals[j, :, :2] / vals[j, :, 2:3]
+    top = max((float(np.max(np.abs(xy))) for xy in out), default=0.0)
+    if not top <= PLOT_RANGE:
+        raise InvalidCurveError(f"--plot draws curves whose points stay within +-{PLOT_RANGE:.0e} (the float "
+                                f"range, with room for matplotlib's axes); this drawing reaches {top:.3g}")
     return out
 
 
@@ -58,21 +64,16 @@ def _float_homogeneous(curve, index: int) -> list:
             ws = float(w / top)
             rows.append((float(p[0]) * ws, float(p[1]) * ws, ws))
     except OverflowError:
-        raise InvalidCurveError(f"--plot draws coordinates within the float range (|x| < 1.8e308); curve {index} "
-                                "has larger ones") from None
+        raise InvalidCurveError(f"--plot draws curves whose points stay within +-{PLOT_RANGE:.0e} (the float "
+                                f"range, with room for matplotlib's axes); curve {index} has larger ones") from None
     return rows
 
 
 def save(fig, path: str, dpi: int) -> None:
-    """Write the figure (matplotlib's overflow warnings for coordinates near 1e308 are not shown: the
-    picture is drawn all the same) and close it."""
-    import warnings
-
+    """Write the figure and close it."""
     import matplotlib.pyplot as plt
 
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", RuntimeWarning)
-        fig.savefig(path, dpi=dpi)
+    fig.savefig(path, dpi=dpi)
     plt.close(fig)
 
 
@@ -195,9 +196,12 @@ def plot(a, b, result, path: str, title: str | None = None, names: tuple[str, st
     """Write a PNG: curve a (blue) and b (orange) labelled by ``names``, the point enclosures of unique boxes
     (green) and cluster boxes (red) numbered 1, 2, ... as in the CLI table, the overlaps (thick purple), and
     up to four insets zoomed on groups of close intersections. ``y_down``: SVG input, y pointing down."""
+    import warnings
+
     from flint import ctx
 
-    with ctx.workprec(1024):  # box endpoints exactly as the result holds them (~1e-38 wide needs > 53 bits)
+    with ctx.workprec(1024), warnings.catch_warnings():  # box ends exactly as the result holds them (~1e-38 wide)
+        warnings.simplefilter("ignore", RuntimeWarning)  # matplotlib's overflow warnings near 1e308: drawn anyway
         _plot(a, b, result, path, title, names, y_down)
 
 
@@ -238,7 +242,9 @@ def _plot(a, b, result, path, title, names, y_down) -> None:
     colours = ("tab:blue", "tab:orange")
     for (xs, ys), curve, color, label in zip(sampled, (a, b), colours, names):
         ax.plot(xs, ys, color=color, label=f"{label} (degree {curve.degree})", lw=1.5)
-        ax.plot([float(p[0]) for p in curve.points], [float(p[1]) for p in curve.points], color=color, lw=0.6,
+        far = int(PLOT_RANGE)
+        ctrl = [p for p in curve.points if abs(p[0]) <= far and abs(p[1]) <= far]  # far ones off the picture
+        ax.plot([float(p[0]) for p in ctrl], [float(p[1]) for p in ctrl], color=color, lw=0.6,
                 ls=":", marker="o", ms=3, alpha=0.6)
     for n, ov in enumerate(result.overlaps):
         xs, ys = _range(a, ov.t_interval())

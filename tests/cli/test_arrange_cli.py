@@ -112,7 +112,7 @@ def test_scheduler_without_distributed_is_one_line(curves_file, capsys, monkeypa
 
     monkeypatch.setitem(sys.modules, "distributed", None)  # import distributed -> ImportError
     code, out, err = _run(capsys, str(curves_file), "--scheduler", "tcp://127.0.0.1:8786")
-    assert code == 2 and out == "" and err.count("\n") == 1 and "certify[dask]" in err
+    assert code == 2 and out == "" and err.count("\n") == 1 and "pip install distributed" in err and ".[dask]" in err
 
 
 def test_jobs_and_scheduler_together_is_an_error(curves_file, capsys):
