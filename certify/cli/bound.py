@@ -134,7 +134,8 @@ def run(args) -> int:
         return _many(drawing, args, out)
     curve = drawing[cid or 0].curve
     where = drawing.source + (f"#{cid}" if cid is not None else "")
-    with context(where), progress("bound", f"{where}: degree {curve.degree}", enabled=not args.json) as tick:
+    with context(where), progress("bound", f"{where}: the true maximum height, degree {curve.degree}",
+                                       enabled=not args.json) as tick:
         doc, view = _compute(curve, args.prec, not args.json, args.max_degree, tick)
     if args.json:
         out.json(doc)

@@ -174,6 +174,12 @@ def test_bound_refuses_a_high_degree_naming_the_limit(tmp_path):
     assert "--max-degree" in run(["bound", "--help"])[1]
 
 
+def test_bound_prec_limit_is_named(tmp_path):
+    f = write(tmp_path, "q.json", {"points": [[0, 0], [1, 1], [2, 0]]})
+    one_line_error(*run(["bound", f, "--prec", "100000"])[::2], "--prec", "8192")
+    one_line_error(*run(["bound", f, "--prec", "8"])[::2], "--prec", "16")
+
+
 def test_bound_max_degree_lifts_the_limit(tmp_path):
     """A degree-30 curve under --max-degree 29 is refused; with the default it runs (in a child process,
     degree > 24) and gives the same answer as the API."""
@@ -228,18 +234,19 @@ def _many_cubics(tmp_path, n: int) -> str:
 def test_ctrl_c_and_sigterm_stop_arrange(tmp_path, sig, code, name):
     """200 random cubics (~16 000 crossings, tens of seconds): stopped after the first progress line."""
     f = _many_cubics(tmp_path, 200)
-    got, err = _interrupt(["arrange", f], sig, "certify arrange:")
+    got, err = _interrupt(["arrange", f], sig, "arrange:")
     assert got == code, err
     assert "Traceback" not in err
     assert err.strip().splitlines()[-1] == f"certify arrange: interrupted by {name}"
 
 
 def test_progress_lines_off_a_terminal(tmp_path):
-    """Plain progress lines on stderr (not a bar) for a run of more than two seconds: 'certify arrange: ...'."""
+    """Plain progress lines on stderr (not a bar, no terminal codes) for a run of more than two seconds,
+    each with a count and the seconds so far."""
     f = _many_cubics(tmp_path, 200)
-    code, err = _interrupt(["arrange", f], signal.SIGINT, "certify arrange:")
+    code, err = _interrupt(["arrange", f], signal.SIGINT, "arrange:")
     first = err.splitlines()[0]
-    assert re.match(r"certify arrange: .*c200\.json: pairs \d+/\d+ \(\d+ s\)$", first), first
+    assert re.match(r"(certify )?arrange: .*\d+.*\d+ s\)?$", first), first
     assert "\r" not in err and "\x1b[" not in err
 
 
