@@ -167,29 +167,54 @@ class _PlainProgress:
             note(self.command, self._status(time.monotonic()).replace(" (", ", done (", 1))
 
 
+class _Bar:
+    """A rich bar (a spinner while the total is unknown) on stderr, started only once the work has run for
+    ``delay`` seconds, so that quick commands do not flicker."""
+
+    def __init__(self, command: str, what: str, total, delay: float = 1.0):
+        self.label, self.total = f"{command}: {what}", total
+        self.start_at = time.monotonic() + delay
+        self.done = 0
+        self.prog = None
+
+    def __call__(self, done=None, total=None) -> None:
+        if done is not None:
+            self.done = done
+        if total is not None:
+            self.total = total
+        if self.prog is None:
+            if time.monotonic() < self.start_at:
+                return
+            from rich.console import Console
+            from rich.progress import (BarColumn, MofNCompleteColumn, Progress, SpinnerColumn, TextColumn,
+                                       TimeElapsedColumn)
+
+            self.prog = Progress(SpinnerColumn(), TextColumn(self.label), BarColumn(), MofNCompleteColumn(),
+                                 TimeElapsedColumn(), console=Console(stderr=True), transient=True)
+            self.prog.start()
+            self.task = self.prog.add_task("", total=self.total)
+        self.prog.update(self.task, completed=self.done, total=self.total)
+
+    def stop(self) -> None:
+        if self.prog is not None:
+            self.prog.stop()
+
+
 @contextmanager
 def progress(command: str, what: str, total: int | None = None, *, enabled: bool = True):
     """Progress of a long piece of work on stderr; yields ``update(done=None, total=None)`` to call as the
     work advances (or just now and then, to show it is alive). A rich bar (or spinner when the total is not
-    known) on a terminal after a moment; otherwise a plain line after two seconds and every ten seconds
+    known) on a terminal after a second; otherwise a plain line after two seconds and every ten seconds
     after that. ``enabled=False``: silent (``--json``, ``--quiet``)."""
     if not enabled:
         yield lambda done=None, total=None: None
         return
     if sys.stderr.isatty():
-        from rich.console import Console
-        from rich.progress import BarColumn, MofNCompleteColumn, Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
-
-        cols = [SpinnerColumn(), TextColumn(f"{command}: {what}"), BarColumn(), MofNCompleteColumn(),
-                TimeElapsedColumn()]
-        with Progress(*cols, console=Console(stderr=True), transient=True) as prog:
-            task = prog.add_task("", total=total)
-
-            def update(done=None, total=None):
-                prog.update(task, **({"completed": done} if done is not None else {}),
-                            **({"total": total} if total is not None else {}))
-
-            yield update
+        bar = _Bar(command, what, total)
+        try:
+            yield bar
+        finally:
+            bar.stop()
         return
     plain = _PlainProgress(command, what, total)
     yield plain
