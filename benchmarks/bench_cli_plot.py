@@ -7,7 +7,8 @@ median and p90 over the repeats, after one warm-up run of each (imports of matpl
 
 Inputs: the glyphs of a pangram in DejaVu Sans (shipped with matplotlib: contours, joins, few crossings),
 an SVG drawing shipped with matplotlib (mpl-data/images), and N random cubics in a 1000 x 1000 box (many
-crossings: the case where labels and the legend cost most).
+crossings: the case where labels and the legend cost most; 200 cubics, ~16 000 crossings, is the case of
+issue 17 that took 54 s with --plot against 9 s with --json; it runs at most twice, without a warm-up).
 Writes a table and benchmarks/results/cli_plot.json.  Run: python benchmarks/bench_cli_plot.py [--quick]
 """
 from __future__ import annotations
@@ -40,7 +41,7 @@ def inputs(quick: bool, tmp: Path) -> list[tuple[str, list[str]]]:
     font = data / "fonts" / "ttf" / "DejaVuSans.ttf"
     svg = data / "images" / "home.svg"
     out = [(f"font: {PANGRAM!r}", [str(font), "--text", PANGRAM]), (f"svg: {svg.name}", [str(svg)])]
-    for n in ((20,) if quick else (20, 60)):
+    for n in ((20,) if quick else (20, 60, 200)):
         p = tmp / f"cubics{n}.json"
         p.write_text(json.dumps(random_cubics(n, 1)))
         out.append((f"{n} random cubics", [str(p)]))
@@ -74,10 +75,12 @@ def main() -> None:
         tmp = Path(d)
         for label, base in inputs(args.quick, tmp):
             png = str(tmp / "out.png")
-            cpu(["arrange", *base, "--json"])  # warm-up: imports, caches
-            cpu(["arrange", *base, "--plot", png])
+            if "200 random" not in label:
+                cpu(["arrange", *base, "--json"])  # warm-up: imports, caches
+                cpu(["arrange", *base, "--plot", png])
             js, pl = [], []
-            for _ in range(repeats):
+            big = "200 random" in label  # ~20 s a run: fewer repeats
+            for _ in range(min(repeats, 2) if big else repeats):
                 js.append(cpu(["arrange", *base, "--json"]))
                 pl.append(cpu(["arrange", *base, "--plot", png]))
             from certify.cli.inputs import read_input

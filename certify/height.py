@@ -11,6 +11,11 @@ c_i = (P_i - P0) x v, with t clipped to [0, 1]: every term of the denominator is
 cancel to a ball around 0 (the monomial form did, for weights such as 1e24 and 1e-24, and gave NaN). A ball
 that is still not finite never enters the answer: the precision is raised, and the last resort is the
 convex hull bound h <= max_i d_i (eq (2)), so the enclosure stays rigorous.
+
+Cost: p has degree about 3n, and its root isolation is one call into C that does not look at signals until
+it returns (a second at n = 80, minutes at n = 200); the loops around it are Python and stop at Ctrl-C at
+once. ``certify bound`` refuses n above ``--max-degree`` and runs large curves in a child process it can kill
+(:func:`certify.cli.signals.interruptible`).
 """
 from __future__ import annotations
 
