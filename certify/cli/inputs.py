@@ -93,6 +93,10 @@ def _read_input(name: str, args, stdin):
         else:
             drawing = read(data, text=text, glyphs=glyphs, name="<stdin>")
     else:
+        import os
+
+        if not os.path.exists(name):
+            raise InvalidCurveError(f"cannot read {name}: no such file")
         kind = kind_of(name)
         _check_font_args(kind, text, glyphs, name)
         drawing = read_svg(name, tolerance=tol) if kind == "svg" else read(name, text=text, glyphs=glyphs)

@@ -224,20 +224,22 @@ def progress(command: str, what: str, total: int | None = None, *, enabled: bool
 @contextmanager
 def context(where: str):
     """Errors raised inside name ``where`` (a file, ``FILE#ID``): ``where: message``, unless the message
-    already starts with it. A number too long for Python's int/str conversion says the limit."""
+    already names it. A number too long for Python's int/str conversion says the limit."""
     from ..errors import CertifyError, InvalidCurveError
 
     try:
         yield
     except (CertifyError, ValueError, OverflowError, ArithmeticError) as exc:
         message = limit_message(exc)
-        if message.startswith(where):
+        if where in message and message == str(exc):
             raise
+        if where not in message:
+            message = f"{where}: {message}"
         cls = type(exc) if isinstance(exc, CertifyError) else InvalidCurveError
         try:
-            new = cls(f"{where}: {message}")
+            new = cls(message)
         except TypeError:
-            new = InvalidCurveError(f"{where}: {message}")
+            new = InvalidCurveError(message)
         raise new from exc
 
 
