@@ -162,7 +162,9 @@ def _run(args) -> int:
         import importlib.util
 
         if importlib.util.find_spec("cvc5") is None:
-            raise CertifyError("--recheck needs the cvc5 solver: pip install -e \".[recheck]\" (or pip install cvc5)")
+            from ..kernel.optional import missing
+
+            raise missing("--recheck (the cvc5 solver)", "recheck")
     if args.junit:
         parent = os.path.dirname(os.path.abspath(args.junit))
         if not os.path.isdir(parent):
