@@ -196,7 +196,7 @@ def test_bound_max_degree_lifts_the_limit(tmp_path):
 
 def _interrupt(args, sig, wait_for: str, timeout: float = 120):
     """Start the command, wait until stderr shows ``wait_for`` (its progress line: the work has begun), send
-    ``sig``; (exit code, stderr)."""
+    ``sig``; (exit code, stderr). The command must still be running then."""
     proc = subprocess.Popen([sys.executable, "-m", "certify", *args], cwd=ROOT, stdout=subprocess.DEVNULL,
                             stderr=subprocess.PIPE, text=True)
     seen = []
@@ -205,6 +205,7 @@ def _interrupt(args, sig, wait_for: str, timeout: float = 120):
             seen.append(line)
             if wait_for in line:
                 break
+        assert proc.poll() is None, ("the command ended before it could be interrupted", "".join(seen))
         proc.send_signal(sig)
         rest = proc.communicate(timeout=timeout)[1]  # a generous net: the test checks codes, not seconds
     finally:
@@ -232,8 +233,8 @@ def _many_cubics(tmp_path, n: int) -> str:
 
 @pytest.mark.parametrize("sig,code,name", [(signal.SIGINT, 130, "SIGINT"), (signal.SIGTERM, 143, "SIGTERM")])
 def test_ctrl_c_and_sigterm_stop_arrange(tmp_path, sig, code, name):
-    """200 random cubics (~16 000 crossings, tens of seconds): stopped after the first progress line."""
-    f = _many_cubics(tmp_path, 200)
+    """500 random cubics (~100 000 crossings, minutes): stopped after the first progress line."""
+    f = _many_cubics(tmp_path, 500)
     got, err = _interrupt(["arrange", f], sig, "arrange:")
     assert got == code, err
     assert "Traceback" not in err
@@ -243,7 +244,7 @@ def test_ctrl_c_and_sigterm_stop_arrange(tmp_path, sig, code, name):
 def test_progress_lines_off_a_terminal(tmp_path):
     """Plain progress lines on stderr (not a bar, no terminal codes) for a run of more than two seconds,
     each with a count and the seconds so far."""
-    f = _many_cubics(tmp_path, 200)
+    f = _many_cubics(tmp_path, 500)
     code, err = _interrupt(["arrange", f], signal.SIGINT, "arrange:")
     first = err.splitlines()[0]
     assert re.match(r"(certify )?arrange: .*\d+.*\d+ s\)?$", first), first
