@@ -136,23 +136,31 @@ def note(command: str, text: str) -> None:
         pass
 
 
-class _PlainProgress:
-    """Plain progress lines on stderr: the first after ``delay`` seconds of work, then every ``every``."""
+class _Tracker:
+    """What a progress display knows: ``done`` of ``total`` (None: unknown), since ``t0``."""
 
-    def __init__(self, command: str, what: str, total, delay: float = 2.0, every: float = 10.0):
-        self.command, self.what, self.total = command, what, total
-        self.t0 = time.monotonic()
-        self.next = self.t0 + delay
-        self.every = every
-        self.done = 0
-        self.said = False
+    def __init__(self, total):
+        self.total, self.done, self.t0 = total, 0, time.monotonic()
 
     def __call__(self, done=None, total=None) -> None:
         if done is not None:
             self.done = done
         if total is not None:
             self.total = total
-        now = time.monotonic()
+        self.show(time.monotonic())
+
+
+class _PlainProgress(_Tracker):
+    """Plain progress lines on stderr: the first after ``delay`` seconds of work, then every ``every``."""
+
+    def __init__(self, command: str, what: str, total, delay: float = 2.0, every: float = 10.0):
+        super().__init__(total)
+        self.command, self.what = command, what
+        self.next = self.t0 + delay
+        self.every = every
+        self.said = False
+
+    def show(self, now) -> None:
         if now >= self.next:
             self.next = now + self.every
             self.said = True
@@ -167,23 +175,19 @@ class _PlainProgress:
             note(self.command, self._status(time.monotonic()).replace(" (", ", done (", 1))
 
 
-class _Bar:
+class _Bar(_Tracker):
     """A rich bar (a spinner while the total is unknown) on stderr, started only once the work has run for
     ``delay`` seconds, so that quick commands do not flicker."""
 
     def __init__(self, command: str, what: str, total, delay: float = 1.0):
-        self.label, self.total = f"{command}: {what}", total
-        self.start_at = time.monotonic() + delay
-        self.done = 0
+        super().__init__(total)
+        self.label = f"{command}: {what}"
+        self.start_at = self.t0 + delay
         self.prog = None
 
-    def __call__(self, done=None, total=None) -> None:
-        if done is not None:
-            self.done = done
-        if total is not None:
-            self.total = total
+    def show(self, now) -> None:
         if self.prog is None:
-            if time.monotonic() < self.start_at:
+            if now < self.start_at:
                 return
             from rich.console import Console
             from rich.progress import (BarColumn, MofNCompleteColumn, Progress, SpinnerColumn, TextColumn,
