@@ -5,6 +5,7 @@ control points P_i in R^2 or R^3 and weights w_i > 0, all stored exactly as pyth
 """
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 from flint import arb, fmpq, fmpq_poly
@@ -22,7 +23,11 @@ class RationalBezier:
     """A rational Bezier curve with exact rational control points and positive weights.
 
     ``points``: n+1 points, each 2 or 3 numbers — a list/tuple of lists/tuples, or a numpy array of shape
-    (n+1, dim); ``weights``: n+1 positive numbers (a list, tuple or numpy array of shape (n+1,); default all 1,
+    (n+1, dim); with ``layout="nodes"``, one row per axis instead (shape (dim, n+1), the ``bezier`` package's
+    layout; :meth:`from_bezier`). A numpy array without ``layout`` that may be in bezier's layout is refused
+    rather than guessed: 2 or 3 rows of more than 3 numbers, or a Fortran-ordered array with 2 or 3 rows
+    (bezier's nodes are Fortran-ordered); a C-ordered array of shape (2, 2), (2, 3), (3, 2) or (3, 3) is read as
+    points, as it always was (``layout="points"`` says so explicitly). ``weights``: n+1 positive numbers (a list, tuple or numpy array of shape (n+1,); default all 1,
     a polynomial curve). Numbers are anything :func:`certify.kernel.numbers.to_fmpq` takes: ints, floats and numpy
     floats at their exact binary value, Fractions, exact decimal strings ... Nothing is rounded.
 
@@ -32,35 +37,63 @@ class RationalBezier:
 
     __slots__ = ("points", "weights")
 
-    def __init__(self, points, weights=None):
-        rows = _rows(points, "points", 2, "points must be a list (or numpy array of shape (n+1, dim)) of points, "
-                                          "each a list of 2 or 3 numbers")
+    def __init__(self, points, weights=None, *, layout: str | None = None):
+        if layout not in LAYOUTS:
+            raise InvalidCurveError(f"layout must be one of {', '.join(map(repr, LAYOUTS))}, got {short_repr(layout)}")
+        rows = _rows(points, "points", 2, _POINTS_MESSAGE)
+        if _is_array(points):
+            if layout == "nodes":
+                rows = [list(r) for r in zip(*rows)]
+            elif layout is None:
+                _check_layout(points)
+        elif layout == "nodes":
+            rows = [list(r) for r in zip(*(_rows(p, f"row {i} of the nodes", 1, _POINTS_MESSAGE)
+                                           for i, p in enumerate(rows)))]
         if len(rows) < 2:
             raise InvalidCurveError(f"a curve needs at least 2 control points, got {len(rows)}")
-        dims = set()
         pts = []
+        dim = None
         for i, p in enumerate(rows):
-            p = _rows(p, f"control point {i}", 1, f"control point {i} must be a list of 2 or 3 numbers, "
-                                                   f"got {short_repr(p)}")
-            dims.add(len(p))
-            pts.append(tuple(to_fmpq(c, f"coordinate {j} of control point {i}") for j, c in enumerate(p)))
-        if len(dims) > 1:
-            raise InvalidCurveError(f"control points have mixed dimensions {sorted(dims)}")
-        dim = dims.pop()
+            if type(p) is not list and type(p) is not tuple:
+                p = _rows(p, f"control point {i}", 1, None)
+            if dim is None:
+                dim = len(p)
+            elif len(p) != dim:
+                raise InvalidCurveError(f"control points have mixed dimensions {sorted({dim, len(p)})}")
+            try:
+                pts.append(tuple(map(to_fmpq, p)))
+            except (InvalidCurveError, CurveTypeError):  # name the coordinate (only now: no message built before)
+                for j, c in enumerate(p):
+                    to_fmpq(c, f"coordinate {j} of control point {i}")
+                raise
         if dim not in (2, 3):
-            raise InvalidCurveError(f"control points must be 2-D or 3-D, got dimension {dim}")
+            raise InvalidCurveError(f"control points must be 2-D or 3-D, got dimension {dim}" + _layout_hint(rows))
         if weights is None:
-            ws = tuple(fmpq(1) for _ in pts)
+            one = fmpq(1)
+            ws = (one,) * len(pts)
         else:
             weights = _rows(weights, "weights", 1, "weights must be a list (or 1-D numpy array) of positive numbers")
             if len(weights) != len(pts):
                 raise InvalidCurveError(f"{len(weights)} weights given for {len(pts)} control points")
-            ws = tuple(to_fmpq(w, f"weight {i}") for i, w in enumerate(weights))
-            for i, w in enumerate(ws):
-                if w <= 0:
-                    raise InvalidCurveError(f"weight {i} must be > 0, got {w}")
+            try:
+                ws = tuple(map(to_fmpq, weights))
+            except (InvalidCurveError, CurveTypeError):
+                for i, w in enumerate(weights):
+                    to_fmpq(w, f"weight {i}")
+                raise
+            if min(ws) <= 0:
+                i = next(i for i, w in enumerate(ws) if w <= 0)
+                raise InvalidCurveError(f"weight {i} must be > 0, got {ws[i]}")
         self.points: tuple[Point, ...] = tuple(pts)
         self.weights: tuple[fmpq, ...] = ws
+
+    @classmethod
+    def from_bezier(cls, nodes, weights=None) -> "RationalBezier":
+        """A curve from control points in the ``bezier`` package's layout: an array (or list of rows) of shape
+        (dim, n+1), one row per axis — a ``bezier.Curve``'s ``nodes`` (a ``bezier.Curve`` itself is taken
+        too, see :func:`certify.io.from_bezier`). The same as ``RationalBezier(nodes, weights, layout="nodes")``."""
+        nodes = getattr(nodes, "nodes", nodes)
+        return cls(nodes, weights, layout="nodes")
 
     # -- basic data ---------------------------------------------------------------------------------
     @property
@@ -90,11 +123,33 @@ class RationalBezier:
         return [tuple(w * c for c in p) + (w,) for p, w in zip(self.points, self.weights)]
 
     # -- evaluation ---------------------------------------------------------------------------------
-    def evaluate(self, t) -> tuple[fmpq, ...]:
-        """The exact point P(t) at a rational ``t`` (homogeneous de Casteljau)."""
+    def evaluate(self, t):
+        """The exact point P(t) (a tuple of ``fmpq``) at a rational ``t`` (homogeneous de Casteljau).
+
+        Given an array of parameters (a numpy array with at least one axis, a list or a tuple), a float64
+        numpy array of shape ``t.shape + (dim,)`` instead: float *approximations* of the points (Bernstein
+        basis in float64, weights scaled by the largest; not certified — use :meth:`evaluate` on each
+        rational t, or :meth:`evaluate_arb`, for exact values or enclosures)."""
+        if isinstance(t, (list, tuple)) or (_is_array(t) and t.ndim >= 1):
+            return self._evaluate_floats(t)
         t = to_fmpq(t, "t")
         row = [bernstein.evaluate(c, t) for c in rows_to_lists(self._homogeneous())]
         return tuple(c / row[-1] for c in row[:-1])
+
+    def _evaluate_floats(self, t):
+        import numpy as np
+
+        try:
+            ts = np.asarray(t, dtype=float)
+        except (TypeError, ValueError) as exc:
+            raise CurveTypeError(f"t must be a number or an array of numbers, got {short_repr(t)}") from exc
+        top = max(self.weights)
+        w = np.array([_float(x / top) for x in self.weights])
+        P = np.array([[_float(c) for c in p] for p in self.points])
+        B = bernstein.basis_matrix(self.degree, ts.reshape(-1))
+        with np.errstate(all="ignore"):
+            out = (B @ (w[:, None] * P)) / (B @ w)[:, None]
+        return out.reshape(ts.shape + (self.dimension,))
 
     def evaluate_arb(self, t: arb) -> tuple[arb, ...]:
         """An enclosure of {P(t) : t in the ball ``t``} (meaningful for t within [0, 1])."""
@@ -223,8 +278,35 @@ def _is_array(x) -> bool:
     return t.__module__ == "numpy" and hasattr(x, "shape") and hasattr(x, "dtype") and hasattr(x, "tolist")
 
 
-def _rows(x, what: str, ndim: int, message: str) -> list:
-    """``x`` as a list (one level), from a list/tuple or a numpy array with ``ndim`` axes of a numeric dtype."""
+LAYOUTS = (None, "points", "nodes")
+_POINTS_MESSAGE = ("points must be a list (or numpy array of shape (n+1, dim)) of points, each a list of 2 or 3 "
+                   "numbers")
+_FROM_BEZIER = ("use RationalBezier.from_bezier(nodes) or RationalBezier(nodes, layout=\"nodes\") for one row per "
+                "axis (the bezier package's layout), layout=\"points\" for one row per point")
+
+
+def _check_layout(x) -> None:
+    """Refuse a numpy array that is (or may be) in the ``bezier`` package's layout (dim, n+1): a Fortran-ordered
+    array with 2 or 3 rows (bezier's nodes are Fortran-ordered; a C-ordered (n+1, dim) array is read as points)."""
+    r, c = x.shape
+    if r in (2, 3) and c not in (2, 3):
+        raise InvalidCurveError(f"points: a numpy array of shape {(r, c)} is read as {r} points of dimension {c}, "
+                                f"which is not 2 or 3; it looks like one row per axis: {_FROM_BEZIER}")
+    if r in (2, 3) and x.flags.f_contiguous and not x.flags.c_contiguous:
+        raise InvalidCurveError(f"points: a Fortran-ordered numpy array of shape {(r, c)} is ambiguous ({r} points "
+                                f"of dimension {c}, or the bezier package's layout: {c} points of dimension {r}); "
+                                f"{_FROM_BEZIER}")
+
+
+def _layout_hint(rows) -> str:
+    if len(rows) in (2, 3) and all(len(r) > 3 for r in rows):
+        return f"; {len(rows)} rows of {len(rows[0])} numbers look like one row per axis: {_FROM_BEZIER}"
+    return ""
+
+
+def _rows(x, what: str, ndim: int, message: str | None) -> list:
+    """``x`` as a list (one level), from a list/tuple or a numpy array with ``ndim`` axes of a numeric dtype;
+    ``message`` (None: "<what> must be a list of 2 or 3 numbers, got ...") for a value of another type."""
     if _is_array(x):
         if x.ndim != ndim:
             shape = "(n+1, dim)" if ndim == 2 else "(n+1,)"
@@ -234,8 +316,16 @@ def _rows(x, what: str, ndim: int, message: str) -> list:
                                  "(use integers, floats or an object array of Fractions)")
         return x.tolist()
     if isinstance(x, (str, bytes)) or not isinstance(x, Sequence):
-        raise CurveTypeError(message)
+        raise CurveTypeError(message or f"{what} must be a list of 2 or 3 numbers, got {short_repr(x)}")
     return list(x)
+
+
+def _float(q) -> float:
+    """The float nearest to the rational q, +-inf beyond the float range."""
+    try:
+        return int(q.p) / int(q.q)
+    except OverflowError:
+        return math.copysign(math.inf, int(q.p))
 
 
 def _dot(a, b):
