@@ -9,14 +9,23 @@ from flint import arb, ctx
 from ..curve import RationalBezier
 from ..errors import InvalidCurveError
 from ..kernel.balls import stable
+from ..kernel.decimals import int_digits_unlimited
 from ..oracle import intersect, separate
 from ..oracle.core import _exact_parts, _s_algebraic
+from .system import common_point
 from .result import CLUSTER, UNIQUE, Intersection, IntersectionResult, Overlap
 
 EXACT_MAX_PRODUCT = 64  # deg a * deg b: degree 8 x 8 takes about a second (resultant + root isolation)
 
 
 def exact_result(a: RationalBezier, b: RationalBezier, tol: float):
+    """:func:`_exact_result` with Python's 4300-digit integer-string limit lifted (the oracle's exact parts
+    pass huge rationals through strings: 10 000-digit coordinates are valid input)."""
+    with int_digits_unlimited():
+        return _exact_result(a, b, tol)
+
+
+def _exact_result(a: RationalBezier, b: RationalBezier, tol: float):
     """All intersections of a and b by exact algebra, as an IntersectionResult: boxes of radius below
     tol (and 2^-128), status "unique" for a proved transversal crossing and "cluster" otherwise (a
     tangency or a touching point: still exactly one point, given exactly in ``exact``); ``complete``
@@ -48,7 +57,7 @@ def exact_result(a: RationalBezier, b: RationalBezier, tol: float):
             tb, sb = stable(tb), stable(sb)
         with ctx.workprec(max(nbits[k] for k in group) + 64):
             pa, pb = a.evaluate_arb(tb), b.evaluate_arb(sb)
-            point = tuple(u.intersection(v) if u.overlaps(v) else u for u, v in zip(pa, pb))
+            point = common_point(pa, pb, a, b)
         # one point, a simple zero (transversal), whose box meets no other point's and no common component
         unique = len(group) == 1 and free[group[0]]
         extra = parts[0] if len(group) == 1 else {"cluster_of": parts}

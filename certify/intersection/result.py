@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+import math
 from math import inf, nextafter
 
 from flint import arb, ctx
@@ -41,6 +42,16 @@ def _text(x: arb, digits: int = 20) -> str:
 
     with ctx.workprec(holding_precision(x)):
         return ball_repr(x, digits)
+
+
+def _mid(x: arb) -> float | None:
+    """The float nearest the ball's midpoint (an approximation, for plotting and numpy), None when not finite
+    or beyond the float range."""
+    if not x.is_finite():
+        return None
+    m = x.mid()
+    v = float(m)
+    return v if math.isfinite(v) else None
 
 
 def _range(ends, digits: int | None = 20) -> list[str]:
@@ -85,10 +96,13 @@ class Intersection:
     def to_dict(self, digits: int | None = 20) -> dict:
         """The ``--json`` object: {"t": I, "s": I, "point": [I, I], "status": ...}, I = ["lo", "hi"]
         rounded outward to ``digits`` significant digits (None: exactly); with ``method="exact"`` also
-        "t_exact", "s_exact" (see :mod:`.exact`). Rounding widens the box: the answer's own
+        "t_exact", "s_exact" (see :mod:`.exact`). ``"mid"``: {"t": float, "s": float, "point": [x, y]}, the
+        floats nearest the balls' midpoints (approximations, null beyond the float range; the intervals are
+        the certified values). Rounding widens the box: the answer's own
         :meth:`IntersectionResult.to_dict` picks digits that keep the boxes apart."""
         out = {"t": _ball_interval(self.t, digits), "s": _ball_interval(self.s, digits),
-               "point": [_ball_interval(c) for c in self.point], "status": self.status}
+               "point": [_ball_interval(c) for c in self.point], "status": self.status,
+               "mid": {"t": _mid(self.t), "s": _mid(self.s), "point": [_mid(c) for c in self.point]}}
         ex = self.exact
         if ex:
             out.update(ex)
@@ -140,8 +154,11 @@ class Overlap:
 
     def to_dict(self, digits: int | None = 20) -> dict:
         """The ``--json`` object: {"t": I, "s": I} from the tight endpoint balls (rounded outward), and
-        "reversed" when the direction is known."""
-        out = {"t": _range(self.t_interval(), digits), "s": _range(self.s_interval(), digits)}
+        "reversed" when the direction is known; ``"mid"``: {"t": [lo, hi], "s": [lo, hi]}, the floats nearest
+        the ends (approximations)."""
+        (tl, th), (sl, sh) = self.t_interval(), self.s_interval()
+        out = {"t": _range((tl, th), digits), "s": _range((sl, sh), digits),
+               "mid": {"t": [_mid(tl), _mid(th)], "s": [_mid(sl), _mid(sh)]}}
         if self.reversed is not None:
             out["reversed"] = bool(self.reversed)
         ex = self.exact
@@ -194,6 +211,20 @@ class IntersectionResult:
     def __repr__(self) -> str:
         return (f"IntersectionResult(intersections={self.intersections!r}, overlaps={self.overlaps!r}, "
                 f"complete={self.complete}, stats=<{len(self.stats)} entries>)")
+
+    def to_numpy(self):
+        """The intersections as a float64 numpy array of shape (n, 4), one row (t, s, x, y) per box in the
+        order of :attr:`intersections`: the floats nearest the midpoints of the parameter balls and of the
+        point enclosure (approximations, NaN beyond the float range; the balls are the certified values).
+        Overlaps are not included (see :attr:`overlaps`); ``statuses()`` gives each row's status."""
+        import numpy as np
+
+        rows = [[_mid(x.t), _mid(x.s), _mid(x.point[0]), _mid(x.point[1])] for x in self.intersections]
+        return np.array([[math.nan if v is None else v for v in r] for r in rows], dtype=np.float64).reshape(-1, 4)
+
+    def statuses(self) -> list:
+        """Each intersection's status ("unique" or "cluster"), in the rows' order of :meth:`to_numpy`."""
+        return [x.status for x in self.intersections]
 
     def to_dict(self) -> dict:
         """The object ``certify intersect --json`` prints (every interval a rigorous ["lo", "hi"]).

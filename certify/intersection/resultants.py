@@ -14,8 +14,10 @@ The filter is used only when the overlap analysis is complete.
 Locality: a rectangle is first tested by Descartes' rule of signs on [t0, t1] (resp. [s0, s1]): the number
 of sign variations of (1 + y)^d R(t0 + (t1 - t0) / (1 + y)) bounds the number of roots of R in the open
 interval (Descartes 1637; Collins & Akritas 1976). When it is 0 (and R(t0), R(t1) != 0) the rectangle holds
-no common zero of r1, r2: no root needs isolating. Only otherwise are the roots in [0, 1] isolated (once,
-then reused), at a precision chosen from ``tol``.
+no common zero of r1, r2: no root needs isolating. Only otherwise are the roots in [0, 1] isolated, all at
+once (python-flint's factorisation and certified root isolation, :func:`certify.kernel.roots.unit_roots`; then
+reused for every later rectangle), at a precision chosen from ``tol``; when a root cannot be placed inside or
+outside [0, 1] that way, inside the rectangle only (Descartes' rule and exact bisection, :func:`roots_in`).
 """
 from __future__ import annotations
 
@@ -94,11 +96,15 @@ class ResultantFilter:
         could not all be isolated; the caller then cannot use the filter)."""
         out = []
         if self.rt is not None and not (descartes_empty(self.rt, t0, t1) or descartes_empty(self.rs, s0, s1)):
-            q = [to_fmpq(x) for x in (t0, t1, s0, s1)]
-            ts = roots_in(self.rt, q[0], q[1], self.prec)
-            ss = roots_in(self.rs, q[2], q[3], self.prec) if ts else []
-            if ts is None or ss is None:
-                return None
+            if self._isolate():  # every root in [0, 1] at once (python-flint, in C), reused by later rectangles
+                ts = self._within(self.t_roots, t0, t1)
+                ss = self._within(self.s_roots, s0, s1) if ts else []
+            else:
+                q = [to_fmpq(x) for x in (t0, t1, s0, s1)]
+                ts = roots_in(self.rt, q[0], q[1], self.prec)
+                ss = roots_in(self.rs, q[2], q[3], self.prec) if ts else []
+                if ts is None or ss is None:
+                    return None
             out = [(rt, rs) for rt in ts for rs in ss]
         if self.G is not None:
             for bt in self._within(self.t_breaks, t0, t1):

@@ -42,7 +42,7 @@ from .result import CLUSTER, IntersectionResult
 from .seeding import Seeding
 from .stats import CPU, SearchStats, criterion_used
 from .subdivision import Subdivision
-from .system import System
+from .system import System, common_point
 
 
 def grid_rect(tlo, thi, slo, shi):
@@ -100,11 +100,7 @@ class Search:
 
     def point(self, t: arb, s: arb) -> tuple:
         """An enclosure of the common point of the ball box t x s (a's enclosure met with b's)."""
-        pa, pb = self.system.a.point(t), self.system.b.point(s)
-        out = []
-        for u, v in zip(pa, pb):
-            out.append(u.intersection(v) if u.overlaps(v) else u)
-        return tuple(out)
+        return common_point(self.system.a.point(t), self.system.b.point(s), self.a, self.b)
 
     def rect(self, t0, t1, s0, s1, xlo, xhi, ylo, yhi, balls=None) -> None:
         self.rects.append(Rect(t0, t1, s0, s1, xlo, xhi, ylo, yhi, balls))

@@ -12,6 +12,7 @@ import math
 
 from flint import arb, arb_poly, ctx, fmpq_poly
 
+from ..kernel.balls import between
 from ..kernel.bernstein import basis, evaluate_power, to_fmpq_poly
 from .percurve import per_curve
 
@@ -20,11 +21,34 @@ def _float(c) -> float:
     try:
         return float(c)
     except OverflowError:  # beyond 1.8e308: a seed from it is useless, never wrong (floats decide nothing)
-        return math.copysign(math.inf, c)
+        return math.inf if c > 0 else -math.inf
 
 
 def _float_coeffs(p: fmpq_poly) -> list[float]:
     return [_float(c) for c in p.coeffs()] or [0.0]
+
+
+def common_point(pa: tuple, pb: tuple, a, b) -> tuple:
+    """An enclosure of the common point from a's enclosure ``pa`` and b's ``pb`` (each coordinate: their
+    intersection, or the one that is finite). Where neither is finite (Arb cannot bound a weight away from 0,
+    e.g. weights 1e300 with a parameter ball reaching below 0) the box of the control points of a and of b
+    (the curves on [0, 1] lie in their convex hulls), so the enclosure is always finite."""
+    out = []
+    for k, (u, v) in enumerate(zip(pa, pb)):
+        fu, fv = u.is_finite(), v.is_finite()
+        if fu and fv:
+            out.append(u.intersection(v) if u.overlaps(v) else u)
+        elif fu or fv:
+            out.append(u if fu else v)
+        else:
+            ha, hb = _hull(a, k), _hull(b, k)
+            out.append(ha.intersection(hb) if ha.overlaps(hb) else ha)
+    return tuple(out)
+
+
+def _hull(curve, k: int) -> arb:
+    cs = [p[k] for p in curve.points]
+    return between(min(cs), max(cs))
 
 
 _NARROW = 2.0 ** -20  # balls narrower than this are evaluated by Horner directly (overestimation ~ radius)

@@ -6,6 +6,9 @@ messages. Nothing here decides anything.
 """
 from __future__ import annotations
 
+import sys
+import threading
+from contextlib import contextmanager
 from fractions import Fraction
 
 from flint import arb, fmpq
@@ -34,6 +37,33 @@ def int_str(n: int) -> str:
     half = _digits10(n) // 2
     hi, lo = divmod(n, 10 ** half)
     return int_str(hi) + int_str(lo).rjust(half, "0")
+
+_LIMIT_LOCK = threading.Lock()
+_LIMIT_USERS = [0, None]  # threads inside int_digits_unlimited, the limit to restore
+
+
+@contextmanager
+def int_digits_unlimited():
+    """Python's limit on int <-> decimal string conversion (4300 digits by default) lifted while the block
+    runs, for exact code that converts huge numbers through strings (e.g. ``Fraction(str)``); restored when
+    the last thread using it leaves."""
+    getter = getattr(sys, "get_int_max_str_digits", None)
+    if getter is None:  # Python without the limit
+        yield
+        return
+    with _LIMIT_LOCK:
+        if _LIMIT_USERS[0] == 0:
+            _LIMIT_USERS[1] = getter()
+            sys.set_int_max_str_digits(0)
+        _LIMIT_USERS[0] += 1
+    try:
+        yield
+    finally:
+        with _LIMIT_LOCK:
+            _LIMIT_USERS[0] -= 1
+            if _LIMIT_USERS[0] == 0:
+                sys.set_int_max_str_digits(_LIMIT_USERS[1])
+
 
 def decimal_string(q: Fraction, digits: int, up: bool) -> str:
     """``q`` rounded to ``digits`` significant decimal digits, toward +inf if ``up`` else toward -inf."""
@@ -124,7 +154,10 @@ def exact_decimal(q: Fraction) -> str:
 
 def interval(x: arb, digits: int | None = 20) -> list[str]:
     """``[lo, hi]``: decimal strings with lo <= every point of the ball ``x`` <= hi, each with at most
-    ``digits`` significant digits (``None``: the ball's own ends, exactly)."""
+    ``digits`` significant digits (``None``: the ball's own ends, exactly); ``["-inf", "inf"]`` for a ball
+    that is not finite (Arb's NaN or infinite radius: nothing is known)."""
+    if not x.is_finite():
+        return ["-inf", "inf"]
     lo, hi = ends(x)
     if digits is None:
         return [exact_decimal(lo), exact_decimal(hi)]

@@ -125,7 +125,8 @@ def test_cli_json_shape(tmp_path, capsys):
     assert set(out) == {"intersections", "overlaps", "complete", "stats"}
     assert out["complete"] is True and out["overlaps"] == []
     (x,) = out["intersections"]
-    assert set(x) == {"t", "s", "point", "status"} and x["status"] == "unique"
+    assert set(x) == {"t", "s", "point", "status", "mid"} and x["status"] == "unique"
+    assert float(x["t"][0]) <= x["mid"]["t"] <= float(x["t"][1]) and len(x["mid"]["point"]) == 2
     lo, hi = x["t"]
     assert float(lo) <= 1 / 3 <= float(hi)
     assert len(x["point"]) == 2 and all(len(i) == 2 for i in x["point"])

@@ -183,7 +183,8 @@ def test_cli_json(tmp_path, cid):
 
     boxes = []
     for it in out["intersections"]:
-        assert set(it) == {"t", "s", "point", "status"} and it["status"] in ("unique", "cluster")
+        assert set(it) == {"t", "s", "point", "status", "mid"} and it["status"] in ("unique", "cluster")
+        assert set(it["mid"]) == {"t", "s", "point"}
         boxes.append((iv(it["t"]), iv(it["s"])))
         assert len(it["point"]) == 2 and all(iv(v) for v in it["point"])
     ovs = [(iv(o["t"]), iv(o["s"])) for o in out["overlaps"]]
