@@ -9,7 +9,11 @@ nothing between calls either). Corpora:
 * the 53 fixtures of the `bezier` package;
 * seeded random polynomial pairs of degree 1, 2, 3, 5 and 8 (both curves of that degree);
 * seeded random *rational* pairs of degree 1-5 (weights 1e-3 ... 1e3; bezier has no rational curves);
-* many crossings: the Chebyshev graph y = T8(x) against its transpose (polynomial, degree 8);
+* many crossings: the Chebyshev graph y = T8(x) against its transpose (polynomial, degree 8; 64 crossings),
+  and T12 (144 crossings, not checked against the oracle: its resultant has degree 288);
+* tangencies: the peer's 13 "tangent" fixtures, random cubics against their mirror image across a tangent
+  line (touching, order 2), and contacts of order 3 and 4 (y = x^2 against y = x^2 + c x^3, + c x^4); for
+  these ours with method="exact" is timed too (cold, interleaved), the reference the default must not exceed;
 * seeded random rational pairs of degree 12, 16 and 20 (ours only).
 
 "Warm" is ours again on the same curve objects (the per-curve float data and exact polynomials cached), as
@@ -23,7 +27,7 @@ of our CPU time by phase (``stats["cpu"]``): the float filter, Krawczyk proofs i
 Then subdivisions per flatness criterion.
 
 Writes a rich table to the terminal and JSON to benchmarks/results/intersect.json.
-Run: python benchmarks/bench_intersect.py [--quick]
+Run: python benchmarks/bench_intersect.py [--quick] [--only WORD ...]
 """
 from __future__ import annotations
 
@@ -151,6 +155,58 @@ def chebyshev_pair():
     return RationalBezier(list(zip(xs, ys))), RationalBezier(list(zip(ys, xs)))
 
 
+def chebyshev_pair_n(n: int):
+    """y = T_n(x) and x = T_n(y) on [-1, 1]^2 (n^2 crossings), as degree-n polynomial Bezier curves (exact)."""
+    T = [fmpq_poly([1]), fmpq_poly([0, 1])]
+    for _ in range(n - 1):
+        T.append(2 * fmpq_poly([0, 1]) * T[-1] - T[-2])
+    xs, ys = _bernstein(fmpq_poly([-1, 2]), n), _bernstein(T[n](fmpq_poly([-1, 2])), n)  # x = 2t - 1
+    return RationalBezier(list(zip(xs, ys))), RationalBezier(list(zip(ys, xs)))
+
+
+def _bernstein(p, n: int) -> list:
+    """Exact Bernstein coefficients (degree n) of the polynomial p(t)."""
+    a = [p[i] for i in range(n + 1)]
+    return [sum((fmpq(comb(i, j), comb(n, j)) * a[j] for j in range(i + 1)), fmpq(0)) for i in range(n + 1)]
+
+
+TANGENT_FIXTURES = (4, 11, 14, 19, 24, 31, 41, 42, 43, 44, 45, 46, 47)  # the peer's "tangent" cases
+
+
+def reflected_pairs(n: int, seed: int):
+    """A random cubic a and its mirror image b across a's tangent line at a random rational t0: the curves
+    touch at a(t0) (a tangency of order 2, t = s = t0), and cross wherever a crosses that line."""
+    rng = random.Random(seed)
+    out = []
+    for _ in range(n):
+        a = random_curve(rng, 3, rational=False)
+        t0 = fmpq(rng.randint(3, 13), 16)
+        P = a.evaluate(t0)
+        dx, dy = (sum((fmpq(comb(2, i)) * t0 ** i * (1 - t0) ** (2 - i) * 3 * (a.points[i + 1][k] - a.points[i][k])
+                       for i in range(3)), fmpq(0)) for k in (0, 1))
+        dd = dx * dx + dy * dy
+        if dd == 0:
+            continue
+        r = ((2 * dx * dx / dd - 1, 2 * dx * dy / dd), (2 * dx * dy / dd, 2 * dy * dy / dd - 1))  # the reflection
+        pts = [(P[0] + r[0][0] * (p[0] - P[0]) + r[0][1] * (p[1] - P[1]),
+                P[1] + r[1][0] * (p[0] - P[0]) + r[1][1] * (p[1] - P[1])) for p in a.points]
+        out.append((a, RationalBezier(pts)))
+    return out
+
+
+def contact_pairs():
+    """Contacts of order 3 and 4 at the origin: y = x^2 against y = x^2 + c x^3 (touching and crossing) and
+    y = x^2 + c x^4 (touching, not crossing), x in [-1, 1] (degree 3 and 4, exact), several c."""
+    x = fmpq_poly([-1, 2])
+    out = []
+    for c in (fmpq(1), fmpq(1, 3), fmpq(1, 16), fmpq(-1, 2)):
+        for k, n in ((3, 3), (4, 4)):
+            a = RationalBezier(list(zip(_bernstein(x, n), _bernstein(x * x, n))))
+            b = RationalBezier(list(zip(_bernstein(x, n), _bernstein(x * x + c * x ** k, n))))
+            out.append((a, b))
+    return out
+
+
 def random_poly_pairs(degree: int, n: int, seed: int):
     rng = random.Random(seed)
     return [(random_curve(rng, degree, rational=False), random_curve(rng, degree, rational=False)) for _ in range(n)]
@@ -169,7 +225,16 @@ def pct(xs, q):
     return xs[k]
 
 
-def run_corpus(name, pairs, check: bool, peers: bool):
+def exact_time(a, b, reps: int = 3) -> float:
+    """Cold CPU seconds per call of ours with method="exact" (fresh curve objects)."""
+    copies = [(fresh(a), fresh(b)) for _ in range(reps)]
+    t0 = time.thread_time_ns()
+    for x, y in copies:
+        intersect(x, y, method="exact")
+    return (time.thread_time_ns() - t0) * 1e-9 / reps
+
+
+def run_corpus(name, pairs, check: bool, peers: bool, exact: bool = False):
     rows = []
     for k, (a, b) in enumerate(pairs):
         o = oracle_intersect(a, b) if check else None
@@ -177,7 +242,10 @@ def run_corpus(name, pairs, check: bool, peers: bool):
         row = {"pair": k, "degrees": [a.degree, b.degree], "ours_s": dt, "ours_warm_s": warm,
                "profiled_call_s": first, "unique": res.stats.get("unique"),
                "clusters": res.stats.get("clusters"), "overlaps": len(res.overlaps), "cpu": res.stats.get("cpu", {}),
-               "complete": res.complete, "truncated": res.stats.get("truncated")}
+               "complete": res.complete, "truncated": res.stats.get("truncated"),
+               "routed": bool(res.stats.get("routed"))}
+        if exact:
+            row["ours_exact_s"] = exact_time(a, b)
         if check:
             fails = check_result(res, truth_from_oracle(o), TOL, name=f"{name} {k}")
             row["right"] = not fails
@@ -207,6 +275,13 @@ def summarise(name, rows):
         out["ours"]["right"] = sum(r["right"] for r in rows)
         out["ours"]["failures"] = [r["failures"] for r in rows if not r["right"]]
     out["ours"]["complete"] = sum(r["complete"] for r in rows)
+    out["ours"]["routed"] = sum(r["routed"] for r in rows)
+    if "ours_exact_s" in rows[0]:
+        e = [r["ours_exact_s"] for r in rows]
+        ratios = [r["ours_s"] / r["ours_exact_s"] for r in rows]
+        out["ours_exact"] = {"median_ms": statistics.median(e) * 1e3, "p90_ms": pct(e, 0.9) * 1e3,
+                             "ratio_default_over_exact_median": statistics.median(ratios),
+                             "ratio_default_over_exact_p90": pct(ratios, 0.9)}
     out["ours"]["truncated"] = sum(bool(r["truncated"]) for r in rows)
     for m in ("fortran", "python"):
         key = f"bezier_{m}_s"
@@ -273,6 +348,8 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="small corpora (smoke run)")
     ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "intersect.json"))
+    ap.add_argument("--only", nargs="*", help="run only the corpora whose names contain one of these words "
+                                               "(e.g. --only tangent chebyshev)")
     args = ap.parse_args(argv)
     n_rand = 8 if args.quick else 40
     n_high = 2 if args.quick else 10
@@ -285,17 +362,26 @@ def main(argv=None):
         corpora[f"polynomial degree {n}"] = (random_poly_pairs(n, n_rand, 4242 + n), True, True)
     corpora["rational degree 1-5"] = (random_pairs(n_rand, seed=777), True, False)
     corpora["Chebyshev T8 vs transpose"] = ([chebyshev_pair()], True, True)
+    corpora["Chebyshev T12 vs transpose"] = ([chebyshev_pair_n(12)], False, True)
+    by_id = {c["id"]: c for c in cases}
+    corpora["tangent fixtures (13)"] = ([(curves[by_id[i]["curve1"]], curves[by_id[i]["curve2"]])
+                                         for i in TANGENT_FIXTURES], True, True, True)
+    corpora["tangent reflected cubics"] = (reflected_pairs(n_rand, 99), True, True, True)
+    corpora["contact order 3-4"] = (contact_pairs(), True, True, True)
     for n in (12, 16, 20):
         corpora[f"rational degree {n}"] = (random_rational_pairs(n, n_high, 1000 + n), False, False)
 
     intersect(*corpora["fixtures (53)"][0][0])  # warm up (imports, first-call costs)
     t_start = time.perf_counter()
     results = {}
-    for name, (pairs, check, peers) in corpora.items():
-        results[name] = run_corpus(name, pairs, check, peers)
+    if args.only:
+        corpora = {k: v for k, v in corpora.items() if any(w.lower() in k.lower() for w in args.only)}
+    for name, (pairs, check, peers, *exact) in corpora.items():
+        results[name] = run_corpus(name, pairs, check, peers, bool(exact and exact[0]))
         print(f"{name}: median {results[name]['ours']['median_ms']:.3f} ms", file=sys.stderr, flush=True)
-    crit = criteria_comparison(corpora["fixtures (53)"][0] + corpora["rational degree 1-5"][0])
-    latency = sigint_latency()
+    full = not args.only
+    crit = criteria_comparison(corpora["fixtures (53)"][0] + corpora["rational degree 1-5"][0]) if full else {}
+    latency = sigint_latency() if full else None
     result = {
         "generated": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
         "machine": {"python": platform.python_version(), "platform": platform.platform(),
@@ -350,7 +436,22 @@ def report(result):
     for k, v in result["criteria_subdivisions"].items():
         t.add_row(k, str(v["subdivisions"]), f"{v['seconds']:.2f}")
     con.print(t)
-    con.print(f"SIGINT during a degree-20 pair: KeyboardInterrupt after {result['sigint_latency_s'] * 1e3:.1f} ms")
+    t = Table(title="tangencies: the default beside method=\"exact\" (ours, cold CPU ms)")
+    for col in ("corpus", "pairs", "routed to elimination", "default median", "exact median",
+                "default÷exact median / p90", "default÷Fortran median / p90"):
+        t.add_column(col, justify="left" if col == "corpus" else "right")
+    for name, r in result["corpora"].items():
+        e = r.get("ours_exact")
+        if e:
+            f = r.get("bezier_fortran", {})
+            t.add_row(name, str(r["pairs"]), str(r["ours"]["routed"]), f"{r['ours']['median_ms']:.3f}",
+                      f"{e['median_ms']:.3f}",
+                      f"{e['ratio_default_over_exact_median']:.2f} / {e['ratio_default_over_exact_p90']:.2f}",
+                      f"{_f(f.get('ratio_ours_over_it_median'), '{:.1f}')} / "
+                      f"{_f(f.get('ratio_ours_over_it_p90'), '{:.1f}')}")
+    con.print(t)
+    if result["sigint_latency_s"] is not None:
+        con.print(f"SIGINT during a degree-20 pair: KeyboardInterrupt after {result['sigint_latency_s'] * 1e3:.1f} ms")
 
 
 if __name__ == "__main__":

@@ -85,29 +85,29 @@ def merge(rects: list[Rect]) -> list[Intersection]:
 
 
 def components(rects: list[tuple]) -> list[list[tuple]]:
-    """Connected components of closed parameter rectangles (t0, t1, s0, s1) that touch or overlap."""
-    n = len(rects)
-    parent = list(range(n))
-
-    def find(i):
-        while parent[i] != i:
-            parent[i] = parent[parent[i]]
-            i = parent[i]
-        return i
-
-    order = sorted(range(n), key=lambda i: rects[i][0])
-    active: list[int] = []
-    for i in order:
-        r = rects[i]
-        active = [j for j in active if rects[j][1] >= r[0]]
-        for j in active:
-            q = rects[j]
-            if q[2] <= r[3] and r[2] <= q[3]:
-                a, b = find(i), find(j)
-                if a != b:
-                    parent[a] = b
-        active.append(i)
-    groups: dict = {}
-    for i in range(n):
-        groups.setdefault(find(i), []).append(rects[i])
-    return list(groups.values())
+    """Groups of closed parameter rectangles (t0, t1, s0, s1), each a union of connected components (rectangles
+    that touch or overlap are in one group) and no group split further by a gap in t or in s: the rectangles
+    are cut at every gap of their projection on one axis, then each part on the other, until no part has a
+    gap (a guillotine partition; O(n log n) per round, no pairwise tests)."""
+    out, todo = [], [(list(rects), 0, False)]
+    while todo:
+        part, axis, tried_other = todo.pop()
+        lo, hi = 2 * axis, 2 * axis + 1
+        part.sort(key=lambda r: r[lo])
+        pieces, cur, reach = [], [part[0]], part[0][hi]
+        for r in part[1:]:
+            if r[lo] > reach:
+                pieces.append(cur)
+                cur, reach = [r], r[hi]
+            else:
+                cur.append(r)
+                reach = max(reach, r[hi])
+        pieces.append(cur)
+        if len(pieces) == 1:
+            if tried_other:
+                out.append(part)  # no gap on either axis
+            else:
+                todo.append((part, 1 - axis, True))
+            continue
+        todo += [(p, 1 - axis, False) for p in pieces]
+    return out

@@ -52,12 +52,7 @@ def _inner_down(x: arb) -> float:
 
 
 def _mpoly(p: fmpq_poly, var: int):
-    g = _CTX.gen(var)
-    out = _CTX.constant(0)
-    for i, c in enumerate(p.coeffs()):
-        if c != 0:
-            out += fmpq(c) * g ** i
-    return out
+    return _CTX.from_dict({((i, 0) if var == 0 else (0, i)): c for i, c in enumerate(p.coeffs()) if c != 0})
 
 
 def _univariate(f, keep: int, fix: fmpq | None) -> fmpq_poly:

@@ -4,8 +4,9 @@ and the bookkeeping that keeps every zero in one unique box.
 A box enters :attr:`Proved.unique` only when a Krawczyk test proved that it holds exactly one zero of F
 (:mod:`.floatproof` in float64 ball arithmetic, or :mod:`.krawczyk` in Arb) and the zero lies certainly in
 [0, 1]^2 (else it is an exact endpoint hit, a cluster box across the boundary, or no intersection). Two
-recorded enclosures that meet are tightened until apart or shown to be of one zero; :meth:`Proved.apart`
-merges what is still undecided into clusters, so no two returned boxes meet (also as rebuilt from a pickle).
+recorded enclosures that meet (found through a grid index of the enclosures, :mod:`.boxindex`, not by a
+scan of all) are tightened until apart or shown to be of one zero; :meth:`Proved.apart` merges what is still
+undecided into clusters, so no two returned boxes meet (also as rebuilt from a pickle).
 """
 from __future__ import annotations
 
@@ -15,6 +16,7 @@ from flint import arb, ctx
 
 from ..kernel.balls import float_down, float_up
 from ..kernel.fp import ball_of
+from .boxindex import BoxIndex
 from .endpoints import UNKNOWN, hit_in
 from .krawczyk import arb_preconditioner, krawczyk, krawczyk_step
 from .regions import holds, in01, out01, region, touching, touching_floats
@@ -94,6 +96,7 @@ class Proved:
         self.float_box = search.tol * FLOAT_BOX
         # (intersection, its proved Krawczyk box as inward floats, its enclosure as outward floats, its region)
         self.unique: list[tuple[Intersection, tuple, tuple, tuple]] = []
+        self.index = BoxIndex()  # the enclosures of :attr:`unique` (key: position)
         self._point_scale = None
 
     # -- Krawczyk boxes ---------------------------------------------------------------------------------
@@ -169,19 +172,30 @@ class Proved:
         cluster."""
         if enc is None:
             enc = float_hull(kt, ks)
-        for k, (ox, _obox, oenc, oregion) in enumerate(self.unique):
-            if enc[1] < oenc[0] or oenc[1] < enc[0] or enc[3] < oenc[2] or oenc[3] < enc[2]:
-                continue  # certainly two zeros
-            if holds(oregion, kt, ks, enc) or holds(reg, ox.t, ox.s, oenc):
-                return None  # the same zero (each region holds only one)
-            told = self.tell_apart(kt, ks, reg, k)
-            if told is None:
-                return None
-            if told is not False:
-                kt, ks = told
-                point = None
-                enc = float_hull(kt, ks)
+        done = -1  # the recorded zeros are compared in order; those not near enc (:attr:`index`) are apart
+        again = True
+        while again:
+            again = False
+            for k in self.index.near(enc):
+                if k <= done:
+                    continue
+                done = k
+                ox, _obox, oenc, oregion = self.unique[k]
+                if enc[1] < oenc[0] or oenc[1] < enc[0] or enc[3] < oenc[2] or oenc[3] < enc[2]:
+                    continue  # certainly two zeros
+                if holds(oregion, kt, ks, enc) or holds(reg, ox.t, ox.s, oenc):
+                    return None  # the same zero (each region holds only one)
+                told = self.tell_apart(kt, ks, reg, k)
+                if told is None:
+                    return None
+                if told is not False:
+                    kt, ks = told
+                    point = None
+                    enc = float_hull(kt, ks)
+                    again = True  # the later zeros near the new enclosure
+                    break
         x = Intersection(t=kt, s=ks, point=point if point is not None else self.s.point(kt, ks), status=UNIQUE)
+        self.index.add(len(self.unique), enc)
         self.unique.append((x, box, enc, reg))
         return x
 
@@ -202,6 +216,7 @@ class Proved:
                     if not (stable(kt).overlaps(stable(okt)) and stable(ks).overlaps(stable(oks))):
                         x = Intersection(t=okt, s=oks, point=self.s.point(okt, oks), status=UNIQUE)
                         self.unique[k] = (x, obox, float_hull(okt, oks), oregion)
+                        self.index.add(k, self.unique[k][2])
                         return kt, ks
                     if holds(oregion, kt, ks) or holds(reg, okt, oks):
                         return None

@@ -14,10 +14,12 @@ The filter is used only when the overlap analysis is complete.
 Locality: a rectangle is first tested by Descartes' rule of signs on [t0, t1] (resp. [s0, s1]): the number
 of sign variations of (1 + y)^d R(t0 + (t1 - t0) / (1 + y)) bounds the number of roots of R in the open
 interval (Descartes 1637; Collins & Akritas 1976). When it is 0 (and R(t0), R(t1) != 0) the rectangle holds
-no common zero of r1, r2: no root needs isolating. Only otherwise are the roots in [0, 1] isolated, all at
-once (python-flint's factorisation and certified root isolation, :func:`certify.kernel.roots.unit_roots`; then
-reused for every later rectangle), at a precision chosen from ``tol``; when a root cannot be placed inside or
-outside [0, 1] that way, inside the rectangle only (Descartes' rule and exact bisection, :func:`roots_in`).
+no common zero of r1, r2: no root needs isolating. Only otherwise are roots isolated, at a precision chosen
+from ``tol``: for resultants of degree <= ISOLATE_ALL_DEGREE all roots in [0, 1] at once (python-flint's
+factorisation and certified complex root isolation, :func:`certify.kernel.roots.unit_roots`, reused for every
+later rectangle; cheaper there), otherwise — or when a root cannot be placed inside or outside [0, 1] that
+way — inside the rectangle only (Descartes' rule and exact bisection, :func:`roots_in`: finding every complex
+root of a degree-18 resultant costs more than bisecting the one or two in the rectangle).
 """
 from __future__ import annotations
 
@@ -30,6 +32,7 @@ from ..kernel.roots import descartes_empty, roots_in, unit_roots
 
 ROOT_PREC = 64
 MAX_DEGREE_PRODUCT = 25  # elimination only when deg a * deg b <= this (Res has degree <= 2 deg a deg b)
+ISOLATE_ALL_DEGREE = 6  # resultants up to this degree have all their roots isolated at once (cheaper there)
 
 
 def _balls(bs: list[arb]) -> list[tuple[float, float, arb]]:
@@ -96,7 +99,8 @@ class ResultantFilter:
         could not all be isolated; the caller then cannot use the filter)."""
         out = []
         if self.rt is not None and not (descartes_empty(self.rt, t0, t1) or descartes_empty(self.rs, s0, s1)):
-            if self._isolate():  # every root in [0, 1] at once (python-flint, in C), reused by later rectangles
+            if max(self.rt.degree(), self.rs.degree()) <= ISOLATE_ALL_DEGREE and self._isolate():
+                # every root in [0, 1] at once (python-flint, in C), reused by later rectangles
                 ts = self._within(self.t_roots, t0, t1)
                 ss = self._within(self.s_roots, s0, s1) if ts else []
             else:

@@ -32,6 +32,7 @@ import time
 from flint import arb
 
 from ..kernel.balls import float_down, float_up
+from .boxindex import Boxes
 from .clusters import Rect, components, merge, wide
 from .elimination import Elimination, eliminable
 from .ends import Ends
@@ -58,6 +59,11 @@ def grid_rect(tlo, thi, slo, shi):
     return tuple(out)
 
 
+def _on_border(r: Rect) -> bool:
+    """The cluster rectangle touches the border of [0, 1]^2 (it may hold an endpoint hit)."""
+    return r.t0 <= 0.0 or r.t1 >= 1.0 or r.s0 <= 0.0 or r.s1 >= 1.0
+
+
 class Search:
     """One search for the intersections of the curves ``a`` and ``b``: the shared state (the equations,
     the handled boxes, the cluster rectangles, the stats) and the phases working on it."""
@@ -73,7 +79,7 @@ class Search:
         for key, info in (("a", self.ia), ("b", self.ib)):
             st.criterion_used[key] = criterion_used(criterion, info.criterion, info.n)
         self._system = None
-        self.boxes: list[tuple[float, float, float, float]] = []  # inward float boxes, each fully handled
+        self.boxes = Boxes()  # inward float boxes (t0, t1, s0, s1), each fully handled (indexed)
         self.rects: list[Rect] = []  # cluster rectangles
         self.cpu = CPU()
         can_eliminate = eliminable(self.ia.n, self.ib.n)
@@ -93,10 +99,7 @@ class Search:
     # -- shared bookkeeping ---------------------------------------------------------------------------
     def excluded(self, p, q) -> bool:
         """The pair of pieces lies in a box already handled."""
-        for t0, t1, s0, s1 in self.boxes:
-            if t0 <= p.t0 and p.t1 <= t1 and s0 <= q.t0 and q.t1 <= s1:
-                return True
-        return False
+        return self.boxes.containing(p.t0, p.t1, q.t0, q.t1)
 
     def point(self, t: arb, s: arb) -> tuple:
         """An enclosure of the common point of the ball box t x s (a's enclosure met with b's)."""
@@ -131,8 +134,11 @@ class Search:
         # last resort: Arb on what is left, except where elimination will settle it
         failed = singular + [c for c in failed if c not in singular and not proved.certify_claim(c)]
         unresolved = list(out.stubborn) + [grid_rect(*c[2:]) for c in failed]
-        for r in out.leftovers:
-            self.rect(*r)
+        if self.seeding.routed:  # the floats stopped early at nearly parallel pieces: regions for elimination
+            unresolved += [r[:4] for r in out.leftovers]
+        else:
+            for r in out.leftovers:
+                self.rect(*r)
         if unresolved or out.leftovers:
             ends.coincidence  # needed: the regions left may hold coincident stretches
         # without the analysis no overlap of positive length exists: every region was pruned or lies in
@@ -142,7 +148,12 @@ class Search:
         if analysed is not None:
             self.boxes += analysed.rects  # solutions there are all on the reported overlaps
         if unresolved:
-            ends.certify_hits()
+            # the exact endpoint hits are certified first only where they may lie in a cluster (which a
+            # unique box around a hit would replace); otherwise elimination meets every hit in the regions
+            # left, and the rest of the domain was pruned or lies in proved boxes
+            hits = bool(self.rects)
+            if hits:
+                ends.certify_hits()
             left = []
             # settle each connected region at once when affordable (many rectangles: their hull)
             comps = components(unresolved) if len(unresolved) <= 64 else [unresolved]
@@ -151,6 +162,8 @@ class Search:
                        max(r[3] for r in comp))
                 if not self.elimination.rect(*box):
                     left += comp
+            if not hits and (left or any(_on_border(r) for r in self.rects)):
+                ends.certify_hits()
             if left:
                 self.subdivision.run(left)
         elif self.rects and any(wide(r, self.tol) for r in self.rects):

@@ -19,6 +19,8 @@ from .stats import phase
 FLOAT_ROUNDS = 3  # float searches (with smaller boxes each time) before failed boxes go to the Arb search
 ELIMINATE_FLOAT_ALIVE = 256  # the float search's pair budget per level when elimination is affordable
 NEAR_SINGULAR = 1e-4  # a failed claim with |det J| <= this (|J00| + |J10|)(|J01| + |J11|) at its seed
+SHALLOW_DEPTH = 12  # when elimination is affordable the floats first split pieces down to 2^-12 only
+NEARLY_PARALLEL = 1e-2  # a leaf rectangle of that search with |det J| <= this (...)(...) at its centre
 
 
 class Seeding:
@@ -30,6 +32,8 @@ class Seeding:
         # elimination settles what the floats leave (tangencies, close zeros): stop the floats early
         self.max_alive = ELIMINATE_FLOAT_ALIVE if eliminable else None
         self._pd = None
+        self.depth = None  # (leaf depth, cap) of the float search when not the search's own
+        self.routed = False  # the float search stopped at SHALLOW_DEPTH: its leaf rectangles go to elimination
         self._scale_exp = 0
         self.point_exponent = 0  # the float data's points are the curves' scaled by 2^-point_exponent
 
@@ -47,8 +51,8 @@ class Seeding:
     def float_data(self, exclude=(), claim_scale: float = 1.0):
         s = self.s
         fa, fb = float_curve(s.a), float_curve(s.b)
-        pd = pair_data(fa, fb, s.ia.criterion, s.ib.criterion, 2.0 ** -s.leaf_depth, s.max_depth, exclude,
-                       claim_scale)
+        leaf, cap = self.depth or (s.leaf_depth, s.max_depth)
+        pd = pair_data(fa, fb, s.ia.criterion, s.ib.criterion, 2.0 ** -leaf, cap, exclude, claim_scale)
         if self._pd is None:
             self._pd = pd
             self.point_exponent = max(fa.e, fb.e)  # points are scaled by 2^-e
@@ -66,11 +70,41 @@ class Seeding:
         self.stats.add_float(out.stats)
         return out
 
-    def near_singular(self, claim) -> bool:
+    def near_singular(self, claim, level: float = NEAR_SINGULAR) -> bool:
         """A failed claim at a (nearly) singular Jacobian: a tangency or zeros close together, which
         smaller float boxes or Arb Krawczyk would not prove (only a choice of method, not a verdict)."""
         a, b, c, d = float_jacobian(self._pd.bern, claim[0], claim[1])
-        return not abs(a * d - b * c) > NEAR_SINGULAR * (abs(a) + abs(c)) * (abs(b) + abs(d))
+        return not abs(a * d - b * c) > level * (abs(a) + abs(c)) * (abs(b) + abs(d))
+
+    def nearly_parallel(self, rects) -> bool:
+        """At the centres of the first, middle and last of the rectangles (t0, t1, s0, s1, ...) the float
+        Jacobian of F is nearly singular (:meth:`near_singular` at NEARLY_PARALLEL: the curves' tangents
+        nearly parallel). A sample: only a choice of method, never a verdict."""
+        pick = {0, len(rects) // 2, len(rects) - 1}
+        return all(self.near_singular(((rects[k][0] + rects[k][1]) / 2, (rects[k][2] + rects[k][3]) / 2),
+                                      NEARLY_PARALLEL) for k in sorted(pick))
+
+    def first_search(self):
+        """The first float search. When elimination is affordable it stops at depth :data:`SHALLOW_DEPTH`
+        first: if pairs are left there (leaf rectangles) and the curves are nearly parallel at the centre
+        of each (a tangency, zeros close together: the floats would split on to 2^-26 and settle nothing),
+        those rectangles go to elimination (:attr:`routed`); otherwise the search runs again to the full
+        depth. Without leaf rectangles the shallow search is the full one (no pair reached the depth)."""
+        s = self.s
+        if self.max_alive is None or min(s.leaf_depth, s.max_depth) <= SHALLOW_DEPTH:
+            return self.search()
+        self.depth = (SHALLOW_DEPTH, SHALLOW_DEPTH)
+        out = self.search()
+        if not out.leftovers:
+            self.depth = None  # later searches (smaller boxes, exclusions) to the full depth
+            return out
+        if self.nearly_parallel(out.leftovers) and s.elimination.resultant_filter().ok:
+            self.routed = True
+            self.stats.bump("routed")
+            return out
+        self.depth = None
+        self.stats.float_rerun = True
+        return self.search()
 
     def rounds(self) -> tuple:
         """The float rounds: (the last float search's Outcome, its claims whose float proof failed, those of
@@ -78,7 +112,7 @@ class Seeding:
         s = self.s
         ends, take = s.ends, s.proved.take_proof
         st = self.stats
-        out = self.search()
+        out = self.first_search()
         if out.budget or out.stubborn:
             # many live pairs: coincident stretches are the usual cause; know them, then search again
             # with their parameter rectangles excluded (exact, cheap: a gcd)
@@ -96,8 +130,11 @@ class Seeding:
             failed = [c for c, pr in zip(out.claims, out.proofs) if not take(c, pr)]
             if not failed:
                 break
-            # a tangency or close zeros: elimination settles them, smaller boxes would not
-            singular = [c for c in failed if self.near_singular(c)] if self.eliminable else []
+            # a tangency or close zeros: elimination settles them, smaller boxes would not; once one failed
+            # claim shows a near-singular Jacobian, every failed claim goes to elimination with it (no Arb
+            # proof of claims whose floats failed, no more float rounds)
+            if self.eliminable and any(self.near_singular(c) for c in failed):
+                singular = failed
             if singular or rnd == FLOAT_ROUNDS - 1:
                 break
             # some boxes were too large to prove: search again in floats, with every proved box (and

@@ -48,6 +48,7 @@ class SearchStats:
     float_proved: int | None = None  # claims proved in float64 ball arithmetic
     float_rounds: int | None = None
     near_singular: int | None = None
+    routed: int | None = None  # the shallow float search sent nearly parallel leaf rectangles to elimination
     resultant_filter: bool | None = None  # whether local elimination was usable
     merged: int | None = None  # boxes merged into clusters by the final check
     close_roots: int | None = None

@@ -96,9 +96,8 @@ class Subdivision:
         if z is None:
             return
         t, u = z
-        for t0, t1, s0, s1 in s.boxes:
-            if t0 <= t <= t1 and s0 <= u <= s1:
-                return  # this zero is already handled
+        if s.boxes.containing(t, t, u, u):
+            return  # this zero is already handled
         rt, rs = box_radius(system.a, t, p.width), box_radius(system.b, u, q.width)
         proved = s.proved
         for factor in (1.0, 0.0625):

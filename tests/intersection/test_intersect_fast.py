@@ -541,7 +541,9 @@ def test_low_degree_tangency_is_settled_by_elimination(pair):
     assert x.status == "cluster" and 2 * x.t.rad() <= TOL and _contains(x.t, Q(1, 2)) and _contains(x.s, Q(1, 2))
     st = r.stats
     assert st["pairs_eliminated"] >= 1 and not st["truncated"]
-    assert st.get("near_singular", 0) >= 1 or st.get("float_budget_hit", 0) >= 1
+    # routed early: the shallow float search's leaf rectangles at nearly parallel tangents, a near-singular
+    # failed claim, or the small pair budget
+    assert st.get("routed", 0) >= 1 or st.get("near_singular", 0) >= 1 or st.get("float_budget_hit", 0) >= 1
     assert "float_rounds" not in st  # no float rounds with smaller boxes at a singular point
 
 
