@@ -10,7 +10,7 @@ here.
 """
 from __future__ import annotations
 
-import math
+from math import floor
 
 LEVEL = 16
 MAX_SPAN = 4  # cells per axis before a box is kept in the list of wide boxes
@@ -29,15 +29,13 @@ class BoxIndex:
 
     def _span(self, box) -> list | None:
         sc = self._scale
-        ranges = []
-        for lo, hi in ((box[0], box[1]), (box[2], box[3])):
-            if not (math.isfinite(lo) and math.isfinite(hi)) or max(abs(lo), abs(hi)) > 2.0 ** 900:
-                return None
-            a, b = math.floor(lo * sc), math.floor(hi * sc)
-            if b - a >= MAX_SPAN:
-                return None
-            ranges.append(range(a, b + 1))
-        return [(i, j) for i in ranges[0] for j in ranges[1]]
+        try:
+            a, b, c, d = floor(box[0] * sc), floor(box[1] * sc), floor(box[2] * sc), floor(box[3] * sc)
+        except (OverflowError, ValueError):  # an infinite or NaN end
+            return None
+        if b - a >= MAX_SPAN or d - c >= MAX_SPAN:
+            return None
+        return [(i, j) for i in range(a, b + 1) for j in range(c, d + 1)]
 
     def add(self, key: int, box) -> None:
         """File ``box`` under ``key`` (replacing the key's earlier box)."""

@@ -89,7 +89,8 @@ class Seeding:
         first: if pairs are left there (leaf rectangles) and the curves are nearly parallel at the centre
         of each (a tangency, zeros close together: the floats would split on to 2^-26 and settle nothing),
         those rectangles go to elimination (:attr:`routed`); otherwise the search runs again to the full
-        depth. Without leaf rectangles the shallow search is the full one (no pair reached the depth)."""
+        depth, with the boxes the shallow one proved excluded (up to that depth the two searches are the same).
+        Without leaf rectangles the shallow search is the full one (no pair reached the depth)."""
         s = self.s
         if self.max_alive is None or min(s.leaf_depth, s.max_depth) <= SHALLOW_DEPTH:
             return self.search()
@@ -102,9 +103,13 @@ class Seeding:
             self.routed = True
             self.stats.bump("routed")
             return out
+        # on to the full depth; the shallow search's proved claims are kept (recorded, their boxes excluded)
+        take = s.proved.take_proof
+        for c, pr in zip(out.claims, out.proofs):
+            take(c, pr)
         self.depth = None
         self.stats.float_rerun = True
-        return self.search()
+        return self.search(list(s.boxes))
 
     def rounds(self) -> tuple:
         """The float rounds: (the last float search's Outcome, its claims whose float proof failed, those of
@@ -140,7 +145,6 @@ class Seeding:
             # some boxes were too large to prove: search again in floats, with every proved box (and
             # overlap) excluded and smaller boxes (cheap; the Arb search would be costly)
             st.float_rounds = rnd + 2
-            s.rects = []
             excl = list(s.boxes) + (ends.analysed.rects if ends.analysed is not None else [])
             out = self.search(excl, 0.125 ** (rnd + 1))
         st.near_singular = len(singular)
