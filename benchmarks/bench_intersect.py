@@ -320,28 +320,37 @@ def criteria_comparison(pairs):
 
 
 def sigint_latency():
-    """Seconds from SIGINT to KeyboardInterrupt while a degree-20 pair runs in a loop (main thread)."""
+    """Seconds from SIGINT to KeyboardInterrupt while a degree-20 pair runs in a loop (main thread); the
+    signal is sent from a timer thread, again every 0.5 s if it did not arrive (the first send is timed),
+    and None after 10 s without the interrupt (the loop then stops)."""
+    import os
     import signal
     import threading
 
     rng = random.Random(7)
     a, b = random_curve(rng, 20), random_curve(rng, 20)
-    sent = {}
+    sent, gave_up = {}, threading.Event()
 
     def fire():
-        sent["t"] = time.perf_counter()
-        signal.raise_signal(signal.SIGINT) if threading.current_thread() is threading.main_thread() else \
-            __import__("os").kill(__import__("os").getpid(), signal.SIGINT)
+        for _ in range(20):
+            sent.setdefault("t", time.perf_counter())
+            os.kill(os.getpid(), signal.SIGINT)
+            if gave_up.wait(0.5):
+                return
+        gave_up.set()
 
     timer = threading.Timer(0.3, fire)
     timer.start()
     try:
-        while True:
+        while not gave_up.is_set():
             intersect(fresh(a), fresh(b), tol=2.0 ** -80)
+        return None
     except KeyboardInterrupt:
+        gave_up.set()
         return time.perf_counter() - sent["t"]
     finally:
-        timer.cancel()
+        gave_up.set()
+        timer.join()
 
 
 def main(argv=None):
@@ -381,6 +390,7 @@ def main(argv=None):
         print(f"{name}: median {results[name]['ours']['median_ms']:.3f} ms", file=sys.stderr, flush=True)
     full = not args.only
     crit = criteria_comparison(corpora["fixtures (53)"][0] + corpora["rational degree 1-5"][0]) if full else {}
+    print("criteria compared", file=sys.stderr, flush=True)
     latency = sigint_latency() if full else None
     result = {
         "generated": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
@@ -450,8 +460,9 @@ def report(result):
                       f"{_f(f.get('ratio_ours_over_it_median'), '{:.1f}')} / "
                       f"{_f(f.get('ratio_ours_over_it_p90'), '{:.1f}')}")
     con.print(t)
-    if result["sigint_latency_s"] is not None:
-        con.print(f"SIGINT during a degree-20 pair: KeyboardInterrupt after {result['sigint_latency_s'] * 1e3:.1f} ms")
+    lat = result["sigint_latency_s"]
+    if lat is not None:
+        con.print(f"SIGINT during a degree-20 pair: KeyboardInterrupt after {lat * 1e3:.1f} ms")
 
 
 if __name__ == "__main__":

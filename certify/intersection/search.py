@@ -8,15 +8,19 @@
    against the domain (endpoint hits, computed exactly only when a box touches t or s in {0, 1}:
    :mod:`.ends`) and against the zeros already recorded. Boxes too large to prove get up to two more float
    rounds with smaller boxes; what still fails is proved in Arb (:mod:`.krawczyk`) or searched rigorously
-   (step 4). When elimination is affordable, a failed claim at a near-singular float Jacobian (a tangency,
-   zeros close together: no smaller box would be proved) goes to step 4 at once, and the float search stops
-   at 256 live pairs per level instead of 4096 (a tangency's pairs multiply); if the resultant filter then
-   turns out unusable, the floats search on with the full budget.
+   (step 4). When elimination is affordable, tangencies are routed to step 4 early: the float search
+   first stops at pieces of width 2^-12, and when the pairs left there sit at nearly parallel tangents
+   their rectangles go to step 4 at once (else the search goes on to the full depth, keeping what it
+   proved); a failed claim at a near-singular float Jacobian (a tangency, zeros close together: no smaller
+   box would be proved) sends every failed claim to step 4 at once; and the float search stops at 256 live
+   pairs per level instead of 4096 (a tangency's pairs multiply); if the resultant filter then turns out
+   unusable, the floats search on with the full budget and depth.
 3. Ends and overlaps (:mod:`.ends`): only when regions are left (float resolution reached, too many live
    pairs, failed proofs, leaf rectangles) is the exact overlap analysis run (:mod:`.overlap`); its
    parameter rectangles are then excluded (the float search is re-run once when the pair budget was hit).
 4. Each connected region left is settled by local elimination when affordable (deg a * deg b <= 25:
-   :mod:`.elimination`, Descartes' rule and root isolation inside the region only), else by the Arb
+   :mod:`.elimination`, Descartes' rule and root isolation; the exact endpoint hits are certified first
+   only when a cluster may hold one, since elimination meets every hit in its regions), else by the Arb
    subdivision (:mod:`.subdivision`: pieces as Arb balls, hull and fat-strip enclosures, Krawczyk on flat
    pairs, elimination on failed flat pairs and crowded levels), down to tol/4; what stays is merged into
    ``cluster`` boxes.

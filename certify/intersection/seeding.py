@@ -3,7 +3,9 @@
 The float search prunes pairs of pieces only by rigorous float enclosures, proposes Krawczyk boxes
 (*claims*) and proves each in float64 ball arithmetic (:mod:`.floatproof`); :meth:`Seeding.rounds` hands
 the proofs to :class:`.proved.Proved` and searches again with smaller boxes while some are too large to
-prove. It also gives Arb's Krawczyk tests their preconditioner from the scaled float data.
+prove; when elimination is affordable it first searches to depth 2^-12 only and routes a tangency's
+leaf rectangles to elimination (:meth:`Seeding.first_search`). It also gives Arb's Krawczyk tests their
+preconditioner from the scaled float data.
 """
 from __future__ import annotations
 
