@@ -12,7 +12,7 @@
    first stops at pieces of width 2^-12, and when the pairs left there sit at nearly parallel tangents
    their rectangles go to step 4 at once (else the search goes on to the full depth, keeping what it
    proved); a failed claim at a near-singular float Jacobian (a tangency, zeros close together: no smaller
-   box would be proved) sends every failed claim to step 4 at once; and the float search stops at 256 live
+   box would be proved) sends every failed claim to step 4 at once; and the float search stops at 64 live
    pairs per level instead of 4096 (a tangency's pairs multiply); if the resultant filter then turns out
    unusable, the floats search on with the full budget and depth.
 3. Ends and overlaps (:mod:`.ends`): only when regions are left (float resolution reached, too many live

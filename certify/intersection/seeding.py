@@ -19,7 +19,7 @@ from .krawczyk import _inverse
 from .stats import phase
 
 FLOAT_ROUNDS = 3  # float searches (with smaller boxes each time) before failed boxes go to the Arb search
-ELIMINATE_FLOAT_ALIVE = 256  # the float search's pair budget per level when elimination is affordable
+ELIMINATE_FLOAT_ALIVE = 64  # the float search's pair budget per level when elimination is affordable
 NEAR_SINGULAR = 1e-4  # a failed claim with |det J| <= this (|J00| + |J10|)(|J01| + |J11|) at its seed
 SHALLOW_DEPTH = 12  # when elimination is affordable the floats first split pieces down to 2^-12 only
 NEARLY_PARALLEL = 1e-2  # a leaf rectangle of that search with |det J| <= this (...)(...) at its centre
