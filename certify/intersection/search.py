@@ -8,15 +8,19 @@
    against the domain (endpoint hits, computed exactly only when a box touches t or s in {0, 1}:
    :mod:`.ends`) and against the zeros already recorded. Boxes too large to prove get up to two more float
    rounds with smaller boxes; what still fails is proved in Arb (:mod:`.krawczyk`) or searched rigorously
-   (step 4). When elimination is affordable, a failed claim at a near-singular float Jacobian (a tangency,
-   zeros close together: no smaller box would be proved) goes to step 4 at once, and the float search stops
-   at 256 live pairs per level instead of 4096 (a tangency's pairs multiply); if the resultant filter then
-   turns out unusable, the floats search on with the full budget.
+   (step 4). When elimination is affordable, tangencies are routed to step 4 early: the float search
+   first stops at pieces of width 2^-12, and when the pairs left there sit at nearly parallel tangents
+   their rectangles go to step 4 at once (else the search goes on to the full depth, keeping what it
+   proved); a failed claim at a near-singular float Jacobian (a tangency, zeros close together: no smaller
+   box would be proved) sends every failed claim to step 4 at once; and the float search stops at 64 live
+   pairs per level instead of 4096 (a tangency's pairs multiply); if the resultant filter then turns out
+   unusable, the floats search on with the full budget and depth.
 3. Ends and overlaps (:mod:`.ends`): only when regions are left (float resolution reached, too many live
    pairs, failed proofs, leaf rectangles) is the exact overlap analysis run (:mod:`.overlap`); its
    parameter rectangles are then excluded (the float search is re-run once when the pair budget was hit).
 4. Each connected region left is settled by local elimination when affordable (deg a * deg b <= 25:
-   :mod:`.elimination`, Descartes' rule and root isolation inside the region only), else by the Arb
+   :mod:`.elimination`, Descartes' rule and root isolation; the exact endpoint hits are certified first
+   only when a cluster may hold one, since elimination meets every hit in its regions), else by the Arb
    subdivision (:mod:`.subdivision`: pieces as Arb balls, hull and fat-strip enclosures, Krawczyk on flat
    pairs, elimination on failed flat pairs and crowded levels), down to tol/4; what stays is merged into
    ``cluster`` boxes.
@@ -32,6 +36,7 @@ import time
 from flint import arb
 
 from ..kernel.balls import float_down, float_up
+from .boxindex import Boxes
 from .clusters import Rect, components, merge, wide
 from .elimination import Elimination, eliminable
 from .ends import Ends
@@ -42,7 +47,7 @@ from .result import CLUSTER, IntersectionResult
 from .seeding import Seeding
 from .stats import CPU, SearchStats, criterion_used
 from .subdivision import Subdivision
-from .system import System
+from .system import System, common_point
 
 
 def grid_rect(tlo, thi, slo, shi):
@@ -56,6 +61,11 @@ def grid_rect(tlo, thi, slo, shi):
         lo, hi = math.floor(lo * g) / g, math.ceil(hi * g) / g
         out += [max(lo, 0.0), min(hi, 1.0)]
     return tuple(out)
+
+
+def _on_border(r: Rect) -> bool:
+    """The cluster rectangle touches the border of [0, 1]^2 (it may hold an endpoint hit)."""
+    return r.t0 <= 0.0 or r.t1 >= 1.0 or r.s0 <= 0.0 or r.s1 >= 1.0
 
 
 class Search:
@@ -73,7 +83,7 @@ class Search:
         for key, info in (("a", self.ia), ("b", self.ib)):
             st.criterion_used[key] = criterion_used(criterion, info.criterion, info.n)
         self._system = None
-        self.boxes: list[tuple[float, float, float, float]] = []  # inward float boxes, each fully handled
+        self.boxes = Boxes()  # inward float boxes (t0, t1, s0, s1), each fully handled (indexed)
         self.rects: list[Rect] = []  # cluster rectangles
         self.cpu = CPU()
         can_eliminate = eliminable(self.ia.n, self.ib.n)
@@ -93,18 +103,11 @@ class Search:
     # -- shared bookkeeping ---------------------------------------------------------------------------
     def excluded(self, p, q) -> bool:
         """The pair of pieces lies in a box already handled."""
-        for t0, t1, s0, s1 in self.boxes:
-            if t0 <= p.t0 and p.t1 <= t1 and s0 <= q.t0 and q.t1 <= s1:
-                return True
-        return False
+        return self.boxes.containing(p.t0, p.t1, q.t0, q.t1)
 
     def point(self, t: arb, s: arb) -> tuple:
         """An enclosure of the common point of the ball box t x s (a's enclosure met with b's)."""
-        pa, pb = self.system.a.point(t), self.system.b.point(s)
-        out = []
-        for u, v in zip(pa, pb):
-            out.append(u.intersection(v) if u.overlaps(v) else u)
-        return tuple(out)
+        return common_point(self.system.a.point(t), self.system.b.point(s), self.a, self.b)
 
     def rect(self, t0, t1, s0, s1, xlo, xhi, ylo, yhi, balls=None) -> None:
         self.rects.append(Rect(t0, t1, s0, s1, xlo, xhi, ylo, yhi, balls))
@@ -135,8 +138,11 @@ class Search:
         # last resort: Arb on what is left, except where elimination will settle it
         failed = singular + [c for c in failed if c not in singular and not proved.certify_claim(c)]
         unresolved = list(out.stubborn) + [grid_rect(*c[2:]) for c in failed]
-        for r in out.leftovers:
-            self.rect(*r)
+        if self.seeding.routed:  # the floats stopped early at nearly parallel pieces: regions for elimination
+            unresolved += [r[:4] for r in out.leftovers]
+        else:
+            for r in out.leftovers:
+                self.rect(*r)
         if unresolved or out.leftovers:
             ends.coincidence  # needed: the regions left may hold coincident stretches
         # without the analysis no overlap of positive length exists: every region was pruned or lies in
@@ -146,7 +152,12 @@ class Search:
         if analysed is not None:
             self.boxes += analysed.rects  # solutions there are all on the reported overlaps
         if unresolved:
-            ends.certify_hits()
+            # the exact endpoint hits are certified first only where they may lie in a cluster (which a
+            # unique box around a hit would replace); otherwise elimination meets every hit in the regions
+            # left, and the rest of the domain was pruned or lies in proved boxes
+            hits = bool(self.rects)
+            if hits:
+                ends.certify_hits()
             left = []
             # settle each connected region at once when affordable (many rectangles: their hull)
             comps = components(unresolved) if len(unresolved) <= 64 else [unresolved]
@@ -155,6 +166,8 @@ class Search:
                        max(r[3] for r in comp))
                 if not self.elimination.rect(*box):
                     left += comp
+            if not hits and (left or any(_on_border(r) for r in self.rects)):
+                ends.certify_hits()
             if left:
                 self.subdivision.run(left)
         elif self.rects and any(wide(r, self.tol) for r in self.rects):
