@@ -114,8 +114,20 @@ def _batch_size(n_tasks: int, executor) -> int:
     return max(1, min(64, math.ceil(n_tasks / 64)))
 
 
+DEFAULT_MAX_CROSSINGS = None  # no limit in the API; the CLI's default is cli.arrange.MAX_CROSSINGS
+
+
+def _check_limit(max_crossings):
+    if max_crossings is None:
+        return None
+    if isinstance(max_crossings, bool) or not isinstance(max_crossings, int) or max_crossings < 0:
+        raise InvalidCurveError(f"max_crossings must be None or an integer >= 0, got {max_crossings!r}")
+    return max_crossings
+
+
 def arrange(curves, *, tol: float = 2.0 ** -40, executor=None, contours=None, joins=None, labels=None,
-            progress=None, broad_phase: str = "sweep") -> Arrangement:
+            progress=None, broad_phase: str = "sweep", max_crossings: int | None = None,
+            screen: bool = True) -> Arrangement:
     """Every intersection among ``curves`` (planar rational Bezier curves), certified complete.
 
     * Distinct curves i < j: every common point a_i(t) = a_j(s) lies in a returned box or overlap (t on i,
@@ -135,17 +147,27 @@ def arrange(curves, *, tol: float = 2.0 ** -40, executor=None, contours=None, jo
       ``client.get_executor()``): the narrow phase runs there as batches of picklable tasks; the answer is the
       same, bit for bit, as the sequential one.
     * ``labels``: per curve its (path, segment) in the source document (default (i, 0)).
-    * ``progress``: called as progress(done, total) as tasks finish.
-    * ``broad_phase``: "sweep" (default), "strtree" (needs shapely) or "all" (every pair; for checking).
+    * ``progress``: called as progress(done, total) as the work goes on (total: the self-intersection tasks
+      plus the candidate pairs).
+    * ``broad_phase``: "sweep" (default; streamed in chunks, memory O(curves + chunk)), "strtree" (needs
+      shapely) or "all" (every pair; for checking).
+    * ``max_crossings``: stop once this many intersection records other than joins are found; the result
+      then has ``complete=False`` and ``reason`` (also ``stats["stopped"]``) says why; what was found is
+      returned, each record certified as always. None (default): no limit.
+    * ``screen``: settle the common cases by the float screens of :mod:`.screen` (hulls proved apart,
+      injective segments, joins proved with h = 1), vectorised; False runs every pair through the exact
+      per-pair path (the same answer, slower; for checking).
 
-    Raises :class:`certify.InvalidCurveError` on bad curves, contours or tol.
+    Raises :class:`certify.InvalidCurveError` on bad curves, contours, tol or max_crossings.
     """
     from ..intersection.validate import check_tol
+    from .job import Job
 
     t_wall = time.perf_counter()
     curves, joins, labels, input_error = _from_drawing(curves, joins, labels)
     curves = _check_curves(curves)
     tol = check_tol(tol)
+    limit = _check_limit(max_crossings)
     if broad_phase not in BROAD_PHASES:
         raise InvalidCurveError(f"unknown broad phase {broad_phase!r}; known: {', '.join(BROAD_PHASES)}")
     n = len(curves)
@@ -155,50 +177,30 @@ def arrange(curves, *, tol: float = 2.0 ** -40, executor=None, contours=None, jo
         raise InvalidCurveError(f"{len(labels)} labels for {n} curves")
     joins, inexact = find_joins(curves, contours, joins)
 
+    job = Job(curves, joins, tol, screen=screen, limit=limit, progress=progress)
     t_broad = time.perf_counter()
     boxes = [control_box(c) for c in curves]
-    candidates = BROAD_PHASES[broad_phase](boxes)
+    chunks, n_candidates = job.candidates(boxes, broad_phase)
     broad_seconds = time.perf_counter() - t_broad
+    job.run(chunks, n_candidates, executor)
 
-    # curve by curve: its self task, then its pairs with later curves (batches then share curves)
-    by_first: dict = {}
-    for i, j in candidates:
-        by_first.setdefault(i, []).append(j)
-    tasks = []
-    for i in range(n):
-        if curves[i].degree >= 2:
-            tasks.append(("self", i, "closed" in joins.get((i, i), ())))
-        tasks += [("pair", i, j, tuple(sorted(joins.get((i, j), ())))) for j in by_first.get(i, ())]
-    if executor is None:
-        batches = [(tol, None, tasks)]
-        results = _run_here(tol, curves, tasks, progress)
-    else:
-        batches = make_batches(tol, curves, tasks, _batch_size(len(tasks), executor))
-        results = _run(batches, executor, progress, len(tasks))
-
-    records, overlaps, complete = [], [], True
-    counters = {"intersect_calls": 0, "pieces": 0, "joins_proved": 0, "hulls_disjoint": 0}
-    cpu = 0.0
-    for recs, ovs, ok, cnt in results:
-        records += [CurveIntersection.from_state(r) for r in recs]
-        overlaps += [CurveOverlap.from_state(o) for o in ovs]
-        complete &= ok
-        for key in ("intersect_calls", "pieces", "joins_proved", "hulls_disjoint"):
-            counters[key] += cnt.get(key, 0)
-        cpu += cnt.get("cpu_seconds", 0.0)
+    records = [CurveIntersection.from_state(r) for r in job.records]
+    overlaps = [CurveOverlap.from_state(o) for o in job.overlaps]
     records.sort(key=sort_key)
     overlaps.sort(key=lambda o: (o.a, o.b, float(o.t_lo.mid()), float(o.s_lo.mid())))
+    counters = job.counters
     n_joins = sum(len(v) for v in joins.values())
     stats = {
         "curves": n,
         "all_pairs": n * (n - 1) // 2,
-        "candidate_pairs": len(candidates),
+        "candidate_pairs": n_candidates,
         "broad_phase": broad_phase,
-        "broad_seconds": broad_seconds,
-        "self_tasks": sum(1 for t in tasks if t[0] == "self"),
+        "broad_seconds": broad_seconds + job.broad_seconds,
+        "self_tasks": job.self_tasks,
         "pieces": counters["pieces"],
         "intersect_calls": counters["intersect_calls"],
         "hulls_disjoint": counters["hulls_disjoint"],
+        "screened": dict(job.screened),
         "joins": n_joins,
         "joins_proved": counters["joins_proved"],
         "joins_not_exact": inexact,
@@ -208,48 +210,14 @@ def arrange(curves, *, tol: float = 2.0 ** -40, executor=None, contours=None, jo
         "widest_cluster": max((2 * float(max(x.t.rad(), x.s.rad())) for x in records if x.status == "cluster"),
                               default=0.0),
         "tol": tol,
-        "batches": len(batches) if executor is not None else 0,
+        "batches": job.batches if executor is not None else 0,
         "executor": "sequential" if executor is None else type(executor).__name__,
-        "task_cpu_seconds": cpu,
+        "task_cpu_seconds": counters["cpu_seconds"],
         "seconds": time.perf_counter() - t_wall,
     }
+    if job.reason is not None:
+        stats["stopped"] = job.reason
     if input_error:  # the reader approximated irrational data: the boxes are for the curves it returned
         stats["input_error"] = str(input_error)
-    return Arrangement(curves=curves, intersections=records, overlaps=overlaps, complete=complete, stats=stats,
-                       labels=[tuple(x) for x in labels])
-
-
-def _run_here(tol: float, curves: list, tasks: list, progress) -> list:
-    """The tasks in this process, one Hodograph cache for all of them."""
-    from .tasks import run_task
-
-    cache: dict = {}
-    table = dict(enumerate(curves))
-    out = []
-    step = max(1, len(tasks) // 100)
-    for k, task in enumerate(tasks, 1):
-        out.append(run_task(tol, table, task, cache))
-        if progress and (k % step == 0 or k == len(tasks)):
-            progress(k, len(tasks))
-    return out
-
-
-def _run(batches: list, executor, progress, total: int) -> list:
-    from concurrent.futures import as_completed
-
-    from .tasks import run_batch
-
-    out: list = []
-    done = 0
-
-    futures = {executor.submit(run_batch, b): k for k, b in enumerate(batches)}
-    by_index: dict = {}
-    for fut in as_completed(futures):
-        k = futures[fut]
-        by_index[k] = fut.result()
-        done += len(batches[k][2])
-        if progress:
-            progress(done, total)
-    for k in range(len(batches)):
-        out += by_index[k]
-    return out
+    return Arrangement(curves=curves, intersections=records, overlaps=overlaps, complete=job.complete,
+                       stats=stats, labels=[tuple(x) for x in labels], reason=job.reason)

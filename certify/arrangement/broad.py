@@ -68,30 +68,31 @@ def boxes_meet(a: Box, b: Box) -> bool:
     return a[0] <= b[2] and b[0] <= a[2] and a[1] <= b[3] and b[1] <= a[3]
 
 
-def sweep_pairs(boxes, chunk: int = 1 << 22) -> list[tuple[int, int]]:
-    """Every pair (i, j), i < j, of closed boxes that meet, sorted (sort and sweep on x, vectorised).
+def sweep_chunks(boxes, chunk: int = 1 << 20):
+    """The pairs of :func:`sweep_pairs` as a stream of chunks (a, b) of numpy int arrays, a < b, at most
+    about ``chunk`` x-overlapping pairs examined per chunk (memory O(n + chunk), whatever the number of
+    pairs), in no particular order within a chunk. ``boxes``: a sequence of (xlo, ylo, xhi, yhi) or an
+    (n, 4) array.
 
     After sorting by the left edge, the boxes meeting box k in x and coming after it are the run
-    k+1 .. end[k]-1, end[k] found by binary search of its right edge among the left edges; all such
-    (k, j) are generated at once (numpy, in chunks of at most ``chunk`` pairs) and kept when their
-    y-ranges meet."""
-    n = len(boxes)
+    k+1 .. end[k]-1, end[k] found by binary search of its right edge among the left edges; the (k, j) of
+    consecutive runs are generated together and kept when their y-ranges meet."""
+    import numpy as np
+
+    arr = np.asarray(boxes, dtype=float).reshape(-1, 4)
+    n = len(arr)
     if n < 2:
-        return []
-    try:
-        import numpy as np
-    except ImportError:  # numpy is an optional extra: the same sweep in plain Python
-        return _sweep_python(boxes)
-    arr = np.asarray(boxes, dtype=float).reshape(n, 4)
+        return
     order = np.argsort(arr[:, 0], kind="stable")
     xlo, ylo, xhi, yhi = (arr[order, k] for k in range(4))
     ends = np.searchsorted(xlo, xhi, side="right")  # boxes j > k with xlo[j] <= xhi[k] meet k in x
     counts = np.maximum(ends - np.arange(1, n + 1), 0)
-    out_a, out_b = [], []
+    csum = np.cumsum(counts)
     k0 = 0
     while k0 < n:
-        csum = np.cumsum(counts[k0:])
-        k1 = k0 + max(1, int(np.searchsorted(csum, chunk, side="right")))
+        base = csum[k0 - 1] if k0 else 0
+        k1 = max(k0 + 1, int(np.searchsorted(csum, base + chunk, side="right")))
+        k1 = min(k1, n)
         c = counts[k0:k1]
         total = int(c.sum())
         if total:
@@ -100,12 +101,25 @@ def sweep_pairs(boxes, chunk: int = 1 << 22) -> list[tuple[int, int]]:
             second = first + 1 + (np.arange(total) - starts)
             keep = (ylo[second] <= yhi[first]) & (ylo[first] <= yhi[second])
             a, b = order[first[keep]], order[second[keep]]
-            out_a.append(np.minimum(a, b))
-            out_b.append(np.maximum(a, b))
+            if len(a):
+                yield np.minimum(a, b), np.maximum(a, b)
         k0 = k1
-    if not out_a:
+
+
+def sweep_pairs(boxes, chunk: int = 1 << 22) -> list[tuple[int, int]]:
+    """Every pair (i, j), i < j, of closed boxes that meet, sorted (sort and sweep on x, vectorised:
+    :func:`sweep_chunks`)."""
+    if len(boxes) < 2:
         return []
-    a, b = np.concatenate(out_a), np.concatenate(out_b)
+    try:
+        import numpy as np
+    except ImportError:  # numpy is an optional extra: the same sweep in plain Python
+        return _sweep_python(boxes)
+    parts = list(sweep_chunks(boxes, chunk))
+    if not parts:
+        return []
+    a = np.concatenate([p[0] for p in parts])
+    b = np.concatenate([p[1] for p in parts])
     idx = np.lexsort((b, a))
     return list(zip(a[idx].tolist(), b[idx].tolist()))
 

@@ -11,8 +11,9 @@ from dataclasses import dataclass, field
 
 from flint import arb, ctx, fmpq
 
-from ..kernel.balls import BallState, dyadic, from_state as ball, state as ball_state
+from ..kernel.balls import BallState, dyadic, exact, float_up as ball_float_up, from_state as ball, state as ball_state
 from ..kernel.decimals import interval
+from ..kernel.fp import nearest
 
 UNIQUE = "unique"
 CLUSTER = "cluster"
@@ -74,7 +75,13 @@ class CurveIntersection:
         of one pair of curves apart)."""
         return {"a": self.a, "b": self.b, "t": interval(self.t, digits), "s": interval(self.s, digits),
                 "point": [interval(self.point[0]), interval(self.point[1])], "status": self.status,
-                "join": bool(self.join)}
+                "join": bool(self.join), "mid": self.mid()}
+
+    def mid(self) -> dict:
+        """Float midpoints {"t", "s", "point": [x, y]} of the balls (nearest floats, for plotting and
+        numerics; the intervals are the certified answer)."""
+        return {"t": _float_mid(self.t), "s": _float_mid(self.s),
+                "point": [_float_mid(self.point[0]), _float_mid(self.point[1])]}
 
 
 @dataclass(frozen=True)
@@ -112,6 +119,20 @@ class CurveOverlap:
                 "s": [interval(self.s_lo, digits)[0], interval(self.s_hi, digits)[1]]}
 
 
+def _float_mid(x: arb) -> float:
+    """The float nearest to the ball's midpoint (inf beyond the float range; JSON then says so)."""
+    m = exact(x.mid())
+    try:
+        return nearest(m)
+    except OverflowError:
+        return float("inf") if m > 0 else float("-inf")
+
+
+def _rad_up(x: arb) -> float:
+    """A float >= the ball's radius."""
+    return ball_float_up(x.rad())
+
+
 def _show(x: arb) -> str:
     """A ball as a short readable interval: the number when it is exact or tighter than 12 digits show."""
     with ctx.workprec(256):
@@ -132,7 +153,9 @@ class Arrangement:
     joins), sorted by (a, b, t, s); ``overlaps``: :class:`CurveOverlap` stretches; ``complete``: every
     common point of two curves, and every self-intersection of a curve (a(t) = a(s), t != s), lies in a
     returned box or overlap; ``labels``: per curve its ``path`` and ``segment`` (document order);
-    ``stats``: work done (broad-phase candidates against all pairs, intersect calls, seconds, ...)."""
+    ``stats``: work done (broad-phase candidates against all pairs, intersect calls, seconds, ...);
+    ``reason``: why the search stopped early (``max_crossings`` reached; then ``complete`` is False), else
+    None."""
 
     curves: list
     intersections: list = field(default_factory=list)
@@ -140,6 +163,7 @@ class Arrangement:
     complete: bool = True
     stats: dict = field(default_factory=dict)
     labels: list = field(default_factory=list)
+    reason: str | None = None
 
     @property
     def crossings(self) -> list:
@@ -188,12 +212,37 @@ class Arrangement:
 
     def to_dict(self) -> dict:
         """The ``certify arrange --json`` object: {"curves", "intersections", "overlaps", "complete",
-        "stats"}, every interval ["lo", "hi"] decimal strings rounded outward."""
+        "stats"} (and "reason" when the search stopped early), every interval ["lo", "hi"] decimal strings
+        rounded outward; each intersection also has "mid", float midpoints beside its intervals."""
         di, do = self.print_digits()
-        return {
+        out = {
             "curves": self.curve_records(),
             "intersections": [x.to_dict(d) for x, d in zip(self.intersections, di)],
             "overlaps": [o.to_dict(d) for o, d in zip(self.overlaps, do)],
             "complete": bool(self.complete),
             "stats": dict(self.stats),
+        }
+        if self.reason is not None:
+            out["reason"] = self.reason
+        return out
+
+    def to_numpy(self) -> dict:
+        """The intersections as float64 numpy arrays (midpoints of the certified balls, nearest floats):
+        {"a", "b" (int64), "t", "s", "x", "y", "t_rad", "s_rad" (float64: an upper bound of each ball's
+        radius), "unique", "join" (bool)}, one entry per record, in the order of ``intersections``."""
+        import numpy as np
+
+        xs = self.intersections
+        mids = [x.mid() for x in xs]
+        return {
+            "a": np.array([x.a for x in xs], dtype=np.int64),
+            "b": np.array([x.b for x in xs], dtype=np.int64),
+            "t": np.array([m["t"] for m in mids], dtype=np.float64),
+            "s": np.array([m["s"] for m in mids], dtype=np.float64),
+            "x": np.array([m["point"][0] for m in mids], dtype=np.float64),
+            "y": np.array([m["point"][1] for m in mids], dtype=np.float64),
+            "t_rad": np.array([_rad_up(x.t) for x in xs], dtype=np.float64),
+            "s_rad": np.array([_rad_up(x.s) for x in xs], dtype=np.float64),
+            "unique": np.array([x.status == UNIQUE for x in xs], dtype=bool),
+            "join": np.array([bool(x.join) for x in xs], dtype=bool),
         }

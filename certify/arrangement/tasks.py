@@ -16,8 +16,9 @@ from flint import arb, ctx
 from ..curve import RationalBezier
 from ..kernel.balls import bits_below_point, stable
 from .monotone import Hodograph
-from .pairs import pair_intersections
-from .result import CLUSTER, ball_state
+from .pairs import END_START, START_END, pair_intersections
+from .pieces import Box
+from .result import CLUSTER, UNIQUE, ball_state
 from .selfx import self_intersections
 
 
@@ -51,6 +52,18 @@ def _records(i: int, j: int, boxes, overlaps) -> tuple[list, list]:
                      ball_state(b.point[1]), status, "join" in b.tags))
     ovs = [(i, j) + tuple(ball_state(x) for x in o) for o in overlaps]
     return recs, ovs
+
+
+def join_records(i: int, j: int, kinds: tuple, a) -> list:
+    """The records of joins of curves i < j (``a`` = curve i) proved with h = 1 by a screen: the boxes
+    :func:`.pairs.pair_intersections` returns then (the shared point, unique, tagged join), as states."""
+    out = []
+    with ctx.workprec(53):  # as in run_task
+        for kind in (END_START, START_END):
+            if kind in kinds:
+                t, s, p = (arb(1), arb(0), a.points[-1]) if kind == END_START else (arb(0), arb(1), a.points[0])
+                out.append(Box(t, s, tuple(arb(c) for c in p), UNIQUE, {"join", "proved"}))
+        return _records(i, j, out, [])[0]
 
 
 def run_task(tol: float, curves: dict, task: tuple, hodographs: dict | None = None) -> tuple:

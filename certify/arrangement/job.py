@@ -1,0 +1,208 @@
+"""One :func:`certify.arrange` job: candidate pairs streamed from the broad phase, the float screens
+(:mod:`.screen`) applied to each chunk at once, what is left run as tasks (:mod:`.tasks`) here or on an
+executor, with a limit on the records found and a progress callback.
+
+Memory is O(curves + chunk + records): the candidate pairs are never all held at once (the sweep is
+streamed, :func:`.broad.sweep_chunks`), and at most :data:`IN_FLIGHT` batches wait on an executor.
+A job stopped by its limit is marked incomplete with its reason; everything it returns is certified.
+"""
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from .broad import sweep_chunks
+from .screen import CurveArrays, apart, joins_h1, monotone
+from .tasks import join_records, make_batches, run_batch, run_task
+
+CHUNK = 1 << 18  # x-overlapping pairs examined per chunk of the sweep
+SELF_CHUNK = 4096  # self-intersection tasks per chunk
+IN_FLIGHT = 64  # batches submitted to an executor and not yet collected
+BATCH = 64  # at most this many tasks per batch
+
+
+class Job:
+    def __init__(self, curves, joins: dict, tol: float, *, screen: bool, limit, progress):
+        self.curves, self.joins, self.tol = curves, joins, tol
+        self.limit, self.progress = limit, progress
+        self.arrays = CurveArrays(curves) if screen else None
+        self.records: list = []
+        self.overlaps: list = []
+        self.complete = True
+        self.reason: str | None = None
+        self.counters = {"intersect_calls": 0, "pieces": 0, "joins_proved": 0, "hulls_disjoint": 0,
+                         "cpu_seconds": 0.0}
+        self.screened = {"apart": 0, "injective": 0, "joins": 0}
+        self.found = 0  # records other than joins
+        self.done = self.total = 0
+        self.batches = 0
+        self.broad_seconds = 0.0
+        self.self_tasks = 0
+        self._next_report = 0
+        n = len(curves)
+        keys = [i * n + j for (i, j) in joins if i != j]
+        self._join_keys = np.array(sorted(keys), dtype=np.int64)
+
+    # -- the broad phase ---------------------------------------------------------------------------
+    def candidates(self, boxes, broad_phase: str):
+        """(an iterable of chunks (a, b) of candidate pairs, their number)."""
+        from . import BROAD_PHASES
+
+        if broad_phase != "sweep":
+            pairs = BROAD_PHASES[broad_phase](boxes)
+            if not pairs:
+                return [], 0
+            arr = np.array(pairs, dtype=np.int64).reshape(-1, 2)
+            return [(arr[:, 0], arr[:, 1])], len(arr)
+        arr = np.asarray(boxes, dtype=float).reshape(-1, 4)
+        first = list(_take(sweep_chunks(arr, CHUNK), 4))
+        if len(first) < 4:  # small jobs: held at once
+            return first, sum(len(a) for a, _ in first)
+        count = sum(len(a) for a, _ in sweep_chunks(arr, CHUNK))  # a counting pass, for progress and stats
+        return sweep_chunks(arr, CHUNK), count
+
+    # -- the narrow phase --------------------------------------------------------------------------
+    def _self_tasks(self):
+        curves, joins = self.curves, self.joins
+        idx = np.array([i for i, c in enumerate(curves) if c.degree >= 2], dtype=np.int64)
+        self.self_tasks = len(idx)
+        closed = np.array([(int(i), int(i)) in joins for i in idx], dtype=bool)
+        skip = np.zeros(len(idx), dtype=bool)
+        if self.arrays is not None and len(idx):
+            skip = monotone(self.arrays, idx) & ~closed
+        n_skip = int(skip.sum())
+        self.screened["injective"] += n_skip
+        self.counters["pieces"] += n_skip  # the exact path keeps each as one piece
+        self.done += n_skip
+        rest = [("self", int(i), bool(c)) for i, c in zip(idx[~skip], closed[~skip])]
+        for k in range(0, len(rest), SELF_CHUNK):
+            yield rest[k:k + SELF_CHUNK]
+
+    def _pair_tasks(self, a: np.ndarray, b: np.ndarray) -> list:
+        n = len(self.curves)
+        if len(self._join_keys):
+            is_join = np.isin(a * n + b, self._join_keys)
+        else:
+            is_join = np.zeros(len(a), dtype=bool)
+        pa, pb = a[~is_join], b[~is_join]
+        if self.arrays is not None and len(pa):
+            sep = apart(self.arrays, pa, pb)
+            k = int(sep.sum())
+            self.screened["apart"] += k
+            self.counters["hulls_disjoint"] += k
+            self.done += k
+            pa, pb = pa[~sep], pb[~sep]
+        tasks = [("pair", i, j, ()) for i, j in zip(pa.tolist(), pb.tolist())]
+        ja, jb = a[is_join], b[is_join]
+        if len(ja):
+            proved = joins_h1(self.arrays, ja, jb) if self.arrays is not None else np.zeros(len(ja), bool)
+            for i, j, ok in zip(ja.tolist(), jb.tolist(), proved.tolist()):
+                kinds = tuple(sorted(self.joins[(i, j)]))
+                if ok:
+                    self.records += join_records(i, j, kinds, self.curves[i])
+                    self.counters["joins_proved"] += len(kinds)
+                    self.screened["joins"] += 1
+                    self.done += 1
+                else:
+                    tasks.append(("pair", i, j, kinds))
+        return tasks
+
+    def _task_lists(self, chunks):
+        yield from self._self_tasks()
+        for a, b in chunks:
+            t0 = time.perf_counter()
+            a, b = np.asarray(a, dtype=np.int64), np.asarray(b, dtype=np.int64)
+            tasks = self._pair_tasks(a, b)
+            self.broad_seconds += time.perf_counter() - t0
+            self._report()
+            yield tasks
+
+    def _add(self, result) -> None:
+        recs, ovs, ok, cnt = result
+        self.records += recs
+        self.overlaps += ovs
+        self.complete &= ok
+        self.found += sum(1 for r in recs if not r[7])
+        for key in ("intersect_calls", "pieces", "joins_proved", "hulls_disjoint"):
+            self.counters[key] += cnt.get(key, 0)
+        self.counters["cpu_seconds"] += cnt.get("cpu_seconds", 0.0)
+
+    def _full(self) -> bool:
+        return self.limit is not None and self.found >= self.limit
+
+    def _stop(self) -> None:
+        self.complete = False
+        self.reason = (f"stopped at max_crossings = {self.limit}: {self.found} intersection(s) found, "
+                       f"{self.total - self.done} of {self.total} tasks not run")
+
+    def _report(self, force: bool = False) -> None:
+        if self.progress and (force or self.done >= self._next_report):
+            self.progress(self.done, self.total)
+            self._next_report = self.done + max(1, self.total // 200)
+
+    def run(self, chunks, n_candidates: int, executor=None) -> None:
+        self.total = sum(1 for c in self.curves if c.degree >= 2) + n_candidates
+        lists = self._task_lists(chunks)
+        if executor is None:
+            self._run_here(lists)
+        else:
+            self._run_on(lists, executor)
+        if self.reason is None and self._full() and self.done < self.total:
+            self._stop()
+        self._report(force=True)
+
+    def _run_here(self, lists) -> None:
+        table = dict(enumerate(self.curves))
+        cache: dict = {}
+        for tasks in lists:
+            for task in tasks:
+                if self._full():
+                    self._stop()
+                    return
+                self._add(run_task(self.tol, table, task, cache))
+                self.done += 1
+                self._report()
+
+    def _run_on(self, lists, executor) -> None:
+        from concurrent.futures import FIRST_COMPLETED, wait
+
+        pending: dict = {}
+
+        def collect(block: bool) -> None:
+            if not pending:
+                return
+            done, _ = wait(list(pending), return_when=FIRST_COMPLETED, timeout=None if block else 0)
+            for fut in done:
+                size = pending.pop(fut)
+                for res in fut.result():
+                    self._add(res)
+                self.done += size
+                self._report()
+
+        try:
+            for tasks in lists:
+                size = max(1, min(BATCH, -(-len(tasks) // 16)))
+                for batch in make_batches(self.tol, self.curves, tasks, size):
+                    while len(pending) >= IN_FLIGHT:
+                        collect(True)
+                    if self._full():
+                        self._stop()
+                        return
+                    pending[executor.submit(run_batch, batch)] = len(batch[2])
+                    self.batches += 1
+                collect(False)
+            while pending:
+                collect(True)
+        finally:
+            for fut in pending:
+                fut.cancel()
+
+
+def _take(it, k: int):
+    for _ in range(k):
+        try:
+            yield next(it)
+        except StopIteration:
+            return
+

@@ -1,0 +1,180 @@
+"""Float screens of the narrow phase, vectorised over a whole job: the common cases settled in float64 ball
+arithmetic with rigorous rounding, without a Python object per pair.
+
+The curves of a job are held as arrays (:class:`CurveArrays`, a struct of arrays): per curve its degree, whether
+it is polynomial, and its control points padded to four as float balls (m, r) that hold the exact rational
+coordinates (m the nearest float, r = up(u |m| + eta): one correctly rounded division, the model of
+:mod:`certify.kernel.fp`; ledger claim ``intersect.screen.point``). The exact data stays in the curves and
+is used by every case a screen does not settle. Ball sums and products are :func:`certify.kernel.fp.badd` /
+``bmul`` written for numpy arrays, operation for operation (each numpy ufunc rounds once, to nearest), so
+the lemma of ``up`` and the ball claims ``intersect.fp.ball.*`` cover them.
+
+Each screen answers "proved" or "not proved", and a proof gives exactly the answer of the exact path:
+
+* :func:`apart` — two curves (no join between them) whose control-point hulls are separated by a line
+  with normal n: every projection n . P_k of one curve's control points is certainly below every
+  projection of the other's (ledger ``intersect.screen.separated``). The hulls are then disjoint, so the
+  exact separating-axis test of :func:`certify.arrangement.broad.hulls_disjoint` (complete for disjoint
+  hulls) returns True as well and the pair has no intersection.
+* :func:`monotone` — a polynomial curve of degree 2 or 3 whose hodograph coefficients n (P_{k+1} - P_k) all
+  have d . v > 0 for one direction d: d . P is strictly increasing, the curve is injective. The exact path
+  (:mod:`.selfx`) then keeps [0, 1] as one good piece (for degree <= 3, D = g E with E of degree <= 1 or
+  g = 1, so the Bernstein coefficients of sign(g) E lie in the same half-plane) and reports nothing.
+* :func:`joins_h1` — consecutive polynomial segments of degree <= 3 whose hodograph coefficients *together*
+  lie in one open half-plane: the path through the join is injective, so the two segments meet only at the
+  join, which :func:`certify.arrangement.pairs.prove_join` proves with h = 1 (no intersect call).
+
+NaN and infinities (coordinates beyond the float range) make every comparison false: not proved.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from ..kernel.fp import ETA, U, UP_C, UP_K, nearest
+
+PAD = 4  # control points per curve in the arrays (degree <= 3; higher degrees are never screened)
+_INF = np.inf
+
+
+def up(x):
+    """:func:`certify.kernel.fp.up` on arrays."""
+    return (x + UP_C) * UP_K
+
+
+def badd(am, ar, bm, br):
+    m = am + bm
+    return m, up((ar + br) + U * np.abs(m))
+
+
+def bsub(am, ar, bm, br):
+    m = am - bm
+    return m, up((ar + br) + U * np.abs(m))
+
+
+def bmul_exact(a, bm, br):
+    """The ball product of the float a (radius 0) and the ball (bm, br): :func:`certify.kernel.fp.bmul` with
+    a.r = 0 (the dropped terms are exact zeros)."""
+    m = a * bm
+    return m, up(((np.abs(a) * br + 0.0) + 0.0) + (U * np.abs(m) + ETA))
+
+
+def ball_lo(m, r):
+    return np.nextafter(m - r, -_INF)
+
+
+def ball_hi(m, r):
+    return np.nextafter(m + r, _INF)
+
+
+def _convert(q) -> float:
+    try:
+        return nearest(q)
+    except OverflowError:
+        return np.nan
+
+
+class CurveArrays:
+    """The curves of a job as arrays: ``deg`` (int), ``poly`` (polynomial), ``ok`` (degree <= 3, so the
+    screens apply), ``xm, xr, ym, yr`` of shape (n, PAD): control-point balls, the last point repeated
+    (the hull is unchanged)."""
+
+    def __init__(self, curves):
+        n = len(curves)
+        self.n = n
+        self.deg = np.fromiter((c.degree for c in curves), dtype=np.int64, count=n)
+        self.ok = self.deg <= PAD - 1
+        self.poly = np.zeros(n, dtype=bool)
+        xs = np.full((n, PAD), np.nan)
+        ys = np.full((n, PAD), np.nan)
+        for i, c in enumerate(curves):
+            if not self.ok[i]:
+                continue
+            pts = c.points
+            w0 = c.weights[0]
+            self.poly[i] = all(w == w0 for w in c.weights)
+            row_x, row_y = xs[i], ys[i]
+            for k in range(PAD):
+                p = pts[k if k < len(pts) else -1]
+                row_x[k] = _convert(p[0])
+                row_y[k] = _convert(p[1])
+        self.xm, self.ym = xs, ys
+        self.xr = up(U * np.abs(xs) + ETA)
+        self.yr = up(U * np.abs(ys) + ETA)
+
+
+def _project(nx, ny, xm, xr, ym, yr):
+    """Balls of n . P for float directions n (shape (..., 1)) and point balls (shape (..., PAD))."""
+    px, pr = bmul_exact(nx, xm, xr)
+    qx, qr = bmul_exact(ny, ym, yr)
+    return badd(px, pr, qx, qr)
+
+
+def apart(ca: CurveArrays, i: np.ndarray, j: np.ndarray) -> np.ndarray:
+    """For each pair (i[k], j[k]) of curves of degree <= 3: True when their control-point hulls are proved
+    disjoint (see the module docstring). Axes tried: the normals of the closed control polygons of both
+    curves and the direction joining their centroids."""
+    xa, ra, ya, sa = ca.xm[i], ca.xr[i], ca.ym[i], ca.yr[i]
+    xb, rb, yb, sb = ca.xm[j], ca.xr[j], ca.ym[j], ca.yr[j]
+    axes = []
+    for xm, ym in ((xa, ya), (xb, yb)):
+        ex = np.roll(xm, -1, axis=1) - xm
+        ey = np.roll(ym, -1, axis=1) - ym
+        axes.append((-ey, ex))  # normals of the edges k -> k+1 (and the closing edge)
+    cx = xb.mean(axis=1, keepdims=True) - xa.mean(axis=1, keepdims=True)
+    cy = yb.mean(axis=1, keepdims=True) - ya.mean(axis=1, keepdims=True)
+    nx = np.concatenate([axes[0][0], axes[1][0], cx], axis=1)  # (P, 2 PAD + 1)
+    ny = np.concatenate([axes[0][1], axes[1][1], cy], axis=1)
+    nx, ny = nx[:, :, None], ny[:, :, None]
+    pm, pr = _project(nx, ny, xa[:, None, :], ra[:, None, :], ya[:, None, :], sa[:, None, :])
+    qm, qr = _project(nx, ny, xb[:, None, :], rb[:, None, :], yb[:, None, :], sb[:, None, :])
+    a_lo, a_hi = ball_lo(pm, pr).min(axis=2), ball_hi(pm, pr).max(axis=2)
+    b_lo, b_hi = ball_lo(qm, qr).min(axis=2), ball_hi(qm, qr).max(axis=2)
+    sep = (a_hi < b_lo) | (b_hi < a_lo)
+    return sep.any(axis=1) & ca.ok[i] & ca.ok[j]
+
+
+def _hodograph(ca: CurveArrays, idx: np.ndarray):
+    """Balls of P_{k+1} - P_k (k < PAD - 1) and a mask of the real ones (k < degree)."""
+    xm, xr, ym, yr = ca.xm[idx], ca.xr[idx], ca.ym[idx], ca.yr[idx]
+    vx, vxr = bsub(xm[:, 1:], xr[:, 1:], xm[:, :-1], xr[:, :-1])
+    vy, vyr = bsub(ym[:, 1:], yr[:, 1:], ym[:, :-1], yr[:, :-1])
+    real = np.arange(PAD - 1)[None, :] < ca.deg[idx][:, None]
+    return vx, vxr, vy, vyr, real
+
+
+def _half_plane(vx, vxr, vy, vyr, real) -> np.ndarray:
+    """Rows whose real vectors all have lo(d . v) > 0 for one of two float directions d: the sum of the
+    unit vectors, or the sum of the vectors."""
+    with np.errstate(invalid="ignore", divide="ignore"):
+        norm = np.hypot(vx, vy)
+        ux = np.where(real, vx / norm, 0.0).sum(axis=1, keepdims=True)
+        uy = np.where(real, vy / norm, 0.0).sum(axis=1, keepdims=True)
+    sx = np.where(real, vx, 0.0).sum(axis=1, keepdims=True)
+    sy = np.where(real, vy, 0.0).sum(axis=1, keepdims=True)
+    out = np.zeros(len(vx), dtype=bool)
+    for dx, dy in ((ux, uy), (sx, sy)):
+        m, r = _project(dx, dy, vx, vxr, vy, vyr)
+        pos = (ball_lo(m, r) > 0) | ~real
+        out |= pos.all(axis=1)
+    return out
+
+
+def monotone(ca: CurveArrays, idx: np.ndarray) -> np.ndarray:
+    """For each curve idx[k]: True when it is polynomial of degree 2 or 3 and proved injective (module
+    docstring): its self-intersection task has no answer."""
+    if len(idx) == 0:
+        return np.zeros(0, dtype=bool)
+    vx, vxr, vy, vyr, real = _hodograph(ca, idx)
+    d = ca.deg[idx]
+    return _half_plane(vx, vxr, vy, vyr, real) & ca.poly[idx] & (d >= 2) & (d <= PAD - 1)
+
+
+def joins_h1(ca: CurveArrays, i: np.ndarray, j: np.ndarray) -> np.ndarray:
+    """For each pair of joined curves (i[k], j[k]): True when both are polynomial of degree <= 3 and their
+    hodograph coefficients together lie in one open half-plane, proved (module docstring)."""
+    if len(i) == 0:
+        return np.zeros(0, dtype=bool)
+    a = _hodograph(ca, i)
+    b = _hodograph(ca, j)
+    both = [np.concatenate([u, v], axis=1) for u, v in zip(a, b)]
+    return _half_plane(*both) & ca.poly[i] & ca.poly[j] & ca.ok[i] & ca.ok[j]
