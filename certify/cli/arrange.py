@@ -38,7 +38,13 @@ examples:
 "complete": bool, "stats": {...}} with a <= b (a = b: self-intersection, t before s), t on curve a, s on
 curve b, and every interval ["lo", "hi"] decimal strings rounded outward (rigorous bounds).
 
-exit codes: 0 ok; 2 bad input (one line on stderr)."""
+A run that reaches --max-crossings stops, says so in one line on stderr and prints what it found
+("complete": false, "reason" in --json). Progress goes to stderr on long runs (a bar on a terminal, plain
+lines otherwise); Ctrl-C stops within a second.
+
+exit codes: 0 ok (also when stopped at --max-crossings); 2 bad input (one line on stderr); 130 interrupted."""
+
+MAX_CROSSINGS = 1_000_000
 
 
 def add_parser(sub) -> None:
@@ -61,6 +67,9 @@ def add_parser(sub) -> None:
     p.add_argument("--tol", default=str(2.0 ** -40), metavar="X",
                    help="parameter width of the smallest boxes, in (0, 1) (default 2^-40)")
     p.add_argument("--all", action="store_true", help="list the joins in the table too (they are always in --json)")
+    p.add_argument("--max-crossings", type=int, default=MAX_CROSSINGS, metavar="N",
+                   help=f"stop after N intersections other than joins and print what was found, marked "
+                        f"incomplete (default {MAX_CROSSINGS:,})")
     p.set_defaults(run=run)
 
 
@@ -118,28 +127,79 @@ def _executor(args):
     return None, lambda: None
 
 
+def _abandon(executor) -> None:
+    """On Ctrl-C: drop the queued work of a local process pool instead of waiting for it."""
+    shutdown = getattr(executor, "shutdown", None)
+    if shutdown is not None:
+        try:
+            shutdown(wait=False, cancel_futures=True)
+        except TypeError:  # an executor without cancel_futures
+            shutdown(wait=False)
+
+
+class _progress:
+    """A progress callback for arrange on stderr: a rich bar on a terminal, else a plain line every few
+    seconds; nothing for --json on a terminal-less small job (nothing for runs under two seconds)."""
+
+    DELAY = 2.0
+
+    def __init__(self):
+        import time
+
+        self.tty = sys.stderr.isatty()
+        self.start = time.monotonic()
+        self.last = self.start
+        self.bar = None
+        self._time = time.monotonic
+
+    def __enter__(self):
+        return self
+
+    def __call__(self, done: int, total: int) -> None:
+        now = self._time()
+        if now - self.start < self.DELAY:
+            return
+        if self.tty:
+            if self.bar is None:
+                from rich.console import Console
+                from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+                self.bar = Progress(TextColumn("arrange"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                                    console=Console(stderr=True), transient=True)
+                self.bar.start()
+                self.task = self.bar.add_task("", total=total)
+            self.bar.update(self.task, completed=done, total=total)
+        elif now - self.last >= 5.0 or done == total:
+            self.last = now
+            print(f"arrange: {done:,} of {total:,} tasks, {now - self.start:.0f} s", file=sys.stderr, flush=True)
+
+    def __exit__(self, *exc):
+        if self.bar is not None:
+            self.bar.stop()
+        return False
+
+
 def run(args) -> int:
     from ..arrangement import arrange
 
     tol = _tol(args.tol)
     _check_executor_args(args)
     source = read_source(args.input, args)
+    if args.max_crossings < 0:
+        raise CertifyError("--max-crossings must be >= 0")
     executor, close = _executor(args)
     try:
-        show = not args.json and sys.stderr.isatty() and source.count > 50
-        if show:
-            from rich.console import Console
-            from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
-
-            with Progress(TextColumn("arrange"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
-                          console=Console(stderr=True), transient=True) as prog:
-                task = prog.add_task("", total=None)
-                result = arrange(source.data, tol=tol, executor=executor,
-                                 progress=lambda done, total: prog.update(task, completed=done, total=total))
-        else:
-            result = arrange(source.data, tol=tol, executor=executor)
+        with _progress() as report:
+            result = arrange(source.data, tol=tol, executor=executor, max_crossings=args.max_crossings,
+                             progress=report)
+    except KeyboardInterrupt:
+        _abandon(executor)
+        raise
     finally:
         close()
+    if result.reason is not None:
+        print(f"certify arrange: {result.reason}; the {len(result.crossings)} found are listed (certified), "
+              "raise --max-crossings to find the rest", file=sys.stderr)
     result.stats["jobs"] = args.jobs
     if args.scheduler:
         result.stats["scheduler"] = args.scheduler

@@ -352,8 +352,11 @@ class _Path:
         self.cur = self.start
 
     def finish(self):
+        """(segments, closed) per subpath; a subpath that ends exactly where it starts is closed without
+        ``z`` too (SVG fill closes it, so its last and first segments meet at a join)."""
         self._end_subpath(False)
-        return [(segs, bool(closed)) for segs, closed in self.subpaths if segs]
+        return [(segs, bool(closed) or segs[0][1].points[0] == segs[-1][1].points[-1])
+                for segs, closed in self.subpaths if segs]
 
     def arc(self, rx, ry, phi, large: bool, sweep: bool, p):
         p1 = self.cur

@@ -46,7 +46,8 @@ def test_json_contract(curves_file, capsys):
     assert d["complete"] is True and isinstance(d["stats"], dict)
     assert d["intersections"]
     for x in d["intersections"]:
-        assert set(x) == {"a", "b", "t", "s", "point", "status", "join"}
+        assert set(x) == {"a", "b", "t", "s", "point", "status", "join", "mid"}
+        assert set(x["mid"]) == {"t", "s", "point"} and all(isinstance(v, float) for v in x["mid"]["point"])
         assert isinstance(x["a"], int) and isinstance(x["b"], int) and x["a"] <= x["b"]
         assert x["status"] in ("unique", "cluster") and x["join"] is False
         t, s = _interval(x["t"]), _interval(x["s"])
@@ -118,3 +119,16 @@ def test_scheduler_without_distributed_is_one_line(curves_file, capsys, monkeypa
 def test_jobs_and_scheduler_together_is_an_error(curves_file, capsys):
     code, _, err = _run(capsys, str(curves_file), "--jobs", "2", "--scheduler", "tcp://127.0.0.1:8786")
     assert code == 2 and "not both" in err
+
+
+def test_max_crossings_stops_with_a_line_and_the_partial_result(curves_file, capsys):
+    code, out, err = _run(capsys, str(curves_file), "--json", "--max-crossings", "2")
+    assert code == 0
+    d = json.loads(out)
+    assert d["complete"] is False and "max_crossings" in d["reason"] and d["stats"]["stopped"] == d["reason"]
+    assert len([x for x in d["intersections"] if not x["join"]]) >= 2
+    assert len(err.strip().splitlines()) == 1 and "--max-crossings" in err
+    full = json.loads(_run(capsys, str(curves_file), "--json")[1])
+    assert full["complete"] is True and "reason" not in full
+    code, _, err = _run(capsys, str(curves_file), "--max-crossings", "-1")
+    assert code == 2 and len(err.strip().splitlines()) == 1

@@ -274,3 +274,19 @@ def test_file_and_repr(tmp_path):
     assert d.to_dict()["curves"] == [{"id": 0, "path": 0, "segment": 0, "degree": 3, "subpath": 0,
                                      "closed": False, "exact": True, "error": "0"}]
     assert d.curves == [RationalBezier([(0, 0), (1, 1), (2, 1), (3, 0)])]
+
+
+def test_a_subpath_ending_where_it_starts_is_closed_without_z():
+    """SVG fill closes a subpath whose last point is its first, so its ends meet at a join, with or
+    without ``z``; one that ends elsewhere stays open."""
+    d = read_svg(svg('<path d="M0 0 L4 0 L4 4 L0 0 M10 10 C 14 10 14 14 10 10 M20 0 L24 0 L24 4"/>'))
+    assert [(x.subpath, x.closed) for x in d] == [(0, True), (0, True), (0, True), (1, True), (2, False),
+                                                 (2, False)]
+    assert d.joins() == [(0, 1), (1, 2), (2, 0), (3, 3), (4, 5)]
+    with_z = read_svg(svg('<path d="M0 0 L4 0 L4 4 L0 0 z M10 10 C 14 10 14 14 10 10 z M20 0 L24 0 L24 4"/>'))
+    assert d.joins() == with_z.joins()
+    from certify import arrange
+
+    a, b = arrange(d), arrange(with_z)
+    assert a.to_dict()["intersections"] == b.to_dict()["intersections"]
+    assert len(a.crossings) == 0 and len(a.joins) == 5  # the triangle's three corners, the loop's end, one
