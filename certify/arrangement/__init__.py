@@ -27,7 +27,7 @@ from collections.abc import Iterable
 from ..errors import InvalidCurveError
 from .broad import brute_pairs, control_box, strtree_pairs, sweep_pairs
 from .pairs import END_START, START_END
-from .result import Arrangement, CurveIntersection, CurveOverlap, sort_key
+from .result import Arrangement, CurveIntersection, CurveOverlap, state_key
 from .tasks import make_batches
 
 __all__ = ["arrange", "Arrangement", "CurveIntersection", "CurveOverlap", "BROAD_PHASES"]
@@ -117,6 +117,20 @@ def _batch_size(n_tasks: int, executor) -> int:
 DEFAULT_MAX_CROSSINGS = None  # no limit in the API; the CLI's default is cli.arrange.MAX_CROSSINGS
 
 
+def _sorted(states: list) -> list:
+    """Record states in the order of :func:`.result.state_key`; the exact key only within runs of one
+    pair of curves (most pairs have one record)."""
+    states.sort(key=lambda st: (st[0], st[1]))
+    out, k = [], 0
+    while k < len(states):
+        m = k + 1
+        while m < len(states) and states[m][0] == states[k][0] and states[m][1] == states[k][1]:
+            m += 1
+        out += states[k:m] if m == k + 1 else sorted(states[k:m], key=state_key)
+        k = m
+    return out
+
+
 def _check_limit(max_crossings):
     if max_crossings is None:
         return None
@@ -179,14 +193,14 @@ def arrange(curves, *, tol: float = 2.0 ** -40, executor=None, contours=None, jo
 
     job = Job(curves, joins, tol, screen=screen, limit=limit, progress=progress)
     t_broad = time.perf_counter()
-    boxes = [control_box(c) for c in curves]
+    boxes = job.boxes()
     chunks, n_candidates = job.candidates(boxes, broad_phase)
     broad_seconds = time.perf_counter() - t_broad
     job.run(chunks, n_candidates, executor)
 
+    job.records = _sorted(job.records)
     records = [CurveIntersection.from_state(r) for r in job.records]
     overlaps = [CurveOverlap.from_state(o) for o in job.overlaps]
-    records.sort(key=sort_key)
     overlaps.sort(key=lambda o: (o.a, o.b, float(o.t_lo.mid()), float(o.s_lo.mid())))
     counters = job.counters
     n_joins = sum(len(v) for v in joins.values())

@@ -12,7 +12,7 @@ import time
 
 import numpy as np
 
-from .broad import sweep_chunks
+from .broad import control_box, sweep_chunks
 from .screen import CurveArrays, apart, joins_h1, monotone
 from .tasks import join_records, make_batches, run_batch, run_task
 
@@ -40,11 +40,25 @@ class Job:
         self.broad_seconds = 0.0
         self.self_tasks = 0
         self._next_report = 0
+        self._points: dict = {}
         n = len(curves)
         keys = [i * n + j for (i, j) in joins if i != j]
         self._join_keys = np.array(sorted(keys), dtype=np.int64)
 
     # -- the broad phase ---------------------------------------------------------------------------
+    def boxes(self) -> list:
+        """The certified control box of every curve (:func:`.broad.control_box`; for curves whose
+        coordinates the floats hold exactly, the min / max of the arrays, the same floats)."""
+        ca = self.arrays
+        if ca is None:
+            return [control_box(c) for c in self.curves]
+        with np.errstate(invalid="ignore"):
+            arr = np.column_stack([ca.xm.min(axis=1), ca.ym.min(axis=1), ca.xm.max(axis=1), ca.ym.max(axis=1)])
+        out = arr.tolist()
+        for i in np.flatnonzero(~ca.exact).tolist():
+            out[i] = control_box(self.curves[i])
+        return out
+
     def candidates(self, boxes, broad_phase: str):
         """(an iterable of chunks (a, b) of candidate pairs, their number)."""
         from . import BROAD_PHASES
@@ -100,7 +114,7 @@ class Job:
             for i, j, ok in zip(ja.tolist(), jb.tolist(), proved.tolist()):
                 kinds = tuple(sorted(self.joins[(i, j)]))
                 if ok:
-                    self.records += join_records(i, j, kinds, self.curves[i])
+                    self.records += join_records(i, j, kinds, self.curves[i], self._points)
                     self.counters["joins_proved"] += len(kinds)
                     self.screened["joins"] += 1
                     self.done += 1

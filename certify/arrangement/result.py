@@ -140,9 +140,13 @@ def _show(x: arb) -> str:
     return lo if lo == hi else f"[{lo}, {hi}]"
 
 
+def state_key(st: tuple):
+    """The order of records (a, b, t, s) from a record's state."""
+    return (st[0], st[1], _mid(st[2]), _mid(st[3]), _lo(st[2]), _lo(st[3]))
+
+
 def sort_key(x: CurveIntersection):
-    st = x.state()
-    return (x.a, x.b, _mid(st[2]), _mid(st[3]), _lo(st[2]), _lo(st[3]))
+    return state_key(x.state())
 
 
 @dataclass

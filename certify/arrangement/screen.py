@@ -4,7 +4,8 @@ arithmetic with rigorous rounding, without a Python object per pair.
 The curves of a job are held as arrays (:class:`CurveArrays`, a struct of arrays): per curve its degree, whether
 it is polynomial, and its control points padded to four as float balls (m, r) that hold the exact rational
 coordinates (m the nearest float, r = up(u |m| + eta): one correctly rounded division, the model of
-:mod:`certify.kernel.fp`; ledger claim ``intersect.screen.point``). The exact data stays in the curves and
+:mod:`certify.kernel.fp`; ledger claim ``intersect.screen.point``; r = 0 for an integer below 2^53, which
+or a half-integer, which the float holds exactly). The exact data stays in the curves and
 is used by every case a screen does not settle. Ball sums and products are :func:`certify.kernel.fp.badd` /
 ``bmul`` written for numpy arrays, operation for operation (each numpy ufunc rounds once, to nearest), so
 the lemma of ``up`` and the ball claims ``intersect.fp.ball.*`` cover them.
@@ -30,7 +31,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..kernel.fp import ETA, U, UP_C, UP_K, nearest
+from ..kernel.fp import ETA, U, UP_C, UP_K
 
 PAD = 4  # control points per curve in the arrays (degree <= 3; higher degrees are never screened)
 _INF = np.inf
@@ -66,40 +67,59 @@ def ball_hi(m, r):
     return np.nextafter(m + r, _INF)
 
 
-def _convert(q) -> float:
+def _nearest(n: int, d: int) -> float:
+    """The float nearest to n / d (Python's int / int rounds correctly), NaN beyond the float range."""
     try:
-        return nearest(q)
+        return n / d
     except OverflowError:
         return np.nan
+
+
+_EXACT = 2 ** 53
+_BIG = 2 ** 900
 
 
 class CurveArrays:
     """The curves of a job as arrays: ``deg`` (int), ``poly`` (polynomial), ``ok`` (degree <= 3, so the
     screens apply), ``xm, xr, ym, yr`` of shape (n, PAD): control-point balls, the last point repeated
-    (the hull is unchanged)."""
+    (the hull is unchanged); radius 0 where the coordinate is an integer of at most 53 bits over a power of
+    two (up to 2^900: the float is exact). ``exact``: every coordinate of the curve is such a number (then the min / max of its rows are its
+    control box, the same floats as :func:`certify.arrangement.broad.control_box`)."""
 
     def __init__(self, curves):
         n = len(curves)
         self.n = n
-        self.deg = np.fromiter((c.degree for c in curves), dtype=np.int64, count=n)
+        self.deg = np.fromiter((len(c.points) - 1 for c in curves), dtype=np.int64, count=n)
         self.ok = self.deg <= PAD - 1
         self.poly = np.zeros(n, dtype=bool)
+        self.exact = np.zeros(n, dtype=bool)
         xs = np.full((n, PAD), np.nan)
         ys = np.full((n, PAD), np.nan)
+        ex = np.zeros((n, PAD), dtype=bool)
+        ey = np.zeros((n, PAD), dtype=bool)
         for i, c in enumerate(curves):
             if not self.ok[i]:
                 continue
             pts = c.points
-            w0 = c.weights[0]
-            self.poly[i] = all(w == w0 for w in c.weights)
-            row_x, row_y = xs[i], ys[i]
-            for k in range(PAD):
-                p = pts[k if k < len(pts) else -1]
-                row_x[k] = _convert(p[0])
-                row_y[k] = _convert(p[1])
+            ws = c.weights
+            w0 = ws[0]
+            self.poly[i] = all(w == w0 for w in ws)
+            m = len(pts)
+            row = [(int(v.p), int(v.q)) for p in pts for v in p]
+            if all(-_EXACT <= n <= _EXACT and not d & (d - 1) and d <= _BIG for n, d in row):
+                vals = [n / d for n, d in row]  # exact: a 53-bit integer over a power of two
+                ex[i] = ey[i] = True
+                self.exact[i] = True
+            else:
+                vals = [_nearest(n, d) for n, d in row]
+            xs[i, :m] = vals[0::2]
+            ys[i, :m] = vals[1::2]
+            xs[i, m:] = vals[-2]
+            ys[i, m:] = vals[-1]
         self.xm, self.ym = xs, ys
-        self.xr = up(U * np.abs(xs) + ETA)
-        self.yr = up(U * np.abs(ys) + ETA)
+        self.xr = np.where(ex, 0.0, up(U * np.abs(xs) + ETA))
+        self.yr = np.where(ey, 0.0, up(U * np.abs(ys) + ETA))
+
 
 
 def _project(nx, ny, xm, xr, ym, yr):

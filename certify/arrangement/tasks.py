@@ -54,16 +54,35 @@ def _records(i: int, j: int, boxes, overlaps) -> tuple[list, list]:
     return recs, ovs
 
 
-def join_records(i: int, j: int, kinds: tuple, a) -> list:
+_JOIN_STATES: dict = {}
+
+
+def _join_state(key):
+    """The states of the t, s balls of a proved join box (Box then _records, at 53 bits), computed once."""
+    if key not in _JOIN_STATES:
+        with ctx.workprec(53):
+            t, s = (arb(1), arb(0)) if key == END_START else (arb(0), arb(1))
+            b = Box(t, s, (arb(0), arb(0)), UNIQUE)
+            _JOIN_STATES[key] = (ball_state(_clip(b.t)), ball_state(_clip(b.s)))
+    return _JOIN_STATES[key]
+
+
+def join_records(i: int, j: int, kinds: tuple, a, points: dict) -> list:
     """The records of joins of curves i < j (``a`` = curve i) proved with h = 1 by a screen: the boxes
-    :func:`.pairs.pair_intersections` returns then (the shared point, unique, tagged join), as states."""
+    :func:`.pairs.pair_intersections` returns then (the shared point as arb balls at 53 bits, unique,
+    tagged join), as states. ``points`` caches the states of each point's balls (by the point object, which
+    consecutive segments of a reader share)."""
     out = []
-    with ctx.workprec(53):  # as in run_task
-        for kind in (END_START, START_END):
-            if kind in kinds:
-                t, s, p = (arb(1), arb(0), a.points[-1]) if kind == END_START else (arb(0), arb(1), a.points[0])
-                out.append(Box(t, s, tuple(arb(c) for c in p), UNIQUE, {"join", "proved"}))
-        return _records(i, j, out, [])[0]
+    for kind in (END_START, START_END):
+        if kind in kinds:
+            p = a.points[-1] if kind == END_START else a.points[0]
+            xy = points.get(id(p))
+            if xy is None or xy[0] is not p:
+                with ctx.workprec(53):  # as in run_task
+                    xy = points[id(p)] = (p, ball_state(arb(p[0])), ball_state(arb(p[1])))
+            t, s = _join_state(kind)
+            out.append((i, j, t, s, xy[1], xy[2], UNIQUE, True))
+    return out
 
 
 def run_task(tol: float, curves: dict, task: tuple, hodographs: dict | None = None) -> tuple:

@@ -96,6 +96,8 @@ def read_glyphs(font, text: str | None = None, *, glyphs=None, font_number: int 
 
 
 def _q(v) -> fmpq:
+    if type(v) is int:
+        return fmpq(v)
     f = Fraction(v)
     return fmpq(f.numerator, f.denominator)
 
@@ -133,6 +135,9 @@ class _Sink:
 def _pen(glyphset, transform, sink, depth):
     from fontTools.pens.basePen import BasePen
 
+    a, b, c, d, e, f = transform
+    plain = a == 1 and d == 1 and b == 0 and c == 0  # a translation (the common case): no products
+
     class ExactPen(BasePen):
         """Records segments with exact coordinates; components drawn through an exact composed transform."""
 
@@ -141,8 +146,9 @@ def _pen(glyphset, transform, sink, depth):
             self.start = self.cur = None
 
         def _map(self, pt):
-            a, b, c, d, e, f = transform
             x, y = _q(pt[0]), _q(pt[1])
+            if plain:
+                return (x + e, y + f)
             return (a * x + c * y + e, b * x + d * y + f)
 
         def _moveTo(self, pt):
