@@ -13,7 +13,7 @@ import time
 import numpy as np
 
 from .broad import control_box, sweep_chunks
-from .screen import CurveArrays, apart, joins_h1, monotone
+from .screen import CurveArrays, apart, hulls_meet, joins_h1, monotone
 from .tasks import join_records, make_batches, run_batch, run_task
 
 CHUNK = 1 << 18  # x-overlapping pairs examined per chunk of the sweep
@@ -33,7 +33,7 @@ class Job:
         self.reason: str | None = None
         self.counters = {"intersect_calls": 0, "pieces": 0, "joins_proved": 0, "hulls_disjoint": 0,
                          "cpu_seconds": 0.0}
-        self.screened = {"apart": 0, "injective": 0, "joins": 0}
+        self.screened = {"apart": 0, "injective": 0, "joins": 0, "hulls_meet": 0}
         self.found = 0  # records other than joins
         self.done = self.total = 0
         self.batches = 0
@@ -107,7 +107,11 @@ class Job:
             self.counters["hulls_disjoint"] += k
             self.done += k
             pa, pb = pa[~sep], pb[~sep]
-        tasks = [("pair", i, j, ()) for i, j in zip(pa.tolist(), pb.tolist())]
+            meet = hulls_meet(self.arrays, pa, pb)
+            self.screened["hulls_meet"] += int(meet.sum())
+            tasks = [("pair", i, j, (), m) for i, j, m in zip(pa.tolist(), pb.tolist(), meet.tolist())]
+        else:
+            tasks = [("pair", i, j, ()) for i, j in zip(pa.tolist(), pb.tolist())]
         ja, jb = a[is_join], b[is_join]
         if len(ja):
             proved = joins_h1(self.arrays, ja, jb) if self.arrays is not None else np.zeros(len(ja), bool)

@@ -49,14 +49,16 @@ def _pieces(curve, cuts) -> list[Piece]:
     return [Piece(curve, lo, hi) for lo, hi in zip(cs, cs[1:])]
 
 
-def pair_intersections(a, b, tol: float, joins=(), counters=None, hodographs=None):
+def pair_intersections(a, b, tol: float, joins=(), counters=None, hodographs=None, hulls_meet: bool = False):
     """(boxes, overlaps, complete) for a(t) = b(s), a and b distinct curves. ``joins``: a subset of
     {END_START, START_END}, each already checked to be an exact equality of end points; the box of each
-    join carries the tag "join". ``hodographs``: the two curves' :class:`Hodograph`, if already computed."""
+    join carries the tag "join". ``hodographs``: the two curves' :class:`Hodograph`, if already computed.
+    ``hulls_meet``: the control hulls are already proved to share a point (:func:`.screen.hulls_meet`), so
+    the exact separation test is skipped (it would fail)."""
     counters = counters if counters is not None else {}
     joins = set(joins)
     if not joins:
-        if hulls_disjoint(a.points, b.points):  # the curves lie in disjoint convex hulls
+        if not hulls_meet and hulls_disjoint(a.points, b.points):  # the curves lie in disjoint convex hulls
             counters["hulls_disjoint"] = counters.get("hulls_disjoint", 0) + 1
             return [], [], True
         pa, pb = Piece(a, 0, 1), Piece(b, 0, 1)

@@ -34,8 +34,9 @@ class Piece:
         return self.hi - self.lo
 
     def curve(self):
-        if self._curve is None:
-            self._curve = self.whole.restrict(self.lo, self.hi)
+        if self._curve is None:  # on [0, 1] the restriction is the curve itself (the same exact data)
+            whole = self.lo == 0 and self.hi == 1
+            self._curve = self.whole if whole else self.whole.restrict(self.lo, self.hi)
         return self._curve
 
     def box(self):

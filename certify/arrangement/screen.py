@@ -59,6 +59,12 @@ def bmul_exact(a, bm, br):
     return m, up(((np.abs(a) * br + 0.0) + 0.0) + (U * np.abs(m) + ETA))
 
 
+def bmul(am, ar, bm, br):
+    """:func:`certify.kernel.fp.bmul` on arrays."""
+    m = am * bm
+    return m, up(((np.abs(am) * br + ar * np.abs(bm)) + ar * br) + (U * np.abs(m) + ETA))
+
+
 def ball_lo(m, r):
     return np.nextafter(m - r, -_INF)
 
@@ -151,6 +157,45 @@ def apart(ca: CurveArrays, i: np.ndarray, j: np.ndarray) -> np.ndarray:
     b_lo, b_hi = ball_lo(qm, qr).min(axis=2), ball_hi(qm, qr).max(axis=2)
     sep = (a_hi < b_lo) | (b_hi < a_lo)
     return sep.any(axis=1) & ca.ok[i] & ca.ok[j]
+
+
+_SEGMENTS = [(k, l) for k in range(PAD) for l in range(k + 1, PAD)]  # every segment joining two control points
+
+
+def _orient(p, q, r):
+    """Balls of the orientation (q - p) x (r - p) of point balls p, q, r (each (xm, xr, ym, yr))."""
+    ux, uxr = bsub(q[0], q[1], p[0], p[1])
+    uy, uyr = bsub(q[2], q[3], p[2], p[3])
+    vx, vxr = bsub(r[0], r[1], p[0], p[1])
+    vy, vyr = bsub(r[2], r[3], p[2], p[3])
+    am, ar = bmul(ux, uxr, vy, vyr)
+    bm, br = bmul(uy, uyr, vx, vxr)
+    return bsub(am, ar, bm, br)
+
+
+def _opposite(o1, o2):
+    lo1, hi1, lo2, hi2 = ball_lo(*o1), ball_hi(*o1), ball_lo(*o2), ball_hi(*o2)
+    return ((lo1 > 0) & (hi2 < 0)) | ((hi1 < 0) & (lo2 > 0))
+
+
+def hulls_meet(ca: CurveArrays, i: np.ndarray, j: np.ndarray) -> np.ndarray:
+    """For each pair (i[k], j[k]): True when their control-point hulls are proved to share a point: a segment
+    joining two control points of one curve properly crosses one joining two of the other's (the four
+    orientations have certain, pairwise opposite signs; ledger ``intersect.screen.crossing``). Then the
+    exact :func:`certify.arrangement.broad.hulls_disjoint` is False and need not run."""
+    if len(i) == 0:
+        return np.zeros(0, dtype=bool)
+    ks = np.array([k for k, _ in _SEGMENTS])
+    ls = np.array([l for _, l in _SEGMENTS])
+
+    a1 = tuple(arr[i][:, ks][:, :, None] for arr in (ca.xm, ca.xr, ca.ym, ca.yr))  # (P, S, 1)
+    a2 = tuple(arr[i][:, ls][:, :, None] for arr in (ca.xm, ca.xr, ca.ym, ca.yr))
+    b1 = tuple(arr[j][:, ks][:, None, :] for arr in (ca.xm, ca.xr, ca.ym, ca.yr))  # (P, 1, S)
+    b2 = tuple(arr[j][:, ls][:, None, :] for arr in (ca.xm, ca.xr, ca.ym, ca.yr))
+    cross = _opposite(_orient(a1, a2, b1), _orient(a1, a2, b2)) & _opposite(_orient(b1, b2, a1),
+                                                                            _orient(b1, b2, a2))
+    out = cross.reshape(len(i), -1).any(axis=1)
+    return out & ca.ok[i] & ca.ok[j]
 
 
 def _hodograph(ca: CurveArrays, idx: np.ndarray):

@@ -3,7 +3,7 @@ cluster's executor) can run it.
 
 A batch is ``(tol, curves, tasks)``: ``curves`` maps a curve number to its exact data (tuples of
 ``fmpq``, which pickle), ``tasks`` is a list of ``("self", i, closed)`` (the self-intersections of curve i,
-:mod:`.selfx`) and ``("pair", i, j, joins)`` (curves i < j, :mod:`.pairs`). :func:`run_batch` returns, per
+:mod:`.selfx`) and ``("pair", i, j, joins[, hulls_meet])`` (curves i < j, :mod:`.pairs`). :func:`run_batch` returns, per
 task, ``(records, overlaps, complete, counters)`` with every ball as its exact integer state
 (:mod:`.result`), so the answer crosses process boundaries unchanged.
 """
@@ -102,9 +102,10 @@ def run_task(tol: float, curves: dict, task: tuple, hodographs: dict | None = No
             boxes, overlaps, ok = self_intersections(curves[i], tol, closed, counters, hodo(i))
             recs, ovs = _records(i, i, boxes, overlaps)
         else:
-            _, i, j, joins = task
+            _, i, j, joins, *meet = task
             hs = (hodo(i), hodo(j)) if joins else None
-            boxes, overlaps, ok = pair_intersections(curves[i], curves[j], tol, joins, counters, hs)
+            boxes, overlaps, ok = pair_intersections(curves[i], curves[j], tol, joins, counters, hs,
+                                                     hulls_meet=bool(meet and meet[0]))
             recs, ovs = _records(i, j, boxes, overlaps)
     counters["cpu_seconds"] = time.thread_time() - t0
     return recs, ovs, ok, counters

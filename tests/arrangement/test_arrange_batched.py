@@ -18,7 +18,7 @@ from certify import InvalidCurveError, RationalBezier, arrange
 from certify.arrangement.broad import brute_pairs, control_box, hulls_disjoint, sweep_chunks
 from certify.arrangement.monotone import Hodograph
 from certify.arrangement.pairs import prove_join
-from certify.arrangement.screen import CurveArrays, apart, joins_h1, monotone
+from certify.arrangement.screen import CurveArrays, apart, hulls_meet, joins_h1, monotone
 from certify.arrangement.selfx import self_intersections
 from certify.kernel.balls import exact
 
@@ -125,6 +125,11 @@ def test_each_proof_implies_the_exact_test_it_replaces():
     for (i, j), s in zip(pairs.tolist(), sep.tolist()):
         if s:
             assert hulls_disjoint(curves[i].points, curves[j].points)
+    meet = hulls_meet(ca, pairs[:, 0], pairs[:, 1])
+    assert meet.sum() > 20 and not (meet & sep).any()
+    for (i, j), m in zip(pairs.tolist(), meet.tolist()):
+        if m:
+            assert not hulls_disjoint(curves[i].points, curves[j].points)
     idx = np.arange(len(curves))
     mono = monotone(ca, idx)
     assert mono.sum() > 20

@@ -1,6 +1,6 @@
 """The ledger claims of arrange's float screens (proofs/claims/intersect.toml, ``intersect.screen.*``) hold,
 and their mutants — the conversion radius without the underflow term, hulls that only touch, a coefficient
-allowed to vanish — are refuted with confirmed counterexamples."""
+allowed to vanish, orientations of one sign — are refuted with confirmed counterexamples."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -19,7 +19,8 @@ def claims():
 
 
 def test_the_screen_claims_are_proved(claims):
-    assert set(claims) == {"intersect.screen.point", "intersect.screen.separated", "intersect.screen.monotone"}
+    assert set(claims) == {"intersect.screen.point", "intersect.screen.separated", "intersect.screen.monotone",
+                           "intersect.screen.crossing"}
     for c in claims.values():
         assert verify_claim(c, opts=FAST).verdict == "proved", c.id
 
@@ -39,3 +40,8 @@ def test_a_vanishing_coefficient_is_refuted(claims):
     c = claims["intersect.screen.monotone"]
     refuted_with_confirmed_counterexample(mutant(c, domain=[d.replace("c1 > 0", "c1 >= 0").replace("c0 > 0", "c0 >= 0")
                                                             .replace("c2 > 0", "c2 >= 0") for d in c.raw["domain"]]))
+
+
+def test_orientations_of_one_sign_give_no_crossing(claims):
+    c = claims["intersect.screen.crossing"]
+    refuted_with_confirmed_counterexample(mutant(c, domain=[d.replace("o2 < 0", "o2 > 0") for d in c.raw["domain"]]))
