@@ -9,10 +9,20 @@
    checked equal to the sequential one (the --json intervals, exactly).
 3. A font: the glyphs of a pangram in DejaVu Sans (shipped with matplotlib), laid side by side with their
    advance widths, as one arrangement with their contours (joins); same three runs.
+4. N random short cubics in the unit square (N = 100 ... 100 000; control points within 1/sqrt(N) of a
+   random centre, float64 data read exactly) against shapely's STRtree on 16-chord polylines of the same
+   cubics (query with the "intersects" predicate, then the intersection points of each pair and is_simple
+   for the self-intersections) — both in a fresh process per N, the peer before and after certify
+   (interleaved, median of the two), CPU time (time.process_time), peak resident memory of the process; the
+   scaling exponent is the slope of log CPU over log N.
+5. One SVG path of 20 000 random cubics in a 1000 x 1000 box (every cubic meets hundreds of others):
+   ``certify arrange --json --max-crossings 10000`` in a subprocess: it stops at the limit, with its CPU time
+   and peak memory.
 
 The machine has 2 cores shared with other engineers: parallel wall times are an upper bound of what two
 idle cores give; CPU time of the sequential run is the stable number.
 Writes a rich table and benchmarks/results/arrange.json.  Run: python benchmarks/bench_arrange.py [--quick]
+[--only cubics] [--sizes 100,1000]
 """
 from __future__ import annotations
 
@@ -84,6 +94,108 @@ def font_text():
     return curves, contours
 
 
+def cubic_controls(n: int, seed: int):
+    """(n, 4, 2) float64 control points: short cubics (extent ~2/sqrt(n)) in the unit square."""
+    import numpy as np
+
+    rng = np.random.default_rng(seed)
+    centre = rng.random((n, 1, 2))
+    return centre + rng.uniform(-1, 1, (n, 4, 2)) / n ** 0.5
+
+
+def shapely_cubics(ctrl) -> dict:
+    """The peer: 16-chord polylines of the cubics, STRtree pairs that intersect, their intersection points,
+    and the polylines that are not simple. CPU seconds and counts."""
+    import numpy as np
+    import shapely
+
+    t0 = time.process_time()
+    t = np.linspace(0.0, 1.0, 17)[:, None]
+    basis = np.hstack([(1 - t) ** 3, 3 * t * (1 - t) ** 2, 3 * t ** 2 * (1 - t), t ** 3])  # (17, 4)
+    pts = np.einsum("mk,nkd->nmd", basis, ctrl)
+    lines = shapely.linestrings(pts)
+    tree = shapely.STRtree(lines)
+    a, b = tree.query(lines, predicate="intersects")
+    keep = a < b
+    a, b = a[keep], b[keep]
+    inter = shapely.intersection(lines[a], lines[b])
+    n_points = int(shapely.get_num_geometries(inter).sum())
+    not_simple = int((~shapely.is_simple(lines)).sum())
+    return {"cpu_s": time.process_time() - t0, "pairs": int(len(a)), "points": n_points, "not_simple": not_simple}
+
+
+def _peak_mb() -> float:
+    import resource
+
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+
+
+def cubics_child(n: int) -> dict:
+    """One N in a fresh process: peer, certify, peer."""
+    ctrl = cubic_controls(n, seed=n)
+    p1 = shapely_cubics(ctrl)
+    peer_mb = _peak_mb()
+    t0 = time.process_time()
+    curves = [RationalBezier(c) for c in ctrl]
+    build = time.process_time() - t0
+    t0 = time.process_time()
+    res = arrange(curves)
+    cpu = time.process_time() - t0
+    p2 = shapely_cubics(ctrl)
+    st = res.stats
+    return {"n": n, "certify_cpu_s": cpu, "certify_build_s": build, "peak_mb": _peak_mb(), "peer_peak_mb": peer_mb,
+            "shapely_cpu_s": statistics.median([p1["cpu_s"], p2["cpu_s"]]), "shapely_pairs": p1["pairs"],
+            "shapely_points": p1["points"], "shapely_not_simple": p1["not_simple"],
+            "candidate_pairs": st["candidate_pairs"], "screened": st["screened"], "intersect_calls": st["intersect_calls"],
+            "crossings": len(res.crossings), "self_intersections": len(res.self_intersections),
+            "clusters": st["clusters"], "complete": res.complete}
+
+
+def short_cubics_bench(sizes) -> list:
+    import math
+    from concurrent.futures import ProcessPoolExecutor
+    from multiprocessing import get_context
+
+    rows = []
+    for n in sizes:
+        print(f"short cubics N = {n} ...", file=sys.stderr)
+        with ProcessPoolExecutor(1, mp_context=get_context("spawn")) as ex:
+            rows.append(ex.submit(cubics_child, n).result())
+    for prev, row in zip(rows, rows[1:]):
+        k = math.log(row["n"] / prev["n"])
+        row["certify_exponent"] = math.log(row["certify_cpu_s"] / prev["certify_cpu_s"]) / k
+        row["shapely_exponent"] = math.log(row["shapely_cpu_s"] / prev["shapely_cpu_s"]) / k
+    for row in rows:
+        row["ratio"] = row["certify_cpu_s"] / row["shapely_cpu_s"]
+    return rows
+
+
+def svg_20k_bench(n: int = 20000, limit: int = 10000) -> dict:
+    """The 20 000-cubic SVG path through the CLI, stopped at --max-crossings."""
+    import resource
+    import subprocess
+    import tempfile
+
+    rnd = random.Random(20000)
+    d = [f"M {rnd.randint(0, 1000)} {rnd.randint(0, 1000)}"]
+    d += ["C " + " ".join(str(rnd.randint(0, 1000)) for _ in range(6)) for _ in range(n)]
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "cubics.svg"
+        path.write_text(f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 1000 1000"><path d="{" ".join(d)}"/></svg>')
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
+        t0 = time.perf_counter()
+        out = subprocess.run([sys.executable, "-m", "certify", "arrange", str(path), "--json", "--max-crossings",
+                              str(limit)], capture_output=True, text=True)
+        wall = time.perf_counter() - t0
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    res = json.loads(out.stdout)
+    return {"cubics": n, "max_crossings": limit, "exit": out.returncode, "complete": res["complete"],
+            "reason": res.get("reason"), "found": len([x for x in res["intersections"] if not x["join"]]),
+            "candidate_pairs": res["stats"]["candidate_pairs"],
+            "cpu_s": (after.ru_utime + after.ru_stime) - (before.ru_utime + before.ru_stime), "wall_s": wall,
+            "peak_mb": after.ru_maxrss / 1024, "stderr": out.stderr.strip().splitlines()[-1:]}
+
+
 def broad_phase_bench(sizes, reps: int = 5) -> list:
     rows = []
     for n in sizes:
@@ -149,12 +261,26 @@ def main(argv=None):
     ap.add_argument("--quick", action="store_true", help="1 000 curves only, fewer repeats")
     ap.add_argument("--no-dask", action="store_true")
     ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "arrange.json"))
+    ap.add_argument("--only", choices=("cubics",), help="run only the short-cubics and SVG comparisons (the "
+                    "other entries of the JSON file are kept)")
+    ap.add_argument("--sizes", default="100,1000,10000,100000", help="N of the short-cubics comparison")
     args = ap.parse_args(argv)
+    sizes = [int(v) for v in args.sizes.split(",")]
+    if args.only == "cubics":
+        out = Path(args.out)
+        result = json.loads(out.read_text()) if out.exists() else {}
+        result["short_cubics"] = short_cubics_bench(sizes)
+        result["svg_20k"] = svg_20k_bench()
+        out.write_text(json.dumps(result, indent=1) + "\n")
+        show_cubics(result)
+        return
 
     result = {"machine": {"python": platform.python_version(), "cpus": os.cpu_count(),
                           "note": "2 cores shared with other engineers: parallel wall times are upper bounds"}}
     result["broad_phase"] = broad_phase_bench([1000, 10000] if args.quick else [1000, 10000, 100000],
                                               reps=3 if args.quick else 5)
+    result["short_cubics"] = short_cubics_bench(sizes[:2] if args.quick else sizes)
+    result["svg_20k"] = svg_20k_bench()
     sets = [("random 1k", scattered(1000, seed=1), None)]
     if not args.quick:
         sets.append(("random 10k", scattered(10000, seed=2), None))
@@ -187,10 +313,34 @@ def main(argv=None):
     show(result)
 
 
+def show_cubics(result):
+    from rich.console import Console
+    from rich.table import Table
+
+    con = Console()
+    t = Table(title="N random short cubics in the unit square: certify.arrange vs shapely STRtree on 16-chord "
+                    "polylines (CPU s, fresh process per N)")
+    for col in ("N", "certify CPU s", "shapely CPU s", "ratio", "exponent certify / shapely", "peak MB",
+                "candidates", "intersect calls", "crossings (self)", "shapely points"):
+        t.add_column(col, justify="right")
+    for r in result.get("short_cubics", []):
+        exp = (f"{r['certify_exponent']:.2f} / {r['shapely_exponent']:.2f}" if "certify_exponent" in r else "-")
+        t.add_row(f"{r['n']:,}", f"{r['certify_cpu_s']:.2f}", f"{r['shapely_cpu_s']:.3f}", f"{r['ratio']:.0f}x", exp,
+                  f"{r['peak_mb']:.0f}", f"{r['candidate_pairs']:,}", f"{r['intersect_calls']:,}",
+                  f"{r['crossings']:,} ({r['self_intersections']:,})", f"{r['shapely_points']:,}")
+    con.print(t)
+    s = result.get("svg_20k")
+    if s:
+        con.print(f"SVG path of {s['cubics']:,} random cubics, --max-crossings {s['max_crossings']:,}: exit {s['exit']}, "
+                  f"complete {s['complete']}, found {s['found']:,} of {s['candidate_pairs']:,} candidate pairs' "
+                  f"crossings, CPU {s['cpu_s']:.1f} s, wall {s['wall_s']:.1f} s, peak {s['peak_mb']:.0f} MB")
+
+
 def show(result):
     from rich.console import Console
     from rich.table import Table
 
+    show_cubics(result)
     con = Console()
     t = Table(title="broad phase: pairs of meeting boxes (CPU ms, median)")
     for col in ("boxes", "all pairs", "meeting pairs", "sweep ms", "STRtree ms"):

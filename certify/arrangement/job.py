@@ -18,6 +18,7 @@ from .tasks import join_records, make_batches, run_batch, run_task
 
 CHUNK = 1 << 18  # x-overlapping pairs examined per chunk of the sweep
 SELF_CHUNK = 4096  # self-intersection tasks per chunk
+SCREEN = 8192  # candidate pairs screened at once (temporaries of a few MB)
 IN_FLIGHT = 64  # batches submitted to an executor and not yet collected
 BATCH = 64  # at most this many tasks per batch
 
@@ -129,12 +130,13 @@ class Job:
     def _task_lists(self, chunks):
         yield from self._self_tasks()
         for a, b in chunks:
-            t0 = time.perf_counter()
             a, b = np.asarray(a, dtype=np.int64), np.asarray(b, dtype=np.int64)
-            tasks = self._pair_tasks(a, b)
-            self.broad_seconds += time.perf_counter() - t0
-            self._report()
-            yield tasks
+            for k in range(0, len(a), SCREEN):  # the screens' temporaries stay small
+                t0 = time.perf_counter()
+                tasks = self._pair_tasks(a[k:k + SCREEN], b[k:k + SCREEN])
+                self.broad_seconds += time.perf_counter() - t0
+                self._report()
+                yield tasks
 
     def _add(self, result) -> None:
         recs, ovs, ok, cnt = result
