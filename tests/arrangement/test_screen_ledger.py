@@ -25,23 +25,16 @@ def test_the_screen_claims_are_proved(claims):
         assert verify_claim(c, opts=FAST).verdict == "proved", c.id
 
 
-def test_the_conversion_without_the_underflow_term_is_refuted(claims):
-    c = claims["intersect.screen.point"]
-    refuted_with_confirmed_counterexample(
-        mutant(c, domain=[d.replace("r >= u*Abs(m) + eta", "r >= u*Abs(m)") for d in c.raw["domain"]]))
+MUTANTS = [  # (claim, domain text, its replacement)
+    ("intersect.screen.point", "r >= u*Abs(m) + eta", "r >= u*Abs(m)"),  # no underflow term
+    ("intersect.screen.separated", "H < L", "H <= L"),  # hulls that touch
+    ("intersect.screen.monotone", "c1 > 0", "c1 >= 0"),  # a coefficient that may vanish
+    ("intersect.screen.crossing", "o2 < 0", "o2 > 0"),  # orientations of one sign
+]
 
 
-def test_touching_hulls_are_not_separated(claims):
-    c = claims["intersect.screen.separated"]
-    refuted_with_confirmed_counterexample(mutant(c, domain=[d.replace("H < L", "H <= L") for d in c.raw["domain"]]))
-
-
-def test_a_vanishing_coefficient_is_refuted(claims):
-    c = claims["intersect.screen.monotone"]
-    refuted_with_confirmed_counterexample(mutant(c, domain=[d.replace("c1 > 0", "c1 >= 0").replace("c0 > 0", "c0 >= 0")
-                                                            .replace("c2 > 0", "c2 >= 0") for d in c.raw["domain"]]))
-
-
-def test_orientations_of_one_sign_give_no_crossing(claims):
-    c = claims["intersect.screen.crossing"]
-    refuted_with_confirmed_counterexample(mutant(c, domain=[d.replace("o2 < 0", "o2 > 0") for d in c.raw["domain"]]))
+@pytest.mark.parametrize("cid, old, new", MUTANTS, ids=[m[0] for m in MUTANTS])
+def test_mutants_are_refuted(claims, cid, old, new):
+    c = claims[cid]
+    assert old in c.raw["domain"]
+    refuted_with_confirmed_counterexample(mutant(c, domain=[new if d == old else d for d in c.raw["domain"]]))
