@@ -21,6 +21,7 @@ from __future__ import annotations
 
 from collections import deque
 from fractions import Fraction
+from functools import lru_cache
 
 from flint import arb, fmpq
 
@@ -32,7 +33,9 @@ from .pieces import CLUSTER, UNIQUE, Box, Piece, merge, solve
 MAX_BISECT = 64  # a free interval is bisected at most this deep before its pieces count as bad
 
 
+@lru_cache(maxsize=64)
 def tol_fmpq(tol: float) -> fmpq:
+    """tol exactly (a float's binary value), converted once per value."""
     f = Fraction(tol)
     return fmpq(f.numerator, f.denominator)
 

@@ -52,6 +52,7 @@ from .drawing import Drawing, PathCurve
 DEFAULT_TOLERANCE = fmpq(1, 2 ** 40)
 
 _NUMBER = re.compile(r"[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?")
+_DIGITS = re.compile(r"[+-]?[0-9]+")
 _COMMA_WSP = re.compile(r"(?:[ \t\r\n\f]+,?[ \t\r\n\f]*|,[ \t\r\n\f]*)")
 _WSP = re.compile(r"[ \t\r\n\f]*")
 _ARITY = {"M": 2, "L": 2, "H": 1, "V": 1, "C": 6, "S": 4, "Q": 4, "T": 2, "A": 7, "Z": 0}
@@ -529,7 +530,10 @@ def parse_path(d: str, builder: _Path) -> None:
         sep = _COMMA_WSP.match(d, pos)
         if sep is not None:
             pos = sep.end()
-        return to_fmpq(m.group(), "path number")
+        text = m.group()
+        if _DIGITS.fullmatch(text):  # an integer (the common case): no decimal parsing
+            return fmpq(int(text))
+        return to_fmpq(text, "path number")
 
     def flag():
         nonlocal pos
