@@ -199,7 +199,8 @@ def arrange(curves, *, tol: float = 2.0 ** -40, executor=None, contours=None, jo
     job.run(chunks, n_candidates, executor)
 
     job.records = _sorted(job.records)
-    records = [CurveIntersection.from_state(r) for r in job.records]
+    shared: dict = {}  # joins share their t, s balls and their points' balls
+    records = [CurveIntersection.from_state(r, shared) for r in job.records]
     overlaps = [CurveOverlap.from_state(o) for o in job.overlaps]
     overlaps.sort(key=lambda o: (o.a, o.b, float(o.t_lo.mid()), float(o.s_lo.mid())))
     counters = job.counters

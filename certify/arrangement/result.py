@@ -58,9 +58,18 @@ class CurveIntersection:
                 ball_state(self.point[1]), self.status, self.join)
 
     @classmethod
-    def from_state(cls, st: tuple) -> "CurveIntersection":
+    def from_state(cls, st: tuple, balls: dict | None = None) -> "CurveIntersection":
+        """The record of a state; ``balls`` (optional) shares the (immutable) balls of equal states."""
         a, b, t, s, x, y, status, join = st
-        return cls(a, b, ball(t), ball(s), (ball(x), ball(y)), status, join)
+        if balls is None:
+            return cls(a, b, ball(t), ball(s), (ball(x), ball(y)), status, join)
+        got = []
+        for v in (t, s, x, y):
+            z = balls.get(v)
+            if z is None:
+                z = balls[v] = ball(v)
+            got.append(z)
+        return cls(a, b, got[0], got[1], (got[2], got[3]), status, join)
 
     def __reduce__(self):
         return (CurveIntersection.from_state, (self.state(),))
