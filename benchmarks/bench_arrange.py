@@ -172,7 +172,6 @@ def short_cubics_bench(sizes) -> list:
 
 def svg_20k_bench(n: int = 20000, limit: int = 10000) -> dict:
     """The 20 000-cubic SVG path through the CLI, stopped at --max-crossings."""
-    import resource
     import subprocess
     import tempfile
 
@@ -182,18 +181,21 @@ def svg_20k_bench(n: int = 20000, limit: int = 10000) -> dict:
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "cubics.svg"
         path.write_text(f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 1000 1000"><path d="{" ".join(d)}"/></svg>')
-        before = resource.getrusage(resource.RUSAGE_CHILDREN)
+        # the child reports its own peak (RUSAGE_CHILDREN would give the largest child of this process)
+        code = ("import resource, sys; from certify.cli import main; c = main(sys.argv[1:]); "
+                "u = resource.getrusage(resource.RUSAGE_SELF); "
+                "print('RUSAGE', u.ru_utime + u.ru_stime, u.ru_maxrss, file=sys.stderr); sys.exit(c)")
         t0 = time.perf_counter()
-        out = subprocess.run([sys.executable, "-m", "certify", "arrange", str(path), "--json", "--max-crossings",
-                              str(limit)], capture_output=True, text=True)
+        out = subprocess.run([sys.executable, "-c", code, "arrange", str(path), "--json", "--max-crossings", str(limit)],
+                             capture_output=True, text=True)
         wall = time.perf_counter() - t0
-        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    lines = out.stderr.strip().splitlines()
+    cpu, peak = (float(v) for v in lines[-1].split()[1:3])
     res = json.loads(out.stdout)
     return {"cubics": n, "max_crossings": limit, "exit": out.returncode, "complete": res["complete"],
             "reason": res.get("reason"), "found": len([x for x in res["intersections"] if not x["join"]]),
             "candidate_pairs": res["stats"]["candidate_pairs"],
-            "cpu_s": (after.ru_utime + after.ru_stime) - (before.ru_utime + before.ru_stime), "wall_s": wall,
-            "peak_mb": after.ru_maxrss / 1024, "stderr": out.stderr.strip().splitlines()[-1:]}
+            "cpu_s": cpu, "wall_s": wall, "peak_mb": peak / 1024, "stderr": lines[-2:-1]}
 
 
 def broad_phase_bench(sizes, reps: int = 5) -> list:
@@ -261,26 +263,30 @@ def main(argv=None):
     ap.add_argument("--quick", action="store_true", help="1 000 curves only, fewer repeats")
     ap.add_argument("--no-dask", action="store_true")
     ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "arrange.json"))
-    ap.add_argument("--only", choices=("cubics",), help="run only the short-cubics and SVG comparisons (the "
-                    "other entries of the JSON file are kept)")
+    ap.add_argument("--only", choices=("cubics", "svg", "sets"), help="run only the short-cubics and SVG "
+                    "comparisons, only the SVG, or only the broad phase and the sets (the other entries of the JSON file are kept)")
     ap.add_argument("--sizes", default="100,1000,10000,100000", help="N of the short-cubics comparison")
     args = ap.parse_args(argv)
     sizes = [int(v) for v in args.sizes.split(",")]
-    if args.only == "cubics":
+    if args.only in ("cubics", "svg"):
         out = Path(args.out)
         result = json.loads(out.read_text()) if out.exists() else {}
-        result["short_cubics"] = short_cubics_bench(sizes)
+        if args.only == "cubics":
+            result["short_cubics"] = short_cubics_bench(sizes)
         result["svg_20k"] = svg_20k_bench()
         out.write_text(json.dumps(result, indent=1) + "\n")
         show_cubics(result)
         return
 
-    result = {"machine": {"python": platform.python_version(), "cpus": os.cpu_count(),
-                          "note": "2 cores shared with other engineers: parallel wall times are upper bounds"}}
+    out = Path(args.out)
+    result = json.loads(out.read_text()) if args.only == "sets" and out.exists() else {}
+    result["machine"] = {"python": platform.python_version(), "cpus": os.cpu_count(),
+                         "note": "2 cores shared with other engineers: parallel wall times are upper bounds"}
     result["broad_phase"] = broad_phase_bench([1000, 10000] if args.quick else [1000, 10000, 100000],
                                               reps=3 if args.quick else 5)
-    result["short_cubics"] = short_cubics_bench(sizes[:2] if args.quick else sizes)
-    result["svg_20k"] = svg_20k_bench()
+    if args.only != "sets":
+        result["short_cubics"] = short_cubics_bench(sizes[:2] if args.quick else sizes)
+        result["svg_20k"] = svg_20k_bench()
     sets = [("random 1k", scattered(1000, seed=1), None)]
     if not args.quick:
         sets.append(("random 10k", scattered(10000, seed=2), None))
