@@ -213,3 +213,27 @@ def test_to_numpy_and_mid():
         assert d["mid"]["t"] == arr["t"][k] and d["mid"]["point"] == [arr["x"][k], arr["y"][k]]
         lo, hi = (Fraction(v) for v in d["t"])
         assert lo - Fraction(math.ulp(hi)) <= Fraction(d["mid"]["t"]) <= hi + Fraction(math.ulp(hi))
+
+
+def test_ctrl_c_stops_the_cli_with_one_line_and_130(tmp_path):
+    """SIGINT during a long arrange: exit 130 and one line on stderr (no traceback). The time it takes is
+    measured nowhere; the generous timeout only guards the test run."""
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    rnd = random.Random(17)
+    d = ["M 0 0"] + ["C " + " ".join(str(rnd.randint(0, 1000)) for _ in range(6)) for _ in range(600)]
+    svg = tmp_path / "many.svg"
+    svg.write_text(f'<svg xmlns="http://www.w3.org/2000/svg"><path d="{" ".join(d)}"/></svg>')
+    proc = subprocess.Popen([sys.executable, "-m", "certify", "arrange", str(svg), "--json"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    time.sleep(4)
+    if proc.poll() is not None:
+        pytest.skip("the run finished before the signal")
+    proc.send_signal(signal.SIGINT)
+    out, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130
+    lines = [x for x in err.strip().splitlines() if not x.startswith("arrange: ")]  # progress lines aside
+    assert lines == ["certify: interrupted"], err[-2000:]
