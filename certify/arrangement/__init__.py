@@ -15,20 +15,22 @@ Design (one job per module):
   pairwise, the trivial shared ends of consecutive pieces dropped only by proof.
 * ``pairs`` — two curves, with the joins of consecutive contour segments proved.
 * ``pieces`` — pieces, the intersect call on a pair of pieces, mapping back, ownership of the cuts.
+* ``screen`` — the curves of a job as float arrays and the vectorised float screens (hulls apart, hulls
+  meeting, injective segments, joins proved with h = 1), each a proof of what the exact step would find.
+* ``job`` — one arrange job: candidate pairs streamed in chunks, screened, the rest run as tasks here or
+  on an executor, the ``max_crossings`` limit and the progress.
 * ``tasks`` — the narrow phase as picklable batches for any ``concurrent.futures.Executor``.
 * ``result`` — :class:`Arrangement`, :class:`CurveIntersection`, :class:`CurveOverlap` (all pickle).
 """
 from __future__ import annotations
 
-import math
 import time
 from collections.abc import Iterable
 
 from ..errors import InvalidCurveError
-from .broad import brute_pairs, control_box, strtree_pairs, sweep_pairs
+from .broad import brute_pairs, strtree_pairs, sweep_pairs
 from .pairs import END_START, START_END
 from .result import Arrangement, CurveIntersection, CurveOverlap, state_key
-from .tasks import make_batches
 
 __all__ = ["arrange", "Arrangement", "CurveIntersection", "CurveOverlap", "BROAD_PHASES"]
 
@@ -107,14 +109,6 @@ def _from_drawing(curves, joins, labels):
             labels = [(it.path, it.segment) for it in drawing.items]
         return list(drawing.curves), joins, labels, getattr(drawing, "error", 0)
     return curves, joins, labels, 0
-
-
-def _batch_size(n_tasks: int, executor) -> int:
-    """About 64 batches (so two to a few dozen workers stay busy), at most 64 tasks each."""
-    return max(1, min(64, math.ceil(n_tasks / 64)))
-
-
-DEFAULT_MAX_CROSSINGS = None  # no limit in the API; the CLI's default is cli.arrange.MAX_CROSSINGS
 
 
 def _sorted(states: list) -> list:
