@@ -3,7 +3,7 @@ cluster's executor) can run it.
 
 A batch is ``(tol, curves, tasks)``: ``curves`` maps a curve number to its exact data (tuples of
 ``fmpq``, which pickle), ``tasks`` is a list of ``("self", i, closed)`` (the self-intersections of curve i,
-:mod:`.selfx`) and ``("pair", i, j, joins)`` (curves i < j, :mod:`.pairs`). :func:`run_batch` returns, per
+:mod:`.selfx`) and ``("pair", i, j, joins[, hulls_meet])`` (curves i < j, :mod:`.pairs`). :func:`run_batch` returns, per
 task, ``(records, overlaps, complete, counters)`` with every ball as its exact integer state
 (:mod:`.result`), so the answer crosses process boundaries unchanged.
 """
@@ -16,8 +16,9 @@ from flint import arb, ctx
 from ..curve import RationalBezier
 from ..kernel.balls import bits_below_point, stable
 from .monotone import Hodograph
-from .pairs import pair_intersections
-from .result import CLUSTER, ball_state
+from .pairs import END_START, START_END, pair_intersections
+from .pieces import Box
+from .result import CLUSTER, UNIQUE, ball_state
 from .selfx import self_intersections
 
 
@@ -53,6 +54,37 @@ def _records(i: int, j: int, boxes, overlaps) -> tuple[list, list]:
     return recs, ovs
 
 
+_JOIN_STATES: dict = {}
+
+
+def _join_state(key):
+    """The states of the t, s balls of a proved join box (Box then _records, at 53 bits), computed once."""
+    if key not in _JOIN_STATES:
+        with ctx.workprec(53):
+            t, s = (arb(1), arb(0)) if key == END_START else (arb(0), arb(1))
+            b = Box(t, s, (arb(0), arb(0)), UNIQUE)
+            _JOIN_STATES[key] = (ball_state(_clip(b.t)), ball_state(_clip(b.s)))
+    return _JOIN_STATES[key]
+
+
+def join_records(i: int, j: int, kinds: tuple, a, points: dict) -> list:
+    """The records of joins of curves i < j (``a`` = curve i) proved with h = 1 by a screen: the boxes
+    :func:`.pairs.pair_intersections` returns then (the shared point as arb balls at 53 bits, unique,
+    tagged join), as states. ``points`` caches the states of each point's balls (by the point object, which
+    consecutive segments of a reader share)."""
+    out = []
+    for kind in (END_START, START_END):
+        if kind in kinds:
+            p = a.points[-1] if kind == END_START else a.points[0]
+            xy = points.get(id(p))
+            if xy is None or xy[0] is not p:
+                with ctx.workprec(53):  # as in run_task
+                    xy = points[id(p)] = (p, ball_state(arb(p[0])), ball_state(arb(p[1])))
+            t, s = _join_state(kind)
+            out.append((i, j, t, s, xy[1], xy[2], UNIQUE, True))
+    return out
+
+
 def run_task(tol: float, curves: dict, task: tuple, hodographs: dict | None = None) -> tuple:
     """Run one task; ``hodographs`` caches each curve's Hodograph across the tasks of a batch."""
     counters: dict = {}
@@ -70,9 +102,10 @@ def run_task(tol: float, curves: dict, task: tuple, hodographs: dict | None = No
             boxes, overlaps, ok = self_intersections(curves[i], tol, closed, counters, hodo(i))
             recs, ovs = _records(i, i, boxes, overlaps)
         else:
-            _, i, j, joins = task
+            _, i, j, joins, *meet = task
             hs = (hodo(i), hodo(j)) if joins else None
-            boxes, overlaps, ok = pair_intersections(curves[i], curves[j], tol, joins, counters, hs)
+            boxes, overlaps, ok = pair_intersections(curves[i], curves[j], tol, joins, counters, hs,
+                                                     hulls_meet=bool(meet and meet[0]))
             recs, ovs = _records(i, j, boxes, overlaps)
     counters["cpu_seconds"] = time.thread_time() - t0
     return recs, ovs, ok, counters

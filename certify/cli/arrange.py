@@ -42,7 +42,12 @@ output: a table on a terminal; otherwise (a file, a pipe) plain columns that nev
 when there is no intersection; progress on stderr for a long run (a bar on a terminal, else a line every
 ten seconds). --plot keeps the input's orientation: an SVG drawing with y pointing down, as it is seen.
 
-exit codes: 0 ok; 2 bad input (one line on stderr, naming the file); 130 interrupted (Ctrl-C)."""
+a run that reaches --max-crossings stops, says so in one line on stderr and prints what it found
+("complete": false, "reason" in --json).
+
+exit codes: 0 ok (also when stopped at --max-crossings); 2 bad input (one line on stderr, naming the file); 130 interrupted (Ctrl-C)."""
+
+MAX_CROSSINGS = 1_000_000
 
 
 def add_parser(sub) -> None:
@@ -65,6 +70,9 @@ def add_parser(sub) -> None:
     p.add_argument("--tol", default=str(2.0 ** -40), metavar="X",
                    help="parameter width of the smallest boxes, in (0, 1) (default 2^-40)")
     p.add_argument("--all", action="store_true", help="list the joins in the table too (they are always in --json)")
+    p.add_argument("--max-crossings", type=int, default=MAX_CROSSINGS, metavar="N",
+                   help=f"stop after N intersections other than joins and print what was found, marked "
+                        f"incomplete (default {MAX_CROSSINGS:,})")
     p.set_defaults(run=run)
 
 
@@ -123,6 +131,8 @@ def run(args) -> int:
     tol = parse_tol(args.tol)
     _check_executor_args(args)
     source = read_source(args.input, args)
+    if args.max_crossings < 0:
+        raise CertifyError("--max-crossings must be >= 0")
     if args.plot:
         from ..kernel.optional import pyplot
 
@@ -130,10 +140,13 @@ def run(args) -> int:
     executor, close = _executor(args)
     try:
         with context(source.name), progress("arrange", f"{source.name}: pairs", enabled=not args.json) as update:
-            result = arrange(source.data, tol=tol, executor=executor,
+            result = arrange(source.data, tol=tol, executor=executor, max_crossings=args.max_crossings,
                              progress=lambda done, total: update(done, total))
     finally:
         close()
+    if result.reason is not None:
+        print(f"certify arrange: {result.reason}; the {len(result.crossings)} found are listed (certified), "
+              "raise --max-crossings to find the rest", file=sys.stderr)
     result.stats["jobs"] = args.jobs
     if args.scheduler:
         result.stats["scheduler"] = args.scheduler
