@@ -33,6 +33,7 @@ import numpy as np
 
 from ..kernel.fp import ETA, U, UP_C, UP_K
 
+_QUIET = np.errstate(over="ignore", invalid="ignore")  # NaN and inf are expected (module docstring)
 PAD = 4  # control points per curve in the arrays (degree <= 3; higher degrees are never screened)
 _INF = np.inf
 
@@ -92,6 +93,7 @@ class CurveArrays:
     two (up to 2^900: the float is exact). ``exact``: every coordinate of the curve is such a number (then the min / max of its rows are its
     control box, the same floats as :func:`certify.arrangement.broad.control_box`)."""
 
+    @_QUIET
     def __init__(self, curves):
         n = len(curves)
         self.n = n
@@ -135,6 +137,7 @@ def _project(nx, ny, xm, xr, ym, yr):
     return badd(px, pr, qx, qr)
 
 
+@_QUIET
 def apart(ca: CurveArrays, i: np.ndarray, j: np.ndarray) -> np.ndarray:
     """For each pair (i[k], j[k]) of curves of degree <= 3: True when their control-point hulls are proved
     disjoint (see the module docstring). Axes tried: the normals of the closed control polygons of both
@@ -178,6 +181,7 @@ def _opposite(o1, o2):
     return ((lo1 > 0) & (hi2 < 0)) | ((hi1 < 0) & (lo2 > 0))
 
 
+@_QUIET
 def hulls_meet(ca: CurveArrays, i: np.ndarray, j: np.ndarray) -> np.ndarray:
     """For each pair (i[k], j[k]): True when their control-point hulls are proved to share a point: a segment
     joining two control points of one curve properly crosses one joining two of the other's (the four
@@ -224,6 +228,7 @@ def _half_plane(vx, vxr, vy, vyr, real) -> np.ndarray:
     return out
 
 
+@_QUIET
 def monotone(ca: CurveArrays, idx: np.ndarray) -> np.ndarray:
     """For each curve idx[k]: True when it is polynomial of degree 2 or 3 and proved injective (module
     docstring): its self-intersection task has no answer."""
@@ -234,6 +239,7 @@ def monotone(ca: CurveArrays, idx: np.ndarray) -> np.ndarray:
     return _half_plane(vx, vxr, vy, vyr, real) & ca.poly[idx] & (d >= 2) & (d <= PAD - 1)
 
 
+@_QUIET
 def joins_h1(ca: CurveArrays, i: np.ndarray, j: np.ndarray) -> np.ndarray:
     """For each pair of joined curves (i[k], j[k]): True when both are polynomial of degree <= 3 and their
     hodograph coefficients together lie in one open half-plane, proved (module docstring)."""

@@ -5,7 +5,7 @@ import argparse
 
 from ..errors import CertifyError
 from .inputs import parse_tol
-from .output import Output, ball_text, context, progress
+from .output import Output, ball_text, context, note, progress
 
 HELP = """\
 Find every intersection among a set of planar rational Bezier curves, each certified: crossings and
@@ -145,8 +145,8 @@ def run(args) -> int:
     finally:
         close()
     if result.reason is not None:
-        print(f"certify arrange: {result.reason}; the {len(result.crossings)} found are listed (certified), "
-              "raise --max-crossings to find the rest", file=sys.stderr)
+        note("arrange", f"{result.reason}; the {len(result.crossings)} found are listed (certified), "
+             "raise --max-crossings to find the rest")
     result.stats["jobs"] = args.jobs
     if args.scheduler:
         result.stats["scheduler"] = args.scheduler
