@@ -13,13 +13,23 @@ from __future__ import annotations
 
 from .core import METHODS, check_eps, flatten_curve
 from .criteria import CRITERIA
-from .methods import FlattenFailure
+from .methods import FlattenFailure, SegmentLimit
 from .result import Flattening
 
-__all__ = ["flatten", "Flattening", "METHODS", "CRITERIA", "FlattenFailure", "check_eps"]
+__all__ = ["flatten", "flatten_many", "Flattening", "FlattenedDrawing", "Polyline", "METHODS", "CRITERIA",
+           "FlattenFailure", "SegmentLimit", "check_eps"]
 
 
-def flatten(curve, eps, *, method: str = "greedy", criterion: str = "best") -> Flattening:
+def __getattr__(name):
+    if name in ("flatten_many", "FlattenedDrawing", "Polyline"):
+        from . import many
+
+        return getattr(many, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def flatten(curve, eps, *, method: str = "greedy", criterion: str = "best", max_segments: int | None = None,
+            progress=None) -> Flattening:
     """A polyline within ``eps`` of ``curve`` (a :class:`certify.RationalBezier`, 2-D or 3-D, any degree >= 1,
     positive weights, closed curves included), certified.
 
@@ -59,8 +69,17 @@ def flatten(curve, eps, *, method: str = "greedy", criterion: str = "best") -> F
     that cannot apply (wrong degree, eq7 with unequal weights) raises :class:`certify.InvalidCurveError` up
     front; degree 1 needs none (one segment, error 0).
 
+    ``max_segments``: refuse, with :class:`SegmentLimit` (a FlattenFailure carrying ``estimate``), a
+    polyline of more segments — before starting when the estimate of :mod:`.budget` exceeds it, and during
+    the run when the count does (memory stays bounded). ``progress``: a callable, called with the parameter
+    t in [0, 1] reached, between batches of pieces (a few thousand; at every piece on the Arb path).
+
     Returns a :class:`Flattening` (``params``, ``points``, ``error`` — an Arb ball enclosing the largest
-    deviation, upper end <= eps — ``segments``, ``stats``, ``to_numpy()``, ``to_dict()``). Raises
-    InvalidCurveError on bad input, :class:`FlattenFailure` if a piece cannot be certified.
+    deviation, upper end <= eps — ``segments``, ``stats``, ``to_numpy()``, ``to_dict()``). Every piece is
+    certified before it returns; the exact vertices and the error ball are computed on first use, and
+    ``to_numpy()`` gives the vertices rounded to nearest without them. Curves with coordinates beyond
+    2^+-400 are flattened scaled by a power of two (exactly: same parameters, same guarantee). Raises
+    InvalidCurveError on bad input, :class:`FlattenFailure` (saying why, quoting eps as given) if a piece
+    cannot be certified.
     """
-    return flatten_curve(curve, eps, method, criterion)
+    return flatten_curve(curve, eps, method, criterion, max_segments=max_segments, progress=progress)

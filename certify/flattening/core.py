@@ -1,4 +1,5 @@
-""":func:`flatten`: validation, the working precision, the method, the error ball, the statistics."""
+""":func:`flatten`: validation, the working precision, the method, the statistics; the exact vertices and the
+error ball of the result on first use (:class:`LazyParts`)."""
 from __future__ import annotations
 
 import math
@@ -10,13 +11,14 @@ from ..curve import RationalBezier
 from ..errors import InvalidCurveError
 from ..kernel.balls import round_to_bits
 from ..kernel.numbers import to_fmpq
-from .criteria import check_criterion
+from .criteria import Verdict, check_criterion
 from .error import error_ball
-from .methods import FloatPiece, Piece, Run, adaptive, greedy, uniform
-from .prepared import Prepared
+from .methods import FloatChunk, FlattenFailure, Piece, Run, SegmentLimit, adaptive, expand, greedy, uniform
+from .prepared import prepare
 from .result import Flattening
 
 METHODS = ("adaptive", "greedy", "uniform")
+RESOLUTION = 2.0 ** -60  # below eps / size = 2^-60 the float estimates that steer every method are noise
 
 
 def check_eps(eps) -> fmpq:
@@ -25,8 +27,19 @@ def check_eps(eps) -> fmpq:
         raise InvalidCurveError("eps must be a positive number, got nan")
     q = to_fmpq(eps, "eps")
     if q <= 0:
-        raise InvalidCurveError(f"eps must be > 0, got {q}")
+        raise InvalidCurveError(f"eps must be > 0, got {eps_text(eps, q)}")
     return q
+
+
+def eps_text(eps, q: fmpq | None = None) -> str:
+    """eps as the user wrote it: the string given, the repr of a float, p/q of a rational."""
+    if isinstance(eps, str):
+        return eps.strip()
+    if isinstance(eps, float):
+        return repr(eps)
+    if q is None:
+        q = to_fmpq(eps, "eps")
+    return str(q.p) if q.q == 1 else f"{q.p}/{q.q}"
 
 
 def _stats() -> dict:
@@ -35,50 +48,183 @@ def _stats() -> dict:
             "error_boxes": 0}
 
 
-def flatten_curve(curve, eps, method: str = "greedy", criterion: str = "best") -> Flattening:
+def flatten_curve(curve, eps, method: str = "greedy", criterion: str = "best", *, max_segments=None,
+                  progress=None) -> Flattening:
     if not isinstance(curve, RationalBezier):
         raise InvalidCurveError(f"curve must be a certify.RationalBezier, got {type(curve).__name__}")
+    text = eps_text(eps) if isinstance(eps, (str, float)) else None
     eps = check_eps(eps)
+    text = text or eps_text(eps, eps)
     if not isinstance(method, str) or method not in METHODS:
         raise InvalidCurveError(f"unknown method {method!r}; known: {', '.join(METHODS)}")
     criterion = check_criterion(criterion, curve)
+    if max_segments is not None and (isinstance(max_segments, bool) or not isinstance(max_segments, int)
+                                     or max_segments < 1):
+        raise InvalidCurveError(f"max_segments must be a positive integer or None, got {max_segments!r}")
+    c = _standardising_c(curve)
+    if c is not None:  # end weights far apart: flatten the same curve in the parameter of its standard form
+        inner = flatten_curve(RationalBezier(curve.points, [w * c ** (curve.degree - i) for i, w in
+                                                            enumerate(curve.weights)]),
+                              text, method, criterion, max_segments=max_segments,
+                              progress=progress)
+        inner.stats["reparametrised_c"] = str(c)
+        return Flattening(None, None, None, inner.eps, method, criterion, inner.stats,
+                          Reparametrised(inner._lazy, c))
     level = round_to_bits(eps, up=False)  # certify at a 53-bit dyadic <= eps (see Flattening.error)
     start = time.thread_time()
     stats = _stats()
-    prep = Prepared(curve, eps)
+    prep = prepare(curve, eps)
     stats["prec"] = prep.prec
+    work = level * prep.scale if prep.data.scale_exponent else level
+    if curve.degree > 1:
+        _check_resolution(prep, text)
+    if max_segments is not None:
+        from .budget import check_budget
+
+        stats["segments_estimate"] = check_budget(prep, method, max_segments, text)
+    run = Run(prep, criterion, work, stats)
+    run.eps_text, run.limit, run.progress = text, max_segments, progress
+    out: list = []
     with ctx.workprec(prep.prec):
-        prep.arb_lists()
-        run = Run(prep, criterion, level, stats)
-        pieces: list[Piece] = []
         if curve.degree == 1:
-            _segment(run, pieces)
+            _segment(run, out)
         elif method == "greedy":
-            greedy(run, pieces)
+            greedy(run, out)
         elif method == "adaptive":
-            adaptive(run, fmpq(0), fmpq(1), prep.hom_arb, prep.hom_float, pieces)
+            adaptive(run, fmpq(0), fmpq(1), prep.hom_arb, prep.hom_float, out)
         else:
-            uniform(run, pieces)
-        search_done = time.thread_time()
-        fast = [p for p in pieces if isinstance(p, FloatPiece)]
-        for p, v in zip(fast, prep.vertices([p.b for p in fast], translated=False)):
-            p.P = v  # the exact vertex, computed in a batch
-        lo, hi = error_ball(pieces, prep.polynomial, stats, degree=prep.n, dim=prep.dim, prep=prep)
-    lo, hi = round_to_bits(lo, up=False), round_to_bits(hi, up=True)
-    if hi > level:  # impossible unless a certified test is wrong: never return an uncertified polyline
-        raise AssertionError(f"internal error: certified bound {hi} exceeds eps {eps}")
-    params = [fmpq(0)] + [p.b for p in pieces]
-    points = tuple([prep.untranslate(prep.vertex(fmpq(0)))] + [p.P if isinstance(p, FloatPiece) else
-                                                              prep.untranslate(p.B) for p in pieces])
-    end = time.thread_time()
-    stats["seconds"] = end - start
-    stats["seconds_error"] = end - search_done
-    return Flattening(tuple(params), points, (lo, hi), eps, method, criterion, stats)
+            uniform(run, out)
+    stats["seconds"] = time.thread_time() - start
+    return Flattening(None, None, None, eps, method, criterion, stats, LazyParts(run, out, level))
+
+
+WEIGHT_SPREAD = 200  # end weights more than 2^200 apart are brought together by a reparametrisation
+
+
+def _standardising_c(curve) -> fmpq | None:
+    """A power of two c close to (w_n / w_0)^(1/n) when the end weights of ``curve`` are more than
+    2^WEIGHT_SPREAD apart, else None. With u in [0, 1] and t = u / (u + c (1 - u)), the curve Q with weights
+    w_i c^(n-i) is the same point set: Q(u) = P(t(u)) (the reparametrisation of the paper's section 1), so
+    a polyline of Q with vertices Q(u_i) is one of P with vertices P(t(u_i)), arc for arc."""
+    w = curve.weights
+    n = curve.degree
+    if n < 2:
+        return None
+    spread = _log2(w[-1]) - _log2(w[0])
+    if abs(spread) <= WEIGHT_SPREAD:
+        return None
+    e = round(spread / n)
+    return fmpq(2) ** e if e >= 0 else fmpq(1, 2 ** -e)
+
+
+def _log2(q: fmpq) -> int:
+    return int(q.p).bit_length() - int(q.q).bit_length()
+
+
+class Reparametrised:
+    """The lazy parts of a flattening made in the parameter u of the curve with weights w_i c^(n-i) ...
+    mapped back to the curve's parameter t = u / (u + c (1 - u)) (same vertices, same error ball)."""
+
+    __slots__ = ("inner", "c", "segments", "dim")
+
+    def __init__(self, inner, c: fmpq):
+        self.inner, self.c = inner, c
+        self.segments, self.dim = inner.segments, inner.dim
+
+    def _t(self, u):
+        u = fmpq(*u.as_integer_ratio()) if isinstance(u, float) else u
+        return u / (u + self.c * (1 - u))
+
+    def params(self) -> list:
+        return [self._t(u) for u in self.inner.params()]
+
+    def params_float(self):
+        import numpy as np
+
+        return np.array([int(t.p) / int(t.q) for t in self.params()], dtype=float)
+
+    def points(self, params) -> list:
+        return self.inner.points(self.inner.params())
+
+    def points_float(self):
+        return self.inner.points_float()
+
+    def error_bounds(self) -> tuple:
+        return self.inner.error_bounds()
+
+
+def _check_resolution(prep, text: str) -> None:
+    """FlattenFailure, saying why, when eps is below what the search can resolve on this curve."""
+    size, e = prep.size, prep.eps
+    if size > 0 and float(e) < RESOLUTION * size:
+        rel = float(e) / size if float(e) > 0 else 0.0
+        raise FlattenFailure(
+            f"eps = {text} is {rel:.3g} of the curve's size: below 2^-60 of it the float estimates that steer "
+            "the search are rounding noise, so no piece can be placed (and the polyline would need about "
+            f"1e{max(9, round(-math.log10(max(rel, 1e-300)) / 2))} segments or more); use a larger eps")
 
 
 def _segment(run: Run, pieces: list) -> None:
     """Degree 1: the curve is its own segment (positive weights only change the speed along it)."""
     frame = run.frame(run.vertex(fmpq(0)), run.vertex(fmpq(1)), run.prep.hom_arb)
-    from .criteria import Verdict
-
     pieces.append(Piece(fmpq(0), fmpq(1), frame, Verdict(True, fmpq(0), "segment")))
+
+
+class LazyParts:
+    """What a :class:`Flattening` computes on first use from the run that certified its pieces: the exact
+    parameters and vertices, their float view, the error ball (:func:`.error.error_ball`)."""
+
+    __slots__ = ("run", "out", "level", "segments", "dim")
+
+    def __init__(self, run: Run, out: list, level: fmpq):
+        self.run, self.out, self.level = run, out, level
+        self.segments = sum(len(x) if isinstance(x, FloatChunk) else 1 for x in out)
+        self.dim = run.prep.dim
+
+    def _raw_params(self) -> list:
+        """The parameters t_1 .. t_k: exact floats from the float filter, fmpq from the Arb path."""
+        ts: list = []
+        for item in self.out:
+            if isinstance(item, FloatChunk):
+                ts.extend(item.bs)
+            else:
+                ts.append(item.b)
+        return ts
+
+    def params(self) -> list:
+        out = [fmpq(0)]
+        for t in self._raw_params():
+            if isinstance(t, float):
+                p, q = t.as_integer_ratio()
+                out.append(fmpq(p, q))
+            else:
+                out.append(t)
+        return out
+
+    def params_float(self):
+        import numpy as np
+
+        return np.array([0.0] + [float(t) for t in self._raw_params()], dtype=float)
+
+    def points(self, params) -> list:
+        return self.run.prep.vertices(list(params), translated=False)
+
+    def points_float(self):
+        return self.run.prep.vertex_floats([0.0] + self._raw_params())
+
+    def error_bounds(self) -> tuple:
+        run, prep, stats = self.run, self.run.prep, self.run.stats
+        start = time.thread_time()
+        with ctx.workprec(prep.prec):
+            pieces = expand(run, self.out)
+            lo, hi = error_ball(pieces, prep.polynomial, stats, degree=prep.n, dim=prep.dim, prep=prep)
+        if prep.data.scale_exponent:
+            lo, hi = lo / prep.scale, hi / prep.scale
+        lo, hi = round_to_bits(lo, up=False), round_to_bits(hi, up=True)
+        if hi > self.level:  # impossible unless a certified test is wrong: never return an uncertified polyline
+            raise AssertionError(f"internal error: certified bound {hi} exceeds eps {self.level}")
+        stats["seconds_error"] = time.thread_time() - start
+        return lo, hi
+
+
+__all__ = ["METHODS", "check_eps", "eps_text", "flatten_curve", "FlattenFailure", "SegmentLimit"]

@@ -56,9 +56,10 @@ def _lower_exact(prep, pieces, i: int, t: float) -> arb:
     if not a <= tau <= b:
         tau = (a + b) / 2
     prev = pieces[i - 1] if i > 0 else None
-    A = prev.P if isinstance(prev, FloatPiece) and prev.P is not None else None
-    B = piece.P
-    pts = prep.vertices([t for t, have in ((a, A), (b, B), (tau, None)) if have is None], translated=False)
+    scaled = bool(prep.data.scale_exponent)  # then in the scaled frame of the pieces' bounds
+    A = prev.P if isinstance(prev, FloatPiece) and prev.P is not None and not scaled else None
+    B = None if scaled else piece.P
+    pts = prep.vertices([t for t, have in ((a, A), (b, B), (tau, None)) if have is None], translated=scaled)
     it = iter(pts)
     A = A if A is not None else next(it)
     B = B if B is not None else next(it)

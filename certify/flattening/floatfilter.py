@@ -71,15 +71,18 @@ def available(prep, criterion: str) -> bool:
     return _kernel is not None and criterion == "best" and 2 <= prep.n <= MAX_DEGREE and prep.dim in (2, 3)
 
 
-class CurveData:
-    """What the kernel needs of a prepared curve: the float coefficients, R, gamma."""
+class FilterData:
+    """What the kernel needs of a curve (a :class:`.prepared.CurveData`): the float coefficients, R, gamma."""
 
-    def __init__(self, prep):
-        self.n, self.dim, self.poly = prep.n, prep.dim, prep.polynomial
-        rows = prep.hom_exact
-        self.H = [nearest(x) for row in rows for x in row]
-        self.ok = all(map(math.isfinite, self.H))
-        pts = prep.translated_points
+    def __init__(self, data):
+        self.n, self.dim, self.poly = data.n, data.dim, data.polynomial
+        rows = data.hom_exact
+        try:
+            self.H = [nearest(x) for row in rows for x in row]
+            self.ok = all(map(math.isfinite, self.H))
+        except OverflowError:
+            self.H, self.ok = [], False
+        pts = data.translated_points
         self.R = float_up(max(abs(x) for p in pts for x in p)) or 2.0 ** -1000
         self.gamma = gamma(3 * self.n + 2)
 
@@ -87,11 +90,16 @@ class CurveData:
         return (self.H, self.n, self.dim, int(self.poly), self.R, self.gamma, eps, tight, BUDGET, bits)
 
 
+def CurveData(prep) -> FilterData:
+    """The kernel's data of a prepared curve (cached per curve)."""
+    return prep.data.filter_data
+
+
 def certify_piece(prep, eps: float, a: float, b: float, hint: float = -1.0, target: float | None = None):
     """The float test of the piece [a, b] alone (for the tests): an exact float >= the piece's deviation from
     its segment when the test proves it <= eps, else None."""
     if _kernel is None:
         raise RuntimeError("the C kernel certify.kernel._cflatten is not built")
-    cd = CurveData(prep)
+    cd = prep.data.filter_data
     return _kernel.certify_piece(cd.H, cd.n, cd.dim, int(cd.poly), cd.R, cd.gamma, eps, BUDGET, a, b, hint,
                                  eps if target is None else target)

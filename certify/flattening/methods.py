@@ -44,6 +44,15 @@ class FlattenFailure(CertifyError):
     """A piece could not be certified (eps too small for the working precision, or a budget ran out)."""
 
 
+class SegmentLimit(FlattenFailure):
+    """The polyline would exceed the segment limit asked for: ``estimate`` the estimated (or reached) number
+    of segments, ``limit`` the limit."""
+
+    def __init__(self, message: str, estimate: int, limit: int):
+        super().__init__(message)
+        self.estimate, self.limit = estimate, limit
+
+
 class Piece:
     """A kept piece [a, b]: its frame (Arb; ``frame.chord.A``, ``.B`` are the exact translated vertices),
     its verdict, and the float estimate of its criterion."""
@@ -101,11 +110,25 @@ class Run:
         self.prep, self.criterion, self.eps = prep, criterion, eps
         self.eps_float = float(eps)
         self.stats = stats
+        self.eps_text = str(eps)  # eps as the user gave it, for messages
+        self.limit = None  # the most segments allowed (None: no limit)
+        self.progress = None  # called with the parameter reached, between batches of pieces
+        self.count = 0
         self.estimator = None
         if criterion in ("optimal", "best"):
             self.estimator = E.optimal
         elif criterion == "true":
             self.estimator = E.deviation
+
+    def advance(self, k: int, t) -> None:
+        """k more pieces, up to the parameter t: the segment limit and the progress report."""
+        self.count += k
+        if self.limit is not None and self.count > self.limit:
+            raise SegmentLimit(f"more than {self.limit} segments at eps = {self.eps_text} (stopped at t = "
+                               f"{float(t):.6g}, about {int(self.count / max(float(t), 1e-300))} in all); "
+                               "raise the limit or eps", self.count, self.limit)
+        if self.progress is not None:
+            self.progress(float(t))
 
     # -- pieces -----------------------------------------------------------------------------------
     def vertex(self, t: fmpq) -> tuple:
@@ -181,9 +204,12 @@ def adaptive(run: Run, a: fmpq, b: fmpq, hom: list, hom_float: list | None, out:
             verdict = run.certify(frame, est)
         if verdict is not None and verdict.ok:
             out.append(Piece(a, b, frame, verdict, est, hf))
+            run.advance(1, b)
             continue
         if b - a <= MIN_WIDTH:
-            raise FlattenFailure(f"could not certify the piece [{a}, {b}] at eps = {run.eps}")
+            raise FlattenFailure(f"could not certify the piece [{float(a):.17g}, {float(b):.17g}] at eps = "
+                                 f"{run.eps_text}: its certified bound stays above eps down to a width of 2^-200 "
+                                 "(eps too small for the curve's size, or a degenerate piece)")
         run.stats["splits"] += 1
         m = (a + b) / 2
         M = run.vertex(m)
@@ -229,6 +255,7 @@ def uniform(run: Run, pieces: list) -> None:
                 verdict = v
         if verdict.ok:
             pieces.append(Piece(a, b, frame, verdict, est, hf))
+            run.advance(1, b)
         else:
             stats["apriori_failures"] += 1
             adaptive(run, a, b, hom, hf, pieces)
@@ -266,6 +293,7 @@ def greedy(run: Run, out: list) -> None:
     while a < 1:
         piece, right, right_f = _greedy_arb_step(run, a, A, right, right_f, guess)
         out.append(piece)
+        run.advance(1, piece.b)
         guess, prev = _next_guess(piece, prev)
         a, A = piece.b, piece.frame.chord.B
 
@@ -283,6 +311,48 @@ def _greedy_arb_step(run: Run, a, A, right, right_f, guess):
     rem = float(remaining)
     step, cached = _search(run, a, A, remaining, rem, right, right_f, guess)
     return _certify_step(run, a, A, step, remaining, rem, right, right_f, cached)
+
+
+CHUNK = 4096  # pieces per kernel call: between calls Python sees Ctrl-C, reports progress, checks the limit
+
+
+class FloatChunk:
+    """Consecutive pieces certified by the float filter in one kernel call, as the kernel returned them:
+    ``a`` the first vertex (exact), ``bs`` the end parameters (exact floats), ``us`` the certified bounds,
+    ``es``/``ts`` the estimates of the criterion and their maximisers, ``dv``/``dt`` the deviation estimates,
+    ``H`` the float lists of the pieces (k, L, n + 1). :func:`expand` makes :class:`FloatPiece` objects of
+    them only when the error ball asks."""
+
+    __slots__ = ("a", "bs", "us", "es", "ts", "dv", "dt", "H")
+
+    def __init__(self, a, bs, us, es, ts, dv, dt, H):
+        self.a, self.bs, self.us, self.es, self.ts, self.dv, self.dt, self.H = a, bs, us, es, ts, dv, dt, H
+
+    def __len__(self) -> int:
+        return len(self.bs)
+
+    @property
+    def b(self) -> fmpq:
+        p, q = self.bs[-1].as_integer_ratio()
+        return fmpq(p, q)
+
+
+def expand(run: Run, out: list) -> list:
+    """The pieces of ``out`` one by one: :class:`Piece` as they are, each :class:`FloatChunk` as
+    :class:`FloatPiece` objects."""
+    pieces = []
+    for item in out:
+        if not isinstance(item, FloatChunk):
+            pieces.append(item)
+            continue
+        lo = item.a
+        for i, bf in enumerate(item.bs):
+            p, q = bf.as_integer_ratio()
+            b = fmpq(p, q)
+            pieces.append(FloatPiece(run, lo, b, item.us[i], (item.es[i], item.ts[i]), (item.dv[i], item.dt[i]),
+                                     item.H, i))
+            lo = b
+    return pieces
 
 
 def _greedy_float(run: Run, out: list, cd) -> None:
@@ -310,16 +380,14 @@ def _greedy_float(run: Run, out: list, cd) -> None:
             stats["float_filter_pieces"] = stats.get("float_filter_pieces", 0) + k
             if k:
                 by[FF.BY] = by.get(FF.BY, 0) + k
-                H = np.frombuffer(hb, dtype=float).reshape((k,) + shape)
-                lo = a
-                for i in range(k):
-                    p, q = bs[i].as_integer_ratio()
-                    b = fmpq(p, q)
-                    out.append(FloatPiece(run, lo, b, us[i], (es[i], ts[i]), (dv[i], dt[i]), H, i))
-                    lo = b
-                a = lo
+                chunk = FloatChunk(a, bs, us, es, ts, dv, dt, np.frombuffer(hb, dtype=float).reshape((k,) + shape))
+                out.append(chunk)
+                a = chunk.b
+                run.advance(k, bs[-1])
             if status == 0:
                 break
+            if status == 2:
+                continue
         stats["float_filter_deferred"] = stats.get("float_filter_deferred", 0) + 1
         right, right_f = prep.hom_arb, prep.hom_float
         if a > 0:
@@ -327,12 +395,13 @@ def _greedy_float(run: Run, out: list, cd) -> None:
             right_f = split_lists(right_f, float(a))[1]
         piece, _, _ = _greedy_arb_step(run, a, run.vertex(a), right, right_f, guess)
         out.append(piece)
+        run.advance(1, piece.b)
         guess, prev = _next_guess(piece, prev)
         a = piece.b
 
 
 def _kernel_call(args, a: float, guess: float, prev: float):
-    return FF._kernel.greedy(*args, a, guess, prev, 1 << 40)
+    return FF._kernel.greedy(*args, a, guess, prev, CHUNK)
 
 
 def _exact_step(step: float, rem: float, remaining: fmpq) -> fmpq:
@@ -455,7 +524,9 @@ def _certify_step(run: Run, a, A, step, remaining, rem, right, right_f, cached):
             back += 1
             step = step - unit if step > unit else step / 2
         if step <= 2.0 ** -200:
-            raise FlattenFailure(f"could not certify a piece from t = {a} at eps = {run.eps}")
+            raise FlattenFailure(f"could not certify a piece from t = {float(a):.17g} at eps = {run.eps_text}: "
+                                 "no step down to 2^-200 passed the certified test (eps too small for the "
+                                 "curve's size, or a degenerate piece)")
         if run.estimator is not None:
             parts = (right_f, None) if step >= rem else split_lists(right_f, step / rem)
             cached = (run.estimate(parts[0]), parts)

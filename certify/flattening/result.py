@@ -1,8 +1,6 @@
 """The answer of :func:`certify.flatten`: exact vertices, a certified error ball, statistics."""
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
 from flint import arb, ctx, fmpq
 
 from ..kernel.balls import exact
@@ -28,30 +26,57 @@ def ball(lo: fmpq, hi: fmpq) -> arb:
         return radius + arb(hi - r)  # shifting an exact centre keeps that radius: mid + rad = hi exactly
 
 
-@dataclass(frozen=True, eq=False)
 class Flattening:
     """A polyline within ``eps`` of a curve, certified.
 
     * ``params``: exact rationals 0 = t_0 < ... < t_k = 1 (fmpq);
     * ``points``: the exact curve points P(t_i) (tuples of fmpq), the vertices of the polyline;
+    * :meth:`to_numpy`: the same vertices as a float64 array, each coordinate the float nearest to the exact
+      one (computed from exact integers, without building the rationals);
     * ``error``: an Arb ball containing max_i max_{t in [t_i, t_i+1]} dist(P(t), [P(t_i), P(t_i+1)]), the
       Hausdorff distance of the curve from the polyline when the pieces do not interact; its upper end is
       <= eps (certified). Stored as exact endpoints ``error_bounds`` so that the object pickles;
     * ``eps``, ``method``, ``criterion``: what was asked;
     * ``stats``: the work done (tests, estimates, certificate boxes, seconds, ...).
+
+    Every piece was certified within eps before :func:`certify.flatten` returned; the exact vertices, the
+    rational parameters and the error ball are computed on first use (each the same whenever computed), so
+    a caller who needs only :meth:`to_numpy` pays for none of them.
     """
 
-    params: tuple
-    points: tuple
-    error_bounds: tuple  # (lo, hi) exact dyadic rationals
-    eps: fmpq
-    method: str
-    criterion: str
-    stats: dict = field(default_factory=dict)
+    __slots__ = ("eps", "method", "criterion", "stats", "_params", "_points", "_error", "_lazy")
+
+    def __init__(self, params, points, error_bounds, eps: fmpq, method: str, criterion: str, stats=None,
+                 lazy=None):
+        self._params, self._points, self._error = params, points, error_bounds
+        self.eps, self.method, self.criterion = eps, method, criterion
+        self.stats = {} if stats is None else stats
+        self._lazy = lazy  # the run that made the pieces (see core.LazyParts), while anything is left to compute
+
+    @property
+    def params(self) -> tuple:
+        if self._params is None:
+            self._params = tuple(self._lazy.params())
+        return self._params
+
+    @property
+    def points(self) -> tuple:
+        if self._points is None:
+            self._points = tuple(self._lazy.points(self.params))
+        return self._points
+
+    @property
+    def error_bounds(self) -> tuple:
+        """(lo, hi): exact dyadic rationals with lo <= the largest deviation <= hi <= eps."""
+        if self._error is None:
+            self._error = self._lazy.error_bounds()
+        return self._error
 
     @property
     def segments(self) -> int:
-        return len(self.params) - 1
+        if self._params is None:
+            return self._lazy.segments
+        return len(self._params) - 1
 
     @property
     def error(self) -> arb:
@@ -60,17 +85,22 @@ class Flattening:
 
     @property
     def dimension(self) -> int:
-        return len(self.points[0])
+        return self._lazy.dim if self._points is None else len(self._points[0])
 
     def to_numpy(self):
-        """The vertices as a float array of shape (segments + 1, dimension) (rounded to nearest)."""
+        """The vertices as a float array of shape (segments + 1, dimension), each coordinate the float nearest
+        to the exact vertex coordinate (+-inf beyond the float range)."""
         import numpy as np
 
-        return np.array([[float(fmpq_to_fraction(x)) for x in p] for p in self.points], dtype=float)
+        if self._points is not None and self._lazy is None:
+            return np.array([[float(fmpq_to_fraction(x)) for x in p] for p in self._points], dtype=float)
+        return self._lazy.points_float()
 
     def params_numpy(self):
         import numpy as np
 
+        if self._lazy is not None:
+            return self._lazy.params_float()
         return np.array([float(fmpq_to_fraction(t)) for t in self.params], dtype=float)
 
     def to_dict(self) -> dict:
@@ -88,6 +118,16 @@ class Flattening:
             "error": err,
             "stats": dict(self.stats),
         }
+
+    def materialize(self) -> "Flattening":
+        """Compute every lazy field now (params, points, error ball); returns self."""
+        self.params, self.points, self.error_bounds  # noqa: B018
+        return self
+
+    def __reduce__(self):
+        self.materialize()
+        return (Flattening, (self._params, self._points, self._error, self.eps, self.method, self.criterion,
+                             self.stats))
 
     def __repr__(self) -> str:
         lo = decimal_string(fmpq_to_fraction(self.error_bounds[0]), 4, up=False)

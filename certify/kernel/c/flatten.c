@@ -484,7 +484,7 @@ static int greedy_step(const Curve *C, double a, double guess, double *bout, dou
 /* greedy(H, n, dim, poly, R, gamma, eps, tight, budget, bits, a, guess, prev, maxpieces)
  * -> (status, a, guess, prev, [b], [U], [estimate], [argmax], [deviation estimate], [its argmax],
  *     bytes of piece coefficients, evals, boxes, backoffs)
- * status 0: reached 1; 1: the vertex a goes to the Arb path. */
+ * status 0: reached 1; 1: the vertex a goes to the Arb path; 2: maxpieces pieces made (call again from a). */
 static PyObject *py_greedy(PyObject *self, PyObject *args) {
     PyObject *Hobj;
     Curve C;
@@ -521,7 +521,7 @@ static PyObject *py_greedy(PyObject *self, PyObject *args) {
     long evals = 0, boxes = 0, backoffs = 0;
     int status = 0;
     while (a < 1.0) {
-        if (count >= maxp) { status = 1; break; }
+        if (count >= maxp) { status = 2; break; }
         double b, Up;
         int nb = 0;
         Eval kept;
