@@ -24,7 +24,7 @@ _EXPORTS = {
     "intersect": "intersection", "IntersectionResult": "intersection", "Intersection": "intersection",
     "Overlap": "intersection",
     "arrange": "arrangement", "Arrangement": "arrangement",
-    "flatten": "flattening", "Flattening": "flattening",
+    "flatten": "flattening", "Flattening": "flattening", "flatten_many": "flattening",
 }
 
 __all__ = list(_EXPORTS)

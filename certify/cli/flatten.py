@@ -1,12 +1,15 @@
-"""`certify flatten CURVE.json --eps E`: a certified polyline within eps of a curve."""
+"""`certify flatten FILE --eps E`: a certified polyline within eps of a curve, or of every curve of a drawing
+(one polyline per subpath)."""
 from __future__ import annotations
 
 import argparse
 import json
+import sys
+import time
 
 from ..errors import InvalidCurveError
 from ..kernel.optional import pyplot
-from .inputs import INPUT_HELP, add_input_options, read_one
+from .inputs import INPUT_HELP, add_input_options
 
 HELP = """\
 Turn a rational Bezier curve into a polyline within eps of it, certified: the vertices are exact points
@@ -28,23 +31,42 @@ best (smallest of all; default), true (the certified distance itself: the fewest
 
 eps: a positive decimal or rational, read exactly: 0.001, 1e-6, 1/3.
 
+whole drawings: a file of several curves (an SVG, a font with --text, a JSON {"curves": [...]}) is
+flattened curve by curve and joined into one polyline per subpath (an SVG subpath, a glyph contour);
+a subpath that ends where it starts is closed, as SVG fill reads it. FILE#ID or --curve ID takes one.
+
+limits: before starting, the number of segments is estimated (from the curvature; the a priori count
+for --method uniform) and a run beyond --max-segments (default 1000000; 0: no limit) is refused with
+the estimate; the run also stops if the count passes it. Long runs show progress on stderr (a bar on
+a terminal, a plain line every few seconds otherwise); Ctrl-C stops within a second (exit 130).
+
+orientation: SVG input keeps its y axis down (--svg writes it unflipped, so it overlays the source;
+--plot draws y down); fonts and JSON curves keep y up (--svg flips them with scale(1 -1)).
+
 examples:
   certify flatten examples/cubic.json --eps 1e-3
   certify flatten examples/cubic.json --eps 1e-3 --method adaptive --criterion zhang_wang
   certify flatten examples/cubic.json --eps 1/1000 --json
   certify flatten examples/cubic.json --eps 1e-2 --svg out.svg --plot out.png
+  certify flatten drawing.svg --eps 0.01 --svg flat.svg
+  certify flatten DejaVuSans.ttf --text g --eps 1 --json
 
 --json prints {"eps": "p/q", "method": ..., "criterion": ..., "segments": k, "params": ["p/q", ...],
 "points": [["p/q", "p/q"], ...], "error": ["lo", "hi"], "stats": {...}}: exact rationals as "p/q"
 strings (integers as "n"); error is an outward interval of the largest deviation with hi <= eps.
+For several curves: {"eps", "method", "criterion", "source", "curves": N, "segments": k,
+"polylines": [{"path", "subpath", "element", "name", "curves": [ids], "closed", "segments",
+"points": [["p/q", "p/q"], ...]}, ...], "error": ["lo", "hi"], "stats": {...}}.
 --svg writes the polyline as an SVG path (exact decimals where a coordinate terminates, else 17
 significant digits). --plot draws the curve, the polyline and the worst piece (needs matplotlib:
 pip install matplotlib).
 
 {inputs}
 
-exit codes: 0 ok; 2 bad input (one line on stderr)."""
+exit codes: 0 ok; 2 bad input or a limit (one line on stderr); 130 interrupted."""
 HELP = HELP.replace("{inputs}", INPUT_HELP)
+MAX_SEGMENTS = 1_000_000
+QUIET_SECONDS = 2.0  # no progress shown for runs shorter than this
 
 
 def add_parser(sub) -> None:
@@ -65,6 +87,9 @@ def add_parser(sub) -> None:
     p.add_argument("--json", action="store_true", help="print machine-readable JSON (exact rationals as \"p/q\")")
     p.add_argument("--svg", metavar="OUT.svg", help="write the polyline as an SVG path")
     p.add_argument("--plot", metavar="OUT.png", help="draw the curve, the polyline and the worst piece")
+    p.add_argument("--max-segments", type=int, default=MAX_SEGMENTS, metavar="N",
+                   help=f"refuse a polyline of more than N segments (estimated before starting; default "
+                        f"{MAX_SEGMENTS}; 0 = no limit)")
     p.set_defaults(run=run)
 
 
@@ -79,34 +104,149 @@ def _eps(text: str):
 
 def run(args) -> int:
     from ..flattening import flatten
+    from ..io.dispatch import kind_of
+    from .inputs import read_input, split_selector
 
-    curve = read_one(args.input, args)[0]
+    name, selected = split_selector(args.input)
+    if name == "-":  # read here, to know whether it is SVG (y down)
+        import io
+
+        data = sys.stdin.buffer.read()
+        y_down = bool(data.strip()) and data.lstrip(b"\xef\xbb\xbf \t\r\n")[:1] == b"<"
+        drawing = read_input(name, args, stdin=io.BytesIO(data))
+    else:
+        drawing = read_input(name, args)
+        y_down = kind_of(name) == "svg"
+    cid = selected if selected is not None else args.curve
     eps = _eps(args.eps)
-    if (args.svg or args.plot) and curve.dimension != 2:
+    if args.max_segments < 0:
+        raise InvalidCurveError(f"--max-segments must be >= 0 (0: no limit), got {args.max_segments}")
+    limit = args.max_segments or None
+    if cid is not None and not 0 <= cid < len(drawing):
+        raise InvalidCurveError(f"--curve {cid}: {drawing.source} holds curves 0..{len(drawing) - 1}")
+    curves = [drawing[cid].curve] if cid is not None else drawing.curves
+    if (args.svg or args.plot) and any(c.dimension != 2 for c in curves):
         raise InvalidCurveError("--svg and --plot draw planar curves only; this curve is 3-D")
     if args.plot:
         pyplot("--plot")  # before the work: MissingDependency when matplotlib is not installed
-    if args.json:
-        flat = flatten(curve, eps, method=args.method, criterion=args.criterion)
-    else:
-        from rich.console import Console
+    if cid is not None or len(drawing) == 1:
+        curve = curves[0]
+        with _Progress(args.input) as prog:
+            flat = _limited(lambda: flatten(curve, args.eps, method=args.method, criterion=args.criterion,
+                                            max_segments=limit, progress=prog))
+        flat.materialize()
+        _write_one(curve, flat, args, y_down)
+        return 0
+    from ..flattening import flatten_many
 
-        with Console(stderr=True).status(f"flattening {args.input} ({args.method}, {args.criterion}) ..."):
-            flat = flatten(curve, eps, method=args.method, criterion=args.criterion)
+    with _Progress(args.input) as prog:
+        result = _limited(lambda: flatten_many(drawing, args.eps, method=args.method, criterion=args.criterion,
+                                               max_segments=limit, progress=prog))
+    _write_many(result, args, y_down)
+    return 0
+
+
+def _limited(job):
+    from ..flattening import SegmentLimit
+
+    try:
+        return job()
+    except SegmentLimit as exc:
+        raise SegmentLimit(f"{exc} (--max-segments N, 0 for no limit)", exc.estimate, exc.limit) from None
+
+
+class _Progress:
+    """Progress on stderr for a run longer than QUIET_SECONDS: a rich bar on a terminal, else a plain line
+    every 5 seconds. Called with the fraction done (0..1)."""
+
+    def __init__(self, label: str):
+        self.label, self.start, self.bar, self.last = label, time.monotonic(), None, 0.0
+
+    def __enter__(self):
+        return self
+
+    def __call__(self, fraction: float) -> None:
+        now = time.monotonic()
+        if now - self.start < QUIET_SECONDS:
+            return
+        if sys.stderr.isatty():
+            if self.bar is None:
+                from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+
+                self.bar = Progress(TextColumn(f"flattening {self.label}"), BarColumn(),
+                                    TextColumn("{task.percentage:>5.1f} %"), TimeElapsedColumn(), transient=True)
+                self.bar.start()
+                self.task = self.bar.add_task("", total=1.0)
+            self.bar.update(self.task, completed=fraction)
+        elif now - self.last >= 5.0:
+            self.last = now
+            print(f"certify flatten: {100 * fraction:.1f} % of {self.label} after {now - self.start:.0f} s",
+                  file=sys.stderr, flush=True)
+
+    def __exit__(self, *exc):
+        if self.bar is not None:
+            self.bar.stop()
+        return False
+
+
+def _write_one(curve, flat, args, y_down: bool) -> None:
     if args.svg:
         from ..flattening.output import svg
 
         with open(args.svg, "w") as fh:
-            fh.write(svg(flat))
+            fh.write(svg(flat, y_down=y_down))
     if args.plot:
         from ..flattening.output import plot
 
-        plot(curve, flat, args.plot)
+        plot(curve, flat, args.plot, y_down=y_down)
     if args.json:
         print(json.dumps(flat.to_dict(), indent=2))
     else:
         _table(flat, args)
-    return 0
+
+
+def _write_many(result, args, y_down: bool) -> None:
+    if args.svg:
+        from ..flattening.output import svg_paths
+
+        note = (f"{len(result.polylines)} polylines, {result.segments} segments, within eps = {result.eps} of "
+                f"the {len(result.flattenings)} curves of {result.source}")
+        with open(args.svg, "w") as fh:
+            fh.write(svg_paths([(p.points, p.closed) for p in result.polylines], note, y_down=y_down))
+    if args.plot:
+        from ..flattening.output import plot_many
+
+        plot_many(result, args.plot, y_down=y_down)
+    if args.json:
+        print(json.dumps(result.to_dict(), indent=2))
+    else:
+        _table_many(result, args)
+
+
+def _table_many(result, args) -> None:
+    from rich.console import Console
+    from rich.table import Table
+
+    from ..kernel.decimals import decimal_string, decimal_up_within
+    from ..kernel.numbers import fmpq_to_fraction
+    from ..flattening.result import rational_string
+
+    console = Console()
+    table = Table(title=f"certified flattening of {args.input}")
+    for col in ("eps", "method", "criterion", "curves", "polylines (closed)", "segments", "error (certified)",
+                "time"):
+        table.add_column(col, justify="right" if col in ("curves", "segments", "time") else "left")
+    lo, hi = result.error_bounds
+    seconds = result.stats["seconds"] + sum(f.stats.get("seconds_error", 0.0) for f in result.flattenings)
+    table.add_row(rational_string(result.eps), result.method, result.criterion, str(len(result.flattenings)),
+                  f"{len(result.polylines)} ({result.stats['closed']})", str(result.segments),
+                  f"[{decimal_string(fmpq_to_fraction(lo), 6, up=False)}, {decimal_up_within(hi, result.eps, 6)}]",
+                  f"{seconds * 1e3:.1f} ms")
+    console.print(table)
+    if args.svg:
+        console.print(f"SVG written to {args.svg}")
+    if args.plot:
+        console.print(f"plot written to {args.plot}")
 
 
 def _table(flat, args) -> None:
@@ -125,7 +265,7 @@ def _table(flat, args) -> None:
     lo = decimal_string(fmpq_to_fraction(flat.error_bounds[0]), 6, up=False)
     hi = decimal_up_within(flat.error_bounds[1], flat.eps, 6)
     table.add_row(d["eps"], flat.method, flat.criterion, str(flat.segments), f"[{lo}, {hi}]",
-                  f"{st['seconds'] * 1e3:.1f} ms")
+                  f"{(st['seconds'] + st.get('seconds_error', 0.0)) * 1e3:.1f} ms")
     console.print(table)
     extra = []
     if "apriori_count" in st:
@@ -133,8 +273,9 @@ def _table(flat, args) -> None:
                      f"failures {st['apriori_failures']}")
     by = ", ".join(f"{k} {v}" for k, v in sorted(st["certified_by"].items(), key=lambda kv: -kv[1]))
     extra.append(f"pieces certified by: {by}" if by else "")
-    extra.append(f"{flat.segments / max(st['seconds'], 1e-9):.0f} segments/s, "
-                 f"{st['seconds'] / max(flat.segments, 1) * 1e6:.0f} us per segment")
+    total = st["seconds"] + st.get("seconds_error", 0.0)
+    extra.append(f"{flat.segments / max(total, 1e-9):.0f} segments/s, "
+                 f"{total / max(flat.segments, 1) * 1e6:.0f} us per segment")
     for line in extra:
         if line:
             console.print(line)

@@ -21,7 +21,7 @@ from .methods import SegmentLimit
 SAMPLES = 256
 
 
-def estimate(prep, method: str) -> int:
+def estimate(prep, method: str, samples: int = SAMPLES) -> int:
     """The estimated number of segments of ``method`` for the prepared curve at its tolerance ``prep.eps``."""
     if prep.n == 1:
         return 1
@@ -33,19 +33,19 @@ def estimate(prep, method: str) -> int:
         try:
             return apriori.count(work, prep.eps).k
         except (OverflowError, ValueError):
-            return _curvature(prep)
-    k = _curvature(prep)
+            return _curvature(prep, samples)
+    k = _curvature(prep, samples)
     return math.ceil(k * 1.5) if method == "adaptive" else k
 
 
-def _curvature(prep) -> int:
+def _curvature(prep, samples: int = SAMPLES) -> int:
     import numpy as np
 
     from ..kernel.bernstein import basis_matrix
 
     pts = np.array([[float(x) for x in p] for p in prep.translated_points])
     w = np.array([float(x) for x in prep.data.hom_float[-1]]) if not prep.polynomial else np.ones(prep.n + 1)
-    basis = basis_matrix(prep.n, np.linspace(0.0, 1.0, SAMPLES + 1)) * w
+    basis = basis_matrix(prep.n, np.linspace(0.0, 1.0, samples + 1)) * w
     with np.errstate(all="ignore"):
         xy = (basis @ pts) / basis.sum(axis=1, keepdims=True)
         d = np.diff(xy, axis=0)

@@ -49,10 +49,12 @@ def _stats() -> dict:
 
 
 def flatten_curve(curve, eps, method: str = "greedy", criterion: str = "best", *, max_segments=None,
-                  progress=None) -> Flattening:
+                  progress=None, precheck: bool = True, label: str | None = None) -> Flattening:
+    """:func:`certify.flatten`; ``precheck=False`` skips the estimate against ``max_segments`` (the count is
+    still checked during the run), ``label``: eps as the user wrote it, for messages."""
     if not isinstance(curve, RationalBezier):
         raise InvalidCurveError(f"curve must be a certify.RationalBezier, got {type(curve).__name__}")
-    text = eps_text(eps) if isinstance(eps, (str, float)) else None
+    text = label or (eps_text(eps) if isinstance(eps, (str, float)) else None)
     eps = check_eps(eps)
     text = text or eps_text(eps, eps)
     if not isinstance(method, str) or method not in METHODS:
@@ -65,8 +67,8 @@ def flatten_curve(curve, eps, method: str = "greedy", criterion: str = "best", *
     if c is not None:  # end weights far apart: flatten the same curve in the parameter of its standard form
         inner = flatten_curve(RationalBezier(curve.points, [w * c ** (curve.degree - i) for i, w in
                                                             enumerate(curve.weights)]),
-                              text, method, criterion, max_segments=max_segments,
-                              progress=progress)
+                              eps, method, criterion, max_segments=max_segments,
+                              progress=progress, precheck=precheck, label=text)
         inner.stats["reparametrised_c"] = str(c)
         return Flattening(None, None, None, inner.eps, method, criterion, inner.stats,
                           Reparametrised(inner._lazy, c))
@@ -78,7 +80,7 @@ def flatten_curve(curve, eps, method: str = "greedy", criterion: str = "best", *
     work = level * prep.scale if prep.data.scale_exponent else level
     if curve.degree > 1:
         _check_resolution(prep, text)
-    if max_segments is not None:
+    if max_segments is not None and precheck:
         from .budget import check_budget
 
         stats["segments_estimate"] = check_budget(prep, method, max_segments, text)
@@ -166,8 +168,7 @@ def _check_resolution(prep, text: str) -> None:
 
 def _segment(run: Run, pieces: list) -> None:
     """Degree 1: the curve is its own segment (positive weights only change the speed along it)."""
-    frame = run.frame(run.vertex(fmpq(0)), run.vertex(fmpq(1)), run.prep.hom_arb)
-    pieces.append(Piece(fmpq(0), fmpq(1), frame, Verdict(True, fmpq(0), "segment")))
+    pieces.append(Piece(fmpq(0), fmpq(1), None, Verdict(True, fmpq(0), "segment")))  # no frame needed
 
 
 class LazyParts:

@@ -84,10 +84,19 @@ class FilterData:
             self.H, self.ok = [], False
         pts = data.translated_points
         self.R = float_up(max(abs(x) for p in pts for x in p)) or 2.0 ** -1000
-        self.gamma = gamma(3 * self.n + 2)
+        self.gamma = _gamma(3 * self.n + 2)
 
     def args(self, eps: float, tight: float, bits: int):
         return (self.H, self.n, self.dim, int(self.poly), self.R, self.gamma, eps, tight, BUDGET, bits)
+
+
+_GAMMA: dict = {}
+
+
+def _gamma(k: int) -> float:
+    if k not in _GAMMA:
+        _GAMMA[k] = gamma(k)
+    return _GAMMA[k]
 
 
 def CurveData(prep) -> FilterData:

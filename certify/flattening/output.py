@@ -3,8 +3,12 @@
 SVG coordinates: a vertex coordinate that is a terminating decimal (p/q with q = 2^a 5^b, e.g. every
 float and every dyadic parameter's point of a polynomial curve with decimal data) is written exactly;
 any other is written rounded to nearest with 17 significant digits (relative error <= 5e-17, enough for
-a double to read back the float nearest the exact value). The SVG's y axis points down, so the path is
-drawn inside ``<g transform="scale(1 -1)">`` to keep the curve's orientation.
+a double to read back the float nearest the exact value).
+
+Orientation: input keeps its own. SVG input has its y axis pointing down, as the written SVG does: its
+polylines are written as they are (so the file overlays the source drawing) and plotted with the y axis
+down (``y_down=True``). Fonts and JSON curves have y pointing up: the written SVG draws them inside
+``<g transform="scale(1 -1)">`` and the plot has y up.
 """
 from __future__ import annotations
 
@@ -24,26 +28,49 @@ def svg_number(x) -> str:
     return exact_decimal(q) if terminates(q) else decimal_nearest(q, SVG_DIGITS)
 
 
-def svg(flat, stroke: str = "black") -> str:
-    """An SVG document with the polyline of a planar flattening as one path."""
+def svg(flat, stroke: str = "black", y_down: bool = False) -> str:
+    """An SVG document with the polyline of a planar flattening as one path (``y_down``: the curve is in SVG
+    coordinates, written unflipped)."""
     if flat.dimension != 2:
         raise ValueError("--svg draws planar curves only (this flattening is 3-D)")
-    pts = [(fmpq_to_fraction(p[0]), fmpq_to_fraction(p[1])) for p in flat.points]
-    xs, ys = [p[0] for p in pts], [p[1] for p in pts]
+    note = (f"{flat.segments} segments, within eps = {flat.eps} of the curve (method {flat.method}, "
+            f"criterion {flat.criterion})")
+    return svg_paths([(flat.points, False)], note, stroke, y_down)
+
+
+def svg_paths(polylines, note: str, stroke: str = "black", y_down: bool = False) -> str:
+    """An SVG document with one path per polyline, given as (exact vertices, closed); ``y_down`` as in
+    :func:`svg`."""
+    paths, xs, ys = [], [], []
+    for points, closed in polylines:
+        pts = [(fmpq_to_fraction(p[0]), fmpq_to_fraction(p[1])) for p in points]
+        xs.extend(p[0] for p in pts)
+        ys.extend(p[1] for p in pts)
+        if closed and len(pts) > 1 and pts[-1] == pts[0]:
+            pts = pts[:-1]
+        d = " ".join(("M" if i == 0 else "L") + f" {svg_number(x)} {svg_number(y)}" for i, (x, y) in enumerate(pts))
+        paths.append(d + (" Z" if closed else ""))
     w, h = max(xs) - min(xs), max(ys) - min(ys)
     pad = max(w, h) / 20 or Fraction(1)
-    box = [min(xs) - pad, -(max(ys) + pad), w + 2 * pad, h + 2 * pad]
-    d = " ".join(("M" if i == 0 else "L") + f" {svg_number(x)} {svg_number(y)}" for i, (x, y) in enumerate(pts))
-    view = " ".join(f"{float(v):.9g}" for v in box)  # the frame only, not data
+    top = min(ys) - pad if y_down else -(max(ys) + pad)
+    box = [min(xs) - pad, top, w + 2 * pad, h + 2 * pad]
+    view = " ".join(f"{_frame(v):.9g}" for v in box)  # the frame only, not data
+    body = "".join(f'    <path d="{d}" fill="none" stroke="{stroke}" stroke-width="1" '
+                   'vector-effect="non-scaling-stroke"/>\n' for d in paths)
+    group = "  <g>\n" if y_down else '  <g transform="scale(1 -1)">\n'
     return (
         '<?xml version="1.0" encoding="UTF-8"?>\n'
         f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="{view}">\n'
-        f"  <!-- certify flatten: {flat.segments} segments, within eps = {flat.eps} of the curve "
-        f"(method {flat.method}, criterion {flat.criterion}) -->\n"
-        '  <g transform="scale(1 -1)">\n'
-        f'    <path d="{d}" fill="none" stroke="{stroke}" stroke-width="1" vector-effect="non-scaling-stroke"/>\n'
-        "  </g>\n</svg>\n"
+        f"  <!-- certify flatten: {note} -->\n"
+        + group + body + "  </g>\n</svg>\n"
     )
+
+
+def _frame(v: Fraction) -> float:
+    try:
+        return float(v)
+    except OverflowError:
+        return float("inf") if v > 0 else float("-inf")
 
 
 def _curve_samples(curve, a: float = 0.0, b: float = 1.0, k: int = 400):
@@ -55,9 +82,9 @@ def _curve_samples(curve, a: float = 0.0, b: float = 1.0, k: int = 400):
     return (basis @ pts) / basis.sum(axis=1, keepdims=True)
 
 
-def plot(curve, flat, path: str, title: str | None = None) -> None:
+def plot(curve, flat, path: str, title: str | None = None, y_down: bool = False) -> None:
     """A PNG of the curve (blue), the polyline with its vertices (black) and an inset zoomed on the piece
-    with the largest deviation (``stats["worst_piece"]``)."""
+    with the largest deviation (``stats["worst_piece"]``); ``y_down``: SVG input, drawn y axis down."""
     plt = pyplot("--plot")
     if flat.dimension != 2:
         raise ValueError("--plot draws planar curves only (this flattening is 3-D)")
@@ -67,6 +94,8 @@ def plot(curve, flat, path: str, title: str | None = None) -> None:
     ax.plot(c[:, 0], c[:, 1], color="tab:blue", lw=1.5, label="curve")
     ax.plot(v[:, 0], v[:, 1], color="black", lw=0.8, marker="o", ms=2.5, label=f"polyline, {flat.segments} segments")
     ax.set_aspect("equal", adjustable="datalim")
+    if y_down:
+        ax.invert_yaxis()
     lo, hi = flat.to_dict()["error"]
     ax.set_title(title or f"within eps = {flat.eps} ({flat.method}, {flat.criterion}); error in [{float(lo):.4g}, {float(hi):.4g}]",
                  fontsize=9)
@@ -103,3 +132,24 @@ def _inset(ax, curve, flat, v, i: int) -> None:
         inset.axhline(-eps, color="gray", ls="--", lw=0.7)
     inset.tick_params(labelsize=6)
     inset.set_title(f"worst piece #{i} (red): offset from its chord, eps band dashed", fontsize=7)
+
+
+def plot_many(result, path: str, title: str | None = None, y_down: bool = False) -> None:
+    """A PNG of every polyline of a :class:`certify.flattening.FlattenedDrawing` with its vertices
+    (``y_down``: SVG input, drawn y axis down)."""
+    plt = pyplot("--plot")
+    fig, ax = plt.subplots(figsize=(7, 6))
+    for i, p in enumerate(result.polylines):
+        v = p.to_numpy()
+        ax.plot(v[:, 0], v[:, 1], color="black", lw=0.7, marker="o", ms=1.2,
+                label=f"{len(result.polylines)} polylines, {result.segments} segments" if i == 0 else None)
+    ax.set_aspect("equal", adjustable="datalim")
+    if y_down:
+        ax.invert_yaxis()
+    lo, hi = result.to_dict()["error"]
+    ax.set_title(title or f"within eps = {result.eps} ({result.method}, {result.criterion}); error in "
+                          f"[{float(lo):.4g}, {float(hi):.4g}]", fontsize=9)
+    ax.legend(loc="upper left", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
