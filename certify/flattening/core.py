@@ -10,7 +10,7 @@ from flint import ctx, fmpq
 from ..curve import RationalBezier
 from ..errors import InvalidCurveError
 from ..kernel.balls import round_to_bits
-from ..kernel.numbers import to_fmpq
+from ..kernel.numbers import exact_float, to_fmpq
 from .criteria import Verdict, check_criterion
 from .error import error_ball
 from .methods import FloatChunk, FlattenFailure, Piece, Run, SegmentLimit, adaptive, expand, greedy, uniform
@@ -158,12 +158,14 @@ class Reparametrised:
 def _check_resolution(prep, text: str) -> None:
     """FlattenFailure, saying why, when eps is below what the search can resolve on this curve."""
     size, e = prep.size, prep.eps
-    if size > 0 and float(e) < RESOLUTION * size:
-        rel = float(e) / size if float(e) > 0 else 0.0
+    if size > 0 and e < exact_float(RESOLUTION * size):
+        rel = e / exact_float(size)
+        digits = (int(rel.q).bit_length() - int(rel.p).bit_length()) * math.log10(2)  # rel ~ 10^-digits
+        shown = f"{float(rel):.3g}" if digits < 300 else f"about 1e-{round(digits)}"
         raise FlattenFailure(
-            f"eps = {text} is {rel:.3g} of the curve's size: below 2^-60 of it the float estimates that steer "
+            f"eps = {text} is {shown} of the curve's size: below 2^-60 of it the float estimates that steer "
             "the search are rounding noise, so no piece can be placed (and the polyline would need about "
-            f"1e{max(9, round(-math.log10(max(rel, 1e-300)) / 2))} segments or more); use a larger eps")
+            f"1e{max(9, round(digits / 2))} segments or more); use a larger eps")
 
 
 def _segment(run: Run, pieces: list) -> None:

@@ -302,7 +302,7 @@ def _divide(x: int, y: int) -> float:
     try:
         return x / y
     except OverflowError:
-        return math.copysign(math.inf, x) * (1 if y > 0 else -1)
+        return math.inf if (x > 0) == (y > 0) else -math.inf
 
 
 def _dot(a: list, b: list) -> fmpz:
