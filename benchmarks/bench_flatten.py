@@ -19,10 +19,16 @@ only where the count is at most --uniform-cap; the count is reported either way)
 the matrix of methods x criteria. Time is CPU time of this thread (time.thread_time), the whole
 ``flatten`` call (search, certification, error ball).
 
+Then the peers (benchmarks/flatten_peers.py): the default flattening's float vertices beside kurbo
+(kurbopy), cairo (pycairo), matplotlib's path cleaning and Wang's formula on the polynomial quadratics and
+cubics of the corpus (and the glyph segments): segments, CPU time per call and per segment, the largest
+deviation / eps of each; and a whole font text with flatten_many.
+
 Prints rich tables and writes benchmarks/results/flatten.json.
 
     python benchmarks/bench_flatten.py            # full
     python benchmarks/bench_flatten.py --quick    # fewer curves, eps 1e-2 ... 1e-4
+    python benchmarks/bench_flatten.py --peers-only [--quick]
 """
 from __future__ import annotations
 
@@ -46,6 +52,8 @@ from flint import fmpq  # noqa: E402
 from certify import RationalBezier, flatten  # noqa: E402
 from certify.flattening import apriori  # noqa: E402
 from certify.flattening import floatfilter as FF  # noqa: E402
+
+import flatten_peers as PEERS  # noqa: E402
 
 SEED = 2026
 EPS_REL = [Fraction(1, 10 ** k) for k in range(2, 7)]
@@ -128,21 +136,61 @@ def corpus(quick: bool) -> list:
     return out
 
 
+def peer_cubics(quick: bool) -> list:
+    """Random polynomial cubics (the peers take quadratics and cubics only)."""
+    rng = random.Random(SEED + 1)
+    out = []
+    for i, c in enumerate(random_curves(rng, [3], 4 if quick else 12, False)):
+        out.append(("cubic", f"c3.{i}", c, size_of(c)))
+    return out
+
+
+def font_text_run(text: str = "Hamburgefonstiv", rel: float = 1e-3) -> dict | None:
+    """flatten_many on a font text: every contour of the glyphs as one closed polyline."""
+    try:
+        import matplotlib
+
+        from certify import flatten_many
+        from certify.io import read
+    except ImportError:
+        return None
+    font = str(Path(matplotlib.get_data_path()) / "fonts" / "ttf" / "DejaVuSans.ttf")
+    d = read(font, text=text)
+    eps = 2048 * rel  # of the em
+    flatten_many(d, eps)  # warm the per-curve cache as a font renderer would not: timed below on fresh curves
+    d = read(font, text=text)
+    t0 = time.process_time()
+    res = flatten_many(d, eps)
+    pts = [p.to_numpy() for p in res.polylines]
+    dt = time.process_time() - t0
+    return {"text": text, "eps": eps, "curves": len(d), "polylines": len(res.polylines), "segments": res.segments,
+            "vertices": sum(len(p) for p in pts), "ms": dt * 1e3, "us_per_segment": dt / res.segments * 1e6}
+
+
 # -- runs -----------------------------------------------------------------------------------------------
 def run_one(curve, eps, method, criterion) -> dict:
     """One flatten() call; criterion "best_arb": the default with the float filter's kernel hidden (the Arb
-    path of every piece, as before the filter), measured in the same run."""
+    path of every piece, as before the filter), measured in the same run. ``seconds``: the whole job as
+    before the lazy result (search, certificates, exact vertices, error ball); ``seconds_lazy``: flatten()
+    alone (every piece certified, nothing else computed); ``seconds_float``: flatten() and the float
+    vertices (to_numpy())."""
     kernel = FF._kernel
     if criterion == "best_arb":
         FF._kernel = None
     try:
         t0 = time.thread_time()
         f = flatten(curve, eps, method=method, criterion="best" if criterion == "best_arb" else criterion)
-        dt = time.thread_time() - t0
+        t1 = time.thread_time()
+        f.to_numpy()
+        t2 = time.thread_time()
+        f.materialize()
+        t3 = time.thread_time()
     finally:
         FF._kernel = kernel
     lo, hi = f.error_bounds
-    return {"segments": f.segments, "seconds": round(dt, 6), "error": [float(f"{float(lo):.7g}"), float(f"{float(hi):.7g}")],
+    return {"segments": f.segments, "seconds": round((t1 - t0) + (t3 - t2), 6),
+            "seconds_lazy": round(t1 - t0, 6), "seconds_float": round(t2 - t0, 6),
+            "error": [float(f"{float(lo):.7g}"), float(f"{float(hi):.7g}")],
             "seconds_error": round(f.stats["seconds_error"], 6), "tests": f.stats["certified_tests"],
             "estimates": f.stats["estimates"], "float_filter": f.stats["certified_by"].get(FF.BY, 0)}
 
@@ -307,11 +355,31 @@ def main(argv=None) -> int:
     ap.add_argument("--quick", action="store_true", help="fewer curves, eps 1e-2 ... 1e-4")
     ap.add_argument("--uniform-cap", type=int, default=5000, help="run uniform only up to this a priori count")
     ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "flatten.json"))
+    ap.add_argument("--peers-only", action="store_true", help="only the comparison with the uncertified tools")
     args = ap.parse_args(argv)
+    from rich.console import Console
     from rich.progress import Progress
 
     items = corpus(args.quick)
     eps_list = EPS_REL[:3] if args.quick else EPS_REL
+    peer_items = [it for it in items if it[2].is_polynomial and it[2].degree in (2, 3)] + peer_cubics(args.quick)
+    with Progress() as progress:
+        task = progress.add_task("peers", total=len(peer_items) * len(eps_list))
+        prow = PEERS.run_peers(peer_items, eps_list, lambda: progress.advance(task))
+    psum = PEERS.summarise_peers(prow)
+    PEERS.print_peers(psum, Console())
+    drawing = font_text_run()
+    if drawing:
+        Console().print(f"flatten_many on DejaVu Sans {drawing['text']!r} at eps = {drawing['eps']}: "
+                        f"{drawing['curves']} curves, {drawing['polylines']} polylines, {drawing['segments']} segments, "
+                        f"{drawing['ms']:.1f} ms CPU ({drawing['us_per_segment']:.2f} us per segment)")
+    if args.peers_only:
+        out = Path(args.out).with_name("flatten_peers.json")
+        text = json.dumps({"summary": psum, "font_text": drawing}, indent=1)[:-2]
+        text += ',\n "runs": [\n' + ",\n".join("  " + json.dumps(r) for r in prow) + "\n ]\n}\n"
+        out.write_text(text)
+        print(f"wrote {out}")
+        return 0
     # the matrix: every non-glyph curve and a sample of glyph segments
     mitems = [it for it in items if it[0] != "glyph"] + [it for it in items if it[0] == "glyph"][::8]
     with Progress() as progress:
@@ -329,11 +397,12 @@ def main(argv=None) -> int:
         "note": "CPU time of this thread (time.thread_time) per flatten() call, including the error ball",
         "summary": summary, "matrix_summary": msum,
         "targets": {k: {"met": ok, "value": text} for k, (ok, text) in targets.items()},
-        "runs": rows, "matrix": mrows,
+        "peers_summary": psum, "font_text": drawing,
+        "runs": rows, "matrix": mrows, "peers": prow,
     }
     # summaries readable, one line per run
-    text = json.dumps({k: v for k, v in result.items() if k not in ("runs", "matrix")}, indent=1)[:-2]
-    for key in ("runs", "matrix"):
+    text = json.dumps({k: v for k, v in result.items() if k not in ("runs", "matrix", "peers")}, indent=1)[:-2]
+    for key in ("runs", "matrix", "peers"):
         text += f',\n "{key}": [\n' + ",\n".join("  " + json.dumps(r) for r in result[key]) + "\n ]"
     Path(args.out).write_text(text + "\n}\n")
     print(f"wrote {args.out}")

@@ -14,11 +14,10 @@ from ..kernel.numbers import exact_float, to_fmpq
 from .criteria import Verdict, check_criterion
 from .error import error_ball
 from .methods import FloatChunk, FlattenFailure, Piece, Run, SegmentLimit, adaptive, expand, greedy, uniform
-from .prepared import prepare
+from .prepared import RESOLUTION, prepare
 from .result import Flattening
 
 METHODS = ("adaptive", "greedy", "uniform")
-RESOLUTION = 2.0 ** -60  # below eps / size = 2^-60 the float estimates that steer every method are noise
 
 
 def check_eps(eps) -> fmpq:
@@ -54,16 +53,15 @@ def flatten_curve(curve, eps, method: str = "greedy", criterion: str = "best", *
     still checked during the run), ``label``: eps as the user wrote it, for messages."""
     if not isinstance(curve, RationalBezier):
         raise InvalidCurveError(f"curve must be a certify.RationalBezier, got {type(curve).__name__}")
-    text = label or (eps_text(eps) if isinstance(eps, (str, float)) else None)
-    eps = check_eps(eps)
-    text = text or eps_text(eps, eps)
+    eps, level, text = _tolerance(eps, label)
     if not isinstance(method, str) or method not in METHODS:
         raise InvalidCurveError(f"unknown method {method!r}; known: {', '.join(METHODS)}")
     criterion = check_criterion(criterion, curve)
     if max_segments is not None and (isinstance(max_segments, bool) or not isinstance(max_segments, int)
                                      or max_segments < 1):
         raise InvalidCurveError(f"max_segments must be a positive integer or None, got {max_segments!r}")
-    c = _standardising_c(curve)
+    prep = prepare(curve, eps)
+    c = prep.data.standardising_c
     if c is not None:  # end weights far apart: flatten the same curve in the parameter of its standard form
         inner = flatten_curve(RationalBezier(curve.points, [w * c ** (curve.degree - i) for i, w in
                                                             enumerate(curve.weights)]),
@@ -72,10 +70,8 @@ def flatten_curve(curve, eps, method: str = "greedy", criterion: str = "best", *
         inner.stats["reparametrised_c"] = str(c)
         return Flattening(None, None, None, inner.eps, method, criterion, inner.stats,
                           Reparametrised(inner._lazy, c))
-    level = round_to_bits(eps, up=False)  # certify at a 53-bit dyadic <= eps (see Flattening.error)
     start = time.thread_time()
     stats = _stats()
-    prep = prepare(curve, eps)
     stats["prec"] = prep.prec
     work = level * prep.scale if prep.data.scale_exponent else level
     if curve.degree > 1:
@@ -98,29 +94,6 @@ def flatten_curve(curve, eps, method: str = "greedy", criterion: str = "best", *
             uniform(run, out)
     stats["seconds"] = time.thread_time() - start
     return Flattening(None, None, None, eps, method, criterion, stats, LazyParts(run, out, level))
-
-
-WEIGHT_SPREAD = 200  # end weights more than 2^200 apart are brought together by a reparametrisation
-
-
-def _standardising_c(curve) -> fmpq | None:
-    """A power of two c close to (w_n / w_0)^(1/n) when the end weights of ``curve`` are more than
-    2^WEIGHT_SPREAD apart, else None. With u in [0, 1] and t = u / (u + c (1 - u)), the curve Q with weights
-    w_i c^(n-i) is the same point set: Q(u) = P(t(u)) (the reparametrisation of the paper's section 1), so
-    a polyline of Q with vertices Q(u_i) is one of P with vertices P(t(u_i)), arc for arc."""
-    w = curve.weights
-    n = curve.degree
-    if n < 2:
-        return None
-    spread = _log2(w[-1]) - _log2(w[0])
-    if abs(spread) <= WEIGHT_SPREAD:
-        return None
-    e = round(spread / n)
-    return fmpq(2) ** e if e >= 0 else fmpq(1, 2 ** -e)
-
-
-def _log2(q: fmpq) -> int:
-    return int(q.p).bit_length() - int(q.q).bit_length()
 
 
 class Reparametrised:
@@ -155,10 +128,30 @@ class Reparametrised:
         return self.inner.error_bounds()
 
 
+_TOLERANCES: dict = {}
+
+
+def _tolerance(eps, label):
+    """(eps exact, the level certified: a 53-bit dyadic <= eps (see Flattening.error), eps as the user wrote
+    it), kept for the last few eps given as a str or a float."""
+    key = (type(eps), eps, label) if isinstance(eps, (str, float)) else None
+    hit = _TOLERANCES.get(key) if key is not None else None
+    if hit is not None:
+        return hit
+    text = label or (eps_text(eps) if isinstance(eps, (str, float)) else None)
+    q = check_eps(eps)
+    out = (q, round_to_bits(q, up=False), text or eps_text(q, q))
+    if key is not None:
+        if len(_TOLERANCES) > 64:
+            _TOLERANCES.clear()
+        _TOLERANCES[key] = out
+    return out
+
+
 def _check_resolution(prep, text: str) -> None:
     """FlattenFailure, saying why, when eps is below what the search can resolve on this curve."""
     size, e = prep.size, prep.eps
-    if size > 0 and e < exact_float(RESOLUTION * size):
+    if size > 0 and e < prep.data.resolution_floor:
         rel = e / exact_float(size)
         digits = (int(rel.q).bit_length() - int(rel.p).bit_length()) * math.log10(2)  # rel ~ 10^-digits
         shown = f"{float(rel):.3g}" if digits < 300 else f"about 1e-{round(digits)}"

@@ -59,7 +59,7 @@ from __future__ import annotations
 import math
 
 from ..kernel.backend import MAX_DEGREE, flatten_kernel as _kernel
-from ..kernel.fp import float_up, gamma, nearest
+from ..kernel.fp import float_down, float_up, gamma, nearest
 
 BUDGET = 12  # boxes of a float certificate
 BY = "float_filter"
@@ -86,8 +86,16 @@ class FilterData:
         self.R = float_up(max(abs(x) for p in pts for x in p)) or 2.0 ** -1000
         self.gamma = _gamma(3 * self.n + 2)
 
-    def args(self, eps: float, tight: float, bits: int):
-        return (self.H, self.n, self.dim, int(self.poly), self.R, self.gamma, eps, tight, BUDGET, bits)
+        self._args = (None, None)
+
+    def args(self, eps, tight: float, bits: int):
+        """The kernel's arguments for the level ``eps`` (an exact rational: the largest float <= it is
+        used) (the last ones kept: a curve is often flattened again at the same eps)."""
+        key = (eps, tight, bits)
+        if self._args[0] != key:
+            self._args = (key, (self.H, self.n, self.dim, int(self.poly), self.R, self.gamma, float_down(eps),
+                                tight, BUDGET, bits))
+        return self._args[1]
 
 
 _GAMMA: dict = {}

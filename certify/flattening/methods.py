@@ -110,7 +110,7 @@ class Run:
         self.prep, self.criterion, self.eps = prep, criterion, eps
         self.eps_float = float(eps)
         self.stats = stats
-        self.eps_text = str(eps)  # eps as the user gave it, for messages
+        self.eps_text = None  # eps as the user gave it, for messages (set by the caller)
         self.limit = None  # the most segments allowed (None: no limit)
         self.progress = None  # called with the parameter reached, between batches of pieces
         self.count = 0
@@ -360,7 +360,7 @@ def _greedy_float(run: Run, out: list, cd) -> None:
     import numpy as np
 
     prep, stats = run.prep, run.stats
-    args = cd.args(float_down(run.eps), TIGHT, BITS)
+    args = cd.args(run.eps, TIGHT, BITS)
     shape = (cd.dim + (0 if cd.poly else 1), cd.n + 1)
     by = stats["certified_by"]
     a = fmpq(0)

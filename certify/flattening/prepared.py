@@ -23,6 +23,7 @@ from functools import cached_property
 from flint import arb, ctx, fmpq, fmpz
 
 from ..curve import RationalBezier  # noqa: F401 (the type prepared)
+from ..kernel.backend import flatten_kernel as _kernel
 from ..kernel.bernstein import to_power
 from ..kernel.fp import exponent
 from ..kernel.numbers import exact_float
@@ -30,6 +31,7 @@ from ..kernel.numbers import exact_float
 GUARD_BITS = 48
 SCALE_LIMIT = 400  # translated coordinates beyond 2^+-SCALE_LIMIT are scaled by a power of two
 CACHE_SIZE = 256
+RESOLUTION = 2.0 ** -60  # below eps / size = 2^-60 the float estimates that steer every method are noise
 
 
 class CurveData:
@@ -60,6 +62,16 @@ class CurveData:
         else:
             self.hom_exact = [[w * p[k] for p, w in zip(rel, ws)] for k in range(self.dim)] + [ws]
         self.size = max(math.sqrt(sum(float(x) ** 2 for x in p)) for p in rel)  # of the scaled curve
+
+    @cached_property
+    def standardising_c(self):
+        """c of :func:`standardising_c` (None for most curves)."""
+        return standardising_c(self.curve)
+
+    @cached_property
+    def resolution_floor(self) -> fmpq:
+        """RESOLUTION * size as an exact rational (scaled): eps below it cannot be resolved."""
+        return exact_float(RESOLUTION * self.size)
 
     @cached_property
     def hom_float(self) -> list:
@@ -101,6 +113,29 @@ class CurveData:
             for x in row:
                 den = math.lcm(den, int(x.q))
         return [to_power([int(x * den) for x in row]) for row in hom]
+
+
+WEIGHT_SPREAD = 200  # end weights more than 2^200 apart are brought together by a reparametrisation
+
+
+def standardising_c(curve) -> fmpq | None:
+    """A power of two c close to (w_n / w_0)^(1/n) when the end weights of ``curve`` are more than
+    2^WEIGHT_SPREAD apart, else None. With u in [0, 1] and t = u / (u + c (1 - u)), the curve Q with weights
+    w_i c^(n-i) is the same point set: Q(u) = P(t(u)) (the reparametrisation of the paper's section 1), so
+    a polyline of Q with vertices Q(u_i) is one of P with vertices P(t(u_i)), arc for arc."""
+    w = curve.weights
+    n = curve.degree
+    if n < 2:
+        return None
+    spread = _log2(w[-1]) - _log2(w[0])
+    if abs(spread) <= WEIGHT_SPREAD:
+        return None
+    e = round(spread / n)
+    return fmpq(2) ** e if e >= 0 else fmpq(1, 2 ** -e)
+
+
+def _log2(q) -> int:
+    return int(q.p).bit_length() - int(q.q).bit_length()
 
 
 _CACHE: OrderedDict = OrderedDict()
@@ -204,7 +239,11 @@ class Prepared:
 
         if not len(ts):
             return np.empty((0, self.dim))
-        if all(isinstance(t, float) for t in ts):
+        dyadic = all(isinstance(t, float) for t in ts)
+        if dyadic and _kernel is not None:  # the same integers and quotients, the loop in C
+            raw = _kernel.vertices(self.data.power_orig, ts, self.n)
+            return np.frombuffer(raw, dtype=float).reshape(len(ts), self.dim).copy()
+        if dyadic:
             vals = _horner_dyadic(self.data.power_orig, ts, self.n)
         else:
             vals = _horner(self.data.power_orig, ts, self.n)

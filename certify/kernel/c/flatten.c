@@ -592,9 +592,112 @@ static PyObject *py_certify(PyObject *self, PyObject *args) {
     Py_RETURN_NONE;
 }
 
+/* vertices(rows, ts, n) -> bytes of len(ts) * (len(rows) - 1) doubles: the points P(t) of a curve given by
+ * its power-basis rows in Python integers (rows[k][m], the last row the weight), at dyadic floats t, each
+ * coordinate the double nearest to the exact quotient (Python's int / int is correctly rounded; +-inf
+ * beyond the range). Exact: the integers sum_m e_km 2^(S(n-m)) P^m, P = t 2^S, S the largest exponent of the
+ * denominators, by Horner in Python integers (the interpreter's own arithmetic, called from C). */
+static PyObject *py_vertices(PyObject *self, PyObject *args) {
+    PyObject *rows, *ts;
+    int n;
+    if (!PyArg_ParseTuple(args, "OOi", &rows, &ts, &n)) return NULL;
+    PyObject *rs = PySequence_Fast(rows, "rows must be a sequence"), *tseq = NULL, **P = NULL, **cs = NULL;
+    PyObject *result = NULL, *zero = PyLong_FromLong(0);
+    double *buf = NULL;
+    if (!rs || !zero) goto done;
+    tseq = PySequence_Fast(ts, "ts must be a sequence");
+    if (!tseq) goto done;
+    Py_ssize_t L = PySequence_Fast_GET_SIZE(rs), k = PySequence_Fast_GET_SIZE(tseq), i;
+    if (L < 2 || n < 0) { PyErr_SetString(PyExc_ValueError, "bad rows"); goto done; }
+    int dim = (int)L - 1, m, r;
+    long long *M = PyMem_Malloc((k ? k : 1) * sizeof(long long));
+    int *z = PyMem_Malloc((k ? k : 1) * sizeof(int));
+    P = PyMem_Calloc(k ? k : 1, sizeof(PyObject *));
+    cs = PyMem_Calloc((size_t)L * (n + 1), sizeof(PyObject *));
+    buf = PyMem_Malloc((k ? k : 1) * dim * sizeof(double));
+    if (!M || !z || !P || !cs || !buf) { PyMem_Free(M); PyMem_Free(z); PyErr_NoMemory(); goto done; }
+    int S = 0;
+    for (i = 0; i < k; i++) { /* t = M 2^z, M odd (or 0) */
+        double t = PyFloat_AsDouble(PySequence_Fast_GET_ITEM(tseq, i));
+        if (t == -1.0 && PyErr_Occurred()) { PyMem_Free(M); PyMem_Free(z); goto done; }
+        if (!(t >= 0 && t <= 1)) { PyMem_Free(M); PyMem_Free(z); PyErr_SetString(PyExc_ValueError, "t outside [0, 1]"); goto done; }
+        int e;
+        double f = frexp(t, &e);
+        long long mm = (long long)ldexp(f, 53);
+        int zz = e - 53;
+        if (mm == 0) zz = 0;
+        while (mm != 0 && (mm & 1) == 0) { mm >>= 1; zz++; }
+        M[i] = mm;
+        z[i] = zz;
+        if (-zz > S) S = -zz;
+    }
+    for (i = 0; i < k; i++) {
+        PyObject *a = PyLong_FromLongLong(M[i]), *sh = PyLong_FromLong(S + z[i]);
+        P[i] = (a && sh) ? PyNumber_Lshift(a, sh) : NULL;
+        Py_XDECREF(a); Py_XDECREF(sh);
+        if (!P[i]) { PyMem_Free(M); PyMem_Free(z); goto done; }
+    }
+    PyMem_Free(M);
+    PyMem_Free(z);
+    for (r = 0; r < L; r++) { /* cs[r][m] = e_rm << S (n - m) */
+        PyObject *row = PySequence_Fast(PySequence_Fast_GET_ITEM(rs, r), "a row must be a sequence");
+        if (!row) goto done;
+        if (PySequence_Fast_GET_SIZE(row) != n + 1) { Py_DECREF(row); PyErr_SetString(PyExc_ValueError, "row length"); goto done; }
+        for (m = 0; m <= n; m++) {
+            PyObject *sh = PyLong_FromLongLong((long long)S * (n - m));
+            cs[r * (n + 1) + m] = sh ? PyNumber_Lshift(PySequence_Fast_GET_ITEM(row, m), sh) : NULL;
+            Py_XDECREF(sh);
+            if (!cs[r * (n + 1) + m]) { Py_DECREF(row); goto done; }
+        }
+        Py_DECREF(row);
+    }
+    PyObject *vals[LMAX + 1];
+    for (i = 0; i < k; i++) {
+        for (r = 0; r < L && r <= LMAX; r++) vals[r] = NULL;
+        if (L > LMAX + 1) { PyErr_SetString(PyExc_ValueError, "too many rows"); goto done; }
+        int bad = 0;
+        for (r = 0; r < L && !bad; r++) {
+            PyObject *acc = cs[r * (n + 1) + n];
+            Py_INCREF(acc);
+            for (m = n - 1; m >= 0; m--) {
+                PyObject *prod = PyNumber_Multiply(acc, P[i]);
+                Py_DECREF(acc);
+                if (!prod) { acc = NULL; break; }
+                acc = PyNumber_Add(prod, cs[r * (n + 1) + m]);
+                Py_DECREF(prod);
+                if (!acc) break;
+            }
+            vals[r] = acc;
+            if (!acc) bad = 1;
+        }
+        if (bad) { for (r = 0; r < L; r++) Py_XDECREF(vals[r]); goto done; }
+        PyObject *w = vals[L - 1];
+        for (r = 0; r < dim; r++) {
+            PyObject *q = PyNumber_TrueDivide(vals[r], w);
+            double x;
+            if (q) { x = PyFloat_AsDouble(q); Py_DECREF(q); }
+            else if (PyErr_ExceptionMatches(PyExc_OverflowError)) {
+                PyErr_Clear();
+                int sx = PyObject_RichCompareBool(vals[r], zero, Py_GT), sw = PyObject_RichCompareBool(w, zero, Py_GT);
+                x = (sx == sw) ? INFINITY : -INFINITY;
+            } else { for (m = 0; m < L; m++) Py_XDECREF(vals[m]); goto done; }
+            buf[i * dim + r] = x;
+        }
+        for (r = 0; r < L; r++) Py_XDECREF(vals[r]);
+    }
+    result = PyBytes_FromStringAndSize((const char *)buf, (Py_ssize_t)(k * dim * sizeof(double)));
+done:
+    if (P) { for (i = 0; i < (tseq ? PySequence_Fast_GET_SIZE(tseq) : 0); i++) Py_XDECREF(P[i]); PyMem_Free(P); }
+    if (cs) { for (i = 0; i < (rs ? PySequence_Fast_GET_SIZE(rs) : 0) * (n + 1); i++) Py_XDECREF(cs[i]); PyMem_Free(cs); }
+    PyMem_Free(buf);
+    Py_XDECREF(tseq); Py_XDECREF(rs); Py_XDECREF(zero);
+    return result;
+}
+
 static PyMethodDef methods[] = {
     {"greedy", py_greedy, METH_VARARGS, "The greedy flattening with the float filter (see floatfilter.py)."},
     {"certify_piece", py_certify, METH_VARARGS, "The float test of one piece: an upper bound or None."},
+    {"vertices", py_vertices, METH_VARARGS, "Curve points at dyadic floats, each coordinate rounded to nearest."},
     {NULL, NULL, 0, NULL}};
 
 static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_cflatten", NULL, -1, methods};
