@@ -28,7 +28,7 @@ from . import apriori
 from . import estimate as E
 from . import floatfilter as FF
 from ..kernel.bernstein import restrict_lists, split_lists
-from ..kernel.fp import float_down, nearest
+from ..kernel.fp import nearest
 from ..kernel.numbers import exact_float
 from .criteria import Verdict, test
 from .frame import Chord, Frame
@@ -340,11 +340,18 @@ class FloatChunk:
 def expand(run: Run, out: list) -> list:
     """The pieces of ``out`` one by one: :class:`Piece` as they are, each :class:`FloatChunk` as
     :class:`FloatPiece` objects."""
+    import numpy as np
+
     pieces = []
     for item in out:
         if not isinstance(item, FloatChunk):
             pieces.append(item)
             continue
+        if isinstance(item.H, tuple):
+            raw, shape = item.H
+            if not item.dv:  # the deviation estimates, as the kernel would have made them with the pieces
+                item.dv, item.dt = FF._kernel.deviations(raw, run.prep.n, run.prep.dim, int(run.prep.polynomial))
+            item.H = np.frombuffer(raw, dtype=float).reshape((len(item.bs),) + shape)
         lo = item.a
         for i, bf in enumerate(item.bs):
             p, q = bf.as_integer_ratio()
@@ -357,8 +364,6 @@ def expand(run: Run, out: list) -> list:
 
 def _greedy_float(run: Run, out: list, cd) -> None:
     """The greedy method through the float filter; vertices the filter hands back go to the Arb path."""
-    import numpy as np
-
     prep, stats = run.prep, run.stats
     args = cd.args(run.eps, TIGHT, BITS)
     shape = (cd.dim + (0 if cd.poly else 1), cd.n + 1)
@@ -380,11 +385,13 @@ def _greedy_float(run: Run, out: list, cd) -> None:
             stats["float_filter_pieces"] = stats.get("float_filter_pieces", 0) + k
             if k:
                 by[FF.BY] = by.get(FF.BY, 0) + k
-                chunk = FloatChunk(a, bs, us, es, ts, dv, dt, np.frombuffer(hb, dtype=float).reshape((k,) + shape))
+                chunk = FloatChunk(a, bs, us, es, ts, dv, dt, (hb, shape))
                 out.append(chunk)
-                a = chunk.b
                 run.advance(k, bs[-1])
-            if status == 0:
+                if status == 0:
+                    break
+                a = chunk.b
+            elif status == 0:
                 break
             if status == 2:
                 continue
@@ -401,7 +408,7 @@ def _greedy_float(run: Run, out: list, cd) -> None:
 
 
 def _kernel_call(args, a: float, guess: float, prev: float):
-    return FF._kernel.greedy(*args, a, guess, prev, CHUNK)
+    return FF._kernel.greedy(*args, a, guess, prev, CHUNK, 0)
 
 
 def _exact_step(step: float, rem: float, remaining: fmpq) -> fmpq:

@@ -105,14 +105,36 @@ class CurveData:
     @cached_property
     def power_orig(self) -> list:
         """Power-basis rows [D w_i x_k,i ..., D w_i] of the curve as given (not translated, not scaled), in
-        integers: P_k(t) = sum_m e_km t^m / sum_m e_Wm t^m."""
+        integers: P_k(t) = sum_m e_km t^m / sum_m e_Wm t^m (for a polynomial curve the weights 1 and the
+        last row [D, 0, ..., 0])."""
         c = self.curve
-        hom = [[w * p[k] for p, w in zip(c.points, c.weights)] for k in range(self.dim)] + [list(c.weights)]
+        if self.polynomial:
+            hom = [[p[k] for p in c.points] for k in range(self.dim)]
+        else:
+            hom = [[w * p[k] for p, w in zip(c.points, c.weights)] for k in range(self.dim)] + [list(c.weights)]
         den = 1
         for row in hom:
             for x in row:
-                den = math.lcm(den, int(x.q))
-        return [to_power([int(x * den) for x in row]) for row in hom]
+                if x.q != 1:
+                    den = math.lcm(den, int(x.q))
+        ints = [[int(x.p) * (den // int(x.q)) for x in row] for row in hom]
+        rows = [_power_rows(self.n, row) for row in ints]
+        if self.polynomial:
+            rows.append([den] + [0] * self.n)
+        return rows
+
+
+def _power_rows(n: int, c: list) -> list:
+    """Monomial coefficients of the Bernstein coefficients ``c`` (integers), as :func:`to_power`, with the
+    integer matrix of the degree cached."""
+    M = _POWER.get(n)
+    if M is None:
+        M = _POWER[n] = [[(-1) ** (k - i) * math.comb(k, i) * math.comb(n, k) for i in range(k + 1)]
+                         for k in range(n + 1)]
+    return [sum(m * x for m, x in zip(row, c)) for row in M]
+
+
+_POWER: dict = {}
 
 
 WEIGHT_SPREAD = 200  # end weights more than 2^200 apart are brought together by a reparametrisation

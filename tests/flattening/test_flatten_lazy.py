@@ -161,3 +161,17 @@ def test_tiny_eps_says_why_and_quotes_eps():
             flatten(c, eps)
         msg = str(info.value)
         assert "eps = 1e-30" in msg and "noise" in msg and "/" not in msg.split("eps = ")[1].split()[0]
+
+
+def test_float_view_in_c_equals_the_python_integers(monkeypatch):
+    from certify.flattening import prepared
+
+    if prepared._kernel is None:
+        pytest.skip("the C kernel is not built")
+    for curve in CURVES:
+        f = flatten(curve, "1e-4")
+        fast = f.to_numpy()
+        monkeypatch.setattr(prepared, "_kernel", None)
+        slow = flatten(curve, "1e-4").to_numpy()
+        monkeypatch.undo()
+        assert np.array_equal(fast, slow) and np.array_equal(fast, exact_rounded(f.points))

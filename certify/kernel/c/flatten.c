@@ -481,17 +481,19 @@ static int greedy_step(const Curve *C, double a, double guess, double *bout, dou
     return 0;
 }
 
-/* greedy(H, n, dim, poly, R, gamma, eps, tight, budget, bits, a, guess, prev, maxpieces)
+/* greedy(H, n, dim, poly, R, gamma, eps, tight, budget, bits, a, guess, prev, maxpieces[, devs])
  * -> (status, a, guess, prev, [b], [U], [estimate], [argmax], [deviation estimate], [its argmax],
  *     bytes of piece coefficients, evals, boxes, backoffs)
- * status 0: reached 1; 1: the vertex a goes to the Arb path; 2: maxpieces pieces made (call again from a). */
+ * status 0: reached 1; 1: the vertex a goes to the Arb path; 2: maxpieces pieces made (call again from a).
+ * devs = 0: the deviation estimates are left out (empty lists; deviations() gives them later). */
 static PyObject *py_greedy(PyObject *self, PyObject *args) {
     PyObject *Hobj;
     Curve C;
     double a, guess, prev;
     Py_ssize_t maxp;
-    if (!PyArg_ParseTuple(args, "Oiiiddddiidddn", &Hobj, &C.n, &C.dim, &C.poly, &C.R, &C.gam, &C.eps, &C.tight,
-                          &C.budget, &C.bits, &a, &guess, &prev, &maxp))
+    int devs = 1;
+    if (!PyArg_ParseTuple(args, "Oiiiddddiidddn|i", &Hobj, &C.n, &C.dim, &C.poly, &C.R, &C.gam, &C.eps, &C.tight,
+                          &C.budget, &C.bits, &a, &guess, &prev, &maxp, &devs))
         return NULL;
     if (C.n < 2 || C.n > NMAX || (C.dim != 2 && C.dim != 3)) {
         PyErr_SetString(PyExc_ValueError, "degree or dimension outside the kernel");
@@ -539,10 +541,12 @@ static PyObject *py_greedy(PyObject *self, PyObject *args) {
         o = PyFloat_FromDouble(Up); PyList_Append(us, o); Py_DECREF(o);
         o = PyFloat_FromDouble(kept.value); PyList_Append(es, o); Py_DECREF(o);
         o = PyFloat_FromDouble(kept.arg); PyList_Append(ts, o); Py_DECREF(o);
-        double dval, darg;
-        deviation_estimate(&C, kept.h, &dval, &darg);
-        o = PyFloat_FromDouble(dval); PyList_Append(dv, o); Py_DECREF(o);
-        o = PyFloat_FromDouble(darg); PyList_Append(dt, o); Py_DECREF(o);
+        if (devs) {
+            double dval, darg;
+            deviation_estimate(&C, kept.h, &dval, &darg);
+            o = PyFloat_FromDouble(dval); PyList_Append(dv, o); Py_DECREF(o);
+            o = PyFloat_FromDouble(darg); PyList_Append(dt, o); Py_DECREF(o);
+        }
         count++;
         double d = b - a; /* the step taken (as float(piece.b - piece.a) in methods.greedy) */
         guess = prev <= 0 ? d : d * fmin(2.0, fmax(0.5, d / prev));
@@ -590,6 +594,35 @@ static PyObject *py_certify(PyObject *self, PyObject *args) {
     int nb;
     if (certify(&C, a, b, hint, target, &Up, &nb) == 1) return PyFloat_FromDouble(Up);
     Py_RETURN_NONE;
+}
+
+/* deviations(bytes of piece coefficients, n, dim, poly) -> ([deviation estimate], [its argmax]): those that
+ * greedy() computes for each piece it keeps, from the same coefficients, later (for the error ball). */
+static PyObject *py_deviations(PyObject *self, PyObject *args) {
+    Py_buffer view;
+    Curve C;
+    if (!PyArg_ParseTuple(args, "y*iii", &view, &C.n, &C.dim, &C.poly)) return NULL;
+    if (C.n < 1 || C.n > NMAX || (C.dim != 2 && C.dim != 3)) {
+        PyBuffer_Release(&view);
+        PyErr_SetString(PyExc_ValueError, "degree or dimension outside the kernel");
+        return NULL;
+    }
+    C.L = C.dim + (C.poly ? 0 : 1);
+    size_t per = (size_t)C.L * (C.n + 1);
+    Py_ssize_t k = view.len / (Py_ssize_t)(per * sizeof(double)), i;
+    PyObject *dv = PyList_New(k), *dt = PyList_New(k);
+    if (!dv || !dt) { Py_XDECREF(dv); Py_XDECREF(dt); PyBuffer_Release(&view); return NULL; }
+    const double *src = (const double *)view.buf;
+    double h[LMAX][NMAX + 1];
+    for (i = 0; i < k; i++) {
+        for (int r = 0; r < C.L; r++) memcpy(h[r], src + i * per + r * (C.n + 1), (C.n + 1) * sizeof(double));
+        double dval, darg;
+        deviation_estimate(&C, h, &dval, &darg);
+        PyList_SET_ITEM(dv, i, PyFloat_FromDouble(dval));
+        PyList_SET_ITEM(dt, i, PyFloat_FromDouble(darg));
+    }
+    PyBuffer_Release(&view);
+    return Py_BuildValue("(NN)", dv, dt);
 }
 
 /* vertices(rows, ts, n) -> bytes of len(ts) * (len(rows) - 1) doubles: the points P(t) of a curve given by
@@ -697,6 +730,7 @@ done:
 static PyMethodDef methods[] = {
     {"greedy", py_greedy, METH_VARARGS, "The greedy flattening with the float filter (see floatfilter.py)."},
     {"certify_piece", py_certify, METH_VARARGS, "The float test of one piece: an upper bound or None."},
+    {"deviations", py_deviations, METH_VARARGS, "The deviation estimates of pieces, as greedy() makes them."},
     {"vertices", py_vertices, METH_VARARGS, "Curve points at dyadic floats, each coordinate rounded to nearest."},
     {NULL, NULL, 0, NULL}};
 
