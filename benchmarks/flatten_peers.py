@@ -4,8 +4,9 @@ Peers, each given the same polynomial quadratic or cubic and the same tolerance 
 vertices (certify: ``flatten(curve, eps).to_numpy()``, the float vertices rounded from the exact ones):
 
 * ``kurbo``      — ``kurbopy.BezPath.flatten(eps)`` (the Rust kurbo crate through its PyPI binding);
-* ``cairo``      — pycairo: ``Context.set_tolerance(eps)``, ``copy_path_flat()`` on a recording surface
-  (cairo takes cubics; a quadratic is given as its exact cubic);
+* ``cairo``      — pycairo: ``copy_path_flat()`` on a recording surface with the user space scaled by 1 / eps
+  and ``set_tolerance(1)`` (cairo's tolerance is in device units and its coordinates are 24.8 fixed point,
+  so a tolerance below 1/256 of a device unit means nothing to it); a quadratic is given as its exact cubic;
 * ``matplotlib`` — path cleaning: ``Path.cleaned(curves=False)`` after scaling by 0.5 / eps (Agg's curve
   approximation works at a fixed 0.5 device-unit tolerance), the vertices scaled back;
 * ``wang``       — Wang's formula (k = ceil(sqrt(n(n-1)/8 M / eps)) equal parameter steps), evaluated with
@@ -73,7 +74,8 @@ def cairo_tool():
 
     def run(P, eps):
         ctx = cairo.Context(surface)
-        ctx.set_tolerance(eps)
+        ctx.scale(1 / eps, 1 / eps)
+        ctx.set_tolerance(1.0)
         C = _cubic(P)
         ctx.move_to(*C[0])
         ctx.curve_to(*C[1], *C[2], *C[3])

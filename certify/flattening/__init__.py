@@ -7,7 +7,9 @@ chord: the d_i, w_i*, projections), ``criteria`` (the certified tests, and why t
 ``deviation`` (the true distance of a piece from its segment), ``estimate`` (float estimates that steer
 the search), ``apriori`` (Wang, Zheng-Sederberg and this project's a priori counts), ``floatfilter`` and
 ``_kernel.c`` (the rigorous float64 filter of the default flattening, in C), ``methods`` (adaptive, greedy,
-uniform), ``error`` (the error ball), ``result`` (:class:`Flattening`), ``core``.
+uniform), ``error`` (the error ball), ``result`` (:class:`Flattening`, lazy), ``core``, ``budget`` (the segment
+estimate behind ``max_segments``), ``many`` (:func:`flatten_many`: whole drawings, one polyline per
+subpath), ``output`` (SVG and pictures).
 """
 from __future__ import annotations
 

@@ -11,9 +11,9 @@ from ..curve import RationalBezier
 from ..errors import InvalidCurveError
 from ..kernel.balls import round_to_bits
 from ..kernel.numbers import exact_float, to_fmpq
-from .criteria import Verdict, check_criterion
+from .criteria import check_criterion
 from .error import error_ball
-from .methods import FloatChunk, FlattenFailure, Piece, Run, SegmentLimit, adaptive, expand, greedy, uniform
+from .methods import FloatChunk, FlattenFailure, Run, SegmentLimit, adaptive, expand, greedy, uniform
 from .prepared import RESOLUTION, prepare
 from .result import Flattening
 
@@ -60,6 +60,12 @@ def flatten_curve(curve, eps, method: str = "greedy", criterion: str = "best", *
     if max_segments is not None and (isinstance(max_segments, bool) or not isinstance(max_segments, int)
                                      or max_segments < 1):
         raise InvalidCurveError(f"max_segments must be a positive integer or None, got {max_segments!r}")
+    if curve.degree == 1:  # a segment is its own polyline (positive weights only change the speed along it)
+        stats = _stats()
+        stats.update(prec=64, seconds=0.0, worst_piece=0, seconds_error=0.0)
+        pts = curve.points
+        return Flattening((fmpq(0), fmpq(1)), (pts[0], pts[-1]), (fmpq(0), fmpq(0)), eps, method, criterion,
+                          stats, None, text)
     prep = prepare(curve, eps)
     c = prep.data.standardising_c
     if c is not None:  # end weights far apart: flatten the same curve in the parameter of its standard form
@@ -69,13 +75,12 @@ def flatten_curve(curve, eps, method: str = "greedy", criterion: str = "best", *
                               progress=progress, precheck=precheck, label=text)
         inner.stats["reparametrised_c"] = str(c)
         return Flattening(None, None, None, inner.eps, method, criterion, inner.stats,
-                          Reparametrised(inner._lazy, c))
+                          Reparametrised(inner._lazy, c), text)
     start = time.thread_time()
     stats = _stats()
     stats["prec"] = prep.prec
     work = level * prep.scale if prep.data.scale_exponent else level
-    if curve.degree > 1:
-        _check_resolution(prep, text)
+    _check_resolution(prep, text)
     if max_segments is not None and precheck:
         from .budget import check_budget
 
@@ -84,16 +89,14 @@ def flatten_curve(curve, eps, method: str = "greedy", criterion: str = "best", *
     run.eps_text, run.limit, run.progress = text, max_segments, progress
     out: list = []
     with ctx.workprec(prep.prec):
-        if curve.degree == 1:
-            _segment(run, out)
-        elif method == "greedy":
+        if method == "greedy":
             greedy(run, out)
         elif method == "adaptive":
             adaptive(run, fmpq(0), fmpq(1), prep.hom_arb, prep.hom_float, out)
         else:
             uniform(run, out)
     stats["seconds"] = time.thread_time() - start
-    return Flattening(None, None, None, eps, method, criterion, stats, LazyParts(run, out, level))
+    return Flattening(None, None, None, eps, method, criterion, stats, LazyParts(run, out, level), text)
 
 
 class Reparametrised:
@@ -159,11 +162,6 @@ def _check_resolution(prep, text: str) -> None:
             f"eps = {text} is {shown} of the curve's size: below 2^-60 of it the float estimates that steer "
             "the search are rounding noise, so no piece can be placed (and the polyline would need about "
             f"1e{max(9, round(digits / 2))} segments or more); use a larger eps")
-
-
-def _segment(run: Run, pieces: list) -> None:
-    """Degree 1: the curve is its own segment (positive weights only change the speed along it)."""
-    pieces.append(Piece(fmpq(0), fmpq(1), None, Verdict(True, fmpq(0), "segment")))  # no frame needed
 
 
 class LazyParts:

@@ -44,14 +44,15 @@ class Flattening:
     a caller who needs only :meth:`to_numpy` pays for none of them.
     """
 
-    __slots__ = ("eps", "method", "criterion", "stats", "_params", "_points", "_error", "_lazy")
+    __slots__ = ("eps", "method", "criterion", "stats", "label", "_params", "_points", "_error", "_lazy")
 
     def __init__(self, params, points, error_bounds, eps: fmpq, method: str, criterion: str, stats=None,
-                 lazy=None):
+                 lazy=None, label: str | None = None):
         self._params, self._points, self._error = params, points, error_bounds
         self.eps, self.method, self.criterion = eps, method, criterion
         self.stats = {} if stats is None else stats
         self._lazy = lazy  # the run that made the pieces (see core.LazyParts), while anything is left to compute
+        self.label = label  # eps as the user wrote it ("1e-3"), for display
 
     @property
     def params(self) -> tuple:
@@ -127,12 +128,13 @@ class Flattening:
     def __reduce__(self):
         self.materialize()
         return (Flattening, (self._params, self._points, self._error, self.eps, self.method, self.criterion,
-                             self.stats))
+                             self.stats, None, self.label))
 
     def __repr__(self) -> str:
         lo = decimal_string(fmpq_to_fraction(self.error_bounds[0]), 4, up=False)
         hi = decimal_up_within(self.error_bounds[1], self.eps, 4)
-        return (f"Flattening({self.segments} segments, error in [{lo}, {hi}] <= eps = {rational_string(self.eps)}, "
+        eps = self.label or rational_string(self.eps)
+        return (f"Flattening({self.segments} segments, error in [{lo}, {hi}] <= eps = {eps}, "
                 f"method={self.method!r}, criterion={self.criterion!r})")
 
     def __len__(self) -> int:

@@ -8,7 +8,6 @@ import re
 import signal
 import subprocess
 import sys
-import time
 import xml.etree.ElementTree as ET
 from fractions import Fraction
 from pathlib import Path
@@ -182,13 +181,14 @@ def test_ctrl_c_stops_with_one_line_and_130(tmp_path):
     proc = subprocess.Popen([sys.executable, "-m", "certify", "flatten", "examples/cubic.json", "--eps", "1e-11",
                              "--max-segments", "0", "--json"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             env=env, cwd=str(Path(__file__).resolve().parents[2]))
-    time.sleep(2.5)
+    first = proc.stderr.readline().decode()  # the first plain progress line: the run is under way
+    assert first.startswith("certify flatten: ") and "%" in first
     proc.send_signal(signal.SIGINT)
     try:
-        out, err = proc.communicate(timeout=20)  # generous: the run checks between batches of ~10 ms
+        out, err = proc.communicate(timeout=30)  # generous: the run checks between batches of ~10 ms
     except subprocess.TimeoutExpired:
         proc.kill()
         pytest.fail("certify flatten ignored Ctrl-C")
     text = err.decode()
-    assert proc.returncode == 130 and "interrupted" in text and "Traceback" not in text
+    assert proc.returncode == 130 and text.count("\n") == 1 and "interrupted" in text and "Traceback" not in text
     assert out == b""
