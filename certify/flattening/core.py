@@ -14,7 +14,7 @@ from ..kernel.numbers import exact_float, to_fmpq
 from .criteria import check_criterion
 from .error import error_ball
 from .methods import FloatChunk, FlattenFailure, Run, SegmentLimit, adaptive, expand, greedy, uniform
-from .prepared import RESOLUTION, prepare
+from .prepared import prepare
 from .result import Flattening
 
 METHODS = ("adaptive", "greedy", "uniform")
