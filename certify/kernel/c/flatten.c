@@ -685,6 +685,16 @@ static PyObject *py_vertices(PyObject *self, PyObject *args) {
         Py_DECREF(row);
     }
     PyObject *vals[LMAX + 1];
+    int constant[LMAX + 1];
+    if (L > LMAX + 1) { PyErr_SetString(PyExc_ValueError, "too many rows"); goto done; }
+    for (r = 0; r < L; r++) { /* rows of a constant (the weight row of a polynomial curve) */
+        constant[r] = 1;
+        for (m = 1; m <= n && constant[r]; m++) {
+            int t = PyObject_IsTrue(cs[r * (n + 1) + m]);
+            if (t < 0) goto done;
+            if (t) constant[r] = 0;
+        }
+    }
     for (i = 0; i < k; i++) {
         for (r = 0; r < L && r <= LMAX; r++) vals[r] = NULL;
         if (L > LMAX + 1) { PyErr_SetString(PyExc_ValueError, "too many rows"); goto done; }
@@ -692,6 +702,13 @@ static PyObject *py_vertices(PyObject *self, PyObject *args) {
         for (r = 0; r < L && !bad; r++) {
             PyObject *acc = cs[r * (n + 1) + n];
             Py_INCREF(acc);
+            if (constant[r]) { /* e_r1 = ... = e_rn = 0: the value is e_r0 2^(nS) at every t */
+                Py_DECREF(acc);
+                acc = cs[r * (n + 1)];
+                Py_INCREF(acc);
+                vals[r] = acc;
+                continue;
+            }
             for (m = n - 1; m >= 0; m--) {
                 PyObject *prod = PyNumber_Multiply(acc, P[i]);
                 Py_DECREF(acc);
