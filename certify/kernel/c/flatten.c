@@ -481,17 +481,19 @@ static int greedy_step(const Curve *C, double a, double guess, double *bout, dou
     return 0;
 }
 
-/* greedy(H, n, dim, poly, R, gamma, eps, tight, budget, bits, a, guess, prev, maxpieces)
+/* greedy(H, n, dim, poly, R, gamma, eps, tight, budget, bits, a, guess, prev, maxpieces[, devs])
  * -> (status, a, guess, prev, [b], [U], [estimate], [argmax], [deviation estimate], [its argmax],
  *     bytes of piece coefficients, evals, boxes, backoffs)
- * status 0: reached 1; 1: the vertex a goes to the Arb path. */
+ * status 0: reached 1; 1: the vertex a goes to the Arb path; 2: maxpieces pieces made (call again from a).
+ * devs = 0: the deviation estimates are left out (empty lists; deviations() gives them later). */
 static PyObject *py_greedy(PyObject *self, PyObject *args) {
     PyObject *Hobj;
     Curve C;
     double a, guess, prev;
     Py_ssize_t maxp;
-    if (!PyArg_ParseTuple(args, "Oiiiddddiidddn", &Hobj, &C.n, &C.dim, &C.poly, &C.R, &C.gam, &C.eps, &C.tight,
-                          &C.budget, &C.bits, &a, &guess, &prev, &maxp))
+    int devs = 1;
+    if (!PyArg_ParseTuple(args, "Oiiiddddiidddn|i", &Hobj, &C.n, &C.dim, &C.poly, &C.R, &C.gam, &C.eps, &C.tight,
+                          &C.budget, &C.bits, &a, &guess, &prev, &maxp, &devs))
         return NULL;
     if (C.n < 2 || C.n > NMAX || (C.dim != 2 && C.dim != 3)) {
         PyErr_SetString(PyExc_ValueError, "degree or dimension outside the kernel");
@@ -521,7 +523,7 @@ static PyObject *py_greedy(PyObject *self, PyObject *args) {
     long evals = 0, boxes = 0, backoffs = 0;
     int status = 0;
     while (a < 1.0) {
-        if (count >= maxp) { status = 1; break; }
+        if (count >= maxp) { status = 2; break; }
         double b, Up;
         int nb = 0;
         Eval kept;
@@ -539,10 +541,12 @@ static PyObject *py_greedy(PyObject *self, PyObject *args) {
         o = PyFloat_FromDouble(Up); PyList_Append(us, o); Py_DECREF(o);
         o = PyFloat_FromDouble(kept.value); PyList_Append(es, o); Py_DECREF(o);
         o = PyFloat_FromDouble(kept.arg); PyList_Append(ts, o); Py_DECREF(o);
-        double dval, darg;
-        deviation_estimate(&C, kept.h, &dval, &darg);
-        o = PyFloat_FromDouble(dval); PyList_Append(dv, o); Py_DECREF(o);
-        o = PyFloat_FromDouble(darg); PyList_Append(dt, o); Py_DECREF(o);
+        if (devs) {
+            double dval, darg;
+            deviation_estimate(&C, kept.h, &dval, &darg);
+            o = PyFloat_FromDouble(dval); PyList_Append(dv, o); Py_DECREF(o);
+            o = PyFloat_FromDouble(darg); PyList_Append(dt, o); Py_DECREF(o);
+        }
         count++;
         double d = b - a; /* the step taken (as float(piece.b - piece.a) in methods.greedy) */
         guess = prev <= 0 ? d : d * fmin(2.0, fmax(0.5, d / prev));
@@ -592,9 +596,159 @@ static PyObject *py_certify(PyObject *self, PyObject *args) {
     Py_RETURN_NONE;
 }
 
+/* deviations(bytes of piece coefficients, n, dim, poly) -> ([deviation estimate], [its argmax]): those that
+ * greedy() computes for each piece it keeps, from the same coefficients, later (for the error ball). */
+static PyObject *py_deviations(PyObject *self, PyObject *args) {
+    Py_buffer view;
+    Curve C;
+    if (!PyArg_ParseTuple(args, "y*iii", &view, &C.n, &C.dim, &C.poly)) return NULL;
+    if (C.n < 1 || C.n > NMAX || (C.dim != 2 && C.dim != 3)) {
+        PyBuffer_Release(&view);
+        PyErr_SetString(PyExc_ValueError, "degree or dimension outside the kernel");
+        return NULL;
+    }
+    C.L = C.dim + (C.poly ? 0 : 1);
+    size_t per = (size_t)C.L * (C.n + 1);
+    Py_ssize_t k = view.len / (Py_ssize_t)(per * sizeof(double)), i;
+    PyObject *dv = PyList_New(k), *dt = PyList_New(k);
+    if (!dv || !dt) { Py_XDECREF(dv); Py_XDECREF(dt); PyBuffer_Release(&view); return NULL; }
+    const double *src = (const double *)view.buf;
+    double h[LMAX][NMAX + 1];
+    for (i = 0; i < k; i++) {
+        for (int r = 0; r < C.L; r++) memcpy(h[r], src + i * per + r * (C.n + 1), (C.n + 1) * sizeof(double));
+        double dval, darg;
+        deviation_estimate(&C, h, &dval, &darg);
+        PyList_SET_ITEM(dv, i, PyFloat_FromDouble(dval));
+        PyList_SET_ITEM(dt, i, PyFloat_FromDouble(darg));
+    }
+    PyBuffer_Release(&view);
+    return Py_BuildValue("(NN)", dv, dt);
+}
+
+/* vertices(rows, ts, n) -> bytes of len(ts) * (len(rows) - 1) doubles: the points P(t) of a curve given by
+ * its power-basis rows in Python integers (rows[k][m], the last row the weight), at dyadic floats t, each
+ * coordinate the double nearest to the exact quotient (Python's int / int is correctly rounded; +-inf
+ * beyond the range). Exact: the integers sum_m e_km 2^(S(n-m)) P^m, P = t 2^S, S the largest exponent of the
+ * denominators, by Horner in Python integers (the interpreter's own arithmetic, called from C). */
+static PyObject *py_vertices(PyObject *self, PyObject *args) {
+    PyObject *rows, *ts;
+    int n;
+    if (!PyArg_ParseTuple(args, "OOi", &rows, &ts, &n)) return NULL;
+    PyObject *rs = PySequence_Fast(rows, "rows must be a sequence"), *tseq = NULL, **P = NULL, **cs = NULL;
+    PyObject *result = NULL, *zero = PyLong_FromLong(0);
+    double *buf = NULL;
+    if (!rs || !zero) goto done;
+    tseq = PySequence_Fast(ts, "ts must be a sequence");
+    if (!tseq) goto done;
+    Py_ssize_t L = PySequence_Fast_GET_SIZE(rs), k = PySequence_Fast_GET_SIZE(tseq), i;
+    if (L < 2 || n < 0) { PyErr_SetString(PyExc_ValueError, "bad rows"); goto done; }
+    int dim = (int)L - 1, m, r;
+    long long *M = PyMem_Malloc((k ? k : 1) * sizeof(long long));
+    int *z = PyMem_Malloc((k ? k : 1) * sizeof(int));
+    P = PyMem_Calloc(k ? k : 1, sizeof(PyObject *));
+    cs = PyMem_Calloc((size_t)L * (n + 1), sizeof(PyObject *));
+    buf = PyMem_Malloc((k ? k : 1) * dim * sizeof(double));
+    if (!M || !z || !P || !cs || !buf) { PyMem_Free(M); PyMem_Free(z); PyErr_NoMemory(); goto done; }
+    int S = 0;
+    for (i = 0; i < k; i++) { /* t = M 2^z, M odd (or 0) */
+        double t = PyFloat_AsDouble(PySequence_Fast_GET_ITEM(tseq, i));
+        if (t == -1.0 && PyErr_Occurred()) { PyMem_Free(M); PyMem_Free(z); goto done; }
+        if (!(t >= 0 && t <= 1)) { PyMem_Free(M); PyMem_Free(z); PyErr_SetString(PyExc_ValueError, "t outside [0, 1]"); goto done; }
+        int e;
+        double f = frexp(t, &e);
+        long long mm = (long long)ldexp(f, 53);
+        int zz = e - 53;
+        if (mm == 0) zz = 0;
+        while (mm != 0 && (mm & 1) == 0) { mm >>= 1; zz++; }
+        M[i] = mm;
+        z[i] = zz;
+        if (-zz > S) S = -zz;
+    }
+    for (i = 0; i < k; i++) {
+        PyObject *a = PyLong_FromLongLong(M[i]), *sh = PyLong_FromLong(S + z[i]);
+        P[i] = (a && sh) ? PyNumber_Lshift(a, sh) : NULL;
+        Py_XDECREF(a); Py_XDECREF(sh);
+        if (!P[i]) { PyMem_Free(M); PyMem_Free(z); goto done; }
+    }
+    PyMem_Free(M);
+    PyMem_Free(z);
+    for (r = 0; r < L; r++) { /* cs[r][m] = e_rm << S (n - m) */
+        PyObject *row = PySequence_Fast(PySequence_Fast_GET_ITEM(rs, r), "a row must be a sequence");
+        if (!row) goto done;
+        if (PySequence_Fast_GET_SIZE(row) != n + 1) { Py_DECREF(row); PyErr_SetString(PyExc_ValueError, "row length"); goto done; }
+        for (m = 0; m <= n; m++) {
+            PyObject *sh = PyLong_FromLongLong((long long)S * (n - m));
+            cs[r * (n + 1) + m] = sh ? PyNumber_Lshift(PySequence_Fast_GET_ITEM(row, m), sh) : NULL;
+            Py_XDECREF(sh);
+            if (!cs[r * (n + 1) + m]) { Py_DECREF(row); goto done; }
+        }
+        Py_DECREF(row);
+    }
+    PyObject *vals[LMAX + 1];
+    int constant[LMAX + 1];
+    if (L > LMAX + 1) { PyErr_SetString(PyExc_ValueError, "too many rows"); goto done; }
+    for (r = 0; r < L; r++) { /* rows of a constant (the weight row of a polynomial curve) */
+        constant[r] = 1;
+        for (m = 1; m <= n && constant[r]; m++) {
+            int t = PyObject_IsTrue(cs[r * (n + 1) + m]);
+            if (t < 0) goto done;
+            if (t) constant[r] = 0;
+        }
+    }
+    for (i = 0; i < k; i++) {
+        for (r = 0; r < L && r <= LMAX; r++) vals[r] = NULL;
+        if (L > LMAX + 1) { PyErr_SetString(PyExc_ValueError, "too many rows"); goto done; }
+        int bad = 0;
+        for (r = 0; r < L && !bad; r++) {
+            PyObject *acc = cs[r * (n + 1) + n];
+            Py_INCREF(acc);
+            if (constant[r]) { /* e_r1 = ... = e_rn = 0: the value is e_r0 2^(nS) at every t */
+                Py_DECREF(acc);
+                acc = cs[r * (n + 1)];
+                Py_INCREF(acc);
+                vals[r] = acc;
+                continue;
+            }
+            for (m = n - 1; m >= 0; m--) {
+                PyObject *prod = PyNumber_Multiply(acc, P[i]);
+                Py_DECREF(acc);
+                if (!prod) { acc = NULL; break; }
+                acc = PyNumber_Add(prod, cs[r * (n + 1) + m]);
+                Py_DECREF(prod);
+                if (!acc) break;
+            }
+            vals[r] = acc;
+            if (!acc) bad = 1;
+        }
+        if (bad) { for (r = 0; r < L; r++) Py_XDECREF(vals[r]); goto done; }
+        PyObject *w = vals[L - 1];
+        for (r = 0; r < dim; r++) {
+            PyObject *q = PyNumber_TrueDivide(vals[r], w);
+            double x;
+            if (q) { x = PyFloat_AsDouble(q); Py_DECREF(q); }
+            else if (PyErr_ExceptionMatches(PyExc_OverflowError)) {
+                PyErr_Clear();
+                int sx = PyObject_RichCompareBool(vals[r], zero, Py_GT), sw = PyObject_RichCompareBool(w, zero, Py_GT);
+                x = (sx == sw) ? INFINITY : -INFINITY;
+            } else { for (m = 0; m < L; m++) Py_XDECREF(vals[m]); goto done; }
+            buf[i * dim + r] = x;
+        }
+        for (r = 0; r < L; r++) Py_XDECREF(vals[r]);
+    }
+    result = PyBytes_FromStringAndSize((const char *)buf, (Py_ssize_t)(k * dim * sizeof(double)));
+done:
+    if (P) { for (i = 0; i < (tseq ? PySequence_Fast_GET_SIZE(tseq) : 0); i++) Py_XDECREF(P[i]); PyMem_Free(P); }
+    if (cs) { for (i = 0; i < (rs ? PySequence_Fast_GET_SIZE(rs) : 0) * (n + 1); i++) Py_XDECREF(cs[i]); PyMem_Free(cs); }
+    PyMem_Free(buf);
+    Py_XDECREF(tseq); Py_XDECREF(rs); Py_XDECREF(zero);
+    return result;
+}
+
 static PyMethodDef methods[] = {
     {"greedy", py_greedy, METH_VARARGS, "The greedy flattening with the float filter (see floatfilter.py)."},
     {"certify_piece", py_certify, METH_VARARGS, "The float test of one piece: an upper bound or None."},
+    {"deviations", py_deviations, METH_VARARGS, "The deviation estimates of pieces, as greedy() makes them."},
+    {"vertices", py_vertices, METH_VARARGS, "Curve points at dyadic floats, each coordinate rounded to nearest."},
     {NULL, NULL, 0, NULL}};
 
 static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_cflatten", NULL, -1, methods};
