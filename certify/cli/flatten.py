@@ -3,13 +3,12 @@
 from __future__ import annotations
 
 import argparse
-import json
 import sys
-import time
 
 from ..errors import InvalidCurveError
 from ..kernel.optional import pyplot
 from .inputs import INPUT_HELP, add_input_options
+from .output import Output, context, progress
 
 HELP = """\
 Turn a rational Bezier curve into a polyline within eps of it, certified: the vertices are exact points
@@ -66,7 +65,6 @@ pip install matplotlib).
 exit codes: 0 ok; 2 bad input or a limit (one line on stderr); 130 interrupted."""
 HELP = HELP.replace("{inputs}", INPUT_HELP)
 MAX_SEGMENTS = 1_000_000
-QUIET_SECONDS = 2.0  # no progress shown for runs shorter than this
 
 
 def add_parser(sub) -> None:
@@ -118,7 +116,7 @@ def run(args) -> int:
         drawing = read_input(name, args)
         y_down = kind_of(name) == "svg"
     cid = selected if selected is not None else args.curve
-    eps = _eps(args.eps)
+    _eps(args.eps)  # checked here; the library gets eps as typed, to quote it in its messages
     if args.max_segments < 0:
         raise InvalidCurveError(f"--max-segments must be >= 0 (0: no limit), got {args.max_segments}")
     limit = args.max_segments or None
@@ -131,7 +129,7 @@ def run(args) -> int:
         pyplot("--plot")  # before the work: MissingDependency when matplotlib is not installed
     if cid is not None or len(drawing) == 1:
         curve = curves[0]
-        with _Progress(args.input) as prog:
+        with context(args.input), _Progress(args.input) as prog:
             flat = _limited(lambda: flatten(curve, args.eps, method=args.method, criterion=args.criterion,
                                             max_segments=limit, progress=prog))
         flat.materialize()
@@ -139,7 +137,7 @@ def run(args) -> int:
         return 0
     from ..flattening import flatten_many
 
-    with _Progress(args.input) as prog:
+    with context(args.input), _Progress(args.input) as prog:
         result = _limited(lambda: flatten_many(drawing, args.eps, method=args.method, criterion=args.criterion,
                                                max_segments=limit, progress=prog))
     _write_many(result, args, y_down)
@@ -156,37 +154,22 @@ def _limited(job):
 
 
 class _Progress:
-    """Progress on stderr for a run longer than QUIET_SECONDS: a rich bar on a terminal, else a plain line
-    every 5 seconds. Called with the fraction done (0..1)."""
+    """The shared progress display (:func:`certify.cli.output.progress`) fed with the fraction done (0..1)."""
+
+    STEPS = 100
 
     def __init__(self, label: str):
-        self.label, self.start, self.bar, self.last = label, time.monotonic(), None, 0.0
+        self._cm = progress("flatten", f"{label}, percent done", total=self.STEPS)
 
     def __enter__(self):
+        self._update = self._cm.__enter__()
         return self
 
     def __call__(self, fraction: float) -> None:
-        now = time.monotonic()
-        if now - self.start < QUIET_SECONDS:
-            return
-        if sys.stderr.isatty():
-            if self.bar is None:
-                from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
-
-                self.bar = Progress(TextColumn(f"flattening {self.label}"), BarColumn(),
-                                    TextColumn("{task.percentage:>5.1f} %"), TimeElapsedColumn(), transient=True)
-                self.bar.start()
-                self.task = self.bar.add_task("", total=1.0)
-            self.bar.update(self.task, completed=fraction)
-        elif now - self.last >= 5.0:
-            self.last = now
-            print(f"certify flatten: {100 * fraction:.1f} % of {self.label} after {now - self.start:.0f} s",
-                  file=sys.stderr, flush=True)
+        self._update(int(fraction * self.STEPS))
 
     def __exit__(self, *exc):
-        if self.bar is not None:
-            self.bar.stop()
-        return False
+        return self._cm.__exit__(*exc)
 
 
 def _write_one(curve, flat, args, y_down: bool) -> None:
@@ -200,7 +183,7 @@ def _write_one(curve, flat, args, y_down: bool) -> None:
 
         plot(curve, flat, args.plot, y_down=y_down)
     if args.json:
-        print(json.dumps(flat.to_dict(), indent=2))
+        Output().json(flat.to_dict())
     else:
         _table(flat, args)
 
@@ -218,69 +201,58 @@ def _write_many(result, args, y_down: bool) -> None:
 
         plot_many(result, args.plot, y_down=y_down)
     if args.json:
-        print(json.dumps(result.to_dict(), indent=2))
+        Output().json(result.to_dict())
     else:
         _table_many(result, args)
 
 
 def _table_many(result, args) -> None:
-    from rich.console import Console
-    from rich.table import Table
-
+    from ..flattening.result import rational_string
     from ..kernel.decimals import decimal_string, decimal_up_within
     from ..kernel.numbers import fmpq_to_fraction
-    from ..flattening.result import rational_string
 
-    console = Console()
-    table = Table(title=f"certified flattening of {args.input}")
-    for col in ("eps", "method", "criterion", "curves", "polylines (closed)", "segments", "error (certified)",
-                "time"):
-        table.add_column(col, justify="right" if col in ("curves", "segments", "time") else "left")
+    out = Output()
+    columns = [(c, "right" if c in ("curves", "segments", "time") else "left")
+               for c in ("eps", "method", "criterion", "curves", "polylines (closed)", "segments",
+                         "error (certified)", "time")]
     lo, hi = result.error_bounds
     seconds = result.stats["seconds"] + sum(f.stats.get("seconds_error", 0.0) for f in result.flattenings)
-    table.add_row(rational_string(result.eps), result.method, result.criterion, str(len(result.flattenings)),
-                  f"{len(result.polylines)} ({result.stats['closed']})", str(result.segments),
-                  f"[{decimal_string(fmpq_to_fraction(lo), 6, up=False)}, {decimal_up_within(hi, result.eps, 6)}]",
-                  f"{seconds * 1e3:.1f} ms")
-    console.print(table)
+    row = [rational_string(result.eps), result.method, result.criterion, str(len(result.flattenings)),
+           f"{len(result.polylines)} ({result.stats['closed']})", str(result.segments),
+           f"[{decimal_string(fmpq_to_fraction(lo), 6, up=False)}, {decimal_up_within(hi, result.eps, 6)}]",
+           f"{seconds * 1e3:.1f} ms"]
+    out.table(f"certified flattening of {args.input}", columns, [row], empty="no curves")
+    _written(out, args)
+
+
+def _written(out, args) -> None:
     if args.svg:
-        console.print(f"SVG written to {args.svg}")
+        out.line(f"SVG written to {args.svg}")
     if args.plot:
-        console.print(f"plot written to {args.plot}")
+        out.line(f"plot written to {args.plot}")
 
 
 def _table(flat, args) -> None:
-    from rich.console import Console
-    from rich.table import Table
-
     from ..kernel.decimals import decimal_string, decimal_up_within
     from ..kernel.numbers import fmpq_to_fraction
 
     d = flat.to_dict()
     st = flat.stats
-    console = Console()
-    table = Table(title=f"certified flattening of {args.input}")
-    for col in ("eps", "method", "criterion", "segments", "error (certified)", "time"):
-        table.add_column(col, justify="right" if col in ("segments", "time") else "left")
+    out = Output()
+    columns = [(c, "right" if c in ("segments", "time") else "left")
+               for c in ("eps", "method", "criterion", "segments", "error (certified)", "time")]
     lo = decimal_string(fmpq_to_fraction(flat.error_bounds[0]), 6, up=False)
     hi = decimal_up_within(flat.error_bounds[1], flat.eps, 6)
-    table.add_row(d["eps"], flat.method, flat.criterion, str(flat.segments), f"[{lo}, {hi}]",
-                  f"{(st['seconds'] + st.get('seconds_error', 0.0)) * 1e3:.1f} ms")
-    console.print(table)
-    extra = []
+    row = [d["eps"], flat.method, flat.criterion, str(flat.segments), f"[{lo}, {hi}]",
+           f"{(st['seconds'] + st.get('seconds_error', 0.0)) * 1e3:.1f} ms"]
+    out.table(f"certified flattening of {args.input}", columns, [row], empty="no segments")
     if "apriori_count" in st:
-        extra.append(f"a priori count {st['apriori_count']} ({st['apriori_formula']}), "
-                     f"failures {st['apriori_failures']}")
+        out.line(f"a priori count {st['apriori_count']} ({st['apriori_formula']}), "
+                 f"failures {st['apriori_failures']}")
     by = ", ".join(f"{k} {v}" for k, v in sorted(st["certified_by"].items(), key=lambda kv: -kv[1]))
-    extra.append(f"pieces certified by: {by}" if by else "")
+    if by:
+        out.line(f"pieces certified by: {by}")
     total = st["seconds"] + st.get("seconds_error", 0.0)
-    extra.append(f"{flat.segments / max(total, 1e-9):.0f} segments/s, "
-                 f"{total / max(flat.segments, 1) * 1e6:.0f} us per segment")
-    for line in extra:
-        if line:
-            console.print(line)
-    if args.svg:
-        console.print(f"SVG written to {args.svg}")
-    if args.plot:
-        console.print(f"plot written to {args.plot}")
-
+    out.line(f"{flat.segments / max(total, 1e-9):.0f} segments/s, "
+             f"{total / max(flat.segments, 1) * 1e6:.0f} us per segment")
+    _written(out, args)

@@ -182,7 +182,7 @@ def test_ctrl_c_stops_with_one_line_and_130(tmp_path):
                              "--max-segments", "0", "--json"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             env=env, cwd=str(Path(__file__).resolve().parents[2]))
     first = proc.stderr.readline().decode()  # the first plain progress line: the run is under way
-    assert first.startswith("certify flatten: ") and "%" in first
+    assert first.startswith("certify flatten: ") and "percent done" in first
     proc.send_signal(signal.SIGINT)
     try:
         out, err = proc.communicate(timeout=30)  # generous: the run checks between batches of ~10 ms
