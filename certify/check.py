@@ -1,0 +1,1191 @@
+"""The certificate checker: the trusted base of certify's proofs (format: ``proofs/CERTIFICATES.md``).
+
+A certificate file states one claim of the ledger as written (formula and domain texts) and a proof of
+its verdict.  This module reads the texts with its own reader (Python's ``ast`` over a whitelist, numeric
+literals read exactly from their source text), reduces the claim itself to polynomial statements and checks
+every step it is given, in exact integer/rational arithmetic (``fractions.Fraction``) only: no floating
+point, no solver, no import of the rest of certify (standard library only; a test enforces the imports).
+It is the only code a reader has to trust to accept a certificate: anything it does not understand is
+``rejected: reason``.
+
+The reduction (CERTIFICATES.md, "What the checker verifies"): definitions ``Eq(name, expr)`` substituted;
+definedness conditions of every operation as written become hypotheses; every ``Abs``/``Min``/``Max`` is
+split into the cases of which argument it equals (covering every point); in each case rational functions
+are brought to ``N / prod D_i**e_i`` and a relation ``N/D op 0`` becomes ``N * prod_{e_i odd} D_i op 0``
+(the ``D_i`` are non-zero wherever the text is defined); a root ``root(A, k)`` becomes an auxiliary ``_j``
+with ``_j >= 0``, ``_j**k * D - N = 0``; ``c**e`` (``e`` not constant) an auxiliary ``_j > 0``.  Each case
+is then a list of facts (polynomial atoms ``p >= 0``, ``p > 0``, ``p = 0`` and disjunctions) with the
+negated formula among them, and its proof must derive a contradiction.
+
+Run: ``python -m certify.check DIR [--ledger PROOFS_CLAIMS_DIR] [--json]``; prints per claim ``checked``
+or ``rejected: reason``; exit status 0 iff every certificate is checked.
+"""
+from __future__ import annotations
+
+import ast
+import hashlib
+import json
+import math
+import os
+import sys
+from fractions import Fraction
+
+FORMAT, VERSION = "certify-certificate", 1
+LIMITS = {"text": 20000, "nodes": 5000, "digits": 100, "exponent": 100, "root": 32, "bits": 4096,
+          "terms": 300000, "cases": 4096, "depth": 400}
+FUNCS = {"sqrt": (1, 1), "root": (2, 2), "Abs": (1, 1), "Min": (1, 64), "Max": (1, 64), "Rational": (1, 2),
+         "diff": (2, 5), "Eq": (2, 2), "Ne": (2, 2), "And": (1, 999), "Or": (1, 999), "Not": (1, 1),
+         "Implies": (2, 2)}
+CONSTANTS = {"pi", "E", "I", "oo", "zoo", "nan", "inf", "infinity", "EulerGamma", "Catalan", "GoldenRatio",
+             "TribonacciConstant", "True", "False", "None"}
+RELS = {ast.Lt: "<", ast.LtE: "<=", ast.Gt: ">", ast.GtE: ">="}
+NEGATE = {"<": ">=", "<=": ">", ">": "<=", ">=": "<", "Eq": "Ne", "Ne": "Eq"}
+ZERO = ("n", Fraction(0))
+
+
+class Reject(Exception):
+    """The certificate is not accepted; the message is the reason."""
+
+
+def need(cond, msg: str) -> None:
+    if not cond:
+        raise Reject(msg)
+
+
+# --- polynomials: {monomial: Fraction}, a monomial a sorted tuple of (variable, exponent >= 1) -------------
+
+def mono_mul(a, b):
+    if not a or not b:
+        return a or b
+    d = dict(a)
+    for v, e in b:
+        d[v] = d.get(v, 0) + e
+    return tuple(sorted(d.items()))
+
+
+def padd(a, b, s=1):
+    r = dict(a)
+    for m, c in b.items():
+        v = r.get(m, 0) + s * c
+        if v:
+            r[m] = v
+        else:
+            r.pop(m, None)
+    return r
+
+
+def pmul(a, b):
+    need(len(a) * len(b) <= 50 * LIMITS["terms"], "polynomial too large")
+    r = {}
+    for m1, c1 in a.items():
+        for m2, c2 in b.items():
+            m = mono_mul(m1, m2)
+            v = r.get(m, 0) + c1 * c2
+            if v:
+                r[m] = v
+            else:
+                del r[m]
+    need(len(r) <= LIMITS["terms"], "polynomial too large")
+    return r
+
+
+def pconst(c):
+    return {(): Fraction(c)} if c else {}
+
+
+def pvar(v):
+    return {((v, 1),): Fraction(1)}
+
+
+def ppow(a, k):
+    r, b = pconst(1), a
+    while k:
+        if k & 1:
+            r = pmul(r, b)
+        k >>= 1
+        if k:
+            b = pmul(b, b)
+    return r
+
+
+def pscale(a, c):
+    return {m: v * c for m, v in a.items()} if c else {}
+
+
+def pvars(p):
+    return {v for m in p for v, _ in m}
+
+
+def pdiff(p, x):
+    r = {}
+    for m, c in p.items():
+        d = dict(m)
+        e = d.pop(x, 0)
+        if e:
+            if e > 1:
+                d[x] = e - 1
+            r = padd(r, {tuple(sorted(d.items())): c * e})
+    return r
+
+
+def psubst(p, x, q):
+    """``p`` with the variable ``x`` replaced by the polynomial ``q``."""
+    r, powers = {}, {}
+    for m, c in p.items():
+        d = dict(m)
+        e = d.pop(x, 0)
+        if e not in powers:
+            powers[e] = ppow(q, e)
+        r = padd(r, pmul({tuple(sorted(d.items())): c}, powers[e]))
+    return r
+
+
+def primitive(p):
+    """``p = c * q`` with ``q`` of coprime integer coefficients, its first term positive: ``(c, q as tuple)``."""
+    items = sorted(p.items())
+    den = math.lcm(*(c.denominator for _, c in items))
+    num = math.gcd(*(c.numerator for _, c in items))
+    c = Fraction(num, den) * (1 if items[0][1] > 0 else -1)
+    return c, tuple((m, v / c) for m, v in items)
+
+
+def canon(p):
+    return primitive(p)[1] if p else ()
+
+
+def expand(factors):
+    r = pconst(1)
+    for f, e in factors.items():
+        r = pmul(r, ppow(dict(f), e))
+    return r
+
+
+# --- the reader: formula texts -> trees (tuples), literals exact from their source text ------------------
+
+def literal(text: str) -> Fraction:
+    s = text.replace("_", "").lower()
+    need(sum(ch.isdigit() for ch in s) <= LIMITS["digits"] and "j" not in s, f"unsupported literal {text[:30]}")
+    if s.startswith(("0x", "0o", "0b")):
+        return Fraction(int(s, 0))
+    mant, _, exp = s.partition("e")
+    need(not exp or abs(int(exp)) <= LIMITS["digits"], f"literal {text[:30]} too large")
+    return Fraction(s)
+
+
+def read(text, aux: bool = False):
+    """The tree of one text of the formula language (``aux``: names ``_k`` of auxiliaries allowed)."""
+    need(isinstance(text, str) and 0 < len(text) <= LIMITS["text"], "a formula must be a non-empty string")
+    src = text.replace("\r\n", "\n").replace("\r", "\n").replace("^", "**").strip()
+    try:
+        node = ast.parse(src, mode="eval").body
+    except (SyntaxError, ValueError, RecursionError, MemoryError) as exc:
+        raise Reject(f"cannot parse {text[:60]!r}: {exc}") from None
+    need(sum(1 for _ in ast.walk(node)) <= LIMITS["nodes"], "formula too large")
+    return _tree(node, src, aux, 0)
+
+
+def _tree(n, src, aux, depth):
+    need(depth < 60, "formula nested too deeply")
+    rec = lambda x: _tree(x, src, aux, depth + 1)  # noqa: E731
+    if isinstance(n, ast.Constant):
+        if n.value is True or n.value is False:
+            return ("T",) if n.value else ("F",)
+        need(type(n.value) in (int, float), f"unsupported literal {n.value!r}")
+        return ("n", literal(ast.get_source_segment(src, n)))
+    if isinstance(n, ast.Name):
+        ok = n.id.isidentifier() and n.id not in FUNCS and n.id not in CONSTANTS
+        need(ok and (not n.id.startswith("_") or (aux and n.id[1:].isdigit())), f"name {n.id!r} not allowed")
+        return ("v", n.id)
+    if isinstance(n, ast.UnaryOp) and isinstance(n.op, (ast.USub, ast.UAdd)):
+        return ("neg", rec(n.operand)) if isinstance(n.op, ast.USub) else rec(n.operand)
+    if isinstance(n, ast.BinOp):
+        op = {ast.Add: "+", ast.Sub: "-", ast.Mult: "*", ast.Div: "/", ast.Pow: "**"}.get(type(n.op))
+        need(op is not None, f"operator {type(n.op).__name__} not allowed")
+        return (op, rec(n.left), rec(n.right))
+    if isinstance(n, ast.Compare):
+        need(len(n.ops) == 1 and type(n.ops[0]) in RELS, "only one of < <= > >= per relation (write Eq/Ne)")
+        return (RELS[type(n.ops[0])], rec(n.left), rec(n.comparators[0]))
+    if isinstance(n, ast.Call) and isinstance(n.func, ast.Name) and n.func.id in FUNCS and not n.keywords:
+        lo, hi = FUNCS[n.func.id]
+        need(lo <= len(n.args) <= hi and not any(isinstance(a, ast.Starred) for a in n.args),
+             f"{n.func.id} takes {lo}..{hi} arguments")
+        args = [rec(a) for a in n.args]
+        if n.func.id == "Rational":
+            vals = [const(a) for a in args]
+            need(None not in vals and vals[-1] != 0, "Rational(p, q) needs constants, q != 0")
+            return ("n", vals[0] / (vals[1] if len(vals) == 2 else 1))
+        if n.func.id == "diff":
+            need(all(a[0] == "v" for a in args[1:]), "diff(expr, x, ...) differentiates by variable names")
+        return (n.func.id, *args)
+    raise Reject(f"{type(n).__name__} is not part of the formula language")
+
+
+def const(t):
+    """The rational value of a constant tree of + - * / and integer powers, or None."""
+    k = t[0]
+    if k == "n":
+        return t[1]
+    if k == "neg":
+        v = const(t[1])
+        return None if v is None else -v
+    if k in ("+", "-", "*", "/", "**"):
+        a, b = const(t[1]), const(t[2])
+        if a is None or b is None:
+            return None
+        if k == "**":
+            if b.denominator != 1:
+                return None
+            need(a != 0 or b >= 0, "0 to a negative power")
+            bits = abs(b.numerator) * max(abs(a.numerator), a.denominator, 2).bit_length()
+            need(bits <= LIMITS["bits"], "constant too large")
+            return a ** b.numerator
+        need(k != "/" or b != 0, "division by zero")
+        return {"+": a + b, "-": a - b, "*": a * b, "/": a / b if b else None}[k]
+    return None
+
+
+BOOL = ("<", "<=", ">", ">=", "Eq", "Ne", "And", "Or", "Not", "Implies", "T", "F")
+
+
+def boolean(t, want=True):
+    """Check that ``t`` is a formula (``want``) or a number (``not want``) throughout."""
+    k = t[0]
+    need((k in BOOL) == want, f"{'a relation' if want else 'a number'} expected, got {k!r}")
+    if k in ("And", "Or", "Not", "Implies"):
+        for a in t[1:]:
+            boolean(a, True)
+    elif k not in ("T", "F", "n", "v"):
+        for a in t[1:]:
+            boolean(a, False)
+
+
+def names(t):
+    if t[0] == "v":
+        return {t[1]}
+    if t[0] == "n":
+        return set()
+    return set().union(*(names(a) for a in t[1:] if isinstance(a, tuple)))
+
+
+def subst(t, env):
+    """Replace variables by trees (``env``) and nodes by nodes (``env`` keyed by tree)."""
+    if t in env:
+        return env[t]
+    if t[0] in ("n", "v") or t[0] in ("T", "F"):
+        return env.get(t[1], t) if t[0] == "v" else t
+    return (t[0], *(subst(a, env) for a in t[1:]))
+
+
+# --- a claim as written -> hypotheses, formula, definedness ------------------------------------------------
+
+def resolve(formula: str, domain: list, kind: str = "forall"):
+    """``(constraints, conditions, formula, definitions)`` as trees, definitions substituted (SCHEMA.md)."""
+    need(isinstance(domain, list) and all(isinstance(d, str) for d in domain), "domain must be a list of strings")
+    need(kind in ("forall", "exists", "identity"), f"unknown kind {kind!r}")
+    ftree, trees = read(formula), [read(d) for d in domain]
+    need(kind != "identity" or ftree[0] == "Eq", "kind identity needs a formula Eq(a, b)")
+    defs, rest = {}, []
+    for t in trees:
+        if t[0] == "Eq" and t[1][0] == "v" and t[1][1] not in names(t[2]) and t[1][1] not in defs:
+            boolean(t[2], False)
+            defs[t[1][1]] = t[2]
+        else:
+            boolean(t)
+            rest.append(t)
+    boolean(ftree)
+    full, state = {}, {}
+
+    def expand_def(name):
+        need(state.get(name) != 1, f"cyclic definitions through {name!r}")
+        if state.get(name) != 2:
+            state[name] = 1
+            for d in sorted(names(defs[name]) & set(defs)):
+                expand_def(d)
+            full[name] = subst(defs[name], {d: full[d] for d in names(defs[name]) & set(defs)})
+            state[name] = 2
+
+    for name in defs:
+        expand_def(name)
+    for t in [ftree] + rest:
+        for node in walk(t):
+            need(node[0] != "diff" or not (names(node) & set(defs)),
+                 "diff(...) of a defined auxiliary is not allowed (write the expression out)")
+    env = {d: full[d] for d in defs}
+    cons = [subst(t, env) for t in rest]
+    form = subst(ftree, env)
+    return cons, conditions(cons + [form]), form, env
+
+
+def walk(t):
+    yield t
+    if t[0] not in ("n", "v"):
+        for a in t[1:]:
+            if isinstance(a, tuple):
+                yield from walk(a)
+
+
+def conditions(trees):
+    """The definedness condition of every operation as written (SCHEMA.md "Semantics"), in order."""
+    out = []
+    for t in trees:
+        for n in walk(t):
+            c = None
+            if n[0] == "/":
+                c = ("Ne", n[2], ZERO)
+            elif n[0] == "sqrt" or (n[0] == "root" and const(n[2]) != 1):
+                c = (">=", n[1], ZERO)
+            elif n[0] == "**":
+                e = const(n[2])
+                if e is None:
+                    b = const(n[1])
+                    need(b is not None and b > 0, "a non-constant exponent needs a positive rational base")
+                elif e.denominator == 1:
+                    c = ("Ne", n[1], ZERO) if e < 0 else None
+                else:
+                    c = (">=" if e > 0 else ">", n[1], ZERO)
+            v = None if c is None else const(c[1])
+            if v is not None:  # a constant condition: true (dropped) or never defined
+                need(v > 0 or (v == 0 and c[0] == ">="), "an operation is undefined for every value")
+            elif c is not None and c not in out:
+                out.append(c)
+    return out
+
+
+def nnf(t, neg=False):
+    """Negation normal form (``neg``: of ``Not(t)``); relations stay relations."""
+    k = t[0]
+    if k == "Not":
+        return nnf(t[1], not neg)
+    if k == "Implies":
+        return nnf(("Or", ("Not", t[1]), t[2]), neg)
+    if k in ("And", "Or"):
+        return ("Or" if (k == "And") == neg else "And", *(nnf(a, neg) for a in t[1:]))
+    if k in ("T", "F"):
+        return ("T",) if (k == "T") != neg else ("F",)
+    return (NEGATE[k], t[1], t[2]) if neg else t
+
+
+def replace(t, node, new):
+    if t[0] == node[0] and t == node:
+        return new
+    if t[0] in ("n", "v", "T", "F"):
+        return t
+    return (t[0], *(replace(a, node, new) for a in t[1:]))
+
+
+def total(t):
+    """Whether the number tree is defined everywhere (polynomial operations, Abs, Min, Max)."""
+    return all(n[0] in ("n", "v", "+", "-", "*", "neg", "Abs", "Min", "Max")
+               or (n[0] == "**" and const(n[2]) is not None and const(n[2]) >= 0 and const(n[2]).denominator == 1)
+               for n in walk(t))
+
+
+def split_cases(trees):
+    """Every way to replace each ``Abs``/``Min``/``Max`` (innermost first) by one of its arguments: a list of
+    ``(facts, trees)``, the facts (relation trees) saying which argument it equals.  The cases cover every
+    point where the arguments are defined."""
+    def first(ts):
+        for t in ts:
+            for n in walk(t):
+                if n[0] in ("Abs", "Min", "Max") and not any(m[0] in ("Abs", "Min", "Max")
+                                                           for a in n[1:] for m in walk(a)):
+                    return n
+        return None
+
+    out, todo = [], [([], list(trees))]
+    while todo:
+        facts, ts = todo.pop()
+        n = first(ts)
+        if n is None:
+            out.append((facts, ts))
+            need(len(out) <= LIMITS["cases"], "too many Abs/Min/Max cases")
+            continue
+        if n[0] == "Abs":
+            choices = [([(">=", n[1], ZERO)], n[1]), ([("<=", n[1], ZERO)], ("neg", n[1]))]
+        else:
+            rel = "<=" if n[0] == "Min" else ">="
+            choices = [([(rel, a, b) for j, b in enumerate(n[1:]) if j != i], a) for i, a in enumerate(n[1:])]
+        for cf, arg in reversed(choices):
+            todo.append((facts + cf, [replace(t, n, arg) for t in ts]))
+    return out
+
+
+# --- rational functions (N, {factor: exponent}) with auxiliaries for roots --------------------------------
+
+class Aux:
+    """The auxiliaries of one case: key -> (name, facts); ``conditional`` facts for roots of lemmas."""
+
+    def __init__(self):
+        self.table, self.conditional = {}, False
+
+    def get(self, key, make, state):
+        if key not in self.table:
+            name = f"_{len(self.table) + 1}"
+            self.table[key] = (name, make(name))
+        name, fs = self.table[key]
+        if name not in state.present:
+            state.present.add(name)
+            state.facts.extend(fs)
+        return name
+
+
+def rat(t, aux, state):
+    k = t[0]
+    if k == "n":
+        return pconst(t[1]), {}
+    if k == "v":
+        return pvar(t[1]), {}
+    if k == "neg":
+        n, f = rat(t[1], aux, state)
+        return pscale(n, -1), f
+    if k in ("+", "-"):
+        return radd(rat(t[1], aux, state), rat(t[2], aux, state), 1 if k == "+" else -1)
+    if k == "*":
+        (na, fa), (nb, fb) = rat(t[1], aux, state), rat(t[2], aux, state)
+        return pmul(na, nb), {g: fa.get(g, 0) + fb.get(g, 0) for g in set(fa) | set(fb)}
+    if k == "/":
+        return rdiv(rat(t[1], aux, state), rat(t[2], aux, state))
+    if k == "**":
+        e = const(t[2])
+        if e is None:
+            return exp_aux(const(t[1]), rat(t[2], aux, state), aux, state)
+        if e.denominator == 1:
+            b = const(t[1])
+            need(abs(e) <= LIMITS["exponent"] if b is None else
+                 abs(e.numerator) * max(abs(b.numerator), b.denominator, 2).bit_length() <= LIMITS["bits"],
+                 "exponent too large")
+            n, f = rat(t[1], aux, state)
+            if e < 0:
+                return rdiv((pconst(1), {}), (ppow(n, -e.numerator), {g: x * -e.numerator for g, x in f.items()}))
+            return ppow(n, e.numerator), {g: x * e.numerator for g, x in f.items()}
+        need(e.denominator <= LIMITS["root"] and abs(e.numerator) <= LIMITS["exponent"], "exponent too large")
+        r = root_aux(t[1], e.denominator, aux, state)
+        return rat(("**", r, ("n", Fraction(e.numerator))), aux, state)
+    if k in ("sqrt", "root"):
+        q = 2 if k == "sqrt" else const(t[2])
+        need(q is not None and q.denominator == 1 and 1 <= q <= LIMITS["root"], "root(x, k) needs 1 <= k <= 32")
+        return rat(root_aux(t[1], int(q), aux, state), aux, state) if q > 1 else rat(t[1], aux, state)
+    if k == "diff":
+        n, f = rat(t[1], aux, state)
+        need(not any(v.startswith("_") for v in pvars(n) | {v for g in f for v in pvars(dict(g))}),
+             "diff of roots is not supported by the checker")
+        for x in t[2:]:
+            q = expand(f)
+            n, f = padd(pmul(pdiff(n, x[1]), q), pmul(n, pdiff(q, x[1])), -1), {g: 2 * e for g, e in f.items()}
+        return n, f
+    raise Reject(f"{k} cannot be reduced here")
+
+
+def radd(a, b, s):
+    (na, fa), (nb, fb) = a, b
+    lcm = {g: max(fa.get(g, 0), fb.get(g, 0)) for g in set(fa) | set(fb)}
+    ma = expand({g: e - fa.get(g, 0) for g, e in lcm.items() if e > fa.get(g, 0)})
+    mb = expand({g: e - fb.get(g, 0) for g, e in lcm.items() if e > fb.get(g, 0)})
+    return padd(pmul(na, ma), pmul(nb, mb), s), lcm
+
+
+def rdiv(a, b):
+    (na, fa), (nb, fb) = a, b
+    need(nb, "division by an expression that is identically 0")
+    num = pmul(na, expand(fb))
+    c, q = primitive(nb)
+    f = dict(fa)
+    if len(q) > 1 or q[0][0] != ():
+        f[q] = f.get(q, 0) + 1
+    return pscale(num, 1 / c), f
+
+
+def root_aux(arg, k, aux, state):
+    """The tree of ``root(arg, k)``: a rational constant when exact, else an auxiliary variable."""
+    n, f = rat(arg, aux, state)
+    if not f and all(m == () for m in n):
+        c = n.get((), Fraction(0))
+        need(c >= 0, f"root of the negative constant {c}")
+        r = [iroot(c.numerator, k), iroot(c.denominator, k)]
+        if r[0] ** k == c.numerator and r[1] ** k == c.denominator:
+            return ("n", Fraction(r[0], r[1]))
+    cond = aux.conditional and not (not f and all(m == () for m in n))
+
+    def make(name):
+        facts = [("a", pvar(name), ">="), ("a", padd(pmul(ppow(pvar(name), k), expand(f)), n, -1), "=")]
+        if not cond:
+            return facts
+        alts = [[("a", pscale(pmul(n, odd(f)), -1), ">")], facts]
+        return [("or", alts + ([[("a", expand({g: 1 for g in f}), "=")]] if f else []))]
+    return ("v", aux.get(("root", k, canon(n), tuple(sorted(f.items()))), make, state))
+
+
+def exp_aux(base, e, aux, state):
+    need(base is not None and base > 0, "a non-constant exponent needs a positive rational base")
+    n, f = e
+    need(not f, "a non-constant exponent must be a polynomial")
+    e0 = n.get((), Fraction(0))
+    need(e0.denominator == 1, "c**(e + k) needs an integer k")
+    rest = tuple(sorted(padd(n, pconst(e0), -1).items()))
+    name = aux.get(("exp", base, rest), lambda nm: [("a", pvar(nm), ">")], state)
+    return pscale(pvar(name), base ** e0.numerator), {}
+
+
+def iroot(n, k):
+    """floor(n ** (1/k)) for an integer n >= 0."""
+    if n < 2:
+        return n
+    x = 1 << -(-n.bit_length() // k)
+    while True:
+        y = ((k - 1) * x + n // x ** (k - 1)) // k
+        if y >= x:
+            return x
+        x = y
+
+
+def odd(f):
+    return expand({g: 1 for g, e in f.items() if e % 2})
+
+
+def facts_of(t, aux, state):
+    """Facts of a formula in negation normal form: ``("a", p, op)`` means ``p op 0`` (op ``>=``, ``>``,
+    ``=``); ``("or", [facts, facts, ...])`` a disjunction."""
+    k = t[0]
+    if k == "And":
+        return [x for a in t[1:] for x in facts_of(a, aux, state)]
+    if k == "Or":
+        return [("or", [facts_of(a, aux, state) for a in t[1:]])]
+    if k in ("T", "F"):
+        return [] if k == "T" else [("or", [])]
+    n, f = rat(("-", t[1], t[2]), aux, state)
+    s, how = pmul(n, odd(f)), (k, n, f)  # how: where the atom comes from (for certificate search only)
+    return [{">=": ("a", s, ">=", how), ">": ("a", s, ">", how), "<=": ("a", pscale(s, -1), ">=", how),
+             "<": ("a", pscale(s, -1), ">", how), "Eq": ("a", n, "=", how), "Ne": ("a", pmul(n, n), ">", how)}[k]]
+
+
+class State:
+    def __init__(self, facts, present):
+        self.facts, self.present = facts, present
+
+    def extend(self, new):
+        return State(self.facts + new, set(self.present))
+
+    def add(self, tree, aux):
+        """The facts of ``tree`` (NNF) appended, after any auxiliary facts its conversion creates."""
+        s = State(list(self.facts), set(self.present))
+        fs = facts_of(tree, aux, s)
+        s.facts.extend(fs)
+        return s
+
+
+# --- proofs -------------------------------------------------------------------------------------------------
+
+def poly(text):
+    """A polynomial of a certificate (numbers, variables, + - *, / by constants, ** by integers >= 0)."""
+    t = read(text, aux=True)
+    need(all(n[0] in ("n", "v", "+", "-", "*", "/", "neg", "**") for n in walk(t)), "not a polynomial")
+    p, f = rat(t, Aux(), State([], set()))
+    need(not f, "a certificate polynomial may divide by constants only")
+    return p
+
+
+def frac(x):
+    need(isinstance(x, (str, int)) and not isinstance(x, bool), f"expected a rational string, got {x!r}")
+    t = read(str(x))
+    v = const(t)
+    need(v is not None, f"{x!r} is not a rational number")
+    return v
+
+
+def prove(p, state, aux, lemmas, depth=0):
+    """Check that proof ``p`` derives a contradiction from ``state``."""
+    need(isinstance(p, dict) and depth < LIMITS["depth"], "a proof step must be an object")
+    sub = lambda q, s: prove(q, s, aux, lemmas, depth + 1)  # noqa: E731
+    if "psatz" in p:
+        return psatz(p, state.facts)
+    if "bernstein" in p:
+        return bernstein(p, state.facts)
+    if "cut" in p:
+        need(isinstance(p["cut"], list) and len(p["cut"]) == 2, "cut is [poly, op]")
+        q, op = poly(p["cut"][0]), p["cut"][1]
+        neg = {">=": ("a", pscale(q, -1), ">"), ">": ("a", pscale(q, -1), ">="), "=": ("a", pmul(q, q), ">")}
+        need(op in neg, f"cut op must be >=, > or =, not {op!r}")
+        sub(p["by"], state.extend([neg[op]]))
+        return sub(p["then"], state.extend([("a", q, op)]))
+    if "split" in p:
+        q = poly(p["split"])
+        sub(p["pos"], state.extend([("a", q, ">=")]))
+        return sub(p["neg"], state.extend([("a", pscale(q, -1), ">")]))
+    if "cases" in p:
+        f = fact(state.facts, p["cases"])
+        need(f[0] == "or" and isinstance(p["each"], list) and len(p["each"]) == len(f[1]),
+             "cases needs a disjunction and one proof per disjunct")
+        for alt, q in zip(f[1], p["each"]):
+            sub(q, state.extend(alt))
+        return None
+    if "lemma" in p:
+        need(p["lemma"] in lemmas, f"lemma {p['lemma']!r} is not among the checked lemmas of this claim")
+        hyp, form = lemmas[p["lemma"]]
+        s0 = State(list(state.facts), set(state.present))
+        aux.conditional = True
+        try:  # the lemma's new roots get conditional facts (its texts need not be defined everywhere here)
+            facts_of(hyp, aux, s0)
+            facts_of(form, aux, s0)
+        finally:
+            aux.conditional = False
+        sub(p["by"], s0.add(nnf(hyp, True), aux))
+        return sub(p["then"], s0.add(("And", hyp, form), aux))
+    raise Reject(f"unknown proof step {sorted(p)[:3]}")
+
+
+def fact(facts, i):
+    need(isinstance(i, int) and not isinstance(i, bool) and 0 <= i < len(facts), f"no fact {i!r}")
+    return facts[i]
+
+
+def psatz(p, facts):
+    """``sum_t c_t * s_t * prod facts**e + sum q_k * h_k == 0`` with every term >= 0 on the facts and one
+    term a positive constant times strict facts only: a contradiction."""
+    need(isinstance(p["psatz"], list), "psatz is a list of terms")
+    total, strict = {}, False
+    for term in p["psatz"]:
+        need(isinstance(term, dict) and set(term) <= {"c", "f", "sq", "gram"}, "a term has c, f, sq or gram")
+        c = frac(term.get("c", "1"))
+        need(c >= 0, "a term's constant must be >= 0")
+        val, all_strict = pconst(c), True
+        for i, e in term.get("f", []):
+            f = fact(facts, i)
+            need(f[0] == "a" and f[2] in (">=", ">") and isinstance(e, int) and 1 <= e <= 64,
+                 "a term multiplies inequality facts with exponents >= 1")
+            val, all_strict = pmul(val, ppow(f[1], e)), all_strict and f[2] == ">"
+        if "sq" in term:
+            s = {}
+            for w, q in term["sq"]:
+                need(frac(w) >= 0, "a square's weight must be >= 0")
+                s = padd(s, pscale(ppow(poly(q), 2), frac(w)))
+            val, all_strict = pmul(val, s), False
+        if "gram" in term:
+            val, all_strict = pmul(val, gram(term["gram"])), False
+        strict = strict or (c > 0 and all_strict)
+        total = padd(total, val)
+    for i, q in p.get("ideal", []):
+        f = fact(facts, i)
+        need(f[0] == "a" and f[2] == "=", "ideal terms multiply equality facts")
+        total = padd(total, pmul(poly(q), f[1]))
+    need(strict, "no term is strictly positive (a positive constant times strict facts)")
+    need(not total, "the Positivstellensatz identity does not hold")
+
+
+def gram(g):
+    """``sum_ij G_ij b_i b_j`` after checking ``G`` symmetric positive semidefinite by exact LDL^T."""
+    need(isinstance(g, dict) and isinstance(g.get("basis"), list) and isinstance(g.get("matrix"), list),
+         "gram is {basis, matrix}")
+    b, m = [poly(x) for x in g["basis"]], [[frac(x) for x in row] for row in g["matrix"]]
+    n = len(b)
+    need(len(m) == n and all(len(r) == n for r in m), "the Gram matrix must be square, one row per basis entry")
+    need(all(m[i][j] == m[j][i] for i in range(n) for j in range(i)), "the Gram matrix is not symmetric")
+    a = [r[:] for r in m]
+    for k in range(n):
+        need(a[k][k] >= 0, "the Gram matrix is not positive semidefinite (negative pivot)")
+        if a[k][k] == 0:
+            need(all(a[i][k] == 0 for i in range(k + 1, n)), "the Gram matrix is not positive semidefinite")
+            continue
+        for i in range(k + 1, n):
+            if a[i][k]:
+                r = a[i][k] / a[k][k]
+                for j in range(k + 1, n):
+                    a[i][j] -= r * a[k][j]
+    s = {}
+    for i in range(n):
+        row = {}
+        for j in range(n):
+            if m[i][j]:
+                row = padd(row, pscale(b[j], m[i][j]))
+        s = padd(s, pmul(b[i], row))
+    return s
+
+
+def bernstein(p, facts):
+    """Fact ``p['bernstein']`` fails on every box (all Bernstein coefficients of the right sign), the boxes
+    tile their hull, and the hull's bounds are facts."""
+    f = fact(facts, p["bernstein"])
+    need(f[0] == "a", "bernstein refutes an atom")
+    boxes = p.get("boxes")
+    need(isinstance(boxes, list) and boxes and all(isinstance(b, dict) for b in boxes), "boxes is a list")
+    xs = sorted(boxes[0])
+    need(pvars(f[1]) <= set(xs), "every variable of the fact needs a range")
+    bs = []
+    for b in boxes:
+        need(sorted(b) == xs and all(isinstance(b[x], list) and len(b[x]) == 2 for x in xs), "box ranges differ")
+        bs.append([(frac(b[x][0]), frac(b[x][1])) for x in xs])
+        need(all(lo < hi for lo, hi in bs[-1]), "a box must have lo < hi in every variable")
+    hull = [(min(b[k][0] for b in bs), max(b[k][1] for b in bs)) for k in range(len(xs))]
+    for x, (lo, hi) in zip(xs, hull):
+        for bound in (padd(pvar(x), pconst(lo), -1), padd(pconst(hi), pvar(x), -1)):
+            need(any(g[0] == "a" and g[2] in (">=", ">") and g[1] and canon(g[1]) == canon(bound)
+                     and primitive(g[1])[0] * primitive(bound)[0] > 0 for g in facts),
+                 f"the range of {x} is not a fact")
+    vol = lambda b: math.prod(hi - lo for lo, hi in b)  # noqa: E731
+    need(sum(map(vol, bs)) == vol(hull), "the boxes do not cover their hull")
+    for i in range(len(bs)):
+        for j in range(i):
+            need(any(a[1] <= c[0] or c[1] <= a[0] for a, c in zip(bs[i], bs[j])), "two boxes overlap")
+    sign = {">=": -1, ">": -1, "=": 0}[f[2]]
+    for b in bs:
+        cs = bernstein_coefficients(f[1], xs, b)
+        if sign:
+            need(all(c * sign > 0 for c in cs) if f[2] == ">=" else all(c * sign >= 0 for c in cs),
+                 "a Bernstein coefficient has the wrong sign")
+        else:
+            need(all(c > 0 for c in cs) or all(c < 0 for c in cs), "Bernstein coefficients of both signs")
+
+
+def bernstein_coefficients(p, xs, box):
+    for x, (lo, hi) in zip(xs, box):
+        p = psubst(p, x, padd(pconst(lo), pscale(pvar(x), hi - lo)))
+    deg = [max([dict(m).get(x, 0) for m in p] + [0]) for x in xs]
+    need(math.prod(d + 1 for d in deg) <= LIMITS["terms"], "too many Bernstein coefficients")
+    c = {tuple(dict(m).get(x, 0) for x in xs): v for m, v in p.items()}
+    for k, n in enumerate(deg):
+        new = {}
+        for e, v in c.items():
+            j = e[k]
+            for i in range(j, n + 1):
+                key = e[:k] + (i,) + e[k + 1:]
+                new[key] = new.get(key, 0) + v * Fraction(math.comb(i, j), math.comb(n, j))
+        c = new
+    out = list(c.values())
+    return out + [Fraction(0)] * (math.prod(d + 1 for d in deg) - len(out))
+
+
+# --- exact points: rational or algebraic coordinates, evaluated by rational interval arithmetic -----------
+
+class Unsure(Exception):
+    """The interval at this precision does not decide."""
+
+
+class Undefined(Exception):
+    """An operation is certainly undefined at the point."""
+
+
+def upoly(text):
+    """A univariate polynomial as a coefficient list (lowest degree first)."""
+    p = poly(text)
+    vs = pvars(p)
+    need(len(vs) == 1, "root_of must be a polynomial in one variable")
+    x = vs.pop()
+    c = [Fraction(0)] * (max(dict(m)[x] for m in p if m) + 1)
+    for m, v in p.items():
+        c[dict(m).get(x, 0)] = v
+    return c
+
+
+def uv(p, x):
+    return sum(c * x ** i for i, c in enumerate(p))
+
+
+def uvrem(a, b):
+    a = a[:]
+    while len(a) >= len(b) and any(a):
+        q = a[-1] / b[-1]
+        for i in range(len(b)):
+            a[len(a) - len(b) + i] -= q * b[i]
+        a.pop()
+        while a and a[-1] == 0:
+            a.pop()
+    return a
+
+
+def sturm_count(p, lo, hi):
+    """The number of distinct real roots of ``p`` in ``(lo, hi)``, neither end a root."""
+    seq = [p, [i * c for i, c in enumerate(p)][1:]]
+    while len(seq[-1]) > 1:
+        r = uvrem(seq[-2], seq[-1])
+        if not r:
+            break
+        seq.append([-c for c in r])
+
+    def changes(x):
+        s = [v for v in (uv(q, x) for q in seq) if v]
+        return sum(1 for a, b in zip(s, s[1:]) if a * b < 0)
+    return changes(lo) - changes(hi)
+
+
+class Point:
+    """Values of the variables: rationals exactly, algebraic numbers as refinable isolating intervals."""
+
+    def __init__(self, values):
+        need(isinstance(values, dict), "a point is {var: value}")
+        self.exact, self.alg = {}, {}
+        for k, v in values.items():
+            if isinstance(v, dict):
+                need(set(v) == {"root_of", "interval"} and len(v["interval"]) == 2, "algebraic: root_of, interval")
+                p, lo, hi = upoly(v["root_of"]), frac(v["interval"][0]), frac(v["interval"][1])
+                need(lo < hi and uv(p, lo) != 0 and uv(p, hi) != 0, "the interval must be lo < hi, no root at an end")
+                need(sturm_count(p, lo, hi) == 1, f"the interval of {k} does not isolate one root")
+                self.alg[k] = [p, lo, hi]
+            else:
+                self.exact[k] = frac(v)
+
+    def env(self, prec):
+        out = {k: (v, v) for k, v in self.exact.items()}
+        for k, a in self.alg.items():
+            p, lo, hi = a
+            while hi - lo > Fraction(1, 2 ** prec):
+                mid = (lo + hi) / 2
+                s = uv(p, mid)
+                if s == 0:
+                    lo = hi = mid
+                elif (s > 0) == (uv(p, hi) > 0):
+                    hi = mid
+                else:
+                    lo = mid
+            a[1], a[2] = lo, hi
+            out[k] = (lo, hi)
+        return out
+
+
+def ev(t, env, prec):
+    """Interval ``(lo, hi)`` of a number tree at the point; ``lo == hi`` when exact."""
+    k = t[0]
+    if k == "n":
+        return t[1], t[1]
+    if k == "v":
+        need(t[1] in env, f"the point gives no value for {t[1]!r}")
+        return env[t[1]]
+    if k == "neg":
+        lo, hi = ev(t[1], env, prec)
+        return -hi, -lo
+    if k in ("+", "-", "*", "/"):
+        a, b = ev(t[1], env, prec), ev(t[2], env, prec)
+        if k == "+":
+            return a[0] + b[0], a[1] + b[1]
+        if k == "-":
+            return a[0] - b[1], a[1] - b[0]
+        if k == "/":
+            if b[0] <= 0 <= b[1]:
+                raise Undefined() if b == (0, 0) else Unsure()
+            b = (1 / b[1], 1 / b[0])
+        ps = [x * y for x in a for y in b]
+        return min(ps), max(ps)
+    if k == "**":
+        e = const(t[2])
+        if e is None:  # c**x, c a positive constant: x must be rational at the point
+            x = ev(t[2], env, prec)
+            need(x[0] == x[1] and abs(x[0].numerator) <= LIMITS["exponent"], "irrational exponent at a point")
+            e, b = x[0], (const(t[1]), const(t[1]))
+        else:
+            b = ev(t[1], env, prec)
+        need(abs(e.numerator) <= LIMITS["exponent"] or b[0] == b[1], "exponent too large")
+        if e.denominator > 1:
+            b = _root(b, e.denominator, prec)
+        r = (Fraction(1), Fraction(1))
+        for _ in range(abs(e.numerator)):
+            ps = [x * y for x in r for y in b]
+            r = (min(ps), max(ps))
+        if e < 0:
+            if r[0] <= 0 <= r[1]:
+                raise Undefined() if r == (0, 0) else Unsure()
+            r = (1 / r[1], 1 / r[0])
+        return r
+    if k in ("sqrt", "root"):
+        return _root(ev(t[1], env, prec), 2 if k == "sqrt" else int(const(t[2])), prec)
+    if k == "Abs":
+        lo, hi = ev(t[1], env, prec)
+        return (max(lo, -hi, 0), max(-lo, hi))
+    if k in ("Min", "Max"):
+        vs = [ev(a, env, prec) for a in t[1:]]
+        f = min if k == "Min" else max
+        return f(v[0] for v in vs), f(v[1] for v in vs)
+    if k == "diff":
+        n, f = rat(t, Aux(), State([], set()))
+        return ev(("/", _tree_of(n), _tree_of(expand(f))), env, prec)
+    raise Reject(f"cannot evaluate {k}")
+
+
+def _tree_of(p):
+    out = ("n", Fraction(0))
+    for m, c in p.items():
+        term = ("n", c)
+        for v, e in m:
+            term = ("*", term, ("**", ("v", v), ("n", Fraction(e))))
+        out = ("+", out, term)
+    return out
+
+
+def _root(iv, k, prec):
+    lo, hi = iv
+    if hi < 0:
+        raise Undefined()
+    if lo < 0:
+        raise Unsure()
+    if lo == hi:
+        a, b = iroot(lo.numerator, k), iroot(lo.denominator, k)
+        if a ** k == lo.numerator and b ** k == lo.denominator:
+            return Fraction(a, b), Fraction(a, b)
+    s = 2 ** prec
+    return Fraction(iroot(math.floor(lo * s ** k), k), s), Fraction(iroot(math.ceil(hi * s ** k), k) + 1, s)
+
+
+def truth(t, env, prec):
+    """True / False of a formula at the point (Unsure, Undefined as exceptions)."""
+    k = t[0]
+    if k in ("T", "F"):
+        return k == "T"
+    if k == "Not":
+        return not truth(t[1], env, prec)
+    if k == "Implies":
+        return truth(("Or", ("Not", t[1]), t[2]), env, prec)
+    if k in ("And", "Or"):
+        vals, unsure = [], False
+        for a in t[1:]:
+            try:
+                vals.append(truth(a, env, prec))
+            except Unsure:
+                unsure = True
+        if (k == "And" and False in vals) or (k == "Or" and True in vals):
+            return k == "Or"
+        if unsure:
+            raise Unsure()
+        return k == "And"
+    lo, hi = ev(("-", t[1], t[2]), env, prec)
+    if k in ("Eq", "Ne"):
+        if lo <= 0 <= hi and lo != hi:
+            raise Unsure()
+        return (lo == hi == 0) == (k == "Eq")
+    if k in (">", "<="):
+        lo, hi, k = -hi, -lo, {">": "<", "<=": ">="}[k]
+    if (k == ">=" and lo >= 0) or (k == "<" and hi < 0):
+        return True
+    if (k == ">=" and hi < 0) or (k == "<" and lo >= 0):
+        return False
+    raise Unsure()
+
+
+def at_point(values, cons, conds, form, want):
+    """Check that the point counts (every constraint and definedness condition holds) and that the
+    formula has truth value ``want`` there (``None``: only that it counts)."""
+    point = Point(values)
+    for prec in (64, 256, 1024, 4096):
+        env = point.env(prec)
+        try:
+            for t in conds + cons:
+                need(truth(t, env, prec), "the point is not in the domain (or the formula is undefined there)")
+            need(want is None or truth(form, env, prec) == want, f"the formula is not {want} at the point")
+            return
+        except Undefined:
+            raise Reject("the formula is undefined at the point") from None
+        except Unsure:
+            continue
+    raise Reject("cannot decide the point's truth values exactly")
+
+
+# --- certificates ------------------------------------------------------------------------------------------
+
+def lemma_instance(text, env):
+    """A used claim as a hypothesis: ``(domain and defined) => formula`` over its own definitions, its free
+    variables read as the claim's variables (or the claim's definitions of the same names)."""
+    cons, conds, form, _ = resolve(text["formula"], text["domain"], text.get("kind", "forall"))
+    hyp = ("And", ("T",), *(nnf(c) for c in cons + conds))
+    return subst(hyp, env), subst(nnf(form), env)
+
+
+def reduce_claim(text, lemmas=None, negate=False):
+    """The claim as cases of facts: ``(cons, conds, form, cases)``; each case ``(aux, state, lemmas)`` with the
+    initial facts (for each hypothesis in order — case facts, constraints, definedness conditions, the
+    negated formula — the facts of the auxiliaries it introduces, then its own) and the lemma instances."""
+    cons, conds, form, env = resolve(text["formula"], text["domain"], text.get("kind", "forall"))
+    goal = nnf(form, not negate)
+    inst = {k: lemma_instance(v, env) for k, v in sorted((lemmas or {}).items())}
+    mine = {n for t in cons + conds + [goal] for n in walk(t)}
+    for pair in inst.values():
+        for t in pair:
+            for n in walk(t):
+                need(n[0] not in ("Abs", "Min", "Max") or n in mine or all(map(total, n[1:])),
+                     f"a lemma's {n[0]} of partial arguments (not in the claim) is not supported")
+    trees = cons + conds + [goal] + [x for k in inst for x in inst[k]]
+    nc, nd, out = len(cons), len(conds), []
+    for cf, ts in split_cases(trees):
+        aux, state = Aux(), State([], set())
+        for t in list(cf) + [nnf(c) for c in ts[:nc]] + ts[nc:nc + nd] + [ts[nc + nd]]:
+            state = state.add(t, aux)
+        lem = {k: (ts[nc + nd + 1 + 2 * i], ts[nc + nd + 2 + 2 * i]) for i, k in enumerate(inst)}
+        out.append((aux, state, lem))
+    return cons, conds, form, out
+
+
+def check_forall(text, proof, lemmas, negate=False):
+    """A proof that the formula holds at every point that counts (``negate``: that it fails at each)."""
+    need(isinstance(proof, dict) and isinstance(proof.get("cases"), list), "proof needs cases")
+    cons, conds, form, cases = reduce_claim(text, lemmas, negate)
+    if not negate:
+        need("nonempty" in proof, "a proof needs a domain point (nonempty), or the claim could be vacuous")
+        at_point(proof["nonempty"], cons, conds, form, None)
+    need(len(proof["cases"]) == len(cases), f"{len(cases)} case(s), {len(proof['cases'])} proof(s)")
+    for (aux, state, lem), pr in zip(cases, proof["cases"]):
+        prove(pr, state, aux, lem)
+
+
+def entry_hash(entry) -> str:
+    """SHA-256 of what the ledger entry claims: id, expected verdict, the texts of claim, correction, condition."""
+    data = {"id": entry["id"], "expected": entry.get("expected"), "texts": sub_texts(entry)}
+    return hashlib.sha256(json.dumps(data, sort_keys=True, ensure_ascii=True).encode()).hexdigest()
+
+
+def sub_texts(entry):
+    """The claim texts the ledger entry states: the claim, its correction, its condition (SCHEMA.md)."""
+    base = {"formula": entry["formula"], "domain": list(entry["domain"]), "kind": entry.get("kind", "forall")}
+    out = {"claim": base}
+    if "correction" in entry:
+        c = entry["correction"]
+        out["correction"] = {"formula": c.get("formula", base["formula"]),
+                             "domain": list(c.get("domain", base["domain"])), "kind": base["kind"]}
+    if "condition" in entry:
+        c = entry["condition"]
+        out["condition"] = {"formula": c.get("formula", base["formula"]), "kind": base["kind"],
+                            "domain": base["domain"] + [d for d in c.get("domain", []) if d not in base["domain"]]}
+    return out
+
+
+def check_certificate(cert, checked, ledger=None):
+    """Check one certificate (a dict); ``checked``: id -> claim texts of lemma certificates already checked.
+    Returns the claim texts; raises :class:`Reject`."""
+    need(isinstance(cert, dict) and cert.get("format") == FORMAT and cert.get("version") == VERSION,
+         f"not a {FORMAT} version {VERSION} file")
+    claim = cert.get("claim")
+    need(isinstance(claim, dict) and isinstance(claim.get("id"), str), "claim: {id, formula, domain, ...}")
+    cid, verdict = claim["id"], cert.get("verdict")
+    need(verdict in ("proved", "refuted", "erratum", "conditional"), f"unknown verdict {verdict!r}")
+    texts = {"claim": {k: claim.get(k) for k in ("formula", "domain")} | {"kind": claim.get("kind", "forall")}}
+    for role in ("correction", "condition"):
+        if role in cert:
+            need(isinstance(cert[role], dict), f"{role} must be an object")
+            texts[role] = {"formula": cert[role].get("formula"), "domain": cert[role].get("domain"),
+                           "kind": texts["claim"]["kind"]}
+    if ledger is not None:
+        entry = ledger.get(cid)
+        need(entry is not None, "no claim with this id in the ledger")
+        need(entry.get("expected") == verdict, f"the ledger expects {entry.get('expected')}, not {verdict}")
+        need(sub_texts(entry) == texts, "the claim's texts differ from the ledger's")
+        need(claim.get("sha256") == entry_hash(entry), "the ledger entry changed (sha256 differs)")
+    kind = texts["claim"]["kind"]
+
+    def used(section):
+        ids = section.get("uses", [])
+        need(isinstance(ids, list) and all(isinstance(u, str) for u in ids), "uses is a list of ids")
+        for u in ids:
+            need(u in checked, f"used claim {u!r} has no checked proof")
+        return {u: checked[u] for u in ids}
+    if verdict == "proved" and kind == "exists":
+        cons, conds, form, _ = resolve(texts["claim"]["formula"], texts["claim"]["domain"], kind)
+        need("witness" in cert, "an exists claim is proved by a witness")
+        at_point(cert["witness"], cons, conds, form, True)
+    elif verdict == "proved":
+        check_forall(texts["claim"], cert.get("proof"), used(cert))
+    elif kind == "exists":
+        need(verdict == "refuted", "an exists claim is proved or refuted")
+        check_forall(texts["claim"], cert.get("proof"), used(cert), negate=True)
+    else:
+        cons, conds, form, _ = resolve(texts["claim"]["formula"], texts["claim"]["domain"], kind)
+        need("counterexample" in cert, "a refutation needs a counterexample")
+        at_point(cert["counterexample"], cons, conds, form, False)
+        role = {"erratum": "correction", "conditional": "condition"}.get(verdict)
+        if role:
+            need(role in texts, f"an {verdict} needs its {role}")
+            check_forall(texts[role], cert[role].get("proof"), used(cert[role]))
+    return texts["claim"]
+
+
+def load_ledger(path):
+    """Claim entries by id from a directory of ledger TOML files (or one file)."""
+    import tomllib
+
+    files = [path] if os.path.isfile(path) else sorted(os.path.join(path, f) for f in os.listdir(path)
+                                                       if f.endswith(".toml"))
+    out = {}
+    for f in files:
+        with open(f, "rb") as fh:
+            for entry in tomllib.load(fh).get("claim", []):
+                out[entry["id"]] = entry
+    return out
+
+
+def check_dir(path, ledger=None):
+    """Check every ``*.json`` certificate in ``path``, lemmas first: ``{id: "checked" | "rejected: why"}``."""
+    certs, out = {}, {}
+    for name in sorted(os.listdir(path)):
+        if name.endswith(".json"):
+            cid = name[:-5]
+            try:
+                with open(os.path.join(path, name), encoding="utf-8") as fh:
+                    certs[cid] = json.load(fh)
+                need(isinstance(certs[cid], dict) and isinstance(certs[cid].get("claim"), dict)
+                     and certs[cid]["claim"].get("id") == cid, "the file name must be the claim id + .json")
+            except (OSError, ValueError, Reject) as exc:
+                certs.pop(cid, None)
+                out[cid] = f"rejected: {exc}"
+    texts, state = {}, {}
+
+    def deps(c):
+        return [u for sec in (c, c.get("correction"), c.get("condition")) if isinstance(sec, dict)
+                for u in (sec.get("uses") if isinstance(sec.get("uses"), list) else []) if isinstance(u, str)]
+
+    def visit(cid):
+        if state.get(cid) == 2 or cid not in certs:
+            return
+        if state.get(cid) == 1:
+            out[cid] = "rejected: cyclic uses"
+            return
+        state[cid] = 1
+        for u in deps(certs[cid]):
+            visit(u)
+        try:
+            t = check_certificate(certs[cid], texts, ledger)
+            if certs[cid]["verdict"] == "proved" and t["kind"] != "exists":
+                texts[cid] = t
+            out.setdefault(cid, "checked")
+        except Reject as exc:
+            out[cid] = f"rejected: {exc}"
+        except (RecursionError, MemoryError, ArithmeticError, ValueError, TypeError, KeyError, IndexError,
+                AttributeError) as exc:
+            out[cid] = f"rejected: malformed certificate ({type(exc).__name__}: {str(exc)[:80]})"
+        state[cid] = 2
+
+    for cid in sorted(certs):
+        visit(cid)
+    return dict(sorted(out.items()))
+
+
+def main(argv=None) -> int:
+    import argparse
+
+    ap = argparse.ArgumentParser(prog="certify check", description="Re-check certificate files exactly "
+                                 "(standard library only: no solver, no floating point).")
+    ap.add_argument("dir", help="directory of <claim-id>.json certificates")
+    ap.add_argument("--ledger", metavar="PATH", help="claims TOML directory or file: the certificates must "
+                    "state these claims exactly (texts, verdict, sha256)")
+    ap.add_argument("--complete", action="store_true", help="with --ledger: every decided claim needs a certificate")
+    ap.add_argument("--json", action="store_true", help="print {id: result} as JSON")
+    args = ap.parse_args(argv)
+    try:
+        ledger = load_ledger(args.ledger) if args.ledger else None
+        results = check_dir(args.dir, ledger)
+    except (OSError, ValueError, KeyError) as exc:
+        print(f"certify check: error: {exc}", file=sys.stderr)
+        return 2
+    if ledger is not None and args.complete:
+        for cid, e in ledger.items():
+            if e.get("expected") != "open" and cid not in results:
+                results[cid] = "rejected: no certificate"
+    ok = bool(results) and all(v == "checked" for v in results.values())
+    if args.json:
+        print(json.dumps({"results": results, "ok": ok}, indent=1))
+    else:
+        width = max((len(k) for k in results), default=2)
+        tty = sys.stdout.isatty()
+        if tty:
+            print(f"{'claim':<{width}}  result\n{'-' * width}  {'-' * 6}")
+        for cid, r in results.items():
+            print(f"{cid:<{width}}  {r}" if tty else f"{cid}: {r}")
+        n = sum(v == "checked" for v in results.values())
+        print(f"{len(results)} certificates: {n} checked, {len(results) - n} rejected")
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
