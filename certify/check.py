@@ -24,10 +24,12 @@ from __future__ import annotations
 
 import ast
 import hashlib
+import io
 import json
 import math
 import os
 import sys
+import tokenize
 from fractions import Fraction
 
 FORMAT, VERSION = "certify-certificate", 1
@@ -198,10 +200,19 @@ def _tree(n, src, aux, depth):
         return ("v", n.id)
     if isinstance(n, ast.UnaryOp) and isinstance(n.op, (ast.USub, ast.UAdd)):
         return ("neg", rec(n.operand)) if isinstance(n.op, ast.USub) else rec(n.operand)
+    if isinstance(n, ast.BinOp) and isinstance(n.op, ast.Pow):
+        return ("**", rec(n.left), rec(n.right))
     if isinstance(n, ast.BinOp):
-        op = {ast.Add: "+", ast.Sub: "-", ast.Mult: "*", ast.Div: "/", ast.Pow: "**"}.get(type(n.op))
-        need(op is not None, f"operator {type(n.op).__name__} not allowed")
-        return (op, rec(n.left), rec(n.right))
+        group = (ast.Add, ast.Sub) if isinstance(n.op, (ast.Add, ast.Sub)) else (ast.Mult, ast.Div)
+        need(isinstance(n.op, group), f"operator {type(n.op).__name__} not allowed")
+        items = []  # a long chain a + b - c ... is one level: a balanced tree of signed terms / factors
+        while isinstance(n, ast.BinOp) and isinstance(n.op, group):
+            items.append((isinstance(n.op, (ast.Sub, ast.Div)), rec(n.right)))
+            n = n.left
+        items.append((False, rec(n)))
+        if group[0] is ast.Add:
+            return balanced("+", [("neg", t) if inv else t for inv, t in reversed(items)])
+        return balanced("*", [("/", ("n", Fraction(1)), t) if inv else t for inv, t in reversed(items)])
     if isinstance(n, ast.Compare):
         need(len(n.ops) == 1 and type(n.ops[0]) in RELS, "only one of < <= > >= per relation (write Eq/Ne)")
         return (RELS[type(n.ops[0])], rec(n.left), rec(n.comparators[0]))
@@ -218,6 +229,10 @@ def _tree(n, src, aux, depth):
             need(all(a[0] == "v" for a in args[1:]), "diff(expr, x, ...) differentiates by variable names")
         return (n.func.id, *args)
     raise Reject(f"{type(n).__name__} is not part of the formula language")
+
+
+def balanced(op, xs):
+    return xs[0] if len(xs) == 1 else (op, balanced(op, xs[:len(xs) // 2]), balanced(op, xs[len(xs) // 2:]))
 
 
 def const(t):
@@ -576,12 +591,50 @@ class State:
 # --- proofs -------------------------------------------------------------------------------------------------
 
 def poly(text):
-    """A polynomial of a certificate (numbers, variables, + - *, / by constants, ** by integers >= 0)."""
-    t = read(text, aux=True)
-    need(all(n[0] in ("n", "v", "+", "-", "*", "/", "neg", "**") for n in walk(t)), "not a polynomial")
-    p, f = rat(t, Aux(), State([], set()))
-    need(not f, "a certificate polynomial may divide by constants only")
-    return p
+    """A polynomial of a certificate: terms ``c*x**e*y...`` joined by ``+``/``-`` (``c`` may be ``p/q``),
+    read token by token (``tokenize``), numbers exactly from their text."""
+    need(isinstance(text, str) and len(text) <= 50 * LIMITS["text"] * 100, "a polynomial must be a string")
+    try:
+        toks = [(t.type, t.string) for t in tokenize.generate_tokens(io.StringIO(text).readline)
+                if t.type not in (tokenize.NEWLINE, tokenize.NL, tokenize.ENDMARKER)]
+    except (tokenize.TokenError, SyntaxError) as exc:
+        raise Reject(f"cannot read polynomial: {exc}") from None
+    out, i, sign, n = {}, 0, 1, len(toks)
+    if i < n and toks[i][1] in "+-":
+        sign, i = (-1 if toks[i][1] == "-" else 1), i + 1
+    while True:
+        coef, mono = Fraction(sign), {}
+        while True:
+            need(i < n and toks[i][0] in (tokenize.NUMBER, tokenize.NAME), "a term must be numbers and names")
+            kind, tok = toks[i]
+            i += 1
+            e = 1
+            if i + 1 < n and toks[i][1] == "**":
+                need(toks[i + 1][0] == tokenize.NUMBER, "an exponent must be a number")
+                e = literal(toks[i + 1][1])
+                need(e.denominator == 1 and 0 <= e <= 1000, "exponents are integers 0..1000")
+                e, i = int(e), i + 2
+            if kind == tokenize.NUMBER:
+                coef *= literal(tok) ** e
+            else:
+                need(tok.isidentifier() and tok not in FUNCS and tok not in CONSTANTS
+                     and (not tok.startswith("_") or tok[1:].isdigit()), f"name {tok!r} not allowed")
+                mono[tok] = mono.get(tok, 0) + e
+            if i < n and toks[i][1] == "/":
+                need(i + 1 < n and toks[i + 1][0] == tokenize.NUMBER, "division by numbers only")
+                d = literal(toks[i + 1][1])
+                need(d != 0, "division by zero")
+                coef, i = coef / d, i + 2
+            if i < n and toks[i][1] == "*":
+                i += 1
+                continue
+            break
+        key = tuple(sorted((v, e) for v, e in mono.items() if e))
+        out = padd(out, {key: coef}) if coef else out
+        if i == n:
+            return out
+        need(toks[i][1] in ("+", "-"), f"unexpected {toks[i][1]!r} in a polynomial")
+        sign, i = (-1 if toks[i][1] == "-" else 1), i + 1
 
 
 def frac(x):

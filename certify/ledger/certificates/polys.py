@@ -1,0 +1,58 @@
+"""Polynomials of the checker (``{monomial: Fraction}``, see :mod:`certify.check`) as text and as matrices."""
+from __future__ import annotations
+
+from fractions import Fraction
+
+from ... import check as C
+
+
+def pstr(p: dict) -> str:
+    """The polynomial as a text of the formula language (read back exactly by the checker)."""
+    if not p:
+        return "0"
+    out = []
+    for m, c in sorted(p.items(), key=lambda mc: (-sum(e for _, e in mc[0]), mc[0])):
+        mono = "*".join(v if e == 1 else f"{v}**{e}" for v, e in m)
+        a = abs(c)
+        coef = str(a) if a != 1 or not mono else ""
+        body = (coef + ("*" if coef and mono else "") + mono) or "1"
+        out.append(("- " if c < 0 else "+ ") + body)
+    text = " ".join(out)
+    return text[2:] if text.startswith("+ ") else "-" + text[2:]
+
+
+def degree(p: dict) -> int:
+    return max((sum(e for _, e in m) for m in p), default=0)
+
+
+def var_degrees(p: dict) -> dict:
+    out: dict = {}
+    for m in p:
+        for v, e in m:
+            out[v] = max(out.get(v, 0), e)
+    return out
+
+
+def monomials_upto(vars_: list[str], deg: int, bounds: dict | None = None) -> list[tuple]:
+    """All monomials in ``vars_`` of total degree <= ``deg`` (each variable's degree <= ``bounds[v]``)."""
+    out = [()]
+    for v in vars_:
+        cap = deg if bounds is None else min(deg, bounds.get(v, deg))
+        new = []
+        for m in out:
+            d = sum(e for _, e in m)
+            for e in range(0, min(cap, deg - d) + 1):
+                new.append(m + ((v, e),) if e else m)
+        out = new
+    return [tuple(sorted(m)) for m in out]
+
+
+def mono_poly(m: tuple) -> dict:
+    return {m: Fraction(1)}
+
+
+def is_zero(p: dict) -> bool:
+    return not p
+
+
+__all__ = ["pstr", "degree", "var_degrees", "monomials_upto", "mono_poly", "is_zero", "C"]

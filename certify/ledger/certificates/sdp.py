@@ -1,0 +1,317 @@
+"""Sums of squares: ``sum_i (b_i^T Q_i b_i) * G_i + sum_j c_j * T_j + sum_k q_k * h_k == 0`` with Gram matrices
+``Q_i`` positive semidefinite, ``c_j >= 0`` (the strict ``T_j`` summing to 1) and free ideal multipliers,
+by semidefinite programming (cvxpy with the Clarabel interior-point solver), then made exact: every
+unknown is rounded to a rational and projected orthogonally onto the affine space of exact identities
+(Peyrl & Parrilo 2008; the projection is computed exactly with python-flint), and the Gram matrices are
+checked positive semidefinite by an exact LDL^T.  Only a certificate that passes is returned.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from fractions import Fraction
+
+import numpy as np
+
+from ... import check as C
+from . import lp
+
+SOLVER = "CLARABEL"
+
+
+@dataclass
+class Block:
+    G: dict  # the fixed polynomial the square sum multiplies (a product of facts, or 1)
+    factors: tuple  # ((fact index, exponent), ...) of G
+    basis: list  # monomials
+
+
+def _gram_poly(basis, i, j):
+    """``basis[i] * basis[j]`` as a polynomial (basis entries are monomials or polynomials)."""
+    a, b = basis[i], basis[j]
+    if isinstance(a, dict) or isinstance(b, dict):
+        return C.pmul(_basis_poly(a), _basis_poly(b))
+    return {C.mono_mul(a, b): Fraction(1)}
+
+
+def solve(blocks: list[Block], scalars: list[lp.Column], time_limit: float = 20.0, zero_ok=None):
+    """Exact ``(blocks, grams, coefficients)`` of an identity, or None.  ``scalars`` are LP-type columns
+    (nonneg or free); at least one strict one must get a positive coefficient.  ``zero_ok(point)``: whether an
+    exact point lies where every term must vanish (then each block's basis is reduced to polynomials that
+    vanish there: facial reduction, so that the rounded Gram matrices can be positive definite)."""
+    import time
+
+    t0 = time.monotonic()
+    got = _solve(blocks, scalars, time_limit)
+    if got is None or got[0] == "exact":
+        return None if got is None else got[1]
+    _, qv, xv = got
+    if zero_ok is None:
+        return None
+    zeros = [z for z in candidate_zeros(blocks, qv) if zero_ok(z)]
+    if not zeros:
+        return None
+    reduced = [reduce_block(b, zeros) for b in blocks]
+    reduced = [b for b in reduced if b is not None]
+    left = time_limit - (time.monotonic() - t0)
+    if not reduced or left <= 0.1:
+        return None
+    got = _solve(reduced, scalars, left)
+    return got[1] if got is not None and got[0] == "exact" else None
+
+
+def candidate_zeros(blocks, qv, tol=1e-5):
+    """Rational points read off the near-kernel vectors of the Gram matrices (basis values at a zero)."""
+    out = []
+    for blk, q in zip(blocks, qv):
+        if q is None or not len(blk.basis):
+            continue
+        w, v = np.linalg.eigh((q + q.T) / 2)
+        big = max(1e-12, float(np.max(np.abs(w))))
+        for k in range(len(w)):
+            if w[k] > tol * big:
+                continue
+            vec = v[:, k]
+            index = {m: i for i, m in enumerate(blk.basis)}
+            point = {}
+            for m, i in sorted(index.items(), key=lambda mi: -abs(vec[mi[1]])):
+                if abs(vec[i]) < 1e-6:
+                    break
+                for var in {x for mm in blk.basis for x, _ in mm}:
+                    if var in point:
+                        continue
+                    up = C.mono_mul(m, ((var, 1),))
+                    if up in index:
+                        point[var] = Fraction(float(vec[index[up]] / vec[i])).limit_denominator(1000)
+            if point and point not in out:
+                out.append(point)
+    return out
+
+
+def reduce_block(blk: Block, zeros) -> Block | None:
+    """The block with its basis replaced by a basis of the polynomials in its span vanishing at the zeros
+    where its multiplier does not vanish (exact nullspace)."""
+    from flint import fmpq, fmpq_mat
+
+    pts = [z for z in zeros if _value(blk.G, z) != 0]
+    if not pts:
+        return blk
+    n = len(blk.basis)
+    e = fmpq_mat(len(pts), n)
+    for r, z in enumerate(pts):
+        for j, m in enumerate(blk.basis):
+            v = _value({m: Fraction(1)}, z)
+            e[r, j] = fmpq(v.numerator, v.denominator)
+    red, rank = e.rref()
+    pivots = []
+    for r in range(rank):
+        pivots.append(next(k for k in range(n) if red[r, k] != 0))
+    free = [k for k in range(n) if k not in pivots]
+    if not free:
+        return None
+    basis = []
+    for f in free:  # u_f = e_f - sum_r red[r, f] e_{pivot r}
+        poly = {blk.basis[f]: Fraction(1)}
+        for r, p in enumerate(pivots):
+            c = red[r, f]
+            if c != 0:
+                poly = C.padd(poly, {blk.basis[p]: -Fraction(int(c.p), int(c.q))})
+        basis.append(poly)
+    return Block(blk.G, blk.factors, basis)
+
+
+def _value(p, z):
+    total = Fraction(0)
+    for m, c in p.items():
+        t = c
+        for v, e in m:
+            t *= z.get(v, Fraction(0)) ** e
+        total += t
+    return total
+
+
+def _basis_poly(b):
+    return b if isinstance(b, dict) else {b: Fraction(1)}
+
+
+def _solve(blocks: list[Block], scalars: list[lp.Column], time_limit: float):
+    """("exact", result) when the rounded solution is exact, ("float", grams, x) otherwise, None if the
+    SDP has no solution."""
+    import cvxpy as cp
+
+    if not any(c.strict for c in scalars):
+        return None
+    rows: dict = {}
+
+    def row(m):
+        return rows.setdefault(m, len(rows))
+
+    # entries of the linear map: for each block, (row, i, j, value); for scalars (row, k, value)
+    bentries = []
+    for blk in blocks:
+        ent = []
+        n = len(blk.basis)
+        for i in range(n):
+            for j in range(i, n):
+                for mono, mv in _gram_poly(blk.basis, i, j).items():
+                    for gm, gv in blk.G.items():
+                        ent.append((row(C.mono_mul(mono, gm)), i, j, float(gv * mv) * (1 if i == j else 2)))
+        bentries.append(ent)
+    sentries = [[(row(m), float(v)) for m, v in col.poly.items()] for col in scalars]
+    nr = len(rows)
+    qs = [cp.Variable((len(b.basis), len(b.basis)), symmetric=True) for b in blocks]
+    x = cp.Variable(len(scalars))
+    import scipy.sparse as sp
+
+    expr = 0
+    for blk, ent, q in zip(blocks, bentries, qs):
+        if not ent:
+            continue
+        n = len(blk.basis)
+        r = [e[0] for e in ent]
+        c = [e[1] * n + e[2] for e in ent]
+        v = [e[3] for e in ent]
+        mat = sp.csr_matrix((v, (r, c)), shape=(nr, n * n))
+        expr = expr + mat @ cp.vec(q, order="C")
+    r = [e[0] for k, ent in enumerate(sentries) for e in ent]
+    c = [k for k, ent in enumerate(sentries) for e in ent]
+    v = [e[1] for ent in sentries for e in ent]
+    smat = sp.csr_matrix((v, (r, c)), shape=(nr, len(scalars)))
+    expr = expr + smat @ x
+    cons = [expr == 0] + [q >> 0 for q in qs]
+    nonneg = [k for k, col in enumerate(scalars) if col.nonneg]
+    strict = [k for k, col in enumerate(scalars) if col.strict]
+    if nonneg:
+        cons.append(x[nonneg] >= 0)
+    cons.append(cp.sum(x[strict]) == 1)
+    prob = cp.Problem(cp.Minimize(sum(cp.trace(q) for q in qs) * 1e-6 if qs else 0), cons)
+    try:
+        prob.solve(solver=SOLVER, time_limit=time_limit, verbose=False)
+    except (cp.error.SolverError, ValueError, ArithmeticError):
+        return None
+    if prob.status not in ("optimal", "optimal_inaccurate") or x.value is None:
+        return None
+    qv = [np.array(q.value) for q in qs]
+    got = round_exact(blocks, scalars, qv, np.array(x.value))
+    return ("exact", (blocks,) + got) if got else ("float", qv, np.array(x.value))
+
+
+def _rat(v: float, den: int = 10 ** 9) -> Fraction:
+    return Fraction(v).limit_denominator(den)
+
+
+def round_exact(blocks, scalars, qv, xv):
+    """Round to rationals, project onto the exact identities (all Gram entries and free scalars move; the
+    nonnegative scalars are rounded and kept), check positive semidefiniteness exactly."""
+    from flint import fmpq, fmpq_mat
+
+    for den in (10 ** 6, 10 ** 9, 10 ** 12):
+        xs = [(_rat(v, den) if col.nonneg is False else max(Fraction(0), _rat(v, den))) for col, v in zip(scalars, xv)]
+        # unknowns that move: upper-triangle Gram entries of every block, free scalars
+        unknowns = []  # (kind, block, i, j) or ("s", k)
+        start = []
+        for b, blk in enumerate(blocks):
+            n = len(blk.basis)
+            for i in range(n):
+                for j in range(i, n):
+                    unknowns.append(("g", b, i, j))
+                    start.append(_rat(float(qv[b][i, j]), den))
+        for k, col in enumerate(scalars):
+            if not col.nonneg:
+                unknowns.append(("s", k, 0, 0))
+                start.append(xs[k])
+        # the identity: A u + fixed = 0
+        rows: dict = {}
+        cols: list[dict] = []
+        for kind, b, i, j in unknowns:
+            d: dict = {}
+            if kind == "g":
+                blk = blocks[b]
+                mult = 1 if i == j else 2
+                for mono, mv in _gram_poly(blk.basis, i, j).items():
+                    for gm, gv in blk.G.items():
+                        m = C.mono_mul(mono, gm)
+                        d[m] = d.get(m, 0) + gv * mv * mult
+                d = {k: v for k, v in d.items() if v}
+            else:
+                d = dict(scalars[b].poly)
+            cols.append(d)
+            for m in d:
+                rows.setdefault(m, len(rows))
+        fixed: dict = {}
+        for k, col in enumerate(scalars):
+            if col.nonneg and xs[k]:
+                fixed = C.padd(fixed, C.pscale(col.poly, xs[k]))
+        if any(m not in rows for m in fixed):
+            continue
+        if not any(xs[k] for k, col in enumerate(scalars) if col.strict):
+            continue
+        m, n = len(rows), len(unknowns)
+        # residual r = A u0 + fixed; correction u = u0 - A^T (A A^T)^+ r
+        resid = [Fraction(0)] * m
+        for u0, d in zip(start, cols):
+            if u0:
+                for mono, v in d.items():
+                    resid[rows[mono]] += u0 * v
+        for mono, v in fixed.items():
+            resid[rows[mono]] += v
+        if any(resid):
+            a = fmpq_mat(m, n)
+            for jj, d in enumerate(cols):
+                for mono, v in d.items():
+                    a[rows[mono], jj] = fmpq(v.numerator, v.denominator)
+            aat = a * a.transpose()
+            rv = fmpq_mat(m, 1, [fmpq(r.numerator, r.denominator) for r in resid])
+            try:
+                y = aat.solve(rv)
+            except (ZeroDivisionError, ValueError):
+                continue
+            corr = a.transpose() * y
+            u = [s - Fraction(int(corr[jj, 0].p), int(corr[jj, 0].q)) for jj, s in enumerate(start)]
+        else:
+            u = start
+        grams = [[[Fraction(0)] * len(blk.basis) for _ in blk.basis] for blk in blocks]
+        sol = list(xs)
+        for (kind, b, i, j), val in zip(unknowns, u):
+            if kind == "g":
+                grams[b][i][j] = grams[b][j][i] = val
+            else:
+                sol[b] = val
+        if all(psd(g) for g in grams) and exact_identity(blocks, scalars, grams, sol):
+            return grams, sol
+    return None
+
+
+def psd(m) -> bool:
+    """Exact LDL^T test (the checker's rule)."""
+    n = len(m)
+    a = [r[:] for r in m]
+    for k in range(n):
+        if a[k][k] < 0:
+            return False
+        if a[k][k] == 0:
+            if any(a[i][k] != 0 for i in range(k + 1, n)):
+                return False
+            continue
+        for i in range(k + 1, n):
+            if a[i][k]:
+                r = a[i][k] / a[k][k]
+                for j in range(k + 1, n):
+                    a[i][j] -= r * a[k][j]
+    return True
+
+
+def exact_identity(blocks, scalars, grams, sol) -> bool:
+    total: dict = {}
+    for blk, g in zip(blocks, grams):
+        s: dict = {}
+        n = len(blk.basis)
+        for i in range(n):
+            for j in range(n):
+                if g[i][j]:
+                    for m, mv in _gram_poly(blk.basis, i, j).items():
+                        s[m] = s.get(m, 0) + g[i][j] * mv
+        total = C.padd(total, C.pmul({m: v for m, v in s.items() if v}, blk.G))
+    for col, c in zip(scalars, sol):
+        if c:
+            total = C.padd(total, C.pscale(col.poly, c))
+    return not total and any(c > 0 for col, c in zip(scalars, sol) if col.strict)
