@@ -434,8 +434,9 @@ class Aux:
         self.table, self.conditional = {}, False
 
     def get(self, key, make, state):
-        if key not in self.table:
-            name = f"_{len(self.table) + 1}"
+        if key not in self.table:  # named by its key, so that names do not depend on the order of use
+            name = "_" + str(int(hashlib.sha256(repr(key).encode()).hexdigest()[:12], 16))
+            need(all(nm != name for nm, _ in self.table.values()), "auxiliary name collision")
             self.table[key] = (name, make(name))
         name, fs = self.table[key]
         if name not in state.present:
@@ -638,9 +639,22 @@ def poly(text):
 
 
 def frac(x):
+    """A rational of a certificate: an integer or ``"p/q"`` (decimal digits, at most 4000 each)."""
     need(isinstance(x, (str, int)) and not isinstance(x, bool), f"expected a rational string, got {x!r}")
-    t = read(str(x))
-    v = const(t)
+    if isinstance(x, int):
+        return Fraction(x)
+    num, _, den = x.strip().partition("/")
+    sign = -1 if num.startswith("-") else 1
+    num = num[1:] if num[:1] in "+-" else num
+    ok = all(p.isascii() and p.isdigit() and len(p) <= 4000 for p in ([num, den] if den else [num]))
+    need(ok and (not den or int(den) != 0), f"{x[:40]!r} is not a rational p/q")
+    return Fraction(sign * int(num), int(den) if den else 1)
+
+
+def number(x):
+    """A coordinate of a point: an exact rational in the formula language (``"3/7"``, ``"0.25"``, ``2``)."""
+    need(isinstance(x, (str, int)) and not isinstance(x, bool), f"expected an exact rational, got {x!r}")
+    v = const(read(str(x)))
     need(v is not None, f"{x!r} is not a rational number")
     return v
 
@@ -673,17 +687,23 @@ def prove(p, state, aux, lemmas, depth=0):
         return None
     if "lemma" in p:
         need(p["lemma"] in lemmas, f"lemma {p['lemma']!r} is not among the checked lemmas of this claim")
-        hyp, form = lemmas[p["lemma"]]
-        s0 = State(list(state.facts), set(state.present))
-        aux.conditional = True
-        try:  # the lemma's new roots get conditional facts (its texts need not be defined everywhere here)
-            facts_of(hyp, aux, s0)
-            facts_of(form, aux, s0)
-        finally:
-            aux.conditional = False
-        sub(p["by"], s0.add(nnf(hyp, True), aux))
-        return sub(p["then"], s0.add(("And", hyp, form), aux))
+        by, then = lemma_states(state, aux, *lemmas[p["lemma"]])
+        sub(p["by"], by)
+        return sub(p["then"], then)
     raise Reject(f"unknown proof step {sorted(p)[:3]}")
+
+
+def lemma_states(state, aux, hyp, form):
+    """Using a lemma: the state in which its hypothesis is to be proved (its negation added) and the state
+    after it (hypothesis and formula added).  Roots new to the claim get conditional facts first."""
+    s0 = State(list(state.facts), set(state.present))
+    aux.conditional = True
+    try:
+        facts_of(hyp, aux, s0)
+        facts_of(form, aux, s0)
+    finally:
+        aux.conditional = False
+    return s0.add(nnf(hyp, True), aux), s0.add(("And", hyp, form), aux)
 
 
 def fact(facts, i):
@@ -868,12 +888,12 @@ class Point:
         for k, v in values.items():
             if isinstance(v, dict):
                 need(set(v) == {"root_of", "interval"} and len(v["interval"]) == 2, "algebraic: root_of, interval")
-                p, lo, hi = upoly(v["root_of"]), frac(v["interval"][0]), frac(v["interval"][1])
+                p, lo, hi = upoly(v["root_of"]), number(v["interval"][0]), number(v["interval"][1])
                 need(lo < hi and uv(p, lo) != 0 and uv(p, hi) != 0, "the interval must be lo < hi, no root at an end")
                 need(sturm_count(p, lo, hi) == 1, f"the interval of {k} does not isolate one root")
                 self.alg[k] = [p, lo, hi]
             else:
-                self.exact[k] = frac(v)
+                self.exact[k] = number(v)
 
     def env(self, prec):
         out = {k: (v, v) for k, v in self.exact.items()}

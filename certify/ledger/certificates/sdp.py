@@ -41,10 +41,22 @@ def solve(blocks: list[Block], scalars: list[lp.Column], time_limit: float = 20.
     import time
 
     t0 = time.monotonic()
-    got = _solve(blocks, scalars, time_limit)
-    if got is None or got[0] == "exact":
-        return None if got is None else got[1]
-    _, qv, xv = got
+    for _ in range(4):  # drop basis entries the solution does not use (a zero diagonal entry), re-solve
+        got = _solve(blocks, scalars, max(0.1, time_limit - (time.monotonic() - t0)))
+        if got is None or got[0] == "exact":
+            return None if got is None else got[1]
+        _, qv, xv = got
+        pruned = []
+        for blk, q in zip(blocks, qv):
+            d = np.diag(q)
+            top = max(1e-12, float(np.max(np.abs(d)))) if len(d) else 1.0
+            keep = [i for i in range(len(blk.basis)) if d[i] > 1e-7 * top]
+            pruned.append(Block(blk.G, blk.factors, [blk.basis[i] for i in keep]) if keep else None)
+        if all(p is not None and len(p.basis) == len(b.basis) for p, b in zip(pruned, blocks)):
+            break
+        blocks = [p for p in pruned if p is not None]
+        if not blocks or time.monotonic() - t0 > time_limit:
+            return None
     if zero_ok is None:
         return None
     zeros = [z for z in candidate_zeros(blocks, qv) if zero_ok(z)]
@@ -183,7 +195,7 @@ def _solve(blocks: list[Block], scalars: list[lp.Column], time_limit: float):
     if nonneg:
         cons.append(x[nonneg] >= 0)
     cons.append(cp.sum(x[strict]) == 1)
-    prob = cp.Problem(cp.Minimize(sum(cp.trace(q) for q in qs) * 1e-6 if qs else 0), cons)
+    prob = cp.Problem(cp.Minimize(0), cons)  # feasibility: the interior point ends near the analytic centre
     try:
         prob.solve(solver=SOLVER, time_limit=time_limit, verbose=False)
     except (cp.error.SolverError, ValueError, ArithmeticError):
@@ -200,85 +212,138 @@ def _rat(v: float, den: int = 10 ** 9) -> Fraction:
 
 
 def round_exact(blocks, scalars, qv, xv):
-    """Round to rationals, project onto the exact identities (all Gram entries and free scalars move; the
-    nonnegative scalars are rounded and kept), check positive semidefiniteness exactly."""
+    """Round to rationals, project orthogonally onto the exact identities ``A u = 0`` (Gram entries, free
+    scalars and the clearly positive nonnegative scalars move; the others are 0), then check exactly that
+    the Gram matrices are positive semidefinite and the scalars nonnegative."""
     from flint import fmpq, fmpq_mat
 
-    for den in (10 ** 6, 10 ** 9, 10 ** 12):
-        xs = [(_rat(v, den) if col.nonneg is False else max(Fraction(0), _rat(v, den))) for col, v in zip(scalars, xv)]
-        # unknowns that move: upper-triangle Gram entries of every block, free scalars
-        unknowns = []  # (kind, block, i, j) or ("s", k)
-        start = []
-        for b, blk in enumerate(blocks):
-            n = len(blk.basis)
-            for i in range(n):
-                for j in range(i, n):
-                    unknowns.append(("g", b, i, j))
-                    start.append(_rat(float(qv[b][i, j]), den))
-        for k, col in enumerate(scalars):
-            if not col.nonneg:
-                unknowns.append(("s", k, 0, 0))
-                start.append(xs[k])
-        # the identity: A u + fixed = 0
-        rows: dict = {}
-        cols: list[dict] = []
-        for kind, b, i, j in unknowns:
-            d: dict = {}
-            if kind == "g":
-                blk = blocks[b]
+    scale = max([1.0] + [abs(float(v)) for v in xv])
+    live = [k for k, col in enumerate(scalars) if not col.nonneg or float(xv[k]) > 1e-8 * scale]
+    if not any(scalars[k].strict for k in live):
+        return None
+    cols: list[dict] = []
+    unknowns = []
+    for b, blk in enumerate(blocks):
+        n = len(blk.basis)
+        for i in range(n):
+            for j in range(i, n):
+                d: dict = {}
                 mult = 1 if i == j else 2
                 for mono, mv in _gram_poly(blk.basis, i, j).items():
                     for gm, gv in blk.G.items():
                         m = C.mono_mul(mono, gm)
                         d[m] = d.get(m, 0) + gv * mv * mult
-                d = {k: v for k, v in d.items() if v}
-            else:
-                d = dict(scalars[b].poly)
-            cols.append(d)
-            for m in d:
-                rows.setdefault(m, len(rows))
-        fixed: dict = {}
-        for k, col in enumerate(scalars):
-            if col.nonneg and xs[k]:
-                fixed = C.padd(fixed, C.pscale(col.poly, xs[k]))
-        if any(m not in rows for m in fixed):
-            continue
-        if not any(xs[k] for k, col in enumerate(scalars) if col.strict):
-            continue
-        m, n = len(rows), len(unknowns)
-        # residual r = A u0 + fixed; correction u = u0 - A^T (A A^T)^+ r
-        resid = [Fraction(0)] * m
-        for u0, d in zip(start, cols):
-            if u0:
-                for mono, v in d.items():
-                    resid[rows[mono]] += u0 * v
-        for mono, v in fixed.items():
-            resid[rows[mono]] += v
-        if any(resid):
-            a = fmpq_mat(m, n)
-            for jj, d in enumerate(cols):
-                for mono, v in d.items():
-                    a[rows[mono], jj] = fmpq(v.numerator, v.denominator)
-            aat = a * a.transpose()
-            rv = fmpq_mat(m, 1, [fmpq(r.numerator, r.denominator) for r in resid])
-            try:
-                y = aat.solve(rv)
-            except (ZeroDivisionError, ValueError):
+                cols.append({k: v for k, v in d.items() if v})
+                unknowns.append(("g", b, i, j))
+    for k in live:
+        cols.append(dict(scalars[k].poly))
+        unknowns.append(("s", k, 0, 0))
+    rows: dict = {}
+    for d in cols:
+        for m in d:
+            rows.setdefault(m, len(rows))
+    m, n = len(rows), len(unknowns)
+    a = fmpq_mat(m, n)
+    for jj, d in enumerate(cols):
+        for mono, v in d.items():
+            a[rows[mono], jj] = fmpq(v.numerator, v.denominator)
+    got = _round_rref(blocks, scalars, qv, xv, unknowns, a, live)
+    if got is not None:
+        return got
+    at = a.transpose()
+    aat = a * at
+    for den in (10 ** 6, 10 ** 9, 10 ** 12):
+        start = [_rat(float(qv[b][i, j]), den) if kind == "g" else _rat(float(xv[b]), den)
+                 for kind, b, i, j in unknowns]
+        u0 = fmpq_mat(n, 1, [fmpq(x.numerator, x.denominator) for x in start])
+        resid = a * u0
+        if any(resid[r, 0] != 0 for r in range(m)):
+            y = _solve_consistent(aat, resid)
+            if y is None:
                 continue
-            corr = a.transpose() * y
-            u = [s - Fraction(int(corr[jj, 0].p), int(corr[jj, 0].q)) for jj, s in enumerate(start)]
-        else:
-            u = start
+            u0 = u0 - at * y
+        u = [Fraction(int(u0[jj, 0].p), int(u0[jj, 0].q)) for jj in range(n)]
         grams = [[[Fraction(0)] * len(blk.basis) for _ in blk.basis] for blk in blocks]
-        sol = list(xs)
+        sol = [Fraction(0)] * len(scalars)
         for (kind, b, i, j), val in zip(unknowns, u):
             if kind == "g":
                 grams[b][i][j] = grams[b][j][i] = val
             else:
                 sol[b] = val
+        if any(sol[k] < 0 for k in live if scalars[k].nonneg):
+            continue
         if all(psd(g) for g in grams) and exact_identity(blocks, scalars, grams, sol):
             return grams, sol
     return None
+
+
+def _round_rref(blocks, scalars, qv, xv, unknowns, a, live):
+    """Small rationals: round every unknown with a small denominator, then solve exactly for a set of pivot
+    unknowns (scalars first, then Gram diagonals, then the rest) so that the identity holds."""
+    from flint import fmpq, fmpq_mat
+
+    order = sorted(range(len(unknowns)), key=lambda j: (0 if unknowns[j][0] == "s" else
+                                                        1 if unknowns[j][2] == unknowns[j][3] else 2))
+    m, n = a.nrows(), a.ncols()
+    perm = fmpq_mat(m, n)
+    for newj, j in enumerate(order):
+        for r in range(m):
+            if a[r, j] != 0:
+                perm[r, newj] = a[r, j]
+    red, rank = perm.rref()
+    pivots = []
+    for r in range(rank):
+        pivots.append(next(k for k in range(n) if red[r, k] != 0))
+    pset = set(pivots)
+    for den in (10 ** 3, 10 ** 6, 10 ** 9):
+        vals = {}
+        for newj, j in enumerate(order):
+            kind, b, i, jj = unknowns[j]
+            v = float(qv[b][i, jj]) if kind == "g" else float(xv[b])
+            vals[newj] = _rat(v, den)
+        for r, pc in enumerate(pivots):
+            acc = Fraction(0)
+            for k in range(pc + 1, n):
+                if k not in pset and red[r, k] != 0:
+                    acc += Fraction(int(red[r, k].p), int(red[r, k].q)) * vals[k]
+            vals[pc] = -acc
+        grams = [[[Fraction(0)] * len(blk.basis) for _ in blk.basis] for blk in blocks]
+        sol = [Fraction(0)] * len(scalars)
+        for newj, j in enumerate(order):
+            kind, b, i, jj = unknowns[j]
+            if kind == "g":
+                grams[b][i][jj] = grams[b][jj][i] = vals[newj]
+            else:
+                sol[b] = vals[newj]
+        if any(sol[k] < 0 for k in live if scalars[k].nonneg):
+            continue
+        if all(psd(g) for g in grams) and exact_identity(blocks, scalars, grams, sol):
+            return grams, sol
+    return None
+
+
+def _solve_consistent(mat, rhs):
+    """A solution of ``mat y = rhs`` (exact; free variables 0), or None if there is none."""
+    from flint import fmpq_mat
+
+    try:
+        return mat.solve(rhs)
+    except (ZeroDivisionError, ValueError):
+        pass
+    m, n = mat.nrows(), mat.ncols()
+    aug = fmpq_mat(m, n + 1)
+    for i in range(m):
+        for j in range(n):
+            aug[i, j] = mat[i, j]
+        aug[i, n] = rhs[i, 0]
+    red, rank = aug.rref()
+    y = fmpq_mat(n, 1)
+    for r in range(rank):
+        c = next(k for k in range(n + 1) if red[r, k] != 0)
+        if c == n:
+            return None
+        y[c, 0] = red[r, n]
+    return y
 
 
 def psd(m) -> bool:
