@@ -192,7 +192,7 @@ def _tree(n, src, aux, depth):
     if isinstance(n, ast.Constant):
         if n.value is True or n.value is False:
             return ("T",) if n.value else ("F",)
-        need(type(n.value) in (int, float), f"unsupported literal {n.value!r}")
+        need(type(n.value).__name__ in ("int", "float"), f"unsupported literal {n.value!r}")  # value unused
         return ("n", literal(ast.get_source_segment(src, n)))
     if isinstance(n, ast.Name):
         ok = n.id.isidentifier() and n.id not in FUNCS and n.id not in CONSTANTS
@@ -373,8 +373,11 @@ def nnf(t, neg=False):
         return nnf(t[1], not neg)
     if k == "Implies":
         return nnf(("Or", ("Not", t[1]), t[2]), neg)
-    if k in ("And", "Or"):
-        return ("Or" if (k == "And") == neg else "And", *(nnf(a, neg) for a in t[1:]))
+    if k in ("And", "Or"):  # constants absorbed: And() is True, Or() is False
+        op = "Or" if (k == "And") == neg else "And"
+        unit, zero = (("T",), ("F",)) if op == "And" else (("F",), ("T",))
+        args = [a for a in (nnf(a, neg) for a in t[1:]) if a != unit]
+        return zero if zero in args else (args[0] if len(args) == 1 else (op, *args) if args else unit)
     if k in ("T", "F"):
         return ("T",) if (k == "T") != neg else ("F",)
     return (NEGATE[k], t[1], t[2]) if neg else t
@@ -1117,7 +1120,17 @@ def sub_texts(entry):
 
 def check_certificate(cert, checked, ledger=None):
     """Check one certificate (a dict); ``checked``: id -> claim texts of lemma certificates already checked.
-    Returns the claim texts; raises :class:`Reject`."""
+    Returns the claim texts; raises :class:`Reject` (also for any malformed part)."""
+    try:
+        return _check_certificate(cert, checked, ledger)
+    except Reject:
+        raise
+    except (RecursionError, MemoryError, ArithmeticError, ValueError, TypeError, KeyError, IndexError,
+            AttributeError) as exc:
+        raise Reject(f"malformed certificate ({type(exc).__name__}: {str(exc)[:80]})") from None
+
+
+def _check_certificate(cert, checked, ledger):
     need(isinstance(cert, dict) and cert.get("format") == FORMAT and cert.get("version") == VERSION,
          f"not a {FORMAT} version {VERSION} file")
     claim = cert.get("claim")
@@ -1214,9 +1227,6 @@ def check_dir(path, ledger=None):
             out.setdefault(cid, "checked")
         except Reject as exc:
             out[cid] = f"rejected: {exc}"
-        except (RecursionError, MemoryError, ArithmeticError, ValueError, TypeError, KeyError, IndexError,
-                AttributeError) as exc:
-            out[cid] = f"rejected: malformed certificate ({type(exc).__name__}: {str(exc)[:80]})"
         state[cid] = 2
 
     for cid in sorted(certs):
@@ -1224,17 +1234,16 @@ def check_dir(path, ledger=None):
     return dict(sorted(out.items()))
 
 
-def main(argv=None) -> int:
-    import argparse
-
-    ap = argparse.ArgumentParser(prog="certify check", description="Re-check certificate files exactly "
-                                 "(standard library only: no solver, no floating point).")
+def arguments(ap):
     ap.add_argument("dir", help="directory of <claim-id>.json certificates")
     ap.add_argument("--ledger", metavar="PATH", help="claims TOML directory or file: the certificates must "
                     "state these claims exactly (texts, verdict, sha256)")
     ap.add_argument("--complete", action="store_true", help="with --ledger: every decided claim needs a certificate")
-    ap.add_argument("--json", action="store_true", help="print {id: result} as JSON")
-    args = ap.parse_args(argv)
+    ap.add_argument("--json", action="store_true", help='print {"results": {id: result}, "ok": ...} as JSON')
+
+
+def run(args) -> int:
+    """Check, print one line per claim (a table on a terminal) and a summary; 0 iff all checked."""
     try:
         ledger = load_ledger(args.ledger) if args.ledger else None
         results = check_dir(args.dir, ledger)
@@ -1248,16 +1257,26 @@ def main(argv=None) -> int:
     ok = bool(results) and all(v == "checked" for v in results.values())
     if args.json:
         print(json.dumps({"results": results, "ok": ok}, indent=1))
-    else:
-        width = max((len(k) for k in results), default=2)
-        tty = sys.stdout.isatty()
-        if tty:
-            print(f"{'claim':<{width}}  result\n{'-' * width}  {'-' * 6}")
+        return 0 if ok else 1
+    width = max((len(k) for k in results), default=5)
+    if sys.stdout.isatty():
+        print(f"{'claim':<{width}}  result\n{'-' * width}  {'-' * 6}")
         for cid, r in results.items():
-            print(f"{cid:<{width}}  {r}" if tty else f"{cid}: {r}")
-        n = sum(v == "checked" for v in results.values())
-        print(f"{len(results)} certificates: {n} checked, {len(results) - n} rejected")
+            print(f"{cid:<{width}}  {r}")
+    else:
+        for cid, r in results.items():
+            print(f"{cid}: {r}")
+    n = sum(v == "checked" for v in results.values())
+    print(f"{len(results)} certificates: {n} checked, {len(results) - n} rejected")
     return 0 if ok else 1
+
+
+def main(argv=None) -> int:
+    import argparse
+
+    ap = argparse.ArgumentParser(prog="python -m certify.check", description=__doc__.split("\n\n")[0])
+    arguments(ap)
+    return run(ap.parse_args(argv))
 
 
 if __name__ == "__main__":

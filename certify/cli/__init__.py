@@ -1,5 +1,5 @@
 """The `certify` command line: `certify bound`, `certify verify`, `certify intersect`, `certify flatten`,
-`certify arrange`.
+`certify arrange`, `certify check` (which imports nothing but :mod:`certify.check`).
 
 Each subcommand lives in its own module of this package (`bound`, `verify`, `intersect`, `flatten`, `arrange`)
 exposing
@@ -13,7 +13,7 @@ import sys
 
 from ..errors import CertifyError, MissingDependency
 
-SUBCOMMANDS = ("bound", "verify", "intersect", "flatten", "arrange")
+SUBCOMMANDS = ("bound", "verify", "intersect", "flatten", "arrange", "check")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -34,6 +34,11 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else list(argv)
+    if argv[:1] == ["check"]:  # the checker alone: none of the other subcommands' (numeric) imports
+        from .. import check
+
+        return check.main(argv[1:])
     parser = build_parser()
     args = parser.parse_args(argv)
     if not getattr(args, "command", None):

@@ -81,6 +81,11 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     p.add_argument("--quiet", "-q", action="store_true",
                    help="print only a summary line (and one line per failing claim); no progress")
     p.add_argument("--junit", metavar="FILE", help="also write a JUnit XML report (one testcase per claim)")
+    p.add_argument("--certificates", metavar="DIR",
+                   help="write a certificate file DIR/<id>.json for every decided claim that the certificate "
+                        "search can certify (re-check them with `certify check DIR`; proofs/CERTIFICATES.md)")
+    p.add_argument("--certificate-seconds", type=float, default=60.0, metavar="S",
+                   help="CPU seconds of the certificate search per claim (default 60)")
     p.set_defaults(run=run)
     return p
 
@@ -210,7 +215,12 @@ def _run(args) -> int:
                 rechecks = smt_module().recheck(results, timeout=args.timeout or 10.0, jobs=args.jobs)
             except KeyboardInterrupt as exc:
                 interrupted = getattr(exc, "signum", signal.SIGINT)
+    certs = None
+    if interrupted is None and args.certificates:
+        certs = _certificates(args, claims, results)
     summ = report.summary(results, seconds)
+    if certs is not None:
+        summ["certificates"] = certs
     if interrupted is not None:
         summ["interrupted"] = signal.Signals(interrupted).name
         summ["ok"] = False
@@ -235,6 +245,23 @@ def _run(args) -> int:
     except BrokenPipeError:  # `certify verify | head`: the reader has what it wanted
         _silence_stdout()
     return code
+
+
+def _certificates(args, claims, results) -> dict:
+    """Write the certificates of the run; a summary for ``--json`` (and a line on stderr)."""
+    from ..ledger.certificates import write_all
+
+    say = (lambda cid, out: None) if (args.quiet or args.json) else \
+        (lambda cid, out: print(f"certify verify: certificate {cid}: "
+                                f"{'written' if out[0] == 'ok' else 'none (' + out[1] + ')'}", file=sys.stderr))
+    done = write_all(claims, results, args.certificates, jobs=args.jobs, seconds=args.certificate_seconds,
+                     progress=say)
+    written = sorted(k for k, v in done.items() if v[0] == "ok")
+    missing = {k: v[1] for k, v in sorted(done.items()) if v[0] != "ok"}
+    if not args.json:
+        print(f"certify verify: {len(written)} certificates written to {args.certificates}, "
+              f"{len(missing)} decided claims without one", file=sys.stderr)
+    return {"directory": args.certificates, "written": written, "missing": missing}
 
 
 def smt_module():

@@ -7,6 +7,7 @@ checked positive semidefinite by an exact LDL^T.  Only a certificate that passes
 """
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 from fractions import Fraction
 
@@ -197,7 +198,9 @@ def _solve(blocks: list[Block], scalars: list[lp.Column], time_limit: float):
     cons.append(cp.sum(x[strict]) == 1)
     prob = cp.Problem(cp.Minimize(0), cons)  # feasibility: the interior point ends near the analytic centre
     try:
-        prob.solve(solver=SOLVER, time_limit=time_limit, verbose=False)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            prob.solve(solver=SOLVER, time_limit=time_limit, verbose=False)
     except (cp.error.SolverError, ValueError, ArithmeticError):
         return None
     if prob.status not in ("optimal", "optimal_inaccurate") or x.value is None:

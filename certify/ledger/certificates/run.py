@@ -1,0 +1,84 @@
+"""Writing the certificates of a run (``certify verify --certificates DIR``): each decided claim in its own
+process with a time limit, claims after the lemmas they use (a lemma is offered only once its own
+certificate is written)."""
+from __future__ import annotations
+
+import multiprocessing
+import os
+import time
+from multiprocessing.connection import wait
+
+from . import build, write
+
+
+def _task(conn, raw, verdict, cex, witness, lemma_raws, seconds, directory):
+    try:
+        cert, why = build(raw, verdict, cex, witness, lemma_raws, seconds)
+        if cert is not None:
+            path = write(cert, directory)
+            conn.send(("ok", path, os.path.getsize(path)))
+        else:
+            conn.send(("no", why, 0))
+    except Exception as exc:  # a search failure is this claim's, never the run's
+        conn.send(("no", f"{type(exc).__name__}: {exc}", 0))
+    conn.close()
+
+
+def _witness(result):
+    for m in result.methods:
+        if m.status == "proved" and "witness" in m.details:
+            return m.details["witness"]
+    return None
+
+
+def write_all(claims, results, directory: str, jobs: int = 1, seconds: float = 60.0, progress=None) -> dict:
+    """Certificates of every decided claim into ``directory``: ``{id: (status, detail, bytes)}`` with status
+    ``"ok"`` (detail: the file) or ``"no"`` (detail: why).  A stale file of a claim that gets none is removed."""
+    os.makedirs(directory, exist_ok=True)
+    by_id = {c.id: c for c in claims}
+    todo = [(c, r) for c, r in zip(claims, results) if r.verdict in ("proved", "refuted", "erratum", "conditional")]
+    deps = {c.id: set(c.uses) | {u for s in (c.correction, c.condition) if s for u in s.uses} for c, _ in todo}
+    done: dict = {}
+    running: dict = {}
+    ctx = multiprocessing.get_context("fork")
+    limit = 3 * seconds + 30  # wall seconds (the search counts CPU seconds; the machine may be shared)
+    pending = list(todo)
+    while pending or running:
+        ready = [(c, r) for c, r in pending if all(u in done or u not in by_id for u in deps[c.id])]
+        while ready and len(running) < max(1, jobs):
+            c, r = ready.pop(0)
+            pending.remove((c, r))
+            lemmas = {u: by_id[u].raw for u in deps[c.id] if done.get(u, ("no",))[0] == "ok"}
+            parent, child = ctx.Pipe(duplex=False)
+            p = ctx.Process(target=_task, args=(child, c.raw, r.verdict, r.counterexample, _witness(r), lemmas,
+                                                seconds, directory), daemon=True)
+            p.start()
+            child.close()
+            running[c.id] = (p, parent, time.monotonic())
+        if not running:
+            break
+        wait([v[1] for v in running.values()] + [v[0].sentinel for v in running.values()], timeout=1.0)
+        for cid, (p, conn, t0) in list(running.items()):
+            out = None
+            if conn.poll():
+                try:
+                    out = conn.recv()
+                except (EOFError, OSError):
+                    out = ("no", "the search process died", 0)
+            elif not p.is_alive():
+                out = ("no", f"the search process died (exit {p.exitcode})", 0)
+            elif time.monotonic() - t0 > limit:
+                p.kill()
+                out = ("no", f"time limit ({limit:.0f} s wall)", 0)
+            if out is not None:
+                p.join(1)
+                conn.close()
+                del running[cid]
+                done[cid] = out
+                if out[0] != "ok":
+                    stale = os.path.join(directory, cid + ".json")
+                    if os.path.exists(stale):
+                        os.remove(stale)
+                if progress:
+                    progress(cid, out)
+    return done
