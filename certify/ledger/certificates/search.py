@@ -147,7 +147,7 @@ def lp_close(facts, level, time_limit=5.0):
     return psatz_proof(cols, sol)
 
 
-def handelman(facts, targets, linear, elevate=1, limit=6000, mult=()):
+def handelman(facts, targets, linear, elevate=1, limit=2500, mult=()):
     """LP columns: each target fact (index) alone, the constant 1, and products of the linear facts times
     1, one or two of the ``mult`` facts, up to the targets' degree (+ ``elevate``), each variable's degree
     at most its degree in the targets + ``elevate``."""
@@ -163,32 +163,34 @@ def handelman(facts, targets, linear, elevate=1, limit=6000, mult=()):
         cols.append(lp.Column(facts[i][1], True, facts[i][2] == ">", ("term", ((i, 1),))))
     lin = [i for i in linear if facts[i][0] == "a" and facts[i][2] != "="]
     mult = [i for i in mult if facts[i][0] == "a" and facts[i][2] != "=" and i not in targets]
-    bases = [((), {}, 0)]
+    bases = [((), {}, 0, C.pconst(1))]
     for i in mult:
-        bases.append((((i, 1),), var_degrees(facts[i][1]), degree(facts[i][1])))
+        bases.append((((i, 1),), var_degrees(facts[i][1]), degree(facts[i][1]), facts[i][1]))
     for i, j in itertools.combinations_with_replacement(mult, 2):
-        vd = var_degrees(C.pmul(facts[i][1], facts[j][1]))
-        bases.append(((((i, 2),) if i == j else ((i, 1), (j, 1))), vd, degree(facts[i][1]) + degree(facts[j][1])))
+        pij = C.pmul(facts[i][1], facts[j][1])
+        bases.append(((((i, 2),) if i == j else ((i, 1), (j, 1))), var_degrees(pij), degree(pij), pij))
     bases = [b for b in bases if b[2] <= tdeg and all(e <= vdeg.get(v, 0) for v, e in b[1].items())]
     lvars = {i: var_degrees(facts[i][1]) for i in lin}
-    monos = [((), {})]
-    frontier = [((), {})]
+    monos = [((), {}, C.pconst(1))]  # products of linear facts, each with its variable degrees and polynomial
+    frontier = list(monos)
     for _ in range(tdeg):
         nxt = []
-        for fac, vd in frontier:
+        for fac, vd, poly in frontier:
             last = fac[-1] if fac else -1
             for i in lin:
                 if i < last:
                     continue
                 nv = dict(vd)
-                if all((nv.__setitem__(v, nv.get(v, 0) + e) or nv[v] <= vdeg.get(v, 0)) for v, e in lvars[i].items()):
-                    nxt.append((fac + (i,), nv))
+                for v, e in lvars[i].items():
+                    nv[v] = nv.get(v, 0) + e
+                if all(nv[v] <= vdeg.get(v, 0) for v in lvars[i]):
+                    nxt.append((fac + (i,), nv, C.pmul(poly, facts[i][1])))
         monos.extend(nxt)
         frontier = nxt
         if len(monos) > limit:
             break
-    for base, bvd, bdeg in bases:
-        for fac, vd in monos:
+    for base, bvd, bdeg, bpoly in bases:
+        for fac, vd, poly in monos:
             if bdeg + len(fac) > tdeg or any(vd.get(v, 0) + e > vdeg.get(v, 0) for v, e in bvd.items()):
                 continue
             counts = dict(base)
@@ -199,7 +201,7 @@ def handelman(facts, targets, linear, elevate=1, limit=6000, mult=()):
                 continue
             seen.add(fs)
             strict = all(facts[i][2] == ">" for i, _ in fs)
-            cols.append(lp.Column(product(facts, fs), True, strict, ("term", fs)))
+            cols.append(lp.Column(poly if not base else C.pmul(bpoly, poly), True, strict, ("term", fs)))
             if len(cols) > limit:
                 return cols
     return cols
@@ -334,6 +336,9 @@ class Search:
             got = self.close(state, aux, depth, active, True)
             return None if got is None else nest(cuts, got)
         view = [f if i in active else ("done",) for i, f in enumerate(facts)]
+        got = factor_close(facts, active)
+        if got:
+            return got
         for level in (1, 2):
             got = lp_close(view, level, min(5.0, max(0.05, self.left())))
             if got:
@@ -350,6 +355,10 @@ class Search:
                 if got:
                     return got
             self.tick()
+        if depth < 6 and any(v.startswith("_") for i in active for v in C.pvars(facts[i][1])):
+            got = self.root_refute(state, aux, active, depth)
+            if got:
+                return got
         if self.sos:
             cols = handelman(view, [goal], lin, 0, mult=[i for i in nonlin if i != goal]) if goal is not None else None
             got = sos_close(view, min(20.0, max(0.05, self.left())), extra=cols)
@@ -439,3 +448,304 @@ def sos_close(facts, time_limit=20.0, max_basis=60, extra=None, multipliers=True
                 term["f"] = [[i, e] for i, e in blk.factors]
             proof["psatz"].append(term)
     return proof
+
+
+# --- square roots: a goal a + b*r (r >= 0, r**2 = A) by the signs of a, b and b**2*A - a**2 ---------------
+
+def relevant(facts, active, goal):
+    """The active facts a sub-goal may need: those in its variables (and the equations of its roots)."""
+    vs = C.pvars(facts[goal][1])
+    out = {goal}
+    for i in active:
+        f = facts[i]
+        if f[0] == "a" and C.pvars(f[1]) <= vs:
+            out.add(i)
+    roots = root_facts(facts)
+    for r in vs & set(roots):
+        out.update(roots[r][1:])
+    return out
+
+
+def root_facts(facts):
+    """``{r: (A, index of r >= 0, index of r**2 - A = 0)}`` for square-root auxiliaries of plain arguments."""
+    out = {}
+    nonneg = {}
+    for i, f in enumerate(facts):
+        if f[0] == "a" and f[2] == ">=" and len(f[1]) == 1:
+            (m, c), = f[1].items()
+            if len(m) == 1 and m[0][1] == 1 and m[0][0].startswith("_") and c > 0:
+                nonneg[m[0][0]] = i
+    for i, f in enumerate(facts):
+        if f[0] != "a" or f[2] != "=":
+            continue
+        for r in nonneg:
+            sq = ((r, 2),)
+            if f[1].get(sq) == 1 and all(dict(m).get(r, 0) in (0, 2) and (dict(m).get(r, 0) == 0 or m == sq)
+                                         for m in f[1]):
+                a = {m: -c for m, c in f[1].items() if m != sq}
+                if r not in C.pvars(a) and r not in out:
+                    out[r] = (a, nonneg[r], i)
+    return out
+
+
+def split_root(p, r, a_poly):
+    """``p = a + b*r + q*(r**2 - A)``: ``(a, b, q)`` (``A`` free of ``r``)."""
+    by = {}
+    for m, c in p.items():
+        d = dict(m)
+        e = d.pop(r, 0)
+        by.setdefault(e, {})
+        by[e] = C.padd(by[e], {tuple(sorted(d.items())): c})
+    a, b = {}, {}
+    for e, coef in by.items():
+        term = C.pmul(coef, C.ppow(a_poly, e // 2))
+        if e % 2:
+            b = C.padd(b, term)
+        else:
+            a = C.padd(a, term)
+    rest = C.padd(p, C.padd(a, C.pmul(b, C.pvar(r))), -1)
+    h = C.padd(C.ppow(C.pvar(r), 2), a_poly, -1)
+    q = divide_in(rest, h, r)
+    return a, b, q
+
+
+def divide_in(p, h, r):
+    """Exact quotient ``p / h`` for ``h = r**2 - A`` (monic in ``r``), ``p`` divisible by it."""
+    q = {}
+    p = dict(p)
+    while p:
+        top = max(dict(m).get(r, 0) for m in p)
+        if top < 2:
+            break
+        lead = {}
+        for m, c in p.items():
+            d = dict(m)
+            if d.get(r, 0) == top:
+                d[r] = top - 2
+                if not d[r]:
+                    del d[r]
+                lead[tuple(sorted(d.items()))] = c
+        q = C.padd(q, lead)
+        p = C.padd(p, C.pmul(lead, h), -1)
+    if p:
+        raise ValueError("not divisible")
+    return q
+
+
+def reduce_roots(p, roots):
+    """``p`` with every ``r**2`` replaced by its argument (repeatedly)."""
+    for _ in range(8):
+        changed = False
+        for r, (a_poly, _, _) in roots.items():
+            if any(dict(m).get(r, 0) >= 2 for m in p):
+                a, b, _ = split_root(p, r, a_poly)
+                p = C.padd(a, C.pmul(b, C.pvar(r)))
+                changed = True
+        if not changed:
+            break
+    return p
+
+
+def _root_refute(self, state, aux, active, depth):
+    """Refute a strict/non-strict fact ``g`` with a square root in it: ``P = -g`` is then ``>= 0`` (``g > 0``)
+    or ``> 0`` (``g >= 0``); ``P = a + b*r (mod r**2 - A)``."""
+    facts = state.facts
+    roots = root_facts(facts)
+    cands = [i for i in sorted(active, key=lambda i: -degree(facts[i][1])) if facts[i][0] == "a"
+             and facts[i][2] in (">", ">=") and set(C.pvars(facts[i][1])) & set(roots)]
+    for i in cands[:3]:
+        g, strict = facts[i][1], facts[i][2] == ">"
+        P = C.pscale(g, -1)
+        for r in sorted(set(C.pvars(P)) & set(roots), key=lambda v: -max(dict(m).get(v, 0) for m in P)):
+            A, ir, ih = roots[r]
+            a, b, q = split_root(P, r, A)
+            a, b = reduce_roots(a, roots), reduce_roots(b, roots)
+            g1 = reduce_roots(C.padd(C.pmul(C.pmul(b, b), A), C.pmul(a, a), -1), roots)
+            plans = [("b", [(b, ">="), (g1, ">=" if strict else ">")]),
+                     ("a", [(a, ">="), (C.pscale(g1, -1), ">=" if strict else ">")]),
+                     ("ab", [(a, ">=" if strict else ">"), (b, ">=")])]
+            for name, needs in plans:
+                got = self.cuts(state, aux, active, needs, depth)
+                if got is None:
+                    continue
+                cuts, st, idx = got
+                h = facts[ih][1]
+                # the identity in the state after the cuts (f = fact i, P = -f = a + b r + q h)
+                if name == "b":
+                    ideal = C.padd(C.padd(C.pmul(b, b), C.pmul(C.pscale(a, 2), q), -1), C.pmul(C.pmul(q, q), h), -1)
+                    terms = [{"f": [[i, 2]]}, {"c": "2", "f": [[i, 1], [idx[0], 1], [ir, 1]]}, {"f": [[idx[1], 1]]}]
+                elif name == "a":
+                    ideal = C.pscale(C.padd(C.padd(C.pmul(b, b), C.pmul(C.pmul(q, q), h)),
+                                            C.pscale(C.pmul(C.pmul(b, q), C.pvar(r)), 2)), -1)
+                    terms = [{"f": [[i, 2]]}, {"c": "2", "f": [[i, 1], [idx[0], 1]]}, {"f": [[idx[1], 1]]}]
+                else:
+                    ideal = q
+                    terms = [{"f": [[i, 1]]}, {"f": [[idx[0], 1]]}, {"f": [[idx[1], 1], [ir, 1]]}]
+                # the reduced cut polynomials differ from a, b, g1 by multiples of the root equations
+                final = {"psatz": terms, "ideal": [[ih, pstr(ideal)]] if ideal else []}
+                final = self.fix_ideal(st, final, roots)
+                if final is not None:
+                    return nest(cuts, final)
+    return None
+
+
+def _cuts(self, state, aux, active, needs, depth):
+    """Prove each ``(poly, op)`` in turn (each may use the ones before): ``(cuts, state, indices)`` or None."""
+    cuts, cur, act, idx = [], state, set(active), []
+    for poly, op in needs:
+        if not poly:
+            if op == ">":
+                return None
+            # 0 >= 0: a cut proved by the trivial identity 0 = 0 with the negation 0 > 0 strict
+            neg = len(cur.facts)
+            by = {"psatz": [{"f": [[neg, 1]]}]}
+        else:
+            neg_fact = ("a", C.pscale(poly, -1), ">" if op == ">=" else ">=")
+            s2 = cur.extend([neg_fact])
+            by = self.close(s2, aux, depth + 1, relevant(s2.facts, act, len(s2.facts) - 1), True)
+            if by is None:
+                return None
+        cuts.append((pstr(poly), op, by))
+        cur = cur.extend([("a", poly, op)])
+        idx.append(len(cur.facts) - 1)
+        act.add(len(cur.facts) - 1)
+    return cuts, cur, idx
+
+
+def _fix_ideal(self, state, proof, roots):
+    """Complete the ideal part of a psatz step so that the identity holds exactly: the remainder must be a
+    combination of the root equations (found by exact division, one root after another)."""
+    total = {}
+    facts = state.facts
+    for t in proof["psatz"]:
+        val = C.pconst(C.frac(t.get("c", "1")))
+        for j, e in t.get("f", []):
+            val = C.pmul(val, C.ppow(facts[j][1], e))
+        total = C.padd(total, val)
+    for j, q in proof.get("ideal", []):
+        total = C.padd(total, C.pmul(C.poly(q), facts[j][1]))
+    extra = {}
+    rest = total
+    for r, (a_poly, _, ih) in roots.items():
+        if not rest:
+            break
+        a, b, q = split_root(rest, r, a_poly)
+        if q:
+            extra[ih] = C.padd(extra.get(ih, {}), C.pscale(q, -1))
+        rest = C.padd(a, C.pmul(b, C.pvar(r)))
+    if rest:
+        return None
+    ideal = {j: C.poly(q) for j, q in proof.get("ideal", [])}
+    for j, q in extra.items():
+        ideal[j] = C.padd(ideal.get(j, {}), q)
+    proof["ideal"] = [[j, pstr(q)] for j, q in sorted(ideal.items()) if q]
+    if not proof["ideal"]:
+        del proof["ideal"]
+    return proof
+
+
+Search.root_refute = _root_refute
+Search.cuts = _cuts
+Search.fix_ideal = _fix_ideal
+
+
+# --- exact factorization: a goal c * (facts) * square --------------------------------------------------------
+
+def to_flint(polys):
+    from flint import fmpq, fmpq_mpoly_ctx
+
+    vs = sorted(set().union(*(C.pvars(p) for p in polys))) or ["x"]
+    ctx = fmpq_mpoly_ctx.get(tuple(vs), "lex")
+    out = []
+    for p in polys:
+        d = {}
+        for m, c in p.items():
+            dm = dict(m)
+            d[tuple(dm.get(v, 0) for v in vs)] = fmpq(c.numerator, c.denominator)
+        out.append(ctx.from_dict(d) if d else ctx.from_dict({}))
+    return vs, out
+
+
+def from_flint(vs, q) -> dict:
+    out = {}
+    for exps, c in q.to_dict().items():
+        m = tuple((v, e) for v, e in zip(vs, exps) if e)
+        out[m] = Fraction(int(c.p), int(c.q))
+    return out
+
+
+def factor_close(facts, active):
+    """Refute a fact ``g`` when ``-g = c * prod(facts) * s**2`` exactly (flint factorization), ``c > 0``."""
+    ineq = [i for i in active if facts[i][0] == "a" and facts[i][2] != "="]
+    known = {canon(facts[i][1]): i for i in ineq if facts[i][1]}
+    for i in sorted(ineq, key=lambda i: -degree(facts[i][1])):
+        g = facts[i][1]
+        if not g or degree(g) < 2 or len(g) > 4000:
+            continue
+        vs, (fp,) = to_flint([C.pscale(g, -1)])
+        try:
+            c, fs = fp.factor()
+        except Exception:
+            continue
+        coef = Fraction(int(c.p), int(c.q))
+        use, square = [], C.pconst(1)
+        ok = True
+        for f, e in fs:
+            poly = from_flint(vs, f)
+            if e % 2:
+                k, sign = known.get(canon(poly)), 1
+                if k is None:
+                    k, sign = known.get(canon(C.pscale(poly, -1))), -1
+                if k is None:
+                    ok = False
+                    break
+                ratio = C.primitive(facts[k][1])[0] / C.primitive(C.pscale(poly, sign))[0]
+                coef = coef * sign / ratio
+                use.append([k, 1])
+                poly_sq = C.ppow(poly, e - 1)
+            else:
+                poly_sq = C.ppow(poly, e)
+            square = C.pmul(square, poly_sq)
+        if not ok or coef <= 0:
+            continue
+        root = _sqrt_poly(square)
+        if root is None:
+            continue
+        strict = facts[i][2] == ">" or (all(facts[k][2] == ">" for k, _ in use) and degree(root) == 0)
+        if not strict:
+            continue
+        term = {"c": str(coef)}
+        if use:
+            term["f"] = use
+        if degree(root) > 0:
+            term["sq"] = [["1", pstr(root)]]
+        else:
+            term["c"] = str(coef * root.get((), Fraction(1)) ** 2)
+        proof = {"psatz": [{"f": [[i, 1]]}, term]}
+        try:
+            C.psatz(proof, facts)
+        except C.Reject:
+            continue
+        return proof
+    return None
+
+
+def _sqrt_poly(p):
+    """``s`` with ``s**2 == p`` exactly, or None."""
+    if not p:
+        return {}
+    vs, (fp,) = to_flint([p])
+    try:
+        c, fs = fp.factor()
+    except Exception:
+        return None
+    if any(e % 2 for _, e in fs):
+        return None
+    cq = Fraction(int(c.p), int(c.q))
+    a, b = C.iroot(cq.numerator, 2), C.iroot(cq.denominator, 2)
+    if cq < 0 or a * a != cq.numerator or b * b != cq.denominator:
+        return None
+    s = C.pconst(Fraction(a, b))
+    for f, e in fs:
+        s = C.pmul(s, C.ppow(from_flint(vs, f), e // 2))
+    return s
