@@ -8,7 +8,7 @@ from ..errors import InvalidClaimError
 
 KINDS = ("forall", "exists", "identity")
 VERDICTS = ("proved", "refuted", "erratum", "conditional", "open")
-METHODS = ("sympy", "z3", "bnb", "witness", "lemmas")
+METHODS = ("sympy", "z3", "bnb", "witness", "lemmas", "sos")
 
 FIELDS = {
     "id", "where", "statement", "kind", "formula", "domain", "expected", "methods", "box", "compactify",

@@ -153,6 +153,10 @@ def _run_one_inner(name, res, claim, lemmas, timeout, opts) -> MethodResult:
             return check_witness(res)
         if name == "lemmas":
             return _lemmas(res, claim, lemmas, timeout)
+        if name == "sos":  # a certificate checked by certify.check (ledger/sos.py)
+            from .sos import sos_prove
+
+            return sos_prove(res, timeout)
     except RecursionError:
         return MethodResult(name, "error", time.monotonic() - t0, {"error": "expression too deep"})
     except InvalidClaimError:

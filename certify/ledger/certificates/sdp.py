@@ -17,6 +17,7 @@ from ... import check as C
 from . import lp
 
 SOLVER = "CLARABEL"
+DEBUG = False
 
 
 @dataclass
@@ -60,7 +61,7 @@ def solve(blocks: list[Block], scalars: list[lp.Column], time_limit: float = 20.
             return None
     if zero_ok is None:
         return None
-    zeros = [z for z in candidate_zeros(blocks, qv) if zero_ok(z)]
+    zeros = [z for z in candidate_zeros(blocks, qv) + simple_points(blocks) if zero_ok(z)]
     if not zeros:
         return None
     reduced = [reduce_block(b, zeros) for b in blocks]
@@ -84,7 +85,24 @@ def candidate_zeros(blocks, qv, tol=1e-5):
             if w[k] > tol * big:
                 continue
             vec = v[:, k]
-            index = {m: i for i, m in enumerate(blk.basis)}
+            index = {m: i for i, m in enumerate(blk.basis) if not isinstance(m, dict)}
+            degs = {sum(e for _, e in m) for m in index}
+            if len(degs) == 1 and degs != {0}:  # a homogeneous basis: ratios against one variable
+                d = degs.pop()
+                for var in sorted({x for mm in index for x, _ in mm}):
+                    base = ((var, d),)
+                    if base in index and abs(vec[index[base]]) > 1e-6:
+                        point = {}
+                        for m, i in index.items():
+                            if sum(e for v, e in m if v == var) == d - 1 and len(m) <= 2:
+                                other = [v for v, e in m if v != var]
+                                if other:
+                                    point[other[0]] = Fraction(float(vec[i] / vec[index[base]])).limit_denominator(1000)
+                        point[var] = Fraction(1)
+                        if point not in out:
+                            out.append(point)
+                        break
+                continue
             point = {}
             for m, i in sorted(index.items(), key=lambda mi: -abs(vec[mi[1]])):
                 if abs(vec[i]) < 1e-6:
@@ -98,6 +116,15 @@ def candidate_zeros(blocks, qv, tol=1e-5):
             if point and point not in out:
                 out.append(point)
     return out
+
+
+def simple_points(blocks):
+    """Guesses for exact zeros: all variables 1, or 1/2, and each variable 0 with the others 1."""
+    vs = sorted({v for b in blocks for m in b.basis for v, _ in (m if not isinstance(m, dict) else
+                                                                 [x for mm in m for x in mm])})
+    pts = [{v: Fraction(1) for v in vs}, {v: Fraction(1, 2) for v in vs}]
+    pts += [{v: Fraction(0 if v == w else 1) for v in vs} for w in vs]
+    return pts
 
 
 def reduce_block(blk: Block, zeros) -> Block | None:
@@ -190,7 +217,8 @@ def _solve(blocks: list[Block], scalars: list[lp.Column], time_limit: float):
     v = [e[1] for ent in sentries for e in ent]
     smat = sp.csr_matrix((v, (r, c)), shape=(nr, len(scalars)))
     expr = expr + smat @ x
-    cons = [expr == 0] + [q >> 0 for q in qs]
+    keep = _independent_rows(blocks, bentries, sentries, nr)
+    cons = [(expr[keep] if keep is not None else expr) == 0] + [q >> 0 for q in qs]
     nonneg = [k for k, col in enumerate(scalars) if col.nonneg]
     strict = [k for k, col in enumerate(scalars) if col.strict]
     if nonneg:
@@ -200,14 +228,42 @@ def _solve(blocks: list[Block], scalars: list[lp.Column], time_limit: float):
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            prob.solve(solver=SOLVER, time_limit=time_limit, verbose=False)
-    except (cp.error.SolverError, ValueError, ArithmeticError):
+            opts = {"CLARABEL": {"time_limit": time_limit}, "SCS": {"time_limit_secs": time_limit, "eps": 1e-9},
+                    "CVXOPT": {}}.get(SOLVER, {})
+            prob.solve(solver=SOLVER, verbose=False, **opts)
+    except (cp.error.SolverError, ValueError, ArithmeticError) as exc:
+        if DEBUG:
+            print("sdp:", type(exc).__name__, exc)
         return None
     if prob.status not in ("optimal", "optimal_inaccurate") or x.value is None:
         return None
     qv = [np.array(q.value) for q in qs]
     got = round_exact(blocks, scalars, qv, np.array(x.value))
     return ("exact", (blocks,) + got) if got else ("float", qv, np.array(x.value))
+
+
+def _independent_rows(blocks, bentries, sentries, nr):
+    """Indices of linearly independent identity rows (zeros of the target make some rows redundant, which
+    interior-point solvers do not like), or None to keep all."""
+    import scipy.linalg
+
+    ncols = sum(len(b.basis) ** 2 for b in blocks) + len(sentries)
+    if nr * ncols > 4_000_000:
+        return None
+    a = np.zeros((nr, ncols))
+    off = 0
+    for blk, ent in zip(blocks, bentries):
+        n = len(blk.basis)
+        for r, i, j, v in ent:
+            a[r, off + i * n + j] += v
+        off += n * n
+    for k, ent in enumerate(sentries):
+        for r, v in ent:
+            a[r, off + k] += v
+    _, rr, piv = scipy.linalg.qr(a.T, mode="economic", pivoting=True)
+    d = np.abs(np.diag(rr))
+    rank = int(np.sum(d > 1e-9 * max(1.0, float(d[0]) if len(d) else 1.0)))
+    return None if rank == nr else sorted(int(p) for p in piv[:rank])
 
 
 def _rat(v: float, den: int = 10 ** 9) -> Fraction:

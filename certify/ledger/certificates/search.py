@@ -408,10 +408,29 @@ def sos_close(facts, time_limit=20.0, max_basis=60, extra=None, multipliers=True
     vs = sorted(vdeg)
     half = {v: (e + 1) // 2 for v, e in vdeg.items()}
     blocks = []
-    mults = [(((i, 1),), p) for i, p, _ in ge if degree(p) < top] if multipliers else []
-    for factors, g in [((), C.pconst(1))] + mults:
-        d = (top - degree(g)) // 2
-        basis = monomials_upto(vs, d, half)
+    homog = all(len({sum(e for _, e in m) for m in p}) <= 1 for p in allp)
+    exact = max(degree(p) for p in allp)  # the degree of a homogeneous problem
+    lin = [(i, p) for i, p, _ in ge if degree(p) == 1]
+    size = len(lin) if len(lin) <= 5 else (3 if len(lin) <= 7 else 2)
+    mults = []
+    for k in range(0, size + 1):
+        for combo in itertools.combinations(lin, k):
+            g = C.pconst(1)
+            for _, p in combo:
+                g = C.pmul(g, p)
+            mults.append((tuple((i, 1) for i, _ in combo), g))
+    if multipliers:
+        mults += [(((i, 1),), p) for i, p, _ in ge if 1 < degree(p) < top]
+    for factors, g in mults:
+        if homog:
+            rest = exact - degree(g)
+            if rest < 0 or rest % 2:
+                continue
+            basis = [m for m in monomials_upto(vs, rest // 2, half) if sum(e for _, e in m) == rest // 2]
+        else:
+            if degree(g) > top:
+                continue
+            basis = monomials_upto(vs, (top - degree(g)) // 2, half)
         if 0 < len(basis) <= max_basis:
             blocks.append(sdp.Block(g, factors, basis))
     if not blocks:
