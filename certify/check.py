@@ -531,7 +531,7 @@ def root_aux(arg, k, aux, state):
             return facts
         alts = [[("a", pscale(pmul(n, odd(f)), -1), ">")], facts]
         return [("or", alts + ([[("a", expand({g: 1 for g in f}), "=")]] if f else []))]
-    return ("v", aux.get(("root", k, canon(n), tuple(sorted(f.items()))), make, state))
+    return ("v", aux.get(("root", k, tuple(sorted(n.items())), tuple(sorted(f.items()))), make, state))
 
 
 def exp_aux(base, e, aux, state):

@@ -178,6 +178,18 @@ def test_square_root_by_an_auxiliary():
     rejects(c)
 
 
+def test_roots_of_different_arguments_are_different_auxiliaries():
+    # sqrt(2) and sqrt(1/2) have arguments that differ by a constant factor: two auxiliaries, so the false
+    # Eq(sqrt(2), sqrt(1/2)) has no trivial certificate (its negation is not 0 > 0)
+    text = {"formula": "Eq(sqrt(2), sqrt(1/2))", "domain": []}
+    (aux, state, _), = C.reduce_claim(text)[3]
+    assert len(state.present) == 2
+    c = cert(text, proof={"nonempty": {}, "cases": [{"psatz": [{"f": [[len(state.facts) - 1, 1]]}]}]})
+    rejects(c)
+    assert accepts(cert({"formula": "Eq(sqrt(2), sqrt(2))", "domain": []}, proof={"nonempty": {}, "cases": [
+        {"psatz": [{"f": [[2, 1]]}]}]}))
+
+
 def test_witness_and_counterexample_points():
     ex = {"formula": "And(x > 1, x**2 < 5/2)", "domain": [], "kind": "exists"}
     assert accepts(cert(ex, witness={"x": "3/2"}))

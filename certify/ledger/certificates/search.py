@@ -356,7 +356,7 @@ class Search:
                     return got
             self.tick()
         if depth < 6 and any(v.startswith("_") for i in active for v in C.pvars(facts[i][1])):
-            got = self.root_refute(state, aux, active, depth)
+            got = self.root_refute(state, aux, active, depth) or self.root_equal(state, aux, active, depth)
             if got:
                 return got
         if self.sos:
@@ -768,3 +768,26 @@ def _sqrt_poly(p):
     for f, e in fs:
         s = C.pmul(s, C.ppow(from_flint(vs, f), e // 2))
     return s
+
+
+def _root_equal(self, state, aux, active, depth):
+    """Refute ``N**2 > 0`` (the negation of ``N = 0``) with roots in ``N``: cut ``N >= 0`` and ``-N >= 0``."""
+    facts = state.facts
+    roots = root_facts(facts)
+    for i in sorted(active):
+        f = facts[i]
+        if f[0] != "a" or f[2] != ">" or len(f) <= 3 or f[3][0] != "Ne" or not (C.pvars(f[3][1]) & set(roots)):
+            continue
+        n = reduce_roots(f[3][1], roots)
+        got = self.cuts(state, aux, active, [(n, ">="), (C.pscale(n, -1), ">=")], depth)
+        if got is None:
+            continue
+        cuts, st, idx = got
+        final = {"psatz": [{"f": [[i, 1]]}, {"f": [[idx[0], 1], [idx[1], 1]]}]}
+        final = self.fix_ideal(st, final, roots)
+        if final is not None:
+            return nest(cuts, final)
+    return None
+
+
+Search.root_equal = _root_equal
