@@ -228,6 +228,7 @@ class Search:
         self.deadline = time.process_time() + seconds
         self.lemmas = lemmas or {}
         self.sos = sos
+        self.equal_tried: set = set()
 
     def left(self):
         return self.deadline - time.process_time()
@@ -238,6 +239,7 @@ class Search:
 
     def prove_case(self, aux, state, lemmas):
         """A proof of one case: directly, else after using (in order) every lemma whose hypothesis is proved."""
+        self.equal_tried = set()
         got = self.close(state, aux)
         if got is not None or not lemmas:
             return got
@@ -304,8 +306,8 @@ class Search:
                 continue
             k, n, fac = f[3]
             odd = [g for g, e in fac.items() if e % 2]
-            if k == "Ne" and (fac or any(canon(n) == g for g in signs)):
-                act.discard(i)  # D != 0 of a denominator whose sign is proved (or of a quotient)
+            if k == "Ne" and n and any(canon(n) == g for g in signs):
+                act.discard(i)  # D != 0 of a denominator whose sign is proved
                 continue
             if k in ("Eq", "Ne") or not odd or not all(g in signs for g in odd):
                 continue
@@ -336,7 +338,7 @@ class Search:
             got = self.close(state, aux, depth, active, True)
             return None if got is None else nest(cuts, got)
         view = [f if i in active else ("done",) for i, f in enumerate(facts)]
-        got = factor_close(facts, active)
+        got = factor_close(facts, active) or bernstein_close(facts, active)
         if got:
             return got
         for level in (1, 2):
@@ -570,8 +572,8 @@ def _root_refute(self, state, aux, active, depth):
     or ``> 0`` (``g >= 0``); ``P = a + b*r (mod r**2 - A)``."""
     facts = state.facts
     roots = root_facts(facts)
-    cands = [i for i in sorted(active, key=lambda i: -degree(facts[i][1])) if facts[i][0] == "a"
-             and facts[i][2] in (">", ">=") and set(C.pvars(facts[i][1])) & set(roots)]
+    cands = [i for i in sorted(active, reverse=True) if facts[i][0] == "a" and facts[i][2] in (">", ">=")
+             and set(C.pvars(facts[i][1])) & set(roots) and not (len(facts[i]) > 3 and facts[i][3][0] == "Ne")]
     for i in cands[:3]:
         g, strict = facts[i][1], facts[i][2] == ">"
         P = C.pscale(g, -1)
@@ -779,6 +781,10 @@ def _root_equal(self, state, aux, active, depth):
         if f[0] != "a" or f[2] != ">" or len(f) <= 3 or f[3][0] != "Ne" or not (C.pvars(f[3][1]) & set(roots)):
             continue
         n = reduce_roots(f[3][1], roots)
+        key = tuple(sorted(n.items()))
+        if key in self.equal_tried:
+            continue
+        self.equal_tried.add(key)
         got = self.cuts(state, aux, active, [(n, ">="), (C.pscale(n, -1), ">=")], depth)
         if got is None:
             continue
@@ -791,3 +797,56 @@ def _root_equal(self, state, aux, active, depth):
 
 
 Search.root_equal = _root_equal
+
+
+# --- Bernstein subdivision on a box given by the facts -------------------------------------------------------
+
+def box_of(facts, active, vs):
+    """``{x: (lo, hi, lo fact, hi fact)}`` from active facts ``x - lo >= 0`` and ``hi - x >= 0``."""
+    lo, hi = {}, {}
+    for i in active:
+        f = facts[i]
+        if f[0] != "a" or f[2] == "=" or degree(f[1]) != 1 or len(C.pvars(f[1])) != 1:
+            continue
+        (x,) = C.pvars(f[1])
+        c = f[1].get(((x, 1),), Fraction(0))
+        k = f[1].get((), Fraction(0))
+        if c > 0:
+            lo[x] = max(lo.get(x, -k / c), -k / c)
+        elif c < 0:
+            hi[x] = min(hi.get(x, k / -c), k / -c)
+    return {x: (lo[x], hi[x]) for x in vs if x in lo and x in hi and lo[x] < hi[x]}
+
+
+def bernstein_close(facts, active, max_boxes=256):
+    """Refute an active fact on a box of the facts by Bernstein coefficients, bisecting the widest side."""
+    for i in sorted(active, reverse=True):
+        f = facts[i]
+        if f[0] != "a" or not f[1] or degree(f[1]) < 2:
+            continue
+        vs = sorted(C.pvars(f[1]))
+        if len(vs) > 3:
+            continue
+        box = box_of(facts, active, vs)
+        if len(box) != len(vs):
+            continue
+        todo, done = [[box[x] for x in vs]], []
+        want = (lambda cs: all(c < 0 for c in cs)) if f[2] == ">=" else \
+            (lambda cs: all(c <= 0 for c in cs)) if f[2] == ">" else \
+            (lambda cs: all(c > 0 for c in cs) or all(c < 0 for c in cs))
+        ok = True
+        while todo:
+            b = todo.pop()
+            if want(C.bernstein_coefficients(f[1], vs, b)):
+                done.append(b)
+                continue
+            if len(done) + len(todo) >= max_boxes:
+                ok = False
+                break
+            k = max(range(len(vs)), key=lambda j: b[j][1] - b[j][0])
+            mid = (b[k][0] + b[k][1]) / 2
+            todo.append(b[:k] + [(b[k][0], mid)] + b[k + 1:])
+            todo.append(b[:k] + [(mid, b[k][1])] + b[k + 1:])
+        if ok:
+            return {"bernstein": i, "boxes": [{x: [str(lo), str(hi)] for x, (lo, hi) in zip(vs, b)} for b in done]}
+    return None
