@@ -529,6 +529,42 @@ add(F, "def.recip.nocond", "1/x + 1/y >= 4/(x + y) -- mutant: positivity dropped
     cex={"x0": "1", "y0": "-1/2"})
 
 
+# ---------------------------------------------------------------- sos.toml: AM-GM type (>= 5 variables, degree >= 5), cyclic rational (>= 4 variables)
+F = "sos"
+SHAPIRO = "H. S. Shapiro, Problem 4603, Amer. Math. Monthly 61 (1954) 571; " + MITR
+P5 = ["x0 >= 0", "x1 >= 0", "x2 >= 0", "x3 >= 0", "x4 >= 0"]
+S4 = ["x0 > 0", "x1 > 0", "x2 > 0", "x3 > 0"]
+ONES5 = {f"x{i}": "1" for i in range(5)}
+ONES4 = {f"x{i}": "1" for i in range(4)}
+SOS = {"methods": ["sos", "z3"], "timeout": 60}  # the certificate search (issue 16) first, then Z3
+mutants(F, "amgm5", "AM-GM for five numbers, degree 5: x0^5 + ... + x4^5 >= 5 x0 x1 x2 x3 x4 for x >= 0",
+        "x0**5 + x1**5 + x2**5 + x3**5 + x4**5 >= 5*x0*x1*x2*x3*x4", P5, HLP + " (2.5)", [
+            ("c1pct", "constant raised by 1 %", "x0**5 + x1**5 + x2**5 + x3**5 + x4**5 >= 505/100*x0*x1*x2*x3*x4",
+             None, ONES5),
+            ("strict", "strict at the equality case", "x0**5 + x1**5 + x2**5 + x3**5 + x4**5 > 5*x0*x1*x2*x3*x4",
+             None, ONES5),
+            ("nocond", "x0 >= 0 dropped", "x0**5 + x1**5 + x2**5 + x3**5 + x4**5 >= 5*x0*x1*x2*x3*x4", P5[1:],
+             {"x0": "-1", "x1": "0", "x2": "0", "x3": "0", "x4": "0"}),
+        ], **SOS)
+mutants(F, "amgm5.power", "AM-GM for five numbers as (x0 + ... + x4)^5 >= 5^5 x0 x1 x2 x3 x4 for x >= 0",
+        "(x0 + x1 + x2 + x3 + x4)**5 >= 3125*x0*x1*x2*x3*x4", P5, HLP + " (2.5)", [
+            ("c1pct", "constant raised by 1 %", "(x0 + x1 + x2 + x3 + x4)**5 >= 315625/100*x0*x1*x2*x3*x4", None,
+             ONES5),
+        ], **SOS)
+mutants(F, "shapiro4", "Shapiro's cyclic inequality for n = 4: sum x_i/(x_{i+1} + x_{i+2}) >= 2 for x > 0",
+        "x0/(x1 + x2) + x1/(x2 + x3) + x2/(x3 + x0) + x3/(x0 + x1) >= 2", S4, SHAPIRO, [
+            ("c1pct", "constant raised by 1 %", "x0/(x1 + x2) + x1/(x2 + x3) + x2/(x3 + x0) + x3/(x0 + x1) >= 202/100",
+             None, ONES4),
+            ("strict", "strict at the equality case", "x0/(x1 + x2) + x1/(x2 + x3) + x2/(x3 + x0) + x3/(x0 + x1) > 2",
+             None, ONES4),
+        ], **SOS)
+mutants(F, "nesbitt4", "Nesbitt's inequality for four numbers: sum a/(b + c + d) >= 4/3 for a, b, c, d > 0",
+        "x0/(x1 + x2 + x3) + x1/(x0 + x2 + x3) + x2/(x0 + x1 + x3) + x3/(x0 + x1 + x2) >= 4/3", S4, MITR, [
+            ("c1pct", "constant raised by 1 %",
+             "x0/(x1 + x2 + x3) + x1/(x0 + x2 + x3) + x2/(x0 + x1 + x3) + x3/(x0 + x1 + x2) >= 101/75", None, ONES4),
+        ], **SOS)
+
+
 # ---------------------------------------------------------------- independent truth checks (SymPy, not certify)
 def sym(name):
     return sympy.Symbol(name, real=True)
@@ -638,6 +674,10 @@ def false_claims():
 
 
 def toml_value(v):
+    if isinstance(v, bool):
+        raise TypeError(v)
+    if isinstance(v, int):
+        return str(v)
     if isinstance(v, str):
         return json.dumps(v, ensure_ascii=True)
     if isinstance(v, list):
@@ -654,6 +694,8 @@ HEADERS = {
     "flatness": "Flatness bounds of polynomial Bezier curves (Wang 1984, Lane-Riesenfeld 1980) and their mutants.",
     "special": "Claims false only at an irrational point or on a tiny region, and logic connectives.",
     "semantics": "Formulas only partly defined on their domain, checked where defined as written (SCHEMA.md).",
+    "sos": "AM-GM-type inequalities in five variables of degree five and cyclic rational (Shapiro, Nesbitt type) "
+           "inequalities in four variables, for the certificate search (methods sos, then z3), and their mutants.",
 }
 
 def render() -> dict[str, str]:
@@ -667,8 +709,8 @@ def render() -> dict[str, str]:
                  ""]
         for d in claims:
             lines.append("[[claim]]")
-            for k in ("id", "where", "statement", "kind", "formula", "domain", "variables", "methods", "box", "witness",
-                      "expected", "note"):
+            for k in ("id", "where", "statement", "kind", "formula", "domain", "variables", "methods", "timeout", "box",
+                      "witness", "expected", "note"):
                 if k in d and not (k == "kind" and d[k] == "forall"):
                     lines.append(f"{k} = {toml_value(d[k])}")
             lines.append("")

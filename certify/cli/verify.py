@@ -249,7 +249,13 @@ def _run(args) -> int:
 
 def _certificates(args, claims, results) -> dict:
     """Write the certificates of the run; a summary for ``--json`` (and a line on stderr)."""
-    from ..ledger.certificates import write_all
+    from ..errors import MissingDependency
+
+    try:
+        from ..ledger.certificates import write_all
+    except ImportError as exc:
+        raise MissingDependency(f"--certificates needs the certificate search ({exc.name} is missing): "
+                                f"pip install -e \".[sos]\"") from None
 
     say = (lambda cid, out: None) if (args.quiet or args.json) else \
         (lambda cid, out: print(f"certify verify: certificate {cid}: "

@@ -107,6 +107,8 @@ def run_methods(claim: Claim, lemmas: dict[str, LemmaInfo], opts: Options, budge
         # a bnb after this method keeps (up to half of what is left) its own budget
         reserve = sum(_bnb_seconds(claim, opts) for later in claim.methods[k + 1:] if later == "bnb")
         share = left if name == "bnb" else max(left - reserve, left / 2)
+        if name == "sos" and claim.methods[k + 1:]:
+            share = min(share, left / 2)  # the certificate search leaves the later methods half
         emit(role, "start", name)
         r = _run_one(name, res, claim, lemmas, share, opts)
         if r.status == "proved" and name in ("sympy", "bnb"):

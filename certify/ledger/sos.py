@@ -14,7 +14,12 @@ from .resolve import Resolved
 def sos_prove(res: Resolved, timeout: float) -> MethodResult:
     """Prove ``res``'s claim with a checked certificate, within ``timeout`` CPU seconds."""
     from .. import check
-    from .certificates import prove_text
+
+    try:
+        from .certificates import prove_text
+    except ImportError as exc:
+        return MethodResult("sos", "undecided", 0.0, {"reason": f"{exc.name} is not installed: pip install -e "
+                                                                f"\".[sos]\""})
 
     t0 = time.monotonic()
     claim = res.claim
@@ -22,7 +27,7 @@ def sos_prove(res: Resolved, timeout: float) -> MethodResult:
         return MethodResult("sos", "undecided", 0.0, {"reason": "sos proves forall claims only"})
     text = {"formula": claim.formula, "domain": list(claim.domain), "kind": claim.kind}
     try:
-        proof, _, why = prove_text(text, {}, max(0.1, timeout - 0.2))
+        proof, _, why = prove_text(text, {}, max(0.1, 0.8 * timeout - 0.2))
     except check.Reject as exc:
         return MethodResult("sos", "undecided", time.monotonic() - t0,
                             {"reason": f"the checker cannot read the claim: {exc}"})

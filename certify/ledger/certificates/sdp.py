@@ -18,6 +18,7 @@ from . import lp
 
 SOLVER = "CLARABEL"
 DEBUG = False
+MAX_GRAM_ENTRIES = 6000  # unknowns of the Gram matrices of one SDP (the exact rounding grows with it)
 
 
 @dataclass
@@ -180,6 +181,8 @@ def _solve(blocks: list[Block], scalars: list[lp.Column], time_limit: float):
 
     if not any(c.strict for c in scalars):
         return None
+    if sum(len(b.basis) * (len(b.basis) + 1) // 2 for b in blocks) > MAX_GRAM_ENTRIES:
+        return None
     rows: dict = {}
 
     def row(m):
@@ -302,13 +305,13 @@ def round_exact(blocks, scalars, qv, xv):
         for m in d:
             rows.setdefault(m, len(rows))
     m, n = len(rows), len(unknowns)
+    got = _round_rref(blocks, scalars, qv, xv, unknowns, cols, rows, live)
+    if got is not None:
+        return got
     a = fmpq_mat(m, n)
     for jj, d in enumerate(cols):
         for mono, v in d.items():
             a[rows[mono], jj] = fmpq(v.numerator, v.denominator)
-    got = _round_rref(blocks, scalars, qv, xv, unknowns, a, live)
-    if got is not None:
-        return got
     at = a.transpose()
     aat = a * at
     for den in (10 ** 6, 10 ** 9, 10 ** 12):
@@ -336,19 +339,18 @@ def round_exact(blocks, scalars, qv, xv):
     return None
 
 
-def _round_rref(blocks, scalars, qv, xv, unknowns, a, live):
+def _round_rref(blocks, scalars, qv, xv, unknowns, cols, rows, live):
     """Small rationals: round every unknown with a small denominator, then solve exactly for a set of pivot
     unknowns (scalars first, then Gram diagonals, then the rest) so that the identity holds."""
     from flint import fmpq, fmpq_mat
 
     order = sorted(range(len(unknowns)), key=lambda j: (0 if unknowns[j][0] == "s" else
                                                         1 if unknowns[j][2] == unknowns[j][3] else 2))
-    m, n = a.nrows(), a.ncols()
+    m, n = len(rows), len(unknowns)
     perm = fmpq_mat(m, n)
     for newj, j in enumerate(order):
-        for r in range(m):
-            if a[r, j] != 0:
-                perm[r, newj] = a[r, j]
+        for mono, v in cols[j].items():
+            perm[rows[mono], newj] = fmpq(v.numerator, v.denominator)
     red, rank = perm.rref()
     pivots = []
     for r in range(rank):

@@ -337,6 +337,14 @@ class Search:
             cuts, state, active = self.normalize(state, active)
             got = self.close(state, aux, depth, active, True)
             return None if got is None else nest(cuts, got)
+        eq_cuts = equalities_from_opposites(facts, active)
+        if eq_cuts:
+            st = state
+            for q, op, by in eq_cuts:
+                st = st.extend([("a", C.poly(q), "=")])
+            new = set(active) | set(range(len(facts), len(st.facts)))
+            got = self.close(st, aux, depth, new, True)
+            return None if got is None else nest(eq_cuts, got)
         view = [f if i in active else ("done",) for i, f in enumerate(facts)]
         got = factor_close(facts, active) or bernstein_close(facts, active)
         if got:
@@ -412,8 +420,15 @@ def sos_close(facts, time_limit=20.0, max_basis=60, extra=None, multipliers=True
     blocks = []
     homog = all(len({sum(e for _, e in m) for m in p}) <= 1 for p in allp)
     exact = max(degree(p) for p in allp)  # the degree of a homogeneous problem
-    lin = [(i, p) for i, p, _ in ge if degree(p) == 1]
-    size = len(lin) if len(lin) <= 5 else (3 if len(lin) <= 7 else 2)
+    lin, seen_lin = [], set()
+    for i, p, _ in ge:
+        if degree(p) == 1 and canon(p) not in seen_lin:
+            seen_lin.add(canon(p))
+            lin.append((i, p))
+    if homog and len(lin) > 5:  # the orthant's coordinates are the multipliers that matter (parity classes)
+        single = [(i, p) for i, p in lin if len(C.pvars(p)) == 1]
+        lin = single if single else lin
+    size = len(lin) if len(lin) <= 6 else (3 if len(lin) <= 8 else 2)
     mults = []
     for k in range(0, size + 1):
         for combo in itertools.combinations(lin, k):
@@ -850,3 +865,26 @@ def bernstein_close(facts, active, max_boxes=256):
         if ok:
             return {"bernstein": i, "boxes": [{x: [str(lo), str(hi)] for x, (lo, hi) in zip(vs, b)} for b in done]}
     return None
+
+
+def equalities_from_opposites(facts, active):
+    """Cuts ``p = 0`` for active facts ``p >= 0`` and ``-p >= 0`` (up to positive factors) not yet equalities."""
+    have = {canon(f[1]) for i, f in enumerate(facts) if f[0] == "a" and f[2] == "=" and f[1]}
+    by_canon: dict = {}
+    cuts, n = [], len(facts)
+    for i in sorted(active):
+        f = facts[i]
+        if f[0] != "a" or f[2] != ">=" or not f[1] or degree(f[1]) > 4:
+            continue
+        c, key = C.primitive(f[1])
+        other = by_canon.get((key, -1 if c > 0 else 1))
+        if other is not None and key not in have:
+            j, cj = other
+            have.add(key)
+            neg = n + len(cuts)  # the cut's negation p**2 > 0 in its by-branch
+            p = dict(key)
+            # p**2 + (1/(c*cj')) * f_i * f_j = 0 with f_i = c p, f_j = cj p (c, cj of opposite signs)
+            by = {"psatz": [{"f": [[neg, 1]]}, {"c": str(-1 / (c * cj)), "f": [[i, 1], [j, 1]]}]}
+            cuts.append((pstr(p), "=", by))
+        by_canon.setdefault((key, 1 if c > 0 else -1), (i, c))
+    return cuts

@@ -1,0 +1,238 @@
+"""Certificates end to end (issue 16): the shipped certificates of the ledger are accepted by the checker
+and in sync with the claims; mutated shipped certificates are rejected; `certify verify --certificates`
+writes certificates that `certify check` accepts; the `sos` method proves true claims (AM-GM type, cyclic
+rational) with checked certificates and never proves a false one."""
+from __future__ import annotations
+
+import copy
+import json
+import subprocess
+import sys
+from fractions import Fraction
+from pathlib import Path
+
+import pytest
+from hypothesis import given, settings, strategies as st
+
+from certify import check as C
+from certify.ledger.claims import claim_from_dict
+from certify.ledger.engine import verify_claim
+from certify.ledger.options import Options
+
+ROOT = Path(__file__).resolve().parents[1]
+SHIPPED = ROOT / "proofs" / "certificates"
+LEDGER = ROOT / "proofs" / "claims"
+
+
+def shipped():
+    return {p.stem: json.loads(p.read_text()) for p in sorted(SHIPPED.glob("*.json"))}
+
+
+def index():
+    return json.loads((SHIPPED / "index.json").read_text())
+
+
+def test_shipped_certificates_are_checked_against_the_ledger():
+    results = C.check_dir(str(SHIPPED), C.load_ledger(str(LEDGER)))
+    bad = {k: v for k, v in results.items() if v != "checked"}
+    assert not bad, bad
+    assert len(results) >= 150
+
+
+def test_index_lists_every_decided_claim_with_its_certificate_or_the_reason():
+    led = C.load_ledger(str(LEDGER))
+    idx = index()
+    decided = {k for k, e in led.items() if e.get("expected") != "open"}
+    assert set(idx["claims"]) == decided
+    files = set(shipped())
+    assert {k for k, v in idx["claims"].items() if v["status"] == "certified"} == files
+    assert all(v["reason"] for v in idx["claims"].values() if v["status"] != "certified")
+    for k in files:  # in sync: the certificate states the entry as it is now
+        assert shipped()[k]["claim"]["sha256"] == C.entry_hash(led[k]), k
+
+
+def _find(pred):
+    for cid, c in shipped().items():
+        for path, step in _steps(c):
+            if pred(step):
+                return cid, c, path
+    pytest.skip("no shipped certificate has such a step")
+
+
+def _steps(c):
+    stack = [((), c)]
+    while stack:
+        path, x = stack.pop()
+        if isinstance(x, dict):
+            yield path, x
+            stack.extend(((*path, k), v) for k, v in x.items())
+        elif isinstance(x, list):
+            stack.extend(((*path, i), v) for i, v in enumerate(x))
+
+
+def _at(c, path):
+    for k in path:
+        c = c[k]
+    return c
+
+
+def _lemma_texts(cert):
+    """The texts of the shipped certificates a certificate may use (they are checked by the test above)."""
+    out = {}
+    for sec in (cert, cert.get("correction"), cert.get("condition")):
+        for u in (sec or {}).get("uses", []):
+            claim = shipped()[u]["claim"]
+            out[u] = {"formula": claim["formula"], "domain": claim["domain"], "kind": claim.get("kind", "forall")}
+    return out
+
+
+def test_shipped_certificate_with_one_coefficient_changed_is_rejected():
+    cid, c, path = _find(lambda s: "psatz" in s and any("c" in t and t["c"] not in ("0",) for t in s["psatz"]))
+    C.check_certificate(copy.deepcopy(c), _lemma_texts(c))
+    m = copy.deepcopy(c)
+    step = _at(m, path)
+    t = next(t for t in step["psatz"] if "c" in t and t["c"] != "0")
+    t["c"] = str(C.frac(t["c"]) + Fraction(1, 7))
+    with pytest.raises(C.Reject):
+        C.check_certificate(m, _lemma_texts(c))
+
+
+def test_shipped_gram_matrix_made_indefinite_is_rejected():
+    cid, c, path = _find(lambda s: "gram" in s)
+    m = copy.deepcopy(c)
+    g = _at(m, path)["gram"]["matrix"]
+    g[0][0] = "-1"
+    with pytest.raises(C.Reject, match="semidefinite"):
+        C.check_certificate(m, _lemma_texts(c))
+
+
+def test_shipped_sub_box_dropped_is_rejected():
+    cid, c, path = _find(lambda s: "bernstein" in s and len(s["boxes"]) > 1)
+    m = copy.deepcopy(c)
+    _at(m, path)["boxes"].pop(0)
+    with pytest.raises(C.Reject, match="cover"):
+        C.check_certificate(m, _lemma_texts(c))
+
+
+def test_shipped_hypothesis_removed_is_rejected():
+    led = C.load_ledger(str(LEDGER))
+    c = shipped()["T3.p13.line1"] if "T3.p13.line1" in shipped() else next(
+        v for v in shipped().values() if v["verdict"] == "proved" and len(v["claim"]["domain"]) > 2)
+    cid = c["claim"]["id"]
+    for k in range(len(c["claim"]["domain"])):
+        m = copy.deepcopy(c)
+        del m["claim"]["domain"][k]
+        with pytest.raises(C.Reject):  # against the ledger: the texts differ
+            C.check_certificate(m, _lemma_texts(c), {cid: led[cid]})
+        with pytest.raises(C.Reject):  # alone: the proof no longer fits the claim's facts
+            C.check_certificate(m, _lemma_texts(c))
+
+
+def test_shipped_wrong_verdict_and_stale_hash_are_rejected():
+    led = C.load_ledger(str(LEDGER))
+    cid, c = next((k, v) for k, v in shipped().items() if v["verdict"] == "proved")
+    m = copy.deepcopy(c)
+    m["claim"]["sha256"] = "0" * 64
+    with pytest.raises(C.Reject, match="sha256"):
+        C.check_certificate(m, _lemma_texts(c), {cid: led[cid]})
+    m = copy.deepcopy(c)
+    m["claim"]["formula"] = m["claim"]["formula"] + " "
+    with pytest.raises(C.Reject, match="texts differ"):
+        C.check_certificate(m, _lemma_texts(c), {cid: led[cid]})
+
+
+def test_certify_check_on_the_shipped_directory_without_third_party_packages():
+    code = ("import sys\n"
+            "for m in ('z3', 'sympy', 'flint', 'numpy', 'scipy', 'cvxpy'):\n"
+            "    sys.modules[m] = None\n"
+            "from certify.cli import main\n"
+            "sys.exit(main(['check', 'proofs/certificates', '--ledger', 'proofs/claims']))\n")
+    r = subprocess.run([sys.executable, "-S", "-c", code], cwd=ROOT, capture_output=True, text=True,
+                       env={"PYTHONPATH": str(ROOT)}, timeout=600)
+    assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
+    assert " 0 rejected" in r.stdout
+
+
+def test_verify_writes_certificates_that_check_accepts(tmp_path):
+    claims = tmp_path / "c.toml"
+    claims.write_text('''
+[[claim]]
+id = "u.square"
+where = "test"
+statement = "a square"
+formula = "x**2 - 2*x + 1 >= 0"
+domain = []
+expected = "proved"
+
+[[claim]]
+id = "u.false"
+where = "test"
+statement = "false"
+formula = "x**2 >= x"
+domain = ["x >= 0", "x <= 1"]
+expected = "refuted"
+
+[[claim]]
+id = "u.exists"
+where = "test"
+statement = "a point"
+kind = "exists"
+formula = "x**2 < 2"
+domain = ["x > 1"]
+witness = {x = "5/4"}
+expected = "proved"
+''')
+    out = tmp_path / "certs"
+    r = subprocess.run([sys.executable, "-m", "certify", "verify", str(claims), "--certificates", str(out),
+                        "--quiet", "--certificate-seconds", "20"], cwd=ROOT, capture_output=True, text=True,
+                       timeout=600)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert sorted(p.name for p in out.glob("*.json")) == ["u.exists.json", "u.false.json", "u.square.json"]
+    r = subprocess.run([sys.executable, "-m", "certify", "check", str(out), "--ledger", str(claims)],
+                       cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0 and "3 checked, 0 rejected" in r.stdout, r.stdout + r.stderr
+    assert "u.false: checked" in r.stdout
+
+
+def _sos(formula, domain, seconds=60.0):
+    c = claim_from_dict({"id": "s.test", "where": "t", "statement": "t", "formula": formula, "domain": domain,
+                         "expected": "proved", "methods": ["sos"], "timeout": seconds})
+    return verify_claim(c, {}, Options(samples=0))
+
+
+SOS_TRUE = [
+    ("x0**5 + x1**5 + x2**5 + x3**5 + x4**5 >= 5*x0*x1*x2*x3*x4",
+     ["x0 >= 0", "x1 >= 0", "x2 >= 0", "x3 >= 0", "x4 >= 0"]),
+    ("x0/(x1 + x2) + x1/(x2 + x3) + x2/(x3 + x0) + x3/(x0 + x1) >= 2", ["x0 > 0", "x1 > 0", "x2 > 0", "x3 > 0"]),
+    ("x0/(x1 + x2) + x1/(x0 + x2) + x2/(x0 + x1) >= 3/2", ["x0 > 0", "x1 > 0", "x2 > 0"]),
+]
+SOS_FALSE = [
+    ("x0**5 + x1**5 + x2**5 + x3**5 + x4**5 >= 505/100*x0*x1*x2*x3*x4",
+     ["x0 >= 0", "x1 >= 0", "x2 >= 0", "x3 >= 0", "x4 >= 0"]),
+    ("x0/(x1 + x2) + x1/(x2 + x3) + x2/(x3 + x0) + x3/(x0 + x1) >= 201/100", ["x0 > 0", "x1 > 0", "x2 > 0", "x3 > 0"]),
+    ("x0/(x1 + x2) + x1/(x2 + x3) + x2/(x3 + x0) + x3/(x0 + x1) > 2", ["x0 > 0", "x1 > 0", "x2 > 0", "x3 > 0"]),
+]
+
+
+@pytest.mark.parametrize("formula, domain", SOS_TRUE)
+def test_sos_method_proves_true_claims_with_checked_certificates(formula, domain):
+    r = _sos(formula, domain)
+    assert r.verdict == "proved" and r.decided_by == "sos", r.methods[-1].details
+
+
+@pytest.mark.parametrize("formula, domain", SOS_FALSE)
+def test_sos_method_never_proves_false_claims(formula, domain):
+    r = _sos(formula, domain, 20.0)
+    assert r.verdict != "proved"
+    assert all(m.status != "proved" for m in r.methods)
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.integers(-3, 3), st.integers(-4, 4), st.integers(-3, 3))
+def test_sos_method_on_quadratics_proves_exactly_the_true_ones(a, b, c):
+    r = _sos(f"{a}*x**2 + {b}*x + {c} >= 0", [], 10.0)
+    true = (a > 0 and b * b <= 4 * a * c) or (a == 0 and b == 0 and c >= 0)
+    if r.verdict == "proved":
+        assert true
+    if true and a > 0:
+        assert r.verdict == "proved", (a, b, c)
