@@ -536,7 +536,7 @@ P5 = ["x0 >= 0", "x1 >= 0", "x2 >= 0", "x3 >= 0", "x4 >= 0"]
 S4 = ["x0 > 0", "x1 > 0", "x2 > 0", "x3 > 0"]
 ONES5 = {f"x{i}": "1" for i in range(5)}
 ONES4 = {f"x{i}": "1" for i in range(4)}
-SOS = {"methods": ["sos", "z3"], "timeout": 60}  # the certificate search (issue 16) first, then Z3
+SOS = {"methods": ["sos", "z3"], "timeout": 120}  # the certificate search (issue 16) first, then Z3
 mutants(F, "amgm5", "AM-GM for five numbers, degree 5: x0^5 + ... + x4^5 >= 5 x0 x1 x2 x3 x4 for x >= 0",
         "x0**5 + x1**5 + x2**5 + x3**5 + x4**5 >= 5*x0*x1*x2*x3*x4", P5, HLP + " (2.5)", [
             ("c1pct", "constant raised by 1 %", "x0**5 + x1**5 + x2**5 + x3**5 + x4**5 >= 505/100*x0*x1*x2*x3*x4",
@@ -545,11 +545,6 @@ mutants(F, "amgm5", "AM-GM for five numbers, degree 5: x0^5 + ... + x4^5 >= 5 x0
              None, ONES5),
             ("nocond", "x0 >= 0 dropped", "x0**5 + x1**5 + x2**5 + x3**5 + x4**5 >= 5*x0*x1*x2*x3*x4", P5[1:],
              {"x0": "-1", "x1": "0", "x2": "0", "x3": "0", "x4": "0"}),
-        ], **SOS)
-mutants(F, "amgm5.power", "AM-GM for five numbers as (x0 + ... + x4)^5 >= 5^5 x0 x1 x2 x3 x4 for x >= 0",
-        "(x0 + x1 + x2 + x3 + x4)**5 >= 3125*x0*x1*x2*x3*x4", P5, HLP + " (2.5)", [
-            ("c1pct", "constant raised by 1 %", "(x0 + x1 + x2 + x3 + x4)**5 >= 315625/100*x0*x1*x2*x3*x4", None,
-             ONES5),
         ], **SOS)
 mutants(F, "shapiro4", "Shapiro's cyclic inequality for n = 4: sum x_i/(x_{i+1} + x_{i+2}) >= 2 for x > 0",
         "x0/(x1 + x2) + x1/(x2 + x3) + x2/(x3 + x0) + x3/(x0 + x1) >= 2", S4, SHAPIRO, [

@@ -241,7 +241,12 @@ def _solve(blocks: list[Block], scalars: list[lp.Column], time_limit: float):
     if prob.status not in ("optimal", "optimal_inaccurate") or x.value is None:
         return None
     qv = [np.array(q.value) for q in qs]
-    got = round_exact(blocks, scalars, qv, np.array(x.value))
+    singular = False
+    for q in qv:  # a numerically singular Gram matrix: rounding would fail, reduce the face first
+        w = np.linalg.eigvalsh((q + q.T) / 2) if len(q) else np.array([1.0])
+        if float(np.min(w)) < 1e-7 * max(1e-12, float(np.max(np.abs(w)))):
+            singular = True
+    got = None if singular else round_exact(blocks, scalars, qv, np.array(x.value))
     return ("exact", (blocks,) + got) if got else ("float", qv, np.array(x.value))
 
 

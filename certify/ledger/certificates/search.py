@@ -358,6 +358,12 @@ class Search:
         nonlin = [i for i in active if facts[i][0] == "a" and facts[i][2] != "=" and degree(facts[i][1]) > 1]
         goals = [i for i in nonlin if len(facts[i]) <= 3 or facts[i][3][0] != "Ne"] or nonlin
         goal = max(goals, key=lambda i: (degree(facts[i][1]), i)) if goals else None
+        homog = all(len({sum(e for _, e in m) for m in facts[i][1]}) <= 1 for i in active if facts[i][0] == "a")
+        if self.sos and homog and goal is not None and degree(facts[goal][1]) >= 3:  # forms: squares first
+            got = sos_close(view, min(30.0, max(0.05, self.left())),
+                            extra=handelman(view, [goal], lin, 0, mult=[i for i in nonlin if i != goal]))
+            if got:
+                return got
         for elevate in (0, 1, 2):
             if goal is not None:
                 cols = handelman(view, [goal], lin, elevate, mult=[i for i in nonlin if i != goal])
