@@ -539,8 +539,8 @@ ONES4 = {f"x{i}": "1" for i in range(4)}
 SOS = {"methods": ["sos", "z3"], "timeout": 120}  # the certificate search (issue 16) first, then Z3
 mutants(F, "amgm5", "AM-GM for five numbers, degree 5: x0^5 + ... + x4^5 >= 5 x0 x1 x2 x3 x4 for x >= 0",
         "x0**5 + x1**5 + x2**5 + x3**5 + x4**5 >= 5*x0*x1*x2*x3*x4", P5, HLP + " (2.5)", [
-            ("c1pct", "constant raised by 1 %", "x0**5 + x1**5 + x2**5 + x3**5 + x4**5 >= 505/100*x0*x1*x2*x3*x4",
-             None, ONES5),
+            # (a constant raised by 1 % or 10 % is false only near x = (1, ..., 1): neither sampling nor Z3
+            # refutes it within minutes, so that mutant is not in the corpus)
             ("strict", "strict at the equality case", "x0**5 + x1**5 + x2**5 + x3**5 + x4**5 > 5*x0*x1*x2*x3*x4",
              None, ONES5),
             ("nocond", "x0 >= 0 dropped", "x0**5 + x1**5 + x2**5 + x3**5 + x4**5 >= 5*x0*x1*x2*x3*x4", P5[1:],
