@@ -1195,7 +1195,7 @@ def check_dir(path, ledger=None):
     """Check every ``*.json`` certificate in ``path``, lemmas first: ``{id: "checked" | "rejected: why"}``."""
     certs, out = {}, {}
     for name in sorted(os.listdir(path)):
-        if name.endswith(".json"):
+        if name.endswith(".json") and name != "index.json":  # index.json: the writer's list, not a proof
             cid = name[:-5]
             try:
                 with open(os.path.join(path, name), encoding="utf-8") as fh:

@@ -553,6 +553,11 @@ mutants(F, "shapiro4", "Shapiro's cyclic inequality for n = 4: sum x_i/(x_{i+1} 
             ("strict", "strict at the equality case", "x0/(x1 + x2) + x1/(x2 + x3) + x2/(x3 + x0) + x3/(x0 + x1) > 2",
              None, ONES4),
         ], **SOS)
+mutants(F, "cyclic4.squares", "a cyclic rational inequality in four numbers: sum x_i^2/x_{i+1} >= sum x_i for x > 0",
+        "x0**2/x1 + x1**2/x2 + x2**2/x3 + x3**2/x0 >= x0 + x1 + x2 + x3", S4, HLP, [
+            ("c1pct", "right side raised by 1 %", "x0**2/x1 + x1**2/x2 + x2**2/x3 + x3**2/x0 >= 101/100*(x0 + x1 + x2 + x3)",
+             None, ONES4),
+        ], **SOS)
 mutants(F, "nesbitt4", "Nesbitt's inequality for four numbers: sum a/(b + c + d) >= 4/3 for a, b, c, d > 0",
         "x0/(x1 + x2 + x3) + x1/(x0 + x2 + x3) + x2/(x0 + x1 + x3) + x3/(x0 + x1 + x2) >= 4/3", S4, MITR, [
             ("c1pct", "constant raised by 1 %",

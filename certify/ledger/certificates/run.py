@@ -3,6 +3,7 @@ process with a time limit, claims after the lemmas they use (a lemma is offered 
 certificate is written)."""
 from __future__ import annotations
 
+import json
 import multiprocessing
 import os
 import time
@@ -81,4 +82,25 @@ def write_all(claims, results, directory: str, jobs: int = 1, seconds: float = 6
                         os.remove(stale)
                 if progress:
                     progress(cid, out)
+    write_index(directory, claims, results, done)
     return done
+
+
+def write_index(directory, claims, results, done) -> None:
+    """``DIR/index.json``: every claim of the run, with its certificate's size or why it has none."""
+    path = os.path.join(directory, "index.json")
+    try:
+        with open(path, encoding="utf-8") as fh:
+            old = json.load(fh).get("claims", {})
+    except (OSError, ValueError):
+        old = {}
+    for c, r in zip(claims, results):
+        if c.id in done:
+            st, detail, size = done[c.id]
+            old[c.id] = ({"status": "certified", "verdict": r.verdict, "bytes": size} if st == "ok" else
+                         {"status": "not certified", "verdict": r.verdict, "reason": detail})
+        elif r.verdict not in ("proved", "refuted", "erratum", "conditional"):
+            old[c.id] = {"status": "not certified", "verdict": r.verdict, "reason": f"verdict {r.verdict}"}
+    with open(path, "w", encoding="utf-8") as fh:
+        json.dump({"format": "certify-certificate-index", "claims": dict(sorted(old.items()))}, fh, indent=1)
+        fh.write("\n")
