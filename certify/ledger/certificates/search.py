@@ -349,6 +349,10 @@ class Search:
         got = factor_close(facts, active) or bernstein_close(facts, active)
         if got:
             return got
+        if depth < 4:
+            got = self.factor_split(state, aux, active, depth)
+            if got:
+                return got
         for level in (1, 2):
             got = lp_close(view, level, min(5.0, max(0.05, self.left())))
             if got:
@@ -504,84 +508,124 @@ def relevant(facts, active, goal):
             out.add(i)
     roots = root_facts(facts)
     for r in vs & set(roots):
-        out.update(roots[r][1:])
+        out.update(x for x in (roots[r].ir, roots[r].ih, roots[r].iD) if x is not None)
     return out
 
 
+class Root:
+    """A square-root auxiliary ``r`` with facts ``r >= 0`` (index ``ir``) and ``c*D**2*r**2 - N = 0`` (``ih``):
+    ``R = r*D`` satisfies ``R**2 = A = N/c``; ``D`` is 1 or a polynomial with a fact ``D > 0`` (``iD``)."""
+
+    def __init__(self, r, A, ir, ih, D, iD, h):
+        self.r, self.A, self.ir, self.ih, self.D, self.iD, self.h = r, A, ir, ih, D, iD, h
+        self.c = None
+
+    def R(self):
+        return C.pmul(C.pvar(self.r), self.D)
+
+
 def root_facts(facts):
-    """``{r: (A, index of r >= 0, index of r**2 - A = 0)}`` for square-root auxiliaries of plain arguments."""
-    out = {}
-    nonneg = {}
+    """``{r: Root}`` for the square-root auxiliaries whose equation is ``c*D**2*r**2 - N`` with ``D`` 1 or a
+    polynomial proved positive in ``facts``."""
+    out, nonneg, positive = {}, {}, {}
     for i, f in enumerate(facts):
-        if f[0] == "a" and f[2] == ">=" and len(f[1]) == 1:
+        if f[0] != "a" or f[2] not in (">=", ">") or not f[1]:
+            continue
+        if f[2] == ">=" and len(f[1]) == 1:
             (m, c), = f[1].items()
             if len(m) == 1 and m[0][1] == 1 and m[0][0].startswith("_") and c > 0:
                 nonneg[m[0][0]] = i
+        if f[2] == ">":
+            cc, key = C.primitive(f[1])
+            if cc > 0:
+                positive.setdefault(key, i)
     for i, f in enumerate(facts):
         if f[0] != "a" or f[2] != "=":
             continue
         for r in nonneg:
-            sq = ((r, 2),)
-            if f[1].get(sq) == 1 and all(dict(m).get(r, 0) in (0, 2) and (dict(m).get(r, 0) == 0 or m == sq)
-                                         for m in f[1]):
-                a = {m: -c for m, c in f[1].items() if m != sq}
-                if r not in C.pvars(a) and r not in out:
-                    out[r] = (a, nonneg[r], i)
+            if r in out:
+                continue
+            by = {}
+            for m, c in f[1].items():
+                d = dict(m)
+                e = d.pop(r, 0)
+                by.setdefault(e, {})[tuple(sorted(d.items()))] = c
+            if set(by) != {0, 2} or r in C.pvars(by[0]) or r in C.pvars(by[2]):
+                continue
+            Q, N = by[2], C.pscale(by[0], -1)
+            if all(m == () for m in Q):
+                c = Q[()]
+                rec = Root(r, C.pscale(N, 1 / c), nonneg[r], i, C.pconst(1), None, f[1])
+            else:
+                c, key = C.primitive(Q)
+                if c < 0:
+                    continue
+                D = _sqrt_poly(dict(key))
+                if D is None:
+                    continue
+                cd, dkey = C.primitive(D)
+                if dkey not in positive:
+                    continue
+                D = dict(dkey)  # sign fixed: the positive fact's polynomial (up to a positive factor)
+                c = c * cd * cd
+                rec = Root(r, C.pscale(N, 1 / c), nonneg[r], i, D, positive[dkey], f[1])
+            rec.c = c
+            out[r] = rec
     return out
 
 
-def split_root(p, r, a_poly):
-    """``p = a + b*r + q*(r**2 - A)``: ``(a, b, q)`` (``A`` free of ``r``)."""
+def _by_power(p, r):
     by = {}
     for m, c in p.items():
         d = dict(m)
         e = d.pop(r, 0)
-        by.setdefault(e, {})
-        by[e] = C.padd(by[e], {tuple(sorted(d.items())): c})
+        by[e] = C.padd(by.get(e, {}), {tuple(sorted(d.items())): c})
+    return by
+
+
+def split_root(p, rec, scale=True):
+    """For ``E`` the degree of ``p`` in ``r``: ``D**E * p = a + b*R + q*(R**2 - A)`` with ``a``, ``b`` free of
+    ``r``: ``(E, a, b, q)`` (``q`` in terms of ``r``)."""
+    by = _by_power(p, rec.r)
+    E = max(by) if by else 0
     a, b = {}, {}
     for e, coef in by.items():
-        term = C.pmul(coef, C.ppow(a_poly, e // 2))
+        term = C.pmul(C.pmul(coef, C.ppow(rec.D, E - e)), C.ppow(rec.A, e // 2))
         if e % 2:
             b = C.padd(b, term)
         else:
             a = C.padd(a, term)
-    rest = C.padd(p, C.padd(a, C.pmul(b, C.pvar(r))), -1)
-    h = C.padd(C.ppow(C.pvar(r), 2), a_poly, -1)
-    q = divide_in(rest, h, r)
-    return a, b, q
-
-
-def divide_in(p, h, r):
-    """Exact quotient ``p / h`` for ``h = r**2 - A`` (monic in ``r``), ``p`` divisible by it."""
-    q = {}
-    p = dict(p)
-    while p:
-        top = max(dict(m).get(r, 0) for m in p)
-        if top < 2:
-            break
-        lead = {}
-        for m, c in p.items():
-            d = dict(m)
-            if d.get(r, 0) == top:
-                d[r] = top - 2
-                if not d[r]:
-                    del d[r]
-                lead[tuple(sorted(d.items()))] = c
-        q = C.padd(q, lead)
-        p = C.padd(p, C.pmul(lead, h), -1)
-    if p:
+    lhs = C.pmul(C.ppow(rec.D, E), p)
+    rest = C.padd(lhs, C.padd(a, C.pmul(b, rec.R())), -1)
+    hh = C.padd(C.ppow(rec.R(), 2), rec.A, -1)
+    q = exact_quotient(rest, hh)
+    if q is None:
         raise ValueError("not divisible")
-    return q
+    return E, a, b, q
+
+
+def exact_quotient(p, h):
+    """``p / h`` when exact (python-flint), else None; ``{}`` for ``p = 0``."""
+    if not p:
+        return {}
+    vs, (fp, fh) = to_flint([p, h])
+    try:
+        q, rem = divmod(fp, fh)
+    except (ZeroDivisionError, ValueError):
+        return None
+    if rem != 0:
+        return None
+    return from_flint(vs, q)
 
 
 def reduce_roots(p, roots):
-    """``p`` with every ``r**2`` replaced by its argument (repeatedly)."""
+    """``p`` with ``R**2`` replaced by ``A`` for the plain roots (``D = 1``), repeatedly."""
     for _ in range(8):
         changed = False
-        for r, (a_poly, _, _) in roots.items():
-            if any(dict(m).get(r, 0) >= 2 for m in p):
-                a, b, _ = split_root(p, r, a_poly)
-                p = C.padd(a, C.pmul(b, C.pvar(r)))
+        for r, rec in roots.items():
+            if degree(rec.D) == 0 and any(dict(m).get(r, 0) >= 2 for m in p):
+                _, a, b, _ = split_root(p, rec)
+                p = C.padd(a, C.pmul(b, rec.R()))
                 changed = True
         if not changed:
             break
@@ -589,8 +633,8 @@ def reduce_roots(p, roots):
 
 
 def _root_refute(self, state, aux, active, depth):
-    """Refute a strict/non-strict fact ``g`` with a square root in it: ``P = -g`` is then ``>= 0`` (``g > 0``)
-    or ``> 0`` (``g >= 0``); ``P = a + b*r (mod r**2 - A)``."""
+    """Refute a fact ``f = -P`` with a square root in ``P``: ``f > 0`` means ``P >= 0`` is claimed (``f >= 0``:
+    ``P > 0``).  ``D**E * P = a + b*R (mod R**2 - A)``; cut the signs of ``a``, ``b``, ``b**2*A - a**2``."""
     facts = state.facts
     roots = root_facts(facts)
     cands = [i for i in sorted(active, reverse=True) if facts[i][0] == "a" and facts[i][2] in (">", ">=")
@@ -599,35 +643,39 @@ def _root_refute(self, state, aux, active, depth):
         g, strict = facts[i][1], facts[i][2] == ">"
         P = C.pscale(g, -1)
         for r in sorted(set(C.pvars(P)) & set(roots), key=lambda v: -max(dict(m).get(v, 0) for m in P)):
-            A, ir, ih = roots[r]
-            a, b, q = split_root(P, r, A)
+            rec = roots[r]
+            try:
+                E, a, b, q = split_root(P, rec)
+            except ValueError:
+                continue
             a, b = reduce_roots(a, roots), reduce_roots(b, roots)
-            g1 = reduce_roots(C.padd(C.pmul(C.pmul(b, b), A), C.pmul(a, a), -1), roots)
+            g1 = reduce_roots(C.padd(C.pmul(C.pmul(b, b), rec.A), C.pmul(a, a), -1), roots)
             plans = [("b", [(b, ">="), (g1, ">=" if strict else ">")]),
                      ("a", [(a, ">="), (C.pscale(g1, -1), ">=" if strict else ">")]),
                      ("ab", [(a, ">=" if strict else ">"), (b, ">=")])]
             for name, needs in plans:
-                got = self.cuts(state, aux, active, needs, depth)
+                pre, st0, fi = [], state, i
+                if E and degree(rec.D) > 0:  # f' = D**E * f first
+                    k = len(st0.facts)
+                    fp = C.pscale(C.pmul(C.ppow(rec.D, E), P), -1)
+                    by = {"psatz": [{"f": [[i, 1], [rec.iD, E]]}, {"f": [[k, 1]]}]}
+                    pre = [(pstr(fp), facts[i][2], by)]
+                    st0 = st0.extend([("a", fp, facts[i][2])])
+                    fi = len(st0.facts) - 1
+                got = self.cuts(st0, aux, set(active) | {fi}, needs, depth)
                 if got is None:
                     continue
                 cuts, st, idx = got
-                h = facts[ih][1]
-                # the identity in the state after the cuts (f = fact i, P = -f = a + b r + q h)
+                Rf = [[rec.ir, 1]] + ([[rec.iD, 1]] if degree(rec.D) > 0 else [])
                 if name == "b":
-                    ideal = C.padd(C.padd(C.pmul(b, b), C.pmul(C.pscale(a, 2), q), -1), C.pmul(C.pmul(q, q), h), -1)
-                    terms = [{"f": [[i, 2]]}, {"c": "2", "f": [[i, 1], [idx[0], 1], [ir, 1]]}, {"f": [[idx[1], 1]]}]
+                    terms = [{"f": [[fi, 2]]}, {"c": "2", "f": [[fi, 1], [idx[0], 1]] + Rf}, {"f": [[idx[1], 1]]}]
                 elif name == "a":
-                    ideal = C.pscale(C.padd(C.padd(C.pmul(b, b), C.pmul(C.pmul(q, q), h)),
-                                            C.pscale(C.pmul(C.pmul(b, q), C.pvar(r)), 2)), -1)
-                    terms = [{"f": [[i, 2]]}, {"c": "2", "f": [[i, 1], [idx[0], 1]]}, {"f": [[idx[1], 1]]}]
+                    terms = [{"f": [[fi, 2]]}, {"c": "2", "f": [[fi, 1], [idx[0], 1]]}, {"f": [[idx[1], 1]]}]
                 else:
-                    ideal = q
-                    terms = [{"f": [[i, 1]]}, {"f": [[idx[0], 1]]}, {"f": [[idx[1], 1], [ir, 1]]}]
-                # the reduced cut polynomials differ from a, b, g1 by multiples of the root equations
-                final = {"psatz": terms, "ideal": [[ih, pstr(ideal)]] if ideal else []}
-                final = self.fix_ideal(st, final, roots)
+                    terms = [{"f": [[fi, 1]]}, {"f": [[idx[0], 1]]}, {"f": [[idx[1], 1]] + Rf}]
+                final = self.fix_ideal(st, {"psatz": terms}, roots)
                 if final is not None:
-                    return nest(cuts, final)
+                    return nest(pre + cuts, final)
     return None
 
 
@@ -655,8 +703,8 @@ def _cuts(self, state, aux, active, needs, depth):
 
 
 def _fix_ideal(self, state, proof, roots):
-    """Complete the ideal part of a psatz step so that the identity holds exactly: the remainder must be a
-    combination of the root equations (found by exact division, one root after another)."""
+    """Complete the ideal part of a psatz step: the sum of its terms must be a combination of the root
+    equations ``h`` (found by exact division of the top powers of each root in turn)."""
     total = {}
     facts = state.facts
     for t in proof["psatz"]:
@@ -666,24 +714,33 @@ def _fix_ideal(self, state, proof, roots):
         total = C.padd(total, val)
     for j, q in proof.get("ideal", []):
         total = C.padd(total, C.pmul(C.poly(q), facts[j][1]))
-    extra = {}
+    ideal: dict = {}
     rest = total
-    for r, (a_poly, _, ih) in roots.items():
+    for _ in range(3):
+        for r, rec in roots.items():
+            while rest:
+                by = _by_power(rest, r)
+                top = max(by)
+                if top < 2:
+                    break
+                lead = by[top]  # lead * r**top = (lead / (c D**2)) * r**(top-2) * h + ...
+                qd = exact_quotient(lead, C.pscale(C.ppow(rec.D, 2), rec.c))
+                if qd is None:
+                    break
+                mult = C.pmul(qd, C.ppow(C.pvar(r), top - 2))
+                rest = C.padd(rest, C.pmul(mult, rec.h), -1)
+                ideal[rec.ih] = C.padd(ideal.get(rec.ih, {}), C.pscale(mult, -1))
         if not rest:
             break
-        a, b, q = split_root(rest, r, a_poly)
-        if q:
-            extra[ih] = C.padd(extra.get(ih, {}), C.pscale(q, -1))
-        rest = C.padd(a, C.pmul(b, C.pvar(r)))
     if rest:
         return None
-    ideal = {j: C.poly(q) for j, q in proof.get("ideal", [])}
-    for j, q in extra.items():
-        ideal[j] = C.padd(ideal.get(j, {}), q)
-    proof["ideal"] = [[j, pstr(q)] for j, q in sorted(ideal.items()) if q]
-    if not proof["ideal"]:
-        del proof["ideal"]
-    return proof
+    old = {j: C.poly(q) for j, q in proof.get("ideal", [])}
+    for j, q in ideal.items():
+        old[j] = C.padd(old.get(j, {}), q)
+    out = {"psatz": proof["psatz"]}
+    if any(old.values()):
+        out["ideal"] = [[j, pstr(q)] for j, q in sorted(old.items()) if q]
+    return out
 
 
 Search.root_refute = _root_refute
@@ -894,3 +951,102 @@ def equalities_from_opposites(facts, active):
             cuts.append((pstr(p), "=", by))
         by_canon.setdefault((key, 1 if c > 0 else -1), (i, c))
     return cuts
+
+
+def _factor_split(self, state, aux, active, depth):
+    """Refute a fact ``g`` whose negation ``-g`` factors (python-flint) as ``c * prod f_k**e_k``: cut the
+    sign of every odd-power factor (each a smaller problem), then one identity."""
+    facts = state.facts
+    for i in sorted(active, reverse=True):
+        f = facts[i]
+        if f[0] != "a" or f[2] == "=" or not f[1] or degree(f[1]) < 3 or len(f[1]) > 3000:
+            continue
+        vs, (fp,) = to_flint([C.pscale(f[1], -1)])
+        try:
+            c, fs = fp.factor()
+        except Exception:
+            continue
+        odd = [from_flint(vs, q) for q, e in fs if e % 2]
+        if len(fs) < 2 and not (len(fs) == 1 and fs[0][1] > 1):
+            continue
+        if any(degree(q) == degree(f[1]) for q in odd):
+            continue
+        strict = f[2] == ">"
+        needs, signs = [], []
+        coef = Fraction(int(c.p), int(c.q))
+        even = C.pconst(1)
+        for q, e in fs:
+            qp = from_flint(vs, q)
+            if e % 2:
+                even = C.pmul(even, C.ppow(qp, e - 1))
+            else:
+                even = C.pmul(even, C.ppow(qp, e))
+        ok = True
+        for qp in odd:  # a factor's sign: try >= 0, then <= 0 (each a cut)
+            got = None
+            for sign in (1, -1):
+                trial = self.cuts(state, aux, active, [(C.pscale(qp, sign), ">=" if strict else ">")], depth)
+                if trial is not None:
+                    got = (sign, trial)
+                    break
+            if got is None:
+                ok = False
+                break
+            signs.append(got[0])
+            needs.append(got[1])
+        if not ok:
+            continue
+        for sgn in signs:
+            coef *= sgn
+        if coef <= 0:
+            continue
+        root = _sqrt_poly(even)
+        if root is None:
+            continue
+        cuts, cur, idx = [], state, []
+        for cl, _, ix in needs:  # replay the cuts in one chain (each was proved in the base state)
+            (q, op, by), = cl
+            k = len(cur.facts)
+            cuts.append((q, op, _reindex(by, len(state.facts), k)))
+            cur = cur.extend([("a", C.poly(q), op)])
+            idx.append(k)
+        term = {"c": str(coef), "f": [[k, 1] for k in idx]} if idx else {"c": str(coef)}
+        if degree(root) > 0:
+            term["sq"] = [["1", pstr(root)]]
+        elif root:
+            term["c"] = str(coef * root.get((), Fraction(1)) ** 2)
+        final = {"psatz": [{"f": [[i, 1]]}, term]}
+        try:
+            C.psatz(final, cur.facts)
+        except C.Reject:
+            continue
+        return nest(cuts, final)
+    return None
+
+
+def _reindex(proof, base, new):
+    """A proof found with its new facts numbered from ``base``, used where they are numbered from ``new``:
+    every fact index >= ``base`` shifts by ``new - base``."""
+    return proof if base == new else _shift(proof, base, new - base)
+
+
+def _shift(p, base, delta):
+    move = (lambda i: i + delta if isinstance(i, int) and i >= base else i)  # noqa: E731
+    if isinstance(p, dict):
+        out = {}
+        for k, v in p.items():
+            if k == "f":
+                out[k] = [[move(i), e] for i, e in v]
+            elif k in ("cases", "bernstein") and isinstance(v, int):
+                out[k] = move(v)
+            elif k == "ideal":
+                out[k] = [[move(i), q] for i, q in v]
+            else:
+                out[k] = _shift(v, base, delta)
+        return out
+    if isinstance(p, list):
+        return [_shift(x, base, delta) for x in p]
+    return p
+
+
+Search.factor_split = _factor_split
