@@ -3,45 +3,41 @@
 Built on Zhang & Wang, "Improvement of the termination criterion for subdivision of the rational
 Bezier curves", Journal of Software 14(10), 2003.
 
-The names below are imported on first use, so that ``certify check`` (the certificate checker, standard
-library only) runs without the numeric dependencies installed.
+The public API is :data:`__all__`; each name is imported on first use (PEP 562), so ``import certify`` is
+cheap and a command or a worker pays only for what it uses. Layers, each importing only those below it:
+:mod:`.kernel` (primitives) < :mod:`.curve` < :mod:`.height`, :mod:`.bounds` < :mod:`.intersection`,
+:mod:`.oracle` < :mod:`.flattening`, :mod:`.arrangement` (readers: :mod:`.io`); :mod:`.ledger` and
+:mod:`.check` (the claims) stand apart; :mod:`.cli` on top.
 """
-import importlib
-import sys
-import types
+from __future__ import annotations
 
-from .errors import CertifyError, InvalidClaimError, InvalidCurveError
+import importlib
 
 __version__ = "0.1.0"
 
 _EXPORTS = {
-    "RationalBezier": "curve", "HeightEnclosure": "height", "max_height": "height", "all_bounds": "bounds",
-    "bound": "bounds", "load_curve": "io", "intersect": "intersect", "IntersectionResult": "intersect",
-    "Intersection": "intersect", "Overlap": "intersect", "arrange": "arrange", "Arrangement": "arrange",
-    "flatten": "flatten", "Flattening": "flatten",
+    "CertifyError": "errors", "InvalidClaimError": "errors", "InvalidCurveError": "errors",
+    "RationalBezier": "curve",
+    "HeightEnclosure": "height", "max_height": "height",
+    "all_bounds": "bounds", "bound": "bounds",
+    "load_curve": "io", "read": "io",
+    "intersect": "intersection", "IntersectionResult": "intersection", "Intersection": "intersection",
+    "Overlap": "intersection",
+    "arrange": "arrangement", "Arrangement": "arrangement",
+    "flatten": "flattening", "Flattening": "flattening",
 }
 
-__all__ = ["CertifyError", "InvalidClaimError", "InvalidCurveError"] + list(_EXPORTS)
+__all__ = list(_EXPORTS)
 
 
-class _Package(types.ModuleType):
-    """``certify`` with its exports imported on first use.  ``intersect``, ``arrange`` and ``flatten`` are
-    both subpackages and exported functions: as before, the package attribute is the function."""
-
-    def __getattr__(self, name):
-        if name in _EXPORTS:
-            value = getattr(importlib.import_module(f".{_EXPORTS[name]}", __name__), name)
-            types.ModuleType.__setattr__(self, name, value)
-            return value
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-    def __setattr__(self, name, value):
-        if name in _EXPORTS and isinstance(value, types.ModuleType) and value.__name__ == f"{__name__}.{name}":
-            value = getattr(value, name)  # the import system binding the subpackage: bind the function instead
-        super().__setattr__(name, value)
-
-    def __dir__(self):
-        return sorted(set(super().__dir__()) | set(_EXPORTS))
+def __getattr__(name: str):
+    module = _EXPORTS.get(name)
+    if module is None:
+        raise AttributeError(f"module 'certify' has no attribute {name!r}")
+    value = getattr(importlib.import_module(f".{module}", __name__), name)
+    globals()[name] = value
+    return value
 
 
-sys.modules[__name__].__class__ = _Package
+def __dir__():
+    return sorted(set(globals()) | set(__all__))

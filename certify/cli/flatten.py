@@ -5,6 +5,7 @@ import argparse
 import json
 
 from ..errors import InvalidCurveError
+from ..kernel.optional import pyplot
 from .inputs import INPUT_HELP, add_input_options, read_one
 
 HELP = """\
@@ -38,7 +39,7 @@ examples:
 strings (integers as "n"); error is an outward interval of the largest deviation with hi <= eps.
 --svg writes the polyline as an SVG path (exact decimals where a coordinate terminates, else 17
 significant digits). --plot draws the curve, the polyline and the worst piece (needs matplotlib:
-pip install "certify[plot]").
+pip install matplotlib).
 
 {inputs}
 
@@ -47,7 +48,7 @@ HELP = HELP.replace("{inputs}", INPUT_HELP)
 
 
 def add_parser(sub) -> None:
-    from ..flatten import CRITERIA, METHODS
+    from ..flattening import CRITERIA, METHODS
 
     p = sub.add_parser(
         "flatten",
@@ -68,7 +69,7 @@ def add_parser(sub) -> None:
 
 
 def _eps(text: str):
-    from ..flatten import check_eps
+    from ..flattening import check_eps
 
     try:
         return check_eps(text)
@@ -77,14 +78,14 @@ def _eps(text: str):
 
 
 def run(args) -> int:
-    from ..flatten import flatten
+    from ..flattening import flatten
 
     curve = read_one(args.input, args)[0]
     eps = _eps(args.eps)
     if (args.svg or args.plot) and curve.dimension != 2:
         raise InvalidCurveError("--svg and --plot draw planar curves only; this curve is 3-D")
-    if args.plot and not _have_matplotlib():
-        raise InvalidCurveError('--plot needs matplotlib: pip install "certify[plot]"')
+    if args.plot:
+        pyplot("--plot")  # before the work: MissingDependency when matplotlib is not installed
     if args.json:
         flat = flatten(curve, eps, method=args.method, criterion=args.criterion)
     else:
@@ -93,12 +94,12 @@ def run(args) -> int:
         with Console(stderr=True).status(f"flattening {args.input} ({args.method}, {args.criterion}) ..."):
             flat = flatten(curve, eps, method=args.method, criterion=args.criterion)
     if args.svg:
-        from ..flatten.output import svg
+        from ..flattening.output import svg
 
         with open(args.svg, "w") as fh:
             fh.write(svg(flat))
     if args.plot:
-        from ..flatten.output import plot
+        from ..flattening.output import plot
 
         plot(curve, flat, args.plot)
     if args.json:
@@ -108,21 +109,12 @@ def run(args) -> int:
     return 0
 
 
-def _have_matplotlib() -> bool:
-    try:
-        import matplotlib  # noqa: F401  (imported only to see that it is there)
-    except ImportError:
-        return False
-    return True
-
-
 def _table(flat, args) -> None:
     from rich.console import Console
     from rich.table import Table
 
-    from ..flatten.result import decimal_up_within
-    from ..intervals import decimal_string
-    from ..numbers import fmpq_to_fraction
+    from ..kernel.decimals import decimal_string, decimal_up_within
+    from ..kernel.numbers import fmpq_to_fraction
 
     d = flat.to_dict()
     st = flat.stats

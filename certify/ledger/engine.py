@@ -3,7 +3,7 @@ in dependency order.
 
 One time limit bounds all of a claim's checks (its ``timeout``, or ``--timeout``; CPU seconds, see
 :class:`~.options.Budget`): the methods share it — each solver call gets what is left (less a reserve for a
-``bnb`` after it), a method that finds no time left is undecided — and :func:`verify_all` runs each claim
+``bnb`` after it), a method that finds no time left is undecided — and :func:`.worker.verify_all` runs each claim
 in a worker process that is killed once the limit is passed (:mod:`.worker`), so parsing, sampling and
 every method are bounded, not only solver calls.
 """
@@ -15,18 +15,19 @@ from typing import Callable
 from ..errors import InvalidClaimError
 from .bnb import DEFAULT_SECONDS as BNB_SECONDS, bnb_prove
 from .cex import PointEvaluator, point_to_strings, random_search
-from .claims import Claim
+from .claims import EXISTS_COUNTEREXAMPLE, Claim
 from .cpuwatch import CpuWatch
 from .exact import sympy_prove
+from .exists import from_negation, negation
 from .nonempty import domain_nonempty
 from .options import WALL_FACTOR, Budget, LemmaInfo, Options, claim_limit
-from .resolve import Resolved, resolve
+from .resolved import Resolved, resolve
 from .results import ClaimResult, MethodResult
 from .verdict import decide, decide_sub, evidence, mark_stopped, proved_by, refuted_by
 from .witness import check_witness
 from .z3check import z3_exists, z3_prove
 
-__all__ = ["Options", "LemmaInfo", "run_methods", "check_subclaim", "verify_claim", "verify_all", "evidence"]
+__all__ = ["Options", "LemmaInfo", "run_methods", "check_subclaim", "verify_claim", "evidence"]
 
 #: ``on_event(role, kind, payload)``: ``("start", method name)`` before a method, ``("method", MethodResult)``
 #: after it; role ``""`` for the claim itself, ``"correction"`` / ``"condition"`` for its sub-claims.
@@ -65,6 +66,8 @@ def run_methods(claim: Claim, lemmas: dict[str, LemmaInfo], opts: Options, budge
         emit(role, "method", m)
 
     decided = ""
+    if claim.counterexample and claim.kind == "exists":
+        raise InvalidClaimError(f"claim {claim.id!r}: {EXISTS_COUNTEREXAMPLE}")
     if claim.counterexample:
         emit(role, "start", "counterexample")
         t0 = time.monotonic()
@@ -111,7 +114,7 @@ def run_methods(claim: Claim, lemmas: dict[str, LemmaInfo], opts: Options, budge
             share = min(share, left / 2)  # the certificate search leaves the later methods half
         emit(role, "start", name)
         r = _run_one(name, res, claim, lemmas, share, opts)
-        if r.status == "proved" and name in ("sympy", "bnb"):
+        if r.status == "proved" and name in ("sympy", "bnb") and claim.kind != "exists":
             cpu = max(0.01, min(budget.left() - _MARGIN, 2.0))
             with CpuWatch(cpu):
                 ok, how = domain_nonempty(res, cpu * WALL_FACTOR)
@@ -141,6 +144,9 @@ def _run_one(name, res, claim, lemmas, timeout, opts) -> MethodResult:
 
 
 def _run_one_inner(name, res, claim, lemmas, timeout, opts) -> MethodResult:
+    if claim.kind == "exists" and name in ("sympy", "bnb", "lemmas"):
+        neg = negation(res)  # these methods prove "for all": they check that no point satisfies the formula
+        return from_negation(_run_one_inner(name, neg, neg.claim, lemmas, timeout, opts), res)
     t0 = time.monotonic()
     try:
         if name == "z3":
@@ -180,6 +186,9 @@ def _lemmas(res: Resolved, claim: Claim, lemmas: dict[str, LemmaInfo], timeout: 
             why = "not checked in this run" if info is None else f"verdict {info.verdict}"
             return MethodResult("lemmas", "undecided", time.monotonic() - t0,
                                 {"uses": claim.uses, "reason": f"used claim {u!r} is not proved ({why})"})
+        if info.claim.kind == "exists":
+            return MethodResult("lemmas", "undecided", time.monotonic() - t0,
+                                {"uses": claim.uses, "reason": f"used claim {u!r} is an exists-claim, not a lemma"})
         lr = resolve(info.claim)
         hyps.append((lr.domain, lr.formula))
     r = z3_prove(res, max(0.01, timeout - (time.process_time() - c0)), name="lemmas", lemmas=hyps)
@@ -204,7 +213,7 @@ def verify_claim(claim: Claim, lemmas: dict[str, LemmaInfo] | None = None, opts:
                  budget: Budget | None = None, on_event: EventHook | None = None) -> ClaimResult:
     """Check one claim in this process and decide its verdict (``refuted``/``erratum``/``conditional``/
     ``proved``/``open``).  The claim's limit (``budget``, default: starting now) is shared cooperatively by
-    its checks and its correction / condition; only :func:`verify_all` (a worker process per claim) also
+    its checks and its correction / condition; only :func:`.worker.verify_all` (a worker process per claim) also
     stops a check that does not return."""
     lemmas = lemmas or {}
     opts = opts or Options()
@@ -228,14 +237,3 @@ def _timed_out(m: MethodResult) -> bool:
     """A method that gave up because its share of the time limit ran out (Z3: reason ``timeout``/``canceled``)."""
     reason = str(m.details.get("reason", ""))
     return m.status == "undecided" and ("timeout" in reason or "canceled" in reason)
-
-
-def verify_all(claims: list[Claim], opts: Options | None = None, jobs: int = 1, progress=None,
-               isolate: bool = True) -> list[ClaimResult]:
-    """Check ``claims`` in dependency order; results keep the input order.
-
-    ``isolate`` (default): in ``jobs`` worker processes, each claim killed at its time limit (verdict
-    ``open``, reason ``timeout``); ``isolate=False``: in this process, one claim after the other."""
-    from .worker import run_claims
-
-    return run_claims(claims, opts or Options(), jobs=jobs, progress=progress, isolate=isolate)

@@ -8,7 +8,7 @@ from __future__ import annotations
 import time
 
 from .results import MethodResult
-from .resolve import Resolved
+from .resolved import Resolved
 
 
 def sos_prove(res: Resolved, timeout: float) -> MethodResult:
