@@ -755,17 +755,7 @@ def gram(g):
     n = len(b)
     need(len(m) == n and all(len(r) == n for r in m), "the Gram matrix must be square, one row per basis entry")
     need(all(m[i][j] == m[j][i] for i in range(n) for j in range(i)), "the Gram matrix is not symmetric")
-    a = [r[:] for r in m]
-    for k in range(n):
-        need(a[k][k] >= 0, "the Gram matrix is not positive semidefinite (negative pivot)")
-        if a[k][k] == 0:
-            need(all(a[i][k] == 0 for i in range(k + 1, n)), "the Gram matrix is not positive semidefinite")
-            continue
-        for i in range(k + 1, n):
-            if a[i][k]:
-                r = a[i][k] / a[k][k]
-                for j in range(k + 1, n):
-                    a[i][j] -= r * a[k][j]
+    need(semidefinite(m), "the Gram matrix is not positive semidefinite")
     s = {}
     for i in range(n):
         row = {}
@@ -774,6 +764,21 @@ def gram(g):
                 row = padd(row, pscale(b[j], m[i][j]))
         s = padd(s, pmul(b[i], row))
     return s
+
+
+def semidefinite(m) -> bool:
+    """Whether the symmetric rational matrix ``m`` is positive semidefinite, by exact LDL^T: no negative
+    pivot, and a zero pivot only with a zero column below it."""
+    a, n = [r[:] for r in m], len(m)
+    for k in range(n):
+        if a[k][k] < 0 or (a[k][k] == 0 and any(a[i][k] for i in range(k + 1, n))):
+            return False
+        for i in range(k + 1, n):
+            if a[k][k] and a[i][k]:
+                r = a[i][k] / a[k][k]
+                for j in range(k + 1, n):
+                    a[i][j] -= r * a[k][j]
+    return True
 
 
 def bernstein(p, facts):

@@ -109,9 +109,15 @@ def test_shipped_gram_matrix_made_indefinite_is_rejected():
 def test_shipped_sub_box_dropped_is_rejected():
     cid, c, path = _find(lambda s: "bernstein" in s and len(s["boxes"]) > 1)
     m = copy.deepcopy(c)
-    _at(m, path)["boxes"].pop(0)
-    with pytest.raises(C.Reject, match="cover"):
-        C.check_certificate(m, _lemma_texts(c))
+    boxes = _at(c, path)["boxes"]
+    messages = []
+    for k in range(len(boxes)):  # an inner box dropped leaves a gap; an outer one also shrinks the hull
+        m = copy.deepcopy(c)
+        _at(m, path)["boxes"].pop(k)
+        with pytest.raises(C.Reject, match="cover|range") as exc:
+            C.check_certificate(m, _lemma_texts(c))
+        messages.append(str(exc.value))
+    assert any("cover" in msg for msg in messages) or len(boxes) == 2
 
 
 def test_shipped_hypothesis_removed_is_rejected():
@@ -162,6 +168,7 @@ where = "test"
 statement = "a square"
 formula = "x**2 - 2*x + 1 >= 0"
 domain = []
+variables = ["x"]
 expected = "proved"
 
 [[claim]]
@@ -194,23 +201,29 @@ expected = "proved"
     assert "u.false: checked" in r.stdout
 
 
-def _sos(formula, domain, seconds=60.0):
-    c = claim_from_dict({"id": "s.test", "where": "t", "statement": "t", "formula": formula, "domain": domain,
-                         "expected": "proved", "methods": ["sos"], "timeout": seconds})
+def _sos(formula, domain, seconds=60.0, variables=None):
+    raw = {"id": "s.test", "where": "t", "statement": "t", "formula": formula, "domain": domain,
+           "expected": "proved", "methods": ["sos"], "timeout": seconds}
+    c = claim_from_dict(raw | ({"variables": variables} if variables else {}))
     return verify_claim(c, {}, Options(samples=0))
 
 
+SLOW = pytest.mark.slow  # a few CPU seconds each
 SOS_TRUE = [
-    ("x0**5 + x1**5 + x2**5 + x3**5 + x4**5 >= 5*x0*x1*x2*x3*x4",
-     ["x0 >= 0", "x1 >= 0", "x2 >= 0", "x3 >= 0", "x4 >= 0"]),
-    ("x0/(x1 + x2) + x1/(x2 + x3) + x2/(x3 + x0) + x3/(x0 + x1) >= 2", ["x0 > 0", "x1 > 0", "x2 > 0", "x3 > 0"]),
+    pytest.param("x0**5 + x1**5 + x2**5 + x3**5 + x4**5 >= 5*x0*x1*x2*x3*x4",
+                 ["x0 >= 0", "x1 >= 0", "x2 >= 0", "x3 >= 0", "x4 >= 0"], marks=SLOW),
+    pytest.param("x0/(x1 + x2) + x1/(x2 + x3) + x2/(x3 + x0) + x3/(x0 + x1) >= 2",
+                 ["x0 > 0", "x1 > 0", "x2 > 0", "x3 > 0"], marks=SLOW),
     ("x0/(x1 + x2) + x1/(x0 + x2) + x2/(x0 + x1) >= 3/2", ["x0 > 0", "x1 > 0", "x2 > 0"]),
 ]
 SOS_FALSE = [
-    ("x0**5 + x1**5 + x2**5 + x3**5 + x4**5 >= 505/100*x0*x1*x2*x3*x4",
-     ["x0 >= 0", "x1 >= 0", "x2 >= 0", "x3 >= 0", "x4 >= 0"]),
-    ("x0/(x1 + x2) + x1/(x2 + x3) + x2/(x3 + x0) + x3/(x0 + x1) >= 201/100", ["x0 > 0", "x1 > 0", "x2 > 0", "x3 > 0"]),
-    ("x0/(x1 + x2) + x1/(x2 + x3) + x2/(x3 + x0) + x3/(x0 + x1) > 2", ["x0 > 0", "x1 > 0", "x2 > 0", "x3 > 0"]),
+    pytest.param("x0**5 + x1**5 + x2**5 + x3**5 + x4**5 >= 505/100*x0*x1*x2*x3*x4",
+                 ["x0 >= 0", "x1 >= 0", "x2 >= 0", "x3 >= 0", "x4 >= 0"], marks=SLOW),
+    pytest.param("x0/(x1 + x2) + x1/(x2 + x3) + x2/(x3 + x0) + x3/(x0 + x1) >= 201/100",
+                 ["x0 > 0", "x1 > 0", "x2 > 0", "x3 > 0"], marks=SLOW),
+    pytest.param("x0/(x1 + x2) + x1/(x2 + x3) + x2/(x3 + x0) + x3/(x0 + x1) > 2",
+                 ["x0 > 0", "x1 > 0", "x2 > 0", "x3 > 0"], marks=SLOW),
+    ("x0/(x1 + x2) + x1/(x0 + x2) + x2/(x0 + x1) >= 151/100", ["x0 > 0", "x1 > 0", "x2 > 0"]),
 ]
 
 
@@ -230,7 +243,7 @@ def test_sos_method_never_proves_false_claims(formula, domain):
 @settings(max_examples=25, deadline=None)
 @given(st.integers(-3, 3), st.integers(-4, 4), st.integers(-3, 3))
 def test_sos_method_on_quadratics_proves_exactly_the_true_ones(a, b, c):
-    r = _sos(f"{a}*x**2 + {b}*x + {c} >= 0", [], 10.0)
+    r = _sos(f"{a}*x**2 + {b}*x + {c} >= 0", [], 10.0, ["x"])
     true = (a > 0 and b * b <= 4 * a * c) or (a == 0 and b == 0 and c >= 0)
     if r.verdict == "proved":
         assert true

@@ -74,7 +74,7 @@ def test_gram_matrix_made_indefinite_is_rejected():
     c["proof"]["cases"][0]["psatz"][1]["gram"] = {"basis": ["x", "y", "1"],
                                                  "matrix": [["1", "-1", "0"], ["-1", "1", "0"], ["0", "0", "-1"]]}
     c["proof"]["cases"][0]["psatz"].append({"c": "1"})
-    assert "negative pivot" in rejects(c)
+    assert "positive semidefinite" in rejects(c)  # by its negative pivot
 
 
 def test_asymmetric_gram_matrix_is_rejected():

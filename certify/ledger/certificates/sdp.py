@@ -339,7 +339,7 @@ def round_exact(blocks, scalars, qv, xv):
                 sol[b] = val
         if any(sol[k] < 0 for k in live if scalars[k].nonneg):
             continue
-        if all(psd(g) for g in grams) and exact_identity(blocks, scalars, grams, sol):
+        if all(C.semidefinite(g) for g in grams) and exact_identity(blocks, scalars, grams, sol):
             return grams, sol
     return None
 
@@ -383,7 +383,7 @@ def _round_rref(blocks, scalars, qv, xv, unknowns, cols, rows, live):
                 sol[b] = vals[newj]
         if any(sol[k] < 0 for k in live if scalars[k].nonneg):
             continue
-        if all(psd(g) for g in grams) and exact_identity(blocks, scalars, grams, sol):
+        if all(C.semidefinite(g) for g in grams) and exact_identity(blocks, scalars, grams, sol):
             return grams, sol
     return None
 
@@ -410,25 +410,6 @@ def _solve_consistent(mat, rhs):
             return None
         y[c, 0] = red[r, n]
     return y
-
-
-def psd(m) -> bool:
-    """Exact LDL^T test (the checker's rule)."""
-    n = len(m)
-    a = [r[:] for r in m]
-    for k in range(n):
-        if a[k][k] < 0:
-            return False
-        if a[k][k] == 0:
-            if any(a[i][k] != 0 for i in range(k + 1, n)):
-                return False
-            continue
-        for i in range(k + 1, n):
-            if a[i][k]:
-                r = a[i][k] / a[k][k]
-                for j in range(k + 1, n):
-                    a[i][j] -= r * a[k][j]
-    return True
 
 
 def exact_identity(blocks, scalars, grams, sol) -> bool:
