@@ -12,7 +12,8 @@
 
 Writes ``benchmarks/results/certificates.json`` and prints the tables.
 
-Usage: ``python benchmarks/bench_certificates.py [--jobs N] [--timeout S] [--skip-outside] [--skip-solvers]``
+Usage: ``python benchmarks/bench_certificates.py [--jobs N] [--timeout S] [--sweep-timeout S] [--solver-seconds S]
+[--skip-outside] [--skip-solvers]``
 """
 from __future__ import annotations
 
@@ -20,6 +21,7 @@ import argparse
 import json
 import os
 import platform
+import resource
 import statistics
 import subprocess
 import sys
@@ -73,12 +75,40 @@ def shipped_certificates() -> dict:
         rows.append({"id": cid, "verdict": certs[cid]["verdict"], "bytes": (SHIPPED / f"{cid}.json").stat().st_size,
                      "check_cpu_s": round(time.process_time() - t0, 4), "status": status,
                      "kinds": sorted(kinds(certs[cid]))})
-    t0 = time.monotonic()
+    t0, ru0 = time.monotonic(), resource.getrusage(resource.RUSAGE_CHILDREN)
     r = subprocess.run([sys.executable, "-S", "-m", "certify.check", str(SHIPPED), "--ledger",
                         str(ROOT / "proofs" / "claims")], cwd=ROOT, capture_output=True, text=True,
                        env={"PYTHONPATH": str(ROOT)})
-    cli = {"wall_s": round(time.monotonic() - t0, 2), "exit": r.returncode, "summary": r.stdout.strip().splitlines()[-1:]}
+    ru = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = ru.ru_utime + ru.ru_stime - ru0.ru_utime - ru0.ru_stime
+    cli = {"wall_s": round(time.monotonic() - t0, 2), "cpu_s": round(cpu, 2), "exit": r.returncode, "summary": r.stdout.strip().splitlines()[-1:]}
     return {"rows": rows, "cli": cli}
+
+
+def coverage(rows) -> dict:
+    """Per ledger file and verdict: claims whose shipped certificate the checker accepts / all such claims;
+    and for each claim without one, the reason the writer recorded (``index.json``)."""
+    import tomllib
+
+    ok = {r["id"] for r in rows if r["status"] == "checked"}
+    try:
+        index = json.loads((SHIPPED / "index.json").read_text())["claims"]
+    except (OSError, ValueError, KeyError):
+        index = {}
+    table, missing = {}, {}
+    for f in sorted((ROOT / "proofs" / "claims").glob("*.toml")):
+        for e in tomllib.loads(f.read_text()).get("claim", []):
+            v = e.get("expected")
+            if v == "open":
+                continue
+            cell = table.setdefault(f.name, {}).setdefault(v, [0, 0])
+            cell[1] += 1
+            if e["id"] in ok:
+                cell[0] += 1
+            else:
+                missing[e["id"]] = {"file": f.name, "verdict": v,
+                                    "reason": index.get(e["id"], {}).get("reason", "not in this run")}
+    return {"table": table, "missing": missing}
 
 
 def kinds(cert) -> set:
@@ -116,7 +146,9 @@ def run_route(claims, methods, timeout, jobs):
     return res, time.monotonic() - t0
 
 
-def outside(timeout: float, jobs: int) -> dict:
+def outside(timeout: float, jobs: int, sweep: float) -> dict:
+    """The sos route alone on every true outside claim (``sweep`` CPU s each); the sos.toml family also by
+    z3, sympy and bnb alone, and its false claims by sos alone (``timeout`` CPU s each)."""
     from certify.ledger.loader import load_claims
 
     files = sorted(OUTSIDE.glob("*.toml"))
@@ -124,8 +156,12 @@ def outside(timeout: float, jobs: int) -> dict:
     true = [c for c in claims if c.expected == "proved" and c.kind != "exists"]
     false = [c for c in claims if c.expected == "refuted" and c.kind != "exists" and c.source == "sos.toml"]
     family = [c for c in true if c.source == "sos.toml"]
-    out = {"timeout_cpu_s": timeout, "rows": []}
-    sos, wall = run_route(true, ["sos"], timeout, jobs)
+    out = {"timeout_cpu_s": timeout, "sweep_timeout_cpu_s": sweep, "rows": []}
+    rest = [c for c in true if c.source != "sos.toml"]
+    fam_sos, wall = run_route(family, ["sos"], timeout, jobs)
+    rest_sos, wall2 = run_route(rest, ["sos"], sweep, jobs)
+    by_id = {c.id: r for c, r in zip(family + rest, fam_sos + rest_sos)}
+    sos, wall = [by_id[c.id] for c in true], wall + wall2
     out["sos_wall_s"] = round(wall, 1)
     other = {}
     for m in ("z3", "sympy", "bnb"):
@@ -191,6 +227,9 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--timeout", type=float, default=60.0, help="CPU seconds per claim and route")
+    ap.add_argument("--sweep-timeout", type=float, default=10.0,
+                    help="CPU seconds per claim of the sos route on the outside claims outside sos.toml")
+    ap.add_argument("--solver-seconds", type=float, default=60.0, help="CPU seconds per SDP solver and problem")
     ap.add_argument("--skip-outside", action="store_true")
     ap.add_argument("--skip-solvers", action="store_true")
     args = ap.parse_args(argv)
@@ -205,15 +244,18 @@ def main(argv=None) -> int:
           f"{statistics.median(sizes) if sizes else 0:.0f} B, max {max(sizes) if sizes else 0} B, total "
           f"{sum(sizes) / 1e6:.2f} MB; check CPU median {statistics.median(times) if times else 0:.3f} s, max "
           f"{max(times) if times else 0:.2f} s, total {sum(times):.1f} s; `python -S -m certify.check`: "
-          f"{ship['cli']['wall_s']} s wall, exit {ship['cli']['exit']}")
+          f"{ship['cli']['cpu_s']} s CPU ({ship['cli']['wall_s']} s wall), exit {ship['cli']['exit']}")
+    cov = result["shipped"]["coverage"] = coverage(rows)
+    for f, d in cov["table"].items():
+        print(f"  {f}: " + ", ".join(f"{v} {a}/{b}" for v, (a, b) in sorted(d.items())))
     for r in sorted(rows, key=lambda r: -r["check_cpu_s"])[:5]:
         print(f"  slowest: {r['id']} {r['check_cpu_s']} s, {r['bytes']} B, {', '.join(r['kinds'])}")
     if not args.skip_solvers:
-        result["solvers"] = solvers(min(args.timeout, 60.0))
+        result["solvers"] = solvers(args.solver_seconds)
         for name, d in result["solvers"].items():
             print(f"  {name}: " + ", ".join(f"{s} {v['cpu_s']} s {'ok' if v['certified'] else 'no'}" for s, v in d.items()))
     if not args.skip_outside:
-        result["outside"] = outside(args.timeout, args.jobs)
+        result["outside"] = outside(args.timeout, args.jobs, args.sweep_timeout)
         o = result["outside"]
         cpu = [r["cpu_s"] for r in o["rows"] if r["sos"] == "proved" and r["cpu_s"] is not None]
         o["cpu_s_proved"] = quantiles(cpu)

@@ -4,6 +4,7 @@ input, and runs where z3, SymPy, python-flint and numpy are not installed."""
 from __future__ import annotations
 
 import ast
+import importlib.util
 import copy
 import json
 import subprocess
@@ -299,6 +300,14 @@ def test_checker_imports_only_the_standard_library():
     floats = [n for n in ast.walk(tree) if (isinstance(n, ast.Constant) and isinstance(n.value, float))
               or (isinstance(n, ast.Name) and n.id == "float")]
     assert not floats, "no floating point in the checker"
+
+
+def test_layer_test_agrees_the_checker_is_standard_library_only():
+    spec = importlib.util.spec_from_file_location("layers", ROOT / "tests" / "architecture" / "test_layers.py")
+    layers = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(layers)
+    assert layers.LAYERS["certify.check"] == 0  # below everything of certify but its errors
+    assert layers.imports(ROOT / "certify" / "check.py") == set()  # and it imports none of certify at all
 
 
 def test_checker_runs_without_any_third_party_package(tmp_path):

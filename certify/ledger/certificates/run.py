@@ -6,6 +6,8 @@ from __future__ import annotations
 import json
 import multiprocessing
 import os
+import resource
+import signal
 import time
 from multiprocessing.connection import wait
 
@@ -13,6 +15,8 @@ from . import build, write
 
 
 def _task(conn, raw, verdict, cex, witness, lemma_raws, seconds, directory):
+    cpu = int(2 * seconds) + 10  # the search stops itself after `seconds` CPU s; this is the backstop
+    resource.setrlimit(resource.RLIMIT_CPU, (cpu, cpu + 5))
     try:
         cert, why = build(raw, verdict, cex, witness, lemma_raws, seconds)
         if cert is not None:
@@ -42,7 +46,7 @@ def write_all(claims, results, directory: str, jobs: int = 1, seconds: float = 6
     done: dict = {}
     running: dict = {}
     ctx = multiprocessing.get_context("fork")
-    limit = 3 * seconds + 30  # wall seconds (the search counts CPU seconds; the machine may be shared)
+    limit = 20 * seconds + 120  # wall seconds, only against a hang: limits count CPU seconds (a shared machine)
     pending = list(todo)
     while pending or running:
         ready = [(c, r) for c, r in pending if all(u in done or u not in by_id for u in deps[c.id])]
@@ -67,7 +71,8 @@ def write_all(claims, results, directory: str, jobs: int = 1, seconds: float = 6
                 except (EOFError, OSError):
                     out = ("no", "the search process died", 0)
             elif not p.is_alive():
-                out = ("no", f"the search process died (exit {p.exitcode})", 0)
+                out = ("no", "CPU limit of the search process" if p.exitcode == -signal.SIGXCPU else
+                       f"the search process died (exit {p.exitcode})", 0)
             elif time.monotonic() - t0 > limit:
                 p.kill()
                 out = ("no", f"time limit ({limit:.0f} s wall)", 0)
