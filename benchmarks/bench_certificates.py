@@ -13,7 +13,7 @@
 Writes ``benchmarks/results/certificates.json`` and prints the tables.
 
 Usage: ``python benchmarks/bench_certificates.py [--jobs N] [--timeout S] [--sweep-timeout S] [--solver-seconds S]
-[--skip-outside] [--skip-solvers]``
+[--skip-shipped] [--skip-outside] [--skip-solvers]`` (a partial run keeps the other parts of the JSON)
 """
 from __future__ import annotations
 
@@ -230,26 +230,28 @@ def main(argv=None) -> int:
     ap.add_argument("--sweep-timeout", type=float, default=10.0,
                     help="CPU seconds per claim of the sos route on the outside claims outside sos.toml")
     ap.add_argument("--solver-seconds", type=float, default=60.0, help="CPU seconds per SDP solver and problem")
+    ap.add_argument("--skip-shipped", action="store_true")
     ap.add_argument("--skip-outside", action="store_true")
     ap.add_argument("--skip-solvers", action="store_true")
     args = ap.parse_args(argv)
     result = {"date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
               "machine": {"python": platform.python_version(), "cpus": os.cpu_count(), "platform": platform.platform()}}
-    ship = shipped_certificates()
-    rows = ship["rows"]
-    sizes, times = [r["bytes"] for r in rows], [r["check_cpu_s"] for r in rows]
-    result["shipped"] = {"count": len(rows), "checked": sum(r["status"] == "checked" for r in rows),
-                         "bytes": quantiles(sizes), "check_cpu_s": quantiles(times), "cli": ship["cli"], "rows": rows}
-    print(f"shipped certificates: {len(rows)}, {result['shipped']['checked']} checked; size median "
-          f"{statistics.median(sizes) if sizes else 0:.0f} B, max {max(sizes) if sizes else 0} B, total "
-          f"{sum(sizes) / 1e6:.2f} MB; check CPU median {statistics.median(times) if times else 0:.3f} s, max "
-          f"{max(times) if times else 0:.2f} s, total {sum(times):.1f} s; `python -S -m certify.check`: "
-          f"{ship['cli']['cpu_s']} s CPU ({ship['cli']['wall_s']} s wall), exit {ship['cli']['exit']}")
-    cov = result["shipped"]["coverage"] = coverage(rows)
-    for f, d in cov["table"].items():
-        print(f"  {f}: " + ", ".join(f"{v} {a}/{b}" for v, (a, b) in sorted(d.items())))
-    for r in sorted(rows, key=lambda r: -r["check_cpu_s"])[:5]:
-        print(f"  slowest: {r['id']} {r['check_cpu_s']} s, {r['bytes']} B, {', '.join(r['kinds'])}")
+    if not args.skip_shipped:
+        ship = shipped_certificates()
+        rows = ship["rows"]
+        sizes, times = [r["bytes"] for r in rows], [r["check_cpu_s"] for r in rows]
+        result["shipped"] = {"count": len(rows), "checked": sum(r["status"] == "checked" for r in rows),
+                             "bytes": quantiles(sizes), "check_cpu_s": quantiles(times), "cli": ship["cli"], "rows": rows}
+        print(f"shipped certificates: {len(rows)}, {result['shipped']['checked']} checked; size median "
+              f"{statistics.median(sizes) if sizes else 0:.0f} B, max {max(sizes) if sizes else 0} B, total "
+              f"{sum(sizes) / 1e6:.2f} MB; check CPU median {statistics.median(times) if times else 0:.3f} s, max "
+              f"{max(times) if times else 0:.2f} s, total {sum(times):.1f} s; `python -S -m certify.check`: "
+              f"{ship['cli']['cpu_s']} s CPU ({ship['cli']['wall_s']} s wall), exit {ship['cli']['exit']}")
+        cov = result["shipped"]["coverage"] = coverage(rows)
+        for f, d in cov["table"].items():
+            print(f"  {f}: " + ", ".join(f"{v} {a}/{b}" for v, (a, b) in sorted(d.items())))
+        for r in sorted(rows, key=lambda r: -r["check_cpu_s"])[:5]:
+            print(f"  slowest: {r['id']} {r['check_cpu_s']} s, {r['bytes']} B, {', '.join(r['kinds'])}")
     if not args.skip_solvers:
         result["solvers"] = solvers(args.solver_seconds)
         for name, d in result["solvers"].items():
@@ -268,7 +270,11 @@ def main(argv=None) -> int:
                 print(f"  {r['id']}: sos {r['sos']} ({r['cpu_s']} s), " +
                       ", ".join(f"{k} {v}" for k, v in r["other_routes"].items()))
     OUT.parent.mkdir(parents=True, exist_ok=True)
-    OUT.write_text(json.dumps(result, indent=1) + "\n")
+    try:  # a partial run (--skip-...) keeps the other parts of the last one
+        old = json.loads(OUT.read_text())
+    except (OSError, ValueError):
+        old = {}
+    OUT.write_text(json.dumps(old | result, indent=1) + "\n")
     print(f"saved {OUT.relative_to(ROOT)}")
     return 0
 

@@ -48,12 +48,53 @@ def domain_point(text: dict, tries: int = 400, seed: str = "") -> dict | None:
     return None
 
 
+def _coordinate(v: Fraction) -> str:
+    """``v`` in the formula language, short: ``p*2**-k`` for a dyadic with a long denominator."""
+    q = v.denominator
+    if q > 10 ** 40 and q & (q - 1) == 0:
+        return f"{v.numerator}*2**-{q.bit_length() - 1}"
+    return str(v)
+
+
+def solver_domain_point(text: dict, seconds: float = 5.0) -> dict | None:
+    """A domain point from a Z3 model of the claim's hypotheses (domain and definedness), for domains that
+    the sample points miss (tiny widths such as 2**-1060); nothing trusted: the checker checks the point."""
+    try:
+        import z3
+
+        from ..claims import claim_from_dict
+        from ..resolved import resolve
+        from ..z3check import _encode, _solver, model_candidates, model_points
+    except ImportError:
+        return None
+    raw = {"id": "certificate.domain", "where": "-", "statement": "-", "formula": text["formula"],
+           "domain": list(text["domain"]), "kind": text.get("kind", "forall"), "expected": "proved"}
+    try:
+        res = resolve(claim_from_dict(raw))
+        enc, dom, _, defined, _ = _encode(res, None, False)
+        s = _solver(seconds)
+        s.add(*(dom + defined + enc.guards))
+        if s.check() != z3.sat:
+            return None
+        cons, conds, form, _ = C.resolve(text["formula"], text["domain"], text.get("kind", "forall"))
+        for point in model_points(model_candidates(s.model(), enc, res), res, exact=False):
+            pt = {str(k): _coordinate(Fraction(int(v.p), int(v.q))) for k, v in point.items()}
+            try:
+                C.at_point(pt, cons, conds, form, None)
+                return pt
+            except C.Reject:
+                continue
+    except Exception:  # an encoding or solver failure only means no point from here
+        return None
+    return None
+
+
 def prove_text(text: dict, lemmas: dict, seconds: float, negate: bool = False) -> tuple[dict | None, list, str]:
     """``(proof, used lemma ids, reason)`` for a forall claim text (``negate``: its formula fails everywhere)."""
     search = Search(seconds)
     proof: dict = {}
     if not negate:
-        pt = domain_point(text)
+        pt = domain_point(text) or solver_domain_point(text, min(5.0, seconds / 4))
         if pt is None:
             return None, [], "no point of the domain found (non-vacuity)"
         proof["nonempty"] = pt

@@ -43,9 +43,9 @@ def solve(blocks: list[Block], scalars: list[lp.Column], time_limit: float = 20.
     vanish there: facial reduction, so that the rounded Gram matrices can be positive definite)."""
     import time
 
-    t0 = time.monotonic()
+    t0 = time.process_time()  # CPU seconds, as every limit of the ledger
     for _ in range(4):  # drop basis entries the solution does not use (a zero diagonal entry), re-solve
-        got = _solve(blocks, scalars, max(0.1, time_limit - (time.monotonic() - t0)))
+        got = _solve(blocks, scalars, max(0.1, time_limit - (time.process_time() - t0)))
         if got is None or got[0] == "exact":
             return None if got is None else got[1]
         _, qv, xv = got
@@ -58,7 +58,7 @@ def solve(blocks: list[Block], scalars: list[lp.Column], time_limit: float = 20.
         if all(p is not None and len(p.basis) == len(b.basis) for p, b in zip(pruned, blocks)):
             break
         blocks = [p for p in pruned if p is not None]
-        if not blocks or time.monotonic() - t0 > time_limit:
+        if not blocks or time.process_time() - t0 > time_limit:
             return None
     if zero_ok is None:
         return None
@@ -67,7 +67,7 @@ def solve(blocks: list[Block], scalars: list[lp.Column], time_limit: float = 20.
         return None
     reduced = [reduce_block(b, zeros) for b in blocks]
     reduced = [b for b in reduced if b is not None]
-    left = time_limit - (time.monotonic() - t0)
+    left = time_limit - (time.process_time() - t0)
     if not reduced or left <= 0.1:
         return None
     got = _solve(reduced, scalars, left)
@@ -231,7 +231,8 @@ def _solve(blocks: list[Block], scalars: list[lp.Column], time_limit: float):
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            opts = {"CLARABEL": {"time_limit": time_limit}, "SCS": {"time_limit_secs": time_limit, "eps": 1e-9},
+            wall = 4 * time_limit + 1  # the solvers' limits count wall seconds: room for a shared machine
+            opts = {"CLARABEL": {"time_limit": wall}, "SCS": {"time_limit_secs": wall, "eps": 1e-9},
                     "CVXOPT": {}}.get(SOLVER, {})
             prob.solve(solver=SOLVER, verbose=False, **opts)
     except (cp.error.SolverError, ValueError, ArithmeticError) as exc:
