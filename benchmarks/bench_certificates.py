@@ -157,7 +157,8 @@ def outside(timeout: float, jobs: int, sweep: float) -> dict:
     false = [c for c in claims if c.expected == "refuted" and c.kind != "exists" and c.source == "sos.toml"]
     family = [c for c in true if c.source == "sos.toml"]
     out = {"timeout_cpu_s": timeout, "sweep_timeout_cpu_s": sweep, "rows": []}
-    rest = [c for c in true if c.source != "sos.toml"]
+    rest = [c for c in true if c.source != "sos.toml"] if sweep > 0 else []  # --sweep-timeout 0: the family only
+    true = family + rest
     fam_sos, wall = run_route(family, ["sos"], timeout, jobs)
     rest_sos, wall2 = run_route(rest, ["sos"], sweep, jobs)
     by_id = {c.id: r for c, r in zip(family + rest, fam_sos + rest_sos)}

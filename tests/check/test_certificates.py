@@ -25,7 +25,7 @@ LEDGER = ROOT / "proofs" / "claims"
 
 
 def shipped():
-    return {p.stem: json.loads(p.read_text()) for p in sorted(SHIPPED.glob("*.json"))}
+    return {p.stem: json.loads(p.read_text()) for p in sorted(SHIPPED.glob("*.json")) if p.stem != "index"}
 
 
 def index():
@@ -33,10 +33,17 @@ def index():
 
 
 def test_shipped_certificates_are_checked_against_the_ledger():
-    results = C.check_dir(str(SHIPPED), C.load_ledger(str(LEDGER)))
+    led = C.load_ledger(str(LEDGER))
+    results = C.check_dir(str(SHIPPED), led)  # texts, verdict and sha256 of each file against its entry
     bad = {k: v for k, v in results.items() if v != "checked"}
     assert not bad, bad
-    assert len(results) >= 150
+    assert set(results) == {k for k, v in index()["claims"].items() if v["status"] == "certified"}
+    for cid, cert in shipped().items():  # refutations ship their counterexample, errata their correction
+        if cert["verdict"] in ("refuted", "erratum", "conditional") and cert["claim"]["kind"] != "exists":
+            assert "counterexample" in cert, cid
+        role = {"erratum": "correction", "conditional": "condition"}.get(cert["verdict"])
+        assert role is None or "proof" in cert[role], cid
+        assert cert["verdict"] == led[cid]["expected"], cid
 
 
 def test_index_lists_every_decided_claim_with_its_certificate_or_the_reason():
@@ -194,7 +201,8 @@ expected = "proved"
                         "--quiet", "--certificate-seconds", "20"], cwd=ROOT, capture_output=True, text=True,
                        timeout=600)
     assert r.returncode == 0, r.stdout + r.stderr
-    assert sorted(p.name for p in out.glob("*.json")) == ["u.exists.json", "u.false.json", "u.square.json"]
+    names = sorted(p.name for p in out.glob("*.json"))
+    assert names == ["index.json", "u.exists.json", "u.false.json", "u.square.json"]
     r = subprocess.run([sys.executable, "-m", "certify", "check", str(out), "--ledger", str(claims)],
                        cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert r.returncode == 0 and "3 checked, 0 rejected" in r.stdout, r.stdout + r.stderr
