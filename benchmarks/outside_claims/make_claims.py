@@ -533,6 +533,42 @@ add(F, "def.recip.nocond", "1/x + 1/y >= 4/(x + y) -- mutant: positivity dropped
     cex={"x0": "1", "y0": "-1/2"})
 
 
+# ---------------------------------------------------------------- sos.toml: AM-GM type (>= 5 variables, degree >= 5), cyclic rational (>= 4 variables)
+F = "sos"
+SHAPIRO = "H. S. Shapiro, Problem 4603, Amer. Math. Monthly 61 (1954) 571; " + MITR
+P5 = ["x0 >= 0", "x1 >= 0", "x2 >= 0", "x3 >= 0", "x4 >= 0"]
+S4 = ["x0 > 0", "x1 > 0", "x2 > 0", "x3 > 0"]
+ONES5 = {f"x{i}": "1" for i in range(5)}
+ONES4 = {f"x{i}": "1" for i in range(4)}
+SOS = {"methods": ["sos", "z3"], "timeout": 120}  # the certificate search (issue 16) first, then Z3
+mutants(F, "amgm5", "AM-GM for five numbers, degree 5: x0^5 + ... + x4^5 >= 5 x0 x1 x2 x3 x4 for x >= 0",
+        "x0**5 + x1**5 + x2**5 + x3**5 + x4**5 >= 5*x0*x1*x2*x3*x4", P5, HLP + " (2.5)", [
+            # (a constant raised by 1 % or 10 % is false only near x = (1, ..., 1): neither sampling nor Z3
+            # refutes it within minutes, so that mutant is not in the corpus)
+            ("strict", "strict at the equality case", "x0**5 + x1**5 + x2**5 + x3**5 + x4**5 > 5*x0*x1*x2*x3*x4",
+             None, ONES5),
+            ("nocond", "x0 >= 0 dropped", "x0**5 + x1**5 + x2**5 + x3**5 + x4**5 >= 5*x0*x1*x2*x3*x4", P5[1:],
+             {"x0": "-1", "x1": "0", "x2": "0", "x3": "0", "x4": "0"}),
+        ], **SOS)
+mutants(F, "shapiro4", "Shapiro's cyclic inequality for n = 4: sum x_i/(x_{i+1} + x_{i+2}) >= 2 for x > 0",
+        "x0/(x1 + x2) + x1/(x2 + x3) + x2/(x3 + x0) + x3/(x0 + x1) >= 2", S4, SHAPIRO, [
+            ("c1pct", "constant raised by 1 %", "x0/(x1 + x2) + x1/(x2 + x3) + x2/(x3 + x0) + x3/(x0 + x1) >= 202/100",
+             None, ONES4),
+            ("strict", "strict at the equality case", "x0/(x1 + x2) + x1/(x2 + x3) + x2/(x3 + x0) + x3/(x0 + x1) > 2",
+             None, ONES4),
+        ], **SOS)
+mutants(F, "cyclic4.squares", "a cyclic rational inequality in four numbers: sum x_i^2/x_{i+1} >= sum x_i for x > 0",
+        "x0**2/x1 + x1**2/x2 + x2**2/x3 + x3**2/x0 >= x0 + x1 + x2 + x3", S4, HLP, [
+            ("c1pct", "right side raised by 1 %", "x0**2/x1 + x1**2/x2 + x2**2/x3 + x3**2/x0 >= 101/100*(x0 + x1 + x2 + x3)",
+             None, ONES4),
+        ], **SOS)
+mutants(F, "nesbitt4", "Nesbitt's inequality for four numbers: sum a/(b + c + d) >= 4/3 for a, b, c, d > 0",
+        "x0/(x1 + x2 + x3) + x1/(x0 + x2 + x3) + x2/(x0 + x1 + x3) + x3/(x0 + x1 + x2) >= 4/3", S4, MITR, [
+            ("c1pct", "constant raised by 1 %",
+             "x0/(x1 + x2 + x3) + x1/(x0 + x2 + x3) + x2/(x0 + x1 + x3) + x3/(x0 + x1 + x2) >= 101/75", None, ONES4),
+        ], **SOS)
+
+
 # ---------------------------------------------------------------- syntax.toml: literal forms and line ends
 F = "syntax"
 LIT = ("Python language reference, 2.4.5 Integer literals, 2.4.6 Floating-point literals, 2.4.7 Imaginary "
@@ -761,6 +797,10 @@ def false_claims():
 
 
 def toml_value(v):
+    if isinstance(v, bool):
+        raise TypeError(v)
+    if isinstance(v, int):
+        return str(v)
     if isinstance(v, str):
         return json.dumps(v, ensure_ascii=True)
     if isinstance(v, list):
@@ -777,6 +817,8 @@ HEADERS = {
     "flatness": "Flatness bounds of polynomial Bezier curves (Wang 1984, Lane-Riesenfeld 1980) and their mutants.",
     "special": "Claims false only at an irrational point or on a tiny region, and logic connectives.",
     "semantics": "Formulas only partly defined on their domain, checked where defined as written (SCHEMA.md).",
+    "sos": "AM-GM-type inequalities in five variables of degree five and cyclic rational (Shapiro, Nesbitt type) "
+           "inequalities in four variables, for the certificate search (methods sos, then z3), and their mutants.",
     "syntax": "Every Python form of a numeric literal, and line ends \\n, \\r\\n, \\r and comments inside formulas.",
     "exists": "Exists-claims decided by every method (witness, z3, sympy, bnb, lemmas), true and false.",
 }
@@ -792,7 +834,8 @@ def render() -> dict[str, str]:
                  ""]
         for d in claims:
             lines.append("[[claim]]")
-            for k in ("id", "where", "statement", "kind", "formula", "domain", "variables", "methods", "uses", "box",
+            for k in ("id", "where", "statement", "kind", "formula", "domain", "variables", "methods", "timeout", "uses",
+                      "box",
                       "witness", "expected", "note"):
                 if k in d and not (k == "kind" and d[k] == "forall"):
                     lines.append(f"{k} = {toml_value(d[k])}")
