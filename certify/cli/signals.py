@@ -21,20 +21,23 @@ def _raise_terminated(signum, frame):
 
 
 class handle_signals:
-    """While inside: SIGTERM raises :class:`Terminated` (SIGINT already raises KeyboardInterrupt)."""
+    """While inside: SIGINT raises KeyboardInterrupt and SIGTERM :class:`Terminated`, as in ``certify verify``:
+    also when the command was started with them ignored (a background job of a shell script inherits an
+    ignored SIGINT), so that ``kill -INT`` stops it the same way everywhere."""
 
     def __enter__(self):
-        self.old = None
+        self.old = {}
         try:
-            if signal.getsignal(signal.SIGTERM) in (signal.SIG_DFL, None):
-                self.old = signal.signal(signal.SIGTERM, _raise_terminated)
+            for sig, handler in ((signal.SIGINT, signal.default_int_handler), (signal.SIGTERM, _raise_terminated)):
+                if signal.getsignal(sig) in (signal.SIG_DFL, signal.SIG_IGN, None, signal.default_int_handler):
+                    self.old[sig] = signal.signal(sig, handler)
         except ValueError:  # not the main thread
             pass
         return self
 
     def __exit__(self, *exc):
-        if self.old is not None:
-            signal.signal(signal.SIGTERM, self.old)
+        for sig, old in self.old.items():
+            signal.signal(sig, old if old is not None else signal.SIG_DFL)
         return False
 
 

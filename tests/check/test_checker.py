@@ -318,7 +318,7 @@ def test_checker_runs_without_any_third_party_package(tmp_path):
             "from certify.cli import main\n"
             "code = main(['check', sys.argv[1]])\n"
             "assert not [m for m in sys.modules if m.startswith('certify') and m not in "
-            "('certify', 'certify.check', 'certify.cli', 'certify.errors')], sorted(sys.modules)\n"
+            "('certify', 'certify.check', 'certify.cli', 'certify.cli.output', 'certify.cli.signals', 'certify.errors')], sorted(sys.modules)\n"
             "sys.exit(code)\n")
     r = subprocess.run([sys.executable, "-S", "-c", code, str(tmp_path)], cwd=ROOT, capture_output=True,
                        text=True, env={"PYTHONPATH": str(ROOT)}, timeout=120)

@@ -194,11 +194,13 @@ def test_bound_max_degree_lifts_the_limit(tmp_path):
     assert json.loads(out) == report(RationalBezier(pts))
 
 
-def _interrupt(args, sig, wait_for: str, timeout: float = 120):
+def _interrupt(args, sig, wait_for: str, timeout: float = 120, ignored: bool = False):
     """Start the command, wait until stderr shows ``wait_for`` (its progress line: the work has begun), send
-    ``sig``; (exit code, stderr). The command must still be running then."""
+    ``sig``; (exit code, stderr). The command must still be running then. ``ignored``: start it with SIGINT
+    ignored, as a shell starts a background job of a script."""
+    pre = (lambda: signal.signal(signal.SIGINT, signal.SIG_IGN)) if ignored else None
     proc = subprocess.Popen([sys.executable, "-m", "certify", *args], cwd=ROOT, stdout=subprocess.DEVNULL,
-                            stderr=subprocess.PIPE, text=True)
+                            stderr=subprocess.PIPE, text=True, preexec_fn=pre)
     seen = []
     try:
         for line in proc.stderr:
@@ -239,6 +241,15 @@ def test_ctrl_c_and_sigterm_stop_arrange(tmp_path, sig, code, name):
     assert got == code, err
     assert "Traceback" not in err
     assert err.strip().splitlines()[-1] == f"certify arrange: interrupted by {name}"
+
+
+def test_sigint_stops_a_command_started_with_sigint_ignored(tmp_path):
+    """A background job of a shell script inherits an ignored SIGINT; ``kill -INT`` still stops every command
+    with one line and exit 130, as it stops ``certify verify``."""
+    f = _many_cubics(tmp_path, 500)
+    got, err = _interrupt(["arrange", f], signal.SIGINT, "arrange:", ignored=True)
+    assert got == 130, err
+    assert err.strip().splitlines()[-1] == "certify arrange: interrupted by SIGINT"
 
 
 def test_progress_lines_off_a_terminal(tmp_path):
