@@ -18,7 +18,6 @@ sizes measured and needs no dependency).
 """
 from __future__ import annotations
 
-from bisect import bisect_right
 
 from ..kernel.fp import float_down, float_up
 
@@ -111,10 +110,8 @@ def sweep_pairs(boxes, chunk: int = 1 << 22) -> list[tuple[int, int]]:
     :func:`sweep_chunks`)."""
     if len(boxes) < 2:
         return []
-    try:
-        import numpy as np
-    except ImportError:  # numpy is an optional extra: the same sweep in plain Python
-        return _sweep_python(boxes)
+    import numpy as np
+
     parts = list(sweep_chunks(boxes, chunk))
     if not parts:
         return []
@@ -122,20 +119,6 @@ def sweep_pairs(boxes, chunk: int = 1 << 22) -> list[tuple[int, int]]:
     b = np.concatenate([p[1] for p in parts])
     idx = np.lexsort((b, a))
     return list(zip(a[idx].tolist(), b[idx].tolist()))
-
-
-def _sweep_python(boxes) -> list[tuple[int, int]]:
-    order = sorted(range(len(boxes)), key=lambda i: boxes[i][0])
-    xlo = [boxes[i][0] for i in order]
-    out = []
-    for k, i in enumerate(order):
-        bi = boxes[i]
-        for j in order[k + 1:bisect_right(xlo, bi[2])]:
-            bj = boxes[j]
-            if bj[1] <= bi[3] and bi[1] <= bj[3]:
-                out.append((i, j) if i < j else (j, i))
-    out.sort()
-    return out
 
 
 def strtree_pairs(boxes) -> list[tuple[int, int]]:

@@ -18,11 +18,7 @@ from . import estimate as E
 from ..kernel.balls import exact
 from ..kernel.bernstein import evaluate
 from ..kernel.numbers import exact_float
-
-try:  # numpy is optional: without it the estimates are computed piece by piece in Python
-    from . import vectorised
-except ImportError:  # pragma: no cover - exercised by a test that hides numpy
-    vectorised = None
+from . import vectorised
 from .deviation import enclose, within
 from .methods import FloatPiece
 
@@ -96,7 +92,7 @@ def error_ball(pieces: list, polynomial: bool, stats: dict, rtol: float = RTOL, 
     if rest:
         floats = [pieces[i].hom_float if pieces[i].hom_float is not None else _float_lists(pieces[i].frame.hom)
                   for i in rest]
-        if len(rest) > SMALL and vectorised is not None:  # below SMALL numpy's fixed cost exceeds Python's
+        if len(rest) > SMALL:  # below SMALL numpy's fixed cost exceeds Python's
             v, w = vectorised.estimates(floats, dim, polynomial)
             pairs = zip(v.tolist(), w.tolist())
         else:

@@ -6,12 +6,12 @@ one or more intersections: tangencies, near-tangencies, unresolved regions), plu
 (coincident stretches). Subdivision stops on a piece by the height bounds of Zhang & Wang (2003): the
 ``criterion`` chooses which (see :mod:`certify.intersection.criteria`).
 
-Design (issue 9): a float64 filter with rigorous rounding-error bounds (numpy, or the same algorithm in C)
+Design: a float64 filter with rigorous rounding-error bounds (numpy, or the same algorithm in C)
 prunes pairs of pieces and proposes Krawczyk boxes; Arb proves each box; exact algebra (endpoints,
 overlaps, local elimination) and the Arb subdivision run only on what is left (see :mod:`.search`). A pair
 of pieces is discarded only when their enclosures are certainly disjoint, when it lies in a proved
 Krawczyk box, in the parameter rectangle of an exact overlap, or when exact root isolation shows it holds
-no solution. ``method="exact"`` (:mod:`.exact`) solves by exact algebra alone instead.
+no solution. ``method="exact"`` (:mod:`.exact_method`, over :mod:`certify.oracle`) solves by exact algebra alone instead.
 
 Modules: ``result`` (the returned types), ``stats`` (the stats record), ``validate`` (arguments),
 ``floats`` / ``floatsearch`` / ``floatproof`` (the float filter and its float64 proofs; in C in

@@ -276,9 +276,8 @@ box = st.tuples(coord, coord, st.integers(0, 3), st.integers(0, 3)).map(
 @settings(max_examples=200, deadline=None)
 @given(st.lists(box, max_size=25))
 def test_sweep_finds_every_meeting_pair_including_touching(boxes):
-    from certify.arrangement.broad import _sweep_python
 
-    assert sweep_pairs(boxes) == brute_pairs(boxes) == sweep_pairs(boxes, chunk=3) == _sweep_python(boxes)
+    assert sweep_pairs(boxes) == brute_pairs(boxes) == sweep_pairs(boxes, chunk=3)
 
 
 @settings(max_examples=100, deadline=None)
