@@ -5,7 +5,7 @@ min(eps, estimate (1 + 2^-11)) first, so that bound is usually tight). The lower
 the curve: the distance of P(t) from the segment at the estimated maximisers, in Arb. Pieces whose upper
 bound exceeds the lower end by more than the relative tolerance are then refined with the true deviation
 (:func:`.deviation.within` at the level that closes the gap, else :func:`.deviation.enclose`), largest
-estimate first. The float estimates of many pieces are computed at once with numpy when it is installed
+estimate first. The float estimates of many pieces are computed at once with numpy
 (:mod:`.vectorised`).
 """
 from __future__ import annotations
