@@ -137,7 +137,7 @@ def run_route(claims, methods, timeout, jobs):
     from dataclasses import replace
 
     from certify.ledger.options import Options
-    from certify.ledger.worker import run_claims
+    from certify.ledger.run.worker import run_claims
 
     mod = [replace(c, methods=list(methods), timeout=timeout, correction=None, condition=None, uses=[])
            for c in claims]
@@ -149,7 +149,7 @@ def run_route(claims, methods, timeout, jobs):
 def outside(timeout: float, jobs: int, sweep: float) -> dict:
     """The sos route alone on every true outside claim (``sweep`` CPU s each); the sos.toml family also by
     z3, sympy and bnb alone, and its false claims by sos alone (``timeout`` CPU s each)."""
-    from certify.ledger.loader import load_claims
+    from certify.ledger.language.loader import load_claims
 
     files = sorted(OUTSIDE.glob("*.toml"))
     claims = load_claims([str(f) for f in files], parse=False)
@@ -197,7 +197,7 @@ SOLVER_PROBLEMS = {
 def solvers(seconds: float) -> dict:
     """The whole certificate search with each SDP solver (the LP/Bernstein steps are the same)."""
     from certify import check as C
-    from certify.ledger.certificates import prove_text, sdp
+    from certify.ledger.methods.certificates import prove_text, sdp
 
     out = {}
     for name, (formula, domain) in SOLVER_PROBLEMS.items():

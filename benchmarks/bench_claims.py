@@ -51,9 +51,9 @@ def wrong(truth: str, verdict: str) -> bool:
 
 
 def run(files: list[Path], jobs: int, timeout: float | None):
-    from certify.ledger.loader import load_claims
+    from certify.ledger.language.loader import load_claims
     from certify.ledger.options import Options
-    from certify.ledger.worker import run_claims
+    from certify.ledger.run.worker import run_claims
 
     claims = load_claims([str(f) for f in files], parse=False)
     t0 = time.perf_counter()
@@ -77,7 +77,7 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     files = [Path(f) for f in args.files] or outside_files()
     claims, results, wall = run(files, args.jobs, args.timeout)
-    from certify.ledger.report import why_open
+    from certify.ledger.output.report import why_open
 
     rows = []
     for c, r in zip(claims, results):

@@ -35,9 +35,9 @@ OUT = ROOT / "benchmarks" / "results" / "isolation.json"
 
 CHILD = r"""
 import sys, time
-from certify.ledger.loader import load_claims
+from certify.ledger.language.loader import load_claims
 from certify.ledger.options import Options
-from certify.ledger.worker import run_claims, shutdown
+from certify.ledger.run.worker import run_claims, shutdown
 mode, jobs, files = sys.argv[1], int(sys.argv[2]), sys.argv[3:]
 claims = load_claims(files or None, parse=(mode == "inprocess"))
 results = run_claims(claims, Options(), jobs=jobs, isolate=(mode != "inprocess"))

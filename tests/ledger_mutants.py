@@ -5,7 +5,7 @@ from __future__ import annotations
 import sympy
 
 from certify.ledger import claim_from_dict, resolve, verify_claim
-from certify.ledger.engine import Options
+from certify.ledger.run.engine import Options
 
 FAST = Options(samples=200)
 

@@ -93,7 +93,7 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
 
 
 def _raise_interrupt(signum, frame):
-    from ..ledger.worker import Interrupted
+    from ..ledger.run.worker import Interrupted
 
     raise Interrupted(signum)
 
@@ -134,7 +134,7 @@ class _PlainProgress:
         self._say(f"parsed {n} claims ({seconds:.1f} s)")
 
     def __call__(self, r) -> None:
-        from ..ledger.report import why_open
+        from ..ledger.output.report import why_open
 
         self.n += 1
         self._say(f"[{self.n}/{self.total}] {r.id} {r.verdict} ({r.decided_by or why_open(r)}, {r.seconds:.2f} s)")
@@ -142,7 +142,7 @@ class _PlainProgress:
 
 def run(args) -> int:
     """Run ``certify verify``; returns the exit code."""
-    from ..ledger.worker import Interrupted
+    from ..ledger.run.worker import Interrupted
 
     with _Signals():
         try:
@@ -154,10 +154,10 @@ def run(args) -> int:
 
 def _run(args) -> int:
     from ..errors import CertifyError
-    from ..ledger import report
-    from ..ledger.loader import load_claims, with_dependencies
+    from ..ledger.output import report
+    from ..ledger.language.loader import load_claims, with_dependencies
     from ..ledger.options import Options
-    from ..ledger.worker import RunInterrupted, run_claims
+    from ..ledger.run.worker import RunInterrupted, run_claims
 
     if args.jobs < 1:
         raise CertifyError("--jobs must be >= 1")
@@ -229,7 +229,7 @@ def _run(args) -> int:
         if summ["recheck"]["disagree"]:
             summ["ok"] = False
     if args.junit:
-        from ..ledger.junit import write_junit
+        from ..ledger.output.junit import write_junit
 
         write_junit(results, seconds, args.junit)
     code = (128 + interrupted) if interrupted is not None else (0 if summ["ok"] else 1)
@@ -246,7 +246,7 @@ def _certificates(args, claims, results) -> dict:
     from ..errors import MissingDependency
 
     try:
-        from ..ledger.certificates import write_all
+        from ..ledger.methods.certificates import write_all
     except ImportError as exc:
         raise MissingDependency(f"--certificates needs the certificate search ({exc.name} is missing): "
                                 f"pip install -e \".[sos]\"") from None
@@ -265,13 +265,13 @@ def _certificates(args, claims, results) -> dict:
 
 
 def smt_module():
-    from ..ledger import smt
+    from ..ledger.methods import smt
 
     return smt
 
 
 def _print(args, results, summ) -> None:
-    from ..ledger import report
+    from ..ledger.output import report
 
     if args.json:
         print(json.dumps({"claims": [report.entry(r) for r in results], "summary": summ}, indent=1, default=str))

@@ -1,18 +1,21 @@
 """The claim-checking engine of ``certify verify`` (file format: ``proofs/SCHEMA.md``).
 
-Modules, one job each:
+Packages by role, one job per module:
 
-* :mod:`.parsing` — exact SymPy parsing of formulas (real symbols, no floats)
-* :mod:`.claims` — the :class:`Claim` record and field validation
-* :mod:`.resolved` — auxiliary definitions, free variables
-* :mod:`.loader` — TOML / Python / built-in ledger loading, ``uses`` order
-* :mod:`.arbeval` — SymPy -> python-flint (fmpq / arb) evaluator, three-valued formulas
-* :mod:`.cex` — counterexample checker and random search
-* :mod:`.z3enc`, :mod:`.z3check` — Z3 encoding and the ``z3`` method
-* :mod:`.exact` — the ``sympy`` method;  :mod:`.bnb` — Arb branch-and-bound;  :mod:`.witness`
-* :mod:`.engine` — methods, ``lemmas``, one claim;  :mod:`.verdict` — verdicts from method results
-* :mod:`.worker` — whole runs: worker processes, time limits, interrupts;  :mod:`.options`
-* :mod:`.report`, :mod:`.junit`, :mod:`.smt` — outputs
+* :mod:`.language` — the claim language: :mod:`~.language.syntax` (the ``ast`` whitelist),
+  :mod:`~.language.parsing` (exact SymPy parsing), :mod:`~.language.terms`, :mod:`~.language.definedness`,
+  :mod:`~.language.claims` (the :class:`Claim` record), :mod:`~.language.resolved` (auxiliary definitions,
+  free variables), :mod:`~.language.loader` (TOML / Python / built-in ledger, ``uses`` order),
+  :mod:`~.language.budget` (size estimates)
+* :mod:`.methods` — one module per TOML method: :mod:`~.methods.z3check` (``z3``, with
+  :mod:`~.methods.z3enc`, :mod:`~.methods.cpuwatch`, :mod:`~.methods.smt` for the cvc5 re-check),
+  :mod:`~.methods.exact` (``sympy``), :mod:`~.methods.bnb` (``bnb``, over :mod:`~.methods.arbeval`),
+  :mod:`~.methods.witness` (``witness``), :mod:`~.methods.sos` (``sos``, over :mod:`~.methods.certificates`);
+  shared: :mod:`~.methods.cex` (counterexamples), :mod:`~.methods.algebraic`, :mod:`~.methods.exists`,
+  :mod:`~.methods.nonempty`
+* :mod:`.run` — :mod:`~.run.engine` (a claim's methods and ``lemmas``), :mod:`~.run.verdict`,
+  :mod:`~.run.results`, :mod:`~.run.options`, :mod:`~.run.worker` (worker processes, time limits, interrupts)
+* :mod:`.output` — :mod:`~.output.report` (JSON, tables, Markdown), :mod:`~.output.junit`
 
 The names below are imported on first use, so that ``certify verify``'s main process (which only loads
 files and schedules workers) does not import SymPy and the solvers.
@@ -20,8 +23,9 @@ files and schedules workers) does not import SymPy and the solvers.
 import importlib
 
 _EXPORTS = {
-    "Claim": "claims", "claim_from_dict": "claims", "Options": "options", "verify_all": "worker",
-    "verify_claim": "engine", "load_claims": "loader", "load_file": "loader", "resolve": "resolved",
+    "Claim": "language.claims", "claim_from_dict": "language.claims", "Options": "options",
+    "verify_all": "run.worker", "verify_claim": "run.engine", "load_claims": "language.loader",
+    "load_file": "language.loader", "resolve": "language.resolved",
 }
 
 __all__ = sorted(_EXPORTS)

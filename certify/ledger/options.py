@@ -4,7 +4,7 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 
-from .claims import Claim
+from .language.claims import Claim
 
 
 @dataclass

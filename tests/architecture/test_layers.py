@@ -152,3 +152,29 @@ def test_only_the_exact_method_calls_the_oracle():
     for module, deps in graph().items():
         if part(module) == "certify.oracle":
             assert not any(part(d) == "certify.intersection" for d in deps), module
+
+
+# inside the ledger: the language, then the records every method returns, the methods, running, output
+LEDGER_ROLES = {"certify.ledger.language": 0, "certify.ledger.options": 1, "certify.ledger.results": 1,
+                "certify.ledger.methods": 2, "certify.ledger.run": 3, "certify.ledger.output": 4}
+
+
+def _role(module: str) -> str | None:
+    for key in LEDGER_ROLES:
+        if module == key or module.startswith(key + "."):
+            return key
+    return None
+
+
+def test_the_ledger_s_roles_import_only_downward():
+    bad = []
+    for module, deps in graph().items():
+        if not module.startswith("certify.ledger."):
+            continue
+        here = _role(module)
+        assert here is not None, f"{module}: not in one of the ledger's roles {sorted(LEDGER_ROLES)}"
+        for dep in deps:
+            there = _role(dep)
+            if there is not None and there != here and LEDGER_ROLES[there] >= LEDGER_ROLES[here]:
+                bad.append(f"{module} imports {dep} ({there} is not below {here})")
+    assert not bad, "\n".join(bad)

@@ -15,8 +15,8 @@ import pytest
 from hypothesis import given, settings, strategies as st
 
 from certify import check as C
-from certify.ledger.claims import claim_from_dict
-from certify.ledger.engine import verify_claim
+from certify.ledger.language.claims import claim_from_dict
+from certify.ledger.run.engine import verify_claim
 from certify.ledger.options import Options
 
 ROOT = Path(__file__).resolve().parents[2]

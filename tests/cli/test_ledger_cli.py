@@ -12,9 +12,9 @@ from pathlib import Path
 import pytest
 
 from certify.ledger import claim_from_dict
-from certify.ledger.junit import junit_xml
+from certify.ledger.output.junit import junit_xml
 from certify.ledger.results import MethodResult
-from certify.ledger.verdict import decide, partial
+from certify.ledger.run.verdict import decide, partial
 
 ROOT = Path(__file__).resolve().parents[2]
 LONG_ID = "user.a_claim_with_a_deliberately_very_long_identifier_that_a_terminal_table_would_cut.part_two.x"

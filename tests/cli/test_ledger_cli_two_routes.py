@@ -24,10 +24,10 @@ from functools import lru_cache
 
 import pytest
 
-from certify.ledger.loader import load_claims, with_dependencies
+from certify.ledger.language.loader import load_claims, with_dependencies
 from certify.ledger.options import Options
-from certify.ledger.smt import cvc5_check
-from certify.ledger.worker import run_claims
+from certify.ledger.run.smt import cvc5_check
+from certify.ledger.run.worker import run_claims
 from subsets import selected_params
 
 #: (2), (5), (7), (8)-(19) as theorems; Theorem A = (5), Theorem 1, Theorem 2 = (12), Theorem 3 = (13)-(16),

@@ -28,7 +28,7 @@ MODULES = _modules()
 
 def test_every_module_is_walked():
     assert len(MODULES) >= 50
-    assert {"certify.curve", "certify.bounds", "certify.ledger.engine", "certify.kernel.bernstein"} <= set(MODULES)
+    assert {"certify.curve", "certify.bounds", "certify.ledger.run.engine", "certify.kernel.bernstein"} <= set(MODULES)
 
 
 @pytest.mark.parametrize("name", MODULES)

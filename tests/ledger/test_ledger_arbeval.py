@@ -6,8 +6,8 @@ import sympy
 from flint import arb, fmpq
 from hypothesis import given, settings, strategies as st
 
-from certify.ledger.arbeval import compile_expr, compile_formula, interval, precision
-from certify.ledger.parsing import real_symbol
+from certify.ledger.language.arbeval import compile_expr, compile_formula, interval, precision
+from certify.ledger.language.parsing import real_symbol
 
 X, Y = real_symbol("x"), real_symbol("y")
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import sympy
 
 from certify.ledger import claim_from_dict, resolve
-from certify.ledger.bnb import bnb_prove
+from certify.ledger.methods.bnb import bnb_prove
 
 H2 = "Eq(h2, 2*w1*d1*t*(1-t)/((1-t)**2 + 2*w1*t*(1-t) + t**2))"
 
@@ -86,7 +86,7 @@ def _fake_clock(step: float):
 
 
 def test_seconds_budget_counts_cpu_time(monkeypatch):
-    import certify.ledger.bnb as bnb
+    import certify.ledger.methods.bnb as bnb
 
     monkeypatch.setattr(bnb, "cpu_clock", _fake_clock(1.0))  # every reading: one more CPU second
     r = bnb_prove(claim("h2 <= w1*d1/(1 + w1)", ["t >= 0", "t <= 1", "w1 > 0", "d1 >= 0", H2],
@@ -96,7 +96,7 @@ def test_seconds_budget_counts_cpu_time(monkeypatch):
 
 
 def test_wall_time_does_not_stop_the_search(monkeypatch):
-    import certify.ledger.bnb as bnb
+    import certify.ledger.methods.bnb as bnb
 
     monkeypatch.setattr(bnb.time, "monotonic", _fake_clock(1000.0))  # wall clock races (a loaded machine)
     r = bnb_prove(claim("w/(1 + w) <= 1", ["w >= 0"], {"x": ["0", "1"]}, compactify={"w": "x/(1 - x)"},

@@ -6,9 +6,9 @@ import sympy
 from hypothesis import given, settings, strategies as st
 
 from certify.ledger import claim_from_dict, resolve
-from certify.ledger.bnb import bnb_prove
-from certify.ledger.exact import sympy_prove
-from certify.ledger.z3check import z3_prove
+from certify.ledger.methods.bnb import bnb_prove
+from certify.ledger.methods.exact import sympy_prove
+from certify.ledger.methods.z3check import z3_prove
 
 coeffs = st.lists(st.integers(-6, 6), min_size=2, max_size=5)
 consts = st.fractions(min_value=-2, max_value=2, max_denominator=8)

@@ -11,8 +11,8 @@ import sympy
 
 from certify.errors import InvalidClaimError
 from certify.ledger import claim_from_dict, load_claims, resolve, verify_all, verify_claim
-from certify.ledger.engine import Options
-from certify.ledger.parsing import parse
+from certify.ledger.run.engine import Options
+from certify.ledger.language.parsing import parse
 
 H2 = "Eq(h2, 2*w1*d1*t*(1-t)/((1-t)**2 + 2*w1*t*(1-t) + t**2))"
 H3 = ("Eq(h3, (3*w1*d1*t*(1-t)**2 + 3*w2*d2*t**2*(1-t))"
@@ -367,7 +367,7 @@ def test_cli_exit_1_on_mismatch(tmp_path, capsys):
 
 
 def test_cli_exit_1_without_expected_when_refuted(tmp_path):
-    from certify.ledger.loader import load_file
+    from certify.ledger.language.loader import load_file
 
     f = tmp_path / "n.py"
     f.write_text('CLAIMS = [{"id": "y", "where": "w", "statement": "s", "formula": "t**2 >= t", '

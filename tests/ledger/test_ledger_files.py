@@ -5,7 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from certify.ledger import load_claims, load_file
-from certify.ledger.loader import default_ledger_files
+from certify.ledger.language.loader import default_ledger_files
 
 ROOT = Path(__file__).resolve().parents[2]
 

@@ -24,7 +24,7 @@ import pytest
 
 from certify.ledger import claim_from_dict, verify_all
 from certify.ledger.options import Options
-from certify.ledger.verdict import stop_reason
+from certify.ledger.run.verdict import stop_reason
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -169,7 +169,7 @@ def _racing_wall_clock(monkeypatch):
 
 def test_z3_limit_counts_cpu_time(monkeypatch):
     from certify.ledger import resolve
-    from certify.ledger.z3check import z3_exists, z3_prove
+    from certify.ledger.methods.z3check import z3_exists, z3_prove
 
     c = claim("amgm3", formula="x*y*z <= ((x + y + z)/3)**3", domain=["x >= 0", "y >= 0", "z >= 0"])
     e = claim_from_dict({"id": "root2", "where": "test", "statement": "s", "kind": "exists", "formula": "Eq(x**2, 2)",

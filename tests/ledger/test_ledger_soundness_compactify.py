@@ -12,8 +12,8 @@ from fractions import Fraction
 import pytest
 
 from certify.ledger import claim_from_dict, resolve, verify_claim
-from certify.ledger.bnb import bnb_prove
-from certify.ledger.engine import Options
+from certify.ledger.methods.bnb import bnb_prove
+from certify.ledger.run.engine import Options
 
 
 def claim(formula, domain, box, compactify, **kw):

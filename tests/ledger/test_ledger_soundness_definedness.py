@@ -12,12 +12,12 @@ from __future__ import annotations
 import pytest
 
 from certify.ledger import claim_from_dict, resolve, verify_claim
-from certify.ledger.bnb import bnb_prove
-from certify.ledger.cex import random_search
-from certify.ledger.engine import Options
-from certify.ledger.exact import sympy_prove
-from certify.ledger.witness import check_witness
-from certify.ledger.z3check import z3_exists, z3_prove
+from certify.ledger.methods.bnb import bnb_prove
+from certify.ledger.methods.cex import random_search
+from certify.ledger.run.engine import Options
+from certify.ledger.methods.exact import sympy_prove
+from certify.ledger.methods.witness import check_witness
+from certify.ledger.methods.z3check import z3_exists, z3_prove
 from ledger_oracle import truth
 
 SQUARE = ["t >= -1", "t <= 1", "v >= -1", "v <= 1"]

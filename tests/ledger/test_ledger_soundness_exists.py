@@ -12,8 +12,8 @@ import pytest
 
 from certify.errors import InvalidClaimError
 from certify.ledger import claim_from_dict, verify_claim
-from certify.ledger.engine import LemmaInfo, Options
-from certify.ledger.loader import load_claims
+from certify.ledger.run.engine import LemmaInfo, Options
+from certify.ledger.language.loader import load_claims
 
 T01 = ["t >= 0", "t <= 1"]
 BOX = {"t": ["-1", "3"]}

@@ -17,11 +17,11 @@ from hypothesis import given, settings, strategies as st
 
 from certify.errors import InvalidClaimError
 from certify.ledger import claim_from_dict, resolve, verify_claim
-from certify.ledger.bnb import bnb_prove
-from certify.ledger.engine import Options
-from certify.ledger.parsing import parse, parse_rational
-from certify.ledger.resolved import parse_box
-from certify.ledger.syntax import LIMITS
+from certify.ledger.methods.bnb import bnb_prove
+from certify.ledger.run.engine import Options
+from certify.ledger.language.parsing import parse, parse_rational
+from certify.ledger.language.resolved import parse_box
+from certify.ledger.language.syntax import LIMITS
 
 T01 = ["t >= 0", "t <= 1"]
 LIMIT = LIMITS["literal_digits"]

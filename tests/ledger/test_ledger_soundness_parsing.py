@@ -11,8 +11,8 @@ import pytest
 
 from certify.errors import InvalidClaimError
 from certify.ledger import claim_from_dict, resolve, verify_claim
-from certify.ledger.engine import Options
-from certify.ledger.parsing import parse
+from certify.ledger.run.engine import Options
+from certify.ledger.language.parsing import parse
 
 T01 = ["t >= 0", "t <= 1"]
 

@@ -28,9 +28,9 @@ from flint import arb, fmpq
 from hypothesis import HealthCheck, assume, given, note, settings, strategies as st
 
 from certify.ledger import claim_from_dict, verify_claim
-from certify.ledger.arbeval import compile_expr, compile_formula, precision
-from certify.ledger.engine import LemmaInfo, Options
-from certify.ledger.parsing import parse_formula
+from certify.ledger.language.arbeval import compile_expr, compile_formula, precision
+from certify.ledger.run.engine import LemmaInfo, Options
+from certify.ledger.language.parsing import parse_formula
 from ledger_oracle import Undecided, Undefined, _Eval, truth
 
 EXAMPLES = int(os.environ.get("LEDGER_HYPOTHESIS_EXAMPLES", "0")) or None

@@ -18,9 +18,9 @@ import sympy
 
 from certify.errors import InvalidClaimError
 from certify.ledger import claim_from_dict, resolve, verify_claim
-from certify.ledger.engine import Options
-from certify.ledger.exact import sympy_prove
-from certify.ledger.z3check import z3_exists, z3_prove
+from certify.ledger.run.engine import Options
+from certify.ledger.methods.exact import sympy_prove
+from certify.ledger.methods.z3check import z3_exists, z3_prove
 from ledger_oracle import truth
 
 
@@ -165,7 +165,7 @@ def test_z3_unknown_is_still_never_a_proof():
 
 
 def test_algebraic_points_decide_equalities_exactly():
-    from certify.ledger.algebraic import AlgebraicReal, sign_at
+    from certify.ledger.language.algebraic import AlgebraicReal, sign_at
 
     a = AlgebraicReal.root([1, 0, -2], 1)  # sqrt(2)
     b = AlgebraicReal.root([1, 0, 0, -2], 0)  # 2**(1/3)

@@ -20,9 +20,9 @@ from pathlib import Path
 
 import pytest
 
-from certify.ledger.loader import load_claims, with_dependencies
+from certify.ledger.language.loader import load_claims, with_dependencies
 from certify.ledger.options import Options
-from certify.ledger.worker import run_claims
+from certify.ledger.run.worker import run_claims
 from ledger_oracle import Undecided, truth  # the engine-independent evaluator of claim texts (tests/)
 from subsets import selected_params
 

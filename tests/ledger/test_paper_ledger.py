@@ -11,7 +11,7 @@ from fractions import Fraction
 import pytest
 
 from certify.ledger import load_claims, verify_all
-from certify.ledger.loader import with_dependencies
+from certify.ledger.language.loader import with_dependencies
 from ledger_oracle import Undecided, truth
 
 VERDICTS = {"proved", "refuted", "erratum", "conditional", "open"}

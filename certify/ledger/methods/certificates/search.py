@@ -10,8 +10,8 @@ import itertools
 import time
 from fractions import Fraction
 
-from ... import check as C
-from ...check import canon
+from .... import check as C
+from ....check import canon
 from . import lp
 from .polys import degree, monomials_upto, pstr
 

@@ -10,7 +10,7 @@ import random
 import time
 from fractions import Fraction
 
-from ... import check as C
+from .... import check as C
 from .search import OutOfTime, Search
 
 __all__ = ["build", "prove_text", "domain_point", "write_all"]
@@ -62,8 +62,8 @@ def solver_domain_point(text: dict, seconds: float = 5.0) -> dict | None:
     try:
         import z3
 
-        from ..claims import claim_from_dict
-        from ..resolved import resolve
+        from ...language.claims import claim_from_dict
+        from ...language.resolved import resolve
         from ..z3check import _encode, _solver, model_candidates, model_points
     except ImportError:
         return None

@@ -18,13 +18,13 @@ from fractions import Fraction
 import sympy
 import z3
 
-from .algebraic import AlgebraicReal
+from ..language.algebraic import AlgebraicReal
 from .cex import PointEvaluator, point_to_strings
 from .cpuwatch import CpuWatch
-from .definedness import Knowledge, definedness
-from .options import WALL_FACTOR
-from .results import MethodResult
-from .resolved import Resolved
+from ..language.definedness import Knowledge, definedness
+from ..options import WALL_FACTOR
+from ..results import MethodResult
+from ..language.resolved import Resolved
 from .z3enc import Encoder, model_value
 
 LOGIC = "QF_NRA"

@@ -15,13 +15,13 @@ import time
 
 import sympy
 
-from . import terms
-from .algebraic import AlgebraicReal, sign_poly_at
-from .arbeval import atom_parts
-from .budget import within_budget
+from ..language import terms
+from ..language.algebraic import AlgebraicReal, sign_poly_at
+from ..language.arbeval import atom_parts
+from ..language.budget import within_budget
 from .cex import simple_bounds
-from .results import MethodResult
-from .resolved import Resolved
+from ..results import MethodResult
+from ..language.resolved import Resolved
 
 MAX_DEGREE = 60  # exact real-root isolation beyond this degree is left to the other methods
 
@@ -314,7 +314,7 @@ def _univariate_method(res: Resolved, t0: float, details: dict) -> MethodResult:
 
 def _probe_nonzero(res: Resolved, atoms):
     """A sampled domain point where some atom's ``lhs - rhs`` is certainly non-zero (Arb, 128 bits), or None."""
-    from .arbeval import compile_expr, exact_env, precision, sign_eq0
+    from ..language.arbeval import compile_expr, exact_env, precision, sign_eq0
     from .cex import random_search_domain
 
     try:

@@ -3,8 +3,8 @@ and for one stopped early (at its time limit, by a crash or an interrupt): then 
 finished count, and the claim records why it stopped."""
 from __future__ import annotations
 
-from .claims import Claim
-from .results import ClaimResult, MethodResult
+from ..language.claims import Claim
+from ..results import ClaimResult, MethodResult
 
 #: Why a claim's checks did not run to the end (``evidence["stopped"]["reason"]``, JSON ``reason``).
 STOP_REASONS = ("timeout", "worker died", "error", "interrupted", "not run")

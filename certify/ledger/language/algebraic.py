@@ -23,7 +23,7 @@ import flint
 import sympy
 from flint import arb, fmpq
 
-from ..errors import InvalidClaimError
+from ...errors import InvalidClaimError
 from .arbeval import compile_expr, precision
 from .budget import within_budget
 

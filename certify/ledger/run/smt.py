@@ -6,7 +6,7 @@ import re
 import time
 from pathlib import Path
 
-from .results import ClaimResult
+from ..results import ClaimResult
 
 _SAFE = re.compile(r"[^A-Za-z0-9_.\-]")
 
@@ -49,7 +49,7 @@ def cvc5_check(text: str, timeout: float = 10.0) -> str:
     ``error: ...``."""
     import multiprocessing as mp
 
-    from .options import WALL_FACTOR
+    from ..options import WALL_FACTOR
     from .worker import cpu_seconds
 
     ctx = mp.get_context("fork")

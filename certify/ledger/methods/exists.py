@@ -12,11 +12,11 @@ import dataclasses
 
 import sympy
 
-from ..errors import InvalidClaimError
-from . import terms
+from ...errors import InvalidClaimError
+from ..language import terms
 from .cex import PointEvaluator
-from .resolved import Resolved
-from .results import MethodResult
+from ..language.resolved import Resolved
+from ..results import MethodResult
 
 
 def negation(res: Resolved) -> Resolved:

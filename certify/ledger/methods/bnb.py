@@ -23,13 +23,13 @@ from collections import deque
 import sympy
 from flint import arb, fmpq
 
-from . import terms
-from .arbeval import atom_parts, compile_expr, compile_formula, interval, precision, sign_truth, to_fmpq
-from .budget import within_budget
+from ..language import terms
+from ..language.arbeval import atom_parts, compile_expr, compile_formula, interval, precision, sign_truth, to_fmpq
+from ..language.budget import within_budget
 from .cex import PointEvaluator, point_to_strings, simple_bounds
-from .parsing import parse, real_symbol
-from .results import MethodResult
-from .resolved import Resolved, parse_box
+from ..language.parsing import parse, real_symbol
+from ..results import MethodResult
+from ..language.resolved import Resolved, parse_box
 
 DEFAULT_BOXES = 4000
 DEFAULT_SECONDS = 3.0  # CPU seconds (of the thread running the search), like every budget below

@@ -22,8 +22,8 @@ from fractions import Fraction
 import sympy
 import z3
 
-from . import terms
-from .algebraic import AlgebraicReal
+from ..language import terms
+from ..language.algebraic import AlgebraicReal
 
 
 class Encoder:

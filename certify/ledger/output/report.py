@@ -4,9 +4,9 @@ from __future__ import annotations
 import json
 from collections import Counter
 
-from .claims import VERDICTS
-from .results import ClaimResult
-from .verdict import stop_reason
+from ..language.claims import VERDICTS
+from ..results import ClaimResult
+from ..run.verdict import stop_reason
 
 
 def point_text(p: dict | None) -> str:

@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 
 import sympy
 
-from ..errors import InvalidClaimError
+from ...errors import InvalidClaimError
 from .claims import Claim
 from . import terms
 from .parsing import (STANDARD_NAMES, Parsed, is_relational, parse_formula, parse_rational, real_symbol, syntax_tree, variables)

@@ -13,7 +13,7 @@ from fractions import Fraction
 
 import numpy as np
 
-from ... import check as C
+from .... import check as C
 from . import lp
 
 SOLVER = "CLARABEL"

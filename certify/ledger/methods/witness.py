@@ -7,10 +7,10 @@ from __future__ import annotations
 
 import time
 
-from ..errors import InvalidClaimError
+from ...errors import InvalidClaimError
 from .cex import PointEvaluator, point_to_strings
-from .results import MethodResult
-from .resolved import Resolved
+from ..results import MethodResult
+from ..language.resolved import Resolved
 
 
 def check_witness(res: Resolved) -> MethodResult:

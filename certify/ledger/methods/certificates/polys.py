@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from fractions import Fraction
 
-from ... import check as C
+from .... import check as C
 
 
 def pstr(p: dict) -> str:

@@ -15,7 +15,7 @@ import sys
 import tomllib
 from pathlib import Path
 
-from ..errors import InvalidClaimError
+from ...errors import InvalidClaimError
 from .claims import Claim, claim_from_dict
 
 

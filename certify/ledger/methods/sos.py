@@ -7,13 +7,13 @@ from __future__ import annotations
 
 import time
 
-from .results import MethodResult
-from .resolved import Resolved
+from ..results import MethodResult
+from ..language.resolved import Resolved
 
 
 def sos_prove(res: Resolved, timeout: float) -> MethodResult:
     """Prove ``res``'s claim with a checked certificate, within ``timeout`` CPU seconds."""
-    from .. import check
+    from ... import check
 
     try:
         from .certificates import prove_text

@@ -24,7 +24,7 @@ import tokenize
 from decimal import Decimal
 from fractions import Fraction
 
-from ..errors import InvalidClaimError
+from ...errors import InvalidClaimError
 
 #: Functions of the language, with their number of arguments (min, max; None = any).
 FUNCTIONS: dict[str, tuple[int, int | None]] = {

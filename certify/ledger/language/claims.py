@@ -4,7 +4,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
-from ..errors import InvalidClaimError
+from ...errors import InvalidClaimError
 
 KINDS = ("forall", "exists", "identity")
 VERDICTS = ("proved", "refuted", "erratum", "conditional", "open")

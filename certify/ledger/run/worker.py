@@ -27,11 +27,11 @@ import time
 from dataclasses import dataclass, field
 from multiprocessing.connection import wait
 
-from ..errors import InvalidClaimError
-from .claims import Claim
-from .loader import dependencies, dependency_order
-from .options import WALL_FACTOR, Budget, LemmaInfo, Options, claim_limit
-from .results import ClaimResult
+from ...errors import InvalidClaimError
+from ..language.claims import Claim
+from ..language.loader import dependencies, dependency_order
+from ..options import WALL_FACTOR, Budget, LemmaInfo, Options, claim_limit
+from ..results import ClaimResult
 from .verdict import partial
 
 #: seconds after a claim's limit before its worker is killed (a solver told to stop at the limit answers)
@@ -105,7 +105,7 @@ def serve(conn) -> None:
     ``("invalid", message)`` (bad input) or ``("crash", message)`` (an engine error); ``None`` ends."""
     _detach_from_parent()
     from . import engine
-    from .loader import validate_claim
+    from ..language.loader import validate_claim
 
     while True:
         try:
@@ -161,7 +161,7 @@ def _attach_claims(r: ClaimResult, c: Claim) -> None:
 def _context():
     try:
         ctx = multiprocessing.get_context("forkserver")
-        ctx.set_forkserver_preload(["certify.ledger.engine"])
+        ctx.set_forkserver_preload(["certify.ledger.run.engine"])
     except ValueError:  # no forkserver on this platform
         ctx = multiprocessing.get_context("spawn")
     return ctx

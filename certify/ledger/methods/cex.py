@@ -8,10 +8,10 @@ from dataclasses import dataclass
 
 import sympy
 
-from .algebraic import REFINE_BITS, AlgebraicReal, is_algebraic_point, sign_at, value_to_json
-from .arbeval import atom_parts, compile_expr, compile_formula, exact_env, precision, to_fmpq
-from .definedness import definedness  # noqa: F401  (re-exported: the one definedness collector)
-from .resolved import Resolved, parse_box
+from ..language.algebraic import REFINE_BITS, AlgebraicReal, is_algebraic_point, sign_at, value_to_json
+from ..language.arbeval import atom_parts, compile_expr, compile_formula, exact_env, precision, to_fmpq
+from ..language.definedness import definedness  # noqa: F401  (re-exported: the one definedness collector)
+from ..language.resolved import Resolved, parse_box
 
 PRECISIONS = (128, 512)
 

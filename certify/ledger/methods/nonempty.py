@@ -5,7 +5,7 @@ from __future__ import annotations
 import z3
 
 from .cex import random_search_domain
-from .resolved import Resolved
+from ..language.resolved import Resolved
 from .z3enc import Encoder
 
 

@@ -16,8 +16,8 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 from .report import failing, failure_text, point_text, why_open
-from .results import ClaimResult
-from .verdict import stop_reason
+from ..results import ClaimResult
+from ..run.verdict import stop_reason
 
 
 def _case(r: ClaimResult, classname: str) -> tuple[ET.Element, str]:

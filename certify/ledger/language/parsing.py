@@ -20,7 +20,7 @@ import sympy
 from sympy.core.relational import Relational
 from sympy.logic.boolalg import BooleanAtom, BooleanFunction
 
-from ..errors import InvalidClaimError
+from ...errors import InvalidClaimError
 from . import terms
 from .definedness import definedness, pow_conditions
 from .syntax import LOGIC, Literals, chain, check, show

@@ -12,20 +12,20 @@ from __future__ import annotations
 import time
 from typing import Callable
 
-from ..errors import InvalidClaimError
-from .bnb import DEFAULT_SECONDS as BNB_SECONDS, bnb_prove
-from .cex import PointEvaluator, point_to_strings, random_search
-from .claims import EXISTS_COUNTEREXAMPLE, Claim
-from .cpuwatch import CpuWatch
-from .exact import sympy_prove
-from .exists import from_negation, negation
-from .nonempty import domain_nonempty
-from .options import WALL_FACTOR, Budget, LemmaInfo, Options, claim_limit
-from .resolved import Resolved, resolve
-from .results import ClaimResult, MethodResult
+from ...errors import InvalidClaimError
+from ..methods.bnb import DEFAULT_SECONDS as BNB_SECONDS, bnb_prove
+from ..methods.cex import PointEvaluator, point_to_strings, random_search
+from ..language.claims import EXISTS_COUNTEREXAMPLE, Claim
+from ..methods.cpuwatch import CpuWatch
+from ..methods.exact import sympy_prove
+from ..methods.exists import from_negation, negation
+from ..methods.nonempty import domain_nonempty
+from ..options import WALL_FACTOR, Budget, LemmaInfo, Options, claim_limit
+from ..language.resolved import Resolved, resolve
+from ..results import ClaimResult, MethodResult
 from .verdict import decide, decide_sub, evidence, mark_stopped, proved_by, refuted_by
-from .witness import check_witness
-from .z3check import z3_exists, z3_prove
+from ..methods.witness import check_witness
+from ..methods.z3check import z3_exists, z3_prove
 
 __all__ = ["Options", "LemmaInfo", "run_methods", "check_subclaim", "verify_claim", "evidence"]
 
@@ -161,8 +161,8 @@ def _run_one_inner(name, res, claim, lemmas, timeout, opts) -> MethodResult:
             return check_witness(res)
         if name == "lemmas":
             return _lemmas(res, claim, lemmas, timeout)
-        if name == "sos":  # a certificate checked by certify.check (ledger/sos.py)
-            from .sos import sos_prove
+        if name == "sos":  # a certificate checked by certify.check (ledger/methods/sos.py)
+            from ..methods.sos import sos_prove
 
             return sos_prove(res, timeout)
     except RecursionError:

@@ -1,0 +1,1 @@
+"""The claim language: syntax whitelist, exact parsing, definedness, the Claim record, resolved claims, loading files, size budgets."""

@@ -1,0 +1,1 @@
+"""The methods a claim names (``z3``, ``sympy``, ``bnb``, ``witness``, ``sos``) and what they share: Arb evaluation, counterexamples, algebraic points, exists-claims, non-vacuity, SMT export, certificate search."""
