@@ -265,7 +265,7 @@ def _certificates(args, claims, results) -> dict:
 
 
 def smt_module():
-    from ..ledger.methods import smt
+    from ..ledger.run import smt
 
     return smt
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 from certify.ledger import claim_from_dict, verify_claim
 from certify.ledger.run.engine import Options
 from certify.ledger.results import ClaimResult, MethodResult
-from certify.ledger.methods import smt
+from certify.ledger.run import smt
 
 H2 = "Eq(h2, 2*w1*d1*t*(1-t)/((1-t)**2 + 2*w1*t*(1-t) + t**2))"
 
