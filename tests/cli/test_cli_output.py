@@ -337,9 +337,6 @@ def test_intersect_extreme_numbers(tmp_path, name, mode):
                 assert Fraction(iv[0]) <= Fraction(iv[1])
     if mode == "--plot" and code == 0:
         assert (tmp_path / "p.png").stat().st_size > 1000
-    if code == 2 and mode == "--json" and "not finite" in err:
-        pytest.xfail("IntersectionResult.to_dict of a point enclosure that is not finite (the result/decimals "
-                     "side, h15-tangency)")
     if code == 2:  # the one refusal allowed: a plot of points beyond the float range, saying so
         assert mode == "--plot" and "float range" in err and name in ("big", "bigs", "c308", "c308neg"), err
 
