@@ -320,8 +320,14 @@ def test_bound_extreme_numbers(tmp_path, name):
     assert code == 0 and "true max height" in out
 
 
-@pytest.mark.parametrize("name", list(EXTREME))
-@pytest.mark.parametrize("mode", ["table", "--json", "--exact", "--plot"])
+def _matrix(modes, quick: str):
+    """(name, mode) for every input and mode: by default every input with --json and every mode on ``quick``;
+    the rest under -m slow."""
+    return [pytest.param(n, m, marks=() if m == "--json" or n == quick else pytest.mark.slow)
+            for n in EXTREME for m in modes]
+
+
+@pytest.mark.parametrize("name, mode", _matrix(["table", "--json", "--exact", "--plot"], quick="w300"))
 def test_intersect_extreme_numbers(tmp_path, name, mode):
     if mode == "--plot":
         pytest.importorskip("matplotlib")
@@ -341,8 +347,7 @@ def test_intersect_extreme_numbers(tmp_path, name, mode):
         assert mode == "--plot" and "float range" in err and name in ("big", "bigs", "c308", "c308neg"), err
 
 
-@pytest.mark.parametrize("name", list(EXTREME))
-@pytest.mark.parametrize("mode", ["table", "--json", "--plot"])
+@pytest.mark.parametrize("name, mode", _matrix(["table", "--json", "--plot"], quick="c308"))
 def test_arrange_extreme_numbers(tmp_path, name, mode):
     if mode == "--plot":
         pytest.importorskip("matplotlib")
