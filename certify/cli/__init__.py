@@ -16,10 +16,20 @@ import sys
 from ..errors import CertifyError
 from .output import MAX_DIGITS, limit_message, silence_stdout
 
-SUBCOMMANDS = ("bound", "verify", "intersect", "flatten", "arrange", "check")
+#: every subcommand with its one-line summary (the list of `certify --help`)
+SUBCOMMANDS = {
+    "bound": "every height bound of the paper for one curve, certified",
+    "verify": "check the claims ledger (or your own claims file)",
+    "intersect": "certified intersections of two planar curves (unique / cluster boxes, overlaps)",
+    "flatten": "a certified polyline within eps of a curve (exact vertices on the curve)",
+    "arrange": "every certified intersection among many curves (SVG, font glyphs, JSON), on one core or a cluster",
+    "check": "re-check certificate files exactly (the checker alone)",
+}
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(command: str | None = None) -> argparse.ArgumentParser:
+    """The parser of `certify`, complete for ``command`` (every subcommand when ``None``); the others are
+    listed with their summaries only, so that a command pays for its own imports alone."""
     parser = argparse.ArgumentParser(
         prog="certify",
         description=(
@@ -31,8 +41,11 @@ def build_parser() -> argparse.ArgumentParser:
 
     parser.add_argument("--version", action="version", version=f"certify {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    for name in SUBCOMMANDS:
-        importlib.import_module(f"certify.cli.{name}").add_parser(sub)
+    for name, summary in SUBCOMMANDS.items():
+        if command is None or name == command:
+            importlib.import_module(f"certify.cli.{name}").add_parser(sub)
+        else:
+            sub.add_parser(name, help=summary, add_help=False)
     return parser
 
 
@@ -42,7 +55,8 @@ def main(argv: list[str] | None = None) -> int:
         from .. import check
 
         return check.main(argv[1:])
-    parser = build_parser()
+    command = argv[0] if argv[:1] and argv[0] in SUBCOMMANDS else ""
+    parser = build_parser(command)
     args = parser.parse_args(argv)
     if not getattr(args, "command", None):
         parser.print_help()

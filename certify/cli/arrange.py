@@ -51,11 +51,12 @@ MAX_CROSSINGS = 1_000_000
 
 
 def add_parser(sub) -> None:
+    from . import SUBCOMMANDS
     from .inputs import INPUT_HELP, add_input_options
 
     p = sub.add_parser(
         "arrange",
-        help="every certified intersection among many curves (SVG, font glyphs, JSON), on one core or a cluster",
+        help=SUBCOMMANDS["arrange"],
         description=HELP + "\n\n" + INPUT_HELP,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )

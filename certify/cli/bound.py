@@ -57,9 +57,11 @@ HELP = (HELP.replace("{inputs}", INPUT_HELP).replace("{maxdeg}", str(DEFAULT_MAX
 
 
 def add_parser(sub) -> None:
+    from . import SUBCOMMANDS
+
     p = sub.add_parser(
         "bound",
-        help="every height bound of the paper for one curve, certified",
+        help=SUBCOMMANDS["bound"],
         description=HELP,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )

@@ -5,9 +5,10 @@ from __future__ import annotations
 
 def add_parser(subparsers):
     """Register ``check``."""
+    from . import SUBCOMMANDS
     from .. import check
 
-    p = subparsers.add_parser("check", help="re-check certificate files exactly (the checker alone)",
+    p = subparsers.add_parser("check", help=SUBCOMMANDS["check"],
                               description=check.__doc__.split("\n\n")[0])
     check.arguments(p)
     p.set_defaults(run=run)

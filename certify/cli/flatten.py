@@ -68,11 +68,12 @@ MAX_SEGMENTS = 1_000_000
 
 
 def add_parser(sub) -> None:
+    from . import SUBCOMMANDS
     from ..flattening import CRITERIA, METHODS
 
     p = sub.add_parser(
         "flatten",
-        help="a certified polyline within eps of a curve (exact vertices on the curve)",
+        help=SUBCOMMANDS["flatten"],
         description=HELP,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )

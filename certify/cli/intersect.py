@@ -58,11 +58,12 @@ exit codes: 0 ok; 2 bad input (one line on stderr, naming the file); 130 interru
 
 
 def add_parser(sub) -> None:
+    from . import SUBCOMMANDS
     from ..intersection import CRITERIA
 
     p = sub.add_parser(
         "intersect",
-        help="certified intersections of two planar curves (unique / cluster boxes, overlaps)",
+        help=SUBCOMMANDS["intersect"],
         description=HELP,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )

@@ -156,6 +156,7 @@ class _PlainProgress(_Tracker):
     def __init__(self, command: str, what: str, total, delay: float = 2.0, every: float = 10.0):
         super().__init__(total)
         self.command, self.what = command, what
+        delay = progress_delay(delay)
         self.next = self.t0 + delay
         self.every = every
         self.said = False
@@ -182,7 +183,7 @@ class _Bar(_Tracker):
     def __init__(self, command: str, what: str, total, delay: float = 1.0):
         super().__init__(total)
         self.label = f"{command}: {what}"
-        self.start_at = self.t0 + delay
+        self.start_at = self.t0 + progress_delay(delay)
         self.prog = None
 
     def show(self, now) -> None:
@@ -204,12 +205,33 @@ class _Bar(_Tracker):
             self.prog.stop()
 
 
+PROGRESS_DELAY = "CERTIFY_PROGRESS_DELAY"
+
+
+def progress_delay(default: float) -> float:
+    """Seconds of work before the first progress line or bar: ``default``, or the environment variable
+    ``CERTIFY_PROGRESS_DELAY`` (a number >= 0; 0 shows progress from the start, e.g. in a CI log)."""
+    text = os.environ.get(PROGRESS_DELAY)
+    if text is None or not text.strip():
+        return default
+    try:
+        value = float(text)
+    except ValueError:
+        value = float("nan")
+    if not value >= 0 or value == float("inf"):
+        from ..errors import CertifyError
+
+        raise CertifyError(f"{PROGRESS_DELAY} must be a number of seconds >= 0, got {text!r}")
+    return value
+
+
 @contextmanager
 def progress(command: str, what: str, total: int | None = None, *, enabled: bool = True):
     """Progress of a long piece of work on stderr; yields ``update(done=None, total=None)`` to call as the
     work advances (or just now and then, to show it is alive). A rich bar (or spinner when the total is not
     known) on a terminal after a second; otherwise a plain line after two seconds and every ten seconds
-    after that. ``enabled=False``: silent (``--json``, ``--quiet``)."""
+    after that (the first after ``CERTIFY_PROGRESS_DELAY`` seconds if that is set, see
+    :func:`progress_delay`). ``enabled=False``: silent (``--json``, ``--quiet``)."""
     if not enabled:
         yield lambda done=None, total=None: None
         return

@@ -63,7 +63,9 @@ exit codes:
 
 def add_parser(subparsers) -> argparse.ArgumentParser:
     """Register ``verify``."""
-    p = subparsers.add_parser("verify", help="check the claims ledger (or your own claims file)",
+    from . import SUBCOMMANDS
+
+    p = subparsers.add_parser("verify", help=SUBCOMMANDS["verify"],
                               description=DESCRIPTION, epilog=EPILOG,
                               formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("files", nargs="*", metavar="FILE",

@@ -52,3 +52,22 @@ def test_a_name_loads_only_its_layer():
             "if m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "[]"
+
+
+def test_a_command_line_call_loads_only_its_command():
+    """`certify --version` and `certify --help` load no numerics; `certify verify --help` neither numpy nor the
+    intersector; `certify intersect --help` not the ledger (each subcommand's parser is built only when named)."""
+    code = ("import sys, contextlib, io\n"
+            "from certify.cli import main\n"
+            "with contextlib.redirect_stdout(io.StringIO()):\n"
+            "    try:\n"
+            "        main(sys.argv[1:])\n"
+            "    except SystemExit:\n"
+            "        pass\n"
+            "print(sorted(m for m in ('numpy', 'flint', 'sympy', 'z3', 'certify.intersection', 'certify.flattening',"
+            " 'certify.ledger', 'certify.bounds') if m in sys.modules))")
+    expect = {("--version",): [], ("--help",): [], ("verify", "--help"): [],
+              ("intersect", "--help"): ["certify.bounds", "certify.intersection", "flint", "numpy"]}
+    for argv, loaded in expect.items():
+        out = subprocess.run([sys.executable, "-c", code, *argv], capture_output=True, text=True, check=True).stdout
+        assert out.strip().splitlines()[-1] == repr(loaded), argv

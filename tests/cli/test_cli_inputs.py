@@ -10,6 +10,7 @@ import pytest
 
 from certify import __version__
 from certify.cli import main
+from cli_runner import run_cli
 
 matplotlib = pytest.importorskip("matplotlib")
 DEJAVU = os.path.join(matplotlib.get_data_path(), "fonts", "ttf", "DejaVuSans.ttf")
@@ -18,9 +19,7 @@ SVG = ('<svg xmlns="http://www.w3.org/2000/svg"><path d="M0 0 C 1 2 3 1 4 0"/>'
 
 
 def run(args, stdin: bytes | None = None):
-    proc = subprocess.run([sys.executable, "-m", "certify", *args], input=stdin, capture_output=True,
-                          cwd=os.path.dirname(os.path.dirname(os.path.dirname(__file__))), timeout=600)
-    return proc.returncode, proc.stdout.decode(), proc.stderr.decode()
+    return run_cli(args, stdin=stdin)
 
 
 def test_version():
@@ -112,11 +111,11 @@ def test_plot_without_matplotlib(tmp_path, monkeypatch, capsys):
 
 
 @pytest.mark.parametrize("args", [
-    ["bound", "examples/arrange.json", "--json"],
+    pytest.param(["bound", "examples/arrange.json", "--json"], marks=pytest.mark.slow),
     ["bound", "examples/arrange.json"],
-    ["bound", "examples/cubic.json"],
+    pytest.param(["bound", "examples/cubic.json"], marks=pytest.mark.slow),
     ["intersect", "examples/quarter_circle.json", "examples/wave.json"],
-    ["arrange", "examples/arrange.json", "--json"],
+    pytest.param(["arrange", "examples/arrange.json", "--json"], marks=pytest.mark.slow),
     ["verify", "--only", "eq12", "--samples", "0"],
     ["intersect", "examples/arrange.json#0", "examples/arrange.json#1", "--json"],
     ["flatten", "examples/cubic.json", "--eps", "1e-6", "--json"],

@@ -18,16 +18,14 @@ import pytest
 
 from certify.cli import main
 from certify.cli.output import Output, plain_table
+from cli_runner import run_cli
 
 ROOT = Path(__file__).resolve().parents[2]
 BIG = "9" * 10_000  # a 10 000-digit integer: beyond Python's default 4300-digit str/int limit
 
 
-def run(args, stdin: bytes | None = None, env=None, timeout=600):
-    e = {**os.environ, **(env or {})}
-    proc = subprocess.run([sys.executable, "-m", "certify", *args], input=stdin, capture_output=True, cwd=ROOT,
-                          env=e, timeout=timeout)
-    return proc.returncode, proc.stdout.decode(), proc.stderr.decode()
+def run(args, stdin: bytes | None = None, env=None):
+    return run_cli(args, stdin=stdin, env=env)
 
 
 def write(tmp_path, name: str, data) -> str:
@@ -199,8 +197,9 @@ def _interrupt(args, sig, wait_for: str, timeout: float = 120, ignored: bool = F
     ``sig``; (exit code, stderr). The command must still be running then. ``ignored``: start it with SIGINT
     ignored, as a shell starts a background job of a script."""
     pre = (lambda: signal.signal(signal.SIGINT, signal.SIG_IGN)) if ignored else None
+    env = {**os.environ, "CERTIFY_PROGRESS_DELAY": "0"}  # the first progress line at once: the work has begun
     proc = subprocess.Popen([sys.executable, "-m", "certify", *args], cwd=ROOT, stdout=subprocess.DEVNULL,
-                            stderr=subprocess.PIPE, text=True, preexec_fn=pre)
+                            stderr=subprocess.PIPE, text=True, preexec_fn=pre, env=env)
     seen = []
     try:
         for line in proc.stderr:
@@ -235,31 +234,70 @@ def _many_cubics(tmp_path, n: int) -> str:
 
 @pytest.mark.parametrize("sig,code,name", [(signal.SIGINT, 130, "SIGINT"), (signal.SIGTERM, 143, "SIGTERM")])
 def test_ctrl_c_and_sigterm_stop_arrange(tmp_path, sig, code, name):
-    """500 random cubics (~100 000 crossings, minutes): stopped after the first progress line."""
+    """500 random cubics (~100 000 crossings, minutes): stopped after the first progress line, which is a
+    plain line on stderr off a terminal (no bar, no terminal codes) with a count and the seconds so far."""
     f = _many_cubics(tmp_path, 500)
     got, err = _interrupt(["arrange", f], sig, "arrange:")
     assert got == code, err
     assert "Traceback" not in err
     assert err.strip().splitlines()[-1] == f"certify arrange: interrupted by {name}"
+    first = err.splitlines()[0]
+    assert re.match(r"(certify )?arrange: .*\d+.*\d+ s\)?$", first), first
+    assert "\r" not in err and "\x1b[" not in err
 
 
+@pytest.mark.slow
 def test_sigint_stops_a_command_started_with_sigint_ignored(tmp_path):
     """A background job of a shell script inherits an ignored SIGINT; ``kill -INT`` still stops every command
-    with one line and exit 130, as it stops ``certify verify``."""
+    with one line and exit 130, as it stops ``certify verify``. (By default the same handler is checked in
+    process: test_sigint_handler_is_installed_when_sigint_was_ignored.)"""
     f = _many_cubics(tmp_path, 500)
     got, err = _interrupt(["arrange", f], signal.SIGINT, "arrange:", ignored=True)
     assert got == 130, err
     assert err.strip().splitlines()[-1] == "certify arrange: interrupted by SIGINT"
 
 
-def test_progress_lines_off_a_terminal(tmp_path):
-    """Plain progress lines on stderr (not a bar, no terminal codes) for a run of more than two seconds,
-    each with a count and the seconds so far."""
-    f = _many_cubics(tmp_path, 500)
-    code, err = _interrupt(["arrange", f], signal.SIGINT, "arrange:")
-    first = err.splitlines()[0]
-    assert re.match(r"(certify )?arrange: .*\d+.*\d+ s\)?$", first), first
-    assert "\r" not in err and "\x1b[" not in err
+def test_progress_waits_two_seconds_unless_told(capsys, monkeypatch):
+    """Off a terminal: quick work prints no progress; with CERTIFY_PROGRESS_DELAY=0 the first update prints
+    a line at once; a delay that is not a number >= 0 is an error naming the variable."""
+    from certify.cli.output import progress
+    from certify.errors import CertifyError
+
+    monkeypatch.delenv("CERTIFY_PROGRESS_DELAY", raising=False)
+    with progress("arrange", "pairs", 10) as update:
+        update(done=3)
+    assert capsys.readouterr().err == ""
+    monkeypatch.setenv("CERTIFY_PROGRESS_DELAY", "0")
+    with progress("arrange", "pairs", 10) as update:
+        update(done=3)
+    err = capsys.readouterr().err.splitlines()
+    assert re.match(r"certify arrange: pairs 3/10 \(0 s\)$", err[0]), err
+    assert err[-1].startswith("certify arrange: pairs") and "done" in err[-1], err
+    for bad in ("-1", "soon", "nan", "inf"):
+        monkeypatch.setenv("CERTIFY_PROGRESS_DELAY", bad)
+        with pytest.raises(CertifyError, match="CERTIFY_PROGRESS_DELAY"):
+            with progress("arrange", "pairs", 10):
+                pass
+    code, out, err = run(["arrange", "examples/cubic.json"], env={"CERTIFY_PROGRESS_DELAY": "soon"})
+    one_line_error(code, err, "CERTIFY_PROGRESS_DELAY", "'soon'")
+
+
+def test_sigint_handler_is_installed_when_sigint_was_ignored():
+    """handle_signals installs Ctrl-C's handler also where SIGINT was ignored (a shell's background job), and
+    restores what was there."""
+    from certify.cli.signals import Terminated, handle_signals
+
+    old = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        with handle_signals():
+            assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+            with pytest.raises(KeyboardInterrupt):
+                signal.raise_signal(signal.SIGINT)
+            with pytest.raises(Terminated):
+                signal.raise_signal(signal.SIGTERM)
+        assert signal.getsignal(signal.SIGINT) is signal.SIG_IGN
+    finally:
+        signal.signal(signal.SIGINT, old)
 
 
 # --- extreme numbers: a correct answer, or one line naming the limit -----------------------------------------
