@@ -75,3 +75,12 @@ def run_cli(args, stdin: bytes | str | None = None, env: dict | None = None, cwd
         sys.stdin, sys.stdout, sys.stderr = saved
     assert _process_state() == before, "certify.cli.main left the process changed"
     return int(code or 0), fout.value(), ferr.value()
+
+
+def completed(args, stdin: bytes | str | None = None, env: dict | None = None, cwd=ROOT):
+    """:func:`run_cli` as a :class:`subprocess.CompletedProcess` with text output (``returncode``, ``stdout``,
+    ``stderr``), for tests written against ``subprocess.run(..., capture_output=True, text=True)``."""
+    import subprocess
+
+    code, out, err = run_cli(args, stdin=stdin, env=env, cwd=cwd)
+    return subprocess.CompletedProcess(["certify", *map(str, args)], code, out, err)

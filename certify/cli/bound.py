@@ -12,7 +12,7 @@ from ..height import max_height
 from ..errors import CertifyError
 from ..kernel.decimals import decimal_string, interval
 from .inputs import INPUT_HELP, add_input_options, read_input, split_selector
-from .output import Output, ball_text, context, progress
+from .output import Output, context, progress
 from .signals import interruptible
 
 EQUATIONS = labels()  # name -> the paper column, from the registry of bounds

@@ -3,6 +3,7 @@ the exact oracle shares no code with the subdivision intersector."""
 from __future__ import annotations
 
 import ast
+import functools
 import sys
 from pathlib import Path
 
@@ -73,8 +74,14 @@ def part(module: str) -> str:
     raise AssertionError(f"{module} belongs to no layer: add it to LAYERS")
 
 
+@functools.lru_cache(maxsize=1)
+def _graph() -> tuple:
+    return tuple((module_name(p), frozenset(imports(p))) for p in sorted(PACKAGE.rglob("*.py")))
+
+
 def graph() -> dict[str, set[str]]:
-    return {module_name(p): imports(p) for p in sorted(PACKAGE.rglob("*.py"))}
+    """module -> the certify modules it imports (the files are read once per test run)."""
+    return {m: set(deps) for m, deps in _graph()}
 
 
 def test_every_module_is_in_a_layer():

@@ -51,11 +51,11 @@ def test_index_lists_every_decided_claim_with_its_certificate_or_the_reason():
     idx = index()
     decided = {k for k, e in led.items() if e.get("expected") != "open"}
     assert set(idx["claims"]) == decided
-    files = set(shipped())
-    assert {k for k, v in idx["claims"].items() if v["status"] == "certified"} == files
+    certs = shipped()
+    assert {k for k, v in idx["claims"].items() if v["status"] == "certified"} == set(certs)
     assert all(v["reason"] for v in idx["claims"].values() if v["status"] != "certified")
-    for k in files:  # in sync: the certificate states the entry as it is now
-        assert shipped()[k]["claim"]["sha256"] == C.entry_hash(led[k]), k
+    for k, cert in certs.items():  # in sync: the certificate states the entry as it is now
+        assert cert["claim"]["sha256"] == C.entry_hash(led[k]), k
 
 
 def _find(pred):

@@ -16,7 +16,6 @@ from pathlib import Path
 
 import pytest
 
-from certify.cli import main
 from certify.cli.output import Output, plain_table
 from cli_runner import run_cli
 

@@ -15,6 +15,7 @@ from certify.ledger import claim_from_dict
 from certify.ledger.output.junit import junit_xml
 from certify.ledger.results import MethodResult
 from certify.ledger.run.verdict import decide, partial
+from cli_runner import completed
 
 ROOT = Path(__file__).resolve().parents[2]
 LONG_ID = "user.a_claim_with_a_deliberately_very_long_identifier_that_a_terminal_table_would_cut.part_two.x"
@@ -48,9 +49,8 @@ expected = "refuted"
 GOOD = "\n".join(block for block in CLAIMS.split("\n\n") if "wrong.expectation" not in block)
 
 
-def cli(*args, **kw):
-    return subprocess.run([sys.executable, "-m", "certify.cli", "verify", *map(str, args)], capture_output=True,
-                          text=True, cwd=ROOT, timeout=300, **kw)
+def cli(*args, env=None):
+    return completed(["verify", *map(str, args)], env=env)
 
 
 @pytest.fixture(scope="module")

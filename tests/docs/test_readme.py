@@ -16,15 +16,14 @@
 from __future__ import annotations
 
 import doctest
-import os
 import re
 import shlex
 import subprocess
-import sys
 from collections import Counter
 from pathlib import Path
 
 import pytest
+from cli_runner import completed
 
 ROOT = Path(__file__).resolve().parents[2]
 README = ROOT / "README.md"
@@ -113,10 +112,7 @@ def run_certify(argv: list[str], tmp_path: Path) -> subprocess.CompletedProcess:
     for k, a in enumerate(argv[:-1]):
         if a in ("--plot", "--svg"):  # written files go to tmp_path, not into examples/
             argv[k + 1] = str(tmp_path / Path(argv[k + 1]).name)
-    env = {**os.environ, "COLUMNS": "200"}  # wide: rich neither wraps nor cuts a number
-    # the timeout is a safety net only (a hung command must not block CI), not a check of speed
-    return subprocess.run([sys.executable, "-m", "certify", *argv], cwd=ROOT, env=env, capture_output=True,
-                          text=True, timeout=1800)
+    return completed(argv, env={"COLUMNS": "200"})  # wide: rich neither wraps nor cuts a number
 
 
 def summary_counts(text: str) -> tuple[int, dict[str, int]] | None:

@@ -7,8 +7,6 @@ from __future__ import annotations
 import json
 import pickle
 import random
-import subprocess
-import sys
 
 import pytest
 from flint import arb, ctx, fmpq
@@ -18,6 +16,7 @@ from certify.intersection import floatsearch as F
 from certify.oracle import intersect as oracle_intersect
 from certify.intersection.floats import FloatCurve
 
+from cli_runner import completed
 from intersect_helpers import check_result, load_peer, random_curve, random_pairs, truth_from_oracle
 
 TOL = 2.0 ** -40
@@ -82,7 +81,8 @@ def _corpus():
 
 
 @needs_kernel
-@pytest.mark.parametrize("criterion", ["best", "lane_riesenfeld", "wang_xu"])
+@pytest.mark.parametrize("criterion", ["best", pytest.param("lane_riesenfeld", marks=pytest.mark.slow),
+                                       pytest.param("wang_xu", marks=pytest.mark.slow)])
 def test_kernel_and_numpy_give_the_same_outcome(criterion):
     bad = []
     for k, (a, b) in enumerate(_corpus()):
@@ -270,16 +270,14 @@ def test_cli_exact_json(tmp_path):
     pa, pb = tmp_path / "a.json", tmp_path / "b.json"
     pa.write_text(json.dumps({"points": [[1, 0], [1, 1], [0, 1]], "weights": [1, 1, 2]}))
     pb.write_text(json.dumps({"points": [[0, 0], [2, 2]]}))
-    out = subprocess.run([sys.executable, "-m", "certify", "intersect", str(pa), str(pb), "--exact", "--json"],
-                         capture_output=True, text=True, timeout=120)
+    out = completed(["intersect", str(pa), str(pb), "--exact", "--json"])
     assert out.returncode == 0, out.stderr
     data = json.loads(out.stdout)
     (x,) = data["intersections"]
     assert {"t", "s", "point", "status", "t_exact", "s_exact", "transversal"} <= set(x)
     assert len(x["t"]) == 2 and all(isinstance(v, str) for v in x["t"])  # the usual interval, unchanged
     assert set(x["t_exact"]) == {"root_of", "interval"}
-    out = subprocess.run([sys.executable, "-m", "certify", "intersect", str(pa), str(pb), "--exact"],
-                         capture_output=True, text=True, timeout=120)
+    out = completed(["intersect", str(pa), str(pb), "--exact"])
     assert out.returncode == 0 and "root of" in out.stdout
 
 
@@ -300,8 +298,7 @@ def test_cli_coordinates_near_1e308(tmp_path):
     pa, pb = tmp_path / "a.json", tmp_path / "b.json"
     pa.write_text(json.dumps({"points": [[0, 0], ["1.5e308", "1.5e308"]]}))
     pb.write_text(json.dumps({"points": [[0, 1e308], [1e308, 0]]}))
-    out = subprocess.run([sys.executable, "-m", "certify", "intersect", str(pa), str(pb), "--json"],
-                         capture_output=True, text=True, timeout=120)
+    out = completed(["intersect", str(pa), str(pb), "--json"])
     assert out.returncode == 0, out.stderr
     assert json.loads(out.stdout)["intersections"][0]["status"] == "unique"
 
@@ -338,8 +335,7 @@ def test_results_pickle_and_match_the_json(tmp_path):
     pa, pb = tmp_path / "a.json", tmp_path / "b.json"
     pa.write_text(json.dumps({"points": [[0, 0], [3, 3]]}))
     pb.write_text(json.dumps({"points": [[0, 2], [2, 0]]}))
-    out = subprocess.run([sys.executable, "-m", "certify", "intersect", str(pa), str(pb), "--json"],
-                         capture_output=True, text=True, timeout=120)
+    out = completed(["intersect", str(pa), str(pb), "--json"])
     cli = json.loads(out.stdout)
     api = intersect(RationalBezier([[0, 0], [3, 3]]), RationalBezier([[0, 2], [2, 0]])).to_dict()
     assert cli["intersections"] == api["intersections"] and cli["overlaps"] == api["overlaps"]

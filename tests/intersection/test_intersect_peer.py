@@ -13,14 +13,13 @@ Naming: the fixture's curve1_params (its ``s``) are our ``.t`` on curve1, curve2
 from __future__ import annotations
 
 import json
-import subprocess
-import sys
 
 import pytest
 from flint import arb, fmpq
 
 from certify.oracle import intersect as oracle_intersect
 
+from cli_runner import completed
 from intersect_helpers import (
     check_result, expected_pairs, load_peer, truth_from_fixture, truth_from_oracle,
 )
@@ -157,8 +156,7 @@ def _write(tmp_path, name, data):
 
 
 def _cli(*args):
-    return subprocess.run([sys.executable, "-m", "certify.cli", "intersect", *map(str, args)], capture_output=True,
-                          text=True, timeout=120)
+    return completed(["intersect", *map(str, args)])
 
 
 @pytest.mark.parametrize("cid", [1, 10, 20, 34])

@@ -25,6 +25,7 @@ import pytest
 from certify.ledger import claim_from_dict, verify_all
 from certify.ledger.options import Options
 from certify.ledger.run.verdict import stop_reason
+from cli_runner import completed
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -98,13 +99,13 @@ def cli(*args, timeout=300, **kw):
 
 @pytest.mark.parametrize("jobs", [1, 2])
 def test_a_method_that_does_not_return_is_killed_at_the_limit(jobs):
-    claims = [claim("hang", timeout=2, **HANG), claim("quick", formula="t*(1-t) <= 1/4", domain=["t >= 0", "t <= 1"])]
+    claims = [claim("hang", timeout=1, **HANG), claim("quick", formula="t*(1-t) <= 1/4", domain=["t >= 0", "t <= 1"])]
     results = {r.id: r for r in verify_all(claims, Options(samples=0), jobs=jobs)}
     r = results["hang"]
     assert r.verdict == "open" and stop_reason(r) == "timeout", r.evidence
-    assert r.evidence["stopped"]["during"] == "bnb" and r.evidence["stopped"]["limit"] == 2
+    assert r.evidence["stopped"]["during"] == "bnb" and r.evidence["stopped"]["limit"] == 1
     cpu = r.evidence["stopped"]["cpu_seconds"]
-    assert cpu is None or 2 <= cpu < 2 + 1.5, cpu  # killed just after 2 CPU seconds of its worker
+    assert cpu is None or 1 <= cpu < 1 + 1.5, cpu  # killed just after 1 CPU second of its worker
     assert results["quick"].verdict == "proved"
 
 
@@ -218,7 +219,7 @@ def test_hostile_inputs_are_bad_input_in_one_line(tmp_path):
     assert any(f"claim {k!r}" in p.stderr for k in HOSTILE), p.stderr
 
 
-@pytest.mark.parametrize("jobs", [1, 2])
+@pytest.mark.parametrize("jobs", [pytest.param(1, marks=pytest.mark.slow), 2])
 def test_heavy_inputs_end_at_the_limit(tmp_path, jobs):
     f = tmp_path / "heavy.toml"
     f.write_text("".join(toml_claim(k, v, ["t >= 0", "t <= 1"]) for k, v in HEAVY.items()) + hang_toml("hang"))
@@ -257,6 +258,19 @@ def _children(pid: int) -> set[int]:
     return out
 
 
+def _cpu(pids) -> float:
+    """CPU seconds (user + system) of the processes ``pids`` so far (from /proc)."""
+    total = 0
+    for pid in pids:
+        try:
+            with open(f"/proc/{pid}/stat") as fh:
+                fields = fh.read().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        total += int(fields[11]) + int(fields[12])  # utime, stime (fields 14 and 15 of proc(5))
+    return total / os.sysconf("SC_CLK_TCK")
+
+
 def _alive(pid: int) -> bool:
     try:
         with open(f"/proc/{pid}/stat") as fh:
@@ -278,11 +292,11 @@ def _interrupt_run(tmp_path, jobs: int, sig: int, *extra):
                              "--samples", "0", *extra], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             text=True)
     seen = []
-    if "--json" in extra:  # no progress lines: wait until the workers run, then a while
-        deadline = time.monotonic() + 60
-        while time.monotonic() < deadline and len(_children(proc.pid)) < 2 + jobs:
+    if "--json" in extra:  # no progress lines: wait until the workers have done 4 CPU seconds of work (start-up,
+        # parsing and the quick claims take less: a hanging claim runs), the wall clock only as a safety net
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline and (len(_children(proc.pid)) < 2 + jobs or _cpu(_children(proc.pid)) < 4.0):
             time.sleep(0.2)
-        time.sleep(8.0)
     else:  # wait until the quick claims are done and a hanging one runs (progress lines on stderr)
         deadline = time.monotonic() + 120
         while time.monotonic() < deadline:
@@ -306,7 +320,8 @@ def _interrupt_run(tmp_path, jobs: int, sig: int, *extra):
 
 @needs_proc
 @pytest.mark.parametrize("jobs, sig, code", [(2, signal.SIGTERM, 143), (1, signal.SIGINT, 130),
-                                             (2, signal.SIGINT, 130), (1, signal.SIGTERM, 143)])
+                                             pytest.param(2, signal.SIGINT, 130, marks=pytest.mark.slow),
+                                             pytest.param(1, signal.SIGTERM, 143, marks=pytest.mark.slow)])
 def test_interrupt_prints_results_so_far_and_leaves_no_process(tmp_path, jobs, sig, code):
     rc, out, err, left = _interrupt_run(tmp_path, jobs, sig)
     assert rc == code, err
@@ -354,7 +369,7 @@ def test_killed_parent_takes_its_workers_along(tmp_path):
 def test_python_claims_file_that_exits_or_raises_is_bad_input(tmp_path, body, needle):
     f = tmp_path / "c.py"
     f.write_text(body)
-    p = cli(f, "--json")
+    p = completed(["verify", f, "--json"])  # in this process: the file is run (and refused) before any worker
     assert p.returncode == 2, (p.returncode, p.stdout, p.stderr)
     lines = [x for x in p.stderr.splitlines() if x != "noise"]
     assert len(lines) == 1 and needle in lines[0] and "Traceback" not in p.stderr
@@ -366,7 +381,7 @@ def test_python_claims_file_prints_do_not_spoil_json(tmp_path):
     f.write_text("print('hello from the claims file')\n"
                  "CLAIMS = [{'id': 'a', 'where': 'w', 'statement': 's', 'formula': 't*(1-t) <= 1/4',\n"
                  "           'domain': ['t >= 0', 't <= 1'], 'expected': 'proved'}]\n")
-    p = cli(f, "--json")
+    p = completed(["verify", f, "--json"])
     assert p.returncode == 0, p.stderr
     assert json.loads(p.stdout)["claims"][0]["verdict"] == "proved"
     assert "hello from the claims file" in p.stderr
