@@ -177,7 +177,7 @@ def test_plot_orientation(drawing, tmp_path, capsys, monkeypatch):
 
 
 def test_ctrl_c_stops_with_one_line_and_130(tmp_path):
-    env = dict(os.environ, PYTHONUNBUFFERED="1")
+    env = dict(os.environ, PYTHONUNBUFFERED="1", CERTIFY_PROGRESS_DELAY="0")  # the first line at once
     proc = subprocess.Popen([sys.executable, "-m", "certify", "flatten", "examples/cubic.json", "--eps", "1e-11",
                              "--max-segments", "0", "--json"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             env=env, cwd=str(Path(__file__).resolve().parents[2]))

@@ -183,7 +183,8 @@ def _closed_pipe_run(*args):
     return proc
 
 
-@pytest.mark.parametrize("extra", [[], ["--json"], ["--markdown"], ["--quiet"]])
+@pytest.mark.parametrize("extra", [[], ["--json"], pytest.param(["--markdown"], marks=pytest.mark.slow),
+                                   pytest.param(["--quiet"], marks=pytest.mark.slow)])
 def test_closed_pipe_is_not_an_error(files, extra):
     p = _closed_pipe_run(files / "good.toml", *extra)
     assert p.returncode == 0, p.stderr
