@@ -270,7 +270,7 @@ def context(where: str):
 
 
 #: the longest integer (decimal digits) the command line converts to or from text
-MAX_DIGITS = 100_000
+MAX_DIGITS = 100_000  # = certify.kernel.numbers.MAX_DIGITS (tested), not imported: no flint at start-up
 
 
 def limit_message(exc: BaseException) -> str:

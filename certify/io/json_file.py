@@ -17,7 +17,7 @@ from pathlib import Path
 
 from ..curve import RationalBezier
 from ..errors import CurveTypeError, InvalidCurveError
-from ..kernel.numbers import short_repr
+from ..kernel.numbers import parse_integer, short_repr
 from .drawing import Drawing, single
 
 MAX_DEPTH = 64  # deeper JSON than this cannot be a curve file (a curve nests 3 levels)
@@ -49,7 +49,7 @@ def parse_json(text: str, name: str = "<json>"):
         raise InvalidCurveError(f"{name}: JSON nested {depth} levels deep; a curve file needs at most 4 "
                                 f"(limit {MAX_DEPTH})")
     try:
-        return json.loads(text, parse_float=str, parse_int=int)
+        return json.loads(text, parse_float=str, parse_int=lambda digits: parse_integer(digits, name))
     except json.JSONDecodeError as exc:
         raise InvalidCurveError(f"{name}: not valid JSON ({exc.msg} at line {exc.lineno})") from None
     except RecursionError:  # pragma: no cover - _max_depth rules it out

@@ -82,11 +82,49 @@ def _parse_string(text: str, what: str) -> fmpq:
     if exp is not None and (len(exp.group(1)) > 12 or abs(int(exp.group(1))) > _MAX_EXP):
         # Fraction("1e999999999") would build 10**999999999 (hours, gigabytes)
         raise InvalidCurveError(f"{what}: the exponent of {text!r} is out of range (|e| <= {_MAX_EXP})")
+    if len(s) > _SHORT:
+        return _parse_long(s, text, what)
     try:
         frac = Fraction(s)
     except (ValueError, ZeroDivisionError):
         raise InvalidCurveError(f"{what}: {text!r} is not a number (use e.g. '3/7', '0.125' or '0x1.8p-3')") from None
     return fmpq(frac.numerator, frac.denominator)
+
+
+#: the most digits a number written in decimal may have (the command line's limit too)
+MAX_DIGITS = 100_000
+_SHORT = 4000  # below Python's default limit of int/str conversion (4300 digits): Fraction reads these
+_LONG_DECIMAL = re.compile(r"([+-]?)([0-9]*)(?:\.([0-9]*))?(?:e([+-]?[0-9]+))?")
+_LONG_RATIO = re.compile(r"([+-]?[0-9]+)\s*/\s*([0-9]+)")  # as Fraction: no sign below
+
+
+def parse_integer(digits: str, what: str = "value") -> int:
+    """The integer written in decimal as ``digits`` (optional sign, digits only), exactly, up to
+    :data:`MAX_DIGITS` digits, without Python's int/str digit limit (python-flint's fmpz reads it)."""
+    body = digits.lstrip("+-")
+    if len(body) > MAX_DIGITS:
+        raise InvalidCurveError(f"{what}: a number has more than {MAX_DIGITS} digits, the limit of certify")
+    if len(digits) <= _SHORT:
+        return int(digits)
+    value = fmpz(body)
+    return int(-value if digits.startswith("-") else value)
+
+
+def _parse_long(s: str, text: str, what: str) -> fmpq:
+    """A number longer than :data:`_SHORT` characters: ``p/q`` or a decimal (``-123.45e-6``), exactly."""
+    ratio = _LONG_RATIO.fullmatch(s)
+    if ratio is not None:
+        p, q = (parse_integer(g, what) for g in ratio.groups())
+        if q == 0:
+            raise InvalidCurveError(f"{what}: division by zero in {short_repr(text)}")
+        return fmpq(p, q)
+    m = _LONG_DECIMAL.fullmatch(s.lower())
+    if m is None or not (m.group(2) or m.group(3)):
+        raise InvalidCurveError(f"{what}: {short_repr(text)} is not a number (use e.g. '3/7', '0.125' or '0x1.8p-3')")
+    sign, whole, frac, exp = m.group(1), m.group(2), m.group(3) or "", int(m.group(4) or 0)
+    mantissa = parse_integer(sign + ((whole + frac).lstrip("0") or "0"), what)
+    e = exp - len(frac)
+    return fmpq(mantissa * 10 ** e) if e >= 0 else fmpq(mantissa, 10 ** -e)
 
 
 _EXP = re.compile(r"e([+-]?[0-9_]+)$")

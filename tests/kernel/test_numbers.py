@@ -140,3 +140,64 @@ def test_huge_decimal_exponent_rejected_fast(text):
 def test_large_but_sane_exponents_exact():
     assert to_fmpq("1e1000") == fmpq(10**1000)
     assert to_fmpq("3e-1000") == fmpq(3, 10**1000)
+
+
+# --- numbers longer than Python's int/str limit (4300 digits), exactly, without touching that limit ------------
+
+def _exact(text: str):
+    """Independently: Fraction of ``text`` with Python's digit limit lifted for the call."""
+    import sys
+    from fractions import Fraction
+
+    old = sys.get_int_max_str_digits()
+    sys.set_int_max_str_digits(0)
+    try:
+        return Fraction(text)
+    finally:
+        sys.set_int_max_str_digits(old)
+
+
+@pytest.mark.parametrize("text", ["9" * 10_000, "-" + "7" * 5000, "+" + "3" * 4500 + "/" + "1" * 4400,
+                                  "1." + "25" * 3000 + "e-7", "-" + "4" * 4100 + ".5", "." + "1" * 5000,
+                                  "8" * 4001 + "e+12", "12/" + "9" * 4300])
+def test_long_decimal_strings_are_read_exactly(text):
+    import sys
+    from certify.kernel.numbers import to_fmpq
+
+    limit = sys.get_int_max_str_digits()
+    q = to_fmpq(text)
+    assert sys.get_int_max_str_digits() == limit  # nothing global is changed
+    e = _exact(text)
+    assert (q.p, q.q) == (e.numerator, e.denominator)
+
+
+@pytest.mark.parametrize("text, message", [("9" * 100_001, "more than 100000 digits"), ("1" * 5000 + "x", "not a number"),
+                                           ("1" * 5000 + "/0", "division by zero"), ("1_0" * 3000, "not a number"),
+                                           ("." * 4500, "not a number"),
+                                           ("12/-" + "9" * 4300, "not a number")])
+def test_long_strings_that_are_not_numbers_or_too_long(text, message):
+    from certify.kernel.numbers import to_fmpq
+
+    with pytest.raises(InvalidCurveError, match=message):
+        to_fmpq(text, "coordinate")
+
+
+def test_a_json_file_with_a_10000_digit_integer(tmp_path):
+    """Through the API (no command line lifting Python's limit): the JSON integer is read exactly."""
+    from certify.io import read
+
+    big = "9" * 10_000
+    f = tmp_path / "big.json"
+    f.write_text('{"points": [[0, 0], [' + big + ', -' + big + '], [2, 0]]}')
+    curve = read(str(f)).curves[0]
+    assert int(curve.points[1][0]) == _exact(big) and int(curve.points[1][1]) == -_exact(big)
+    f.write_text('{"points": [[0, 0], [1' + "0" * 100_000 + ', 1], [2, 0]]}')
+    with pytest.raises(InvalidCurveError, match="more than 100000 digits"):
+        read(str(f))
+
+
+def test_the_command_line_and_the_api_share_one_digit_limit():
+    from certify.cli.output import MAX_DIGITS as CLI_LIMIT  # a constant of its own: the CLI starts without flint
+    from certify.kernel.numbers import MAX_DIGITS
+
+    assert CLI_LIMIT == MAX_DIGITS
