@@ -625,37 +625,197 @@ static PyObject *py_deviations(PyObject *self, PyObject *args) {
     return Py_BuildValue("(NN)", dv, dt);
 }
 
-/* vertices(rows, ts, n) -> bytes of len(ts) * (len(rows) - 1) doubles: the points P(t) of a curve given by
- * its power-basis rows in Python integers (rows[k][m], the last row the weight), at dyadic floats t, each
- * coordinate the double nearest to the exact quotient (Python's int / int is correctly rounded; +-inf
- * beyond the range). Exact: the integers sum_m e_km 2^(S(n-m)) P^m, P = t 2^S, S the largest exponent of the
- * denominators, by Horner in Python integers (the interpreter's own arithmetic, called from C). */
-static PyObject *py_vertices(PyObject *self, PyObject *args) {
-    PyObject *rows, *ts;
-    int n;
-    if (!PyArg_ParseTuple(args, "OOi", &rows, &ts, &n)) return NULL;
-    PyObject *rs = PySequence_Fast(rows, "rows must be a sequence"), *tseq = NULL, **P = NULL, **cs = NULL;
-    PyObject *result = NULL, *zero = PyLong_FromLong(0);
-    double *buf = NULL;
-    if (!rs || !zero) goto done;
-    tseq = PySequence_Fast(ts, "ts must be a sequence");
-    if (!tseq) goto done;
-    Py_ssize_t L = PySequence_Fast_GET_SIZE(rs), k = PySequence_Fast_GET_SIZE(tseq), i;
-    if (L < 2 || n < 0) { PyErr_SetString(PyExc_ValueError, "bad rows"); goto done; }
-    int dim = (int)L - 1, m, r;
+/* -- the float vertex, fast: double-double Horner with a running error bound -----------------------
+ * The exact coordinate is X(t) / W(t), X and W the integer power-basis rows (sum_m e_m t^m) at a float t in
+ * [0, 1]. Guarantee: dd_quotient() returns 1 only with the double nearest to X / W, never at a tie (the
+ * exact path decides ties, as Python's int / int: half to even); otherwise 0 and the caller takes the exact
+ * path. Error analysis (round to nearest, u = 2^-53, eta = 2^-1074, no fused operations but fma()):
+ * - coefficients: e_m 2^-sigma = ch_m + cl_m + d_m, ch_m the double nearest e_m, cl_m the double nearest to the
+ *   integer e_m - ch_m, |d_m| <= u |cl_m| (0 when e_m - ch_m has at most 53 bits); sigma >= 0 an exact scaling
+ *   by a power of two common to all rows (X / W unchanged) that keeps every coefficient below 2^501 and at or
+ *   above 2^-524 when nonzero (no overflow, no subnormal).
+ * - a Horner step acc' = acc t + c, acc = ah + al (reals), with p + pe = ah t (TwoProd by fma, exact when
+ *   |p| >= 2^-960: the guard, else the exact path), s + se = p + ch (TwoSum, exact), q = fl(al t),
+ *   r1 = fl(pe + q), r2 = fl(se + cl), r3 = fl(r1 + r2), ah' + al' = s + r3 (TwoSum, exact): then
+ *   acc t + c - (ah' + al') = (al t - q) + (pe + q - r1) + (se + cl - r2) + (r1 + r2 - r3) + d, and
+ *   |fl(z) - z| <= u |fl(z)| (+ eta/2 for a product that underflows) gives the running bound
+ *   E' = E t + d + u (|q| + |r1| + |r2| + |r3|) + eta; 2^-1000 > 8 eta is added (also for the rounding of
+ *   E' itself, below).
+ *   At t = 0, or when e_1 = ... = e_n = 0, the value is e_0 (ch_0 + cl_0 within d_0) without a step.
+ * - the bounds E are sums and products of nonnegative floats: their computed value is at most the exact one
+ *   divided by (1 - u)^depth, depth <= 3n + 6 per row (n <= NMAX = 64), and (1 - u)^-200 < 1 + 2^-40, hence
+ *   the factor 1 + 2^-40 (and the absolute eta terms for products that underflow).
+ * - the quotient: W > 0 certainly (|wl| + E_W <= wh / 2); r a candidate (any double, 2^-960 <= |r| <= 2^1000);
+ *   m+- = r + ml, ml = (next double from r towards +-inf - r) / 2 (exact: Sterbenz, then a halving of a normal
+ *   number), the midpoints to the neighbours. F(m) = X - m W is evaluated as s1 + [t1 + xl - e1 - r wl
+ *   - ml wh - ml wl], p1 + e1 = r wh (TwoProd, guarded as above), s1 + t1 = xh - p1 (TwoSum), the bracket
+ *   in floats: |g - (xh + xl - m (wh + wl))| <= u (|a1| + |a3| + sum |z_i| + |g|) + 1.5 eta < ... + 2^-1000 (a2 = ml wh is
+ *   exact but for underflow), and |F(m) - that| <= E_X + |m| E_W. F(m+) < 0 < F(m-) proved (strictly) gives
+ *   m- < X / W < m+, so r is the double nearest to X / W and no tie. */
+static inline void two_sum(double a, double b, double *s, double *e) {
+    double x = a + b, bb = x - a;
+    *s = x;
+    *e = (a - (x - bb)) + (b - bb);
+}
+
+static const double INFL = 1 + 0x1p-40;
+static const double TINY = 0x1p-1000; /* > 8 eta, a normal number (subnormal operands are slow) */
+
+/* X(t) = sum_m c_m t^m as vh + vl within *err; 0 when a guard fails */
+static int dd_horner(const double *ch, const double *cl, const double *cd, int n, double t, double *vh,
+                     double *vl, double *err) {
+    double ah = ch[n], al = cl[n], E = cd[n];
+    int m;
+    for (m = n; m >= 1 && ch[m] == 0 && cl[m] == 0 && cd[m] == 0; m--) {
+    }
+    if (t == 0 || m == 0) { /* the value e_0 (a constant row: the weight of a polynomial curve) */
+        ah = ch[0];
+        al = cl[0];
+        E = cd[0];
+    } else {
+        for (m = n - 1; m >= 0; m--) {
+            double p = ah * t;
+            if (ah != 0 && !(fabs(p) >= 0x1p-960)) return 0;
+            double pe = fma(ah, t, -p), q = al * t, s, se;
+            two_sum(p, ch[m], &s, &se);
+            double r1 = pe + q, r2 = se + cl[m], r3 = r1 + r2;
+            two_sum(s, r3, &ah, &al);
+            E = E * t + cd[m] + (U * (fabs(q) + fabs(r1) + fabs(r2) + fabs(r3)) + TINY);
+        }
+        E = E * INFL;
+    }
+    if (!(isfinite(ah) && isfinite(al) && isfinite(E))) return 0;
+    *vh = ah;
+    *vl = al;
+    *err = E;
+    return 1;
+}
+
+/* sign of X - m W, m = r + ml: 1 positive, -1 negative, 0 not proved */
+static int dd_side(double xh, double xl, double ex, double wh, double wl, double ew, double r, double ml) {
+    double p1 = r * wh;
+    if (!(fabs(p1) >= 0x1p-960)) return 0;
+    double e1 = fma(r, wh, -p1), s1, t1;
+    two_sum(xh, -p1, &s1, &t1);
+    double a1 = r * wl, a2 = ml * wh, a3 = ml * wl;
+    double z1 = t1 + xl, z2 = z1 - e1, z3 = z2 - a1, z4 = z3 - a2, z5 = z4 - a3, g = s1 + z5;
+    double B = U * (fabs(a1) + fabs(a3) + fabs(z1) + fabs(z2) + fabs(z3) + fabs(z4) + fabs(z5) + fabs(g)) +
+               ex + (fabs(r) + fabs(ml)) * ew + TINY;
+    B = B * INFL;
+    if (!isfinite(g) || !isfinite(B)) return 0;
+    return g > B ? 1 : (g < -B ? -1 : 0);
+}
+
+/* the double nearest to X / W when the enclosures prove it (1), else 0 (see the analysis above) */
+static int dd_quotient(double xh, double xl, double ex, double wh, double wl, double ew, double *out) {
+    if (!(wh > 0) || !(fabs(wl) + ew <= 0.5 * wh)) return 0;
+    if (xh == 0 && xl == 0 && ex == 0) { /* X = 0 exactly: +0.0, as 0 / W in Python for W > 0 */
+        *out = 0.0;
+        return 1;
+    }
+    double q1 = xh / wh, p = q1 * wh, pe = fma(q1, wh, -p);
+    double r = q1 + (((xh - p) - pe) + xl - q1 * wl) / wh;
+    if (!(fabs(r) >= 0x1p-960 && fabs(r) <= 0x1p1000)) return 0;
+    double up = (nextafter(r, INFINITY) - r) * 0.5, dn = (nextafter(r, -INFINITY) - r) * 0.5;
+    if (dd_side(xh, xl, ex, wh, wl, ew, r, up) != -1) return 0;
+    if (dd_side(xh, xl, ex, wh, wl, ew, r, dn) != 1) return 0;
+    *out = r;
+    return 1;
+}
+
+/* the rows as double-doubles (see the analysis): 1, 0 when they do not fit (the exact path), -1 on error */
+static int dd_rows(PyObject *rs, int L, int n, double ch[][NMAX + 1], double cl[][NMAX + 1],
+                   double cd[][NMAX + 1]) {
+    int r, m, top = -2000;
+    for (r = 0; r < L; r++) {
+        PyObject *row = PySequence_Fast(PySequence_Fast_GET_ITEM(rs, r), "a row must be a sequence");
+        if (!row) return -1;
+        if (PySequence_Fast_GET_SIZE(row) != n + 1) {
+            Py_DECREF(row);
+            PyErr_SetString(PyExc_ValueError, "row length");
+            return -1;
+        }
+        for (m = 0; m <= n; m++) {
+            PyObject *e = PySequence_Fast_GET_ITEM(row, m);
+            if (!PyLong_CheckExact(e)) { Py_DECREF(row); return 0; }
+            double hi = PyLong_AsDouble(e);
+            if (hi == -1.0 && PyErr_Occurred()) {
+                Py_DECREF(row);
+                if (PyErr_ExceptionMatches(PyExc_OverflowError)) { PyErr_Clear(); return 0; }
+                return -1;
+            }
+            PyObject *h = PyLong_FromDouble(hi), *rem = h ? PyNumber_Subtract(e, h) : NULL;
+            Py_XDECREF(h);
+            if (!rem) { Py_DECREF(row); return -1; }
+            double lo = PyLong_AsDouble(rem);
+            int of = 0;
+            long long v = PyLong_AsLongLongAndOverflow(rem, &of);
+            Py_DECREF(rem);
+            if ((lo == -1.0 || v == -1) && PyErr_Occurred()) { Py_DECREF(row); return -1; }
+            int exact = !of && v <= (1LL << 53) && v >= -(1LL << 53);
+            ch[r][m] = hi;
+            cl[r][m] = lo;
+            cd[r][m] = exact ? 0.0 : fabs(lo) * U;
+            if (hi != 0) {
+                int ex;
+                frexp(hi, &ex);
+                if (ex > top) top = ex;
+            }
+        }
+        Py_DECREF(row);
+    }
+    int sigma = top > 500 ? top - 500 : 0;
+    if (sigma)
+        for (r = 0; r < L; r++)
+            for (m = 0; m <= n; m++) {
+                ch[r][m] = ldexp(ch[r][m], -sigma);
+                cl[r][m] = ldexp(cl[r][m], -sigma);
+                cd[r][m] = ldexp(cd[r][m], -sigma);
+            }
+    return 1;
+}
+
+/* the fast path for every vertex: its coordinates into buf, need[i] = 1 where the exact path must decide;
+ * returns how many, or -1 on error */
+static Py_ssize_t fast_vertices(PyObject *rs, int L, int n, const double *tv, Py_ssize_t k, double *buf,
+                                char *need) {
+    double ch[LMAX + 1][NMAX + 1], cl[LMAX + 1][NMAX + 1], cd[LMAX + 1][NMAX + 1];
+    Py_ssize_t i, left = 0;
+    int r, dim = L - 1;
+    int ok = n <= NMAX ? dd_rows(rs, L, n, ch, cl, cd) : 0;
+    if (ok < 0) return -1;
+    if (!ok) {
+        memset(need, 1, k);
+        return k;
+    }
+    for (i = 0; i < k; i++) {
+        double vh[LMAX + 1], vl[LMAX + 1], ve[LMAX + 1];
+        int good = 1;
+        for (r = L - 1; r >= 0 && good; r--) good = dd_horner(ch[r], cl[r], cd[r], n, tv[i], &vh[r], &vl[r], &ve[r]);
+        for (r = 0; r < dim && good; r++)
+            good = dd_quotient(vh[r], vl[r], ve[r], vh[dim], vl[dim], ve[dim], &buf[i * dim + r]);
+        need[i] = !good;
+        left += !good;
+    }
+    return left;
+}
+
+/* the exact path for the vertices with need[i]: Horner in Python integers over the common dyadic
+ * denominator of those t, and Python's correctly rounded int / int (+-inf beyond the range) */
+static int exact_vertices(PyObject *rs, int L, int n, const double *tv, Py_ssize_t k, const char *need,
+                          double *buf) {
+    PyObject **P = NULL, **cs = NULL, *zero = PyLong_FromLong(0);
+    int dim = L - 1, m, r, S = 0, status = -1;
+    Py_ssize_t i;
     long long *M = PyMem_Malloc((k ? k : 1) * sizeof(long long));
     int *z = PyMem_Malloc((k ? k : 1) * sizeof(int));
     P = PyMem_Calloc(k ? k : 1, sizeof(PyObject *));
     cs = PyMem_Calloc((size_t)L * (n + 1), sizeof(PyObject *));
-    buf = PyMem_Malloc((k ? k : 1) * dim * sizeof(double));
-    if (!M || !z || !P || !cs || !buf) { PyMem_Free(M); PyMem_Free(z); PyErr_NoMemory(); goto done; }
-    int S = 0;
+    if (!zero || !M || !z || !P || !cs) { PyErr_NoMemory(); goto done; }
     for (i = 0; i < k; i++) { /* t = M 2^z, M odd (or 0) */
-        double t = PyFloat_AsDouble(PySequence_Fast_GET_ITEM(tseq, i));
-        if (t == -1.0 && PyErr_Occurred()) { PyMem_Free(M); PyMem_Free(z); goto done; }
-        if (!(t >= 0 && t <= 1)) { PyMem_Free(M); PyMem_Free(z); PyErr_SetString(PyExc_ValueError, "t outside [0, 1]"); goto done; }
+        if (!need[i]) continue;
         int e;
-        double f = frexp(t, &e);
+        double f = frexp(tv[i], &e);
         long long mm = (long long)ldexp(f, 53);
         int zz = e - 53;
         if (mm == 0) zz = 0;
@@ -665,13 +825,12 @@ static PyObject *py_vertices(PyObject *self, PyObject *args) {
         if (-zz > S) S = -zz;
     }
     for (i = 0; i < k; i++) {
+        if (!need[i]) continue;
         PyObject *a = PyLong_FromLongLong(M[i]), *sh = PyLong_FromLong(S + z[i]);
         P[i] = (a && sh) ? PyNumber_Lshift(a, sh) : NULL;
         Py_XDECREF(a); Py_XDECREF(sh);
-        if (!P[i]) { PyMem_Free(M); PyMem_Free(z); goto done; }
+        if (!P[i]) goto done;
     }
-    PyMem_Free(M);
-    PyMem_Free(z);
     for (r = 0; r < L; r++) { /* cs[r][m] = e_rm << S (n - m) */
         PyObject *row = PySequence_Fast(PySequence_Fast_GET_ITEM(rs, r), "a row must be a sequence");
         if (!row) goto done;
@@ -686,7 +845,6 @@ static PyObject *py_vertices(PyObject *self, PyObject *args) {
     }
     PyObject *vals[LMAX + 1];
     int constant[LMAX + 1];
-    if (L > LMAX + 1) { PyErr_SetString(PyExc_ValueError, "too many rows"); goto done; }
     for (r = 0; r < L; r++) { /* rows of a constant (the weight row of a polynomial curve) */
         constant[r] = 1;
         for (m = 1; m <= n && constant[r]; m++) {
@@ -696,19 +854,19 @@ static PyObject *py_vertices(PyObject *self, PyObject *args) {
         }
     }
     for (i = 0; i < k; i++) {
-        for (r = 0; r < L && r <= LMAX; r++) vals[r] = NULL;
-        if (L > LMAX + 1) { PyErr_SetString(PyExc_ValueError, "too many rows"); goto done; }
+        if (!need[i]) continue;
+        for (r = 0; r < L; r++) vals[r] = NULL;
         int bad = 0;
         for (r = 0; r < L && !bad; r++) {
-            PyObject *acc = cs[r * (n + 1) + n];
-            Py_INCREF(acc);
+            PyObject *acc;
             if (constant[r]) { /* e_r1 = ... = e_rn = 0: the value is e_r0 2^(nS) at every t */
-                Py_DECREF(acc);
                 acc = cs[r * (n + 1)];
                 Py_INCREF(acc);
                 vals[r] = acc;
                 continue;
             }
+            acc = cs[r * (n + 1) + n];
+            Py_INCREF(acc);
             for (m = n - 1; m >= 0; m--) {
                 PyObject *prod = PyNumber_Multiply(acc, P[i]);
                 Py_DECREF(acc);
@@ -735,12 +893,66 @@ static PyObject *py_vertices(PyObject *self, PyObject *args) {
         }
         for (r = 0; r < L; r++) Py_XDECREF(vals[r]);
     }
+    status = 0;
+done:
+    if (P) { for (i = 0; i < k; i++) Py_XDECREF(P[i]); PyMem_Free(P); }
+    if (cs) { for (i = 0; i < (Py_ssize_t)L * (n + 1); i++) Py_XDECREF(cs[i]); PyMem_Free(cs); }
+    PyMem_Free(M);
+    PyMem_Free(z);
+    Py_XDECREF(zero);
+    return status;
+}
+
+/* vertices(rows, ts, n[, mode]) -> bytes of len(ts) * (len(rows) - 1) doubles: the points P(t) of a curve
+ * given by its power-basis rows in Python integers (rows[k][m], the last row the weight), at floats t in
+ * [0, 1], each coordinate the double nearest to the exact quotient (ties to even, as Python's int / int;
+ * +-inf beyond the range). The double-double fast path (fast_vertices) settles a vertex when its enclosures
+ * prove the rounding; the others take the exact path (exact_vertices). mode 1: the exact path for every
+ * vertex; mode 2: the fast path alone, NaN for the coordinates of the vertices it leaves (for the tests). */
+static PyObject *py_vertices(PyObject *self, PyObject *args) {
+    PyObject *rows, *ts;
+    int n, mode = 0;
+    if (!PyArg_ParseTuple(args, "OOi|i", &rows, &ts, &n, &mode)) return NULL;
+    PyObject *rs = PySequence_Fast(rows, "rows must be a sequence"), *tseq = NULL, *result = NULL;
+    double *buf = NULL, *tv = NULL;
+    char *need = NULL;
+    if (!rs) goto done;
+    tseq = PySequence_Fast(ts, "ts must be a sequence");
+    if (!tseq) goto done;
+    Py_ssize_t L = PySequence_Fast_GET_SIZE(rs), k = PySequence_Fast_GET_SIZE(tseq), i, left;
+    if (L < 2 || n < 0) { PyErr_SetString(PyExc_ValueError, "bad rows"); goto done; }
+    if (L > LMAX + 1) { PyErr_SetString(PyExc_ValueError, "too many rows"); goto done; }
+    int dim = (int)L - 1;
+    buf = PyMem_Malloc((k ? k : 1) * dim * sizeof(double));
+    tv = PyMem_Malloc((k ? k : 1) * sizeof(double));
+    need = PyMem_Malloc(k ? k : 1);
+    if (!buf || !tv || !need) { PyErr_NoMemory(); goto done; }
+    for (i = 0; i < k; i++) {
+        double t = PyFloat_AsDouble(PySequence_Fast_GET_ITEM(tseq, i));
+        if (t == -1.0 && PyErr_Occurred()) goto done;
+        if (!(t >= 0 && t <= 1)) { PyErr_SetString(PyExc_ValueError, "t outside [0, 1]"); goto done; }
+        tv[i] = t;
+    }
+    if (mode == 1) {
+        memset(need, 1, k);
+        left = k;
+    } else {
+        left = fast_vertices(rs, (int)L, n, tv, k, buf, need);
+        if (left < 0) goto done;
+    }
+    if (mode == 2) {
+        for (i = 0; i < k; i++)
+            if (need[i])
+                for (int r = 0; r < dim; r++) buf[i * dim + r] = NAN;
+    } else if (left > 0 && exact_vertices(rs, (int)L, n, tv, k, need, buf) < 0)
+        goto done;
     result = PyBytes_FromStringAndSize((const char *)buf, (Py_ssize_t)(k * dim * sizeof(double)));
 done:
-    if (P) { for (i = 0; i < (tseq ? PySequence_Fast_GET_SIZE(tseq) : 0); i++) Py_XDECREF(P[i]); PyMem_Free(P); }
-    if (cs) { for (i = 0; i < (rs ? PySequence_Fast_GET_SIZE(rs) : 0) * (n + 1); i++) Py_XDECREF(cs[i]); PyMem_Free(cs); }
     PyMem_Free(buf);
-    Py_XDECREF(tseq); Py_XDECREF(rs); Py_XDECREF(zero);
+    PyMem_Free(tv);
+    PyMem_Free(need);
+    Py_XDECREF(tseq);
+    Py_XDECREF(rs);
     return result;
 }
 
