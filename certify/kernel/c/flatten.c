@@ -635,12 +635,14 @@ static PyObject *py_deviations(PyObject *self, PyObject *args) {
  *   by a power of two common to all rows (X / W unchanged) that keeps every coefficient below 2^501 and at or
  *   above 2^-524 when nonzero (no overflow, no subnormal).
  * - a Horner step acc' = acc t + c, acc = ah + al (reals), with p + pe = ah t (TwoProd by fma, exact when
- *   |p| >= 2^-960: the guard, else the exact path), s + se = p + ch (TwoSum, exact), q = fl(al t),
+ *   |p| >= 2^-960: the guard, else the exact path), s + se = p + ch (TwoSum, exact), q = fl(al t) (|q| >=
+ *   2^-960 unless al = 0: the guard),
  *   r1 = fl(pe + q), r2 = fl(se + cl), r3 = fl(r1 + r2), ah' + al' = s + r3 (TwoSum, exact): then
  *   acc t + c - (ah' + al') = (al t - q) + (pe + q - r1) + (se + cl - r2) + (r1 + r2 - r3) + d, and
- *   |fl(z) - z| <= u |fl(z)| (+ eta/2 for a product that underflows) gives the running bound
- *   E' = E t + d + u (|q| + |r1| + |r2| + |r3|) + eta; 2^-1000 > 8 eta is added (also for the rounding of
- *   E' itself, below).
+ *   |fl(z) - z| <= u |fl(z)| gives the running bound E' = E t + d + u (|q| + |r1| + |r2| + |r3|), plus
+ *   2^-1000 (> 8 eta: the products E t and u |.| that may underflow) unless E = 0 and q = r1 = r2 = r3 = 0,
+ *   when the step is exact (E stays 0 through exact steps: an exact zero, e.g. a coordinate 0 at t = 1, is
+ *   seen as one).
  *   At t = 0, or when e_1 = ... = e_n = 0, the value is e_0 (ch_0 + cl_0 within d_0) without a step.
  * - the bounds E are sums and products of nonnegative floats: their computed value is at most the exact one
  *   divided by (1 - u)^depth, depth <= 3n + 6 per row (n <= NMAX = 64), and (1 - u)^-200 < 1 + 2^-40, hence
@@ -677,10 +679,12 @@ static int dd_horner(const double *ch, const double *cl, const double *cd, int n
             double p = ah * t;
             if (ah != 0 && !(fabs(p) >= 0x1p-960)) return 0;
             double pe = fma(ah, t, -p), q = al * t, s, se;
+            if (al != 0 && !(fabs(q) >= 0x1p-960)) return 0;
             two_sum(p, ch[m], &s, &se);
             double r1 = pe + q, r2 = se + cl[m], r3 = r1 + r2;
             two_sum(s, r3, &ah, &al);
-            E = E * t + cd[m] + (U * (fabs(q) + fabs(r1) + fabs(r2) + fabs(r3)) + TINY);
+            double sum = fabs(q) + fabs(r1) + fabs(r2) + fabs(r3);
+            E = E * t + cd[m] + ((sum != 0 || E != 0) ? U * sum + TINY : 0.0);
         }
         E = E * INFL;
     }
