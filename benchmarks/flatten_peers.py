@@ -3,6 +3,10 @@
 Peers, each given the same polynomial quadratic or cubic and the same tolerance eps, each returning float
 vertices (certify: ``flatten(curve, eps).to_numpy()``, the float vertices rounded from the exact ones):
 
+* ``certify_exact_vertex`` — the same with the kernel's float vertices on their exact path alone (Horner in
+  Python integers and int / int for every vertex: certify before the double-double fast path), to measure
+  the two in the same run;
+
 * ``kurbo``      — ``kurbopy.BezPath.flatten(eps)`` (the Rust kurbo crate through its PyPI binding);
 * ``cairo``      — pycairo: ``copy_path_flat()`` on a recording surface with the user space scaled by 1 / eps
   and ``set_tolerance(1)`` (cairo's tolerance is in device units and its coordinates are 24.8 fixed point,
@@ -45,6 +49,34 @@ def _cubic(P: np.ndarray) -> np.ndarray:
 
 def certify_points(curve, eps):
     return flatten(curve, eps).to_numpy()
+
+
+class _ExactVertices:
+    """The C kernel with ``vertices`` on its exact path alone (mode 1: Horner in Python integers and
+    Python's int / int for every vertex, as before the double-double fast path)."""
+
+    def __init__(self, kernel):
+        self.kernel = kernel
+
+    def vertices(self, rows, ts, n):
+        return self.kernel.vertices(rows, ts, n, 1)
+
+
+def certify_exact_vertex_tool():
+    from certify.flattening import prepared
+
+    if prepared._kernel is None:
+        return None
+    fast, exact = prepared._kernel, _ExactVertices(prepared._kernel)
+
+    def run(curve, eps):
+        prepared._kernel = exact
+        try:
+            return flatten(curve, eps).to_numpy()
+        finally:
+            prepared._kernel = fast
+
+    return run
 
 
 def kurbo_tool():
@@ -113,7 +145,7 @@ def wang_tool():
 
 def tools() -> dict:
     out = {"certify": None}
-    for name, make in (("kurbo", kurbo_tool), ("cairo", cairo_tool), ("matplotlib", matplotlib_tool),
+    for name, make in (("certify_exact_vertex", certify_exact_vertex_tool), ("kurbo", kurbo_tool), ("cairo", cairo_tool), ("matplotlib", matplotlib_tool),
                        ("wang", wang_tool)):
         t = make()
         if t is not None:
@@ -157,6 +189,8 @@ def run_peers(items, eps_list, progress) -> list:
             for name in order:
                 if name == "certify":
                     sec, pts = _time(lambda: certify_points(curve, eps))
+                elif name == "certify_exact_vertex":
+                    sec, pts = _time(lambda: available[name](curve, eps))
                 else:
                     fn = available[name]
                     sec, pts = _time(lambda: fn(P, eps))

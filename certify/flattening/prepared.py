@@ -262,7 +262,7 @@ class Prepared:
         if not len(ts):
             return np.empty((0, self.dim))
         dyadic = all(isinstance(t, float) for t in ts)
-        if dyadic and _kernel is not None:  # the same integers and quotients, the loop in C
+        if dyadic and _kernel is not None:  # double-double where it proves the rounding, else these integers
             raw = _kernel.vertices(self.data.power_orig, ts, self.n)
             return np.frombuffer(raw, dtype=float).reshape(len(ts), self.dim).copy()
         if dyadic:

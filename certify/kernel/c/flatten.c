@@ -630,8 +630,9 @@ static PyObject *py_deviations(PyObject *self, PyObject *args) {
  * [0, 1]. Guarantee: dd_quotient() returns 1 only with the double nearest to X / W, never at a tie (the
  * exact path decides ties, as Python's int / int: half to even); otherwise 0 and the caller takes the exact
  * path. Error analysis (round to nearest, u = 2^-53, eta = 2^-1074, no fused operations but fma()):
- * - coefficients: e_m 2^-sigma = ch_m + cl_m + d_m, ch_m the double nearest e_m, cl_m the double nearest to the
- *   integer e_m - ch_m, |d_m| <= u |cl_m| (0 when e_m - ch_m has at most 53 bits); sigma >= 0 an exact scaling
+ * - coefficients: e_m 2^-sigma = ch_m + cl_m + d_m, ch_m = PyLong_AsDouble(e_m), cl_m the same of the integer
+ *   e_m - ch_m, |d_m| <= u |cl_m| (correctly rounded; 2u |cl_m| is taken; 0 when e_m - ch_m has at most 53
+ *   bits); sigma >= 0 an exact scaling
  *   by a power of two common to all rows (X / W unchanged) that keeps every coefficient below 2^501 and at or
  *   above 2^-524 when nonzero (no overflow, no subnormal).
  * - a Horner step acc' = acc t + c, acc = ah + al (reals), with p + pe = ah t (TwoProd by fma, exact when
@@ -644,15 +645,15 @@ static PyObject *py_deviations(PyObject *self, PyObject *args) {
  *   when the step is exact (E stays 0 through exact steps: an exact zero, e.g. a coordinate 0 at t = 1, is
  *   seen as one).
  *   At t = 0, or when e_1 = ... = e_n = 0, the value is e_0 (ch_0 + cl_0 within d_0) without a step.
- * - the bounds E are sums and products of nonnegative floats: their computed value is at most the exact one
- *   divided by (1 - u)^depth, depth <= 3n + 6 per row (n <= NMAX = 64), and (1 - u)^-200 < 1 + 2^-40, hence
- *   the factor 1 + 2^-40 (and the absolute eta terms for products that underflow).
+ * - the bounds E are sums and products of nonnegative floats: their computed value is at least the exact one
+ *   times (1 - u)^depth, depth <= 3n + 6 per row (n <= NMAX = 64), and (1 - u)^-200 < 1 + 2^-40, hence the
+ *   factor 1 + 2^-40 (and the absolute 2^-1000 terms for products that underflow).
  * - the quotient: W > 0 certainly (|wl| + E_W <= wh / 2); r a candidate (any double, 2^-960 <= |r| <= 2^1000);
  *   m+- = r + ml, ml = (next double from r towards +-inf - r) / 2 (exact: Sterbenz, then a halving of a normal
  *   number), the midpoints to the neighbours. F(m) = X - m W is evaluated as s1 + [t1 + xl - e1 - r wl
  *   - ml wh - ml wl], p1 + e1 = r wh (TwoProd, guarded as above), s1 + t1 = xh - p1 (TwoSum), the bracket
- *   in floats: |g - (xh + xl - m (wh + wl))| <= u (|a1| + |a3| + sum |z_i| + |g|) + 1.5 eta < ... + 2^-1000 (a2 = ml wh is
- *   exact but for underflow), and |F(m) - that| <= E_X + |m| E_W. F(m+) < 0 < F(m-) proved (strictly) gives
+ *   in floats: |g - (xh + xl - m (wh + wl))| <= u (|a1| + |a3| + sum |z_i| + |g|) + 1.5 eta (a2 = ml wh is
+ *   exact but for underflow; 2^-1000 is added), and |F(m) - that| <= E_X + |m| E_W (|m| <= |r| + |ml|). F(m+) < 0 < F(m-) proved (strictly) gives
  *   m- < X / W < m+, so r is the double nearest to X / W and no tie. */
 static inline void two_sum(double a, double b, double *s, double *e) {
     double x = a + b, bb = x - a;
@@ -759,7 +760,7 @@ static int dd_rows(PyObject *rs, int L, int n, double ch[][NMAX + 1], double cl[
             int exact = !of && v <= (1LL << 53) && v >= -(1LL << 53);
             ch[r][m] = hi;
             cl[r][m] = lo;
-            cd[r][m] = exact ? 0.0 : fabs(lo) * U;
+            cd[r][m] = exact ? 0.0 : fabs(lo) * (2 * U);
             if (hi != 0) {
                 int ex;
                 frexp(hi, &ex);
