@@ -319,7 +319,8 @@ def _interrupt_run(tmp_path, jobs: int, sig: int, *extra):
 
 
 @needs_proc
-@pytest.mark.parametrize("jobs, sig, code", [(2, signal.SIGTERM, 143), (1, signal.SIGINT, 130),
+@pytest.mark.parametrize("jobs, sig, code", [(2, signal.SIGTERM, 143),
+                                             pytest.param(1, signal.SIGINT, 130, marks=pytest.mark.slow),
                                              pytest.param(2, signal.SIGINT, 130, marks=pytest.mark.slow),
                                              pytest.param(1, signal.SIGTERM, 143, marks=pytest.mark.slow)])
 def test_interrupt_prints_results_so_far_and_leaves_no_process(tmp_path, jobs, sig, code):
@@ -336,6 +337,7 @@ def test_interrupt_prints_results_so_far_and_leaves_no_process(tmp_path, jobs, s
 
 
 @needs_proc
+@pytest.mark.slow
 def test_interrupt_with_json_marks_the_rest_not_run(tmp_path):
     rc, out, err, left = _interrupt_run(tmp_path, 2, signal.SIGTERM, "--json")
     assert rc == 143 and not left
