@@ -257,3 +257,46 @@ def test_sos_method_on_quadratics_proves_exactly_the_true_ones(a, b, c):
         assert true
     if true and a > 0:
         assert r.verdict == "proved", (a, b, c)
+
+
+def test_domain_point_is_found_where_the_constraints_couple_many_variables():
+    from certify.ledger.methods.certificates import domain_point
+
+    text = C.sub_texts(C.load_ledger(str(LEDGER))["intersect.floatproof.interior"])["claim"]
+    pt = domain_point(text)  # 8 variables tied by Abs constraints: random points miss, the coordinate search not
+    assert pt is not None
+    cons, conds, form, _ = C.resolve(text["formula"], text["domain"])
+    C.at_point(pt, cons, conds, form, None)
+
+
+def test_flint_polynomials_come_back_with_python_int_exponents():
+    from certify.ledger.methods.certificates.search import from_flint, to_flint
+
+    p = {(("x", 3), ("y", 2)): Fraction(1, 3), (("y", 1),): Fraction(-2)}
+    vs, (fp,) = to_flint([p])
+    back = from_flint(vs, fp)
+    assert back == p and all(type(e) is int for m in back for _, e in m)
+    assert C.pmul(back, {(("x", 1),): Fraction(1)})  # usable by the checker's arithmetic (Fraction ** e)
+
+
+def test_lp_columns_stop_at_their_cpu_deadline():
+    import time
+
+    from certify.ledger.methods.certificates.search import OverBudget, lp_close, lp_columns
+
+    text = {"formula": "x*y*z + x**2 >= 0", "domain": ["x >= 0", "y >= 0", "z >= 0", "x + y <= 1"]}
+    _, _, _, cases = C.reduce_claim(text)
+    facts = cases[0][1].facts
+    with pytest.raises(OverBudget):
+        lp_columns(facts, 2, deadline=time.process_time() - 1)
+    assert lp_columns(facts, 2)  # without a deadline: all the columns
+    assert lp_close(facts, 2, 0.0) is None  # no time at all: no proof, no exception
+
+
+@pytest.mark.parametrize("cid", [pytest.param("split.tight", marks=SLOW), pytest.param("eq5.n2", marks=SLOW)])
+def test_search_of_former_crashes_ends_with_a_reason(cid):
+    from certify.ledger.methods.certificates import build
+
+    raw = C.load_ledger(str(LEDGER))[cid]
+    cert, why = build(raw, raw["expected"], seconds=12.0)  # crashed in the SDP rounding before
+    assert cert is not None or why

@@ -45,7 +45,38 @@ def domain_point(text: dict, tries: int = 400, seed: str = "") -> dict | None:
             return pt
         except C.Reject:
             continue
-    return None
+    return _climb(free, cons + conds, form, values)
+
+
+def _climb(free, hyps, form, values, rounds: int = 6) -> dict | None:
+    """A domain point by coordinate search from 0: change one variable at a time to the value that makes the
+    most hypotheses hold (domains whose constraints couple many variables, which random points miss)."""
+    def score(point):
+        pt = {v: str(q) for v, q in point.items()}
+        ok = 0
+        for t in hyps:
+            try:
+                C.at_point(pt, [t], [], form, None)
+                ok += 1
+            except C.Reject:
+                pass
+        return ok, pt
+
+    point = {v: Fraction(0) for v in free}
+    best, pt = score(point)
+    for _ in range(rounds):
+        if best == len(hyps):
+            return pt
+        moved = False
+        for v in free:
+            for q in values:
+                if q != point[v]:
+                    got, cand = score(point | {v: q})
+                    if got > best:
+                        best, pt, point, moved = got, cand, point | {v: q}, True
+        if not moved:
+            break
+    return pt if best == len(hyps) else None
 
 
 def _coordinate(v: Fraction) -> str:

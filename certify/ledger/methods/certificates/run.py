@@ -29,6 +29,12 @@ def _task(conn, raw, verdict, cex, witness, lemma_raws, seconds, directory):
     conn.close()
 
 
+def _death(code) -> str:
+    if code == -signal.SIGXCPU:
+        return "CPU limit of the search process"
+    return f"the search process died ({'signal ' + str(-code) if code and code < 0 else f'exit {code}'})"
+
+
 def _witness(result):
     for m in result.methods:
         if m.status == "proved" and "witness" in m.details:
@@ -68,11 +74,11 @@ def write_all(claims, results, directory: str, jobs: int = 1, seconds: float = 6
             if conn.poll():
                 try:
                     out = conn.recv()
-                except (EOFError, OSError):
-                    out = ("no", "the search process died", 0)
+                except (EOFError, OSError):  # the pipe closed without a result: the process ended
+                    p.join(5)
+                    out = ("no", _death(p.exitcode), 0)
             elif not p.is_alive():
-                out = ("no", "CPU limit of the search process" if p.exitcode == -signal.SIGXCPU else
-                       f"the search process died (exit {p.exitcode})", 0)
+                out = ("no", _death(p.exitcode), 0)
             elif time.monotonic() - t0 > limit:
                 p.kill()
                 out = ("no", f"time limit ({limit:.0f} s wall)", 0)

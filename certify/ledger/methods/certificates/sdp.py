@@ -49,6 +49,7 @@ def solve(blocks: list[Block], scalars: list[lp.Column], time_limit: float = 20.
         if got is None or got[0] == "exact":
             return None if got is None else got[1]
         _, qv, xv = got
+        solved = blocks  # the blocks qv belongs to (one Gram matrix each, in order)
         pruned = []
         for blk, q in zip(blocks, qv):
             d = np.diag(q)
@@ -62,7 +63,7 @@ def solve(blocks: list[Block], scalars: list[lp.Column], time_limit: float = 20.
             return None
     if zero_ok is None:
         return None
-    zeros = [z for z in candidate_zeros(blocks, qv) + simple_points(blocks) if zero_ok(z)]
+    zeros = [z for z in candidate_zeros(solved, qv) + simple_points(blocks) if zero_ok(z)]
     if not zeros:
         return None
     reduced = [reduce_block(b, zeros) for b in blocks]

@@ -87,8 +87,13 @@ def product(facts, factors):
     return p
 
 
-def lp_columns(facts, level, dmax=None):
-    """Candidate columns: products of inequality facts and multiples of equality facts (see :func:`lp_close`)."""
+class OverBudget(Exception):
+    """Building the columns of one LP took its whole CPU budget."""
+
+
+def lp_columns(facts, level, dmax=None, deadline=None):
+    """Candidate columns: products of inequality facts and multiples of equality facts (see :func:`lp_close`);
+    :class:`OverBudget` once ``deadline`` (CPU seconds, ``time.process_time``) passes while building them."""
     ge, eq = atoms(facts)
     degs = {i: degree(p) for i, p, _ in ge}
     deqs = {i: degree(p) for i, p in eq}
@@ -101,6 +106,8 @@ def lp_columns(facts, level, dmax=None):
         if key in seen:
             return
         seen.add(key)
+        if deadline is not None and time.process_time() > deadline:
+            raise OverBudget()
         p = product(facts, key)
         if not p:
             if strict:  # a strict fact that is 0: itself a contradiction
@@ -135,13 +142,19 @@ def lp_columns(facts, level, dmax=None):
     vs = sorted({v for f in facts if f[0] == "a" for m in f[1] for v, _ in m})
     for i, h in eq:
         for mono in monomials_upto(vs, max(0, dmax - deqs[i])):
+            if deadline is not None and time.process_time() > deadline:
+                raise OverBudget()
             cols.append(lp.Column(C.pmul(h, {mono: Fraction(1)}), False, False, ("ideal", (i, mono))))
     return cols
 
 
 def lp_close(facts, level, time_limit=5.0):
-    cols = lp_columns(facts, level)
-    sol = lp.solve(cols, time_limit)
+    t0 = time.process_time()
+    try:  # the columns' products count against the same CPU budget as the LP
+        cols = lp_columns(facts, level, deadline=t0 + time_limit)
+    except OverBudget:
+        return None
+    sol = lp.solve(cols, max(0.05, time_limit - (time.process_time() - t0)))
     if sol is None or not lp.check_identity(cols, sol):
         return None
     return psatz_proof(cols, sol)
@@ -768,7 +781,7 @@ def to_flint(polys):
 def from_flint(vs, q) -> dict:
     out = {}
     for exps, c in q.to_dict().items():
-        m = tuple((v, e) for v, e in zip(vs, exps) if e)
+        m = tuple((v, int(e)) for v, e in zip(vs, exps) if e)  # Python ints, never flint's fmpz
         out[m] = Fraction(int(c.p), int(c.q))
     return out
 
