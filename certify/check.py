@@ -1,24 +1,14 @@
 """The certificate checker: the trusted base of certify's proofs (format: ``proofs/CERTIFICATES.md``).
 
-A certificate file states one claim of the ledger as written (formula and domain texts) and a proof of
-its verdict.  This module reads the texts with its own reader (Python's ``ast`` over a whitelist, numeric
-literals read exactly from their source text), reduces the claim itself to polynomial statements and checks
-every step it is given, in exact integer/rational arithmetic (``fractions.Fraction``) only: no floating
-point, no solver, no import of the rest of certify (standard library only; a test enforces the imports).
-It is the only code a reader has to trust to accept a certificate: anything it does not understand is
-``rejected: reason``.
+A certificate states one claim of the ledger as written and a proof of its verdict.  This module is the
+only code a reader has to trust to accept it: it reads the texts itself (``ast`` over a whitelist, literals
+exact from their source text), reduces the claim to cases of polynomial facts (definitions substituted,
+definedness conditions as hypotheses, ``Abs``/``Min``/``Max`` split, denominators cleared with their signs,
+roots as auxiliaries with their facts, the negated formula last) and checks every proof step in exact
+integer/rational arithmetic: no floating point, no solver, the standard library only and nothing else of
+certify (a test enforces the imports).  Anything it does not understand is ``rejected: reason``.
 
-The reduction (CERTIFICATES.md, "What the checker verifies"): definitions ``Eq(name, expr)`` substituted;
-definedness conditions of every operation as written become hypotheses; every ``Abs``/``Min``/``Max`` is
-split into the cases of which argument it equals (covering every point); in each case rational functions
-are brought to ``N / prod D_i**e_i`` and a relation ``N/D op 0`` becomes ``N * prod_{e_i odd} D_i op 0``
-(the ``D_i`` are non-zero wherever the text is defined); a root ``root(A, k)`` becomes an auxiliary ``_j``
-with ``_j >= 0``, ``_j**k * D - N = 0``; ``c**e`` (``e`` not constant) an auxiliary ``_j > 0``.  Each case
-is then a list of facts (polynomial atoms ``p >= 0``, ``p > 0``, ``p = 0`` and disjunctions) with the
-negated formula among them, and its proof must derive a contradiction.
-
-Run: ``python -m certify.check DIR [--ledger PROOFS_CLAIMS_DIR] [--json]``; prints per claim ``checked``
-or ``rejected: reason``; exit status 0 iff every certificate is checked.
+Run: ``python -m certify.check DIR [--ledger PROOFS_CLAIMS_DIR] [--json]``; exit status 0 iff all checked.
 """
 from __future__ import annotations
 
@@ -42,6 +32,7 @@ CONSTANTS = {"pi", "E", "I", "oo", "zoo", "nan", "inf", "infinity", "EulerGamma"
              "TribonacciConstant", "True", "False", "None"}
 RELS = {ast.Lt: "<", ast.LtE: "<=", ast.Gt: ">", ast.GtE: ">="}
 NEGATE = {"<": ">=", "<=": ">", ">": "<=", ">=": "<", "Eq": "Ne", "Ne": "Eq"}
+BOOL = ("<", "<=", ">", ">=", "Eq", "Ne", "And", "Or", "Not", "Implies", "T", "F")
 ZERO = ("n", Fraction(0))
 
 
@@ -56,23 +47,25 @@ def need(cond, msg: str) -> None:
 
 # --- polynomials: {monomial: Fraction}, a monomial a sorted tuple of (variable, exponent >= 1) -------------
 
+def mono(d):
+    return tuple(sorted((v, e) for v, e in d.items() if e))
+
+
 def mono_mul(a, b):
     if not a or not b:
         return a or b
     d = dict(a)
     for v, e in b:
         d[v] = d.get(v, 0) + e
-    return tuple(sorted(d.items()))
+    return mono(d)
 
 
 def padd(a, b, s=1):
     r = dict(a)
     for m, c in b.items():
-        v = r.get(m, 0) + s * c
-        if v:
-            r[m] = v
-        else:
-            r.pop(m, None)
+        r[m] = r.get(m, 0) + s * c
+        if not r[m]:
+            del r[m]
     return r
 
 
@@ -82,10 +75,8 @@ def pmul(a, b):
     for m1, c1 in a.items():
         for m2, c2 in b.items():
             m = mono_mul(m1, m2)
-            v = r.get(m, 0) + c1 * c2
-            if v:
-                r[m] = v
-            else:
+            r[m] = r.get(m, 0) + c1 * c2
+            if not r[m]:
                 del r[m]
     need(len(r) <= LIMITS["terms"], "polynomial too large")
     return r
@@ -105,8 +96,7 @@ def ppow(a, k):
         if k & 1:
             r = pmul(r, b)
         k >>= 1
-        if k:
-            b = pmul(b, b)
+        b = pmul(b, b) if k else b
     return r
 
 
@@ -121,12 +111,8 @@ def pvars(p):
 def pdiff(p, x):
     r = {}
     for m, c in p.items():
-        d = dict(m)
-        e = d.pop(x, 0)
-        if e:
-            if e > 1:
-                d[x] = e - 1
-            r = padd(r, {tuple(sorted(d.items())): c * e})
+        e = dict(m).get(x, 0)
+        r = padd(r, {mono(dict(m) | {x: e - 1}): c * e} if e else {})
     return r
 
 
@@ -134,20 +120,18 @@ def psubst(p, x, q):
     """``p`` with the variable ``x`` replaced by the polynomial ``q``."""
     r, powers = {}, {}
     for m, c in p.items():
-        d = dict(m)
-        e = d.pop(x, 0)
+        e = dict(m).get(x, 0)
         if e not in powers:
             powers[e] = ppow(q, e)
-        r = padd(r, pmul({tuple(sorted(d.items())): c}, powers[e]))
+        r = padd(r, pmul({mono(dict(m) | {x: 0}): c}, powers[e]))
     return r
 
 
 def primitive(p):
     """``p = c * q`` with ``q`` of coprime integer coefficients, its first term positive: ``(c, q as tuple)``."""
     items = sorted(p.items())
-    den = math.lcm(*(c.denominator for _, c in items))
-    num = math.gcd(*(c.numerator for _, c in items))
-    c = Fraction(num, den) * (1 if items[0][1] > 0 else -1)
+    c = Fraction(math.gcd(*(c.numerator for _, c in items)), math.lcm(*(c.denominator for _, c in items)))
+    c *= 1 if items[0][1] > 0 else -1
     return c, tuple((m, v / c) for m, v in items)
 
 
@@ -169,9 +153,14 @@ def literal(text: str) -> Fraction:
     need(sum(ch.isdigit() for ch in s) <= LIMITS["digits"] and "j" not in s, f"unsupported literal {text[:30]}")
     if s.startswith(("0x", "0o", "0b")):
         return Fraction(int(s, 0))
-    mant, _, exp = s.partition("e")
+    exp = s.partition("e")[2]
     need(not exp or abs(int(exp)) <= LIMITS["digits"], f"literal {text[:30]} too large")
     return Fraction(s)
+
+
+def allowed_name(s, aux):
+    return (s.isidentifier() and s not in FUNCS and s not in CONSTANTS
+            and (not s.startswith("_") or (aux and s[1:].isdigit())))
 
 
 def read(text, aux: bool = False):
@@ -195,8 +184,7 @@ def _tree(n, src, aux, depth):
         need(type(n.value).__name__ in ("int", "float"), f"unsupported literal {n.value!r}")  # value unused
         return ("n", literal(ast.get_source_segment(src, n)))
     if isinstance(n, ast.Name):
-        ok = n.id.isidentifier() and n.id not in FUNCS and n.id not in CONSTANTS
-        need(ok and (not n.id.startswith("_") or (aux and n.id[1:].isdigit())), f"name {n.id!r} not allowed")
+        need(allowed_name(n.id, aux), f"name {n.id!r} not allowed")
         return ("v", n.id)
     if isinstance(n, ast.UnaryOp) and isinstance(n.op, (ast.USub, ast.UAdd)):
         return ("neg", rec(n.operand)) if isinstance(n.op, ast.USub) else rec(n.operand)
@@ -210,9 +198,8 @@ def _tree(n, src, aux, depth):
             items.append((isinstance(n.op, (ast.Sub, ast.Div)), rec(n.right)))
             n = n.left
         items.append((False, rec(n)))
-        if group[0] is ast.Add:
-            return balanced("+", [("neg", t) if inv else t for inv, t in reversed(items)])
-        return balanced("*", [("/", ("n", Fraction(1)), t) if inv else t for inv, t in reversed(items)])
+        inv = (lambda t: ("neg", t)) if group[0] is ast.Add else (lambda t: ("/", ("n", Fraction(1)), t))
+        return balanced("+" if group[0] is ast.Add else "*", [inv(t) if i else t for i, t in reversed(items)])
     if isinstance(n, ast.Compare):
         need(len(n.ops) == 1 and type(n.ops[0]) in RELS, "only one of < <= > >= per relation (write Eq/Ne)")
         return (RELS[type(n.ops[0])], rec(n.left), rec(n.comparators[0]))
@@ -225,14 +212,18 @@ def _tree(n, src, aux, depth):
             vals = [const(a) for a in args]
             need(None not in vals and vals[-1] != 0, "Rational(p, q) needs constants, q != 0")
             return ("n", vals[0] / (vals[1] if len(vals) == 2 else 1))
-        if n.func.id == "diff":
-            need(all(a[0] == "v" for a in args[1:]), "diff(expr, x, ...) differentiates by variable names")
+        need(n.func.id != "diff" or all(a[0] == "v" for a in args[1:]),
+             "diff(expr, x, ...) differentiates by variable names")
         return (n.func.id, *args)
     raise Reject(f"{type(n).__name__} is not part of the formula language")
 
 
 def balanced(op, xs):
     return xs[0] if len(xs) == 1 else (op, balanced(op, xs[:len(xs) // 2]), balanced(op, xs[len(xs) // 2:]))
+
+
+def powbits(a, e):
+    return abs(e) * max(abs(a.numerator), a.denominator, 2).bit_length()
 
 
 def const(t):
@@ -243,50 +234,44 @@ def const(t):
     if k == "neg":
         v = const(t[1])
         return None if v is None else -v
-    if k in ("+", "-", "*", "/", "**"):
-        a, b = const(t[1]), const(t[2])
-        if a is None or b is None:
-            return None
-        if k == "**":
-            if b.denominator != 1:
-                return None
-            need(a != 0 or b >= 0, "0 to a negative power")
-            bits = abs(b.numerator) * max(abs(a.numerator), a.denominator, 2).bit_length()
-            need(bits <= LIMITS["bits"], "constant too large")
-            return a ** b.numerator
-        need(k != "/" or b != 0, "division by zero")
-        return {"+": a + b, "-": a - b, "*": a * b, "/": a / b if b else None}[k]
-    return None
-
-
-BOOL = ("<", "<=", ">", ">=", "Eq", "Ne", "And", "Or", "Not", "Implies", "T", "F")
+    if k not in ("+", "-", "*", "/", "**"):
+        return None
+    a, b = const(t[1]), const(t[2])
+    if a is None or b is None or (k == "**" and b.denominator != 1):
+        return None
+    if k == "**":
+        need(a != 0 or b >= 0, "0 to a negative power")
+        need(powbits(a, b.numerator) <= LIMITS["bits"], "constant too large")
+        return a ** b.numerator
+    need(k != "/" or b != 0, "division by zero")
+    return {"+": a + b, "-": a - b, "*": a * b, "/": a / b if b else None}[k]
 
 
 def boolean(t, want=True):
     """Check that ``t`` is a formula (``want``) or a number (``not want``) throughout."""
     k = t[0]
     need((k in BOOL) == want, f"{'a relation' if want else 'a number'} expected, got {k!r}")
-    if k in ("And", "Or", "Not", "Implies"):
+    if k not in ("T", "F", "n", "v"):
         for a in t[1:]:
-            boolean(a, True)
-    elif k not in ("T", "F", "n", "v"):
+            boolean(a, k in ("And", "Or", "Not", "Implies"))
+
+
+def walk(t):
+    yield t
+    if t[0] not in ("n", "v"):
         for a in t[1:]:
-            boolean(a, False)
+            yield from walk(a)
 
 
 def names(t):
-    if t[0] == "v":
-        return {t[1]}
-    if t[0] == "n":
-        return set()
-    return set().union(*(names(a) for a in t[1:] if isinstance(a, tuple)))
+    return {n[1] for n in walk(t) if n[0] == "v"}
 
 
 def subst(t, env):
     """Replace variables by trees (``env``) and nodes by nodes (``env`` keyed by tree)."""
     if t in env:
         return env[t]
-    if t[0] in ("n", "v") or t[0] in ("T", "F"):
+    if t[0] in ("n", "v", "T", "F"):
         return env.get(t[1], t) if t[0] == "v" else t
     return (t[0], *(subst(a, env) for a in t[1:]))
 
@@ -314,55 +299,42 @@ def resolve(formula: str, domain: list, kind: str = "forall"):
         need(state.get(name) != 1, f"cyclic definitions through {name!r}")
         if state.get(name) != 2:
             state[name] = 1
-            for d in sorted(names(defs[name]) & set(defs)):
+            uses = names(defs[name]) & set(defs)
+            for d in sorted(uses):
                 expand_def(d)
-            full[name] = subst(defs[name], {d: full[d] for d in names(defs[name]) & set(defs)})
-            state[name] = 2
+            full[name], state[name] = subst(defs[name], {d: full[d] for d in uses}), 2
 
     for name in defs:
         expand_def(name)
-    for t in [ftree] + rest:
-        for node in walk(t):
-            need(node[0] != "diff" or not (names(node) & set(defs)),
-                 "diff(...) of a defined auxiliary is not allowed (write the expression out)")
-    env = {d: full[d] for d in defs}
-    cons = [subst(t, env) for t in rest]
-    form = subst(ftree, env)
-    return cons, conditions(cons + [form]), form, env
-
-
-def walk(t):
-    yield t
-    if t[0] not in ("n", "v"):
-        for a in t[1:]:
-            if isinstance(a, tuple):
-                yield from walk(a)
+    need(not any(n[0] == "diff" and names(n) & set(defs) for t in [ftree] + rest for n in walk(t)),
+         "diff(...) of a defined auxiliary is not allowed (write the expression out)")
+    cons, form = [subst(t, full) for t in rest], subst(ftree, full)
+    return cons, conditions(cons + [form]), form, {d: full[d] for d in defs}
 
 
 def conditions(trees):
     """The definedness condition of every operation as written (SCHEMA.md "Semantics"), in order."""
     out = []
-    for t in trees:
-        for n in walk(t):
-            c = None
-            if n[0] == "/":
-                c = ("Ne", n[2], ZERO)
-            elif n[0] == "sqrt" or (n[0] == "root" and const(n[2]) != 1):
-                c = (">=", n[1], ZERO)
-            elif n[0] == "**":
-                e = const(n[2])
-                if e is None:
-                    b = const(n[1])
-                    need(b is not None and b > 0, "a non-constant exponent needs a positive rational base")
-                elif e.denominator == 1:
-                    c = ("Ne", n[1], ZERO) if e < 0 else None
-                else:
-                    c = (">=" if e > 0 else ">", n[1], ZERO)
-            v = None if c is None else const(c[1])
-            if v is not None:  # a constant condition: true (dropped) or never defined
-                need(v > 0 or (v == 0 and c[0] == ">="), "an operation is undefined for every value")
-            elif c is not None and c not in out:
-                out.append(c)
+    for n in (n for t in trees for n in walk(t)):
+        c = None
+        if n[0] == "/":
+            c = ("Ne", n[2], ZERO)
+        elif n[0] == "sqrt" or (n[0] == "root" and const(n[2]) != 1):
+            c = (">=", n[1], ZERO)
+        elif n[0] == "**":
+            e = const(n[2])
+            if e is None:
+                b = const(n[1])
+                need(b is not None and b > 0, "a non-constant exponent needs a positive rational base")
+            elif e.denominator == 1:
+                c = ("Ne", n[1], ZERO) if e < 0 else None
+            else:
+                c = (">=" if e > 0 else ">", n[1], ZERO)
+        v = None if c is None else const(c[1])
+        if v is not None:  # a constant condition: true (dropped) or never defined
+            need(v > 0 or (v == 0 and c[0] == ">="), "an operation is undefined for every value")
+        elif c is not None and c not in out:
+            out.append(c)
     return out
 
 
@@ -399,21 +371,15 @@ def total(t):
 
 
 def split_cases(trees):
-    """Every way to replace each ``Abs``/``Min``/``Max`` (innermost first) by one of its arguments: a list of
-    ``(facts, trees)``, the facts (relation trees) saying which argument it equals.  The cases cover every
-    point where the arguments are defined."""
-    def first(ts):
-        for t in ts:
-            for n in walk(t):
-                if n[0] in ("Abs", "Min", "Max") and not any(m[0] in ("Abs", "Min", "Max")
-                                                           for a in n[1:] for m in walk(a)):
-                    return n
-        return None
+    """Every way to replace each ``Abs``/``Min``/``Max`` (innermost first) by one of its arguments, as
+    ``(facts, trees)``, the facts (relation trees) saying which argument it equals: together every point."""
+    def innermost(n):
+        return n[0] in ("Abs", "Min", "Max") and not any(m[0] in ("Abs", "Min", "Max") for a in n[1:] for m in walk(a))
 
     out, todo = [], [([], list(trees))]
     while todo:
         facts, ts = todo.pop()
-        n = first(ts)
+        n = next((n for t in ts for n in walk(t) if innermost(n)), None)
         if n is None:
             out.append((facts, ts))
             need(len(out) <= LIMITS["cases"], "too many Abs/Min/Max cases")
@@ -423,8 +389,7 @@ def split_cases(trees):
         else:
             rel = "<=" if n[0] == "Min" else ">="
             choices = [([(rel, a, b) for j, b in enumerate(n[1:]) if j != i], a) for i, a in enumerate(n[1:])]
-        for cf, arg in reversed(choices):
-            todo.append((facts + cf, [replace(t, n, arg) for t in ts]))
+        todo.extend((facts + cf, [replace(t, n, arg) for t in ts]) for cf, arg in reversed(choices))
     return out
 
 
@@ -449,43 +414,40 @@ class Aux:
 
 
 def rat(t, aux, state):
-    k = t[0]
-    if k == "n":
-        return pconst(t[1]), {}
-    if k == "v":
-        return pvar(t[1]), {}
+    """The tree as ``(N, {D: e})``: ``N / prod D**e``, the ``D`` primitive polynomials (``canon``)."""
+    k, r = t[0], (lambda x: rat(x, aux, state))  # noqa: E731
+    if k in ("n", "v"):
+        return (pconst(t[1]) if k == "n" else pvar(t[1])), {}
     if k == "neg":
-        n, f = rat(t[1], aux, state)
+        n, f = r(t[1])
         return pscale(n, -1), f
     if k in ("+", "-"):
-        return radd(rat(t[1], aux, state), rat(t[2], aux, state), 1 if k == "+" else -1)
+        return radd(r(t[1]), r(t[2]), 1 if k == "+" else -1)
     if k == "*":
-        (na, fa), (nb, fb) = rat(t[1], aux, state), rat(t[2], aux, state)
+        (na, fa), (nb, fb) = r(t[1]), r(t[2])
         return pmul(na, nb), {g: fa.get(g, 0) + fb.get(g, 0) for g in set(fa) | set(fb)}
     if k == "/":
-        return rdiv(rat(t[1], aux, state), rat(t[2], aux, state))
+        return rdiv(r(t[1]), r(t[2]))
     if k == "**":
         e = const(t[2])
         if e is None:
-            return exp_aux(const(t[1]), rat(t[2], aux, state), aux, state)
+            return exp_aux(const(t[1]), r(t[2]), aux, state)
         if e.denominator == 1:
             b = const(t[1])
-            need(abs(e) <= LIMITS["exponent"] if b is None else
-                 abs(e.numerator) * max(abs(b.numerator), b.denominator, 2).bit_length() <= LIMITS["bits"],
+            need(abs(e) <= LIMITS["exponent"] if b is None else powbits(b, e.numerator) <= LIMITS["bits"],
                  "exponent too large")
-            n, f = rat(t[1], aux, state)
-            if e < 0:
-                return rdiv((pconst(1), {}), (ppow(n, -e.numerator), {g: x * -e.numerator for g, x in f.items()}))
-            return ppow(n, e.numerator), {g: x * e.numerator for g, x in f.items()}
+            n, f = r(t[1])
+            q = abs(e.numerator)
+            p = ppow(n, q), {g: x * q for g, x in f.items()}
+            return rdiv((pconst(1), {}), p) if e < 0 else p
         need(e.denominator <= LIMITS["root"] and abs(e.numerator) <= LIMITS["exponent"], "exponent too large")
-        r = root_aux(t[1], e.denominator, aux, state)
-        return rat(("**", r, ("n", Fraction(e.numerator))), aux, state)
+        return r(("**", root_aux(t[1], e.denominator, aux, state), ("n", Fraction(e.numerator))))
     if k in ("sqrt", "root"):
         q = 2 if k == "sqrt" else const(t[2])
         need(q is not None and q.denominator == 1 and 1 <= q <= LIMITS["root"], "root(x, k) needs 1 <= k <= 32")
-        return rat(root_aux(t[1], int(q), aux, state), aux, state) if q > 1 else rat(t[1], aux, state)
+        return r(root_aux(t[1], int(q), aux, state)) if q > 1 else r(t[1])
     if k == "diff":
-        n, f = rat(t[1], aux, state)
+        n, f = r(t[1])
         need(not any(v.startswith("_") for v in pvars(n) | {v for g in f for v in pvars(dict(g))}),
              "diff of roots is not supported by the checker")
         for x in t[2:]:
@@ -506,31 +468,31 @@ def radd(a, b, s):
 def rdiv(a, b):
     (na, fa), (nb, fb) = a, b
     need(nb, "division by an expression that is identically 0")
-    num = pmul(na, expand(fb))
     c, q = primitive(nb)
     f = dict(fa)
     if len(q) > 1 or q[0][0] != ():
         f[q] = f.get(q, 0) + 1
-    return pscale(num, 1 / c), f
+    return pscale(pmul(na, expand(fb)), 1 / c), f
 
 
 def root_aux(arg, k, aux, state):
     """The tree of ``root(arg, k)``: a rational constant when exact, else an auxiliary variable."""
     n, f = rat(arg, aux, state)
-    if not f and all(m == () for m in n):
+    constant = not f and all(m == () for m in n)
+    if constant:
         c = n.get((), Fraction(0))
         need(c >= 0, f"root of the negative constant {c}")
         r = [iroot(c.numerator, k), iroot(c.denominator, k)]
         if r[0] ** k == c.numerator and r[1] ** k == c.denominator:
             return ("n", Fraction(r[0], r[1]))
-    cond = aux.conditional and not (not f and all(m == () for m in n))
+    cond = aux.conditional and not constant
 
     def make(name):
         facts = [("a", pvar(name), ">="), ("a", padd(pmul(ppow(pvar(name), k), expand(f)), n, -1), "=")]
         if not cond:
             return facts
-        alts = [[("a", pscale(pmul(n, odd(f)), -1), ">")], facts]
-        return [("or", alts + ([[("a", expand({g: 1 for g in f}), "=")]] if f else []))]
+        zero = [[("a", expand({g: 1 for g in f}), "=")]] if f else []
+        return [("or", [[("a", pscale(pmul(n, odd(f)), -1), ">")], facts] + zero)]
     return ("v", aux.get(("root", k, tuple(sorted(n.items())), tuple(sorted(f.items()))), make, state))
 
 
@@ -562,19 +524,17 @@ def odd(f):
 
 
 def facts_of(t, aux, state):
-    """Facts of a formula in negation normal form: ``("a", p, op)`` means ``p op 0`` (op ``>=``, ``>``,
-    ``=``); ``("or", [facts, facts, ...])`` a disjunction."""
+    """Facts of a formula in negation normal form: ``("a", p, op, how)`` means ``p op 0`` (op ``>=``, ``>``,
+    ``=``; ``how``, where it comes from, is for the certificate search only); ``("or", [facts, ...])``."""
     k = t[0]
-    if k == "And":
-        return [x for a in t[1:] for x in facts_of(a, aux, state)]
-    if k == "Or":
-        return [("or", [facts_of(a, aux, state) for a in t[1:]])]
-    if k in ("T", "F"):
-        return [] if k == "T" else [("or", [])]
+    if k in ("And", "Or", "T", "F"):
+        parts = [facts_of(a, aux, state) for a in t[1:]]
+        return [x for p in parts for x in p] if k == "And" else [] if k == "T" else [("or", parts)]
     n, f = rat(("-", t[1], t[2]), aux, state)
-    s, how = pmul(n, odd(f)), (k, n, f)  # how: where the atom comes from (for certificate search only)
-    return [{">=": ("a", s, ">=", how), ">": ("a", s, ">", how), "<=": ("a", pscale(s, -1), ">=", how),
-             "<": ("a", pscale(s, -1), ">", how), "Eq": ("a", n, "=", how), "Ne": ("a", pmul(n, n), ">", how)}[k]]
+    s, how = pmul(n, odd(f)), (k, n, f)
+    p, op = {">=": (s, ">="), ">": (s, ">"), "<=": (pscale(s, -1), ">="), "<": (pscale(s, -1), ">"),
+             "Eq": (n, "="), "Ne": (pmul(n, n), ">")}[k]
+    return [("a", p, op, how)]
 
 
 class State:
@@ -586,9 +546,8 @@ class State:
 
     def add(self, tree, aux):
         """The facts of ``tree`` (NNF) appended, after any auxiliary facts its conversion creates."""
-        s = State(list(self.facts), set(self.present))
-        fs = facts_of(tree, aux, s)
-        s.facts.extend(fs)
+        s = self.extend([])
+        s.facts.extend(facts_of(tree, aux, s))
         return s
 
 
@@ -600,41 +559,37 @@ def poly(text):
     need(isinstance(text, str) and len(text) <= 50 * LIMITS["text"] * 100, "a polynomial must be a string")
     try:
         toks = [(t.type, t.string) for t in tokenize.generate_tokens(io.StringIO(text).readline)
-                if t.type not in (tokenize.NEWLINE, tokenize.NL, tokenize.ENDMARKER)]
+                if t.type not in (tokenize.NEWLINE, tokenize.NL, tokenize.ENDMARKER)] + [(None, "+")]
     except (tokenize.TokenError, SyntaxError) as exc:
         raise Reject(f"cannot read polynomial: {exc}") from None
-    out, i, sign, n = {}, 0, 1, len(toks)
-    if i < n and toks[i][1] in "+-":
-        sign, i = (-1 if toks[i][1] == "-" else 1), i + 1
+    out, i, n = {}, 0, len(toks) - 1
+    sign = -1 if toks[0][1] == "-" else 1
+    i += toks[0][1] in "+-" and n > 0
     while True:
-        coef, mono = Fraction(sign), {}
-        while True:
+        coef, m = Fraction(sign), {}
+        while True:  # a term: factors joined by * and / (a number only)
             need(i < n and toks[i][0] in (tokenize.NUMBER, tokenize.NAME), "a term must be numbers and names")
-            kind, tok = toks[i]
-            i += 1
-            e = 1
-            if i + 1 < n and toks[i][1] == "**":
-                need(toks[i + 1][0] == tokenize.NUMBER, "an exponent must be a number")
-                e = literal(toks[i + 1][1])
+            (kind, tok), e = toks[i], 1
+            if toks[i + 1][1] == "**":
+                need(i + 2 < n and toks[i + 2][0] == tokenize.NUMBER, "an exponent must be a number")
+                e = literal(toks[i + 2][1])
                 need(e.denominator == 1 and 0 <= e <= 1000, "exponents are integers 0..1000")
                 e, i = int(e), i + 2
+            i += 1
             if kind == tokenize.NUMBER:
                 coef *= literal(tok) ** e
             else:
-                need(tok.isidentifier() and tok not in FUNCS and tok not in CONSTANTS
-                     and (not tok.startswith("_") or tok[1:].isdigit()), f"name {tok!r} not allowed")
-                mono[tok] = mono.get(tok, 0) + e
-            if i < n and toks[i][1] == "/":
+                need(allowed_name(tok, True), f"name {tok!r} not allowed")
+                m[tok] = m.get(tok, 0) + e
+            if toks[i][1] == "/":
                 need(i + 1 < n and toks[i + 1][0] == tokenize.NUMBER, "division by numbers only")
                 d = literal(toks[i + 1][1])
                 need(d != 0, "division by zero")
                 coef, i = coef / d, i + 2
-            if i < n and toks[i][1] == "*":
-                i += 1
-                continue
-            break
-        key = tuple(sorted((v, e) for v, e in mono.items() if e))
-        out = padd(out, {key: coef}) if coef else out
+            if toks[i][1] != "*" or i == n:
+                break
+            i += 1
+        out = padd(out, {mono(m): coef})
         if i == n:
             return out
         need(toks[i][1] in ("+", "-"), f"unexpected {toks[i][1]!r} in a polynomial")
@@ -647,8 +602,7 @@ def frac(x):
     if isinstance(x, int):
         return Fraction(x)
     num, _, den = x.strip().partition("/")
-    sign = -1 if num.startswith("-") else 1
-    num = num[1:] if num[:1] in "+-" else num
+    sign, num = (-1 if num.startswith("-") else 1), (num[1:] if num[:1] in "+-" else num)
     ok = all(p.isascii() and p.isdigit() and len(p) <= 4000 for p in ([num, den] if den else [num]))
     need(ok and (not den or int(den) != 0), f"{x[:40]!r} is not a rational p/q")
     return Fraction(sign * int(num), int(den) if den else 1)
@@ -699,7 +653,7 @@ def prove(p, state, aux, lemmas, depth=0):
 def lemma_states(state, aux, hyp, form):
     """Using a lemma: the state in which its hypothesis is to be proved (its negation added) and the state
     after it (hypothesis and formula added).  Roots new to the claim get conditional facts first."""
-    s0 = State(list(state.facts), set(state.present))
+    s0 = state.extend([])
     aux.conditional = True
     try:
         facts_of(hyp, aux, s0)
@@ -718,12 +672,12 @@ def psatz(p, facts):
     """``sum_t c_t * s_t * prod facts**e + sum q_k * h_k == 0`` with every term >= 0 on the facts and one
     term a positive constant times strict facts only: a contradiction."""
     need(isinstance(p["psatz"], list), "psatz is a list of terms")
-    total, strict = {}, False
+    acc, strict = {}, False
     for term in p["psatz"]:
         need(isinstance(term, dict) and set(term) <= {"c", "f", "sq", "gram"}, "a term has c, f, sq or gram")
         c = frac(term.get("c", "1"))
         need(c >= 0, "a term's constant must be >= 0")
-        val, all_strict = pconst(c), True
+        val, all_strict = pconst(c), "sq" not in term and "gram" not in term
         for i, e in term.get("f", []):
             f = fact(facts, i)
             need(f[0] == "a" and f[2] in (">=", ">") and isinstance(e, int) and 1 <= e <= 64,
@@ -734,17 +688,17 @@ def psatz(p, facts):
             for w, q in term["sq"]:
                 need(frac(w) >= 0, "a square's weight must be >= 0")
                 s = padd(s, pscale(ppow(poly(q), 2), frac(w)))
-            val, all_strict = pmul(val, s), False
+            val = pmul(val, s)
         if "gram" in term:
-            val, all_strict = pmul(val, gram(term["gram"])), False
+            val = pmul(val, gram(term["gram"]))
         strict = strict or (c > 0 and all_strict)
-        total = padd(total, val)
+        acc = padd(acc, val)
     for i, q in p.get("ideal", []):
         f = fact(facts, i)
         need(f[0] == "a" and f[2] == "=", "ideal terms multiply equality facts")
-        total = padd(total, pmul(poly(q), f[1]))
+        acc = padd(acc, pmul(poly(q), f[1]))
     need(strict, "no term is strictly positive (a positive constant times strict facts)")
-    need(not total, "the Positivstellensatz identity does not hold")
+    need(not acc, "the Positivstellensatz identity does not hold")
 
 
 def gram(g):
@@ -759,9 +713,8 @@ def gram(g):
     s = {}
     for i in range(n):
         row = {}
-        for j in range(n):
-            if m[i][j]:
-                row = padd(row, pscale(b[j], m[i][j]))
+        for j in (j for j in range(n) if m[i][j]):
+            row = padd(row, pscale(b[j], m[i][j]))
         s = padd(s, pmul(b[i], row))
     return s
 
@@ -773,11 +726,10 @@ def semidefinite(m) -> bool:
     for k in range(n):
         if a[k][k] < 0 or (a[k][k] == 0 and any(a[i][k] for i in range(k + 1, n))):
             return False
-        for i in range(k + 1, n):
-            if a[k][k] and a[i][k]:
-                r = a[i][k] / a[k][k]
-                for j in range(k + 1, n):
-                    a[i][j] -= r * a[k][j]
+        for i in (i for i in range(k + 1, n) if a[k][k] and a[i][k]):
+            r = a[i][k] / a[k][k]
+            for j in range(k + 1, n):
+                a[i][j] -= r * a[k][j]
     return True
 
 
@@ -803,35 +755,31 @@ def bernstein(p, facts):
                  f"the range of {x} is not a fact")
     vol = lambda b: math.prod(hi - lo for lo, hi in b)  # noqa: E731
     need(sum(map(vol, bs)) == vol(hull), "the boxes do not cover their hull")
-    for i in range(len(bs)):
-        for j in range(i):
-            need(any(a[1] <= c[0] or c[1] <= a[0] for a, c in zip(bs[i], bs[j])), "two boxes overlap")
-    sign = {">=": -1, ">": -1, "=": 0}[f[2]]
+    need(all(any(a[1] <= c[0] or c[1] <= a[0] for a, c in zip(bs[i], bs[j])) for i in range(len(bs))
+             for j in range(i)), "two boxes overlap")
     for b in bs:
         cs = bernstein_coefficients(f[1], xs, b)
-        if sign:
-            need(all(c * sign > 0 for c in cs) if f[2] == ">=" else all(c * sign >= 0 for c in cs),
-                 "a Bernstein coefficient has the wrong sign")
-        else:
+        if f[2] == "=":
             need(all(c > 0 for c in cs) or all(c < 0 for c in cs), "Bernstein coefficients of both signs")
+        else:
+            need(all(c < 0 if f[2] == ">=" else c <= 0 for c in cs), "a Bernstein coefficient has the wrong sign")
 
 
 def bernstein_coefficients(p, xs, box):
     for x, (lo, hi) in zip(xs, box):
         p = psubst(p, x, padd(pconst(lo), pscale(pvar(x), hi - lo)))
     deg = [max([dict(m).get(x, 0) for m in p] + [0]) for x in xs]
-    need(math.prod(d + 1 for d in deg) <= LIMITS["terms"], "too many Bernstein coefficients")
+    size = math.prod(d + 1 for d in deg)
+    need(size <= LIMITS["terms"], "too many Bernstein coefficients")
     c = {tuple(dict(m).get(x, 0) for x in xs): v for m, v in p.items()}
-    for k, n in enumerate(deg):
+    for k, n in enumerate(deg):  # power basis -> Bernstein basis, one variable at a time
         new = {}
         for e, v in c.items():
-            j = e[k]
-            for i in range(j, n + 1):
+            for i in range(e[k], n + 1):
                 key = e[:k] + (i,) + e[k + 1:]
-                new[key] = new.get(key, 0) + v * Fraction(math.comb(i, j), math.comb(n, j))
+                new[key] = new.get(key, 0) + v * Fraction(math.comb(i, e[k]), math.comb(n, e[k]))
         c = new
-    out = list(c.values())
-    return out + [Fraction(0)] * (math.prod(d + 1 for d in deg) - len(out))
+    return list(c.values()) + [Fraction(0)] * (size - len(c))
 
 
 # --- exact points: rational or algebraic coordinates, evaluated by rational interval arithmetic -----------
@@ -844,42 +792,26 @@ class Undefined(Exception):
     """An operation is certainly undefined at the point."""
 
 
-def upoly(text):
-    """A univariate polynomial as a coefficient list (lowest degree first)."""
-    p = poly(text)
-    vs = pvars(p)
-    need(len(vs) == 1, "root_of must be a polynomial in one variable")
-    x = vs.pop()
-    c = [Fraction(0)] * (max(dict(m)[x] for m in p if m) + 1)
-    for m, v in p.items():
-        c[dict(m).get(x, 0)] = v
-    return c
-
-
 def uv(p, x):
     return sum(c * x ** i for i, c in enumerate(p))
 
 
-def uvrem(a, b):
-    a = a[:]
-    while len(a) >= len(b) and any(a):
-        q = a[-1] / b[-1]
-        for i in range(len(b)):
-            a[len(a) - len(b) + i] -= q * b[i]
-        a.pop()
-        while a and a[-1] == 0:
-            a.pop()
-    return a
-
-
 def sturm_count(p, lo, hi):
-    """The number of distinct real roots of ``p`` in ``(lo, hi)``, neither end a root."""
+    """The number of distinct real roots of ``p`` (coefficients, lowest degree first) in ``(lo, hi)``,
+    neither end a root."""
     seq = [p, [i * c for i, c in enumerate(p)][1:]]
     while len(seq[-1]) > 1:
-        r = uvrem(seq[-2], seq[-1])
-        if not r:
+        a, b = seq[-2][:], seq[-1]  # the remainder of a / b, negated
+        while len(a) >= len(b) and any(a):
+            q = a[-1] / b[-1]
+            for i in range(len(b)):
+                a[len(a) - len(b) + i] -= q * b[i]
+            a.pop()
+            while a and a[-1] == 0:
+                a.pop()
+        if not a:
             break
-        seq.append([-c for c in r])
+        seq.append([-c for c in a])
 
     def changes(x):
         s = [v for v in (uv(q, x) for q in seq) if v]
@@ -894,18 +826,22 @@ class Point:
         need(isinstance(values, dict), "a point is {var: value}")
         self.exact, self.alg = {}, {}
         for k, v in values.items():
-            if isinstance(v, dict):
-                need(set(v) == {"root_of", "interval"} and len(v["interval"]) == 2, "algebraic: root_of, interval")
-                p, lo, hi = upoly(v["root_of"]), number(v["interval"][0]), number(v["interval"][1])
-                need(lo < hi and uv(p, lo) != 0 and uv(p, hi) != 0, "the interval must be lo < hi, no root at an end")
-                need(sturm_count(p, lo, hi) == 1, f"the interval of {k} does not isolate one root")
-                self.alg[k] = [p, lo, hi]
-            else:
+            if not isinstance(v, dict):
                 self.exact[k] = number(v)
+                continue
+            need(set(v) == {"root_of", "interval"} and len(v["interval"]) == 2, "algebraic: root_of, interval")
+            p, lo, hi = poly(v["root_of"]), number(v["interval"][0]), number(v["interval"][1])
+            need(len(pvars(p)) == 1, "root_of must be a polynomial in one variable")
+            x = pvars(p).pop()  # the coefficients, lowest degree first
+            p = [p.get(((x, i),) if i else (), Fraction(0)) for i in range(max(dict(m).get(x, 0) for m in p) + 1)]
+            need(lo < hi and uv(p, lo) != 0 and uv(p, hi) != 0, "the interval must be lo < hi, no root at an end")
+            need(sturm_count(p, lo, hi) == 1, f"the interval of {k} does not isolate one root")
+            need(uv(p, lo) * uv(p, hi) < 0, f"the polynomial of {k} must change sign over its interval")
+            self.alg[k] = [p, lo, hi]
 
     def env(self, prec):
         out = {k: (v, v) for k, v in self.exact.items()}
-        for k, a in self.alg.items():
+        for k, a in self.alg.items():  # bisection, keeping the sign change
             p, lo, hi = a
             while hi - lo > Fraction(1, 2 ** prec):
                 mid = (lo + hi) / 2
@@ -921,72 +857,60 @@ class Point:
         return out
 
 
+def imul(a, b):
+    ps = [x * y for x in a for y in b]
+    return min(ps), max(ps)
+
+
+def inv(a):
+    if a[0] <= 0 <= a[1]:
+        raise Undefined() if a == (0, 0) else Unsure()
+    return 1 / a[1], 1 / a[0]
+
+
 def ev(t, env, prec):
     """Interval ``(lo, hi)`` of a number tree at the point; ``lo == hi`` when exact."""
-    k = t[0]
+    k, e = t[0], (lambda x: ev(x, env, prec))  # noqa: E731
     if k == "n":
         return t[1], t[1]
     if k == "v":
         need(t[1] in env, f"the point gives no value for {t[1]!r}")
         return env[t[1]]
     if k == "neg":
-        lo, hi = ev(t[1], env, prec)
+        lo, hi = e(t[1])
         return -hi, -lo
     if k in ("+", "-", "*", "/"):
-        a, b = ev(t[1], env, prec), ev(t[2], env, prec)
-        if k == "+":
-            return a[0] + b[0], a[1] + b[1]
-        if k == "-":
-            return a[0] - b[1], a[1] - b[0]
-        if k == "/":
-            if b[0] <= 0 <= b[1]:
-                raise Undefined() if b == (0, 0) else Unsure()
-            b = (1 / b[1], 1 / b[0])
-        ps = [x * y for x in a for y in b]
-        return min(ps), max(ps)
+        a, b = e(t[1]), e(t[2])
+        if k in ("+", "-"):
+            return (a[0] + b[0], a[1] + b[1]) if k == "+" else (a[0] - b[1], a[1] - b[0])
+        return imul(a, inv(b) if k == "/" else b)
     if k == "**":
-        e = const(t[2])
-        if e is None:  # c**x, c a positive constant: x must be rational at the point
-            x = ev(t[2], env, prec)
-            need(x[0] == x[1] and abs(x[0].numerator) <= LIMITS["exponent"], "irrational exponent at a point")
-            e, b = x[0], (const(t[1]), const(t[1]))
+        x = const(t[2])
+        if x is None:  # c**x, c a positive constant: x must be rational at the point
+            lo, hi = e(t[2])
+            need(lo == hi and abs(lo.numerator) <= LIMITS["exponent"], "irrational exponent at a point")
+            x, b = lo, (const(t[1]), const(t[1]))
         else:
-            b = ev(t[1], env, prec)
-        need(abs(e.numerator) <= LIMITS["exponent"] or b[0] == b[1], "exponent too large")
-        if e.denominator > 1:
-            b = _root(b, e.denominator, prec)
-        r = (Fraction(1), Fraction(1))
-        for _ in range(abs(e.numerator)):
-            ps = [x * y for x in r for y in b]
-            r = (min(ps), max(ps))
-        if e < 0:
-            if r[0] <= 0 <= r[1]:
-                raise Undefined() if r == (0, 0) else Unsure()
-            r = (1 / r[1], 1 / r[0])
-        return r
+            b = e(t[1])
+        need(abs(x.numerator) <= LIMITS["exponent"] or b[0] == b[1], "exponent too large")
+        b, r = (_root(b, x.denominator, prec) if x.denominator > 1 else b), (Fraction(1), Fraction(1))
+        for _ in range(abs(x.numerator)):
+            r = imul(r, b)
+        return inv(r) if x < 0 else r
     if k in ("sqrt", "root"):
-        return _root(ev(t[1], env, prec), 2 if k == "sqrt" else int(const(t[2])), prec)
+        return _root(e(t[1]), 2 if k == "sqrt" else int(const(t[2])), prec)
     if k == "Abs":
-        lo, hi = ev(t[1], env, prec)
-        return (max(lo, -hi, 0), max(-lo, hi))
+        lo, hi = e(t[1])
+        return max(lo, -hi, 0), max(-lo, hi)
     if k in ("Min", "Max"):
-        vs = [ev(a, env, prec) for a in t[1:]]
-        f = min if k == "Min" else max
+        vs, f = [e(a) for a in t[1:]], (min if k == "Min" else max)
         return f(v[0] for v in vs), f(v[1] for v in vs)
     if k == "diff":
-        n, f = rat(t, Aux(), State([], set()))
-        return ev(("/", _tree_of(n), _tree_of(expand(f))), env, prec)
+        n, fs = rat(t, Aux(), State([], set()))
+        tree = lambda p: balanced("+", [ZERO] + [balanced("*", [("n", c)] + [  # noqa: E731
+            ("**", ("v", v), ("n", Fraction(x))) for v, x in m]) for m, c in p.items()])
+        return e(("/", tree(n), tree(expand(fs))))
     raise Reject(f"cannot evaluate {k}")
-
-
-def _tree_of(p):
-    out = ("n", Fraction(0))
-    for m, c in p.items():
-        term = ("n", c)
-        for v, e in m:
-            term = ("*", term, ("**", ("v", v), ("n", Fraction(e))))
-        out = ("+", out, term)
-    return out
 
 
 def _root(iv, k, prec):
@@ -995,23 +919,18 @@ def _root(iv, k, prec):
         raise Undefined()
     if lo < 0:
         raise Unsure()
-    if lo == hi:
-        a, b = iroot(lo.numerator, k), iroot(lo.denominator, k)
-        if a ** k == lo.numerator and b ** k == lo.denominator:
-            return Fraction(a, b), Fraction(a, b)
+    a, b = iroot(lo.numerator, k), iroot(lo.denominator, k)
+    if lo == hi and a ** k == lo.numerator and b ** k == lo.denominator:
+        return Fraction(a, b), Fraction(a, b)
     s = 2 ** prec
     return Fraction(iroot(math.floor(lo * s ** k), k), s), Fraction(iroot(math.ceil(hi * s ** k), k) + 1, s)
 
 
 def truth(t, env, prec):
-    """True / False of a formula at the point (Unsure, Undefined as exceptions)."""
+    """True / False of a formula in negation normal form at the point (Unsure, Undefined as exceptions)."""
     k = t[0]
     if k in ("T", "F"):
         return k == "T"
-    if k == "Not":
-        return not truth(t[1], env, prec)
-    if k == "Implies":
-        return truth(("Or", ("Not", t[1]), t[2]), env, prec)
     if k in ("And", "Or"):
         vals, unsure = [], False
         for a in t[1:]:
@@ -1046,8 +965,8 @@ def at_point(values, cons, conds, form, want):
         env = point.env(prec)
         try:
             for t in conds + cons:
-                need(truth(t, env, prec), "the point is not in the domain (or the formula is undefined there)")
-            need(want is None or truth(form, env, prec) == want, f"the formula is not {want} at the point")
+                need(truth(nnf(t), env, prec), "the point is not in the domain (or the formula is undefined there)")
+            need(want is None or truth(nnf(form), env, prec) == want, f"the formula is not {want} at the point")
             return
         except Undefined:
             raise Reject("the formula is undefined at the point") from None
@@ -1058,35 +977,27 @@ def at_point(values, cons, conds, form, want):
 
 # --- certificates ------------------------------------------------------------------------------------------
 
-def lemma_instance(text, env):
-    """A used claim as a hypothesis: ``(domain and defined) => formula`` over its own definitions, its free
-    variables read as the claim's variables (or the claim's definitions of the same names)."""
-    cons, conds, form, _ = resolve(text["formula"], text["domain"], text.get("kind", "forall"))
-    hyp = ("And", ("T",), *(nnf(c) for c in cons + conds))
-    return subst(hyp, env), subst(nnf(form), env)
-
-
 def reduce_claim(text, lemmas=None, negate=False):
     """The claim as cases of facts: ``(cons, conds, form, cases)``; each case ``(aux, state, lemmas)`` with the
     initial facts (for each hypothesis in order — case facts, constraints, definedness conditions, the
-    negated formula — the facts of the auxiliaries it introduces, then its own) and the lemma instances."""
+    negated formula — the facts of the auxiliaries it introduces, then its own) and the lemma instances:
+    ``(hypothesis, formula)`` of each used claim over its own definitions, its free variables read as this
+    claim's variables (or this claim's definitions of the same names)."""
     cons, conds, form, env = resolve(text["formula"], text["domain"], text.get("kind", "forall"))
-    goal = nnf(form, not negate)
-    inst = {k: lemma_instance(v, env) for k, v in sorted((lemmas or {}).items())}
+    goal, inst = nnf(form, not negate), []
+    for _, v in sorted((lemmas or {}).items()):
+        lc, ld, lf, _ = resolve(v["formula"], v["domain"], v.get("kind", "forall"))
+        inst += [subst(("And", ("T",), *(nnf(c) for c in lc + ld)), env), subst(nnf(lf), env)]
     mine = {n for t in cons + conds + [goal] for n in walk(t)}
-    for pair in inst.values():
-        for t in pair:
-            for n in walk(t):
-                need(n[0] not in ("Abs", "Min", "Max") or n in mine or all(map(total, n[1:])),
-                     f"a lemma's {n[0]} of partial arguments (not in the claim) is not supported")
-    trees = cons + conds + [goal] + [x for k in inst for x in inst[k]]
+    need(all(n[0] not in ("Abs", "Min", "Max") or n in mine or all(map(total, n[1:])) for t in inst for n in walk(t)),
+         "a lemma's Abs/Min/Max of partial arguments (not in the claim) is not supported")
     nc, nd, out = len(cons), len(conds), []
-    for cf, ts in split_cases(trees):
+    for cf, ts in split_cases(cons + conds + [goal] + inst):
         aux, state = Aux(), State([], set())
-        for t in list(cf) + [nnf(c) for c in ts[:nc]] + ts[nc:nc + nd] + [ts[nc + nd]]:
+        for t in list(cf) + [nnf(c) for c in ts[:nc]] + ts[nc:nc + nd + 1]:
             state = state.add(t, aux)
-        lem = {k: (ts[nc + nd + 1 + 2 * i], ts[nc + nd + 2 + 2 * i]) for i, k in enumerate(inst)}
-        out.append((aux, state, lem))
+        ls = ts[nc + nd + 1:]
+        out.append((aux, state, {k: (ls[2 * i], ls[2 * i + 1]) for i, k in enumerate(sorted(lemmas or {}))}))
     return cons, conds, form, out
 
 
@@ -1128,10 +1039,8 @@ def check_certificate(cert, checked, ledger=None):
     Returns the claim texts; raises :class:`Reject` (also for any malformed part)."""
     try:
         return _check_certificate(cert, checked, ledger)
-    except Reject:
-        raise
     except (RecursionError, MemoryError, ArithmeticError, ValueError, TypeError, KeyError, IndexError,
-            AttributeError) as exc:
+            AttributeError) as exc:  # Reject passes through
         raise Reject(f"malformed certificate ({type(exc).__name__}: {str(exc)[:80]})") from None
 
 
@@ -1140,21 +1049,19 @@ def _check_certificate(cert, checked, ledger):
          f"not a {FORMAT} version {VERSION} file")
     claim = cert.get("claim")
     need(isinstance(claim, dict) and isinstance(claim.get("id"), str), "claim: {id, formula, domain, ...}")
-    cid, verdict = claim["id"], cert.get("verdict")
+    cid, verdict, kind = claim["id"], cert.get("verdict"), claim.get("kind", "forall")
     need(verdict in ("proved", "refuted", "erratum", "conditional"), f"unknown verdict {verdict!r}")
-    texts = {"claim": {k: claim.get(k) for k in ("formula", "domain")} | {"kind": claim.get("kind", "forall")}}
+    texts = {"claim": {"formula": claim.get("formula"), "domain": claim.get("domain"), "kind": kind}}
     for role in ("correction", "condition"):
         if role in cert:
             need(isinstance(cert[role], dict), f"{role} must be an object")
-            texts[role] = {"formula": cert[role].get("formula"), "domain": cert[role].get("domain"),
-                           "kind": texts["claim"]["kind"]}
+            texts[role] = {"formula": cert[role].get("formula"), "domain": cert[role].get("domain"), "kind": kind}
     if ledger is not None:
         entry = ledger.get(cid)
         need(entry is not None, "no claim with this id in the ledger")
         need(entry.get("expected") == verdict, f"the ledger expects {entry.get('expected')}, not {verdict}")
         need(sub_texts(entry) == texts, "the claim's texts differ from the ledger's")
         need(claim.get("sha256") == entry_hash(entry), "the ledger entry changed (sha256 differs)")
-    kind = texts["claim"]["kind"]
 
     def used(section):
         ids = section.get("uses", [])
@@ -1162,19 +1069,18 @@ def _check_certificate(cert, checked, ledger):
         for u in ids:
             need(u in checked, f"used claim {u!r} has no checked proof")
         return {u: checked[u] for u in ids}
-    if verdict == "proved" and kind == "exists":
-        cons, conds, form, _ = resolve(texts["claim"]["formula"], texts["claim"]["domain"], kind)
-        need("witness" in cert, "an exists claim is proved by a witness")
-        at_point(cert["witness"], cons, conds, form, True)
-    elif verdict == "proved":
+
+    if verdict == "proved" and kind != "exists":
         check_forall(texts["claim"], cert.get("proof"), used(cert))
-    elif kind == "exists":
-        need(verdict == "refuted", "an exists claim is proved or refuted")
+    elif verdict == "refuted" and kind == "exists":
         check_forall(texts["claim"], cert.get("proof"), used(cert), negate=True)
     else:
+        need(verdict == "proved" or kind != "exists", "an exists claim is proved or refuted")
+        point = "witness" if verdict == "proved" else "counterexample"
+        need(point in cert, "an exists claim is proved by a witness" if verdict == "proved"
+             else "a refutation needs a counterexample")
         cons, conds, form, _ = resolve(texts["claim"]["formula"], texts["claim"]["domain"], kind)
-        need("counterexample" in cert, "a refutation needs a counterexample")
-        at_point(cert["counterexample"], cons, conds, form, False)
+        at_point(cert[point], cons, conds, form, verdict == "proved")
         role = {"erratum": "correction", "conditional": "condition"}.get(verdict)
         if role:
             need(role in texts, f"an {verdict} needs its {role}")
@@ -1191,14 +1097,13 @@ def load_ledger(path):
     out = {}
     for f in files:
         with open(f, "rb") as fh:
-            for entry in tomllib.load(fh).get("claim", []):
-                out[entry["id"]] = entry
+            out.update((e["id"], e) for e in tomllib.load(fh).get("claim", []))
     return out
 
 
 def check_dir(path, ledger=None):
     """Check every ``*.json`` certificate in ``path``, lemmas first: ``{id: "checked" | "rejected: why"}``."""
-    certs, out = {}, {}
+    certs, out, texts, state = {}, {}, {}, {}
     for name in sorted(os.listdir(path)):
         if name.endswith(".json") and name != "index.json":  # index.json: the writer's list, not a proof
             cid = name[:-5]
@@ -1210,24 +1115,20 @@ def check_dir(path, ledger=None):
             except (OSError, ValueError, Reject) as exc:
                 certs.pop(cid, None)
                 out[cid] = f"rejected: {exc}"
-    texts, state = {}, {}
-
-    def deps(c):
-        return [u for sec in (c, c.get("correction"), c.get("condition")) if isinstance(sec, dict)
-                for u in (sec.get("uses") if isinstance(sec.get("uses"), list) else []) if isinstance(u, str)]
 
     def visit(cid):
-        if state.get(cid) == 2 or cid not in certs:
-            return
         if state.get(cid) == 1:
             out[cid] = "rejected: cyclic uses"
+        if state.get(cid) or cid not in certs:
             return
-        state[cid] = 1
-        for u in deps(certs[cid]):
-            visit(u)
+        state[cid], c = 1, certs[cid]
+        for sec in (c, c.get("correction"), c.get("condition")):
+            for u in (sec.get("uses") if isinstance(sec, dict) and isinstance(sec.get("uses"), list) else []):
+                if isinstance(u, str):
+                    visit(u)
         try:
-            t = check_certificate(certs[cid], texts, ledger)
-            if certs[cid]["verdict"] == "proved" and t["kind"] != "exists":
+            t = check_certificate(c, texts, ledger)
+            if c["verdict"] == "proved" and t["kind"] != "exists":
                 texts[cid] = t
             out.setdefault(cid, "checked")
         except Reject as exc:
@@ -1264,13 +1165,11 @@ def run(args) -> int:
         print(json.dumps({"results": results, "ok": ok}, indent=1))
         return 0 if ok else 1
     width = max((len(k) for k in results), default=5)
-    if sys.stdout.isatty():
+    tty = sys.stdout.isatty()
+    if tty:
         print(f"{'claim':<{width}}  result\n{'-' * width}  {'-' * 6}")
-        for cid, r in results.items():
-            print(f"{cid:<{width}}  {r}")
-    else:
-        for cid, r in results.items():
-            print(f"{cid}: {r}")
+    for cid, r in results.items():
+        print(f"{cid:<{width}}  {r}" if tty else f"{cid}: {r}")
     n = sum(v == "checked" for v in results.values())
     print(f"{len(results)} certificates: {n} checked, {len(results) - n} rejected")
     return 0 if ok else 1

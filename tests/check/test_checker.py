@@ -207,6 +207,19 @@ def test_witness_and_counterexample_points():
     rejects(cert(undefined, "refuted", counterexample={"t": "0"}))
 
 
+def test_algebraic_point_needs_a_sign_change_over_its_interval():
+    # x = the double root 1 of (x - 1)**2 in (0, 3): one distinct root, but no sign change, so bisection could
+    # not follow it (it would drift to 0, where x < 1/2 holds although it is false at x = 1)
+    double = {"x": {"root_of": "x**2 - 2*x + 1", "interval": ["0", "3"]}}
+    assert "change sign" in rejects(cert({"formula": "x < 1/2", "domain": [], "kind": "exists"}, witness=double))
+    simple = {"x": {"root_of": "x**3 - 2*x**2 + x", "interval": ["1/2", "3"]}}  # x (x - 1)**2: no sign change
+    assert "change sign" in rejects(cert({"formula": "x > 1/2", "domain": [], "kind": "exists"}, witness=simple))
+    cube = {"x": {"root_of": "x**3 - 3*x**2 + 3*x - 1", "interval": ["0", "3"]}}  # (x - 1)**3: odd, accepted
+    assert accepts(cert({"formula": "x > 1/2", "domain": [], "kind": "exists"}, witness=cube))
+    assert "formula is not True" in rejects(cert({"formula": "x < 1/2", "domain": [], "kind": "exists"},
+                                                 witness=cube))
+
+
 def test_erratum_needs_a_proved_correction():
     base = {"formula": "t**2 >= t", "domain": ["0 <= t", "t <= 1"]}
     corr = {"formula": "t >= t**2", "domain": ["0 <= t", "t <= 1"]}
@@ -368,3 +381,185 @@ def test_check_dir_never_raises_on_bad_files(tmp_path):
         (tmp_path / f"{name}.json").write_text(text)
     out = C.check_dir(str(tmp_path))
     assert len(out) == 7 and all(v.startswith("rejected: ") for v in out.values()), out
+
+
+# Each malformed claim text or proof is rejected by its own check: the reason names that check, so the
+# test fails if the check were removed (the text would be accepted or rejected for another reason).
+BAD_CLAIMS = [
+    ({"formula": "t >= " + "1" * 101, "domain": []}, "unsupported literal"),
+    ({"formula": "t >= 1e101", "domain": []}, "too large"),
+    ({"formula": "", "domain": []}, "non-empty string"),
+    ({"formula": "t" * 20001 + " >= 0", "domain": []}, "non-empty string"),
+    ({"formula": "And(" + ", ".join(["t + t > 0"] * 900) + ")", "domain": []}, "formula too large"),
+    ({"formula": "-" * 70 + "t >= 0", "domain": []}, "nested too deeply"),
+    ({"formula": "t % 2 >= 0", "domain": []}, "operator Mod not allowed"),
+    ({"formula": "sqrt(t, 2) >= 0", "domain": []}, "sqrt takes 1..1 arguments"),
+    ({"formula": "Rational(t, 2) >= 0", "domain": []}, "Rational(p, q) needs constants"),
+    ({"formula": "diff(t**2, 2) >= 0", "domain": []}, "differentiates by variable names"),
+    ({"formula": "Rational(0**-1) >= 0", "domain": []}, "0 to a negative power"),
+    ({"formula": "Rational(2**5000) >= 0", "domain": []}, "constant too large"),
+    ({"formula": "Rational(1/0) >= 0", "domain": []}, "division by zero"),
+    ({"formula": "t + (t > 1) >= 0", "domain": []}, "a number expected"),
+    ({"formula": "t + 1", "domain": []}, "a relation expected"),
+    ({"formula": "t >= 0", "domain": "t >= 0"}, "domain must be a list"),
+    ({"formula": "t >= 0", "domain": [], "kind": "sometimes"}, "unknown kind"),
+    ({"formula": "t >= 0", "domain": [], "kind": "identity"}, "needs a formula Eq"),
+    ({"formula": "a >= 0", "domain": ["Eq(a, b + 1)", "Eq(b, a + 1)"]}, "cyclic definitions"),
+    ({"formula": "diff(a, t) >= 0", "domain": ["Eq(a, t**2)"]}, "diff(...) of a defined"),
+    ({"formula": "t**s >= 0", "domain": []}, "non-constant exponent needs a positive rational base"),
+    ({"formula": " + ".join(f"Abs(t{i})" for i in range(13)) + " >= 0", "domain": []}, "too many Abs/Min/Max"),
+    ({"formula": "t**101 >= 0", "domain": []}, "exponent too large"),
+    ({"formula": "t**(1/33) >= 0", "domain": []}, "exponent too large"),
+    ({"formula": "root(t, 33) >= 0", "domain": []}, "needs 1 <= k <= 32"),
+    ({"formula": "sqrt(t - t - 1) >= 0", "domain": []}, "root of the negative constant"),
+    ({"formula": "2**(1/t) >= 0", "domain": []}, "must be a polynomial"),
+    ({"formula": "2**(t + 1/2) >= 0", "domain": []}, "needs an integer k"),
+    ({"formula": "diff(sqrt(t), t) >= 0", "domain": []}, "diff of roots is not supported"),
+]
+
+
+@pytest.mark.parametrize("claim, reason", BAD_CLAIMS)
+def test_each_malformed_claim_text_is_rejected_by_its_check(claim, reason):
+    assert reason in rejects(cert(claim, proof={"nonempty": {}, "cases": [{"psatz": [{"c": "1"}]}]}))
+
+
+BAD_STEPS = [
+    ({"split": 5, "pos": {}, "neg": {}}, "a polynomial must be a string"),
+    ({"split": "t + * 2", "pos": {}, "neg": {}}, "a term must be numbers and names"),
+    ({"split": "t**x", "pos": {}, "neg": {}}, "an exponent must be a number"),
+    ({"split": "t**1001", "pos": {}, "neg": {}}, "exponents are integers 0..1000"),
+    ({"split": "t**2.5", "pos": {}, "neg": {}}, "exponents are integers 0..1000"),
+    ({"split": "2j*t", "pos": {}, "neg": {}}, "unsupported literal"),
+    ({"split": "sqrt*t", "pos": {}, "neg": {}}, "name 'sqrt' not allowed"),
+    ({"split": "_x*t", "pos": {}, "neg": {}}, "name '_x' not allowed"),
+    ({"split": "t/x", "pos": {}, "neg": {}}, "division by numbers only"),
+    ({"split": "t/0", "pos": {}, "neg": {}}, "division by zero"),
+    ({"split": "t t", "pos": {}, "neg": {}}, "unexpected 't'"),
+    ({"psatz": [{"c": True}]}, "expected a rational string"),
+    ({"psatz": [{"c": "1/0"}]}, "is not a rational p/q"),
+    ({"psatz": [{"c": "1.5"}]}, "is not a rational p/q"),
+]
+
+
+@pytest.mark.parametrize("step, reason", BAD_STEPS)
+def test_each_malformed_proof_polynomial_is_rejected_by_its_check(step, reason):
+    assert reason in rejects(cert(CUBIC, proof={"nonempty": {"t": "0"}, "cases": [step]}))
+
+
+@pytest.mark.parametrize("value", [True, 0.5, None])
+def test_a_point_coordinate_must_be_an_exact_rational(value):
+    assert "expected an exact rational" in rejects(cert(CUBIC, proof={"nonempty": {"t": value}, "cases": [{}]}))
+
+
+def nested_splits(k):
+    step = {"psatz": [{"c": "1"}]}
+    for _ in range(k):
+        step = {"split": "t", "pos": step, "neg": {"psatz": [{"c": "1"}]}}
+    return step
+
+
+FALSE = {"formula": "t >= 2", "domain": ["0 <= t", "t <= 1"]}  # facts: 0: t >= 0, 1: 1 - t >= 0, 2: 2 - t > 0
+ORS = {"formula": "t**2 >= t", "domain": ["Or(t <= 0, t >= 1)"]}  # fact 0: the disjunction
+BAD_PROOFS = [
+    (FALSE, {"t": "sqrt(2)"}, {}, "is not a rational number"),
+    (FALSE, {"t": "0"}, [], "a proof step must be an object"),
+    (FALSE, {"t": "0"}, nested_splits(401), "a proof step must be an object"),
+    (FALSE, {"t": "0"}, {"cut": "t", "by": {}, "then": {}}, "cut is [poly, op]"),
+    (FALSE, {"t": "0"}, {"cut": ["t", "<"], "by": {}, "then": {}}, "cut op must be"),
+    (FALSE, {"t": "0"}, {"cases": 2, "each": []}, "cases needs a disjunction"),
+    (ORS, {"t": "0"}, {"cases": 0, "each": [{"psatz": [{"c": "1"}]}]}, "cases needs a disjunction"),
+    (FALSE, {"t": "0"}, {"lemma": "other", "by": {}, "then": {}}, "not among the checked lemmas"),
+    (FALSE, {"t": "0"}, {"psatz": [{"f": [[3, 1]]}]}, "no fact 3"),
+    (FALSE, {"t": "0"}, {"psatz": [{"f": [[True, 1]]}]}, "no fact True"),
+    (FALSE, {"t": "0"}, {"psatz": {"c": "1"}}, "psatz is a list of terms"),
+    (FALSE, {"t": "0"}, {"psatz": [{"c": "1", "x": "1"}]}, "a term has c, f, sq or gram"),
+    # with a negative constant, 1 + (-1) = 0 would "prove" the false t >= 2
+    (FALSE, {"t": "0"}, {"psatz": [{"c": "1"}, {"c": "-1"}]}, "a term's constant must be >= 0"),
+    (FALSE, {"t": "0"}, {"psatz": [{"c": "1"}, {"sq": [["-1", "1"]]}]}, "a square's weight must be >= 0"),
+    (FALSE, {"t": "0"}, {"psatz": [{"f": [[2, 0]]}, {"c": "-1"}]}, "exponents >= 1"),
+]
+
+
+@pytest.mark.parametrize("claim, point, step, reason", BAD_PROOFS)
+def test_each_malformed_or_unsound_proof_step_is_rejected_by_its_check(claim, point, step, reason):
+    assert reason in rejects(cert(claim, proof={"nonempty": point, "cases": [step]}))
+
+
+ROOTED = {"formula": "x > 1", "domain": [], "kind": "exists"}
+SQRT2 = {"root_of": "x**2 - 2", "interval": ["1", "2"]}
+ZEROS = {"formula": "t >= 2", "domain": ["0 <= t", "t <= 1", "Eq(t**2 - 1/4, 0)"]}  # fact 2: t**2 - 1/4 = 0
+BAD_PARTS = [
+    # Bernstein steps (each unsound without its check: FALSE and ZEROS are false claims)
+    (ORS, {"proof": {"nonempty": {"t": "0"}, "cases": [{"bernstein": 0, "boxes": [{"t": ["0", "1"]}]}]}},
+     "bernstein refutes an atom"),
+    (FALSE, {"proof": {"nonempty": {"t": "0"}, "cases": [{"bernstein": 2, "boxes": []}]}}, "boxes is a list"),
+    (FALSE, {"proof": {"nonempty": {"t": "0"}, "cases": [{"bernstein": 2, "boxes": [{"s": ["0", "1"]}]}]}},
+     "every variable of the fact needs a range"),
+    (FALSE, {"proof": {"nonempty": {"t": "0"}, "cases": [{"bernstein": 2, "boxes": [
+        {"t": ["0", "1/2"]}, {"t": ["1/2"]}]}]}}, "box ranges differ"),
+    (FALSE, {"proof": {"nonempty": {"t": "0"}, "cases": [{"bernstein": 2, "boxes": [{"t": ["1", "0"]}]}]}},
+     "lo < hi"),
+    (FALSE, {"proof": {"nonempty": {"t": "0"}, "cases": [{"bernstein": 2, "boxes": [
+        {"t": ["0", "1/2"]}, {"t": ["1/4", "1/2"]}, {"t": ["3/4", "1"]}]}]}}, "two boxes overlap"),
+    (FALSE, {"proof": {"nonempty": {"t": "0"}, "cases": [{"bernstein": 2, "boxes": [{"t": ["0", "1"]}]}]}},
+     "wrong sign"),
+    (ZEROS, {"proof": {"nonempty": {"t": "1/2"}, "cases": [{"bernstein": 2, "boxes": [{"t": ["0", "1"]}]}]}},
+     "both signs"),
+    (ZEROS, {"proof": {"nonempty": {"t": "1/2"}, "cases": [{"psatz": [{"c": "1"}], "ideal": [[0, "1"]]}]}},
+     "ideal terms multiply equality facts"),
+    (FALSE, {"proof": {"nonempty": {"t": "0"}, "cases": [{"psatz": [{"c": "1", "gram": []}]}]}},
+     "gram is {basis, matrix}"),
+    (FALSE, {"proof": {"nonempty": {"t": "0"}, "cases": [{"psatz": [{"c": "1", "gram": {
+        "basis": ["1", "t"], "matrix": [["1"]]}}]}]}}, "must be square"),
+    # points
+    (ROOTED, {"witness": "x"}, "a point is {var: value}"),
+    (ROOTED, {"witness": {"x": {"root_of": "x**2 - 2"}}}, "algebraic: root_of, interval"),
+    (ROOTED, {"witness": {"x": {"root_of": "x*y - 2", "interval": ["1", "2"]}}}, "one variable"),
+    (ROOTED, {"witness": {"x": {"root_of": "x**2 - 2", "interval": ["2", "1"]}}}, "lo < hi, no root at an end"),
+    (ROOTED, {"witness": {"x": {"root_of": "x**2 - 1", "interval": ["1", "2"]}}}, "lo < hi, no root at an end"),
+    (ROOTED, {"witness": {}}, "the point gives no value for 'x'"),
+    ({"formula": "2**x > 2", "domain": [], "kind": "exists"}, {"witness": {"x": SQRT2}}, "irrational exponent"),
+    ({"formula": "x**101 > 1", "domain": [], "kind": "exists"}, {"witness": {"x": SQRT2}}, "exponent too large"),
+    ({"formula": "t**s > 0", "domain": [], "kind": "exists"}, {"witness": {"t": "2", "s": "1"}},
+     "non-constant exponent needs a positive rational base"),
+    # the certificate's structure and verdicts
+    (FALSE, {}, "proof needs cases"),
+    (FALSE, {"proof": {"cases": [{"psatz": [{"c": "1"}]}]}}, "a proof needs a domain point (nonempty)"),
+    (FALSE, {"format": "other"}, "not a certify-certificate version 1 file"),
+    (FALSE, {"version": 2}, "not a certify-certificate version 1 file"),
+    (FALSE, {"verdict": "maybe"}, "unknown verdict 'maybe'"),
+    (FALSE, {"verdict": "erratum", "correction": "t >= 0"}, "correction must be an object"),
+    (FALSE, {"uses": "other", "proof": {"nonempty": {"t": "0"}, "cases": [{}]}}, "uses is a list of ids"),
+    (ROOTED, {"verdict": "erratum", "counterexample": {"x": "0"}}, "an exists claim is proved or refuted"),
+    (ROOTED, {}, "an exists claim is proved by a witness"),
+    (FALSE, {"verdict": "refuted"}, "a refutation needs a counterexample"),
+    (FALSE, {"verdict": "erratum", "counterexample": {"t": "0"}}, "an erratum needs its correction"),
+]
+
+
+@pytest.mark.parametrize("claim, parts, reason", BAD_PARTS)
+def test_each_malformed_or_unsound_certificate_part_is_rejected_by_its_check(claim, parts, reason):
+    c = cert(claim, **parts)
+    if "format" in parts or "version" in parts:
+        c.update(parts)
+    assert reason in rejects(c)
+
+
+def test_claim_without_its_id_and_lemma_with_partial_abs_are_rejected():
+    c = cert(FALSE, proof={"nonempty": {"t": "0"}, "cases": [{}]})
+    del c["claim"]["id"]
+    assert "claim: {id" in rejects(c)
+    lemma = {"formula": "Abs(1/t) >= 0", "domain": [], "kind": "forall"}
+    c = cert(FALSE, proof={"nonempty": {"t": "0"}, "cases": [{}]}, uses=["lem"])
+    assert "partial arguments" in rejects(c, {"lem": lemma})
+
+
+def test_certificate_against_the_ledger_needs_the_entry_and_its_verdict():
+    entry = {"id": "test.claim", "formula": FALSE["formula"], "domain": FALSE["domain"], "expected": "refuted"}
+    c = cert(FALSE, "refuted", counterexample={"t": "0"})
+    c["claim"]["sha256"] = C.entry_hash(entry)
+    C.check_certificate(json.loads(json.dumps(c)), {}, {"test.claim": entry})  # accepted as it stands
+    with pytest.raises(C.Reject, match="no claim with this id"):
+        C.check_certificate(c, {}, {"other": entry})
+    with pytest.raises(C.Reject, match="the ledger expects proved, not refuted"):
+        C.check_certificate(c, {}, {"test.claim": entry | {"expected": "proved"}})
