@@ -48,9 +48,12 @@ def domain_point(text: dict, tries: int = 400, seed: str = "") -> dict | None:
     return _climb(free, cons + conds, form, values)
 
 
-def _climb(free, hyps, form, values, rounds: int = 6) -> dict | None:
+def _climb(free, hyps, form, values, rounds: int = 6, seconds: float = 5.0) -> dict | None:
     """A domain point by coordinate search from 0: change one variable at a time to the value that makes the
-    most hypotheses hold (domains whose constraints couple many variables, which random points miss)."""
+    most hypotheses hold (domains whose constraints couple many variables, which random points miss); at
+    most ``seconds`` of CPU time."""
+    stop = time.process_time() + seconds
+
     def score(point):
         pt = {v: str(q) for v, q in point.items()}
         ok = 0
@@ -69,6 +72,8 @@ def _climb(free, hyps, form, values, rounds: int = 6) -> dict | None:
             return pt
         moved = False
         for v in free:
+            if time.process_time() > stop:
+                return None
             for q in values:
                 if q != point[v]:
                     got, cand = score(point | {v: q})
