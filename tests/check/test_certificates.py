@@ -32,9 +32,23 @@ def index():
     return json.loads((SHIPPED / "index.json").read_text())
 
 
-def test_shipped_certificates_are_checked_against_the_ledger():
+@pytest.fixture(scope="module")
+def standalone_check():
+    """`certify check proofs/certificates --ledger proofs/claims --json` run once by the checker alone: a
+    Python without site-packages (-S) in which z3, sympy, flint, numpy, scipy and cvxpy cannot be imported."""
+    code = ("import sys\n"
+            "for m in ('z3', 'sympy', 'flint', 'numpy', 'scipy', 'cvxpy'):\n"
+            "    sys.modules[m] = None\n"
+            "from certify.cli import main\n"
+            "sys.exit(main(['check', 'proofs/certificates', '--ledger', 'proofs/claims', '--json']))\n")
+    return subprocess.run([sys.executable, "-S", "-c", code], cwd=ROOT, capture_output=True, text=True,
+                          env={"PYTHONPATH": str(ROOT)}, timeout=600)
+
+
+def test_shipped_certificates_are_checked_against_the_ledger(standalone_check):
     led = C.load_ledger(str(LEDGER))
-    results = C.check_dir(str(SHIPPED), led)  # texts, verdict and sha256 of each file against its entry
+    # texts, verdict and sha256 of each file against its entry, by the checker alone
+    results = json.loads(standalone_check.stdout)["results"]
     bad = {k: v for k, v in results.items() if v != "checked"}
     assert not bad, bad
     assert set(results) == {k for k, v in index()["claims"].items() if v["status"] == "certified"}
@@ -154,16 +168,11 @@ def test_shipped_wrong_verdict_and_stale_hash_are_rejected():
         C.check_certificate(m, _lemma_texts(c), {cid: led[cid]})
 
 
-def test_certify_check_on_the_shipped_directory_without_third_party_packages():
-    code = ("import sys\n"
-            "for m in ('z3', 'sympy', 'flint', 'numpy', 'scipy', 'cvxpy'):\n"
-            "    sys.modules[m] = None\n"
-            "from certify.cli import main\n"
-            "sys.exit(main(['check', 'proofs/certificates', '--ledger', 'proofs/claims']))\n")
-    r = subprocess.run([sys.executable, "-S", "-c", code], cwd=ROOT, capture_output=True, text=True,
-                       env={"PYTHONPATH": str(ROOT)}, timeout=600)
+def test_certify_check_on_the_shipped_directory_without_third_party_packages(standalone_check):
+    r = standalone_check
     assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
-    assert " 0 rejected" in r.stdout
+    doc = json.loads(r.stdout)
+    assert doc["ok"] is True and len(doc["results"]) == len(shipped())
 
 
 def test_verify_writes_certificates_that_check_accepts(tmp_path):
