@@ -242,7 +242,7 @@ def _sampled_height_lower(curve, k=64):
     return best
 
 
-@pytest.mark.parametrize("n", [2, 3, 4])
+@pytest.mark.parametrize("n", [2, 3, pytest.param(4, marks=pytest.mark.slow)])
 def test_extreme_weights_certified(n):
     combos = list(itertools.product([1, 1e24, 1e-24], repeat=n + 1))
     for ws in combos[::max(1, len(combos) // 27)]:  # 27 of the 3^(n+1) weight patterns, every kind of extreme

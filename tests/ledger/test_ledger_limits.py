@@ -131,13 +131,13 @@ def test_cli_timeout_overrides_every_claim_and_is_reported_in_json(tmp_path):
 
 def test_a_decided_claim_keeps_its_verdict_when_a_later_method_is_killed():
     # z3 proves it at once; under --all-methods the hanging bnb then runs into the limit: still proved
-    c = claim("proved_then_hang", timeout=3, **{**HANG, "methods": ["z3", "bnb"]})
+    c = claim("proved_then_hang", timeout=1, **{**HANG, "methods": ["z3", "bnb"]})
     (r,) = verify_all([c], Options(samples=0, all_methods=True))
     assert r.verdict == "proved" and r.decided_by == "z3"
     assert stop_reason(r) == "timeout"
     assert [m.status for m in r.methods] == ["proved", "undecided"]
     # a refuted claim likewise: the counterexample found by sampling stands
-    bad = claim("refuted_then_hang", timeout=3, **{**HANG, "formula": "sqrt(x0*y0) <= (x0 + y0)/3",
+    bad = claim("refuted_then_hang", timeout=1, **{**HANG, "formula": "sqrt(x0*y0) <= (x0 + y0)/3",
                                                    "methods": ["bnb"]})
     (r,) = verify_all([bad], Options(samples=50, all_methods=True))
     assert r.verdict == "refuted" and r.counterexample
