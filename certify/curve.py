@@ -17,6 +17,7 @@ from .kernel.bernstein import lists_to_rows, rows_to_lists
 from .kernel.numbers import exact_root, short_repr, to_fmpq
 
 Point = tuple  # a tuple of fmpq (exact) or arb (enclosure)
+_ONE = fmpq(1)
 
 
 class RationalBezier:
@@ -86,6 +87,16 @@ class RationalBezier:
                 raise InvalidCurveError(f"weight {i} must be > 0, got {ws[i]}")
         self.points: tuple[Point, ...] = tuple(pts)
         self.weights: tuple[fmpq, ...] = ws
+
+    @classmethod
+    def _exact(cls, points: tuple, weights: tuple | None = None) -> "RationalBezier":
+        """The curve of data a reader has already made exact and checked (no validation): ``points`` a tuple
+        of at least two tuples of ``fmpq`` of one dimension (2 or 3), ``weights`` a tuple of positive ``fmpq``
+        (default all 1). The same object as ``RationalBezier(points, weights)``."""
+        c = object.__new__(cls)
+        c.points = points
+        c.weights = weights if weights is not None else (_ONE,) * len(points)
+        return c
 
     @classmethod
     def from_bezier(cls, nodes, weights=None) -> "RationalBezier":

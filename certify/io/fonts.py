@@ -84,22 +84,30 @@ def read_glyphs(font, text: str | None = None, *, glyphs=None, font_number: int 
         raise InvalidCurveError(f"{name}: no glyph named {', '.join(map(repr, unknown[:5]))}")
     sink = _Sink()
     x = fmpq(0)
+    pen_class = _pen_class()
     for k, g in enumerate(names):
         sink.begin_glyph(k, g)
-        pen = _pen(gs, (fmpq(1), fmpq(0), fmpq(0), fmpq(1), x, fmpq(0)), sink, 0)
+        glyph = gs[g]
+        pen = pen_class(gs, (_ONE, _ZERO, _ZERO, _ONE, x, _ZERO), sink, 0)
         try:
-            gs[g].draw(pen)
+            glyph.draw(pen)
         except InvalidCurveError:
             raise
         except Exception as exc:  # noqa: BLE001 - a broken glyph program
             raise InvalidCurveError(f"{name}: glyph {g!r} cannot be drawn ({type(exc).__name__}: {exc})") from None
-        x += _q(gs[g].width or 0)
+        x += _q(glyph.width or 0)
     return Drawing(sink.items, name, sink.dropped)
 
 
+_ONE, _ZERO = fmpq(1), fmpq(0)
+
+
 def _q(v) -> fmpq:
-    if type(v) is int:
+    t = type(v)
+    if t is int:
         return fmpq(v)
+    if t is float:  # fontTools' implied on-curve points are float halves: their exact value
+        return fmpq(*v.as_integer_ratio())
     f = Fraction(v)
     return fmpq(f.numerator, f.denominator)
 
@@ -119,78 +127,93 @@ class _Sink:
         self.segs = []
         self.count = 0
 
-    def add(self, pts):
+    def add(self, pts: tuple):
         index = self.count
         self.count += 1
-        if all(p == pts[0] for p in pts):
+        p0 = pts[0]
+        if all(p == p0 for p in pts):
             self.dropped.append(f"contour {self.contour} ({self.glyph_name}) segment {index}: zero length, no curve")
             return
-        self.segs.append((index, RationalBezier(pts)))
+        self.segs.append((index, RationalBezier._exact(pts)))  # exact 2-D fmpq points, checked here
 
     def end(self, closed: bool):
+        items, path, glyph, glyph_name = self.items, self.contour, self.glyph, self.glyph_name
         for index, curve in self.segs:
-            self.items.append(PathCurve(curve, path=self.contour, segment=index, closed=closed,
-                                        element=self.glyph, name=self.glyph_name))
+            items.append(PathCurve(curve, path, index, 0, closed, _ZERO, glyph, glyph_name))
         self.segs = []
 
 
-def _pen(glyphset, transform, sink, depth):
+_PEN = []
+
+
+def _pen_class():
+    """The pen class (made once: fontTools is imported only when a font is read)."""
+    if _PEN:
+        return _PEN[0]
     from fontTools.pens.basePen import BasePen
 
-    a, b, c, d, e, f = transform
-    plain = a == 1 and d == 1 and b == 0 and c == 0  # a translation (the common case): no products
-
     class ExactPen(BasePen):
-        """Records segments with exact coordinates; components drawn through an exact composed transform."""
+        """Records segments with exact coordinates; components drawn through an exact composed transform
+        (a, b, c, d, e, f): (x, y) -> (a x + c y + e, b x + d y + f)."""
 
-        def __init__(self):
+        def __init__(self, glyphset, transform, sink, depth):
             super().__init__(glyphset)
+            self.transform, self.sink, self.depth = transform, sink, depth
+            a, b, c, d, e, f = transform
+            # a translation (the common case): no products; by 0 (the first glyph): no sums
+            self.plain = a == 1 and d == 1 and b == 0 and c == 0
+            self.origin = self.plain and e == 0 and f == 0
             self.start = self.cur = None
 
         def _map(self, pt):
             x, y = _q(pt[0]), _q(pt[1])
-            if plain:
+            if self.origin:
+                return (x, y)
+            a, b, c, d, e, f = self.transform
+            if self.plain:
                 return (x + e, y + f)
             return (a * x + c * y + e, b * x + d * y + f)
 
         def _moveTo(self, pt):
-            sink.start()
+            self.sink.start()
             self.start = self.cur = self._map(pt)
 
         def _lineTo(self, pt):
             p = self._map(pt)
-            sink.add([self.cur, p])
+            self.sink.add((self.cur, p))
             self.cur = p
 
         def _qCurveToOne(self, pt1, pt2):
             p1, p2 = self._map(pt1), self._map(pt2)
-            sink.add([self.cur, p1, p2])
+            self.sink.add((self.cur, p1, p2))
             self.cur = p2
 
         def _curveToOne(self, pt1, pt2, pt3):
             p1, p2, p3 = self._map(pt1), self._map(pt2), self._map(pt3)
-            sink.add([self.cur, p1, p2, p3])
+            self.sink.add((self.cur, p1, p2, p3))
             self.cur = p3
 
         def _closePath(self):
             if self.cur is not None and self.cur != self.start:
-                sink.add([self.cur, self.start])
-            sink.end(True)
+                self.sink.add((self.cur, self.start))
+            self.sink.end(True)
             self.start = self.cur = None
 
         def _endPath(self):
-            sink.end(False)
+            self.sink.end(False)
             self.start = self.cur = None
 
         def addComponent(self, glyphName, transformation):
+            glyphset, depth = self.glyphSet, self.depth
             if glyphName not in glyphset:
                 raise InvalidCurveError(f"a component names the missing glyph {glyphName!r}")
             if depth >= _MAX_COMPONENT_DEPTH:
                 raise InvalidCurveError(f"components nest deeper than {_MAX_COMPONENT_DEPTH} (a cycle?)")
             A = tuple(_q(v) for v in transformation)  # (xx, xy, yx, yy, dx, dy), exact binary fractions
-            a, b, c, d, e, f = transform
+            a, b, c, d, e, f = self.transform
             composed = (a * A[0] + c * A[1], b * A[0] + d * A[1], a * A[2] + c * A[3], b * A[2] + d * A[3],
                         a * A[4] + c * A[5] + e, b * A[4] + d * A[5] + f)
-            glyphset[glyphName].draw(_pen(glyphset, composed, sink, depth + 1))
+            glyphset[glyphName].draw(ExactPen(glyphset, composed, self.sink, depth + 1))
 
-    return ExactPen()
+    _PEN.append(ExactPen)
+    return ExactPen
