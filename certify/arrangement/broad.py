@@ -105,6 +105,30 @@ def sweep_chunks(boxes, chunk: int = 1 << 20):
         k0 = k1
 
 
+SMALL = 64  # up to this many boxes, :func:`sweep_small` (plain Python) instead of the numpy sweep
+
+
+def sweep_small(boxes: list) -> list[tuple[int, int]]:
+    """The pairs of :func:`sweep_chunks` for a few boxes (a list of (xlo, ylo, xhi, yhi) floats, no NaN), in
+    the same order (min, max) as its single chunk, by the same steps in plain Python: a stable sort on the
+    left edges, the run k+1 .. end[k]-1 of each box (bisect of its right edge), the y-test."""
+    from bisect import bisect_right
+
+    n = len(boxes)
+    order = sorted(range(n), key=lambda i: boxes[i][0])  # stable, as numpy's kind="stable"
+    srt = [boxes[i] for i in order]
+    xlo = [b[0] for b in srt]
+    out = []
+    for k in range(n - 1):
+        _, ylo_k, xhi_k, yhi_k = srt[k]
+        for j in range(k + 1, bisect_right(xlo, xhi_k)):
+            bj = srt[j]
+            if bj[1] <= yhi_k and ylo_k <= bj[3]:
+                a, b = order[k], order[j]
+                out.append((a, b) if a < b else (b, a))
+    return out
+
+
 def sweep_pairs(boxes, chunk: int = 1 << 22) -> list[tuple[int, int]]:
     """Every pair (i, j), i < j, of closed boxes that meet, sorted (sort and sweep on x, vectorised:
     :func:`sweep_chunks`)."""

@@ -12,7 +12,7 @@ import time
 
 import numpy as np
 
-from .broad import control_box, sweep_chunks
+from .broad import SMALL, control_box, sweep_chunks, sweep_small
 from .screen import CurveArrays, apart, hulls_meet, joins_h1, monotone
 from .tasks import join_records, make_batches, run_batch, run_task
 
@@ -21,11 +21,13 @@ SELF_CHUNK = 4096  # self-intersection tasks per chunk
 SCREEN = 8192  # candidate pairs screened at once (temporaries of a few MB)
 IN_FLIGHT = 64  # batches submitted to an executor and not yet collected
 BATCH = 64  # at most this many tasks per batch
+FAST = True  # the plain-Python paths for small jobs (same answers; False: numpy throughout, for checking)
 
 
 class Job:
-    def __init__(self, curves, joins: dict, tol: float, *, screen: bool, limit, progress):
+    def __init__(self, curves, joins: dict, tol: float, *, screen: bool, limit, progress, small: bool | None = None):
         self.curves, self.joins, self.tol = curves, joins, tol
+        self.small = FAST if small is None else small
         self.limit, self.progress = limit, progress
         self.arrays = CurveArrays(curves) if screen else None
         self.records: list = []
@@ -45,6 +47,7 @@ class Job:
         n = len(curves)
         keys = [i * n + j for (i, j) in joins if i != j]
         self._join_keys = np.array(sorted(keys), dtype=np.int64)
+        self._join_set = set(keys)
 
     # -- the broad phase ---------------------------------------------------------------------------
     def boxes(self) -> list:
@@ -70,6 +73,12 @@ class Job:
                 return [], 0
             arr = np.array(pairs, dtype=np.int64).reshape(-1, 2)
             return [(arr[:, 0], arr[:, 1])], len(arr)
+        if self.small and len(boxes) <= SMALL and not any(v != v for b in boxes for v in b):
+            pairs = sweep_small(boxes)
+            if not pairs:
+                return [], 0
+            a, b = zip(*pairs)
+            return [(np.array(a, dtype=np.int64), np.array(b, dtype=np.int64))], len(pairs)
         arr = np.asarray(boxes, dtype=float).reshape(-1, 4)
         first = list(_take(sweep_chunks(arr, CHUNK), 4))
         if len(first) < 4:  # small jobs: held at once
@@ -96,7 +105,10 @@ class Job:
 
     def _pair_tasks(self, a: np.ndarray, b: np.ndarray) -> list:
         n = len(self.curves)
-        if len(self._join_keys):
+        if self.small and len(a) <= SMALL * 4:
+            keys = self._join_set
+            is_join = np.array([i * n + j in keys for i, j in zip(a.tolist(), b.tolist())], dtype=bool)
+        elif len(self._join_keys):
             is_join = np.isin(a * n + b, self._join_keys)
         else:
             is_join = np.zeros(len(a), dtype=bool)

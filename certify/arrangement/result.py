@@ -69,7 +69,9 @@ class CurveIntersection:
             if z is None:
                 z = balls[v] = ball(v)
             got.append(z)
-        return cls(a, b, got[0], got[1], (got[2], got[3]), status, join)
+        out = object.__new__(cls)  # the fields as __init__ sets them, without its frozen setattr per field
+        out.__dict__.update(a=a, b=b, t=got[0], s=got[1], point=(got[2], got[3]), status=status, join=join)
+        return out
 
     def __reduce__(self):
         return (CurveIntersection.from_state, (self.state(),))

@@ -97,37 +97,57 @@ class CurveArrays:
     def __init__(self, curves):
         n = len(curves)
         self.n = n
-        self.deg = np.fromiter((len(c.points) - 1 for c in curves), dtype=np.int64, count=n)
-        self.ok = self.deg <= PAD - 1
-        self.poly = np.zeros(n, dtype=bool)
-        self.exact = np.zeros(n, dtype=bool)
-        xs = np.full((n, PAD), np.nan)
-        ys = np.full((n, PAD), np.nan)
-        ex = np.zeros((n, PAD), dtype=bool)
-        ey = np.zeros((n, PAD), dtype=bool)
-        for i, c in enumerate(curves):
-            if not self.ok[i]:
-                continue
+        deg, poly, exact, rows = [], [], [], []
+        for c in curves:
             pts = c.points
+            m = len(pts)
+            deg.append(m - 1)
+            if m > PAD:
+                poly.append(False)
+                exact.append(False)
+                rows.append(_NAN_ROW)
+                continue
             ws = c.weights
             w0 = ws[0]
-            self.poly[i] = all(w == w0 for w in ws)
-            m = len(pts)
-            row = [(int(v.p), int(v.q)) for p in pts for v in p]
-            if all(-_EXACT <= n <= _EXACT and not d & (d - 1) and d <= _BIG for n, d in row):
-                vals = [n / d for n, d in row]  # exact: a 53-bit integer over a power of two
-                ex[i] = ey[i] = True
-                self.exact[i] = True
-            else:
-                vals = [_nearest(n, d) for n, d in row]
-            xs[i, :m] = vals[0::2]
-            ys[i, :m] = vals[1::2]
-            xs[i, m:] = vals[-2]
-            ys[i, m:] = vals[-1]
-        self.xm, self.ym = xs, ys
-        self.xr = np.where(ex, 0.0, up(U * np.abs(xs) + ETA))
-        self.yr = np.where(ey, 0.0, up(U * np.abs(ys) + ETA))
+            poly.append(all(w == w0 for w in ws))
+            vals, ex = _coordinates(pts)
+            exact.append(ex)
+            last = vals[-2:]
+            rows.append(vals + last * (PAD - m))
+        self.deg = np.array(deg, dtype=np.int64)
+        self.ok = self.deg <= PAD - 1
+        self.poly = np.array(poly, dtype=bool)
+        self.exact = np.array(exact, dtype=bool)
+        flat = np.array(rows, dtype=float).reshape(n, PAD, 2)
+        xs, ys = flat[:, :, 0], flat[:, :, 1]
+        self.xm, self.ym = np.ascontiguousarray(xs), np.ascontiguousarray(ys)
+        ex = self.exact[:, None]
+        self.xr = np.where(ex, 0.0, up(U * np.abs(self.xm) + ETA))
+        self.yr = np.where(ex, 0.0, up(U * np.abs(self.ym) + ETA))
 
+
+_NAN_ROW = [np.nan] * (2 * PAD)
+_HALF_EXACT = float(2 ** 52)
+
+
+def _coordinates(pts) -> tuple[list, bool]:
+    """The coordinates x0, y0, x1, y1, ... of the control points as the nearest floats, and whether every
+    one is a float exactly (an integer of at most 53 bits over a power of two up to 2^900). Integers and
+    halves below 2^52 in size (font outlines) are recognised from their denominators (rounding is monotone,
+    so a number of size >= 2^52 never gives a float below 2^52)."""
+    flat = [v for p in pts for v in p]
+    dens = [v.q for v in flat]
+    if all(d == 1 or d == 2 for d in dens):
+        try:
+            vals = [float(v) for v in flat]  # python-flint: int / int, correctly rounded
+        except OverflowError:
+            vals = None
+        if vals is not None and max(map(abs, vals)) < _HALF_EXACT:
+            return vals, True
+    row = [(int(v.p), int(v.q)) for v in flat]
+    if all(-_EXACT <= n <= _EXACT and not d & (d - 1) and d <= _BIG for n, d in row):
+        return [n / d for n, d in row], True  # exact: a 53-bit integer over a power of two
+    return [_nearest(n, d) for n, d in row], False
 
 
 def _project(nx, ny, xm, xr, ym, yr):
