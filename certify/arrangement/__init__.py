@@ -27,6 +27,7 @@ from __future__ import annotations
 import time
 from collections.abc import Iterable
 
+from ..curve import RationalBezier
 from ..errors import InvalidCurveError
 from .broad import brute_pairs, strtree_pairs, sweep_pairs
 from .pairs import END_START, START_END
@@ -42,7 +43,15 @@ def _check_curves(curves) -> list:
 
     if isinstance(curves, (str, bytes)) or not isinstance(curves, Iterable):
         raise InvalidCurveError(f"curves must be a list of curves, got {type(curves).__name__}")
-    return [planar_curve(c, f"#{i}") for i, c in enumerate(curves)]
+    out = list(curves)
+    for i, c in enumerate(out):
+        if type(c) is RationalBezier:  # the common case, checked as planar_curve does
+            pts = c.points
+            p0 = pts[0]
+            if len(p0) == 2 and pts.count(p0) != len(pts):
+                continue
+        out[i] = planar_curve(c, f"#{i}")
+    return out
 
 
 def _contour(item) -> tuple[list, bool]:
@@ -84,9 +93,10 @@ def find_joins(curves: list, contours=None, joins=None) -> tuple[dict, int]:
             raise InvalidCurveError(f"a join must be a pair (i, j) of curve numbers, got {pair!r}")
         steps.append(tuple(pair))
     for i, j in steps:
-        for k in (i, j):
-            if isinstance(k, bool) or not isinstance(k, int) or not 0 <= k < n:
-                raise InvalidCurveError(f"join ({i!r}, {j!r}): {k!r} is not a curve number (0..{n - 1})")
+        if type(i) is not int or type(j) is not int or not (0 <= i < n and 0 <= j < n):
+            for k in (i, j):
+                if isinstance(k, bool) or not isinstance(k, int) or not 0 <= k < n:
+                    raise InvalidCurveError(f"join ({i!r}, {j!r}): {k!r} is not a curve number (0..{n - 1})")
         if curves[i].points[-1] != curves[j].points[0]:
             inexact += 1
             continue

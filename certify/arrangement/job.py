@@ -13,7 +13,7 @@ import time
 import numpy as np
 
 from .broad import SMALL, control_box, sweep_chunks, sweep_small
-from .screen import CurveArrays, apart, hulls_meet, joins_h1, monotone
+from .screen import CurveArrays, SmallScreens, apart, hulls_meet, joins_h1, monotone
 from .tasks import join_records, make_batches, run_batch, run_task
 
 CHUNK = 1 << 18  # x-overlapping pairs examined per chunk of the sweep
@@ -48,6 +48,14 @@ class Job:
         keys = [i * n + j for (i, j) in joins if i != j]
         self._join_keys = np.array(sorted(keys), dtype=np.int64)
         self._join_set = set(keys)
+        self._small_screens = None
+
+    def _small(self):
+        """The plain-Python screens (:class:`.screen.SmallScreens`) for a small job, else None."""
+        if self._small_screens is None:
+            use = self.small and self.arrays is not None and len(self.curves) <= SMALL
+            self._small_screens = SmallScreens(self.arrays) if use else False
+        return self._small_screens or None
 
     # -- the broad phase ---------------------------------------------------------------------------
     def boxes(self) -> list:
@@ -94,7 +102,9 @@ class Job:
         closed = np.array([(int(i), int(i)) in joins for i in idx], dtype=bool)
         skip = np.zeros(len(idx), dtype=bool)
         if self.arrays is not None and len(idx):
-            skip = monotone(self.arrays, idx) & ~closed
+            small = self._small()
+            got = np.array(small.monotone(idx.tolist()), dtype=bool) if small else monotone(self.arrays, idx)
+            skip = got & ~closed
         n_skip = int(skip.sum())
         self.screened["injective"] += n_skip
         self.counters["pieces"] += n_skip  # the exact path keeps each as one piece
@@ -113,8 +123,9 @@ class Job:
         else:
             is_join = np.zeros(len(a), dtype=bool)
         pa, pb = a[~is_join], b[~is_join]
+        small = self._small()
         if self.arrays is not None and len(pa):
-            sep = apart(self.arrays, pa, pb)
+            sep = np.array(small.apart(pa.tolist(), pb.tolist()), dtype=bool) if small else apart(self.arrays, pa, pb)
             k = int(sep.sum())
             self.screened["apart"] += k
             self.counters["hulls_disjoint"] += k
@@ -127,8 +138,12 @@ class Job:
             tasks = [("pair", i, j, ()) for i, j in zip(pa.tolist(), pb.tolist())]
         ja, jb = a[is_join], b[is_join]
         if len(ja):
-            proved = joins_h1(self.arrays, ja, jb) if self.arrays is not None else np.zeros(len(ja), bool)
-            for i, j, ok in zip(ja.tolist(), jb.tolist(), proved.tolist()):
+            ja, jb = ja.tolist(), jb.tolist()
+            if self.arrays is None:
+                proved = [False] * len(ja)
+            else:
+                proved = small.joins_h1(ja, jb) if small else joins_h1(self.arrays, np.array(ja), np.array(jb)).tolist()
+            for i, j, ok in zip(ja, jb, proved):
                 kinds = tuple(sorted(self.joins[(i, j)]))
                 if ok:
                     self.records += join_records(i, j, kinds, self.curves[i], self._points)

@@ -109,7 +109,7 @@ class CurveArrays:
                 continue
             ws = c.weights
             w0 = ws[0]
-            poly.append(all(w == w0 for w in ws))
+            poly.append(ws.count(w0) == len(ws))  # count: identity, then ==
             vals, ex = _coordinates(pts)
             exact.append(ex)
             last = vals[-2:]
@@ -269,3 +269,139 @@ def joins_h1(ca: CurveArrays, i: np.ndarray, j: np.ndarray) -> np.ndarray:
     b = _hodograph(ca, j)
     both = [np.concatenate([u, v], axis=1) for u, v in zip(a, b)]
     return _half_plane(*both) & ca.poly[i] & ca.poly[j] & ca.ok[i] & ca.ok[j]
+
+
+# -- the same screens for a few curves, in plain Python --------------------------------------------------
+# A small job pays for numpy's per-call cost, not for arithmetic. These functions answer exactly what the
+# array screens above answer: the same float operations in the same order on the same floats (Python
+# floats round to nearest like numpy's float64 ufuncs; sums left to right, as numpy's reductions over a
+# row of at most 8; the unit vectors and norms from numpy's hypot, computed once per job by
+# :class:`SmallScreens`), and a NaN wherever numpy has one makes the same comparison false. A test checks
+# them against the array screens.
+
+from math import inf as _PINF, nextafter as _nextafter  # noqa: E402
+
+
+def _up(x: float) -> float:
+    return (x + UP_C) * UP_K
+
+
+def _lo_dot(dx: float, dy: float, vx: float, vxr: float, vy: float, vyr: float) -> float:
+    """ball_lo of :func:`_project` for one direction and one point ball."""
+    px = dx * vx
+    pr = _up(((abs(dx) * vxr + 0.0) + 0.0) + (U * abs(px) + ETA))
+    qx = dy * vy
+    qr = _up(((abs(dy) * vyr + 0.0) + 0.0) + (U * abs(qx) + ETA))
+    m = px + qx
+    r = _up((pr + qr) + U * abs(m))
+    return _nextafter(m - r, -_PINF)
+
+
+def _range(dx: float, dy: float, xs, xr, ys, yr):
+    """(min of ball_lo, max of ball_hi) of :func:`_project` over the points of a row; None on a NaN."""
+    lo = hi = None
+    for k in range(PAD):
+        px = dx * xs[k]
+        pr = _up(((abs(dx) * xr[k] + 0.0) + 0.0) + (U * abs(px) + ETA))
+        qx = dy * ys[k]
+        qr = _up(((abs(dy) * yr[k] + 0.0) + 0.0) + (U * abs(qx) + ETA))
+        m = px + qx
+        r = _up((pr + qr) + U * abs(m))
+        a, b = _nextafter(m - r, -_PINF), _nextafter(m + r, _PINF)
+        if a != a or b != b:
+            return None
+        if lo is None:
+            lo, hi = a, b
+        else:
+            lo, hi = min(lo, a), max(hi, b)
+    return lo, hi
+
+
+class SmallScreens:
+    """:func:`apart`, :func:`monotone` and :func:`joins_h1` for the few curves of a small job, in plain
+    Python (see above); each returns a list of bools equal to the array screen's answer."""
+
+    @_QUIET
+    def __init__(self, ca: CurveArrays):
+        self.ca = ca
+        xm, xr, ym, yr = ca.xm, ca.xr, ca.ym, ca.yr
+        self.pts = [r for r in zip(xm.tolist(), xr.tolist(), ym.tolist(), yr.tolist())]
+        vx, vxr = bsub(xm[:, 1:], xr[:, 1:], xm[:, :-1], xr[:, :-1])
+        vy, vyr = bsub(ym[:, 1:], yr[:, 1:], ym[:, :-1], yr[:, :-1])
+        with np.errstate(invalid="ignore", divide="ignore"):
+            norm = np.hypot(vx, vy)
+            ux, uy = vx / norm, vy / norm
+        self.hodo = list(zip(vx.tolist(), vxr.tolist(), vy.tolist(), vyr.tolist(), ux.tolist(), uy.tolist()))
+        self.deg = ca.deg.tolist()
+        self.poly = ca.poly.tolist()
+        self.ok = ca.ok.tolist()
+
+    def _vectors(self, i: int) -> list:
+        """The real hodograph balls of curve i (k < degree), with their unit vectors."""
+        vx, vxr, vy, vyr, ux, uy = self.hodo[i]
+        return [(vx[k], vxr[k], vy[k], vyr[k], ux[k], uy[k]) for k in range(min(self.deg[i], PAD - 1))]
+
+    @staticmethod
+    def _half_plane(groups: list) -> bool:
+        """:func:`_half_plane` on one row made of ``groups``, each the real vectors of one curve's
+        hodograph (its first entries) padded to PAD - 1 entries that add 0.0 to the sums and pass."""
+        vecs = [v for g in groups for v in g]
+        for ix, iy in ((4, 5), (0, 2)):  # the sum of the unit vectors, then the sum of the vectors
+            dx = dy = None
+            for g in groups:
+                for k in range(PAD - 1):
+                    x, y = (g[k][ix], g[k][iy]) if k < len(g) else (0.0, 0.0)
+                    if dx is None:
+                        dx, dy = x, y
+                    else:
+                        dx, dy = dx + x, dy + y
+            if all(_lo_dot(dx, dy, v[0], v[1], v[2], v[3]) > 0 for v in vecs):
+                return True
+        return False
+
+    def monotone(self, idx) -> list:
+        out = []
+        for i in idx:
+            d = self.deg[i]
+            if not (self.poly[i] and 2 <= d <= PAD - 1):
+                out.append(False)
+                continue
+            out.append(self._half_plane([self._vectors(i)]))
+        return out
+
+    def joins_h1(self, ii, jj) -> list:
+        out = []
+        for i, j in zip(ii, jj):
+            if not (self.poly[i] and self.poly[j] and self.ok[i] and self.ok[j]):
+                out.append(False)
+                continue
+            out.append(self._half_plane([self._vectors(i), self._vectors(j)]))
+        return out
+
+    def apart(self, ii, jj) -> list:
+        out = []
+        for i, j in zip(ii, jj):
+            out.append(self.ok[i] and self.ok[j] and self._apart(i, j))
+        return out
+
+    def _apart(self, i: int, j: int) -> bool:
+        xa, ra, ya, sa = self.pts[i]
+        xb, rb, yb, sb = self.pts[j]
+        axes = []
+        for xs, ys in ((xa, ya), (xb, yb)):
+            for k in range(PAD):
+                n = (k + 1) % PAD
+                axes.append((-(ys[n] - ys[k]), xs[n] - xs[k]))
+        cx = (((xb[0] + xb[1]) + xb[2]) + xb[3]) / 4 - (((xa[0] + xa[1]) + xa[2]) + xa[3]) / 4
+        cy = (((yb[0] + yb[1]) + yb[2]) + yb[3]) / 4 - (((ya[0] + ya[1]) + ya[2]) + ya[3]) / 4
+        axes.append((cx, cy))
+        for nx, ny in axes:
+            ea = _range(nx, ny, xa, ra, ya, sa)
+            if ea is None:
+                continue
+            eb = _range(nx, ny, xb, rb, yb, sb)
+            if eb is None:
+                continue
+            if ea[1] < eb[0] or eb[1] < ea[0]:
+                return True
+        return False

@@ -1,0 +1,279 @@
+"""The plain-Python paths of small arrange jobs (``certify.arrangement.job.FAST``): the screens of
+:class:`certify.arrangement.screen.SmallScreens` answer exactly what the numpy screens answer, the small
+sweep gives the numpy sweep's pairs in its order, the float arrays are the ones built coordinate by
+coordinate, and arrange gives the same answer and the same counts with the fast paths on and off, on glyphs
+of the fonts matplotlib ships and on random small inputs."""
+from __future__ import annotations
+
+import json
+import math
+import random
+from fractions import Fraction
+from pathlib import Path
+
+import numpy as np
+import pytest
+from flint import fmpq
+from hypothesis import given
+from hypothesis import strategies as st
+
+import reference as R  # noqa: E402
+
+from certify import RationalBezier, arrange
+from certify.arrangement import job as job_module
+from certify.arrangement.broad import brute_pairs, control_box, sweep_chunks, sweep_small
+from certify.arrangement.screen import ETA, U, CurveArrays, SmallScreens, apart, joins_h1, monotone, up
+
+matplotlib = pytest.importorskip("matplotlib")
+pytest.importorskip("fontTools")
+import certify.io  # noqa: E402
+
+FONTS = Path(matplotlib.get_data_path()) / "fonts" / "ttf"
+TIMES = ("seconds", "broad_seconds", "task_cpu_seconds")
+
+
+def _font(name):
+    from fontTools.ttLib import TTFont
+
+    return TTFont(str(FONTS / f"{name}.ttf"), lazy=True)
+
+
+def _glyphs(name: str, step: int) -> list:
+    font = _font(name)
+    out = []
+    for g in font.getGlyphOrder()[::step]:
+        d = certify.io.read_glyphs(font, glyphs=[g])
+        if d.curves:
+            out.append(d)
+    return out
+
+
+def _same_screens(curves) -> int:
+    """Every screen of SmallScreens against the numpy one on all curves, all consecutive pairs and all
+    pairs whose boxes meet; returns how many answers were proved."""
+    ca = CurveArrays(curves)
+    small = SmallScreens(ca)
+    n = len(curves)
+    idx = np.arange(n)
+    got = small.monotone(idx.tolist())
+    assert got == monotone(ca, idx).tolist()
+    proved = sum(got)
+    if n > 1:
+        a = np.arange(n - 1)
+        got = small.joins_h1(a.tolist(), (a + 1).tolist())
+        assert got == joins_h1(ca, a, a + 1).tolist()
+        proved += sum(got)
+    pairs = brute_pairs([control_box(c) for c in curves]) or [(i, j) for i in range(n) for j in range(i + 1, n)]
+    if pairs:
+        pa, pb = (np.array(x, dtype=np.int64) for x in zip(*pairs))
+        got = small.apart(pa.tolist(), pb.tolist())
+        assert got == apart(ca, pa, pb).tolist()
+        got2 = small.joins_h1(pa.tolist(), pb.tolist())
+        assert got2 == joins_h1(ca, pa, pb).tolist()
+        proved += sum(got) + sum(got2)
+    return proved
+
+
+def _arrays_one_by_one(curves) -> dict:
+    """The float arrays of CurveArrays built the plain way: each coordinate as the nearest float of
+    its exact value, exact when n / d is (d a power of two), radius up(u |m| + eta) otherwise."""
+    n = len(curves)
+    xm, ym = np.full((n, 4), np.nan), np.full((n, 4), np.nan)
+    exact = np.zeros(n, dtype=bool)
+    for i, c in enumerate(curves):
+        if c.degree > 3:
+            continue
+        vals, ok = [], True
+        for p in c.points:
+            for v in p:
+                num, den = int(v.p), int(v.q)
+                try:
+                    vals.append(num / den)
+                except OverflowError:
+                    vals.append(math.nan)
+                ok &= abs(num) <= 2 ** 53 and den & (den - 1) == 0 and den <= 2 ** 900
+        exact[i] = ok
+        k = len(c.points)
+        xm[i, :k], ym[i, :k] = vals[0::2], vals[1::2]
+        xm[i, k:], ym[i, k:] = vals[-2], vals[-1]
+    with np.errstate(all="ignore"):
+        xr = np.where(exact[:, None], 0.0, up(U * np.abs(xm) + ETA))
+        yr = np.where(exact[:, None], 0.0, up(U * np.abs(ym) + ETA))
+    return {"xm": xm, "ym": ym, "xr": xr, "yr": yr, "exact": exact}
+
+
+def _same_arrays(curves) -> None:
+    ca, ref = CurveArrays(curves), _arrays_one_by_one(curves)
+    for key, want in ref.items():
+        assert getattr(ca, key).tobytes() == want.tobytes(), key
+
+
+def _arrange_json(d, fast: bool, monkeypatch) -> str:
+    monkeypatch.setattr(job_module, "FAST", fast)
+    out = arrange(d).to_dict()
+    for key in TIMES:
+        out["stats"].pop(key)
+    return json.dumps(out, sort_keys=True)
+
+
+@pytest.mark.parametrize("font,step", [("DejaVuSans", 20), ("STIXGeneral", 16)])
+def test_fast_paths_give_the_same_arrangement_on_glyphs(font, step, monkeypatch):
+    glyphs = _glyphs(font, step)
+    assert len(glyphs) > 180
+    screened = 0
+    for d in glyphs:
+        fast = _arrange_json(d, True, monkeypatch)
+        assert fast == _arrange_json(d, False, monkeypatch), d.items[0].name
+        screened += json.loads(fast)["stats"]["screened"]["joins"]
+    assert screened > 2000  # the glyphs' joins were settled by the screens
+
+
+@pytest.mark.parametrize("font,step", [("DejaVuSans", 13), ("STIXGeneral", 11)])
+def test_small_screens_and_arrays_agree_on_glyphs(font, step):
+    proved = 0
+    for d in _glyphs(font, step):
+        _same_arrays(d.curves)
+        if len(d.curves) <= 80:
+            proved += _same_screens(d.curves)
+    assert proved > 1000
+
+
+@st.composite
+def numbers(draw):
+    kind = draw(st.sampled_from(["int", "half", "small", "rational", "dyadic", "huge", "big"]))
+    if kind == "int":
+        return draw(st.integers(-1000, 1000))
+    if kind == "half":
+        return Fraction(draw(st.integers(-2 ** 54, 2 ** 54)), 2)
+    if kind == "small":
+        return Fraction(draw(st.integers(-9, 9)), draw(st.sampled_from([1, 2, 4])))
+    if kind == "rational":
+        return Fraction(draw(st.integers(-10 ** 6, 10 ** 6)), draw(st.integers(1, 10 ** 4)))
+    if kind == "dyadic":
+        return Fraction(draw(st.integers(-2 ** 55, 2 ** 55)), 2 ** draw(st.integers(0, 1100)))
+    if kind == "huge":
+        return draw(st.sampled_from([1, -1])) * 10 ** draw(st.integers(300, 330))
+    return draw(st.integers(-2 ** 60, 2 ** 60))
+
+
+@st.composite
+def small_inputs(draw):
+    """A few curves of degree 1-4 on a shared pool of numbers (so that points repeat, hulls touch and
+    joins exist), some rational, some beyond the float range."""
+    pool = draw(st.lists(numbers(), min_size=3, max_size=8))
+    out = []
+    for _ in range(draw(st.integers(1, 7))):
+        deg = draw(st.sampled_from([1, 2, 2, 3, 3, 4]))
+        pts = [[draw(st.sampled_from(pool)), draw(st.sampled_from(pool))] for _ in range(deg + 1)]
+        if all(p == pts[0] for p in pts):
+            continue
+        ws = None
+        if draw(st.integers(0, 4)) == 0:
+            ws = [draw(st.sampled_from([1, 2, Fraction(1, 3)])) for _ in range(deg + 1)]
+        out.append(RationalBezier(pts, ws))
+    return out
+
+
+@R.PROFILE
+@given(small_inputs())
+def test_small_screens_and_arrays_agree_on_random_curves(curves):
+    if curves:
+        _same_arrays(curves)
+        _same_screens(curves)
+
+
+def _polyline_contours(seed: int) -> list:
+    """Closed contours of integer and half points (a glyph's kind of data), some turning back."""
+    rnd = random.Random(seed)
+    curves = []
+    for _ in range(rnd.randint(1, 3)):
+        k = rnd.randint(2, 6)
+        pts = [(Fraction(rnd.randint(0, 40), rnd.choice([1, 2])), Fraction(rnd.randint(0, 40), rnd.choice([1, 2])))
+               for _ in range(k)]
+        for a in range(k):
+            b = pts[(a + 1) % k]
+            if pts[a] == b:
+                continue
+            mid = [(pts[a][0] + b[0]) / 2 + rnd.randint(-5, 5), (pts[a][1] + b[1]) / 2 + rnd.randint(-5, 5)]
+            curves.append(RationalBezier([list(pts[a]), mid, list(b)] if rnd.random() < 0.7 else [list(pts[a]), list(b)]))
+    return curves
+
+
+@pytest.mark.parametrize("seed", range(40))
+def test_fast_paths_give_the_same_arrangement_on_random_contours(seed, monkeypatch):
+    curves = _polyline_contours(seed)
+    joins = [(i, i + 1) for i in range(len(curves) - 1) if curves[i].points[-1] == curves[i + 1].points[0]]
+    out = []
+    for fast in (True, False):
+        monkeypatch.setattr(job_module, "FAST", fast)
+        d = arrange(curves, joins=joins).to_dict()
+        for key in TIMES:
+            d["stats"].pop(key)
+        out.append(json.dumps(d, sort_keys=True))
+    assert out[0] == out[1]
+
+
+def _sweep_chunk_pairs(boxes) -> list:
+    return [(int(a), int(b)) for pa, pb in sweep_chunks(boxes, 1 << 20) for a, b in zip(pa, pb)]
+
+
+@R.PROFILE
+@given(st.lists(st.tuples(st.integers(-6, 6), st.integers(-6, 6), st.integers(0, 4), st.integers(0, 4),
+                          st.sampled_from([1.0, 0.5, 1e300])), max_size=40))
+def test_small_sweep_is_the_numpy_sweep_in_its_order(raw):
+    boxes = [(x * s, y * s, (x + w) * s, (y + h) * s) for x, y, w, h, s in raw]
+    if len(boxes) > 2:
+        boxes[0] = (-math.inf, boxes[0][1], boxes[0][2], math.inf)
+    got = sweep_small(boxes)
+    assert got == _sweep_chunk_pairs(boxes)
+    assert sorted(got) == brute_pairs(boxes)
+
+
+def test_reader_curves_are_the_checked_constructors_curves():
+    """RationalBezier._exact, as the font reader uses it, gives the curve the validating constructor
+    gives from the same points, on every glyph of a sample with components and implied points."""
+    d = certify.io.read_glyphs(_font("DejaVuSans"), "Åç&@ỆǺ%g")
+    assert len(d.curves) > 100
+    for c in d.curves:
+        ref = RationalBezier([list(p) for p in c.points])
+        assert c == ref and type(c.points) is tuple and all(type(p) is tuple for p in c.points)
+        assert all(type(v) is fmpq for p in c.points for v in p) and c.weights == ref.weights
+
+
+_FLOATS = st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.floats(-1e6, 1e6),
+                    st.integers(-2 ** 20, 2 ** 20).map(float), st.sampled_from([0.0, -0.0, 5e-324, 1e308, -1e308]))
+_RADII = st.one_of(st.just(0.0), st.floats(0, 1e300), st.sampled_from([5e-324, math.inf, math.nan]))
+
+
+@R.PROFILE
+@given(st.tuples(_FLOATS, _FLOATS), st.lists(st.tuples(_FLOATS, _RADII, _FLOATS, _RADII), min_size=4, max_size=4))
+def test_small_projections_are_the_array_projections_bit_for_bit(d, pts):
+    """The float steps of the plain-Python screens (one projection's lower end; a row's range) against
+    the array functions they copy, compared as bit patterns (NaN where numpy has NaN)."""
+    from certify.arrangement.screen import _lo_dot, _project, _range, ball_hi, ball_lo
+
+    dx, dy = d
+    xs, xr, ys, yr = (np.array(v) for v in zip(*pts))
+    with np.errstate(all="ignore"):
+        m, r = _project(np.array([[dx]]), np.array([[dy]]), xs[None, :], xr[None, :], ys[None, :], yr[None, :])
+        lo, hi = ball_lo(m, r)[0], ball_hi(m, r)[0]
+    px, pxr, py, pyr = xs.tolist(), xr.tolist(), ys.tolist(), yr.tolist()  # Python floats, as the screens get
+    for k in range(4):
+        got = _lo_dot(dx, dy, px[k], pxr[k], py[k], pyr[k])
+        assert np.array([got]).tobytes() == lo[k:k + 1].tobytes() or (math.isnan(got) and math.isnan(lo[k]))
+    rng = _range(dx, dy, px, pxr, py, pyr)
+    if np.isnan(lo).any() or np.isnan(hi).any():
+        assert rng is None
+    else:
+        assert rng == (lo.min(), hi.max())
+
+
+@pytest.mark.parametrize("scale", [10 ** 300, 10 ** 307, 2 ** 1020, 10 ** 400])
+def test_small_screens_agree_near_the_float_range(scale):
+    """Coordinates whose differences overflow: projections of inf and NaN, which prove nothing."""
+    s = Fraction(scale)
+    curves = [RationalBezier([[-s, 0], [0, s], [s, 0]]), RationalBezier([[-s, 3 * s], [s, 2 * s]]),
+              RationalBezier([[s, -s], [-s, -s / 2], [0, -s], [s / 3, -2 * s]]),
+              RationalBezier([[-s, 0], [s, s], [-s, -s], [s, 0]])]
+    _same_arrays(curves)
+    _same_screens(curves)
