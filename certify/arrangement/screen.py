@@ -282,38 +282,57 @@ def joins_h1(ca: CurveArrays, i: np.ndarray, j: np.ndarray) -> np.ndarray:
 from math import inf as _PINF, nextafter as _nextafter  # noqa: E402
 
 
-def _up(x: float) -> float:
-    return (x + UP_C) * UP_K
-
-
 def _lo_dot(dx: float, dy: float, vx: float, vxr: float, vy: float, vyr: float) -> float:
-    """ball_lo of :func:`_project` for one direction and one point ball."""
+    """ball_lo of :func:`_project` for one direction and one point ball (``up`` written out)."""
     px = dx * vx
-    pr = _up(((abs(dx) * vxr + 0.0) + 0.0) + (U * abs(px) + ETA))
+    pr = ((((abs(dx) * vxr + 0.0) + 0.0) + (U * abs(px) + ETA)) + UP_C) * UP_K
     qx = dy * vy
-    qr = _up(((abs(dy) * vyr + 0.0) + 0.0) + (U * abs(qx) + ETA))
+    qr = ((((abs(dy) * vyr + 0.0) + 0.0) + (U * abs(qx) + ETA)) + UP_C) * UP_K
     m = px + qx
-    r = _up((pr + qr) + U * abs(m))
+    r = (((pr + qr) + U * abs(m)) + UP_C) * UP_K
     return _nextafter(m - r, -_PINF)
 
 
-def _range(dx: float, dy: float, xs, xr, ys, yr):
-    """(min of ball_lo, max of ball_hi) of :func:`_project` over the points of a row; None on a NaN."""
+def _range(dx: float, dy: float, xs, xr, ys, yr, exact: bool = False):
+    """(min of ball_lo, max of ball_hi) of :func:`_project` over the points of a row; None on a NaN.
+    ``exact``: the radii are 0 (then, for a finite direction, |d| * 0 + 0 + 0 = 0 and the radius of each
+    product is up(u |m| + eta), the same floats)."""
     lo = hi = None
+    if exact and abs(dx) < _PINF and abs(dy) < _PINF:
+        for k in range(PAD):
+            px = dx * xs[k]
+            qx = dy * ys[k]
+            m = px + qx
+            r = (((((U * abs(px) + ETA) + UP_C) * UP_K + ((U * abs(qx) + ETA) + UP_C) * UP_K) + U * abs(m))
+                 + UP_C) * UP_K
+            a, b = _nextafter(m - r, -_PINF), _nextafter(m + r, _PINF)
+            if a != a or b != b:
+                return None
+            if lo is None:
+                lo, hi = a, b
+            else:
+                if a < lo:
+                    lo = a
+                if b > hi:
+                    hi = b
+        return lo, hi
     for k in range(PAD):
         px = dx * xs[k]
-        pr = _up(((abs(dx) * xr[k] + 0.0) + 0.0) + (U * abs(px) + ETA))
+        pr = ((((abs(dx) * xr[k] + 0.0) + 0.0) + (U * abs(px) + ETA)) + UP_C) * UP_K
         qx = dy * ys[k]
-        qr = _up(((abs(dy) * yr[k] + 0.0) + 0.0) + (U * abs(qx) + ETA))
+        qr = ((((abs(dy) * yr[k] + 0.0) + 0.0) + (U * abs(qx) + ETA)) + UP_C) * UP_K
         m = px + qx
-        r = _up((pr + qr) + U * abs(m))
+        r = (((pr + qr) + U * abs(m)) + UP_C) * UP_K
         a, b = _nextafter(m - r, -_PINF), _nextafter(m + r, _PINF)
         if a != a or b != b:
             return None
         if lo is None:
             lo, hi = a, b
         else:
-            lo, hi = min(lo, a), max(hi, b)
+            if a < lo:
+                lo = a
+            if b > hi:
+                hi = b
     return lo, hi
 
 
@@ -335,6 +354,7 @@ class SmallScreens:
         self.deg = ca.deg.tolist()
         self.poly = ca.poly.tolist()
         self.ok = ca.ok.tolist()
+        self.exact = ca.exact.tolist()
 
     def _vectors(self, i: int) -> list:
         """The real hodograph balls of curve i (k < degree), with their unit vectors."""
@@ -345,7 +365,6 @@ class SmallScreens:
     def _half_plane(groups: list) -> bool:
         """:func:`_half_plane` on one row made of ``groups``, each the real vectors of one curve's
         hodograph (its first entries) padded to PAD - 1 entries that add 0.0 to the sums and pass."""
-        vecs = [v for g in groups for v in g]
         for ix, iy in ((4, 5), (0, 2)):  # the sum of the unit vectors, then the sum of the vectors
             dx = dy = None
             for g in groups:
@@ -355,7 +374,21 @@ class SmallScreens:
                         dx, dy = x, y
                     else:
                         dx, dy = dx + x, dy + y
-            if all(_lo_dot(dx, dy, v[0], v[1], v[2], v[3]) > 0 for v in vecs):
+            ok = True
+            for g in groups:
+                for vx, vxr, vy, vyr, _, _ in g:
+                    px = dx * vx
+                    pr = ((((abs(dx) * vxr + 0.0) + 0.0) + (U * abs(px) + ETA)) + UP_C) * UP_K
+                    qx = dy * vy
+                    qr = ((((abs(dy) * vyr + 0.0) + 0.0) + (U * abs(qx) + ETA)) + UP_C) * UP_K
+                    m = px + qx
+                    r = (((pr + qr) + U * abs(m)) + UP_C) * UP_K
+                    if not _nextafter(m - r, -_PINF) > 0:  # _lo_dot, written out
+                        ok = False
+                        break
+                if not ok:
+                    break
+            if ok:
                 return True
         return False
 
@@ -385,21 +418,23 @@ class SmallScreens:
         return out
 
     def _apart(self, i: int, j: int) -> bool:
+        """:func:`apart` for one pair: whether one of its axes separates (the centroid direction first, which
+        separates most pairs; the answer does not depend on the order)."""
         xa, ra, ya, sa = self.pts[i]
         xb, rb, yb, sb = self.pts[j]
-        axes = []
+        ea_, eb_ = self.exact[i], self.exact[j]
+        cx = (((xb[0] + xb[1]) + xb[2]) + xb[3]) / 4 - (((xa[0] + xa[1]) + xa[2]) + xa[3]) / 4
+        cy = (((yb[0] + yb[1]) + yb[2]) + yb[3]) / 4 - (((ya[0] + ya[1]) + ya[2]) + ya[3]) / 4
+        axes = [(cx, cy)]
         for xs, ys in ((xa, ya), (xb, yb)):
             for k in range(PAD):
                 n = (k + 1) % PAD
                 axes.append((-(ys[n] - ys[k]), xs[n] - xs[k]))
-        cx = (((xb[0] + xb[1]) + xb[2]) + xb[3]) / 4 - (((xa[0] + xa[1]) + xa[2]) + xa[3]) / 4
-        cy = (((yb[0] + yb[1]) + yb[2]) + yb[3]) / 4 - (((ya[0] + ya[1]) + ya[2]) + ya[3]) / 4
-        axes.append((cx, cy))
         for nx, ny in axes:
-            ea = _range(nx, ny, xa, ra, ya, sa)
+            ea = _range(nx, ny, xa, ra, ya, sa, ea_)
             if ea is None:
                 continue
-            eb = _range(nx, ny, xb, rb, yb, sb)
+            eb = _range(nx, ny, xb, rb, yb, sb, eb_)
             if eb is None:
                 continue
             if ea[1] < eb[0] or eb[1] < ea[0]:

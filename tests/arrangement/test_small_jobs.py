@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from flint import fmpq
-from hypothesis import given
+from hypothesis import example, given
 from hypothesis import strategies as st
 
 import reference as R  # noqa: E402
@@ -246,14 +246,20 @@ _RADII = st.one_of(st.just(0.0), st.floats(0, 1e300), st.sampled_from([5e-324, m
 
 
 @R.PROFILE
-@given(st.tuples(_FLOATS, _FLOATS), st.lists(st.tuples(_FLOATS, _RADII, _FLOATS, _RADII), min_size=4, max_size=4))
-def test_small_projections_are_the_array_projections_bit_for_bit(d, pts):
-    """The float steps of the plain-Python screens (one projection's lower end; a row's range) against
-    the array functions they copy, compared as bit patterns (NaN where numpy has NaN)."""
+@given(st.tuples(_FLOATS, _FLOATS), st.lists(st.tuples(_FLOATS, _RADII, _FLOATS, _RADII), min_size=4, max_size=4),
+       st.booleans())
+@example((5e-324, 1.0), [(1.0, 0.0, 5e-324, 0.0), (-2.0, 0.0, 1e-310, 0.0), (3.0, 0.0, 0.0, 0.0), (0.0, 0.0, 1.0, 0.0)],
+         True)  # subnormal products: the eta terms show
+def test_small_projections_are_the_array_projections_bit_for_bit(d, pts, exact):
+    """The float steps of the plain-Python screens (one projection's lower end; a row's range, also by its
+    shortcut for radii 0) against the array functions they copy, compared as bit patterns (NaN where numpy
+    has NaN)."""
     from certify.arrangement.screen import _lo_dot, _project, _range, ball_hi, ball_lo
 
     dx, dy = d
     xs, xr, ys, yr = (np.array(v) for v in zip(*pts))
+    if exact:
+        xr, yr = np.zeros(4), np.zeros(4)
     with np.errstate(all="ignore"):
         m, r = _project(np.array([[dx]]), np.array([[dy]]), xs[None, :], xr[None, :], ys[None, :], yr[None, :])
         lo, hi = ball_lo(m, r)[0], ball_hi(m, r)[0]
@@ -261,11 +267,10 @@ def test_small_projections_are_the_array_projections_bit_for_bit(d, pts):
     for k in range(4):
         got = _lo_dot(dx, dy, px[k], pxr[k], py[k], pyr[k])
         assert np.array([got]).tobytes() == lo[k:k + 1].tobytes() or (math.isnan(got) and math.isnan(lo[k]))
-    rng = _range(dx, dy, px, pxr, py, pyr)
-    if np.isnan(lo).any() or np.isnan(hi).any():
-        assert rng is None
-    else:
-        assert rng == (lo.min(), hi.max())
+    want = None if np.isnan(lo).any() or np.isnan(hi).any() else (lo.min(), hi.max())
+    assert _range(dx, dy, px, pxr, py, pyr) == want
+    if exact:
+        assert _range(dx, dy, px, pxr, py, pyr, True) == want
 
 
 @pytest.mark.parametrize("scale", [10 ** 300, 10 ** 307, 2 ** 1020, 10 ** 400])
