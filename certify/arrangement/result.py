@@ -63,14 +63,21 @@ class CurveIntersection:
         a, b, t, s, x, y, status, join = st
         if balls is None:
             return cls(a, b, ball(t), ball(s), (ball(x), ball(y)), status, join)
-        got = []
-        for v in (t, s, x, y):
-            z = balls.get(v)
-            if z is None:
-                z = balls[v] = ball(v)
-            got.append(z)
+        get = balls.get
+        bt = get(t)
+        if bt is None:
+            bt = balls[t] = ball(t)
+        bs = get(s)
+        if bs is None:
+            bs = balls[s] = ball(s)
+        bx = get(x)
+        if bx is None:
+            bx = balls[x] = ball(x)
+        by = get(y)
+        if by is None:
+            by = balls[y] = ball(y)
         out = object.__new__(cls)  # the fields as __init__ sets them, without its frozen setattr per field
-        out.__dict__.update(a=a, b=b, t=got[0], s=got[1], point=(got[2], got[3]), status=status, join=join)
+        out.__dict__.update(a=a, b=b, t=bt, s=bs, point=(bx, by), status=status, join=join)
         return out
 
     def __reduce__(self):

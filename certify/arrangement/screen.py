@@ -350,33 +350,33 @@ class SmallScreens:
         with np.errstate(invalid="ignore", divide="ignore"):
             norm = np.hypot(vx, vy)
             ux, uy = vx / norm, vy / norm
-        self.hodo = list(zip(vx.tolist(), vxr.tolist(), vy.tolist(), vyr.tolist(), ux.tolist(), uy.tolist()))
         self.deg = ca.deg.tolist()
+        self.vecs, self.sums = [], []
+        for d, ax, axr, ay, ayr, bx, by in zip(self.deg, vx.tolist(), vxr.tolist(), vy.tolist(), vyr.tolist(),
+                                               ux.tolist(), uy.tolist()):
+            k = min(d, PAD - 1)  # the real entries; the others are 0.0 in the sums
+            pad = [0.0] * (PAD - 1 - k)
+            self.vecs.append(list(zip(ax[:k], axr[:k], ay[:k], ayr[:k])))
+            self.sums.append(((bx[:k] + pad, by[:k] + pad), (ax[:k] + pad, ay[:k] + pad)))
         self.poly = ca.poly.tolist()
         self.ok = ca.ok.tolist()
         self.exact = ca.exact.tolist()
 
-    def _vectors(self, i: int) -> list:
-        """The real hodograph balls of curve i (k < degree), with their unit vectors."""
-        vx, vxr, vy, vyr, ux, uy = self.hodo[i]
-        return [(vx[k], vxr[k], vy[k], vyr[k], ux[k], uy[k]) for k in range(min(self.deg[i], PAD - 1))]
-
-    @staticmethod
-    def _half_plane(groups: list) -> bool:
-        """:func:`_half_plane` on one row made of ``groups``, each the real vectors of one curve's
-        hodograph (its first entries) padded to PAD - 1 entries that add 0.0 to the sums and pass."""
-        for ix, iy in ((4, 5), (0, 2)):  # the sum of the unit vectors, then the sum of the vectors
+    def _half_plane(self, ids) -> bool:
+        """:func:`_half_plane` on the row made of the hodographs of the curves ``ids`` one after the other
+        (each PAD - 1 entries, the unreal ones 0.0 in the sums and passing the test)."""
+        for pick in (0, 1):  # the sum of the unit vectors, then the sum of the vectors
             dx = dy = None
-            for g in groups:
+            for i in ids:
+                xs, ys = self.sums[i][pick]
                 for k in range(PAD - 1):
-                    x, y = (g[k][ix], g[k][iy]) if k < len(g) else (0.0, 0.0)
                     if dx is None:
-                        dx, dy = x, y
+                        dx, dy = xs[0], ys[0]
                     else:
-                        dx, dy = dx + x, dy + y
+                        dx, dy = dx + xs[k], dy + ys[k]
             ok = True
-            for g in groups:
-                for vx, vxr, vy, vyr, _, _ in g:
+            for i in ids:
+                for vx, vxr, vy, vyr in self.vecs[i]:
                     px = dx * vx
                     pr = ((((abs(dx) * vxr + 0.0) + 0.0) + (U * abs(px) + ETA)) + UP_C) * UP_K
                     qx = dy * vy
@@ -399,7 +399,7 @@ class SmallScreens:
             if not (self.poly[i] and 2 <= d <= PAD - 1):
                 out.append(False)
                 continue
-            out.append(self._half_plane([self._vectors(i)]))
+            out.append(self._half_plane((i,)))
         return out
 
     def joins_h1(self, ii, jj) -> list:
@@ -408,7 +408,7 @@ class SmallScreens:
             if not (self.poly[i] and self.poly[j] and self.ok[i] and self.ok[j]):
                 out.append(False)
                 continue
-            out.append(self._half_plane([self._vectors(i), self._vectors(j)]))
+            out.append(self._half_plane((i, j)))
         return out
 
     def apart(self, ii, jj) -> list:
