@@ -344,43 +344,42 @@ class SmallScreens:
     def __init__(self, ca: CurveArrays):
         self.ca = ca
         xm, xr, ym, yr = ca.xm, ca.xr, ca.ym, ca.yr
-        self.pts = [r for r in zip(xm.tolist(), xr.tolist(), ym.tolist(), yr.tolist())]
+        self.pts = list(zip(xm.tolist(), xr.tolist(), ym.tolist(), yr.tolist()))
         vx, vxr = bsub(xm[:, 1:], xr[:, 1:], xm[:, :-1], xr[:, :-1])
         vy, vyr = bsub(ym[:, 1:], yr[:, 1:], ym[:, :-1], yr[:, :-1])
         with np.errstate(invalid="ignore", divide="ignore"):
             norm = np.hypot(vx, vy)
             ux, uy = vx / norm, vy / norm
         self.deg = ca.deg.tolist()
-        self.vecs, self.sums = [], []
-        for d, ax, axr, ay, ayr, bx, by in zip(self.deg, vx.tolist(), vxr.tolist(), vy.tolist(), vyr.tolist(),
-                                               ux.tolist(), uy.tolist()):
-            k = min(d, PAD - 1)  # the real entries; the others are 0.0 in the sums
-            pad = [0.0] * (PAD - 1 - k)
-            self.vecs.append(list(zip(ax[:k], axr[:k], ay[:k], ayr[:k])))
-            self.sums.append(((bx[:k] + pad, by[:k] + pad), (ax[:k] + pad, ay[:k] + pad)))
+        self.hx, self.hxr, self.hy, self.hyr = vx.tolist(), vxr.tolist(), vy.tolist(), vyr.tolist()
+        self.ux, self.uy = ux.tolist(), uy.tolist()
         self.poly = ca.poly.tolist()
         self.ok = ca.ok.tolist()
         self.exact = ca.exact.tolist()
 
     def _half_plane(self, ids) -> bool:
         """:func:`_half_plane` on the row made of the hodographs of the curves ``ids`` one after the other
-        (each PAD - 1 entries, the unreal ones 0.0 in the sums and passing the test)."""
-        for pick in (0, 1):  # the sum of the unit vectors, then the sum of the vectors
+        (each PAD - 1 entries; the unreal ones, k >= degree, are 0.0 in the sums and pass the test)."""
+        deg, hx, hxr, hy, hyr = self.deg, self.hx, self.hxr, self.hy, self.hyr
+        for sx, sy in ((self.ux, self.uy), (hx, hy)):  # the sum of the unit vectors, then of the vectors
             dx = dy = None
             for i in ids:
-                xs, ys = self.sums[i][pick]
+                real, xs, ys = deg[i], sx[i], sy[i]
                 for k in range(PAD - 1):
+                    x, y = (xs[k], ys[k]) if k < real else (0.0, 0.0)
                     if dx is None:
-                        dx, dy = xs[0], ys[0]
+                        dx, dy = x, y
                     else:
-                        dx, dy = dx + xs[k], dy + ys[k]
+                        dx, dy = dx + x, dy + y
             ok = True
             for i in ids:
-                for vx, vxr, vy, vyr in self.vecs[i]:
+                xs, xr, ys, yr = hx[i], hxr[i], hy[i], hyr[i]
+                for k in range(min(deg[i], PAD - 1)):
+                    vx, vy = xs[k], ys[k]
                     px = dx * vx
-                    pr = ((((abs(dx) * vxr + 0.0) + 0.0) + (U * abs(px) + ETA)) + UP_C) * UP_K
+                    pr = ((((abs(dx) * xr[k] + 0.0) + 0.0) + (U * abs(px) + ETA)) + UP_C) * UP_K
                     qx = dy * vy
-                    qr = ((((abs(dy) * vyr + 0.0) + 0.0) + (U * abs(qx) + ETA)) + UP_C) * UP_K
+                    qr = ((((abs(dy) * yr[k] + 0.0) + 0.0) + (U * abs(qx) + ETA)) + UP_C) * UP_K
                     m = px + qx
                     r = (((pr + qr) + U * abs(m)) + UP_C) * UP_K
                     if not _nextafter(m - r, -_PINF) > 0:  # _lo_dot, written out
