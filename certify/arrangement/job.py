@@ -143,15 +143,19 @@ class Job:
                 proved = [False] * len(ja)
             else:
                 proved = small.joins_h1(ja, jb) if small else joins_h1(self.arrays, np.array(ja), np.array(jb)).tolist()
+            records, curves, joins, points = self.records, self.curves, self.joins, self._points
+            n_proved = n_kinds = 0
             for i, j, ok in zip(ja, jb, proved):
-                kinds = tuple(sorted(self.joins[(i, j)]))
+                kinds = tuple(sorted(joins[(i, j)]))
                 if ok:
-                    self.records += join_records(i, j, kinds, self.curves[i], self._points)
-                    self.counters["joins_proved"] += len(kinds)
-                    self.screened["joins"] += 1
-                    self.done += 1
+                    records += join_records(i, j, kinds, curves[i], points)
+                    n_kinds += len(kinds)
+                    n_proved += 1
                 else:
                     tasks.append(("pair", i, j, kinds))
+            self.counters["joins_proved"] += n_kinds
+            self.screened["joins"] += n_proved
+            self.done += n_proved
         return tasks
 
     def _task_lists(self, chunks):

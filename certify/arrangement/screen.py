@@ -98,6 +98,7 @@ class CurveArrays:
         n = len(curves)
         self.n = n
         deg, poly, exact, rows = [], [], [], []
+        seen: dict = {}  # the points of consecutive segments are often one object: converted once
         for c in curves:
             pts = c.points
             m = len(pts)
@@ -110,7 +111,7 @@ class CurveArrays:
             ws = c.weights
             w0 = ws[0]
             poly.append(ws.count(w0) == len(ws))  # count: identity, then ==
-            vals, ex = _coordinates(pts)
+            vals, ex = _coordinates(pts, seen)
             exact.append(ex)
             last = vals[-2:]
             rows.append(vals + last * (PAD - m))
@@ -130,24 +131,40 @@ _NAN_ROW = [np.nan] * (2 * PAD)
 _HALF_EXACT = float(2 ** 52)
 
 
-def _coordinates(pts) -> tuple[list, bool]:
+def _coordinates(pts, seen: dict) -> tuple[list, bool]:
     """The coordinates x0, y0, x1, y1, ... of the control points as the nearest floats, and whether every
-    one is a float exactly (an integer of at most 53 bits over a power of two up to 2^900). Integers and
-    halves below 2^52 in size (font outlines) are recognised from their denominators (rounding is monotone,
-    so a number of size >= 2^52 never gives a float below 2^52)."""
-    flat = [v for p in pts for v in p]
-    dens = [v.q for v in flat]
-    if all(d == 1 or d == 2 for d in dens):
+    one is a float exactly (an integer of at most 53 bits over a power of two up to 2^900), point by point
+    (``seen``: id(point) -> (point, x, y, exact), points already converted)."""
+    vals = []
+    exact = True
+    for p in pts:
+        got = seen.get(id(p))
+        if got is None or got[0] is not p:
+            got = seen[id(p)] = (p,) + _point(p)
+        vals.append(got[1])
+        vals.append(got[2])
+        exact = exact and got[3]
+    return vals, exact
+
+
+def _point(p) -> tuple:
+    """(x, y, exact) of one point. Integers and halves below 2^52 in size (font outlines) are recognised
+    from their denominators (rounding is monotone, so a number of size >= 2^52 never gives a float below
+    2^52)."""
+    x, y = p
+    dx, dy = x.q, y.q
+    if (dx == 1 or dx == 2) and (dy == 1 or dy == 2):
         try:
-            vals = [float(v) for v in flat]  # python-flint: int / int, correctly rounded
+            fx, fy = float(x), float(y)  # python-flint: int / int, correctly rounded
         except OverflowError:
-            vals = None
-        if vals is not None and max(map(abs, vals)) < _HALF_EXACT:
-            return vals, True
-    row = [(int(v.p), int(v.q)) for v in flat]
-    if all(-_EXACT <= n <= _EXACT and not d & (d - 1) and d <= _BIG for n, d in row):
-        return [n / d for n, d in row], True  # exact: a 53-bit integer over a power of two
-    return [_nearest(n, d) for n, d in row], False
+            fx = None
+        if fx is not None and abs(fx) < _HALF_EXACT and abs(fy) < _HALF_EXACT:
+            return fx, fy, True
+    row = [(int(v.p), int(v.q)) for v in p]
+    ok = all(-_EXACT <= n <= _EXACT and not d & (d - 1) and d <= _BIG for n, d in row)
+    if ok:  # exact: a 53-bit integer over a power of two
+        return row[0][0] / row[0][1], row[1][0] / row[1][1], True
+    return _nearest(*row[0]), _nearest(*row[1]), False
 
 
 def _project(nx, ny, xm, xr, ym, yr):
