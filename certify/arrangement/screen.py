@@ -26,6 +26,9 @@ Each screen answers "proved" or "not proved", and a proof gives exactly the answ
   join, which :func:`certify.arrangement.pairs.prove_join` proves with h = 1 (no intersect call).
 
 NaN and infinities (coordinates beyond the float range) make every comparison false: not proved.
+
+A job of a few curves (a glyph) runs :func:`apart`, :func:`monotone` and :func:`joins_h1` as
+:class:`SmallScreens`: the same float operations in plain Python, where numpy's cost per call dominates.
 """
 from __future__ import annotations
 
