@@ -12,8 +12,8 @@ import time
 
 import numpy as np
 
-from .broad import control_box, sweep_chunks
-from .screen import CurveArrays, apart, hulls_meet, joins_h1, monotone
+from .broad import SMALL, control_box, sweep_chunks, sweep_small
+from .screen import CurveArrays, SmallScreens, apart, hulls_meet, joins_h1, monotone
 from .tasks import join_records, make_batches, run_batch, run_task
 
 CHUNK = 1 << 18  # x-overlapping pairs examined per chunk of the sweep
@@ -21,11 +21,13 @@ SELF_CHUNK = 4096  # self-intersection tasks per chunk
 SCREEN = 8192  # candidate pairs screened at once (temporaries of a few MB)
 IN_FLIGHT = 64  # batches submitted to an executor and not yet collected
 BATCH = 64  # at most this many tasks per batch
+FAST = True  # the plain-Python paths for small jobs (same answers; False: numpy throughout, for checking)
 
 
 class Job:
-    def __init__(self, curves, joins: dict, tol: float, *, screen: bool, limit, progress):
+    def __init__(self, curves, joins: dict, tol: float, *, screen: bool, limit, progress, small: bool | None = None):
         self.curves, self.joins, self.tol = curves, joins, tol
+        self.small = FAST if small is None else small
         self.limit, self.progress = limit, progress
         self.arrays = CurveArrays(curves) if screen else None
         self.records: list = []
@@ -45,6 +47,15 @@ class Job:
         n = len(curves)
         keys = [i * n + j for (i, j) in joins if i != j]
         self._join_keys = np.array(sorted(keys), dtype=np.int64)
+        self._join_set = set(keys)
+        self._small_screens = None
+
+    def _small(self):
+        """The plain-Python screens (:class:`.screen.SmallScreens`) for a small job, else None."""
+        if self._small_screens is None:
+            use = self.small and self.arrays is not None and len(self.curves) <= SMALL
+            self._small_screens = SmallScreens(self.arrays) if use else False
+        return self._small_screens or None
 
     # -- the broad phase ---------------------------------------------------------------------------
     def boxes(self) -> list:
@@ -70,6 +81,12 @@ class Job:
                 return [], 0
             arr = np.array(pairs, dtype=np.int64).reshape(-1, 2)
             return [(arr[:, 0], arr[:, 1])], len(arr)
+        if self.small and len(boxes) <= SMALL and not any(v != v for b in boxes for v in b):
+            pairs = sweep_small(boxes)
+            if not pairs:
+                return [], 0
+            a, b = zip(*pairs)
+            return [(np.array(a, dtype=np.int64), np.array(b, dtype=np.int64))], len(pairs)
         arr = np.asarray(boxes, dtype=float).reshape(-1, 4)
         first = list(_take(sweep_chunks(arr, CHUNK), 4))
         if len(first) < 4:  # small jobs: held at once
@@ -85,7 +102,9 @@ class Job:
         closed = np.array([(int(i), int(i)) in joins for i in idx], dtype=bool)
         skip = np.zeros(len(idx), dtype=bool)
         if self.arrays is not None and len(idx):
-            skip = monotone(self.arrays, idx) & ~closed
+            small = self._small()
+            got = np.array(small.monotone(idx.tolist()), dtype=bool) if small else monotone(self.arrays, idx)
+            skip = got & ~closed
         n_skip = int(skip.sum())
         self.screened["injective"] += n_skip
         self.counters["pieces"] += n_skip  # the exact path keeps each as one piece
@@ -96,13 +115,17 @@ class Job:
 
     def _pair_tasks(self, a: np.ndarray, b: np.ndarray) -> list:
         n = len(self.curves)
-        if len(self._join_keys):
+        if self.small and len(a) <= SMALL * 4:
+            keys = self._join_set
+            is_join = np.array([i * n + j in keys for i, j in zip(a.tolist(), b.tolist())], dtype=bool)
+        elif len(self._join_keys):
             is_join = np.isin(a * n + b, self._join_keys)
         else:
             is_join = np.zeros(len(a), dtype=bool)
         pa, pb = a[~is_join], b[~is_join]
+        small = self._small()
         if self.arrays is not None and len(pa):
-            sep = apart(self.arrays, pa, pb)
+            sep = np.array(small.apart(pa.tolist(), pb.tolist()), dtype=bool) if small else apart(self.arrays, pa, pb)
             k = int(sep.sum())
             self.screened["apart"] += k
             self.counters["hulls_disjoint"] += k
@@ -115,16 +138,24 @@ class Job:
             tasks = [("pair", i, j, ()) for i, j in zip(pa.tolist(), pb.tolist())]
         ja, jb = a[is_join], b[is_join]
         if len(ja):
-            proved = joins_h1(self.arrays, ja, jb) if self.arrays is not None else np.zeros(len(ja), bool)
-            for i, j, ok in zip(ja.tolist(), jb.tolist(), proved.tolist()):
-                kinds = tuple(sorted(self.joins[(i, j)]))
+            ja, jb = ja.tolist(), jb.tolist()
+            if self.arrays is None:
+                proved = [False] * len(ja)
+            else:
+                proved = small.joins_h1(ja, jb) if small else joins_h1(self.arrays, np.array(ja), np.array(jb)).tolist()
+            records, curves, joins, points = self.records, self.curves, self.joins, self._points
+            n_proved = n_kinds = 0
+            for i, j, ok in zip(ja, jb, proved):
+                kinds = tuple(sorted(joins[(i, j)]))
                 if ok:
-                    self.records += join_records(i, j, kinds, self.curves[i], self._points)
-                    self.counters["joins_proved"] += len(kinds)
-                    self.screened["joins"] += 1
-                    self.done += 1
+                    records += join_records(i, j, kinds, curves[i], points)
+                    n_kinds += len(kinds)
+                    n_proved += 1
                 else:
                     tasks.append(("pair", i, j, kinds))
+            self.counters["joins_proved"] += n_kinds
+            self.screened["joins"] += n_proved
+            self.done += n_proved
         return tasks
 
     def _task_lists(self, chunks):

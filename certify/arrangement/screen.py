@@ -26,6 +26,9 @@ Each screen answers "proved" or "not proved", and a proof gives exactly the answ
   join, which :func:`certify.arrangement.pairs.prove_join` proves with h = 1 (no intersect call).
 
 NaN and infinities (coordinates beyond the float range) make every comparison false: not proved.
+
+A job of a few curves (a glyph) runs :func:`apart`, :func:`monotone` and :func:`joins_h1` as
+:class:`SmallScreens`: the same float operations in plain Python, where numpy's cost per call dominates.
 """
 from __future__ import annotations
 
@@ -97,37 +100,74 @@ class CurveArrays:
     def __init__(self, curves):
         n = len(curves)
         self.n = n
-        self.deg = np.fromiter((len(c.points) - 1 for c in curves), dtype=np.int64, count=n)
-        self.ok = self.deg <= PAD - 1
-        self.poly = np.zeros(n, dtype=bool)
-        self.exact = np.zeros(n, dtype=bool)
-        xs = np.full((n, PAD), np.nan)
-        ys = np.full((n, PAD), np.nan)
-        ex = np.zeros((n, PAD), dtype=bool)
-        ey = np.zeros((n, PAD), dtype=bool)
-        for i, c in enumerate(curves):
-            if not self.ok[i]:
-                continue
+        deg, poly, exact, rows = [], [], [], []
+        seen: dict = {}  # the points of consecutive segments are often one object: converted once
+        for c in curves:
             pts = c.points
+            m = len(pts)
+            deg.append(m - 1)
+            if m > PAD:
+                poly.append(False)
+                exact.append(False)
+                rows.append(_NAN_ROW)
+                continue
             ws = c.weights
             w0 = ws[0]
-            self.poly[i] = all(w == w0 for w in ws)
-            m = len(pts)
-            row = [(int(v.p), int(v.q)) for p in pts for v in p]
-            if all(-_EXACT <= n <= _EXACT and not d & (d - 1) and d <= _BIG for n, d in row):
-                vals = [n / d for n, d in row]  # exact: a 53-bit integer over a power of two
-                ex[i] = ey[i] = True
-                self.exact[i] = True
-            else:
-                vals = [_nearest(n, d) for n, d in row]
-            xs[i, :m] = vals[0::2]
-            ys[i, :m] = vals[1::2]
-            xs[i, m:] = vals[-2]
-            ys[i, m:] = vals[-1]
-        self.xm, self.ym = xs, ys
-        self.xr = np.where(ex, 0.0, up(U * np.abs(xs) + ETA))
-        self.yr = np.where(ey, 0.0, up(U * np.abs(ys) + ETA))
+            poly.append(ws.count(w0) == len(ws))  # count: identity, then ==
+            vals, ex = _coordinates(pts, seen)
+            exact.append(ex)
+            last = vals[-2:]
+            rows.append(vals + last * (PAD - m))
+        self.deg = np.array(deg, dtype=np.int64)
+        self.ok = self.deg <= PAD - 1
+        self.poly = np.array(poly, dtype=bool)
+        self.exact = np.array(exact, dtype=bool)
+        flat = np.array(rows, dtype=float).reshape(n, PAD, 2)
+        xs, ys = flat[:, :, 0], flat[:, :, 1]
+        self.xm, self.ym = np.ascontiguousarray(xs), np.ascontiguousarray(ys)
+        ex = self.exact[:, None]
+        self.xr = np.where(ex, 0.0, up(U * np.abs(self.xm) + ETA))
+        self.yr = np.where(ex, 0.0, up(U * np.abs(self.ym) + ETA))
 
+
+_NAN_ROW = [np.nan] * (2 * PAD)
+_HALF_EXACT = float(2 ** 52)
+
+
+def _coordinates(pts, seen: dict) -> tuple[list, bool]:
+    """The coordinates x0, y0, x1, y1, ... of the control points as the nearest floats, and whether every
+    one is a float exactly (an integer of at most 53 bits over a power of two up to 2^900), point by point
+    (``seen``: id(point) -> (point, x, y, exact), points already converted)."""
+    vals = []
+    exact = True
+    for p in pts:
+        got = seen.get(id(p))
+        if got is None or got[0] is not p:
+            got = seen[id(p)] = (p,) + _point(p)
+        vals.append(got[1])
+        vals.append(got[2])
+        exact = exact and got[3]
+    return vals, exact
+
+
+def _point(p) -> tuple:
+    """(x, y, exact) of one point. Integers and halves below 2^52 in size (font outlines) are recognised
+    from their denominators (rounding is monotone, so a number of size >= 2^52 never gives a float below
+    2^52)."""
+    x, y = p
+    dx, dy = x.q, y.q
+    if (dx == 1 or dx == 2) and (dy == 1 or dy == 2):
+        try:
+            fx, fy = float(x), float(y)  # python-flint: int / int, correctly rounded
+        except OverflowError:
+            fx = None
+        if fx is not None and abs(fx) < _HALF_EXACT and abs(fy) < _HALF_EXACT:
+            return fx, fy, True
+    row = [(int(v.p), int(v.q)) for v in p]
+    ok = all(-_EXACT <= n <= _EXACT and not d & (d - 1) and d <= _BIG for n, d in row)
+    if ok:  # exact: a 53-bit integer over a power of two
+        return row[0][0] / row[0][1], row[1][0] / row[1][1], True
+    return _nearest(*row[0]), _nearest(*row[1]), False
 
 
 def _project(nx, ny, xm, xr, ym, yr):
@@ -249,3 +289,173 @@ def joins_h1(ca: CurveArrays, i: np.ndarray, j: np.ndarray) -> np.ndarray:
     b = _hodograph(ca, j)
     both = [np.concatenate([u, v], axis=1) for u, v in zip(a, b)]
     return _half_plane(*both) & ca.poly[i] & ca.poly[j] & ca.ok[i] & ca.ok[j]
+
+
+# -- the same screens for a few curves, in plain Python --------------------------------------------------
+# A small job pays for numpy's per-call cost, not for arithmetic. These functions answer exactly what the
+# array screens above answer: the same float operations in the same order on the same floats (Python
+# floats round to nearest like numpy's float64 ufuncs; sums left to right, as numpy's reductions over a
+# row of at most 8; the unit vectors and norms from numpy's hypot, computed once per job by
+# :class:`SmallScreens`), and a NaN wherever numpy has one makes the same comparison false. A test checks
+# them against the array screens.
+
+from math import inf as _PINF, nextafter as _nextafter  # noqa: E402
+
+
+def _lo_dot(dx: float, dy: float, vx: float, vxr: float, vy: float, vyr: float) -> float:
+    """ball_lo of :func:`_project` for one direction and one point ball (``up`` written out)."""
+    px = dx * vx
+    pr = ((((abs(dx) * vxr + 0.0) + 0.0) + (U * abs(px) + ETA)) + UP_C) * UP_K
+    qx = dy * vy
+    qr = ((((abs(dy) * vyr + 0.0) + 0.0) + (U * abs(qx) + ETA)) + UP_C) * UP_K
+    m = px + qx
+    r = (((pr + qr) + U * abs(m)) + UP_C) * UP_K
+    return _nextafter(m - r, -_PINF)
+
+
+def _range(dx: float, dy: float, xs, xr, ys, yr, exact: bool = False):
+    """(min of ball_lo, max of ball_hi) of :func:`_project` over the points of a row; None on a NaN.
+    ``exact``: the radii are 0 (then, for a finite direction, |d| * 0 + 0 + 0 = 0 and the radius of each
+    product is up(u |m| + eta), the same floats)."""
+    lo = hi = None
+    if exact and abs(dx) < _PINF and abs(dy) < _PINF:
+        for k in range(PAD):
+            px = dx * xs[k]
+            qx = dy * ys[k]
+            m = px + qx
+            r = (((((U * abs(px) + ETA) + UP_C) * UP_K + ((U * abs(qx) + ETA) + UP_C) * UP_K) + U * abs(m))
+                 + UP_C) * UP_K
+            a, b = _nextafter(m - r, -_PINF), _nextafter(m + r, _PINF)
+            if a != a or b != b:
+                return None
+            if lo is None:
+                lo, hi = a, b
+            else:
+                if a < lo:
+                    lo = a
+                if b > hi:
+                    hi = b
+        return lo, hi
+    for k in range(PAD):
+        px = dx * xs[k]
+        pr = ((((abs(dx) * xr[k] + 0.0) + 0.0) + (U * abs(px) + ETA)) + UP_C) * UP_K
+        qx = dy * ys[k]
+        qr = ((((abs(dy) * yr[k] + 0.0) + 0.0) + (U * abs(qx) + ETA)) + UP_C) * UP_K
+        m = px + qx
+        r = (((pr + qr) + U * abs(m)) + UP_C) * UP_K
+        a, b = _nextafter(m - r, -_PINF), _nextafter(m + r, _PINF)
+        if a != a or b != b:
+            return None
+        if lo is None:
+            lo, hi = a, b
+        else:
+            if a < lo:
+                lo = a
+            if b > hi:
+                hi = b
+    return lo, hi
+
+
+class SmallScreens:
+    """:func:`apart`, :func:`monotone` and :func:`joins_h1` for the few curves of a small job, in plain
+    Python (see above); each returns a list of bools equal to the array screen's answer."""
+
+    @_QUIET
+    def __init__(self, ca: CurveArrays):
+        self.ca = ca
+        xm, xr, ym, yr = ca.xm, ca.xr, ca.ym, ca.yr
+        self.pts = list(zip(xm.tolist(), xr.tolist(), ym.tolist(), yr.tolist()))
+        vx, vxr = bsub(xm[:, 1:], xr[:, 1:], xm[:, :-1], xr[:, :-1])
+        vy, vyr = bsub(ym[:, 1:], yr[:, 1:], ym[:, :-1], yr[:, :-1])
+        with np.errstate(invalid="ignore", divide="ignore"):
+            norm = np.hypot(vx, vy)
+            ux, uy = vx / norm, vy / norm
+        self.deg = ca.deg.tolist()
+        self.hx, self.hxr, self.hy, self.hyr = vx.tolist(), vxr.tolist(), vy.tolist(), vyr.tolist()
+        self.ux, self.uy = ux.tolist(), uy.tolist()
+        self.poly = ca.poly.tolist()
+        self.ok = ca.ok.tolist()
+        self.exact = ca.exact.tolist()
+
+    def _half_plane(self, ids) -> bool:
+        """:func:`_half_plane` on the row made of the hodographs of the curves ``ids`` one after the other
+        (each PAD - 1 entries; the unreal ones, k >= degree, are 0.0 in the sums and pass the test)."""
+        deg, hx, hxr, hy, hyr = self.deg, self.hx, self.hxr, self.hy, self.hyr
+        for sx, sy in ((self.ux, self.uy), (hx, hy)):  # the sum of the unit vectors, then of the vectors
+            dx = dy = None
+            for i in ids:
+                real, xs, ys = deg[i], sx[i], sy[i]
+                for k in range(PAD - 1):
+                    x, y = (xs[k], ys[k]) if k < real else (0.0, 0.0)
+                    if dx is None:
+                        dx, dy = x, y
+                    else:
+                        dx, dy = dx + x, dy + y
+            ok = True
+            for i in ids:
+                xs, xr, ys, yr = hx[i], hxr[i], hy[i], hyr[i]
+                for k in range(min(deg[i], PAD - 1)):
+                    vx, vy = xs[k], ys[k]
+                    px = dx * vx
+                    pr = ((((abs(dx) * xr[k] + 0.0) + 0.0) + (U * abs(px) + ETA)) + UP_C) * UP_K
+                    qx = dy * vy
+                    qr = ((((abs(dy) * yr[k] + 0.0) + 0.0) + (U * abs(qx) + ETA)) + UP_C) * UP_K
+                    m = px + qx
+                    r = (((pr + qr) + U * abs(m)) + UP_C) * UP_K
+                    if not _nextafter(m - r, -_PINF) > 0:  # _lo_dot, written out
+                        ok = False
+                        break
+                if not ok:
+                    break
+            if ok:
+                return True
+        return False
+
+    def monotone(self, idx) -> list:
+        out = []
+        for i in idx:
+            d = self.deg[i]
+            if not (self.poly[i] and 2 <= d <= PAD - 1):
+                out.append(False)
+                continue
+            out.append(self._half_plane((i,)))
+        return out
+
+    def joins_h1(self, ii, jj) -> list:
+        out = []
+        for i, j in zip(ii, jj):
+            if not (self.poly[i] and self.poly[j] and self.ok[i] and self.ok[j]):
+                out.append(False)
+                continue
+            out.append(self._half_plane((i, j)))
+        return out
+
+    def apart(self, ii, jj) -> list:
+        out = []
+        for i, j in zip(ii, jj):
+            out.append(self.ok[i] and self.ok[j] and self._apart(i, j))
+        return out
+
+    def _apart(self, i: int, j: int) -> bool:
+        """:func:`apart` for one pair: whether one of its axes separates (the centroid direction first, which
+        separates most pairs; the answer does not depend on the order)."""
+        xa, ra, ya, sa = self.pts[i]
+        xb, rb, yb, sb = self.pts[j]
+        ea_, eb_ = self.exact[i], self.exact[j]
+        cx = (((xb[0] + xb[1]) + xb[2]) + xb[3]) / 4 - (((xa[0] + xa[1]) + xa[2]) + xa[3]) / 4
+        cy = (((yb[0] + yb[1]) + yb[2]) + yb[3]) / 4 - (((ya[0] + ya[1]) + ya[2]) + ya[3]) / 4
+        axes = [(cx, cy)]
+        for xs, ys in ((xa, ya), (xb, yb)):
+            for k in range(PAD):
+                n = (k + 1) % PAD
+                axes.append((-(ys[n] - ys[k]), xs[n] - xs[k]))
+        for nx, ny in axes:
+            ea = _range(nx, ny, xa, ra, ya, sa, ea_)
+            if ea is None:
+                continue
+            eb = _range(nx, ny, xb, rb, yb, sb, eb_)
+            if eb is None:
+                continue
+            if ea[1] < eb[0] or eb[1] < ea[0]:
+                return True
+        return False
