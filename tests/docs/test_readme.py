@@ -190,3 +190,14 @@ def test_ledger_transcript_runs(tmp_path):
     assert p.returncode == 0, p.stdout[-3000:] + p.stderr[-3000:]
     assert summary_counts(p.stdout) == summary_counts(body), p.stdout[-3000:]
     assert "OK: every verdict as expected" in p.stdout.splitlines()
+
+
+def test_ci_runs_the_readme_s_test_commands():
+    """`.ci/run` runs the Quick start's test command exactly as written, and the slow run the README names."""
+    text = (ROOT / "README.md").read_text()
+    quick = text[text.index("## Quick start"):text.index("\n## ", text.index("## Quick start") + 1)]
+    commands = [line.strip() for line in quick.splitlines() if line.startswith("    ")]
+    test_command = next(c for c in commands if "pytest" in c)
+    ci = [line.strip() for line in (ROOT / ".ci" / "run").read_text().splitlines()]
+    assert test_command in ci, test_command
+    assert "python -m pytest -q -m slow" in text and "python -m pytest -q -m slow" in ci
