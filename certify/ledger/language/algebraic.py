@@ -205,20 +205,20 @@ def sign_at(expr: sympy.Basic, point: dict, fn=None) -> int | None:
     """Sign (-1, 0, 1) of ``expr`` at ``point`` (``{name: fmpq | AlgebraicReal}``), or None if undecided
     (e.g. undefined there).  ``fn`` is ``compile_expr(expr)`` when already compiled."""
     fn = fn or compile_expr(expr)
-    for bits in REFINE_BITS:
-        with precision(bits + 32):
-            try:
-                s = _certain_sign(fn(_env(point, bits)))
-            except (ZeroDivisionError, ValueError, OverflowError):
-                s = None
-        if s is not None:
-            return s
+    s = _refined_sign(fn, point, REFINE_BITS)
+    if s is not None:
+        return s
     zero = is_zero_exactly(expr, point)
     if zero:
         return 0
     if zero is None:
         return None
-    for bits in EXTRA_BITS:
+    return _refined_sign(fn, point, EXTRA_BITS)
+
+
+def _refined_sign(fn, point: dict, ladder) -> int | None:
+    """The certain sign of ``fn`` at ``point`` at the first precision of ``ladder`` (bits) that decides it."""
+    for bits in ladder:
         with precision(bits + 32):
             try:
                 s = _certain_sign(fn(_env(point, bits)))

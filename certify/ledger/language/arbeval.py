@@ -356,32 +356,20 @@ def compile_formula(formula: sympy.Basic, atom=None) -> Callable[[dict], bool | 
         return lambda env: False
     if isinstance(formula, sympy.core.relational.Relational):
         return atom(formula)
-    if isinstance(formula, sympy.And):
+    if isinstance(formula, (sympy.And, sympy.Or)):
         parts = [compile_formula(a, atom) for a in formula.args]
+        decisive = isinstance(formula, sympy.Or)  # one False decides an And, one True an Or
 
-        def f_and(env):
-            res = True
+        def f_junction(env):
+            res = not decisive
             for p in parts:
                 v = p(env)
-                if v is False:
-                    return False
+                if v is decisive:
+                    return decisive
                 if v is None:
                     res = None
             return res
-        return f_and
-    if isinstance(formula, sympy.Or):
-        parts = [compile_formula(a, atom) for a in formula.args]
-
-        def f_or(env):
-            res = False
-            for p in parts:
-                v = p(env)
-                if v is True:
-                    return True
-                if v is None:
-                    res = None
-            return res
-        return f_or
+        return f_junction
     if isinstance(formula, sympy.Not):
         inner = compile_formula(formula.args[0], atom)
         return lambda env: _not(inner(env))

@@ -60,14 +60,20 @@ def checked(text: object, where: str) -> tuple[ast.expr, Literals]:
     ``where``)."""
     if not isinstance(text, str):
         raise InvalidClaimError(f"{where}: expected a string, got {type(text).__name__}")
-    got = _tree_cache.get(text)
+    return _memoised(_tree_cache, text, lambda: check(text, "{where}"), where)
+
+
+def _memoised(cache: dict, key, compute, where: str):
+    """``compute()`` (which names its place ``{where}``), remembered in ``cache`` (up to 20 000 entries) with
+    its InvalidClaimError too, so that a bad text is refused every time; errors name ``where``."""
+    got = cache.get(key)
     if got is None:
         try:
-            got = check(text, "{where}")
+            got = compute()
         except InvalidClaimError as exc:
             got = exc
-        if len(_tree_cache) < 20000:
-            _tree_cache[text] = got
+        if len(cache) < 20000:
+            cache[key] = got
     if isinstance(got, InvalidClaimError):
         raise InvalidClaimError(str(got).replace("{where}", where, 1)) from None
     return got
@@ -94,18 +100,7 @@ def parse_formula(text: str, where: str = "formula", node: ast.expr | None = Non
     if node is not None:
         tree = node
     span = None if node is None else (node.lineno, node.col_offset, node.end_lineno, node.end_col_offset)
-    key = (text, span)
-    got = _parse_cache.get(key)
-    if got is None:
-        try:
-            got = _Builder(text, literals, "{where}").parsed(tree)
-        except InvalidClaimError as exc:
-            got = exc
-        if len(_parse_cache) < 20000:
-            _parse_cache[key] = got
-    if isinstance(got, InvalidClaimError):
-        raise InvalidClaimError(str(got).replace("{where}", where, 1)) from None
-    return got
+    return _memoised(_parse_cache, (text, span), lambda: _Builder(text, literals, "{where}").parsed(tree), where)
 
 
 def parse(text: object, where: str = "formula") -> sympy.Basic:
