@@ -21,6 +21,7 @@ from certify.arrangement.pairs import prove_join
 from certify.arrangement.screen import CurveArrays, apart, hulls_meet, joins_h1, monotone
 from certify.arrangement.selfx import self_intersections
 from certify.kernel.balls import exact
+from processes import cpu_seconds
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "arrange"
 TOL = 2.0 ** -40
@@ -230,7 +231,7 @@ def test_ctrl_c_stops_the_cli_with_one_line_and_130(tmp_path):
     proc = subprocess.Popen([sys.executable, "-m", "certify", "arrange", str(svg), "--json"],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     deadline = time.monotonic() + 60  # a safety net only: wait for one CPU second of the command's own work
-    while time.monotonic() < deadline and proc.poll() is None and _cpu_seconds(proc.pid) < 1.0:
+    while time.monotonic() < deadline and proc.poll() is None and cpu_seconds(proc.pid) < 1.0:
         time.sleep(0.05)
     if proc.poll() is not None:
         pytest.skip("the run finished before the signal")
@@ -239,15 +240,3 @@ def test_ctrl_c_stops_the_cli_with_one_line_and_130(tmp_path):
     assert proc.returncode == 130
     assert "Traceback" not in err and [x for x in err.splitlines() if "interrupted" in x] == [
         "certify arrange: interrupted by SIGINT"], err[-2000:]
-
-
-def _cpu_seconds(pid: int) -> float:
-    """CPU seconds (user + system) of process ``pid`` so far (from /proc; 0 where it cannot be read)."""
-    import os
-
-    try:
-        with open(f"/proc/{pid}/stat") as fh:
-            fields = fh.read().rsplit(")", 1)[1].split()
-    except OSError:
-        return 0.0
-    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")

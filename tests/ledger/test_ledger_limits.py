@@ -26,6 +26,7 @@ from certify.ledger import claim_from_dict, verify_all
 from certify.ledger.options import Options
 from certify.ledger.run.verdict import stop_reason
 from cli_runner import completed
+from processes import cpu_seconds
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -258,19 +259,6 @@ def _children(pid: int) -> set[int]:
     return out
 
 
-def _cpu(pids) -> float:
-    """CPU seconds (user + system) of the processes ``pids`` so far (from /proc)."""
-    total = 0
-    for pid in pids:
-        try:
-            with open(f"/proc/{pid}/stat") as fh:
-                fields = fh.read().rsplit(")", 1)[1].split()
-        except OSError:
-            continue
-        total += int(fields[11]) + int(fields[12])  # utime, stime (fields 14 and 15 of proc(5))
-    return total / os.sysconf("SC_CLK_TCK")
-
-
 def _alive(pid: int) -> bool:
     try:
         with open(f"/proc/{pid}/stat") as fh:
@@ -295,7 +283,7 @@ def _interrupt_run(tmp_path, jobs: int, sig: int, *extra):
     if "--json" in extra:  # no progress lines: wait until the workers have done 4 CPU seconds of work (start-up,
         # parsing and the quick claims take less: a hanging claim runs), the wall clock only as a safety net
         deadline = time.monotonic() + 120
-        while time.monotonic() < deadline and (len(_children(proc.pid)) < 2 + jobs or _cpu(_children(proc.pid)) < 4.0):
+        while time.monotonic() < deadline and (len(_children(proc.pid)) < 2 + jobs or cpu_seconds(*_children(proc.pid)) < 4.0):
             time.sleep(0.2)
     else:  # wait until the quick claims are done and a hanging one runs (progress lines on stderr)
         deadline = time.monotonic() + 120
