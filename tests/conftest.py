@@ -8,7 +8,7 @@ Two runs (`pyproject.toml` registers the marker ``slow`` and deselects it by def
 
 * ``python -m pytest -q`` — every area checked, quickly: the exhaustive checks (the whole claims ledger, two
   routes per statement, 10 000-curve bulk bounds, the outside-claims corpus, ...) run on a subset, and each
-  hypothesis test runs a tenth of its examples (:func:`quick_examples`);
+  hypothesis test runs a twentieth of its examples, at least 3 (:func:`quick_examples`);
 * ``python -m pytest -q -m slow`` — the rest: the exhaustive checks in full, and every hypothesis test again
   with all its examples (the ``[N-examples]`` items).  `.ci/run` runs both, so CI checks everything.
 """
@@ -22,7 +22,7 @@ settings.register_profile("ci", derandomize=True, database=None, deadline=None, 
 settings.load_profile("ci" if os.environ.get("CI") else "default")
 
 
-# --- hypothesis tests: a tenth of the examples by default, all of them under -m slow ----------------------
+# --- hypothesis tests: a twentieth of the examples by default, all of them under -m slow ----------------------
 
 _USE = "_hypothesis_internal_use_settings"  # the settings a @given test runs with, read when it is called
 _UNWRAPPED = "_hypothesis_internal_unwrapped_settings"  # hypothesis's own copy for parametrised tests
@@ -30,7 +30,7 @@ _UNWRAPPED = "_hypothesis_internal_unwrapped_settings"  # hypothesis's own copy 
 
 def quick_examples(n: int) -> int:
     """The examples a hypothesis test of ``n`` examples runs by default (it runs all ``n`` under -m slow)."""
-    return max(5, n // 10)
+    return max(3, n // 20)
 
 
 def _given_function(fn):

@@ -19,3 +19,11 @@ def selected_params(request, argname: str) -> set | None:
             return None
         values.add(callspec.params[argname])
     return values
+
+
+def sizes(quick: int, full: int, name: str = "n") -> list:
+    """Parameters for a test over the first ``n`` items of a corpus: ``quick`` in the default run, ``full``
+    (marked ``slow``) under ``-m slow``."""
+    import pytest
+
+    return [pytest.param(quick, id=f"{name}{quick}"), pytest.param(full, id=f"{name}{full}", marks=pytest.mark.slow)]

@@ -81,7 +81,8 @@ def _polyline(n, seed):
 
 
 @pytest.mark.parametrize("curves", [short_cubics(60, 1), short_cubics(60, 2, rational=0.3), mixed(40, 3),
-                                    mixed(40, 4)], ids=["cubics", "rational cubics", "grid", "grid2"])
+                                    pytest.param(mixed(40, 4), marks=pytest.mark.slow)],
+                         ids=["cubics", "rational cubics", "grid", "grid2"])
 def test_screens_give_the_exact_path_s_answer(curves):
     fast, slow = arrange(curves), arrange(curves, screen=False)
     assert _answer(fast) == _answer(slow)

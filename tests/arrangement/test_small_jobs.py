@@ -116,26 +116,28 @@ def _arrange_json(d, fast: bool, monkeypatch) -> str:
     return json.dumps(out, sort_keys=True)
 
 
-@pytest.mark.parametrize("font,step", [("DejaVuSans", 20), ("STIXGeneral", 16)])
-def test_fast_paths_give_the_same_arrangement_on_glyphs(font, step, monkeypatch):
+@pytest.mark.parametrize("font,step,least", [("DejaVuSans", 61, 60), pytest.param("DejaVuSans", 20, 180, marks=pytest.mark.slow),
+                                             pytest.param("STIXGeneral", 16, 180, marks=pytest.mark.slow)])
+def test_fast_paths_give_the_same_arrangement_on_glyphs(font, step, least, monkeypatch):
     glyphs = _glyphs(font, step)
-    assert len(glyphs) > 180
+    assert len(glyphs) > least
     screened = 0
     for d in glyphs:
         fast = _arrange_json(d, True, monkeypatch)
         assert fast == _arrange_json(d, False, monkeypatch), d.items[0].name
         screened += json.loads(fast)["stats"]["screened"]["joins"]
-    assert screened > 2000  # the glyphs' joins were settled by the screens
+    assert screened > 11 * least  # the glyphs' joins were settled by the screens
 
 
-@pytest.mark.parametrize("font,step", [("DejaVuSans", 13), ("STIXGeneral", 11)])
-def test_small_screens_and_arrays_agree_on_glyphs(font, step):
+@pytest.mark.parametrize("font,step,least", [("DejaVuSans", 53, 200), pytest.param("DejaVuSans", 13, 1000, marks=pytest.mark.slow),
+                                             ("STIXGeneral", 47, 200), pytest.param("STIXGeneral", 11, 1000, marks=pytest.mark.slow)])
+def test_small_screens_and_arrays_agree_on_glyphs(font, step, least):
     proved = 0
     for d in _glyphs(font, step):
         _same_arrays(d.curves)
         if len(d.curves) <= 80:
             proved += _same_screens(d.curves)
-    assert proved > 1000
+    assert proved > least
 
 
 @st.composite

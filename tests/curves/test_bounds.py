@@ -26,7 +26,7 @@ from certify.bounds import BOUNDS, applicable, curve_data  # noqa: E402
 
 BULK = int(os.environ.get("CERTIFY_BULK", "10000"))
 MP_SUBSET = int(os.environ.get("CERTIFY_MP_SUBSET", "150"))
-QUICK_BULK, QUICK_MP = min(300, BULK), min(40, MP_SUBSET)  # the default run's prefixes of the same corpora
+QUICK_BULK, QUICK_MP = min(120, BULK), min(15, MP_SUBSET)  # the default run's prefixes of the same corpora
 SLACK = fmpq(1000001, 1000000) ** 2  # the float-located maximiser is within 1e-6 of the peak's height
 
 

@@ -147,7 +147,14 @@ def check_verify_transcript(body: str, out: str):
 ONE_COMMAND = [(line, body) for line, body in TRANSCRIPTS if command(body) != ["verify"]]
 
 
-@pytest.mark.parametrize("line, body", ONE_COMMAND, ids=[f"README.md:{line}" for line, _ in ONE_COMMAND])
+def _transcript_param(line: int, body: str):
+    # `certify check` of the shipped certificates: the same check runs by default in
+    # tests/check/test_certificates.py (the standalone checker's JSON); its transcript under -m slow
+    marks = pytest.mark.slow if command(body)[0] == "check" else ()
+    return pytest.param(line, body, id=f"README.md:{line}", marks=marks)
+
+
+@pytest.mark.parametrize("line, body", [_transcript_param(line, body) for line, body in ONE_COMMAND])
 def test_cli_transcript(line, body, tmp_path):
     argv = command(body)
     p = run_certify(argv, tmp_path)

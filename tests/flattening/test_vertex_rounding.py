@@ -99,7 +99,7 @@ def random_ts(rng: random.Random, k: int = 24) -> list:
     return ts
 
 
-@pytest.mark.parametrize("seed", range(12))
+@pytest.mark.parametrize("seed", [pytest.param(k, marks=() if k < 4 else pytest.mark.slow) for k in range(12)])
 def test_fast_path_is_the_nearest_double_on_random_curves(seed):
     rng = random.Random(seed)
     settled = total = 0

@@ -115,10 +115,18 @@ def test_close_crossings(name, k, method):
         assert res.stats["path"] == "segment (exact closed form)"
 
 
+HOWS = ("swapped", "a reversed", "b reversed")
+
+
+def _family_and_how():
+    """Every (family, transformation); by default each family once, the transformations taking turns."""
+    return [pytest.param(name, how, marks=() if (i + j) % len(HOWS) == 0 else pytest.mark.slow)
+            for i, name in enumerate(FAMILIES) for j, how in enumerate(HOWS)]
+
+
 @pytest.mark.parametrize("method", METHODS)
-@pytest.mark.parametrize("how", ("swapped", "a reversed", "b reversed"))
 @pytest.mark.parametrize("k", quick((40, 300), (40,)))
-@pytest.mark.parametrize("name", FAMILIES)
+@pytest.mark.parametrize("name, how", _family_and_how())
 def test_close_crossings_swapped_and_reversed(name, k, how, method):
     a, b, sols = truth(name, k, how)
     res = intersect(*_curves(a, b), method=method)

@@ -64,7 +64,7 @@ CASES = {
 
 
 #: the default run's cases (every case runs under -m slow)
-QUICK = ("turns back once each", "Moebius copy", "a circle traced back against an arc of it")
+QUICK = ("turns back once each",)
 
 
 @pytest.mark.parametrize("name", [pytest.param(n, marks=() if n in QUICK else pytest.mark.slow) for n in CASES])
@@ -125,15 +125,17 @@ def _arrange_fails(curves) -> list[str]:
     return fails
 
 
-@pytest.mark.parametrize("curves", [[FOLD, FOLD_B], [CUBIC], pytest.param([CUBIC, FOLD], marks=pytest.mark.slow)],
+@pytest.mark.parametrize("curves", [[FOLD, FOLD_B], pytest.param([CUBIC], marks=pytest.mark.slow),
+                                    pytest.param([CUBIC, FOLD], marks=pytest.mark.slow)],
                          ids=["the instance", "a curve over its own folded pieces", "both"])
 def test_arrange_folded_overlaps_against_sympy(curves):
     fails = _arrange_fails(curves)
     assert not fails, "\n".join(fails[:10])
 
 
-@pytest.mark.parametrize("b", [CUBIC, RationalBezier([(0, 0), (4, 0), (-2, 0), (3, 0), (1, 0)]),
-                               RationalBezier(CUBIC.points, [1, 2, F(1, 2), 1])],
+@pytest.mark.parametrize("b", [CUBIC, pytest.param(RationalBezier([(0, 0), (4, 0), (-2, 0), (3, 0), (1, 0)]),
+                                                   marks=pytest.mark.slow),
+                               pytest.param(RationalBezier(CUBIC.points, [1, 2, F(1, 2), 1]), marks=pytest.mark.slow)],
                          ids=["twice", "three times", "twice, rational weights"])
 def test_exact_method_overlaps_are_monotone(b):
     """A segment against a collinear curve that turns back: the exact method's records (a common factor

@@ -61,7 +61,7 @@ def _max_on_unit_interval(p: sympy.Expr) -> sympy.Expr:
     return max(candidates, key=lambda v: sympy.N(v, 50))
 
 
-@pytest.mark.parametrize("count", [40, pytest.param(150, marks=pytest.mark.slow)])
+@pytest.mark.parametrize("count", [20, pytest.param(150, marks=pytest.mark.slow)])
 def test_nonpositive_against_the_exact_maximum(count):
     rng = random.Random(5)
     half = arb(fmpq(1, 2))

@@ -217,7 +217,7 @@ def test_erratum_needs_a_proved_correction():
 def test_conditional_verdict():
     c = claim("cond", EQ15.replace("sqrt", "sqrt"), CUBIC, "conditional",
               counterexample={"t": "1/10", "w1": "10", "w2": "10", "d1": "1", "d2": "0"},
-              condition={"domain": ["m <= 1"]}, methods=["z3"], timeout=2)
+              condition={"domain": ["m <= 1"]}, methods=["z3"], timeout=1)
     r = verify_claim(c, opts=FAST)
     # the condition is hard for Z3 directly: the claim is refuted, and conditional only if proved
     assert r.verdict in ("conditional", "refuted")

@@ -1,8 +1,11 @@
 """The built-in ledger and the examples load and validate (ids unique, every formula parses, every `uses`
-resolves, witnesses/counterexamples name every free variable).  Verdicts are checked by `certify verify`."""
+resolves, witnesses/counterexamples name every free variable; the default run checks the tables, -m slow
+parses every formula of the built-in ledger).  Verdicts are checked by `certify verify`."""
 from __future__ import annotations
 
 from pathlib import Path
+
+import pytest
 
 from certify.ledger import load_claims, load_file
 from certify.ledger.language.loader import default_ledger_files
@@ -10,9 +13,11 @@ from certify.ledger.language.loader import default_ledger_files
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def test_default_ledger_loads():
+@pytest.mark.parametrize("parse", [False, pytest.param(True, marks=pytest.mark.slow)],
+                         ids=["tables", "every formula parsed"])
+def test_default_ledger_loads(parse):
     files = default_ledger_files()
-    claims = load_claims()
+    claims = load_claims(parse=parse)
     if not files:
         assert claims == []
         return

@@ -28,7 +28,8 @@ DIAGONALS = [
     # a = b = x/(1 - x): checks a == b only; false at a = 1, b = 0
     ("a <= b", ["a >= 0", "b >= 0"], {"x": ["0", "1"]}, {"a": "x/(1 - x)", "b": "x/(1 - x)"}),
     # the same box variable under two different monotone maps: a curve, not the quadrant
-    ("a <= 2*b", ["a >= 0", "b >= 0"], {"x": ["0", "1"]}, {"a": "x/(1 - x)", "b": "x/(1 - x) + x"}),
+    pytest.param("a <= 2*b", ["a >= 0", "b >= 0"], {"x": ["0", "1"]}, {"a": "x/(1 - x)", "b": "x/(1 - x) + x"},
+                 marks=pytest.mark.slow),  # 3 s of bnb before it gives up: the same class as the first
     # a claim variable as the box variable: a = t/(1 - t) couples a with t
     ("a*(1 - t) <= t + 1/1000", ["t >= 0", "t <= 1", "a >= 0"], {"t": ["0", "1"]}, {"a": "t/(1 - t)"}),
     # a variable mapped from itself

@@ -88,15 +88,14 @@ def test_toml_files_are_generated_from_their_checked_source():
         assert (DIR / name).read_text() == text, f"{name} is out of date: run make_claims.py"
 
 
-def test_recorded_points_falsify_the_false_claims():
+@pytest.mark.parametrize("first", [20, pytest.param(None, marks=pytest.mark.slow)], ids=["first 20", "all"])
+def test_recorded_points_falsify_the_false_claims(first):
     # exact SymPy evaluation, independent of certify's parser and engine
     mod = _source()
-    checked = 0
-    for d in mod.false_claims():
-        if d["_cex"]:
-            mod.check(d)
-            checked += 1
-    assert checked >= 60
+    recorded = [d for d in mod.false_claims() if d["_cex"]]
+    assert len(recorded) >= 60
+    for d in recorded[:first]:
+        mod.check(d)
 
 
 @pytest.mark.parametrize("cid", _cids(_ids()))

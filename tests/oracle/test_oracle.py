@@ -16,6 +16,7 @@ from flint import arb, ctx, fmpq
 from certify.curve import RationalBezier
 from certify.oracle import AlgebraicReal, OracleError, intersect as oracle_intersect
 
+from subsets import sizes
 from intersect_helpers import (
     DOUBLE_TOL, check_result, expected_pairs, load_peer, random_pairs, truth_from_oracle,
 )
@@ -303,9 +304,10 @@ def test_oracle_points_satisfy_equations(corpus):
                     assert d.contains(0) and d.rad() < arb(2) ** -100
 
 
-def test_oracle_swap_symmetry(corpus):
+@pytest.mark.parametrize("n", sizes(30, 120))
+def test_oracle_swap_symmetry(corpus, n):
     pairs, results = corpus
-    for (a, b), o in list(zip(pairs, results))[:120]:
+    for (a, b), o in list(zip(pairs, results))[:n]:
         o2 = oracle_intersect(b, a)
         assert len(o2.points) == len(o.points)
         for p in o.points:
@@ -313,9 +315,10 @@ def test_oracle_swap_symmetry(corpus):
             assert sum(1 for q in o2.points if q.ball(120)[0].overlaps(sb) and q.ball(120)[1].overlaps(tb)) == 1
 
 
-def test_oracle_reversal(corpus):
+@pytest.mark.parametrize("n", sizes(20, 80))
+def test_oracle_reversal(corpus, n):
     pairs, results = corpus
-    for (a, b), o in list(zip(pairs, results))[:80]:
+    for (a, b), o in list(zip(pairs, results))[:n]:
         rev = RationalBezier(list(reversed(a.points)), list(reversed(a.weights)))
         o2 = oracle_intersect(rev, b)
         assert sorted(round(1 - p.t_float, 12) for p in o.points) == sorted(round(q.t_float, 12) for q in o2.points)
@@ -351,10 +354,11 @@ def _poly_crossings(a, b, n=300):
     return out
 
 
-def test_oracle_vs_polyline_crossings(corpus):
+@pytest.mark.parametrize("n", sizes(15, 60))
+def test_oracle_vs_polyline_crossings(corpus, n):
     """Every clear crossing of fine float polylines has an oracle point nearby (nothing missed)."""
     pairs, results = corpus
-    for (a, b), o in list(zip(pairs, results))[:60]:
+    for (a, b), o in list(zip(pairs, results))[:n]:
         for t, s in _poly_crossings(a, b):
             assert any(abs(p.t_float - t) < 0.02 and abs(p.s_float - s) < 0.02 for p in o.points), (t, s, o.points)
 
