@@ -17,7 +17,7 @@ last control points are A and B themselves: c_0 = c_n = 0, p_0 = 0, p_n = w_n |v
 """
 from __future__ import annotations
 
-from flint import arb, fmpq
+from flint import arb
 
 from ..bounds import CurveData, piece_data
 

@@ -116,7 +116,8 @@ def _arrange_json(d, fast: bool, monkeypatch) -> str:
     return json.dumps(out, sort_keys=True)
 
 
-@pytest.mark.parametrize("font,step,least", [("DejaVuSans", 61, 60), pytest.param("DejaVuSans", 20, 180, marks=pytest.mark.slow),
+@pytest.mark.parametrize("font,step,least", [("DejaVuSans", 61, 60),
+                                             pytest.param("DejaVuSans", 20, 180, marks=pytest.mark.slow),
                                              pytest.param("STIXGeneral", 16, 180, marks=pytest.mark.slow)])
 def test_fast_paths_give_the_same_arrangement_on_glyphs(font, step, least, monkeypatch):
     glyphs = _glyphs(font, step)
@@ -129,8 +130,10 @@ def test_fast_paths_give_the_same_arrangement_on_glyphs(font, step, least, monke
     assert screened > 11 * least  # the glyphs' joins were settled by the screens
 
 
-@pytest.mark.parametrize("font,step,least", [("DejaVuSans", 53, 200), pytest.param("DejaVuSans", 13, 1000, marks=pytest.mark.slow),
-                                             ("STIXGeneral", 47, 200), pytest.param("STIXGeneral", 11, 1000, marks=pytest.mark.slow)])
+@pytest.mark.parametrize("font,step,least", [("DejaVuSans", 53, 200),
+                                             pytest.param("DejaVuSans", 13, 1000, marks=pytest.mark.slow),
+                                             ("STIXGeneral", 47, 200),
+                                             pytest.param("STIXGeneral", 11, 1000, marks=pytest.mark.slow)])
 def test_small_screens_and_arrays_agree_on_glyphs(font, step, least):
     proved = 0
     for d in _glyphs(font, step):

@@ -9,7 +9,7 @@ the free variables rounded; the result is only returned when it satisfies everyt
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from fractions import Fraction
 
 import numpy as np
