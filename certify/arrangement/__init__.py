@@ -216,6 +216,7 @@ def arrange(curves, *, tol: float = 2.0 ** -40, executor=None, contours=None, jo
         "broad_phase": broad_phase,
         "broad_seconds": broad_seconds + job.broad_seconds,
         "self_tasks": job.self_tasks,
+        "self_closed_form": counters["closed_form"],
         "pieces": counters["pieces"],
         "intersect_calls": counters["intersect_calls"],
         "hulls_disjoint": counters["hulls_disjoint"],

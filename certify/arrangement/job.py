@@ -35,7 +35,7 @@ class Job:
         self.complete = True
         self.reason: str | None = None
         self.counters = {"intersect_calls": 0, "pieces": 0, "joins_proved": 0, "hulls_disjoint": 0,
-                         "cpu_seconds": 0.0}
+                         "closed_form": 0, "cpu_seconds": 0.0}
         self.screened = {"apart": 0, "injective": 0, "joins": 0, "hulls_meet": 0}
         self.found = 0  # records other than joins
         self.done = self.total = 0
@@ -175,7 +175,7 @@ class Job:
         self.overlaps += ovs
         self.complete &= ok
         self.found += sum(1 for r in recs if not r[7])
-        for key in ("intersect_calls", "pieces", "joins_proved", "hulls_disjoint"):
+        for key in ("intersect_calls", "pieces", "joins_proved", "hulls_disjoint", "closed_form"):
             self.counters[key] += cnt.get(key, 0)
         self.counters["cpu_seconds"] += cnt.get("cpu_seconds", 0.0)
 

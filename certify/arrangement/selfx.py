@@ -27,10 +27,12 @@ from flint import arb, fmpq
 
 from ..kernel.balls import stable
 from .broad import boxes_meet, hulls_disjoint
+from .loop import cubic_loop
 from .monotone import Hodograph, open_half_plane
 from .pieces import CLUSTER, UNIQUE, Box, Piece, merge, solve
 
 MAX_BISECT = 64  # a free interval is bisected at most this deep before its pieces count as bad
+CLOSED_FORM = True  # polynomial cubics first through :func:`.loop.cubic_loop` (False: the general path only)
 
 
 @lru_cache(maxsize=64)
@@ -140,10 +142,20 @@ def _close(pieces: list, proved: list, hodo, wmin) -> bool:
 def self_intersections(curve, tol: float, closed: bool = False, counters=None, hodo=None):
     """(boxes, overlaps, complete) for a(t) = a(s), t < s, in the whole curve's parameters (t on the
     earlier piece). ``closed``: a(0) = a(1) is the closing join of a one-segment contour (the box holding
-    t = 0, s = 1 is tagged "join"). ``hodo``: the curve's :class:`Hodograph`, if already computed."""
+    t = 0, s = 1 is tagged "join"). ``hodo``: the curve's :class:`Hodograph`, or a function returning it
+    (called only if the general path runs), if already at hand.
+
+    A polynomial cubic (not closed) is first given to the closed form of :mod:`.loop` (when
+    :data:`CLOSED_FORM`); what it settles counts as one piece and one ``closed_form`` in ``counters``."""
     counters = counters if counters is not None else {}
+    if CLOSED_FORM and not closed:
+        got = cubic_loop(curve, tol_fmpq(tol))
+        if got is not None:
+            counters["pieces"] = counters.get("pieces", 0) + 1
+            counters["closed_form"] = counters.get("closed_form", 0) + 1
+            return got, [], True
     wmin = tol_fmpq(tol) / 4
-    hodo = hodo or Hodograph(curve)
+    hodo = hodo() if callable(hodo) else (hodo or Hodograph(curve))
     pieces, proved = partition(curve, hodo, wmin)
     closing = _close(pieces, proved, hodo, wmin) if closed else False
     group, cusp_boxes = _cusps(curve, hodo, pieces, proved, wmin)

@@ -102,7 +102,7 @@ def run_task(tol: float, curves: dict, task: tuple, hodographs: dict | None = No
     with ctx.workprec(53):  # the same starting precision in every process
         if task[0] == "self":
             _, i, closed = task
-            boxes, overlaps, ok = self_intersections(curves[i], tol, closed, counters, hodo(i))
+            boxes, overlaps, ok = self_intersections(curves[i], tol, closed, counters, lambda: hodo(i))
             recs, ovs = _records(i, i, boxes, overlaps)
         else:
             _, i, j, joins, *meet = task
