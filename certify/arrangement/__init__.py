@@ -11,6 +11,8 @@ Design (one job per module):
   Only those pairs reach the narrow phase.
 * ``monotone`` — the certified injectivity test: the Bernstein coefficients of the hodograph direction lie
   in an open half-plane.
+* ``loop`` — a polynomial cubic's self-intersections in closed form (no loop, or its one double point),
+  exactly; what it does not settle goes to ``selfx``'s general path.
 * ``selfx`` — one curve: cut into injective pieces at exact rational parameters, the pieces intersected
   pairwise, the trivial shared ends of consecutive pieces dropped only by proof.
 * ``pairs`` — two curves, with the joins of consecutive contour segments proved.

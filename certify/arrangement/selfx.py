@@ -1,6 +1,8 @@
 """Self-intersections of one curve: every a(t) = a(s) with t < s (loops, a closed curve's end points), and
 clusters around cusps.
 
+0. A polynomial cubic that is not a closed contour is first given to the closed form of :mod:`.loop` (no
+   loop, or its one double point as a unique box); the general path below runs on what it leaves.
 1. :func:`partition` cuts [0, 1] at exact rational parameters into pieces that are proved injective by
    the half-plane lemma of :mod:`.monotone` (bisection where needed), cutting exactly at the rational
    cusps (roots of odd multiplicity of g = gcd of the hodograph's components) and isolating the irrational

@@ -1,5 +1,6 @@
 """The closed form of a polynomial cubic's self-intersections (certify.arrangement.loop) against sympy's exact
-solutions of B(t) = B(s), t != s; its fallbacks; and certify.arrange with the closed form on and off."""
+solutions of B(t) = B(s), t != s, and against the exact oracle (certify.oracle) on the curve split in two;
+its fallbacks; and certify.arrange with the closed form on and off."""
 from __future__ import annotations
 
 import random
@@ -7,13 +8,14 @@ from fractions import Fraction
 
 import pytest
 import sympy as sp
-from flint import arb, fmpq
+from flint import arb, ctx, fmpq
 
 from certify import RationalBezier, arrange
 from certify.arrangement import selfx
 from certify.arrangement.loop import cubic_loop, double_point, power_form
 from certify.arrangement.selfx import self_intersections
-from certify.kernel.balls import endpoints
+from certify.kernel.balls import endpoints, state
+from certify.oracle import intersect as oracle_intersect
 
 TOL = 2.0 ** -40
 TOLQ = fmpq(1, 2 ** 40)
@@ -207,6 +209,75 @@ def test_the_symmetric_loop_and_its_counters():
     pairs, _ = truth(c)
     assert _holds(box.t, pairs[0][0]) and _holds(box.s, pairs[0][1])
     assert _holds(box.point[0], 1) and _holds(box.point[1], sp.Rational(9, 7))
+    (same,) = cubic_loop(RationalBezier(c.points, [2, 2, 2, 2]), TOLQ)  # equal weights: the same polynomial curve
+    assert [state(x) for x in (same.t, same.s, *same.point)] == [state(x) for x in (box.t, box.s, *box.point)]
+
+
+# ------------------------------------------------------------------------------------------------
+SPLITS = (fmpq(1, 4), fmpq(1, 2), fmpq(3, 4))
+
+
+def oracle_double_points(c: RationalBezier, splits=SPLITS) -> list:
+    """The exact oracle's double points t < m < s of c for each split m: the common points of c on [0, m] and
+    c on [m, 1] (certify.oracle, resultants) other than their shared end, as whole-curve (t, s) balls with
+    the oracle's transversality verdict. Finds every double point that straddles one of the splits."""
+    out = []
+    for m in splits:
+        res = oracle_intersect(c.restrict(0, m), c.restrict(m, 1))
+        assert res.complete
+        for p in res.points:
+            if p.on_overlap:  # the shared end c(m), on the common component t = s of the two pieces
+                continue
+            u, v = p.ball(200)
+            with ctx.workprec(300):
+                t, s = arb(m) * u, arb(m) + arb(1 - m) * v
+            if not any(t.overlaps(x[0]) and s.overlaps(x[1]) for x in out):
+                out.append((t, s, p.transversal))
+    return out
+
+
+def check_oracle(c: RationalBezier) -> str:
+    """The closed form's answer on c against the oracle: "fallback", "none", "loop" (found by the oracle
+    too) or "loop unseen" (its double point straddles no split: the oracle cannot see it)."""
+    got = cubic_loop(c, TOLQ)
+    if got is None:
+        return "fallback"
+    found = oracle_double_points(c)
+    if not got:
+        assert found == [], (c, found)
+        return "none"
+    (box,) = got
+    assert len(found) <= 1
+    if not found:
+        assert not any(box.t.upper() < m < box.s.lower() for m in SPLITS)
+        return "loop unseen"
+    t, s, transversal = found[0]
+    assert transversal is True and box.status == "unique"
+    assert box.t.contains(t) and box.s.contains(s), (c, box, found)
+    return "loop"
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_random_integer_cubics_against_the_oracle(seed):
+    rng = random.Random(100 + seed)
+    pts = [[rng.randint(-6, 6), rng.randint(-6, 6)] for _ in range(4)]
+    check_oracle(RationalBezier(pts))
+
+
+@pytest.mark.parametrize("sigma, pi", [("1", "0.2499999999999999999999"), ("1.1", "0.3"), ("0.8", "0.1"),
+                                       ("0.5", "-1e-12"), ("1", "0.26")])
+def test_designed_loops_against_the_oracle(sigma, pi):
+    assert check_oracle(from_roots(sigma, pi)) == ("none" if float(Fraction(pi)) < 0 or pi == "0.26" else "loop")
+
+
+@pytest.mark.slow
+def test_many_random_cubics_against_the_oracle():
+    rng = random.Random(77)
+    seen = {"fallback": 0, "none": 0, "loop": 0, "loop unseen": 0}
+    for _ in range(1000):
+        pts = [[rng.randint(-20, 20), rng.randint(-20, 20)] for _ in range(4)]
+        seen[check_oracle(RationalBezier(pts))] += 1
+    assert seen["none"] > 500 and seen["loop"] > 60, seen
 
 
 # ------------------------------------------------------------------------------------------------
@@ -234,16 +305,20 @@ def _same_records(on, off, with_truth: bool):
     keys = [[(x.a, x.b, x.status, x.join) for x in r.intersections] for r in (on, off)]
     assert keys[0] == keys[1]
     assert on.overlaps == off.overlaps == []
+    seen = 0
     for x, y in zip(on.intersections, off.intersections):
         if x.a != x.b:
             assert x.state() == y.state()  # pair tasks are untouched
             continue
         assert x.t.overlaps(y.t) and x.s.overlaps(y.s) and x.point[0].overlaps(y.point[0])
-        if with_truth:
-            pairs, _ = truth(on.curves[x.a])
-            assert len(pairs) == 1
-            for box in (x, y):
-                assert _holds(box.t, pairs[0][0]) and _holds(box.s, pairs[0][1])
+        if with_truth:  # the oracle's double point, when it straddles a split, lies in both boxes
+            found = oracle_double_points(on.curves[x.a])
+            assert len(found) <= 1
+            seen += len(found)
+            for t, s, transversal in found:
+                assert transversal is True
+                assert all(box.t.contains(t) and box.s.contains(s) for box in (x, y))
+    assert not with_truth or seen >= 0.9 * len(on.self_intersections) > 0
     assert on.stats["self_closed_form"] > 0 and off.stats["self_closed_form"] == 0
     assert on.stats["intersect_calls"] < off.stats["intersect_calls"]
 
@@ -257,5 +332,5 @@ def test_arrange_same_records_with_and_without_the_closed_form(monkeypatch):
 @pytest.mark.slow
 @pytest.mark.parametrize("seed", range(3))
 def test_arrange_same_records_with_truth(seed, monkeypatch):
-    on, off = _on_and_off(short_cubics(300, seed=10 + seed), monkeypatch)
+    on, off = _on_and_off(short_cubics(1000, seed=10 + seed), monkeypatch)
     _same_records(on, off, with_truth=True)
