@@ -8,6 +8,16 @@ roots as auxiliaries with their facts, the negated formula last) and checks ever
 integer/rational arithmetic: no floating point, no solver, the standard library only and nothing else of
 certify (a test enforces the imports).  Anything it does not understand is ``rejected: reason``.
 
+What a checked certificate proves, by verdict:
+
+* ``proved`` (``forall``/``identity``): a domain point counts, and every case's proof refutes its facts, so
+  the formula holds wherever the texts are defined and the domain holds;
+* ``proved`` (``exists``): the witness counts and makes the formula true;
+* ``refuted``: the counterexample counts and makes the formula false (``exists``: a proof, as for ``proved``,
+  that the formula fails at every point that counts);
+* ``erratum`` / ``conditional``: the counterexample, and a proof of the correction / of the claim with its
+  condition; a lemma (``uses``) is only a claim whose own certificate is checked and ``proved``.
+
 Run: ``python -m certify.check DIR [--ledger PROOFS_CLAIMS_DIR] [--json]``; exit status 0 iff all checked.
 """
 from __future__ import annotations
@@ -24,7 +34,7 @@ from fractions import Fraction
 
 FORMAT, VERSION = "certify-certificate", 1
 LIMITS = {"text": 20000, "nodes": 5000, "digits": 100, "exponent": 100, "root": 32, "bits": 4096,
-          "terms": 300000, "cases": 4096, "depth": 400}
+          "terms": 300000, "cases": 4096, "depth": 400, "poly": 10 ** 8}
 FUNCS = {"sqrt": (1, 1), "root": (2, 2), "Abs": (1, 1), "Min": (1, 64), "Max": (1, 64), "Rational": (1, 2),
          "diff": (2, 5), "Eq": (2, 2), "Ne": (2, 2), "And": (1, 999), "Or": (1, 999), "Not": (1, 1),
          "Implies": (2, 2)}
@@ -109,11 +119,7 @@ def pvars(p):
 
 
 def pdiff(p, x):
-    r = {}
-    for m, c in p.items():
-        e = dict(m).get(x, 0)
-        r = padd(r, {mono(dict(m) | {x: e - 1}): c * e} if e else {})
-    return r
+    return {mono(dict(m) | {x: e - 1}): c * e for m, c in p.items() if (e := dict(m).get(x, 0))}
 
 
 def psubst(p, x, q):
@@ -133,10 +139,6 @@ def primitive(p):
     c = Fraction(math.gcd(*(c.numerator for _, c in items)), math.lcm(*(c.denominator for _, c in items)))
     c *= 1 if items[0][1] > 0 else -1
     return c, tuple((m, v / c) for m, v in items)
-
-
-def canon(p):
-    return primitive(p)[1] if p else ()
 
 
 def expand(factors):
@@ -172,50 +174,53 @@ def read(text, aux: bool = False):
     except (SyntaxError, ValueError, RecursionError, MemoryError) as exc:
         raise Reject(f"cannot parse {text[:60]!r}: {exc}") from None
     need(sum(1 for _ in ast.walk(node)) <= LIMITS["nodes"], "formula too large")
-    return _tree(node, src, aux, 0)
 
+    def tree(n, depth):
+        need(depth < 60, "formula nested too deeply")
+        d = depth + 1
+        if isinstance(n, ast.Constant):
+            if n.value is True or n.value is False:
+                return ("T",) if n.value else ("F",)
+            need(type(n.value).__name__ in ("int", "float"), f"unsupported literal {n.value!r}")  # value unused
+            return ("n", literal(ast.get_source_segment(src, n)))
+        if isinstance(n, ast.Name):
+            need(allowed_name(n.id, aux), f"name {n.id!r} not allowed")
+            return ("v", n.id)
+        if isinstance(n, ast.UnaryOp) and isinstance(n.op, (ast.USub, ast.UAdd)):
+            return ("neg", tree(n.operand, d)) if isinstance(n.op, ast.USub) else tree(n.operand, d)
+        if isinstance(n, ast.BinOp) and isinstance(n.op, ast.Pow):
+            return ("**", tree(n.left, d), tree(n.right, d))
+        if isinstance(n, ast.BinOp):
+            add = isinstance(n.op, (ast.Add, ast.Sub))
+            group = (ast.Add, ast.Sub) if add else (ast.Mult, ast.Div)
+            need(isinstance(n.op, group), f"operator {type(n.op).__name__} not allowed")
+            items = []  # a long chain a + b - c ... is one level: a balanced tree of signed terms / factors
+            while isinstance(n, ast.BinOp) and isinstance(n.op, group):
+                t = tree(n.right, d)
+                if isinstance(n.op, (ast.Sub, ast.Div)):
+                    t = ("neg", t) if add else ("/", ("n", Fraction(1)), t)
+                items.append(t)
+                n = n.left
+            items.append(tree(n, d))
+            return balanced("+" if add else "*", items[::-1])
+        if isinstance(n, ast.Compare):
+            need(len(n.ops) == 1 and type(n.ops[0]) in RELS, "only one of < <= > >= per relation (write Eq/Ne)")
+            return (RELS[type(n.ops[0])], tree(n.left, d), tree(n.comparators[0], d))
+        if isinstance(n, ast.Call) and isinstance(n.func, ast.Name) and n.func.id in FUNCS and not n.keywords:
+            f, (lo, hi) = n.func.id, FUNCS[n.func.id]
+            need(lo <= len(n.args) <= hi and not any(isinstance(a, ast.Starred) for a in n.args),
+                 f"{f} takes {lo}..{hi} arguments")
+            args = [tree(a, d) for a in n.args]
+            if f == "Rational":
+                vals = [const(a) for a in args]
+                need(None not in vals and vals[-1] != 0, "Rational(p, q) needs constants, q != 0")
+                return ("n", vals[0] / (vals[1] if len(vals) == 2 else 1))
+            need(f != "diff" or all(a[0] == "v" for a in args[1:]),
+                 "diff(expr, x, ...) differentiates by variable names")
+            return (f, *args)
+        raise Reject(f"{type(n).__name__} is not part of the formula language")
 
-def _tree(n, src, aux, depth):
-    need(depth < 60, "formula nested too deeply")
-    rec = lambda x: _tree(x, src, aux, depth + 1)  # noqa: E731
-    if isinstance(n, ast.Constant):
-        if n.value is True or n.value is False:
-            return ("T",) if n.value else ("F",)
-        need(type(n.value).__name__ in ("int", "float"), f"unsupported literal {n.value!r}")  # value unused
-        return ("n", literal(ast.get_source_segment(src, n)))
-    if isinstance(n, ast.Name):
-        need(allowed_name(n.id, aux), f"name {n.id!r} not allowed")
-        return ("v", n.id)
-    if isinstance(n, ast.UnaryOp) and isinstance(n.op, (ast.USub, ast.UAdd)):
-        return ("neg", rec(n.operand)) if isinstance(n.op, ast.USub) else rec(n.operand)
-    if isinstance(n, ast.BinOp) and isinstance(n.op, ast.Pow):
-        return ("**", rec(n.left), rec(n.right))
-    if isinstance(n, ast.BinOp):
-        group = (ast.Add, ast.Sub) if isinstance(n.op, (ast.Add, ast.Sub)) else (ast.Mult, ast.Div)
-        need(isinstance(n.op, group), f"operator {type(n.op).__name__} not allowed")
-        items = []  # a long chain a + b - c ... is one level: a balanced tree of signed terms / factors
-        while isinstance(n, ast.BinOp) and isinstance(n.op, group):
-            items.append((isinstance(n.op, (ast.Sub, ast.Div)), rec(n.right)))
-            n = n.left
-        items.append((False, rec(n)))
-        inv = (lambda t: ("neg", t)) if group[0] is ast.Add else (lambda t: ("/", ("n", Fraction(1)), t))
-        return balanced("+" if group[0] is ast.Add else "*", [inv(t) if i else t for i, t in reversed(items)])
-    if isinstance(n, ast.Compare):
-        need(len(n.ops) == 1 and type(n.ops[0]) in RELS, "only one of < <= > >= per relation (write Eq/Ne)")
-        return (RELS[type(n.ops[0])], rec(n.left), rec(n.comparators[0]))
-    if isinstance(n, ast.Call) and isinstance(n.func, ast.Name) and n.func.id in FUNCS and not n.keywords:
-        lo, hi = FUNCS[n.func.id]
-        need(lo <= len(n.args) <= hi and not any(isinstance(a, ast.Starred) for a in n.args),
-             f"{n.func.id} takes {lo}..{hi} arguments")
-        args = [rec(a) for a in n.args]
-        if n.func.id == "Rational":
-            vals = [const(a) for a in args]
-            need(None not in vals and vals[-1] != 0, "Rational(p, q) needs constants, q != 0")
-            return ("n", vals[0] / (vals[1] if len(vals) == 2 else 1))
-        need(n.func.id != "diff" or all(a[0] == "v" for a in args[1:]),
-             "diff(expr, x, ...) differentiates by variable names")
-        return (n.func.id, *args)
-    raise Reject(f"{type(n).__name__} is not part of the formula language")
+    return tree(node, 0)
 
 
 def balanced(op, xs):
@@ -267,10 +272,17 @@ def names(t):
     return {n[1] for n in walk(t) if n[0] == "v"}
 
 
+def replace(t, old, new):
+    """``t`` with every subtree equal to ``old`` replaced by ``new``."""
+    if t[0] == old[0] and t == old:
+        return new
+    if t[0] in ("n", "v", "T", "F"):
+        return t
+    return (t[0], *(replace(a, old, new) for a in t[1:]))
+
+
 def subst(t, env):
-    """Replace variables by trees (``env``) and nodes by nodes (``env`` keyed by tree)."""
-    if t in env:
-        return env[t]
+    """``t`` with its variables replaced by trees (``env``: name -> tree)."""
     if t[0] in ("n", "v", "T", "F"):
         return env.get(t[1], t) if t[0] == "v" else t
     return (t[0], *(subst(a, env) for a in t[1:]))
@@ -293,19 +305,17 @@ def resolve(formula: str, domain: list, kind: str = "forall"):
             boolean(t)
             rest.append(t)
     boolean(ftree)
-    full, state = {}, {}
+    full = {}
 
-    def expand_def(name):
-        need(state.get(name) != 1, f"cyclic definitions through {name!r}")
-        if state.get(name) != 2:
-            state[name] = 1
+    def expand_def(name, path):
+        need(name not in path, f"cyclic definitions through {name!r}")
+        if name not in full:
             uses = names(defs[name]) & set(defs)
-            for d in sorted(uses):
-                expand_def(d)
-            full[name], state[name] = subst(defs[name], {d: full[d] for d in uses}), 2
+            full[name] = subst(defs[name], {d: expand_def(d, path | {name}) for d in sorted(uses)})
+        return full[name]
 
     for name in defs:
-        expand_def(name)
+        expand_def(name, frozenset())
     need(not any(n[0] == "diff" and names(n) & set(defs) for t in [ftree] + rest for n in walk(t)),
          "diff(...) of a defined auxiliary is not allowed (write the expression out)")
     cons, form = [subst(t, full) for t in rest], subst(ftree, full)
@@ -353,14 +363,6 @@ def nnf(t, neg=False):
     if k in ("T", "F"):
         return ("T",) if (k == "T") != neg else ("F",)
     return (NEGATE[k], t[1], t[2]) if neg else t
-
-
-def replace(t, node, new):
-    if t[0] == node[0] and t == node:
-        return new
-    if t[0] in ("n", "v", "T", "F"):
-        return t
-    return (t[0], *(replace(a, node, new) for a in t[1:]))
 
 
 def total(t):
@@ -414,8 +416,11 @@ class Aux:
 
 
 def rat(t, aux, state):
-    """The tree as ``(N, {D: e})``: ``N / prod D**e``, the ``D`` primitive polynomials (``canon``)."""
-    k, r = t[0], (lambda x: rat(x, aux, state))  # noqa: E731
+    """The tree as ``(N, {D: e})``: ``N / prod D**e``, the ``D`` primitive polynomials (``primitive``)."""
+    def r(x):
+        return rat(x, aux, state)
+
+    k = t[0]
     if k in ("n", "v"):
         return (pconst(t[1]) if k == "n" else pvar(t[1])), {}
     if k == "neg":
@@ -531,10 +536,13 @@ def facts_of(t, aux, state):
         parts = [facts_of(a, aux, state) for a in t[1:]]
         return [x for p in parts for x in p] if k == "And" else [] if k == "T" else [("or", parts)]
     n, f = rat(("-", t[1], t[2]), aux, state)
-    s, how = pmul(n, odd(f)), (k, n, f)
-    p, op = {">=": (s, ">="), ">": (s, ">"), "<=": (pscale(s, -1), ">="), "<": (pscale(s, -1), ">"),
-             "Eq": (n, "="), "Ne": (pmul(n, n), ">")}[k]
-    return [("a", p, op, how)]
+    how = (k, n, f)
+    if k == "Eq":
+        return [("a", n, "=", how)]
+    if k == "Ne":
+        return [("a", pmul(n, n), ">", how)]
+    s = pmul(n, odd(f))  # N * D_odd has the sign of N / D
+    return [("a", s if k in (">=", ">") else pscale(s, -1), ">=" if k in (">=", "<=") else ">", how)]
 
 
 class State:
@@ -556,41 +564,39 @@ class State:
 def poly(text):
     """A polynomial of a certificate: terms ``c*x**e*y...`` joined by ``+``/``-`` (``c`` may be ``p/q``),
     read token by token (``tokenize``), numbers exactly from their text."""
-    need(isinstance(text, str) and len(text) <= 50 * LIMITS["text"] * 100, "a polynomial must be a string")
+    need(isinstance(text, str) and len(text) <= LIMITS["poly"], "a polynomial must be a string")
     try:
         toks = [(t.type, t.string) for t in tokenize.generate_tokens(io.StringIO(text).readline)
-                if t.type not in (tokenize.NEWLINE, tokenize.NL, tokenize.ENDMARKER)] + [(None, "+")]
+                if t.type not in (tokenize.NEWLINE, tokenize.NL, tokenize.ENDMARKER)]
     except (tokenize.TokenError, SyntaxError) as exc:
         raise Reject(f"cannot read polynomial: {exc}") from None
-    out, i, n = {}, 0, len(toks) - 1
-    sign = -1 if toks[0][1] == "-" else 1
-    i += toks[0][1] in "+-" and n > 0
+    toks.append((None, "end of text"))
+    out, sign, i = {}, -1 if toks[0][1] == "-" else 1, int(toks[0][1] in ("+", "-"))
     while True:
         coef, m = Fraction(sign), {}
-        while True:  # a term: factors joined by * and / (a number only)
-            need(i < n and toks[i][0] in (tokenize.NUMBER, tokenize.NAME), "a term must be numbers and names")
-            (kind, tok), e = toks[i], 1
-            if toks[i + 1][1] == "**":
-                need(i + 2 < n and toks[i + 2][0] == tokenize.NUMBER, "an exponent must be a number")
-                e = literal(toks[i + 2][1])
+        while True:  # a term: factors x**e joined by *, each factor divided by a number at most once
+            kind, tok = toks[i]
+            need(kind in (tokenize.NUMBER, tokenize.NAME), "a term must be numbers and names")
+            e, i = 1, i + 1
+            if toks[i][1] == "**":
+                need(toks[i + 1][0] == tokenize.NUMBER, "an exponent must be a number")
+                e, i = literal(toks[i + 1][1]), i + 2
                 need(e.denominator == 1 and 0 <= e <= 1000, "exponents are integers 0..1000")
-                e, i = int(e), i + 2
-            i += 1
             if kind == tokenize.NUMBER:
-                coef *= literal(tok) ** e
+                coef *= literal(tok) ** int(e)
             else:
                 need(allowed_name(tok, True), f"name {tok!r} not allowed")
-                m[tok] = m.get(tok, 0) + e
+                m[tok] = m.get(tok, 0) + int(e)
             if toks[i][1] == "/":
-                need(i + 1 < n and toks[i + 1][0] == tokenize.NUMBER, "division by numbers only")
-                d = literal(toks[i + 1][1])
+                need(toks[i + 1][0] == tokenize.NUMBER, "division by numbers only")
+                d, i = literal(toks[i + 1][1]), i + 2
                 need(d != 0, "division by zero")
-                coef, i = coef / d, i + 2
-            if toks[i][1] != "*" or i == n:
+                coef /= d
+            if toks[i][1] != "*":
                 break
             i += 1
         out = padd(out, {mono(m): coef})
-        if i == n:
+        if toks[i][0] is None:
             return out
         need(toks[i][1] in ("+", "-"), f"unexpected {toks[i][1]!r} in a polynomial")
         sign, i = (-1 if toks[i][1] == "-" else 1), i + 1
@@ -619,7 +625,10 @@ def number(x):
 def prove(p, state, aux, lemmas, depth=0):
     """Check that proof ``p`` derives a contradiction from ``state``."""
     need(isinstance(p, dict) and depth < LIMITS["depth"], "a proof step must be an object")
-    sub = lambda q, s: prove(q, s, aux, lemmas, depth + 1)  # noqa: E731
+
+    def sub(q, s):
+        return prove(q, s, aux, lemmas, depth + 1)
+
     if "psatz" in p:
         return psatz(p, state.facts)
     if "bernstein" in p:
@@ -748,13 +757,12 @@ def bernstein(p, facts):
         bs.append([(frac(b[x][0]), frac(b[x][1])) for x in xs])
         need(all(lo < hi for lo, hi in bs[-1]), "a box must have lo < hi in every variable")
     hull = [(min(b[k][0] for b in bs), max(b[k][1] for b in bs)) for k in range(len(xs))]
+    bounds = [primitive(g[1]) for g in facts if g[0] == "a" and g[2] in (">=", ">") and g[1]]
     for x, (lo, hi) in zip(xs, hull):
-        for bound in (padd(pvar(x), pconst(lo), -1), padd(pconst(hi), pvar(x), -1)):
-            need(any(g[0] == "a" and g[2] in (">=", ">") and g[1] and canon(g[1]) == canon(bound)
-                     and primitive(g[1])[0] * primitive(bound)[0] > 0 for g in facts),
-                 f"the range of {x} is not a fact")
-    vol = lambda b: math.prod(hi - lo for lo, hi in b)  # noqa: E731
-    need(sum(map(vol, bs)) == vol(hull), "the boxes do not cover their hull")
+        for c, q in map(primitive, (padd(pvar(x), pconst(lo), -1), padd(pconst(hi), pvar(x), -1))):
+            need(any(q == q2 and c * c2 > 0 for c2, q2 in bounds), f"the range of {x} is not a fact")
+    volumes = [math.prod(hi - lo for lo, hi in b) for b in bs + [hull]]
+    need(sum(volumes[:-1]) == volumes[-1], "the boxes do not cover their hull")
     need(all(any(a[1] <= c[0] or c[1] <= a[0] for a, c in zip(bs[i], bs[j])) for i in range(len(bs))
              for j in range(i)), "two boxes overlap")
     for b in bs:
@@ -785,11 +793,12 @@ def bernstein_coefficients(p, xs, box):
 # --- exact points: rational or algebraic coordinates, evaluated by rational interval arithmetic -----------
 
 class Unsure(Exception):
-    """The interval at this precision does not decide."""
+    """The intervals at this precision do not decide."""
 
 
-class Undefined(Exception):
-    """An operation is certainly undefined at the point."""
+UNDEFINED = "the formula is undefined at the point"
+SIGNS = {">=": lambda x: x >= 0, ">": lambda x: x > 0, "<=": lambda x: x <= 0, "<": lambda x: x < 0,
+         "Eq": lambda x: x == 0, "Ne": lambda x: x != 0}
 
 
 def uv(p, x):
@@ -815,12 +824,26 @@ def sturm_count(p, lo, hi):
 
     def changes(x):
         s = [v for v in (uv(q, x) for q in seq) if v]
-        return sum(1 for a, b in zip(s, s[1:]) if a * b < 0)
+        return sum(1 for i in range(len(s) - 1) if s[i] * s[i + 1] < 0)
     return changes(lo) - changes(hi)
 
 
+def imul(a, b):
+    ps = [x * y for x in a for y in b]
+    return min(ps), max(ps)
+
+
+def inv(a):
+    need(a != (0, 0), UNDEFINED)
+    if a[0] <= 0 <= a[1]:
+        raise Unsure()
+    return 1 / a[1], 1 / a[0]
+
+
 class Point:
-    """Values of the variables: rationals exactly, algebraic numbers as refinable isolating intervals."""
+    """Values of the variables: rationals exactly, algebraic numbers as refinable isolating intervals; the
+    number and formula trees evaluated there as intervals ``(lo, hi)`` with rational ends narrower than
+    ``2**-prec`` (``lo == hi`` when exact)."""
 
     def __init__(self, values):
         need(isinstance(values, dict), "a point is {var: value}")
@@ -839,9 +862,10 @@ class Point:
             need(uv(p, lo) * uv(p, hi) < 0, f"the polynomial of {k} must change sign over its interval")
             self.alg[k] = [p, lo, hi]
 
-    def env(self, prec):
-        out = {k: (v, v) for k, v in self.exact.items()}
-        for k, a in self.alg.items():  # bisection, keeping the sign change
+    def refine(self, prec):
+        """Narrow the algebraic values to width ``2**-prec`` (bisection, keeping the sign change)."""
+        self.prec, self.env = prec, {k: (v, v) for k, v in self.exact.items()}
+        for k, a in self.alg.items():
             p, lo, hi = a
             while hi - lo > Fraction(1, 2 ** prec):
                 mid = (lo + hi) / 2
@@ -853,108 +877,88 @@ class Point:
                 else:
                     lo = mid
             a[1], a[2] = lo, hi
-            out[k] = (lo, hi)
-        return out
+            self.env[k] = (lo, hi)
 
+    def ev(self, t):
+        """The interval of a number tree."""
+        k = t[0]
+        if k == "n":
+            return t[1], t[1]
+        if k == "v":
+            need(t[1] in self.env, f"the point gives no value for {t[1]!r}")
+            return self.env[t[1]]
+        if k == "neg":
+            lo, hi = self.ev(t[1])
+            return -hi, -lo
+        if k in ("+", "-", "*", "/"):
+            a, b = self.ev(t[1]), self.ev(t[2])
+            if k in ("+", "-"):
+                return (a[0] + b[0], a[1] + b[1]) if k == "+" else (a[0] - b[1], a[1] - b[0])
+            return imul(a, inv(b) if k == "/" else b)
+        if k == "**":
+            x = const(t[2])
+            if x is None:  # c**x, c a positive constant: x must be rational at the point
+                lo, hi = self.ev(t[2])
+                need(lo == hi and abs(lo.numerator) <= LIMITS["exponent"], "irrational exponent at a point")
+                x, b = lo, (const(t[1]), const(t[1]))
+            else:
+                b = self.ev(t[1])
+            need(abs(x.numerator) <= LIMITS["exponent"] or b[0] == b[1], "exponent too large")
+            b, r = (self.root(b, x.denominator) if x.denominator > 1 else b), (Fraction(1), Fraction(1))
+            for _ in range(abs(x.numerator)):
+                r = imul(r, b)
+            return inv(r) if x < 0 else r
+        if k in ("sqrt", "root"):
+            return self.root(self.ev(t[1]), 2 if k == "sqrt" else int(const(t[2])))
+        if k == "Abs":
+            lo, hi = self.ev(t[1])
+            return max(lo, -hi, 0), max(-lo, hi)
+        if k in ("Min", "Max"):
+            vs, f = [self.ev(a) for a in t[1:]], (min if k == "Min" else max)
+            return f(v[0] for v in vs), f(v[1] for v in vs)
+        if k == "diff":  # the derivative, a rational function, evaluated as a tree of its terms
+            n, fs = rat(t, Aux(), State([], set()))
+            return self.ev(("/", self.tree(n), self.tree(expand(fs))))
+        raise Reject(f"cannot evaluate {k}")
 
-def imul(a, b):
-    ps = [x * y for x in a for y in b]
-    return min(ps), max(ps)
+    @staticmethod
+    def tree(p):
+        powers = {m: [("**", ("v", v), ("n", Fraction(e))) for v, e in m] for m in p}
+        return balanced("+", [ZERO] + [balanced("*", [("n", c), *powers[m]]) for m, c in p.items()])
 
-
-def inv(a):
-    if a[0] <= 0 <= a[1]:
-        raise Undefined() if a == (0, 0) else Unsure()
-    return 1 / a[1], 1 / a[0]
-
-
-def ev(t, env, prec):
-    """Interval ``(lo, hi)`` of a number tree at the point; ``lo == hi`` when exact."""
-    k, e = t[0], (lambda x: ev(x, env, prec))  # noqa: E731
-    if k == "n":
-        return t[1], t[1]
-    if k == "v":
-        need(t[1] in env, f"the point gives no value for {t[1]!r}")
-        return env[t[1]]
-    if k == "neg":
-        lo, hi = e(t[1])
-        return -hi, -lo
-    if k in ("+", "-", "*", "/"):
-        a, b = e(t[1]), e(t[2])
-        if k in ("+", "-"):
-            return (a[0] + b[0], a[1] + b[1]) if k == "+" else (a[0] - b[1], a[1] - b[0])
-        return imul(a, inv(b) if k == "/" else b)
-    if k == "**":
-        x = const(t[2])
-        if x is None:  # c**x, c a positive constant: x must be rational at the point
-            lo, hi = e(t[2])
-            need(lo == hi and abs(lo.numerator) <= LIMITS["exponent"], "irrational exponent at a point")
-            x, b = lo, (const(t[1]), const(t[1]))
-        else:
-            b = e(t[1])
-        need(abs(x.numerator) <= LIMITS["exponent"] or b[0] == b[1], "exponent too large")
-        b, r = (_root(b, x.denominator, prec) if x.denominator > 1 else b), (Fraction(1), Fraction(1))
-        for _ in range(abs(x.numerator)):
-            r = imul(r, b)
-        return inv(r) if x < 0 else r
-    if k in ("sqrt", "root"):
-        return _root(e(t[1]), 2 if k == "sqrt" else int(const(t[2])), prec)
-    if k == "Abs":
-        lo, hi = e(t[1])
-        return max(lo, -hi, 0), max(-lo, hi)
-    if k in ("Min", "Max"):
-        vs, f = [e(a) for a in t[1:]], (min if k == "Min" else max)
-        return f(v[0] for v in vs), f(v[1] for v in vs)
-    if k == "diff":
-        n, fs = rat(t, Aux(), State([], set()))
-        tree = lambda p: balanced("+", [ZERO] + [balanced("*", [("n", c)] + [  # noqa: E731
-            ("**", ("v", v), ("n", Fraction(x))) for v, x in m]) for m, c in p.items()])
-        return e(("/", tree(n), tree(expand(fs))))
-    raise Reject(f"cannot evaluate {k}")
-
-
-def _root(iv, k, prec):
-    lo, hi = iv
-    if hi < 0:
-        raise Undefined()
-    if lo < 0:
-        raise Unsure()
-    a, b = iroot(lo.numerator, k), iroot(lo.denominator, k)
-    if lo == hi and a ** k == lo.numerator and b ** k == lo.denominator:
-        return Fraction(a, b), Fraction(a, b)
-    s = 2 ** prec
-    return Fraction(iroot(math.floor(lo * s ** k), k), s), Fraction(iroot(math.ceil(hi * s ** k), k) + 1, s)
-
-
-def truth(t, env, prec):
-    """True / False of a formula in negation normal form at the point (Unsure, Undefined as exceptions)."""
-    k = t[0]
-    if k in ("T", "F"):
-        return k == "T"
-    if k in ("And", "Or"):
-        vals, unsure = [], False
-        for a in t[1:]:
-            try:
-                vals.append(truth(a, env, prec))
-            except Unsure:
-                unsure = True
-        if (k == "And" and False in vals) or (k == "Or" and True in vals):
-            return k == "Or"
-        if unsure:
+    def root(self, iv, k):
+        lo, hi = iv
+        need(hi >= 0, UNDEFINED)
+        if lo < 0:
             raise Unsure()
-        return k == "And"
-    lo, hi = ev(("-", t[1], t[2]), env, prec)
-    if k in ("Eq", "Ne"):
-        if lo <= 0 <= hi and lo != hi:
+        a, b = iroot(lo.numerator, k), iroot(lo.denominator, k)
+        if lo == hi and a ** k == lo.numerator and b ** k == lo.denominator:
+            return Fraction(a, b), Fraction(a, b)
+        s = 2 ** self.prec
+        return Fraction(iroot(math.floor(lo * s ** k), k), s), Fraction(iroot(math.ceil(hi * s ** k), k) + 1, s)
+
+    def truth(self, t):
+        """True / False of a formula in negation normal form, or :class:`Unsure`."""
+        k = t[0]
+        if k in ("T", "F"):
+            return k == "T"
+        if k in ("And", "Or"):  # decided by one false conjunct / true disjunct, even if others are unsure
+            vals, unsure = [], False
+            for a in t[1:]:
+                try:
+                    vals.append(self.truth(a))
+                except Unsure:
+                    unsure = True
+            if (k == "Or") in vals:
+                return k == "Or"
+            if unsure:
+                raise Unsure()
+            return k == "And"
+        lo, hi = self.ev(("-", t[1], t[2]))
+        holds = SIGNS[k]
+        if holds(lo) != holds(hi) or (k in ("Eq", "Ne") and lo < 0 < hi):
             raise Unsure()
-        return (lo == hi == 0) == (k == "Eq")
-    if k in (">", "<="):
-        lo, hi, k = -hi, -lo, {">": "<", "<=": ">="}[k]
-    if (k == ">=" and lo >= 0) or (k == "<" and hi < 0):
-        return True
-    if (k == ">=" and hi < 0) or (k == "<" and lo >= 0):
-        return False
-    raise Unsure()
+        return holds(lo)
 
 
 def at_point(values, cons, conds, form, want):
@@ -962,14 +966,12 @@ def at_point(values, cons, conds, form, want):
     formula has truth value ``want`` there (``None``: only that it counts)."""
     point = Point(values)
     for prec in (64, 256, 1024, 4096):
-        env = point.env(prec)
+        point.refine(prec)
         try:
             for t in conds + cons:
-                need(truth(nnf(t), env, prec), "the point is not in the domain (or the formula is undefined there)")
-            need(want is None or truth(nnf(form), env, prec) == want, f"the formula is not {want} at the point")
+                need(point.truth(nnf(t)), "the point is not in the domain (or the formula is undefined there)")
+            need(want is None or point.truth(nnf(form)) == want, f"the formula is not {want} at the point")
             return
-        except Undefined:
-            raise Reject("the formula is undefined at the point") from None
         except Unsure:
             continue
     raise Reject("cannot decide the point's truth values exactly")
@@ -989,8 +991,8 @@ def reduce_claim(text, lemmas=None, negate=False):
         lc, ld, lf, _ = resolve(v["formula"], v["domain"], v.get("kind", "forall"))
         inst += [subst(("And", ("T",), *(nnf(c) for c in lc + ld)), env), subst(nnf(lf), env)]
     mine = {n for t in cons + conds + [goal] for n in walk(t)}
-    need(all(n[0] not in ("Abs", "Min", "Max") or n in mine or all(map(total, n[1:])) for t in inst for n in walk(t)),
-         "a lemma's Abs/Min/Max of partial arguments (not in the claim) is not supported")
+    for n in (n for t in inst for n in walk(t) if n[0] in ("Abs", "Min", "Max") and n not in mine):
+        need(all(map(total, n[1:])), "a lemma's Abs/Min/Max of partial arguments (not in the claim) is not supported")
     nc, nd, out = len(cons), len(conds), []
     for cf, ts in split_cases(cons + conds + [goal] + inst):
         aux, state = Aux(), State([], set())
