@@ -21,6 +21,12 @@ def pstr(p: dict) -> str:
     return text[2:] if text.startswith("+ ") else "-" + text[2:]
 
 
+def canon(p: dict) -> tuple:
+    """The primitive part of ``p`` (coprime integers, first term positive; ``()`` for 0): equal for
+    polynomials that differ by a non-zero constant factor."""
+    return C.primitive(p)[1] if p else ()
+
+
 def degree(p: dict) -> int:
     return max((sum(e for _, e in m) for m in p), default=0)
 

@@ -11,9 +11,8 @@ import time
 from fractions import Fraction
 
 from .... import check as C
-from ....check import canon
 from . import lp
-from .polys import degree, monomials_upto, pstr
+from .polys import canon, degree, monomials_upto, pstr
 
 
 class OutOfTime(Exception):
