@@ -165,8 +165,8 @@ def allowed_name(s, aux):
             and (not s.startswith("_") or (aux and s[1:].isdigit())))
 
 
-def read(text, aux: bool = False):
-    """The tree of one text of the formula language (``aux``: names ``_k`` of auxiliaries allowed)."""
+def read(text):
+    """The tree of one text of the formula language."""
     need(isinstance(text, str) and 0 < len(text) <= LIMITS["text"], "a formula must be a non-empty string")
     src = text.replace("\r\n", "\n").replace("\r", "\n").replace("^", "**").strip()
     try:
@@ -184,7 +184,7 @@ def read(text, aux: bool = False):
             need(type(n.value).__name__ in ("int", "float"), f"unsupported literal {n.value!r}")  # value unused
             return ("n", literal(ast.get_source_segment(src, n)))
         if isinstance(n, ast.Name):
-            need(allowed_name(n.id, aux), f"name {n.id!r} not allowed")
+            need(allowed_name(n.id, False), f"name {n.id!r} not allowed")
             return ("v", n.id)
         if isinstance(n, ast.UnaryOp) and isinstance(n.op, (ast.USub, ast.UAdd)):
             return ("neg", tree(n.operand, d)) if isinstance(n.op, ast.USub) else tree(n.operand, d)

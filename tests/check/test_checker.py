@@ -220,6 +220,62 @@ def test_algebraic_point_needs_a_sign_change_over_its_interval():
                                                  witness=cube))
 
 
+def test_refuted_exists_claim_needs_a_proof_that_the_formula_fails_everywhere():
+    # exists x: x**2 < 0 is false; its facts: 0: -x**2 > 0 (the formula itself, not negated);  -x**2 + x**2 = 0
+    claim = {"formula": "x**2 < 0", "domain": [], "kind": "exists"}
+    proof = {"cases": [{"psatz": [{"f": [[0, 1]]}, {"sq": [["1", "x"]]}]}]}
+    assert accepts(cert(claim, "refuted", proof=proof))
+    del proof["cases"][0]["psatz"][1]
+    assert "identity does not hold" in rejects(cert(claim, "refuted", proof=proof))
+    true = {"formula": "x**2 < 1", "domain": [], "kind": "exists"}  # true: no proof of its falsity is accepted
+    assert "identity does not hold" in rejects(cert(true, "refuted", proof={"cases": [
+        {"psatz": [{"f": [[0, 1]]}, {"sq": [["1", "x"]]}]}]}))
+
+
+def test_split_step():
+    ok = {"formula": "t >= 0", "domain": ["t >= 1"]}  # facts 0: t - 1 >= 0, 1: -t > 0; the split adds fact 2
+    pos = {"psatz": [{"f": [[1, 1]]}, {"f": [[2, 1]]}]}  # fact 2: t >= 0;  (-t) + t = 0
+    neg = {"psatz": [{"f": [[2, 1]]}, {"f": [[0, 1]]}, {"c": "1"}]}  # fact 2: -t > 0;  (-t) + (t - 1) + 1 = 0
+    c = cert(ok, proof={"nonempty": {"t": "1"}, "cases": [{"split": "t", "pos": pos, "neg": neg}]})
+    assert accepts(c)
+    swapped = copy.deepcopy(c)
+    swapped["proof"]["cases"][0]["split"] = "-t"  # pos would add -t >= 0, neg t > 0
+    assert "identity does not hold" in rejects(swapped)
+    c["proof"]["cases"][0]["neg"]["psatz"].pop()  # the neg side is checked too
+    assert "identity does not hold" in rejects(c)
+
+
+def test_points_refine_until_decided_and_an_irrational_equality_is_never_decided():
+    sqrt2 = {"x": {"root_of": "x**2 - 2", "interval": ["1", "2"]}}
+    close = {"formula": "x**2 < 2 + 1/10**40", "domain": [], "kind": "exists"}  # needs more than 64 bits
+    assert accepts(cert(close, witness=sqrt2))
+    assert "formula is not True" in rejects(cert({**close, "formula": "x**2 < 2 - 1/10**40"}, witness=sqrt2))
+    exact = {"formula": "Eq(x**2, 2)", "domain": [], "kind": "exists"}  # true, but intervals never show it
+    assert "cannot decide" in rejects(cert(exact, witness=sqrt2))
+
+
+def test_rational_exponent_is_a_root_auxiliary():
+    # x**(3/2) >= 0 for x >= 0: the root r = x**(1/2) has the facts r >= 0, r**2 - x = 0; negated -r**3 > 0
+    text = {"formula": "x**(3/2) >= 0", "domain": ["x >= 0"]}
+    (aux, state, _), = C.reduce_claim(text)[3]
+    r, = state.present
+    kinds = [(f[2], C.pvars(f[1])) for f in state.facts]
+    ir, ineg = kinds.index((">=", {r})), len(kinds) - 1
+    assert ("=", {r, "x"}) in kinds
+    assert state.facts[ineg][1] == C.pscale(C.ppow(C.pvar(r), 3), -1)
+    c = cert(text, proof={"nonempty": {"x": "4"}, "cases": [{"psatz": [{"f": [[ineg, 1]]}, {"f": [[ir, 3]]}]}]})
+    assert accepts(c)
+    c["proof"]["cases"][0]["psatz"][1]["f"] = [[ir, 2]]
+    rejects(c)
+
+
+def test_formula_connectives_reduce_to_the_same_facts():
+    def facts(formula):
+        return [f[:3] for _, s, _ in C.reduce_claim({"formula": formula, "domain": []})[3] for f in s.facts]
+    assert facts("Implies(x >= 1, x**2 >= 1)") == facts("Or(x < 1, x**2 >= 1)")
+    assert facts("Not(x < Rational(1, 3))") == facts("x >= 1/3") == facts("And(True, x >= 1/3)")
+
+
 def test_erratum_needs_a_proved_correction():
     base = {"formula": "t**2 >= t", "domain": ["0 <= t", "t <= 1"]}
     corr = {"formula": "t >= t**2", "domain": ["0 <= t", "t <= 1"]}
