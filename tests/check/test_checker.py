@@ -257,7 +257,7 @@ def test_points_refine_until_decided_and_an_irrational_equality_is_never_decided
 def test_rational_exponent_is_a_root_auxiliary():
     # x**(3/2) >= 0 for x >= 0: the root r = x**(1/2) has the facts r >= 0, r**2 - x = 0; negated -r**3 > 0
     text = {"formula": "x**(3/2) >= 0", "domain": ["x >= 0"]}
-    (aux, state, _), = C.reduce_claim(text)[3]
+    (_, state, _), = C.reduce_claim(text)[3]
     r, = state.present
     kinds = [(f[2], C.pvars(f[1])) for f in state.facts]
     ir, ineg = kinds.index((">=", {r})), len(kinds) - 1
