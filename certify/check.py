@@ -13,10 +13,13 @@ What a checked certificate proves, by verdict:
 * ``proved`` (``forall``/``identity``): a domain point counts, and every case's proof refutes its facts, so
   the formula holds wherever the texts are defined and the domain holds;
 * ``proved`` (``exists``): the witness counts and makes the formula true;
-* ``refuted``: the counterexample counts and makes the formula false (``exists``: a proof, as for ``proved``,
-  that the formula fails at every point that counts);
+* ``refuted``: the counterexample counts and makes the formula false (``exists``: every case's proof
+  refutes its facts, the formula itself the last, so the formula fails at every point that counts);
 * ``erratum`` / ``conditional``: the counterexample, and a proof of the correction / of the claim with its
-  condition; a lemma (``uses``) is only a claim whose own certificate is checked and ``proved``.
+  condition, as for ``proved``.
+
+A proof may use as lemmas only the claims of ``uses`` whose own certificates are checked and ``proved``
+(``forall``/``identity``).
 
 Run: ``python -m certify.check DIR [--ledger PROOFS_CLAIMS_DIR] [--json]``; exit status 0 iff all checked.
 """
