@@ -324,6 +324,17 @@ def test_check_dir_orders_lemmas_and_reports_each_file(tmp_path):
     assert out["a.lemma"].startswith("rejected: ") and "no checked proof" in out["b.main"]
 
 
+def test_lemmas_that_use_each_other_are_rejected(tmp_path):
+    # each proof is valid without its lemma, but a cycle of uses is never a proof order
+    for me, other in (("a.one", "b.two"), ("b.two", "a.one")):
+        c = cert({"formula": "x**2 >= 0", "domain": []}, uses=[other],
+                 proof={"nonempty": {"x": "0"}, "cases": [{"psatz": [{"f": [[0, 1]]}, {"sq": [["1", "x"]]}]}]})
+        c["claim"]["id"] = me
+        (tmp_path / f"{me}.json").write_text(json.dumps(c))
+    out = C.check_dir(str(tmp_path))
+    assert set(out) == {"a.one", "b.two"} and all(v.startswith("rejected: ") for v in out.values()), out
+
+
 @pytest.mark.parametrize("text, value", [
     ("0x1e3", 483), ("0o17", 15), ("0b101", 5), ("1_000", 1000), ("2.97", Fraction(297, 100)),
     ("1e-3", Fraction(1, 1000)), ("1E3", 1000), ("1_0.5", Fraction(21, 2)), (".5", Fraction(1, 2)),
@@ -445,6 +456,7 @@ BAD_CLAIMS = [
     ({"formula": "t >= " + "1" * 101, "domain": []}, "unsupported literal"),
     ({"formula": "t >= 1e101", "domain": []}, "too large"),
     ({"formula": "", "domain": []}, "non-empty string"),
+    ({"formula": "t >=", "domain": []}, "cannot parse"),
     ({"formula": "t" * 20001 + " >= 0", "domain": []}, "non-empty string"),
     ({"formula": "And(" + ", ".join(["t + t > 0"] * 900) + ")", "domain": []}, "formula too large"),
     ({"formula": "-" * 70 + "t >= 0", "domain": []}, "nested too deeply"),
