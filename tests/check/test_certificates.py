@@ -268,6 +268,7 @@ def test_sos_method_on_quadratics_proves_exactly_the_true_ones(a, b, c):
         assert r.verdict == "proved", (a, b, c)
 
 
+@pytest.mark.slow  # about 2 s of search
 def test_domain_point_is_found_where_the_constraints_couple_many_variables():
     from certify.ledger.methods.certificates import domain_point
 

@@ -15,7 +15,7 @@ Two routes are independent when they differ in argument or in engine.  Every sta
 method and no cvc5 answer may contradict it.  cvc5 is asked only what a route needs (lazily), which keeps
 the test to a few minutes.
 
-The default run checks two statements (:data:`QUICK`: routes Z3 + cvc5, and SymPy + Z3); every statement and
+The default run checks one statement (:data:`QUICK`); every statement and
 the checks over all of them run under ``-m slow``.
 """
 from __future__ import annotations
@@ -49,7 +49,7 @@ ONE_ROUTE = {
     "eq19": "(19): direct Z3 only; cvc5 unknown on its query",
 }
 #: checked in the default run (the others under -m slow)
-QUICK = ("eq12", "eq9")
+QUICK = ("eq9",)
 ENGINE = {"z3": "z3", "lemmas": "z3", "sympy": "sympy", "bnb": "arb", "witness": "witness"}
 
 

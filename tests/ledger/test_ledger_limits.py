@@ -98,7 +98,7 @@ def cli(*args, timeout=300, **kw):
 
 # --- the time limit bounds the whole claim, with any number of jobs ----------------------------------------
 
-@pytest.mark.parametrize("jobs", [1, 2])
+@pytest.mark.parametrize("jobs", [pytest.param(1, marks=pytest.mark.slow), 2])
 def test_a_method_that_does_not_return_is_killed_at_the_limit(jobs):
     claims = [claim("hang", timeout=1, **HANG), claim("quick", formula="t*(1-t) <= 1/4", domain=["t >= 0", "t <= 1"])]
     results = {r.id: r for r in verify_all(claims, Options(samples=0), jobs=jobs)}

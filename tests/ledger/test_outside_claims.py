@@ -9,7 +9,7 @@ cases here, with their verdicts and counterexamples checked like every other; so
 literal form, line ends ``\\n`` / ``\\r\\n`` / ``\\r`` and comments inside formulas) and ``exists.toml``
 (exists-claims decided by sympy, bnb, lemmas and z3, true and false).
 
-The default run checks the first true and the first false claim of every file (:data:`QUICK`); the whole
+The default run checks one claim of every file, true and false in turn (:data:`QUICK`); the whole
 corpus runs under ``-m slow``.
 """
 from __future__ import annotations
@@ -55,12 +55,12 @@ def _ids():
 
 
 def _quick():
-    """The first true and the first false claim of every file."""
+    """One claim of every file: the first true one and the first false one of alternate files."""
     out = set()
-    for f in FILES:
+    for k, f in enumerate(FILES):
         claims = load_claims([str(f)], parse=False)
-        for truth in ("proved", "refuted"):
-            out.add(next(c.id for c in claims if c.expected == truth))
+        truth = ("proved", "refuted")[k % 2]
+        out.add(next(c.id for c in claims if c.expected == truth))
     return out
 
 
