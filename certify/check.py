@@ -610,11 +610,11 @@ def frac(x):
     need(isinstance(x, (str, int)) and not isinstance(x, bool), f"expected a rational string, got {x!r}")
     if isinstance(x, int):
         return Fraction(x)
-    num, _, den = x.strip().partition("/")
+    num, slash, den = x.strip().partition("/")
     sign, num = (-1 if num.startswith("-") else 1), (num[1:] if num[:1] in "+-" else num)
-    ok = all(p.isascii() and p.isdigit() and len(p) <= 4000 for p in ([num, den] if den else [num]))
-    need(ok and (not den or int(den) != 0), f"{x[:40]!r} is not a rational p/q")
-    return Fraction(sign * int(num), int(den) if den else 1)
+    ok = all(p.isascii() and p.isdigit() and len(p) <= 4000 for p in ([num, den] if slash else [num]))
+    need(ok and (not slash or int(den) != 0), f"{x[:40]!r} is not a rational p/q")
+    return Fraction(sign * int(num), int(den) if slash else 1)
 
 
 def number(x):

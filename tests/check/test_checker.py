@@ -506,6 +506,8 @@ BAD_STEPS = [
     ({"psatz": [{"c": True}]}, "expected a rational string"),
     ({"psatz": [{"c": "1/0"}]}, "is not a rational p/q"),
     ({"psatz": [{"c": "1.5"}]}, "is not a rational p/q"),
+    ({"psatz": [{"c": "3/"}]}, "is not a rational p/q"),
+    ({"psatz": [{"c": "/3"}]}, "is not a rational p/q"),
 ]
 
 

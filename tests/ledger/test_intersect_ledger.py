@@ -12,6 +12,7 @@ import pytest
 
 from certify.kernel import fp
 from certify.ledger import load_claims, load_file, verify_all, verify_claim
+from certify.ledger.language.loader import with_dependencies
 from ledger_mutants import FAST, mutant, refuted_with_confirmed_counterexample
 
 FILE = Path(__file__).resolve().parents[2] / "proofs" / "claims" / "intersect.toml"
@@ -52,9 +53,18 @@ def test_every_verdict_as_recorded(claims):
     assert not wrong
 
 
-def test_every_quick_verdict_as_recorded(claims):
+#: one claim of each kernel the default run checks (with what they use); every claim runs under -m slow
+KEY = ("intersect.fp.up.lemma", "intersect.fp.ball.mul", "intersect.floats.exy.fast",
+       "intersect.floatsearch.strip.prune", "intersect.screen.crossing")
+
+
+@pytest.mark.parametrize("which", ["key", pytest.param("all", marks=pytest.mark.slow)])
+def test_every_quick_verdict_as_recorded(claims, which):
     quick = [c for c in claims.values() if c.id not in SLOW and not set(c.raw.get("uses", ())) & SLOW]
     assert len(quick) >= len(claims) - len(SLOW)
+    if which == "key":
+        assert set(KEY) <= {c.id for c in quick}
+        quick = with_dependencies(quick, list(KEY))
     results = verify_all(quick, jobs=1)
     wrong = [(r.id, r.verdict, r.expected) for r in results if r.verdict != r.expected]
     assert not wrong
