@@ -292,7 +292,12 @@ def _interrupt_run(tmp_path, jobs: int, sig: int, *extra):
             seen.append(line)
             if sum("quick" in x for x in seen) == 3:
                 break
-        time.sleep(1.0)
+        # then until the hanging claims run: the workers' CPU grows (a fixed sleep may end before a loaded
+        # machine has dispatched them)
+        start = cpu_seconds(*_children(proc.pid))
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline and cpu_seconds(*_children(proc.pid)) < start + 0.5:
+            time.sleep(0.1)
     family = _children(proc.pid)
     assert family, "the run has worker processes"
     proc.send_signal(sig)
