@@ -1137,7 +1137,7 @@ def check_dir(path, ledger=None):
                 texts[cid] = t
             out.setdefault(cid, "checked")
         except Reject as exc:
-            out[cid] = f"rejected: {exc}"
+            out.setdefault(cid, f"rejected: {exc}")  # a claim found on a cycle of uses keeps that reason
         state[cid] = 2
 
     for cid in sorted(certs):

@@ -333,6 +333,7 @@ def test_lemmas_that_use_each_other_are_rejected(tmp_path):
         (tmp_path / f"{me}.json").write_text(json.dumps(c))
     out = C.check_dir(str(tmp_path))
     assert set(out) == {"a.one", "b.two"} and all(v.startswith("rejected: ") for v in out.values()), out
+    assert "rejected: cyclic uses" in out.values(), out  # the reason is named, not only its consequence
 
 
 @pytest.mark.parametrize("text, value", [
