@@ -31,6 +31,7 @@ from __future__ import annotations
 
 from flint import arb, ctx, fmpq
 
+from ..kernel.bernstein import evaluate_power, to_power
 from .pieces import UNIQUE, Box
 
 START_PREC = 64
@@ -39,11 +40,8 @@ MAX_PREC = 1 << 14  # a double point the precision loop has not separated by the
 
 def power_form(points) -> tuple:
     """(a, b, c, d) with B(t) = a t^3 + b t^2 + c t + d for the cubic with control points ``points``."""
-    (x0, y0), (x1, y1), (x2, y2), (x3, y3) = points
-    a = (x3 - 3 * x2 + 3 * x1 - x0, y3 - 3 * y2 + 3 * y1 - y0)
-    b = (3 * (x2 - 2 * x1 + x0), 3 * (y2 - 2 * y1 + y0))
-    c = (3 * (x1 - x0), 3 * (y1 - y0))
-    return a, b, c, (x0, y0)
+    xs, ys = (to_power([p[k] for p in points]) for k in (0, 1))
+    return tuple((xs[k], ys[k]) for k in (3, 2, 1, 0))
 
 
 def _cross(u, v):
@@ -54,10 +52,10 @@ def _dot(u, v):
     return u[0] * v[0] + u[1] * v[1]
 
 
-def double_point(points):
-    """(sigma, pi, D) of (3) for the polynomial cubic with control points ``points``, or None when
-    a x b = 0 (the lemma does not apply)."""
-    a, b, c, _d = power_form(points)
+def double_point(form):
+    """(sigma, pi, D) of (3) for the cubic of power form ``form`` (:func:`power_form`), or None when a x b = 0
+    (the lemma does not apply)."""
+    a, b, c, _d = form
     ab = _cross(a, b)
     if ab == 0:
         return None
@@ -69,23 +67,16 @@ def double_point(points):
     return sigma, pi, sigma * sigma - 4 * pi
 
 
-def _horner(coeffs, t: arb) -> arb:
-    out = arb(coeffs[0])
-    for q in coeffs[1:]:
-        out = out * t + arb(q)
-    return out
-
-
-def _box(points, sigma: fmpq, d: fmpq, tol: fmpq):
-    """The UNIQUE box of the double point (sigma -+ sqrt d) / 2 (both in (0, 1)), or None if the precision
-    loop gives up."""
-    a, b, c, p0 = power_form(points)
+def _box(form, sigma: fmpq, d: fmpq, tol: fmpq):
+    """The UNIQUE box of the double point (sigma -+ sqrt d) / 2 (both in (0, 1)) of the cubic of power form
+    ``form``, or None if the precision loop gives up."""
+    a, b, c, p0 = form
     prec = START_PREC
     while prec <= MAX_PREC:
         with ctx.workprec(prec):
             r = arb(d).sqrt()
             t, s = (arb(sigma) - r) / 2, (arb(sigma) + r) / 2
-            box = Box(t, s, (_horner((a[0], b[0], c[0], p0[0]), t), _horner((a[1], b[1], c[1], p0[1]), t)), UNIQUE)
+            box = Box(t, s, tuple(evaluate_power((p0[k], c[k], b[k], a[k]), t) for k in (0, 1)), UNIQUE)
         t, s = box.t, box.s  # as the records keep them (:func:`certify.kernel.balls.stable`)
         if t.lower() > 0 and t.upper() < s.lower() and s.upper() < 1 and 8 * t.rad() <= tol and 8 * s.rad() <= tol:
             return box
@@ -99,7 +90,8 @@ def cubic_loop(curve, tol: fmpq):
     None when the lemma leaves the case to the general path (see the module docstring)."""
     if curve.degree != 3 or curve.dimension != 2 or not curve.is_polynomial:
         return None
-    got = double_point(curve.points)
+    form = power_form(curve.points)
+    got = double_point(form)
     if got is None:
         return None
     sigma, pi, d = got
@@ -111,7 +103,7 @@ def cubic_loop(curve, tol: fmpq):
     if pi == 0 or q == 0:
         return None
     if pi > 0 and sigma > 0 and sigma < 2 and q > 0:
-        box = _box(curve.points, sigma, d, tol)
+        box = _box(form, sigma, d, tol)
         return None if box is None else [box]
     return []
 

@@ -116,7 +116,7 @@ def test_power_form_and_lemma_identities_exactly():
         ds = [3 * a[k] * s * s + 2 * b[k] * s + cc[k] for k in range(2)]
         bracket = 6 * _cross(a, b) * pi + 3 * _cross(a, cc) * sig + 2 * _cross(b, cc)
         assert _cross(dt, ds) == (t - s) * bracket
-        got = double_point(c.points)
+        got = double_point((a, b, cc, d))
         if got is not None:
             sig, pi, D = got
             assert all(a[k] * (sig * sig - pi) + b[k] * sig + cc[k] == 0 for k in range(2))
