@@ -6,6 +6,8 @@ by one item of it; in the default run only a subset of those tests is selected (
 """
 from __future__ import annotations
 
+import pytest
+
 
 def selected_params(request, argname: str) -> set | None:
     """The values of parameter ``argname`` of the tests selected in this session that use the fixture of
@@ -24,6 +26,4 @@ def selected_params(request, argname: str) -> set | None:
 def sizes(quick: int, full: int, name: str = "n") -> list:
     """Parameters for a test over the first ``n`` items of a corpus: ``quick`` in the default run, ``full``
     (marked ``slow``) under ``-m slow``."""
-    import pytest
-
     return [pytest.param(quick, id=f"{name}{quick}"), pytest.param(full, id=f"{name}{full}", marks=pytest.mark.slow)]
