@@ -144,8 +144,8 @@ def _close(pieces: list, proved: list, hodo, wmin) -> bool:
 def self_intersections(curve, tol: float, closed: bool = False, counters=None, hodo=None):
     """(boxes, overlaps, complete) for a(t) = a(s), t < s, in the whole curve's parameters (t on the
     earlier piece). ``closed``: a(0) = a(1) is the closing join of a one-segment contour (the box holding
-    t = 0, s = 1 is tagged "join"). ``hodo``: the curve's :class:`Hodograph`, or a function returning it
-    (called only if the general path runs), if already at hand.
+    t = 0, s = 1 is tagged "join"). ``hodo``: a function returning the curve's :class:`Hodograph`, if one
+    is at hand (called only if the general path runs).
 
     A polynomial cubic (not closed) is first given to the closed form of :mod:`.loop` (when
     :data:`CLOSED_FORM`); what it settles counts as one piece and one ``closed_form`` in ``counters``."""
@@ -157,7 +157,7 @@ def self_intersections(curve, tol: float, closed: bool = False, counters=None, h
             counters["closed_form"] = counters.get("closed_form", 0) + 1
             return got, [], True
     wmin = tol_fmpq(tol) / 4
-    hodo = hodo() if callable(hodo) else (hodo or Hodograph(curve))
+    hodo = hodo() if hodo is not None else Hodograph(curve)
     pieces, proved = partition(curve, hodo, wmin)
     closing = _close(pieces, proved, hodo, wmin) if closed else False
     group, cusp_boxes = _cusps(curve, hodo, pieces, proved, wmin)
