@@ -358,18 +358,27 @@ def _range(dx: float, dy: float, xs, xr, ys, yr, exact: bool = False):
 
 class SmallScreens:
     """:func:`apart`, :func:`monotone` and :func:`joins_h1` for the few curves of a small job, in plain
-    Python (see above); each returns a list of bools equal to the array screen's answer."""
+    Python (see above) or, when it is built, in C (``certify/kernel/c/screen.c``, the same operations;
+    ``kernel=False`` forces Python); each returns a list of bools equal to the array screen's answer."""
 
     @_QUIET
-    def __init__(self, ca: CurveArrays):
+    def __init__(self, ca: CurveArrays, kernel=None):
         self.ca = ca
         xm, xr, ym, yr = ca.xm, ca.xr, ca.ym, ca.yr
-        self.pts = list(zip(xm.tolist(), xr.tolist(), ym.tolist(), yr.tolist()))
         vx, vxr = bsub(xm[:, 1:], xr[:, 1:], xm[:, :-1], xr[:, :-1])
         vy, vyr = bsub(ym[:, 1:], yr[:, 1:], ym[:, :-1], yr[:, :-1])
         with np.errstate(invalid="ignore", divide="ignore"):
             norm = np.hypot(vx, vy)
             ux, uy = vx / norm, vy / norm
+        if kernel is None:
+            from ..kernel.backend import screen_kernel as kernel
+        self.kernel = kernel
+        if kernel:  # the C screens read the arrays themselves (kernel/c/screen.c, the same float operations)
+            c = np.ascontiguousarray
+            self._c = (c(xm), c(xr), c(ym), c(yr), c(vx), c(vxr), c(vy), c(vyr), c(ux), c(uy),
+                       c(ca.deg, dtype=np.int64), c(ca.poly, dtype=bool), c(ca.ok, dtype=bool), ca.n)
+            return
+        self.pts = list(zip(xm.tolist(), xr.tolist(), ym.tolist(), yr.tolist()))
         self.deg = ca.deg.tolist()
         self.hx, self.hxr, self.hy, self.hyr = vx.tolist(), vxr.tolist(), vy.tolist(), vyr.tolist()
         self.ux, self.uy = ux.tolist(), uy.tolist()
@@ -412,6 +421,8 @@ class SmallScreens:
         return False
 
     def monotone(self, idx) -> list:
+        if self.kernel:
+            return self.kernel.monotone(self._c, idx)
         out = []
         for i in idx:
             d = self.deg[i]
@@ -422,6 +433,8 @@ class SmallScreens:
         return out
 
     def joins_h1(self, ii, jj) -> list:
+        if self.kernel:
+            return self.kernel.joins_h1(self._c, ii, jj)
         out = []
         for i, j in zip(ii, jj):
             if not (self.poly[i] and self.poly[j] and self.ok[i] and self.ok[j]):
@@ -431,6 +444,8 @@ class SmallScreens:
         return out
 
     def apart(self, ii, jj) -> list:
+        if self.kernel:
+            return self.kernel.apart(self._c, ii, jj)
         out = []
         for i, j in zip(ii, jj):
             out.append(self.ok[i] and self.ok[j] and self._apart(i, j))

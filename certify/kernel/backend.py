@@ -2,8 +2,9 @@
 
 The C kernels (``certify/kernel/c/``) are optional extensions: built by ``pip install`` when a compiler is
 present, otherwise absent, and then every caller runs its Python path, with the same guarantees (and, for
-the intersector's float filter, operation for operation the same floats). Both kernels take curves of degree
-at most :data:`MAX_DEGREE`; beyond it the Python paths run.
+the intersector's float filter and the arrangement's screens, operation for operation the same floats). The
+intersection and flattening kernels take curves of degree at most :data:`MAX_DEGREE`; beyond it the Python
+paths run (the screens' rows hold degree <= 3).
 """
 from __future__ import annotations
 
@@ -19,7 +20,12 @@ try:
 except ImportError:  # pragma: no cover - depends on the build
     flatten_kernel = None
 
-__all__ = ["MAX_DEGREE", "intersect_kernel", "flatten_kernel", "available"]
+try:
+    from . import _cscreen as screen_kernel  # type: ignore[attr-defined]
+except ImportError:  # pragma: no cover - depends on the build
+    screen_kernel = None
+
+__all__ = ["MAX_DEGREE", "intersect_kernel", "flatten_kernel", "screen_kernel", "available"]
 
 
 def available(kernel, degree: int) -> bool:

@@ -23,6 +23,7 @@ from certify import RationalBezier, arrange
 from certify.arrangement import job as job_module
 from certify.arrangement.broad import brute_pairs, control_box, sweep_chunks, sweep_small
 from certify.arrangement.screen import ETA, U, CurveArrays, SmallScreens, apart, joins_h1, monotone, up
+from certify.kernel.backend import screen_kernel
 
 matplotlib = pytest.importorskip("matplotlib")
 pytest.importorskip("fontTools")
@@ -49,10 +50,16 @@ def _glyphs(name: str, step: int) -> list:
 
 
 def _same_screens(curves) -> int:
-    """Every screen of SmallScreens against the numpy one on all curves, all consecutive pairs and all
-    pairs whose boxes meet; returns how many answers were proved."""
+    """Every screen of SmallScreens, in C (when built) and in Python, against the numpy one on all curves,
+    all consecutive pairs and all pairs whose boxes meet; returns how many answers were proved."""
     ca = CurveArrays(curves)
-    small = SmallScreens(ca)
+    proved = _same_screens_by(curves, ca, SmallScreens(ca, kernel=False))
+    if screen_kernel is not None:
+        assert _same_screens_by(curves, ca, SmallScreens(ca, kernel=screen_kernel)) == proved
+    return proved
+
+
+def _same_screens_by(curves, ca, small) -> int:
     n = len(curves)
     idx = np.arange(n)
     got = small.monotone(idx.tolist())

@@ -1,0 +1,287 @@
+/* The plain-Python screens of certify.arrangement.screen.SmallScreens (apart, monotone, joins_h1) in C:
+ * the same float operations in the same order on the same floats, so both give the same answers (read the
+ * module docstring of screen.py for what a proof means and why it is sound: float ball arithmetic with the
+ * error model of certify/kernel/fp.py, the generated fp.h). Built by `pip install` when a C compiler is
+ * present (optional: the Python methods are the fallback). Compile without contraction of a*b+c into fused
+ * multiply-adds (-ffp-contract=off): every operation must be rounded separately. */
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
+#include "fp.h"
+#include <math.h>
+
+#define PAD 4 /* control points per curve row (certify.arrangement.screen.PAD) */
+
+static const double U = CERTIFY_U, ETA = CERTIFY_ETA, UP_C = CERTIFY_UP_C, UP_K = CERTIFY_UP_K;
+
+typedef struct {
+    Py_ssize_t n;
+    const double *xm, *xr, *ym, *yr;     /* (n, PAD) control-point balls */
+    const double *hx, *hxr, *hy, *hyr;   /* (n, PAD - 1) hodograph balls P_{k+1} - P_k */
+    const double *ux, *uy;               /* (n, PAD - 1) unit vectors of the hodograph midpoints */
+    const long long *deg;                /* (n,) */
+    const unsigned char *poly, *ok;
+} Rows;
+
+/* ball_lo of the projection d . v of one vector ball (screen._lo_dot) */
+static inline double lo_dot(double dx, double dy, double vx, double vxr, double vy, double vyr) {
+    double px = dx * vx;
+    double pr = ((((fabs(dx) * vxr + 0.0) + 0.0) + (U * fabs(px) + ETA)) + UP_C) * UP_K;
+    double qx = dy * vy;
+    double qr = ((((fabs(dy) * vyr + 0.0) + 0.0) + (U * fabs(qx) + ETA)) + UP_C) * UP_K;
+    double m = px + qx;
+    double r = (((pr + qr) + U * fabs(m)) + UP_C) * UP_K;
+    return nextafter(m - r, -INFINITY);
+}
+
+/* SmallScreens._half_plane over the hodographs of the curves ids[0..k) one after the other */
+static int half_plane(const Rows *R, const Py_ssize_t *ids, int k) {
+    for (int pass = 0; pass < 2; pass++) {
+        const double *sx = pass == 0 ? R->ux : R->hx, *sy = pass == 0 ? R->uy : R->hy;
+        double dx = 0.0, dy = 0.0;
+        int first = 1;
+        for (int a = 0; a < k; a++) {
+            Py_ssize_t i = ids[a];
+            long long real = R->deg[i];
+            for (int j = 0; j < PAD - 1; j++) {
+                double x = j < real ? sx[i * (PAD - 1) + j] : 0.0, y = j < real ? sy[i * (PAD - 1) + j] : 0.0;
+                if (first) {
+                    dx = x;
+                    dy = y;
+                    first = 0;
+                } else {
+                    dx = dx + x;
+                    dy = dy + y;
+                }
+            }
+        }
+        int good = 1;
+        for (int a = 0; a < k && good; a++) {
+            Py_ssize_t i = ids[a];
+            long long real = R->deg[i] < PAD - 1 ? R->deg[i] : PAD - 1;
+            for (int j = 0; j < real; j++) {
+                Py_ssize_t o = i * (PAD - 1) + j;
+                if (!(lo_dot(dx, dy, R->hx[o], R->hxr[o], R->hy[o], R->hyr[o]) > 0)) {
+                    good = 0;
+                    break;
+                }
+            }
+        }
+        if (good) return 1;
+    }
+    return 0;
+}
+
+/* screen._range: (min ball_lo, max ball_hi) of n . P over a row's points; 0 on a NaN */
+static int range(double dx, double dy, const Rows *R, Py_ssize_t i, double *lo, double *hi) {
+    for (int k = 0; k < PAD; k++) {
+        Py_ssize_t o = i * PAD + k;
+        double px = dx * R->xm[o];
+        double pr = ((((fabs(dx) * R->xr[o] + 0.0) + 0.0) + (U * fabs(px) + ETA)) + UP_C) * UP_K;
+        double qx = dy * R->ym[o];
+        double qr = ((((fabs(dy) * R->yr[o] + 0.0) + 0.0) + (U * fabs(qx) + ETA)) + UP_C) * UP_K;
+        double m = px + qx;
+        double r = (((pr + qr) + U * fabs(m)) + UP_C) * UP_K;
+        double a = nextafter(m - r, -INFINITY), b = nextafter(m + r, INFINITY);
+        if (a != a || b != b) return 0;
+        if (k == 0) {
+            *lo = a;
+            *hi = b;
+        } else {
+            if (a < *lo) *lo = a;
+            if (b > *hi) *hi = b;
+        }
+    }
+    return 1;
+}
+
+/* SmallScreens._apart: one axis (centroid direction, then the edge normals of both polygons) separates */
+static int apart(const Rows *R, Py_ssize_t i, Py_ssize_t j) {
+    const double *xa = R->xm + i * PAD, *ya = R->ym + i * PAD, *xb = R->xm + j * PAD, *yb = R->ym + j * PAD;
+    double nx[1 + 2 * PAD], ny[1 + 2 * PAD];
+    nx[0] = (((xb[0] + xb[1]) + xb[2]) + xb[3]) / 4 - (((xa[0] + xa[1]) + xa[2]) + xa[3]) / 4;
+    ny[0] = (((yb[0] + yb[1]) + yb[2]) + yb[3]) / 4 - (((ya[0] + ya[1]) + ya[2]) + ya[3]) / 4;
+    int n = 1;
+    for (int c = 0; c < 2; c++) {
+        const double *xs = c == 0 ? xa : xb, *ys = c == 0 ? ya : yb;
+        for (int k = 0; k < PAD; k++) {
+            int l = (k + 1) % PAD;
+            nx[n] = -(ys[l] - ys[k]);
+            ny[n] = xs[l] - xs[k];
+            n++;
+        }
+    }
+    for (int a = 0; a < n; a++) {
+        double alo, ahi, blo, bhi;
+        if (!range(nx[a], ny[a], R, i, &alo, &ahi)) continue;
+        if (!range(nx[a], ny[a], R, j, &blo, &bhi)) continue;
+        if (ahi < blo || bhi < alo) return 1;
+    }
+    return 0;
+}
+
+/* ---- arguments: a tuple of 13 buffers (the arrays of SmallScreens) ---------------------------------- */
+
+#define NBUF 13
+
+typedef struct {
+    Py_buffer b[NBUF];
+    int got;
+    Rows R;
+} Args;
+
+static void release(Args *A) {
+    for (int k = 0; k < A->got; k++) PyBuffer_Release(&A->b[k]);
+    A->got = 0;
+}
+
+/* sizes: (itemsize, entries per row) of each buffer, in the order of SmallScreens._c_arrays */
+static const int ITEM[NBUF] = {8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 1, 1};
+static const int PER[NBUF] = {PAD, PAD, PAD, PAD, PAD - 1, PAD - 1, PAD - 1, PAD - 1, PAD - 1, PAD - 1, 1, 1, 1};
+
+static int take(PyObject *arrays, Args *A) {
+    A->got = 0;
+    if (!PyTuple_Check(arrays) || PyTuple_GET_SIZE(arrays) != NBUF + 1) {
+        PyErr_SetString(PyExc_TypeError, "expected the arrays of SmallScreens");
+        return 0;
+    }
+    for (int k = 0; k < NBUF; k++) {
+        if (PyObject_GetBuffer(PyTuple_GET_ITEM(arrays, k), &A->b[k], PyBUF_C_CONTIGUOUS) < 0) {
+            release(A);
+            return 0;
+        }
+        A->got++;
+    }
+    Py_ssize_t n = PyLong_AsSsize_t(PyTuple_GET_ITEM(arrays, NBUF));
+    if (n < 0 && PyErr_Occurred()) {
+        release(A);
+        return 0;
+    }
+    for (int k = 0; k < NBUF; k++) {
+        int item = k == 10 ? (int)sizeof(long long) : ITEM[k];
+        if (A->b[k].len != n * PER[k] * item) {
+            release(A);
+            PyErr_SetString(PyExc_ValueError, "array sizes do not match the number of curves");
+            return 0;
+        }
+    }
+    Rows *R = &A->R;
+    R->n = n;
+    R->xm = A->b[0].buf; R->xr = A->b[1].buf; R->ym = A->b[2].buf; R->yr = A->b[3].buf;
+    R->hx = A->b[4].buf; R->hxr = A->b[5].buf; R->hy = A->b[6].buf; R->hyr = A->b[7].buf;
+    R->ux = A->b[8].buf; R->uy = A->b[9].buf;
+    R->deg = A->b[10].buf;
+    R->poly = A->b[11].buf; R->ok = A->b[12].buf;
+    return 1;
+}
+
+/* a list of curve indices, each in range */
+static Py_ssize_t *indices(PyObject *seq, Py_ssize_t n, Py_ssize_t *len) {
+    PyObject *fast = PySequence_Fast(seq, "indices must be a sequence");
+    if (!fast) return NULL;
+    Py_ssize_t m = PySequence_Fast_GET_SIZE(fast);
+    Py_ssize_t *out = PyMem_Malloc((m ? m : 1) * sizeof(Py_ssize_t));
+    if (!out) {
+        Py_DECREF(fast);
+        PyErr_NoMemory();
+        return NULL;
+    }
+    for (Py_ssize_t k = 0; k < m; k++) {
+        Py_ssize_t v = PyLong_AsSsize_t(PySequence_Fast_GET_ITEM(fast, k));
+        if (v == -1 && PyErr_Occurred()) goto bad;
+        if (v < 0 || v >= n) {
+            PyErr_SetString(PyExc_IndexError, "curve index out of range");
+            goto bad;
+        }
+        out[k] = v;
+    }
+    Py_DECREF(fast);
+    *len = m;
+    return out;
+bad:
+    Py_DECREF(fast);
+    PyMem_Free(out);
+    return NULL;
+}
+
+static PyObject *bools(const char *v, Py_ssize_t m) {
+    PyObject *out = PyList_New(m);
+    if (!out) return NULL;
+    for (Py_ssize_t k = 0; k < m; k++) {
+        PyObject *b = v[k] ? Py_True : Py_False;
+        Py_INCREF(b);
+        PyList_SET_ITEM(out, k, b);
+    }
+    return out;
+}
+
+static PyObject *py_monotone(PyObject *self, PyObject *args) {
+    PyObject *arrays, *idx;
+    if (!PyArg_ParseTuple(args, "OO", &arrays, &idx)) return NULL;
+    Args A;
+    if (!take(arrays, &A)) return NULL;
+    Py_ssize_t m, *ii = indices(idx, A.R.n, &m);
+    PyObject *out = NULL;
+    if (ii) {
+        char *v = PyMem_Malloc(m ? m : 1);
+        if (v) {
+            for (Py_ssize_t k = 0; k < m; k++) {
+                Py_ssize_t i = ii[k];
+                long long d = A.R.deg[i];
+                v[k] = A.R.poly[i] && d >= 2 && d <= PAD - 1 && half_plane(&A.R, &ii[k], 1);
+            }
+            out = bools(v, m);
+            PyMem_Free(v);
+        } else {
+            PyErr_NoMemory();
+        }
+        PyMem_Free(ii);
+    }
+    release(&A);
+    return out;
+}
+
+static PyObject *pairs(PyObject *args, int which) {
+    PyObject *arrays, *ia, *ja;
+    if (!PyArg_ParseTuple(args, "OOO", &arrays, &ia, &ja)) return NULL;
+    Args A;
+    if (!take(arrays, &A)) return NULL;
+    Py_ssize_t m, m2, *ii = indices(ia, A.R.n, &m), *jj = ii ? indices(ja, A.R.n, &m2) : NULL;
+    PyObject *out = NULL;
+    if (jj && m != m2) PyErr_SetString(PyExc_ValueError, "index lists of different lengths");
+    else if (jj) {
+        char *v = PyMem_Malloc(m ? m : 1);
+        if (v) {
+            const Rows *R = &A.R;
+            for (Py_ssize_t k = 0; k < m; k++) {
+                Py_ssize_t i = ii[k], j = jj[k];
+                if (which == 0) {
+                    v[k] = R->ok[i] && R->ok[j] && apart(R, i, j);
+                } else {
+                    Py_ssize_t ids[2] = {i, j};
+                    v[k] = R->poly[i] && R->poly[j] && R->ok[i] && R->ok[j] && half_plane(R, ids, 2);
+                }
+            }
+            out = bools(v, m);
+            PyMem_Free(v);
+        } else {
+            PyErr_NoMemory();
+        }
+    }
+    if (ii) PyMem_Free(ii);
+    if (jj) PyMem_Free(jj);
+    release(&A);
+    return out;
+}
+
+static PyObject *py_apart(PyObject *self, PyObject *args) { return pairs(args, 0); }
+static PyObject *py_joins(PyObject *self, PyObject *args) { return pairs(args, 1); }
+
+static PyMethodDef methods[] = {
+    {"monotone", py_monotone, METH_VARARGS, "SmallScreens.monotone in C: monotone(arrays, idx) -> [bool]."},
+    {"apart", py_apart, METH_VARARGS, "SmallScreens.apart in C: apart(arrays, ii, jj) -> [bool]."},
+    {"joins_h1", py_joins, METH_VARARGS, "SmallScreens.joins_h1 in C: joins_h1(arrays, ii, jj) -> [bool]."},
+    {NULL, NULL, 0, NULL}};
+
+static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_cscreen", "Compiled small-job screens.", -1, methods};
+
+PyMODINIT_FUNC PyInit__cscreen(void) { return PyModule_Create(&module); }
