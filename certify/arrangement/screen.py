@@ -93,13 +93,22 @@ class CurveArrays:
     """The curves of a job as arrays: ``deg`` (int), ``poly`` (polynomial), ``ok`` (degree <= 3, so the
     screens apply), ``xm, xr, ym, yr`` of shape (n, PAD): control-point balls, the last point repeated
     (the hull is unchanged); radius 0 where the coordinate is an integer of at most 53 bits over a power of
-    two (up to 2^900: the float is exact). ``exact``: every coordinate of the curve is such a number (then the min / max of its rows are its
-    control box, the same floats as :func:`certify.arrangement.broad.control_box`)."""
+    two (up to 2^900: the float is exact). ``exact``: every coordinate of the curve is such a number (then
+    the min / max of its rows are its control box, the same floats as
+    :func:`certify.arrangement.broad.control_box`). The rows are read in C when it is built
+    (``kernel=False``: in Python), the same floats."""
 
     @_QUIET
-    def __init__(self, curves):
+    def __init__(self, curves, kernel=None):
         n = len(curves)
         self.n = n
+        if kernel is None:
+            from ..kernel.backend import screen_kernel as kernel
+        if kernel:  # the same rows in C (kernel/c/screen.c; points outside its fast path through _point)
+            deg, poly, exact, vals = kernel.rows(curves, _point)
+            self._arrays(np.frombuffer(deg, dtype=np.int64), np.frombuffer(poly, dtype=bool),
+                         np.frombuffer(exact, dtype=bool), np.frombuffer(vals, dtype=float))
+            return
         deg, poly, exact, rows = [], [], [], []
         seen: dict = {}  # the points of consecutive segments are often one object: converted once
         for c in curves:
@@ -118,11 +127,16 @@ class CurveArrays:
             exact.append(ex)
             last = vals[-2:]
             rows.append(vals + last * (PAD - m))
-        self.deg = np.array(deg, dtype=np.int64)
+        self._arrays(np.array(deg, dtype=np.int64), np.array(poly, dtype=bool), np.array(exact, dtype=bool),
+                     np.array(rows, dtype=float))
+
+    def _arrays(self, deg, poly, exact, rows) -> None:
+        n = self.n
+        self.deg = deg
         self.ok = self.deg <= PAD - 1
-        self.poly = np.array(poly, dtype=bool)
-        self.exact = np.array(exact, dtype=bool)
-        flat = np.array(rows, dtype=float).reshape(n, PAD, 2)
+        self.poly = poly
+        self.exact = exact
+        flat = rows.reshape(n, PAD, 2)
         xs, ys = flat[:, :, 0], flat[:, :, 1]
         self.xm, self.ym = np.ascontiguousarray(xs), np.ascontiguousarray(ys)
         ex = self.exact[:, None]

@@ -110,9 +110,13 @@ def _arrays_one_by_one(curves) -> dict:
 
 
 def _same_arrays(curves) -> None:
-    ca, ref = CurveArrays(curves), _arrays_one_by_one(curves)
-    for key, want in ref.items():
-        assert getattr(ca, key).tobytes() == want.tobytes(), key
+    ref = _arrays_one_by_one(curves)
+    for kernel in (False, screen_kernel) if screen_kernel is not None else (False,):
+        ca = CurveArrays(curves, kernel=kernel)
+        for key, want in ref.items():
+            assert getattr(ca, key).tobytes() == want.tobytes(), (key, kernel)
+        assert ca.deg.tolist() == [c.degree for c in curves]
+        assert ca.poly.tolist() == [len(set(c.weights)) == 1 and c.degree <= 3 for c in curves]
 
 
 def _arrange_json(d, fast: bool, monkeypatch) -> str:

@@ -276,7 +276,128 @@ static PyObject *pairs(PyObject *args, int which) {
 static PyObject *py_apart(PyObject *self, PyObject *args) { return pairs(args, 0); }
 static PyObject *py_joins(PyObject *self, PyObject *args) { return pairs(args, 1); }
 
+/* ---- CurveArrays' rows: the control points as floats, exactly where the float holds the rational ---- */
+
+/* one coordinate (an fmpq): 1 with *v = n / d when |n| <= 2^53 and d is a power of two <= 2^62 (the
+ * quotient is then exact), 0 when the fast path does not apply, -1 on an error */
+static int coordinate(PyObject *x, double *v) {
+    PyObject *p = PyObject_GetAttrString(x, "p"), *q = p ? PyObject_GetAttrString(x, "q") : NULL;
+    int out = -1;
+    if (p && q) {
+        int of1 = 0, of2 = 0;
+        long long n = PyLong_AsLongLongAndOverflow(p, &of1), d = PyLong_AsLongLongAndOverflow(q, &of2);
+        if (PyErr_Occurred()) out = -1;
+        else if (of1 || of2) out = 0;
+        else if (d > 0 && d <= (1LL << 62) && !(d & (d - 1)) && n >= -(1LL << 53) && n <= (1LL << 53)) {
+            *v = (double)n / (double)d;
+            out = 1;
+        } else out = 0;
+    }
+    Py_XDECREF(p);
+    Py_XDECREF(q);
+    return out;
+}
+
+/* rows(curves, point) -> (deg, poly, exact, values): per curve its degree, whether its weights are all
+ * equal, whether every coordinate is exact, and 2 PAD floats (the points, the last one repeated; NaN for a
+ * degree above PAD - 1). ``point(p)`` -> (x, y, exact) is screen._point, called for every point outside
+ * the fast path, so the floats are the ones CurveArrays computes in Python. */
+static PyObject *py_rows(PyObject *self, PyObject *args) {
+    PyObject *curves, *slow;
+    if (!PyArg_ParseTuple(args, "OO", &curves, &slow)) return NULL;
+    PyObject *fast = PySequence_Fast(curves, "curves must be a sequence");
+    if (!fast) return NULL;
+    Py_ssize_t n = PySequence_Fast_GET_SIZE(fast);
+    PyObject *deg = PyBytes_FromStringAndSize(NULL, n * (Py_ssize_t)sizeof(long long));
+    PyObject *poly = PyBytes_FromStringAndSize(NULL, n), *exact = PyBytes_FromStringAndSize(NULL, n);
+    PyObject *vals = PyBytes_FromStringAndSize(NULL, n * 2 * PAD * (Py_ssize_t)sizeof(double));
+    if (!deg || !poly || !exact || !vals) goto fail;
+    long long *dg = (long long *)PyBytes_AS_STRING(deg);
+    char *pl = PyBytes_AS_STRING(poly), *ex = PyBytes_AS_STRING(exact);
+    double *vs = (double *)PyBytes_AS_STRING(vals);
+    for (Py_ssize_t i = 0; i < n; i++) {
+        PyObject *c = PySequence_Fast_GET_ITEM(fast, i);
+        PyObject *pts = PyObject_GetAttrString(c, "points"), *ws = pts ? PyObject_GetAttrString(c, "weights") : NULL;
+        if (!pts || !ws || !PyTuple_Check(pts) || !PyTuple_Check(ws)) {
+            Py_XDECREF(pts);
+            Py_XDECREF(ws);
+            if (!PyErr_Occurred()) PyErr_SetString(PyExc_TypeError, "a curve's points and weights must be tuples");
+            goto fail;
+        }
+        Py_ssize_t m = PyTuple_GET_SIZE(pts);
+        double *row = vs + i * 2 * PAD;
+        dg[i] = m - 1;
+        pl[i] = 0;
+        ex[i] = 0;
+        if (m > PAD || m < 1) {
+            for (int k = 0; k < 2 * PAD; k++) row[k] = NAN;
+            Py_DECREF(pts);
+            Py_DECREF(ws);
+            continue;
+        }
+        int same = 1;
+        PyObject *w0 = PyTuple_GET_ITEM(ws, 0);
+        for (Py_ssize_t k = 1; k < PyTuple_GET_SIZE(ws) && same; k++) {
+            int eq = PyObject_RichCompareBool(PyTuple_GET_ITEM(ws, k), w0, Py_EQ);
+            if (eq < 0) {
+                Py_DECREF(pts);
+                Py_DECREF(ws);
+                goto fail;
+            }
+            same = eq;
+        }
+        pl[i] = (char)same;
+        int all = 1;
+        for (Py_ssize_t k = 0; k < m; k++) {
+            PyObject *pt = PyTuple_GET_ITEM(pts, k);
+            int okx = -1, oky = -1;
+            if (PyTuple_Check(pt) && PyTuple_GET_SIZE(pt) == 2) {
+                okx = coordinate(PyTuple_GET_ITEM(pt, 0), &row[2 * k]);
+                oky = okx < 0 ? -1 : coordinate(PyTuple_GET_ITEM(pt, 1), &row[2 * k + 1]);
+            }
+            if (okx < 0 || oky < 0) PyErr_Clear();
+            if (okx != 1 || oky != 1) {
+                PyObject *r = PyObject_CallOneArg(slow, pt);
+                if (!r || !PyTuple_Check(r) || PyTuple_GET_SIZE(r) != 3) {
+                    Py_XDECREF(r);
+                    Py_DECREF(pts);
+                    Py_DECREF(ws);
+                    if (!PyErr_Occurred()) PyErr_SetString(PyExc_TypeError, "point() must give (x, y, exact)");
+                    goto fail;
+                }
+                row[2 * k] = PyFloat_AsDouble(PyTuple_GET_ITEM(r, 0));
+                row[2 * k + 1] = PyFloat_AsDouble(PyTuple_GET_ITEM(r, 1));
+                int e = PyObject_IsTrue(PyTuple_GET_ITEM(r, 2));
+                Py_DECREF(r);
+                if (PyErr_Occurred()) {
+                    Py_DECREF(pts);
+                    Py_DECREF(ws);
+                    goto fail;
+                }
+                all = all && e;
+            }
+        }
+        ex[i] = (char)all;
+        for (Py_ssize_t k = m; k < PAD; k++) {
+            row[2 * k] = row[2 * (m - 1)];
+            row[2 * k + 1] = row[2 * (m - 1) + 1];
+        }
+        Py_DECREF(pts);
+        Py_DECREF(ws);
+    }
+    Py_DECREF(fast);
+    return Py_BuildValue("(NNNN)", deg, poly, exact, vals);
+fail:
+    Py_DECREF(fast);
+    Py_XDECREF(deg);
+    Py_XDECREF(poly);
+    Py_XDECREF(exact);
+    Py_XDECREF(vals);
+    return NULL;
+}
+
 static PyMethodDef methods[] = {
+    {"rows", py_rows, METH_VARARGS, "CurveArrays' rows in C: rows(curves, point) -> (deg, poly, exact, values)."},
     {"monotone", py_monotone, METH_VARARGS, "SmallScreens.monotone in C: monotone(arrays, idx) -> [bool]."},
     {"apart", py_apart, METH_VARARGS, "SmallScreens.apart in C: apart(arrays, ii, jj) -> [bool]."},
     {"joins_h1", py_joins, METH_VARARGS, "SmallScreens.joins_h1 in C: joins_h1(arrays, ii, jj) -> [bool]."},
