@@ -14,7 +14,7 @@ import time
 from flint import arb, ctx
 
 from ..curve import RationalBezier
-from ..kernel.balls import bits_below_point, stable
+from ..kernel.balls import bits_below_point, rational_state, stable
 from .monotone import Hodograph
 from .pairs import END_START, START_END, pair_intersections
 from .pieces import Box
@@ -78,11 +78,7 @@ def join_records(i: int, j: int, kinds: tuple, a, points: dict) -> list:
             p = a.points[-1] if kind == END_START else a.points[0]
             xy = points.get(id(p))
             if xy is None or xy[0] is not p:
-                if ctx.prec == 53:  # as in run_task
-                    xy = points[id(p)] = (p, ball_state(arb(p[0])), ball_state(arb(p[1])))
-                else:
-                    with ctx.workprec(53):
-                        xy = points[id(p)] = (p, ball_state(arb(p[0])), ball_state(arb(p[1])))
+                xy = points[id(p)] = (p, rational_state(p[0]), rational_state(p[1]))  # arb(x) at 53 bits
             ts = _JOIN_STATES.get(kind) or _join_state(kind)
             out.append((i, j, ts[0], ts[1], xy[1], xy[2], UNIQUE, True))
     return out

@@ -73,11 +73,30 @@ def state(x: arb) -> BallState:
     return int(m), int(e), int(r), int(f)
 
 
+_M53 = 1 << 53
+
+
+def rational_state(x: fmpq) -> BallState:
+    """``state(arb(x))`` at 53 bits. A dyadic rational whose numerator has at most 53 bits is exact there
+    (radius 0): its state comes from the integers alone (the odd mantissa and its exponent, as Arb
+    normalises them); any other ``x`` is the ball arb(x) at 53 bits."""
+    p, q = int(x.p), int(x.q)
+    if not q & (q - 1) and -_M53 <= p <= _M53:
+        if p == 0:
+            return (0, 0, 0, 0)
+        v = (p & -p).bit_length() - 1
+        return (p >> v, v - q.bit_length() + 1, 0, 0)
+    with ctx.workprec(53):
+        return state(arb(x))
+
+
 def from_state(s: BallState) -> arb:
     """The ball of :func:`state`: the midpoint exactly, the radius exactly or rounded up (Arb's 30-bit radius
     mantissa), so the ball contains the original."""
     m, e, r, f = s
     if r == 0:
+        if -_M53 < m < _M53 and -1000 < e < 900:  # m 2^e is a float exactly, and arb(float) is exact
+            return arb(math.ldexp(m, e))
         return arb((m, e))
     return arb((m, e), (r, f))
 
