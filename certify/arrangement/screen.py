@@ -104,10 +104,13 @@ class CurveArrays:
         self.n = n
         if kernel is None:
             from ..kernel.backend import screen_kernel as kernel
-        if kernel:  # the same rows in C (kernel/c/screen.c; points outside its fast path through _point)
-            deg, poly, exact, vals = kernel.rows(curves, _point)
-            self._arrays(np.frombuffer(deg, dtype=np.int64), np.frombuffer(poly, dtype=bool),
-                         np.frombuffer(exact, dtype=bool), np.frombuffer(vals, dtype=float))
+        if kernel:  # the same arrays in C (kernel/c/screen.c; points outside its fast path through _point)
+            deg, poly, exact, xm, xr, ym, yr = kernel.rows(curves, _point)
+            self.deg = np.frombuffer(deg, dtype=np.int64)
+            self.ok = self.deg <= PAD - 1
+            self.poly, self.exact = np.frombuffer(poly, dtype=bool), np.frombuffer(exact, dtype=bool)
+            self.xm, self.xr, self.ym, self.yr = (np.frombuffer(a, dtype=float).reshape(n, PAD)
+                                                  for a in (xm, xr, ym, yr))
             return
         deg, poly, exact, rows = [], [], [], []
         seen: dict = {}  # the points of consecutive segments are often one object: converted once

@@ -42,6 +42,15 @@ class PathCurve:
     name: str = ""
     span: tuple = ()
 
+    @classmethod
+    def _of(cls, curve, path, segment, subpath, closed, error, element, name, span=()) -> "PathCurve":
+        """The same object as ``PathCurve(...)`` with every field given, without the frozen dataclass's
+        setattr per field (readers make one per segment)."""
+        out = object.__new__(cls)
+        out.__dict__.update(curve=curve, path=path, segment=segment, subpath=subpath, closed=closed, error=error,
+                            element=element, name=name, span=span)
+        return out
+
     @property
     def degree(self) -> int:
         return self.curve.degree

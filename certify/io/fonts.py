@@ -139,7 +139,7 @@ class _Sink:
     def end(self, closed: bool):
         items, path, glyph, glyph_name = self.items, self.contour, self.glyph, self.glyph_name
         for index, curve in self.segs:
-            items.append(PathCurve(curve, path, index, 0, closed, _ZERO, glyph, glyph_name))
+            items.append(PathCurve._of(curve, path, index, 0, closed, _ZERO, glyph, glyph_name))
         self.segs = []
 
 

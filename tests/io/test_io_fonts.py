@@ -164,3 +164,20 @@ def test_font_errors(tmp_path):
     with pytest.raises(TypeError):
         read_glyphs(DEJAVU, 5)
     assert fmpq(0) == read_glyphs(DEJAVU, "a").error
+
+
+def test_glyph_items_are_the_dataclass_items():
+    """The reader's PathCurve objects (made without the dataclass constructor) are the ones PathCurve(...) makes:
+    equal, same hash, same fields, frozen."""
+    import dataclasses
+
+    from certify.io.drawing import PathCurve
+
+    drawing = read_glyphs(DEJAVU, "aB%")
+    assert len(drawing.items) > 20
+    for it in drawing.items:
+        fields = {f.name: getattr(it, f.name) for f in dataclasses.fields(PathCurve)}
+        same = PathCurve(**fields)
+        assert it == same and hash(it) == hash(same) and vars(it) == vars(same)
+        with pytest.raises(dataclasses.FrozenInstanceError):
+            it.path = 0

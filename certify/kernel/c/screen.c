@@ -298,10 +298,11 @@ static int coordinate(PyObject *x, double *v) {
     return out;
 }
 
-/* rows(curves, point) -> (deg, poly, exact, values): per curve its degree, whether its weights are all
- * equal, whether every coordinate is exact, and 2 PAD floats (the points, the last one repeated; NaN for a
- * degree above PAD - 1). ``point(p)`` -> (x, y, exact) is screen._point, called for every point outside
- * the fast path, so the floats are the ones CurveArrays computes in Python. */
+/* rows(curves, point) -> (deg, poly, exact, xm, xr, ym, yr): per curve its degree, whether its weights are
+ * all equal, whether every coordinate is exact, and the (n, PAD) arrays of CurveArrays: the coordinates
+ * (the last point repeated; NaN for a degree above PAD - 1) and their radii, 0 for an exact curve, else
+ * up(U |m| + ETA). ``point(p)`` -> (x, y, exact) is screen._point, called for every point outside the fast
+ * path, so the floats are the ones CurveArrays computes in Python. */
 static PyObject *py_rows(PyObject *self, PyObject *args) {
     PyObject *curves, *slow;
     if (!PyArg_ParseTuple(args, "OO", &curves, &slow)) return NULL;
@@ -386,9 +387,28 @@ static PyObject *py_rows(PyObject *self, PyObject *args) {
         Py_DECREF(ws);
     }
     Py_DECREF(fast);
-    return Py_BuildValue("(NNNN)", deg, poly, exact, vals);
+    PyObject *arr[4];
+    for (int a = 0; a < 4; a++) arr[a] = PyBytes_FromStringAndSize(NULL, n * PAD * (Py_ssize_t)sizeof(double));
+    if (!arr[0] || !arr[1] || !arr[2] || !arr[3]) {
+        for (int a = 0; a < 4; a++) Py_XDECREF(arr[a]);
+        fast = NULL;
+        goto fail;
+    }
+    double *xm = (double *)PyBytes_AS_STRING(arr[0]), *xr = (double *)PyBytes_AS_STRING(arr[1]);
+    double *ym = (double *)PyBytes_AS_STRING(arr[2]), *yr = (double *)PyBytes_AS_STRING(arr[3]);
+    for (Py_ssize_t i = 0; i < n; i++) {
+        for (int k = 0; k < PAD; k++) {
+            double x = vs[i * 2 * PAD + 2 * k], y = vs[i * 2 * PAD + 2 * k + 1];
+            xm[i * PAD + k] = x;
+            ym[i * PAD + k] = y;
+            xr[i * PAD + k] = ex[i] ? 0.0 : ((U * fabs(x) + ETA) + UP_C) * UP_K;
+            yr[i * PAD + k] = ex[i] ? 0.0 : ((U * fabs(y) + ETA) + UP_C) * UP_K;
+        }
+    }
+    Py_DECREF(vals);
+    return Py_BuildValue("(NNNNNNN)", deg, poly, exact, arr[0], arr[1], arr[2], arr[3]);
 fail:
-    Py_DECREF(fast);
+    Py_XDECREF(fast);
     Py_XDECREF(deg);
     Py_XDECREF(poly);
     Py_XDECREF(exact);
@@ -397,7 +417,7 @@ fail:
 }
 
 static PyMethodDef methods[] = {
-    {"rows", py_rows, METH_VARARGS, "CurveArrays' rows in C: rows(curves, point) -> (deg, poly, exact, values)."},
+    {"rows", py_rows, METH_VARARGS, "CurveArrays' rows in C: rows(curves, point) -> (deg, poly, exact, xm, xr, ym, yr)."},
     {"monotone", py_monotone, METH_VARARGS, "SmallScreens.monotone in C: monotone(arrays, idx) -> [bool]."},
     {"apart", py_apart, METH_VARARGS, "SmallScreens.apart in C: apart(arrays, ii, jj) -> [bool]."},
     {"joins_h1", py_joins, METH_VARARGS, "SmallScreens.joins_h1 in C: joins_h1(arrays, ii, jj) -> [bool]."},
