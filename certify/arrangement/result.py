@@ -63,13 +63,16 @@ class CurveIntersection:
         a, b, t, s, x, y, status, join = st
         if balls is None:
             return cls(a, b, ball(t), ball(s), (ball(x), ball(y)), status, join)
-        def shared(state):
-            b = balls.get(state)
-            if b is None:
-                b = balls[state] = ball(state)
-            return b
-
-        bt, bs, bx, by = shared(t), shared(s), shared(x), shared(y)
+        get = balls.get
+        bt, bs, bx, by = get(t), get(s), get(x), get(y)
+        if bt is None:
+            bt = balls[t] = ball(t)
+        if bs is None:
+            bs = balls[s] = ball(s)
+        if bx is None:
+            bx = balls[x] = ball(x)
+        if by is None:
+            by = balls[y] = ball(y)
         out = object.__new__(cls)  # the fields as __init__ sets them, without its frozen setattr per field
         out.__dict__.update(a=a, b=b, t=bt, s=bs, point=(bx, by), status=status, join=join)
         return out
