@@ -378,23 +378,26 @@ class SmallScreens:
     Python (see above) or, when it is built, in C (``certify/kernel/c/screen.c``, the same operations;
     ``kernel=False`` forces Python); each returns a list of bools equal to the array screen's answer."""
 
-    @_QUIET
     def __init__(self, ca: CurveArrays, kernel=None):
         self.ca = ca
+        if kernel is None:
+            from ..kernel.backend import screen_kernel as kernel
+        self.kernel = kernel
+        if kernel:  # the C screens read the arrays themselves (kernel/c/screen.c, the same float operations)
+            c = np.ascontiguousarray
+            self._c = (c(ca.xm), c(ca.xr), c(ca.ym), c(ca.yr), c(ca.deg, dtype=np.int64), c(ca.poly, dtype=bool),
+                       c(ca.ok, dtype=bool), ca.n)
+            return
+        self._python(ca)
+
+    @_QUIET
+    def _python(self, ca: CurveArrays) -> None:
         xm, xr, ym, yr = ca.xm, ca.xr, ca.ym, ca.yr
         vx, vxr = bsub(xm[:, 1:], xr[:, 1:], xm[:, :-1], xr[:, :-1])
         vy, vyr = bsub(ym[:, 1:], yr[:, 1:], ym[:, :-1], yr[:, :-1])
         with np.errstate(invalid="ignore", divide="ignore"):
             norm = np.hypot(vx, vy)
             ux, uy = vx / norm, vy / norm
-        if kernel is None:
-            from ..kernel.backend import screen_kernel as kernel
-        self.kernel = kernel
-        if kernel:  # the C screens read the arrays themselves (kernel/c/screen.c, the same float operations)
-            c = np.ascontiguousarray
-            self._c = (c(xm), c(xr), c(ym), c(yr), c(vx), c(vxr), c(vy), c(vyr), c(ux), c(uy),
-                       c(ca.deg, dtype=np.int64), c(ca.poly, dtype=bool), c(ca.ok, dtype=bool), ca.n)
-            return
         self.pts = list(zip(xm.tolist(), xr.tolist(), ym.tolist(), yr.tolist()))
         self.deg = ca.deg.tolist()
         self.hx, self.hxr, self.hy, self.hyr = vx.tolist(), vxr.tolist(), vy.tolist(), vyr.tolist()

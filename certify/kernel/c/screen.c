@@ -119,29 +119,34 @@ static int apart(const Rows *R, Py_ssize_t i, Py_ssize_t j) {
     return 0;
 }
 
-/* ---- arguments: a tuple of 13 buffers (the arrays of SmallScreens) ---------------------------------- */
+/* ---- arguments: the arrays of CurveArrays (xm, xr, ym, yr, deg, poly, ok) and their number of rows ------ */
 
-#define NBUF 13
+#define NBUF 7
 
 typedef struct {
     Py_buffer b[NBUF];
     int got;
+    double *scratch; /* the hodograph balls and unit vectors, 6 (n, PAD - 1) arrays */
     Rows R;
 } Args;
 
 static void release(Args *A) {
     for (int k = 0; k < A->got; k++) PyBuffer_Release(&A->b[k]);
     A->got = 0;
+    PyMem_Free(A->scratch);
+    A->scratch = NULL;
 }
 
-/* sizes: (itemsize, entries per row) of each buffer, in the order of SmallScreens._c_arrays */
-static const int ITEM[NBUF] = {8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 1, 1};
-static const int PER[NBUF] = {PAD, PAD, PAD, PAD, PAD - 1, PAD - 1, PAD - 1, PAD - 1, PAD - 1, PAD - 1, 1, 1, 1};
+static const int ITEM[NBUF] = {8, 8, 8, 8, (int)sizeof(long long), 1, 1};
+static const int PER[NBUF] = {PAD, PAD, PAD, PAD, 1, 1, 1};
+
+static inline double up(double x) { return (x + UP_C) * UP_K; }
 
 static int take(PyObject *arrays, Args *A) {
     A->got = 0;
+    A->scratch = NULL;
     if (!PyTuple_Check(arrays) || PyTuple_GET_SIZE(arrays) != NBUF + 1) {
-        PyErr_SetString(PyExc_TypeError, "expected the arrays of SmallScreens");
+        PyErr_SetString(PyExc_TypeError, "expected (xm, xr, ym, yr, deg, poly, ok, n) of CurveArrays");
         return 0;
     }
     for (int k = 0; k < NBUF; k++) {
@@ -157,20 +162,41 @@ static int take(PyObject *arrays, Args *A) {
         return 0;
     }
     for (int k = 0; k < NBUF; k++) {
-        int item = k == 10 ? (int)sizeof(long long) : ITEM[k];
-        if (A->b[k].len != n * PER[k] * item) {
+        if (A->b[k].len != n * PER[k] * ITEM[k]) {
             release(A);
             PyErr_SetString(PyExc_ValueError, "array sizes do not match the number of curves");
             return 0;
         }
     }
+    Py_ssize_t m = n * (PAD - 1);
+    A->scratch = PyMem_Malloc((m ? 6 * m : 1) * sizeof(double));
+    if (!A->scratch) {
+        release(A);
+        PyErr_NoMemory();
+        return 0;
+    }
     Rows *R = &A->R;
     R->n = n;
     R->xm = A->b[0].buf; R->xr = A->b[1].buf; R->ym = A->b[2].buf; R->yr = A->b[3].buf;
-    R->hx = A->b[4].buf; R->hxr = A->b[5].buf; R->hy = A->b[6].buf; R->hyr = A->b[7].buf;
-    R->ux = A->b[8].buf; R->uy = A->b[9].buf;
-    R->deg = A->b[10].buf;
-    R->poly = A->b[11].buf; R->ok = A->b[12].buf;
+    R->deg = A->b[4].buf;
+    R->poly = A->b[5].buf; R->ok = A->b[6].buf;
+    double *hx = A->scratch, *hxr = hx + m, *hy = hxr + m, *hyr = hy + m, *ux = hyr + m, *uy = ux + m;
+    /* screen.SmallScreens: the hodograph balls by bsub (m = a - b, r = up((ar + br) + U |m|)) and the unit
+     * vectors v / hypot(v) of their midpoints (numpy's hypot is the C library's) */
+    for (Py_ssize_t i = 0; i < n; i++) {
+        for (int j = 0; j < PAD - 1; j++) {
+            Py_ssize_t o = i * PAD + j, h = i * (PAD - 1) + j;
+            double vx = R->xm[o + 1] - R->xm[o], vy = R->ym[o + 1] - R->ym[o];
+            hx[h] = vx;
+            hxr[h] = up((R->xr[o + 1] + R->xr[o]) + U * fabs(vx));
+            hy[h] = vy;
+            hyr[h] = up((R->yr[o + 1] + R->yr[o]) + U * fabs(vy));
+            double norm = hypot(vx, vy);
+            ux[h] = vx / norm;
+            uy[h] = vy / norm;
+        }
+    }
+    R->hx = hx; R->hxr = hxr; R->hy = hy; R->hyr = hyr; R->ux = ux; R->uy = uy;
     return 1;
 }
 
