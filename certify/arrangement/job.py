@@ -13,6 +13,7 @@ import time
 import numpy as np
 
 from .broad import SMALL, control_box, sweep_chunks, sweep_small
+from .floatpairs import FloatPairs
 from .screen import CurveArrays, SmallScreens, apart, hulls_meet, joins_h1, monotone
 from .tasks import join_records, make_batches, run_batch, run_task
 
@@ -22,6 +23,7 @@ SCREEN = 8192  # candidate pairs screened at once (temporaries of a few MB)
 IN_FLIGHT = 64  # batches submitted to an executor and not yet collected
 BATCH = 64  # at most this many tasks per batch
 FAST = True  # the plain-Python paths for small jobs (same answers; False: numpy throughout, for checking)
+FLOAT_BATCH = True  # pairs decided by the batched float search (.floatpairs; same answers; False: per pair)
 
 
 class Job:
@@ -30,13 +32,16 @@ class Job:
         self.small = FAST if small is None else small
         self.limit, self.progress = limit, progress
         self.arrays = CurveArrays(curves) if screen else None
+        # with a limit the tasks stop one by one; the batch would record a whole chunk's crossings at once
+        self.floats = FloatPairs(curves, tol) if screen and FLOAT_BATCH and limit is None else None
         self.records: list = []
         self.overlaps: list = []
         self.complete = True
         self.reason: str | None = None
         self.counters = {"intersect_calls": 0, "pieces": 0, "joins_proved": 0, "hulls_disjoint": 0,
                          "closed_form": 0, "cpu_seconds": 0.0}
-        self.screened = {"apart": 0, "injective": 0, "joins": 0, "hulls_meet": 0}
+        self.screened = {"apart": 0, "injective": 0, "joins": 0, "hulls_meet": 0, "float_apart": 0,
+                         "float_crossings": 0}
         self.found = 0  # records other than joins
         self.done = self.total = 0
         self.batches = 0
@@ -131,6 +136,14 @@ class Job:
             self.counters["hulls_disjoint"] += k
             self.done += k
             pa, pb = pa[~sep], pb[~sep]
+            if self.floats is not None and len(pa):
+                rest, recs, n_apart, n_cross = self.floats.settle(pa, pb)
+                self.records += recs
+                self.found += len(recs)
+                self.screened["float_apart"] += n_apart
+                self.screened["float_crossings"] += n_cross
+                self.done += n_apart + n_cross
+                pa, pb = pa[rest], pb[rest]
             meet = hulls_meet(self.arrays, pa, pb)
             self.screened["hulls_meet"] += int(meet.sum())
             tasks = [("pair", i, j, (), m) for i, j, m in zip(pa.tolist(), pb.tolist(), meet.tolist())]

@@ -85,6 +85,46 @@ def fit1(X: arb, polys) -> arb:
     return Y
 
 
+def float_balls(proof) -> tuple:
+    """The Arb balls kt, ks of a float proof's enclosure (:func:`.floatproof.prove`: its first four floats) and
+    floats around them and around their pickled form (an Arb radius is the float rounded up to 30 bits;
+    :func:`.result.float_hull`)."""
+    elo, ehi, flo, fhi = proof[:4]
+    (mt, rt), (ms, rs) = ball_of(elo, ehi), ball_of(flo, fhi)
+    kt, ks = arb(mt, rt), arb(ms, rs)
+    wt, ws = rt * _MAG, rs * _MAG
+    outer = (_nextafter(mt - wt, -_INF), _nextafter(mt + wt, _INF), _nextafter(ms - ws, -_INF),
+             _nextafter(ms + ws, _INF))
+    return kt, ks, outer
+
+
+def point_scale(e: int) -> arb:
+    """2^e as an Arb number (points of the float data are the curves' scaled by 2^-e)."""
+    return arb(2.0 ** e) if -1000 < e < 1000 else arb(2) ** e
+
+
+def float_point(proof, scale: arb) -> tuple:
+    """The point enclosure from a float proof's balls of X, Y, W (scaled: x = X / W 2^e, ``scale`` = 2^e):
+    per coordinate a's or b's (the narrower, judged in floats; either encloses the point)."""
+    out = []
+    for k in (0, 2):
+        best = None
+        for p in (proof[4:10], proof[10:16]):
+            m, r, wm, wr = p[k], p[k + 1], p[4], p[5]
+            if wm > wr:
+                width = (r + abs(m) * wr / (wm - wr)) / (wm - wr)  # about the width of X / W
+                if best is None or width < best[0]:
+                    best = (width, m, r, wm, wr)
+        if best is None:  # cannot happen: proved boxes have positive weights
+            raise AssertionError("a float proof without positive weights")
+        _, m, r, wm, wr = best
+        v = arb(m, r)
+        if wr != 0.0 or wm != 1.0:
+            v = v / arb(wm, wr)
+        out.append(v * scale)
+    return tuple(out)
+
+
 class Proved:
     """The proved boxes of one search (``search``: the :class:`.search.Search` they belong to)."""
 
@@ -258,13 +298,7 @@ class Proved:
             enc = (elo, ehi, flo, fhi)
             if ehi - elo > self.float_box or fhi - flo > self.float_box:
                 return self.tighten(box, enc, reg)
-            (mt, rt), (ms, rs) = ball_of(elo, ehi), ball_of(flo, fhi)
-            kt, ks = arb(mt, rt), arb(ms, rs)
-            # floats around the balls (an Arb radius is the float rounded up to 30 bits) and their pickled
-            # form (:func:`.result.float_hull`)
-            wt, ws = rt * _MAG, rs * _MAG
-            outer = (_nextafter(mt - wt, -_INF), _nextafter(mt + wt, _INF), _nextafter(ms - ws, -_INF),
-                     _nextafter(ms + ws, _INF))
+            kt, ks, outer = float_balls(proof)
             if not holds(reg, kt, ks, outer):
                 return self.tighten(box, enc, reg)
             self.add_unique(kt, ks, reg, box, self.float_point(proof), enc=outer)
@@ -325,29 +359,11 @@ class Proved:
         return True
 
     def float_point(self, proof) -> tuple:
-        """The point enclosure from a float proof's balls of X, Y, W (scaled: x = X / W 2^e): per
-        coordinate a's or b's (the narrower, judged in floats; either encloses the point)."""
+        """:func:`float_point` at the pair's point exponent."""
         scale = self._point_scale
         if scale is None:
-            e = self.s.seeding.point_exponent
-            scale = self._point_scale = arb(2.0 ** e) if -1000 < e < 1000 else arb(2) ** e
-        out = []
-        for k in (0, 2):
-            best = None
-            for p in (proof[4:10], proof[10:16]):
-                m, r, wm, wr = p[k], p[k + 1], p[4], p[5]
-                if wm > wr:
-                    width = (r + abs(m) * wr / (wm - wr)) / (wm - wr)  # about the width of X / W
-                    if best is None or width < best[0]:
-                        best = (width, m, r, wm, wr)
-            if best is None:  # cannot happen: proved boxes have positive weights
-                raise AssertionError("a float proof without positive weights")
-            _, m, r, wm, wr = best
-            v = arb(m, r)
-            if wr != 0.0 or wm != 1.0:
-                v = v / arb(wm, wr)
-            out.append(v * scale)
-        return tuple(out)
+            scale = self._point_scale = point_scale(self.s.seeding.point_exponent)
+        return float_point(proof, scale)
 
     # -- the answer's boxes ---------------------------------------------------------------------------
     @phase("krawczyk")

@@ -241,3 +241,17 @@ def test_ctrl_c_stops_the_cli_with_one_line_and_130(tmp_path):
     assert proc.returncode == 130
     assert "Traceback" not in err and [x for x in err.splitlines() if "interrupted" in x] == [
         "certify arrange: interrupted by SIGINT"], err[-2000:]
+
+
+def test_the_float_batch_gives_the_per_pair_answer(monkeypatch):
+    """Pairs decided by the batched float search (.floatpairs) get the per-pair path's records, exactly."""
+    from certify.arrangement import job
+
+    curves = short_cubics(120, 11)
+    fast = arrange(curves)
+    monkeypatch.setattr(job, "FLOAT_BATCH", False)
+    slow = arrange(curves)
+    assert _answer(fast) == _answer(slow)
+    assert fast.stats["screened"]["float_apart"] > 20 and fast.stats["screened"]["float_crossings"] > 5
+    assert slow.stats["screened"]["float_apart"] == 0
+    assert fast.stats["intersect_calls"] < slow.stats["intersect_calls"]

@@ -618,67 +618,36 @@ bad:
     return -1;
 }
 
-static PyObject *py_search(PyObject *self, PyObject *args) {
-    (void)self;
-    PyObject *specA, *specB, *excl;
-    double leaf_w;
-    int cap;
-    Table TA, TB;
-    memset(&TA, 0, sizeof TA);
-    memset(&TB, 0, sizeof TB);
-    Claim *C = NULL;
-    long nc = 0, capc = 0;
+typedef struct { long pairs, box, strip, excl, newton, claims, sub, levels; } Stats;
+
+/* The level loop of the float search on the root pieces of TA, TB; the claims are appended to *pC (its first
+ * *pnc entries: the exclusion boxes). Stubborn and leftover pairs are appended to the lists stub and left;
+ * when these are NULL (the batch) the search stops at the first such pair, or at the pair budget, and
+ * returns 1. Returns 0 when done, -1 on an error (exception set). */
+static int search_core(Table *TA_, Table *TB_, double leaf_w, int cap, Claim **pC, long *pnc, long *capc,
+                       PyObject *left, PyObject *stub, int *budget, Stats *st) {
+#define TA (*TA_)
+#define TB (*TB_)
+#define C (*pC)
+#define nc (*pnc)
     long *ia = NULL, *ib = NULL, *na = NULL, *nb = NULL, np = 0, capn = 0, capl = 0;
     char *alive = NULL;
     long capa = 0;
-    PyObject *claims = NULL, *left = NULL, *stub = NULL, *proofs = NULL, *res = NULL;
-    int do_prove = 0;
-    long st_pairs = 0, st_box = 0, st_strip = 0, st_excl = 0, st_newton = 0, st_claims = 0, st_sub = 0,
-         st_levels = 0;
-    int budget = 0;
-    if (!PyArg_ParseTuple(args, "OOdiOdddld|p", &specA, &specB, &leaf_w, &cap, &excl,
-                          &P_FLAT, &P_MINW, &P_RESOLVE, &P_MAXALIVE, &P_CLAIM, &do_prove))
-        return NULL;
-    if (parse_curve(specA, &TA) || parse_curve(specB, &TB)) goto fail;
-    {
-        PyObject *seq = PySequence_Fast(excl, "exclude must be a sequence");
-        if (!seq) goto fail;
-        Py_ssize_t k, n = PySequence_Fast_GET_SIZE(seq);
-        for (k = 0; k < n; k++) {
-            double v[4];
-            int len;
-            if (read_list(PySequence_Fast_GET_ITEM(seq, k), v, 4, &len) || len != 4) {
-                Py_DECREF(seq);
-                if (!PyErr_Occurred()) PyErr_SetString(PyExc_ValueError, "exclusion boxes have 4 numbers");
-                goto fail;
-            }
-            if (grow((void **)&C, &capc, nc + 1, sizeof(Claim))) { Py_DECREF(seq); PyErr_NoMemory(); goto fail; }
-            C[nc].tlo = v[0]; C[nc].thi = v[1]; C[nc].slo = v[2]; C[nc].shi = v[3];
-            C[nc].t = C[nc].s = NAN;
-            nc++;
-        }
-        Py_DECREF(seq);
-    }
-    long n_init = nc;
-    claims = PyList_New(0);
-    left = PyList_New(0);
-    stub = PyList_New(0);
-    proofs = PyList_New(0);
-    if (!claims || !left || !stub || !proofs) goto fail;
+    int ret = 0;
     if (grow((void **)&ia, &capn, 1, sizeof(long)) || grow((void **)&ib, &capl, 1, sizeof(long))) goto nomem;
     ia[0] = 0; ib[0] = 0; np = 1;
     while (np > 0) {
         long k;
         if (PyErr_CheckSignals()) goto fail;
-        st_levels++;
-        st_pairs += np;
+        st->levels++;
+        st->pairs += np;
         if (grow((void **)&alive, &capa, np, 1)) goto nomem;
         for (k = 0; k < np; k++) {
             Piece *A = &TA.p[ia[k]], *B = &TB.p[ib[k]];
             alive[k] = 0;
-            if (inside(A->t0, A->t1, B->t0, B->t1, C, nc)) { st_excl++; continue; }
-            if (A->xhi < B->xlo || B->xhi < A->xlo || A->yhi < B->ylo || B->yhi < A->ylo) { st_box++; continue; }
-            if (strip_prune(&TA, ia[k], &TB, ib[k]) || strip_prune(&TB, ib[k], &TA, ia[k])) { st_strip++; continue; }
+            if (inside(A->t0, A->t1, B->t0, B->t1, C, nc)) { st->excl++; continue; }
+            if (A->xhi < B->xlo || B->xhi < A->xlo || A->yhi < B->ylo || B->yhi < A->ylo) { st->box++; continue; }
+            if (strip_prune(&TA, ia[k], &TB, ib[k]) || strip_prune(&TB, ib[k], &TA, ia[k])) { st->strip++; continue; }
             alive[k] = 1;
         }
         int added = 0;
@@ -698,7 +667,7 @@ static PyObject *py_search(PyObject *self, PyObject *args) {
             }
             double a0 = A->t0, a1 = A->t1, b0 = B->t0, b1 = B->t1, wa = a1 - a0, wb = b1 - b0;
             double t = a0 + u * wa, s = b0 + v * wb;
-            st_newton++;
+            st->newton++;
             if (!newton(&TA.c, &TB.c, &t, &s, wa, wb)) continue;
             if (!(a0 - wa <= t && t <= a1 + wa && b0 - wb <= s && s <= b1 + wb)) continue;
             long q, dup = 0;
@@ -712,17 +681,17 @@ static PyObject *py_search(PyObject *self, PyObject *args) {
                 rt = rt / 4;
                 rs = rs / 4;
             }
-            if (grow((void **)&C, &capc, nc + 1, sizeof(Claim))) goto nomem;
+            if (grow((void **)&C, capc, nc + 1, sizeof(Claim))) goto nomem;
             C[nc].tlo = t - rt; C[nc].thi = t + rt; C[nc].slo = s - rs; C[nc].shi = s + rs;
             C[nc].t = t; C[nc].s = s;
             nc++;
-            st_claims++;
+            st->claims++;
             added = 1;
         }
         if (added) {
             for (k = 0; k < np; k++) {
                 Piece *A = &TA.p[ia[k]], *B = &TB.p[ib[k]];
-                if (alive[k] && inside(A->t0, A->t1, B->t0, B->t1, C, nc)) { alive[k] = 0; st_excl++; }
+                if (alive[k] && inside(A->t0, A->t1, B->t0, B->t1, C, nc)) { alive[k] = 0; st->excl++; }
             }
         }
         /* stubborn, leftovers, children */
@@ -735,6 +704,7 @@ static PyObject *py_search(PyObject *self, PyObject *args) {
             Piece *A = &TA.p[i], *B = &TB.p[j];
             if (!(A->valid && A->resolved && B->valid && B->resolved)) {
                 double v[4] = {A->t0, A->t1, B->t0, B->t1};
+                if (!stub) { ret = 1; goto out; }
                 if (append_tuple(stub, 4, v)) goto fail;
                 continue;
             }
@@ -743,6 +713,7 @@ static PyObject *py_search(PyObject *self, PyObject *args) {
             if (!spa && !spb) {
                 double v[8] = {A->t0, A->t1, B->t0, B->t1, fmax(A->xlo, B->xlo), fmin(A->xhi, B->xhi),
                                fmax(A->ylo, B->ylo), fmin(A->yhi, B->yhi)};
+                if (!left) { ret = 1; goto out; }
                 if (append_tuple(left, 8, v)) goto fail;
                 continue;
             }
@@ -774,13 +745,14 @@ static PyObject *py_search(PyObject *self, PyObject *args) {
                     nn++;
                 }
         }
-        st_sub += cuts;
+        st->sub += cuts;
         free(ia);
         free(ib);
         ia = na; ib = nb; np = nn; capn = capnn; capl = capnl;
         na = nb = NULL;
         if (np > P_MAXALIVE) {
-            budget = 1;
+            *budget = 1;
+            if (!stub) { ret = 1; goto out; }
             for (k = 0; k < np; k++) {
                 Piece *A = &TA.p[ia[k]], *B = &TB.p[ib[k]];
                 double v[4] = {A->t0, A->t1, B->t0, B->t1};
@@ -789,6 +761,65 @@ static PyObject *py_search(PyObject *self, PyObject *args) {
             break;
         }
     }
+    goto out;
+nomem:
+    PyErr_NoMemory();
+fail:
+    ret = -1;
+out:
+    free(ia); free(ib); free(na); free(nb); free(alive);
+    return ret;
+#undef TA
+#undef TB
+#undef C
+#undef nc
+}
+
+static PyObject *py_search(PyObject *self, PyObject *args) {
+    (void)self;
+    PyObject *specA, *specB, *excl;
+    double leaf_w;
+    int cap;
+    Table TA, TB;
+    memset(&TA, 0, sizeof TA);
+    memset(&TB, 0, sizeof TB);
+    Claim *C = NULL;
+    long nc = 0, capc = 0;
+    PyObject *claims = NULL, *left = NULL, *stub = NULL, *proofs = NULL, *res = NULL;
+    int do_prove = 0;
+    Stats st;
+    memset(&st, 0, sizeof st);
+    int budget = 0;
+    if (!PyArg_ParseTuple(args, "OOdiOdddld|p", &specA, &specB, &leaf_w, &cap, &excl,
+                          &P_FLAT, &P_MINW, &P_RESOLVE, &P_MAXALIVE, &P_CLAIM, &do_prove))
+        return NULL;
+    if (parse_curve(specA, &TA) || parse_curve(specB, &TB)) goto fail;
+    {
+        PyObject *seq = PySequence_Fast(excl, "exclude must be a sequence");
+        if (!seq) goto fail;
+        Py_ssize_t k, n = PySequence_Fast_GET_SIZE(seq);
+        for (k = 0; k < n; k++) {
+            double v[4];
+            int len;
+            if (read_list(PySequence_Fast_GET_ITEM(seq, k), v, 4, &len) || len != 4) {
+                Py_DECREF(seq);
+                if (!PyErr_Occurred()) PyErr_SetString(PyExc_ValueError, "exclusion boxes have 4 numbers");
+                goto fail;
+            }
+            if (grow((void **)&C, &capc, nc + 1, sizeof(Claim))) { Py_DECREF(seq); PyErr_NoMemory(); goto fail; }
+            C[nc].tlo = v[0]; C[nc].thi = v[1]; C[nc].slo = v[2]; C[nc].shi = v[3];
+            C[nc].t = C[nc].s = NAN;
+            nc++;
+        }
+        Py_DECREF(seq);
+    }
+    long n_init = nc;
+    claims = PyList_New(0);
+    left = PyList_New(0);
+    stub = PyList_New(0);
+    proofs = PyList_New(0);
+    if (!claims || !left || !stub || !proofs) goto fail;
+    if (search_core(&TA, &TB, leaf_w, cap, &C, &nc, &capc, left, stub, &budget, &st)) goto fail;
     {
         long k;
         for (k = n_init; k < nc; k++) {
@@ -807,12 +838,10 @@ static PyObject *py_search(PyObject *self, PyObject *args) {
     }
     res = Py_BuildValue("(OOOOO{s:l,s:l,s:l,s:l,s:l,s:l,s:l,s:l})", claims, left, stub, budget ? Py_True : Py_False,
                         proofs,
-                        "float_pairs", st_pairs, "float_pruned_box", st_box, "float_pruned_strip", st_strip,
-                        "float_excluded", st_excl, "float_newton", st_newton, "float_claims", st_claims,
-                        "float_subdivisions", st_sub, "float_levels", st_levels);
+                        "float_pairs", st.pairs, "float_pruned_box", st.box, "float_pruned_strip", st.strip,
+                        "float_excluded", st.excl, "float_newton", st.newton, "float_claims", st.claims,
+                        "float_subdivisions", st.sub, "float_levels", st.levels);
     goto done;
-nomem:
-    PyErr_NoMemory();
 fail:
     res = NULL;
 done:
@@ -821,7 +850,119 @@ done:
     Py_XDECREF(stub);
     Py_XDECREF(proofs);
     free(TA.p); free(TA.d); free(TB.p); free(TB.d);
-    free(C); free(ia); free(ib); free(na); free(nb); free(alive);
+    free(C);
+    return res;
+}
+
+/* batch(specs, ia, ib, leaf_w, cap, flat, min_width, resolve, max_alive, claim_scale, float_box) -> (status, found):
+ * the float search with proofs (py_search with prove, no exclusions) of every pair (specs[ia[k]], specs[ib[k]]),
+ * ia, ib int64 buffers, each pair decided at once. status (bytes, one per pair): 0 "apart" (every pair of pieces
+ * pruned, by the rigorous float enclosures, and every claim proved to hold its only zero outside [0, 1]^2);
+ * 1 "crossings" (no stubborn or leftover pair, the budget not hit, every claim proved, its zero's enclosure
+ * inside (0, 1)^2 and at most float_box wide, or outside [0, 1]^2: as Proved.take_proof accepts it without Arb);
+ * 2 "undecided" (anything else: the caller's per-pair path decides). found: (k, claims, proofs) of the pairs
+ * of status 1, as py_search returns them. */
+static PyObject *py_batch(PyObject *self, PyObject *args) {
+    (void)self;
+    PyObject *specs, *seq = NULL, *status = NULL, *found = NULL, *res = NULL, *cl = NULL, *pr = NULL;
+    Py_buffer ba, bb;
+    double leaf_w, float_box;
+    int cap;
+    Table TA, TB;
+    Claim *C = NULL;
+    long capc = 0, lastA = -1, lastB = -1, k, n, nspec;
+    memset(&TA, 0, sizeof TA);
+    memset(&TB, 0, sizeof TB);
+    if (!PyArg_ParseTuple(args, "Oy*y*didddldd", &specs, &ba, &bb, &leaf_w, &cap, &P_FLAT, &P_MINW, &P_RESOLVE,
+                          &P_MAXALIVE, &P_CLAIM, &float_box))
+        return NULL;
+    if (ba.len != bb.len || ba.len % 8) {
+        PyErr_SetString(PyExc_ValueError, "ia, ib: int64 buffers of one length");
+        goto fail;
+    }
+    seq = PySequence_Fast(specs, "specs must be a sequence");
+    if (!seq) goto fail;
+    nspec = (long)PySequence_Fast_GET_SIZE(seq);
+    n = (long)(ba.len / 8);
+    const long long *ia = ba.buf, *ib = bb.buf;
+    status = PyBytes_FromStringAndSize(NULL, n);
+    found = PyList_New(0);
+    if (!status || !found) goto fail;
+    char *sp = PyBytes_AS_STRING(status);
+    for (k = 0; k < n; k++) {
+        long i = (long)ia[k], j = (long)ib[k], nc = 0, q;
+        int budget = 0, r, s = 1;
+        Stats st;
+        if (i < 0 || i >= nspec || j < 0 || j >= nspec) {
+            PyErr_SetString(PyExc_IndexError, "a pair index outside the specs");
+            goto fail;
+        }
+        if ((k & 255) == 0 && PyErr_CheckSignals()) goto fail;
+        if (i != lastA) {
+            TA.np = TA.nd = 0;
+            lastA = -1;
+            if (parse_curve(PySequence_Fast_GET_ITEM(seq, i), &TA)) goto fail;
+            lastA = i;
+        } else { /* the same curve: back to its root piece */
+            TA.np = 1; TA.nd = stride(&TA); TA.p[0].kid = -1;
+        }
+        if (j != lastB) {
+            TB.np = TB.nd = 0;
+            lastB = -1;
+            if (parse_curve(PySequence_Fast_GET_ITEM(seq, j), &TB)) goto fail;
+            lastB = j;
+        } else {
+            TB.np = 1; TB.nd = stride(&TB); TB.p[0].kid = -1;
+        }
+        memset(&st, 0, sizeof st);
+        r = search_core(&TA, &TB, leaf_w, cap, &C, &nc, &capc, NULL, NULL, &budget, &st);
+        if (r < 0) goto fail;
+        if (r == 1) s = 2;
+        int inside_any = 0;
+        double (*outs)[16] = NULL;
+        if (s == 1 && nc) {
+            outs = malloc((size_t)nc * sizeof *outs);
+            if (!outs) { PyErr_NoMemory(); goto fail; }
+            for (q = 0; q < nc && s == 1; q++) {
+                double *o = outs[q];
+                if (!prove(&TA.c, &TB.c, &C[q], o)) { s = 2; break; }
+                if (o[0] > 0.0 && o[1] < 1.0 && o[2] > 0.0 && o[3] < 1.0) {
+                    if (o[1] - o[0] > float_box || o[3] - o[2] > float_box) s = 2;
+                    inside_any = 1;
+                } else if (!(o[1] < 0.0 || o[0] > 1.0 || o[3] < 0.0 || o[2] > 1.0)) {
+                    s = 2; /* the zero may sit on the boundary: exact end point tests */
+                }
+            }
+        }
+        if (s == 1 && !inside_any) s = 0;
+        if (s == 1) {
+            cl = PyList_New(0);
+            pr = PyList_New(0);
+            if (!cl || !pr) { free(outs); goto fail; }
+            for (q = 0; q < nc; q++) {
+                double v[6] = {C[q].t, C[q].s, C[q].tlo, C[q].thi, C[q].slo, C[q].shi};
+                if (append_tuple(cl, 6, v) || append_tuple(pr, 16, outs[q])) { free(outs); goto fail; }
+            }
+            PyObject *item = Py_BuildValue("(lOO)", k, cl, pr);
+            Py_CLEAR(cl);
+            Py_CLEAR(pr);
+            if (!item || PyList_Append(found, item)) { Py_XDECREF(item); free(outs); goto fail; }
+            Py_DECREF(item);
+        }
+        free(outs);
+        sp[k] = (char)s;
+    }
+    res = Py_BuildValue("(OO)", status, found);
+fail:
+    Py_XDECREF(seq);
+    Py_XDECREF(status);
+    Py_XDECREF(found);
+    Py_XDECREF(cl);
+    Py_XDECREF(pr);
+    PyBuffer_Release(&ba);
+    PyBuffer_Release(&bb);
+    free(TA.p); free(TA.d); free(TB.p); free(TB.d);
+    free(C);
     return res;
 }
 
@@ -1023,6 +1164,7 @@ static PyObject *py_separated(PyObject *self, PyObject *args) {
 static PyMethodDef methods[] = {
     {"separated", py_separated, METH_VARARGS, "The float filter of certify.intersect.line, in C."},
     {"search", py_search, METH_VARARGS, "The float search of certify.intersect.floatsearch, in C."},
+    {"batch", py_batch, METH_VARARGS, "The float search and proofs of many pairs, each decided (apart, crossings, undecided)."},
     {"prepare", py_prepare, METH_VARARGS, "The fast path of certify.intersect.floats.FloatCurve, in C."},
     {NULL, NULL, 0, NULL}};
 

@@ -1,0 +1,75 @@
+"""The batched narrow phase: candidate pairs of polynomial curves of degree 2 or 3 decided by one float search
+with proofs per pair, all in one call (:func:`certify.intersection.batch.decide`), before any pair becomes a
+task.
+
+A pair decided there gets exactly the records the per-pair path (:func:`.pairs.pair_intersections`, one
+:func:`certify.intersect` call) would give it: none for "apart"; for "crossings" the balls intersect returns,
+mapped as :func:`.pieces.solve` maps them (on the whole curves, [0, 1] is the piece itself) and recorded as
+:func:`.tasks._records` records them, at the precision :func:`.tasks.run_task` uses. Where solve would do more
+(a box wider than tol, a point not finite, boxes that meet) the pair stays undecided, and every undecided pair
+goes on to the per-pair path.
+"""
+from __future__ import annotations
+
+import numpy as np
+from flint import ctx
+
+from ..intersection.batch import APART, CROSSINGS, decide, eligible
+from .pieces import Box
+from .result import UNIQUE
+from .tasks import _records
+
+
+class FloatPairs:
+    """The batch for the curves of one job (``tol`` checked)."""
+
+    def __init__(self, curves: list, tol: float):
+        self.curves, self.tol = curves, tol
+        self._eligible = None
+
+    def eligible(self) -> np.ndarray:
+        if self._eligible is None:
+            self._eligible = np.array([eligible(c) for c in self.curves], dtype=bool)
+        return self._eligible
+
+    def settle(self, a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, list, int, int]:
+        """For candidate pairs (a[k], b[k]), a < b, without joins: (undecided mask, records of the decided
+        pairs (states), number apart, number with crossings)."""
+        ok = self.eligible()
+        m = ok[a] & ok[b]
+        rest = np.ones(len(a), dtype=bool)
+        if not m.any():
+            return rest, [], 0, 0
+        km = np.flatnonzero(m)
+        idx, inv = np.unique(np.concatenate([a[km], b[km]]), return_inverse=True)
+        la, lb = inv[:len(km)], inv[len(km):]
+        status, zeros = decide([self.curves[i] for i in idx.tolist()], la, lb, self.tol)
+        records: list = []
+        n_apart = n_cross = 0
+        with ctx.workprec(53):  # as run_task
+            for pos, (k, st) in enumerate(zip(km.tolist(), status.tolist())):
+                if st == APART:
+                    rest[k] = False
+                    n_apart += 1
+                elif st == CROSSINGS:
+                    recs = self._records(int(a[k]), int(b[k]), zeros[pos])
+                    if recs is not None:
+                        rest[k] = False
+                        n_cross += 1
+                        records += recs
+        return rest, records, n_apart, n_cross
+
+    def _records(self, i: int, j: int, zeros: list) -> list | None:
+        """The records of pieces.solve then pairs.pair_intersections for these zeros, or None where they
+        would do more than map the balls (a unique box wider than tol is tightened there, a point that is
+        not finite replaced, boxes that meet merged)."""
+        tol = self.tol
+        boxes = []
+        for t, s, point in zeros:
+            if 2 * t.rad() > tol or 2 * s.rad() > tol or not all(c.is_finite() for c in point):
+                return None
+            boxes.append(Box(t, s, point, UNIQUE))
+        for n, x in enumerate(boxes):
+            if any(x.meets(y) for y in boxes[n + 1:]):
+                return None
+        return _records(i, j, boxes, [])[0]
