@@ -19,6 +19,9 @@ Design (one job per module):
 * ``pieces`` — pieces, the intersect call on a pair of pieces, mapping back, ownership of the cuts.
 * ``screen`` — the curves of a job as float arrays and the vectorised float screens (hulls apart, hulls
   meeting, injective segments, joins proved with h = 1), each a proof of what the exact step would find.
+* ``floatpairs`` — the batched narrow phase: the candidate pairs of polynomial quadratics and cubics decided by
+  one C call (:mod:`certify.intersection.batch`: apart, crossings proved in floats, undecided), with exactly
+  the per-pair path's records; only undecided pairs become tasks.
 * ``job`` — one arrange job: candidate pairs streamed in chunks, screened, the rest run as tasks here or
   on an executor, the ``max_crossings`` limit and the progress.
 * ``tasks`` — the narrow phase as picklable batches for any ``concurrent.futures.Executor``.

@@ -19,7 +19,8 @@ Modules: ``result`` (the returned types), ``stats`` (the stats record), ``valida
 pieces and their enclosures), ``system`` (the equations F(t, s) = 0), ``krawczyk`` (the uniqueness test),
 ``endpoints`` (exact endpoint hits), ``overlap`` (exact coincidence), ``resultants`` (exact elimination of
 stubborn regions), ``clusters`` (merging unresolved boxes), ``line`` (closed forms for segments),
-``exact_method`` (the exact method); the search: ``search`` (the coordinator) with its phases ``seeding``,
+``exact_method`` (the exact method); ``batch`` (the first float search of many pairs at once, each decided
+apart / crossings / undecided, for :func:`certify.arrange`); the search: ``search`` (the coordinator) with its phases ``seeding``,
 ``proved``, ``ends``, ``elimination``, ``subdivision`` and the shared ``regions``; ``plot`` (the CLI's
 picture).
 """
