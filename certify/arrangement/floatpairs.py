@@ -23,13 +23,19 @@ from .tasks import _records
 class FloatPairs:
     """The batch for the curves of one job (``tol`` checked)."""
 
-    def __init__(self, curves: list, tol: float):
+    def __init__(self, curves: list, tol: float, arrays=None):
         self.curves, self.tol = curves, tol
         self._eligible = None
+        self.arrays = arrays  # the job's CurveArrays, if built: eligibility from its degrees and weights
 
     def eligible(self) -> np.ndarray:
+        """:func:`certify.intersection.batch.eligible` of every curve."""
         if self._eligible is None:
-            self._eligible = np.array([eligible(c) for c in self.curves], dtype=bool)
+            ca = self.arrays
+            if ca is not None:  # poly: all weights equal, for degree <= 3 (CurveArrays)
+                self._eligible = ca.poly & (ca.deg >= 2) & (ca.deg <= 3)
+            else:
+                self._eligible = np.array([eligible(c) for c in self.curves], dtype=bool)
         return self._eligible
 
     def settle(self, a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, list, int, int]:

@@ -33,7 +33,7 @@ class Job:
         self.limit, self.progress = limit, progress
         self.arrays = CurveArrays(curves) if screen else None
         # with a limit the tasks stop one by one; the batch would record a whole chunk's crossings at once
-        self.floats = FloatPairs(curves, tol) if screen and FLOAT_BATCH and limit is None else None
+        self.floats = FloatPairs(curves, tol, self.arrays) if screen and FLOAT_BATCH and limit is None else None
         self.records: list = []
         self.overlaps: list = []
         self.complete = True

@@ -255,3 +255,21 @@ def test_the_float_batch_gives_the_per_pair_answer(monkeypatch):
     assert fast.stats["screened"]["float_apart"] > 20 and fast.stats["screened"]["float_crossings"] > 5
     assert slow.stats["screened"]["float_apart"] == 0
     assert fast.stats["intersect_calls"] < slow.stats["intersect_calls"]
+
+
+def test_float_batch_eligibility_from_the_arrays_is_the_curves():
+    """FloatPairs reads eligibility (polynomial, degree 2 or 3) from the job's CurveArrays: the same as
+    batch.eligible on each curve, for lines, quartics, rational and equal-but-not-1 weights."""
+    from certify.arrangement.floatpairs import FloatPairs
+    from certify.intersection.batch import eligible
+
+    rnd = random.Random(3)
+    curves = []
+    for _ in range(80):
+        d = rnd.choice([1, 2, 3, 4])
+        w = rnd.choice([None, "same", "mixed"])
+        ws = None if w is None else ([2] * (d + 1) if w == "same" else [rnd.choice([1, 2]) for _ in range(d + 1)])
+        curves.append(RationalBezier([[rnd.randint(-9, 9), rnd.randint(-9, 9)] for _ in range(d + 1)], weights=ws))
+    got = FloatPairs(curves, TOL, CurveArrays(curves)).eligible().tolist()
+    assert got == [eligible(c) for c in curves] == FloatPairs(curves, TOL).eligible().tolist()
+    assert 10 < sum(got) < 70

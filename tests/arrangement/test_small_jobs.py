@@ -298,3 +298,25 @@ def test_small_screens_agree_near_the_float_range(scale):
               RationalBezier([[-s, 0], [s, s], [-s, -s], [s, 0]])]
     _same_arrays(curves)
     _same_screens(curves)
+
+
+@pytest.mark.skipif(screen_kernel is None, reason="the C screens are not built")
+def test_c_rows_reuse_a_shared_joint_point_with_its_own_exactness():
+    """Consecutive segments sharing their joint point object (as the readers make them): the C rows read it
+    once and keep its floats and exactness; the next segment's own points still count. Against the Python
+    rows, field by field, for every pattern of exact (dyadic) and inexact (1/3, 10^400) joint points."""
+    values = [fmpq(3), fmpq(5, 2), fmpq(1, 3), fmpq(10) ** 400, fmpq(-7, 1024)]
+    rnd = random.Random(5)
+    for _ in range(60):
+        pts = [(rnd.choice(values), rnd.choice(values)) for _ in range(7)]
+        curves, k = [], 0
+        while k + 1 < len(pts):
+            d = rnd.choice([1, 2, 3])
+            seg = tuple(pts[k:k + d + 1])
+            if len(seg) < 2:
+                break
+            curves.append(RationalBezier._exact(seg))
+            k += len(seg) - 1
+        c_rows, py_rows = CurveArrays(curves, kernel=screen_kernel), CurveArrays(curves, kernel=False)
+        for key in ("xm", "ym", "xr", "yr", "exact", "poly", "deg"):
+            assert getattr(c_rows, key).tobytes() == getattr(py_rows, key).tobytes(), key

@@ -306,8 +306,10 @@ static PyObject *py_joins(PyObject *self, PyObject *args) { return pairs(args, 1
 
 /* one coordinate (an fmpq): 1 with *v = n / d when |n| <= 2^53 and d is a power of two <= 2^62 (the
  * quotient is then exact), 0 when the fast path does not apply, -1 on an error */
+static PyObject *S_P, *S_Q, *S_POINTS, *S_WEIGHTS; /* interned attribute names */
+
 static int coordinate(PyObject *x, double *v) {
-    PyObject *p = PyObject_GetAttrString(x, "p"), *q = p ? PyObject_GetAttrString(x, "q") : NULL;
+    PyObject *p = PyObject_GetAttr(x, S_P), *q = p ? PyObject_GetAttr(x, S_Q) : NULL;
     int out = -1;
     if (p && q) {
         int of1 = 0, of2 = 0;
@@ -334,6 +336,9 @@ static PyObject *py_rows(PyObject *self, PyObject *args) {
     if (!PyArg_ParseTuple(args, "OO", &curves, &slow)) return NULL;
     PyObject *fast = PySequence_Fast(curves, "curves must be a sequence");
     if (!fast) return NULL;
+    PyObject *last = NULL; /* the last point of the previous curve, with its floats and exactness */
+    double last_x = 0.0, last_y = 0.0;
+    int last_exact = 0;
     Py_ssize_t n = PySequence_Fast_GET_SIZE(fast);
     PyObject *deg = PyBytes_FromStringAndSize(NULL, n * (Py_ssize_t)sizeof(long long));
     PyObject *poly = PyBytes_FromStringAndSize(NULL, n), *exact = PyBytes_FromStringAndSize(NULL, n);
@@ -344,7 +349,7 @@ static PyObject *py_rows(PyObject *self, PyObject *args) {
     double *vs = (double *)PyBytes_AS_STRING(vals);
     for (Py_ssize_t i = 0; i < n; i++) {
         PyObject *c = PySequence_Fast_GET_ITEM(fast, i);
-        PyObject *pts = PyObject_GetAttrString(c, "points"), *ws = pts ? PyObject_GetAttrString(c, "weights") : NULL;
+        PyObject *pts = PyObject_GetAttr(c, S_POINTS), *ws = pts ? PyObject_GetAttr(c, S_WEIGHTS) : NULL;
         if (!pts || !ws || !PyTuple_Check(pts) || !PyTuple_Check(ws)) {
             Py_XDECREF(pts);
             Py_XDECREF(ws);
@@ -377,6 +382,12 @@ static PyObject *py_rows(PyObject *self, PyObject *args) {
         int all = 1;
         for (Py_ssize_t k = 0; k < m; k++) {
             PyObject *pt = PyTuple_GET_ITEM(pts, k);
+            if (k == 0 && pt == last) { /* consecutive segments share their joint point: read once */
+                row[0] = last_x;
+                row[1] = last_y;
+                all = last_exact;
+                continue;
+            }
             int okx = -1, oky = -1;
             if (PyTuple_Check(pt) && PyTuple_GET_SIZE(pt) == 2) {
                 okx = coordinate(PyTuple_GET_ITEM(pt, 0), &row[2 * k]);
@@ -402,7 +413,19 @@ static PyObject *py_rows(PyObject *self, PyObject *args) {
                     goto fail;
                 }
                 all = all && e;
+                if (k == m - 1) last_exact = e;
+            } else if (k == m - 1) {
+                last_exact = 1;
             }
+        }
+        Py_XDECREF(last); /* a strong reference: the object cannot be freed and its address reused */
+        last = PyTuple_GET_ITEM(pts, m - 1);
+        if (PyTuple_CheckExact(last)) {  /* immutable: the same object has the same values */
+            Py_INCREF(last);
+            last_x = row[2 * (m - 1)];
+            last_y = row[2 * (m - 1) + 1];
+        } else {
+            last = NULL;
         }
         ex[i] = (char)all;
         for (Py_ssize_t k = m; k < PAD; k++) {
@@ -413,6 +436,8 @@ static PyObject *py_rows(PyObject *self, PyObject *args) {
         Py_DECREF(ws);
     }
     Py_DECREF(fast);
+    Py_XDECREF(last);
+    last = NULL;
     PyObject *arr[4];
     for (int a = 0; a < 4; a++) arr[a] = PyBytes_FromStringAndSize(NULL, n * PAD * (Py_ssize_t)sizeof(double));
     if (!arr[0] || !arr[1] || !arr[2] || !arr[3]) {
@@ -434,6 +459,7 @@ static PyObject *py_rows(PyObject *self, PyObject *args) {
     Py_DECREF(vals);
     return Py_BuildValue("(NNNNNNN)", deg, poly, exact, arr[0], arr[1], arr[2], arr[3]);
 fail:
+    Py_XDECREF(last);
     Py_XDECREF(fast);
     Py_XDECREF(deg);
     Py_XDECREF(poly);
@@ -451,4 +477,11 @@ static PyMethodDef methods[] = {
 
 static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_cscreen", "Compiled small-job screens.", -1, methods};
 
-PyMODINIT_FUNC PyInit__cscreen(void) { return PyModule_Create(&module); }
+PyMODINIT_FUNC PyInit__cscreen(void) {
+    S_P = PyUnicode_InternFromString("p");
+    S_Q = PyUnicode_InternFromString("q");
+    S_POINTS = PyUnicode_InternFromString("points");
+    S_WEIGHTS = PyUnicode_InternFromString("weights");
+    if (!S_P || !S_Q || !S_POINTS || !S_WEIGHTS) return NULL;
+    return PyModule_Create(&module);
+}
