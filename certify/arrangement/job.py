@@ -157,11 +157,12 @@ class Job:
             else:
                 proved = small.joins_h1(ja, jb) if small else joins_h1(self.arrays, np.array(ja), np.array(jb)).tolist()
             records, curves, joins, points = self.records, self.curves, self.joins, self._points
+            ends = self.arrays.end_states() if self.arrays is not None else None
             n_proved = n_kinds = 0
             for i, j, ok in zip(ja, jb, proved):
                 kinds = tuple(sorted(joins[(i, j)]))
                 if ok:
-                    records += join_records(i, j, kinds, curves[i], points)
+                    records += join_records(i, j, kinds, curves[i], points, ends[i] if ends else None)
                     n_kinds += len(kinds)
                     n_proved += 1
                 else:

@@ -105,13 +105,15 @@ class CurveArrays:
         if kernel is None:
             from ..kernel.backend import screen_kernel as kernel
         if kernel:  # the same arrays in C (kernel/c/screen.c; points outside its fast path through _point)
-            deg, poly, exact, xm, xr, ym, yr = kernel.rows(curves, _point)
+            deg, poly, exact, xm, xr, ym, yr, ends = kernel.rows(curves, _point)
+            self._ends = ends
             self.deg = np.frombuffer(deg, dtype=np.int64)
             self.ok = self.deg <= PAD - 1
             self.poly, self.exact = np.frombuffer(poly, dtype=bool), np.frombuffer(exact, dtype=bool)
             self.xm, self.xr, self.ym, self.yr = (np.frombuffer(a, dtype=float).reshape(n, PAD)
                                                   for a in (xm, xr, ym, yr))
             return
+        self._ends = None
         deg, poly, exact, rows = [], [], [], []
         seen: dict = {}  # the points of consecutive segments are often one object: converted once
         for c in curves:
@@ -132,6 +134,18 @@ class CurveArrays:
             rows.append(vals + last * (PAD - m))
         self._arrays(np.array(deg, dtype=np.int64), np.array(poly, dtype=bool), np.array(exact, dtype=bool),
                      np.array(rows, dtype=float))
+
+    def end_states(self) -> list | None:
+        """Per curve, for an exact one, the ball states (:func:`certify.kernel.balls.state`, 53 bits: exact)
+        of x0, y0, xn, yn, else None; None when the rows were read in Python."""
+        if self._ends is None:
+            return None
+        if not isinstance(self._ends, list):
+            flat = np.frombuffer(self._ends, dtype=np.int64).tolist()
+            self._ends = [((flat[k], flat[k + 1], 0, 0), (flat[k + 2], flat[k + 3], 0, 0),
+                           (flat[k + 4], flat[k + 5], 0, 0), (flat[k + 6], flat[k + 7], 0, 0)) if ex else None
+                          for k, ex in zip(range(0, 8 * self.n, 8), self.exact.tolist())]
+        return self._ends
 
     def _arrays(self, deg, poly, exact, rows) -> None:
         n = self.n

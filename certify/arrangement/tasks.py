@@ -67,14 +67,20 @@ def _join_state(key):
     return _JOIN_STATES[key]
 
 
-def join_records(i: int, j: int, kinds: tuple, a, points: dict) -> list:
+def join_records(i: int, j: int, kinds: tuple, a, points: dict, ends=None) -> list:
     """The records of joins of curves i < j (``a`` = curve i) proved with h = 1 by a screen: the boxes
     :func:`.pairs.pair_intersections` returns then (the shared point as arb balls at 53 bits, unique,
     tagged join), as states. ``points`` caches the states of each point's balls (by the point object, which
-    consecutive segments of a reader share)."""
+    consecutive segments of a reader share); ``ends``: curve i's end-point states, if known
+    (:meth:`.screen.CurveArrays.end_states`)."""
     out = []
     for kind in (END_START, START_END):
         if kind in kinds:
+            if ends is not None:
+                x, y = (ends[2], ends[3]) if kind == END_START else (ends[0], ends[1])
+                ts = _JOIN_STATES.get(kind) or _join_state(kind)
+                out.append((i, j, ts[0], ts[1], x, y, UNIQUE, True))
+                continue
             p = a.points[-1] if kind == END_START else a.points[0]
             xy = points.get(id(p))
             if xy is None or xy[0] is not p:

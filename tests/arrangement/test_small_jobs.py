@@ -24,6 +24,7 @@ from certify.arrangement import job as job_module
 from certify.arrangement.broad import brute_pairs, control_box, sweep_chunks, sweep_small
 from certify.arrangement.screen import ETA, U, CurveArrays, SmallScreens, apart, joins_h1, monotone, up
 from certify.kernel.backend import screen_kernel
+from certify.kernel.balls import rational_state
 
 matplotlib = pytest.importorskip("matplotlib")
 pytest.importorskip("fontTools")
@@ -117,6 +118,12 @@ def _same_arrays(curves) -> None:
             assert getattr(ca, key).tobytes() == want.tobytes(), (key, kernel)
         assert ca.deg.tolist() == [c.degree for c in curves]
         assert ca.poly.tolist() == [len(set(c.weights)) == 1 and c.degree <= 3 for c in curves]
+        ends = ca.end_states()
+        if kernel:  # the end points' ball states of the exact curves: rational_state (arb at 53 bits) of each
+            assert ends == [tuple(rational_state(v) for v in c.points[0] + c.points[-1]) if ex else None
+                            for c, ex in zip(curves, ref["exact"].tolist())]
+        else:
+            assert ends is None
 
 
 def _arrange_json(d, fast: bool, monkeypatch) -> str:

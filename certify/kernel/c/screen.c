@@ -326,10 +326,28 @@ static int coordinate(PyObject *x, double *v) {
     return out;
 }
 
-/* rows(curves, point) -> (deg, poly, exact, xm, xr, ym, yr): per curve its degree, whether its weights are
- * all equal, whether every coordinate is exact, and the (n, PAD) arrays of CurveArrays: the coordinates
+/* An exact float v (at most 53 significant bits, as every float) as Arb normalises it: v = m 2^e with m odd
+ * (m = e = 0 for v = 0): the state of arb(v) at 53 bits (certify.kernel.balls.state). */
+static void mantissa_exponent(double v, long long *m, long long *e) {
+    if (v == 0.0) {
+        *m = 0;
+        *e = 0;
+        return;
+    }
+    int k;
+    double f = frexp(v, &k); /* v = f 2^k, 1/2 <= |f| < 1 */
+    long long man = (long long)ldexp(f, 53);
+    long long exp = (long long)k - 53;
+    int tz = __builtin_ctzll((unsigned long long)(man < 0 ? -man : man));
+    *m = man / (1LL << tz);
+    *e = exp + tz;
+}
+
+/* rows(curves, point) -> (deg, poly, exact, xm, xr, ym, yr, ends): per curve its degree, whether its weights
+ * are all equal, whether every coordinate is exact, the (n, PAD) arrays of CurveArrays: the coordinates
  * (the last point repeated; NaN for a degree above PAD - 1) and their radii, 0 for an exact curve, else
- * up(U |m| + ETA). ``point(p)`` -> (x, y, exact) is screen._point, called for every point outside the fast
+ * up(U |m| + ETA); and (n, 8) int64: for an exact curve the (mantissa, exponent) of x0, y0, xn, yn (zeros
+ * otherwise). ``point(p)`` -> (x, y, exact) is screen._point, called for every point outside the fast
  * path, so the floats are the ones CurveArrays computes in Python. */
 static PyObject *py_rows(PyObject *self, PyObject *args) {
     PyObject *curves, *slow;
@@ -445,6 +463,24 @@ static PyObject *py_rows(PyObject *self, PyObject *args) {
         fast = NULL;
         goto fail;
     }
+    PyObject *ends = PyBytes_FromStringAndSize(NULL, n * 8 * (Py_ssize_t)sizeof(long long));
+    if (!ends) {
+        for (int a = 0; a < 4; a++) Py_DECREF(arr[a]);
+        fast = NULL;
+        goto fail;
+    }
+    long long *es = (long long *)PyBytes_AS_STRING(ends);
+    for (Py_ssize_t i = 0; i < n; i++) { /* the states of the end points' coordinates of an exact curve */
+        const double *row = vs + i * 2 * PAD;
+        int last = (int)(dg[i] < PAD ? dg[i] : 0);
+        double c[4] = {row[0], row[1], row[2 * last], row[2 * last + 1]};
+        for (int k = 0; k < 4; k++) {
+            long long m = 0, e = 0;
+            if (ex[i]) mantissa_exponent(c[k], &m, &e);
+            es[i * 8 + 2 * k] = m;
+            es[i * 8 + 2 * k + 1] = e;
+        }
+    }
     double *xm = (double *)PyBytes_AS_STRING(arr[0]), *xr = (double *)PyBytes_AS_STRING(arr[1]);
     double *ym = (double *)PyBytes_AS_STRING(arr[2]), *yr = (double *)PyBytes_AS_STRING(arr[3]);
     for (Py_ssize_t i = 0; i < n; i++) {
@@ -457,7 +493,7 @@ static PyObject *py_rows(PyObject *self, PyObject *args) {
         }
     }
     Py_DECREF(vals);
-    return Py_BuildValue("(NNNNNNN)", deg, poly, exact, arr[0], arr[1], arr[2], arr[3]);
+    return Py_BuildValue("(NNNNNNNN)", deg, poly, exact, arr[0], arr[1], arr[2], arr[3], ends);
 fail:
     Py_XDECREF(last);
     Py_XDECREF(fast);
@@ -469,7 +505,7 @@ fail:
 }
 
 static PyMethodDef methods[] = {
-    {"rows", py_rows, METH_VARARGS, "CurveArrays' rows in C: rows(curves, point) -> (deg, poly, exact, xm, xr, ym, yr)."},
+    {"rows", py_rows, METH_VARARGS, "CurveArrays' rows in C: rows(curves, point) -> (deg, poly, exact, xm, xr, ym, yr, ends)."},
     {"monotone", py_monotone, METH_VARARGS, "SmallScreens.monotone in C: monotone(arrays, idx) -> [bool]."},
     {"apart", py_apart, METH_VARARGS, "SmallScreens.apart in C: apart(arrays, ii, jj) -> [bool]."},
     {"joins_h1", py_joins, METH_VARARGS, "SmallScreens.joins_h1 in C: joins_h1(arrays, ii, jj) -> [bool]."},
