@@ -83,15 +83,23 @@ def _join_pairs(contours) -> list[tuple[int, int]]:
     return out
 
 
-def find_joins(curves: list, contours=None, joins=None) -> tuple[dict, int]:
+def find_joins(curves: list, contours=None, joins=None, checked=()) -> tuple[dict, int]:
     """The joins: for each (i, j) — curve i followed by curve j in a contour (from ``contours``, see
     :func:`_join_pairs`, and from ``joins``, explicit (i, j) pairs) — whose end and start points are
     *exactly* equal, the pair (min, max) gets END_START (a(1) = b(0)) or START_END (a(0) = b(1)); a
     one-segment closed contour gets the key (i, i) -> {"closed"}. Returns (joins, number of consecutive
-    pairs whose points are not exactly equal)."""
+    pairs whose points are not exactly equal). ``checked``: pairs (i, j) of curve numbers already checked to
+    be such joins of these very curve objects (a Drawing's :meth:`joins`), taken as they are."""
     out: dict = {}
     inexact = 0
     n = len(curves)
+    for i, j in checked:
+        if i == j:
+            out[(i, i)] = {"closed"}
+        elif i < j:
+            out.setdefault((i, j), set()).add(END_START)
+        else:
+            out.setdefault((j, i), set()).add(START_END)
     steps = _join_pairs(contours)
     for pair in joins or ():
         if isinstance(pair, (str, bytes)) or not isinstance(pair, Iterable) or len(tuple(pair)) != 2:
@@ -116,14 +124,14 @@ def find_joins(curves: list, contours=None, joins=None) -> tuple[dict, int]:
 
 def _from_drawing(curves, joins, labels):
     """A reader's Drawing (``certify.io``: records with .curve, .path, .segment and ``joins()``) gives
-    the curves, their joins and their labels."""
+    the curves, their labels and its joins, which :meth:`certify.io.Drawing.joins` checked (returned apart
+    from the caller's ``joins``, which :func:`find_joins` checks)."""
     if hasattr(curves, "joins") and hasattr(curves, "items") and hasattr(curves, "curves"):
         drawing = curves
-        joins = list(joins or ()) + list(drawing.joins())
         if labels is None:
             labels = [(it.path, it.segment) for it in drawing.items]
-        return list(drawing.curves), joins, labels, getattr(drawing, "error", 0)
-    return curves, joins, labels, 0
+        return list(drawing.curves), joins, labels, getattr(drawing, "error", 0), list(drawing.joins())
+    return curves, joins, labels, 0, []
 
 
 def _sorted(states: list) -> list:
@@ -187,8 +195,10 @@ def arrange(curves, *, tol: float = 2.0 ** -40, executor=None, contours=None, jo
     from .job import Job
 
     t_wall = time.perf_counter()
-    curves, joins, labels, input_error = _from_drawing(curves, joins, labels)
-    curves = _check_curves(curves)
+    given, joins, labels, input_error, checked = _from_drawing(curves, joins, labels)
+    curves = _check_curves(given)
+    if checked and not all(a is b for a, b in zip(curves, given)):  # checked on other objects: check again
+        joins, checked = list(joins or ()) + checked, []
     tol = check_tol(tol)
     limit = _check_limit(max_crossings)
     if broad_phase not in BROAD_PHASES:
@@ -198,7 +208,7 @@ def arrange(curves, *, tol: float = 2.0 ** -40, executor=None, contours=None, jo
         labels = [(i, 0) for i in range(n)]
     elif len(labels) != n:
         raise InvalidCurveError(f"{len(labels)} labels for {n} curves")
-    joins, inexact = find_joins(curves, contours, joins)
+    joins, inexact = find_joins(curves, contours, joins, checked)
 
     job = Job(curves, joins, tol, screen=screen, limit=limit, progress=progress)
     t_broad = time.perf_counter()

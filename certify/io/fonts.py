@@ -130,8 +130,7 @@ class _Sink:
     def add(self, pts: tuple):
         index = self.count
         self.count += 1
-        p0 = pts[0]
-        if all(p == p0 for p in pts):
+        if pts.count(pts[0]) == len(pts):  # every point equal (count: identity, then ==)
             self.dropped.append(f"contour {self.contour} ({self.glyph_name}) segment {index}: zero length, no curve")
             return
         self.segs.append((index, RationalBezier._exact(pts)))  # exact 2-D fmpq points, checked here

@@ -327,3 +327,19 @@ def test_c_rows_reuse_a_shared_joint_point_with_its_own_exactness():
         c_rows, py_rows = CurveArrays(curves, kernel=screen_kernel), CurveArrays(curves, kernel=False)
         for key in ("xm", "ym", "xr", "yr", "exact", "poly", "deg"):
             assert getattr(c_rows, key).tobytes() == getattr(py_rows, key).tobytes(), key
+
+
+def test_a_drawings_joins_are_the_joins_found_from_its_curves():
+    """arrange(drawing) takes the joins the Drawing checked; the same glyphs given as curves with explicit
+    contours (every join checked by find_joins) give the same joins, records and counts."""
+    font = _font("DejaVuSans")
+    for g in ("a", "B", "percent", "uni0431"):
+        d = certify.io.read_glyphs(font, glyphs=[g])
+        groups: dict = {}
+        for k, it in enumerate(d.items):
+            groups.setdefault((it.path, it.subpath), []).append(k)
+        contours = [(ids, d.items[ids[0]].closed) for ids in groups.values()]
+        got, want = arrange(d), arrange(d.curves, contours=contours, labels=[(it.path, it.segment) for it in d.items])
+        assert got.to_dict()["intersections"] == want.to_dict()["intersections"]
+        assert got.stats["joins"] == want.stats["joins"] == len(d.joins()) > 3
+        assert got.stats["joins_proved"] == want.stats["joins_proved"]
