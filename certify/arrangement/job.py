@@ -22,7 +22,7 @@ SELF_CHUNK = 4096  # self-intersection tasks per chunk
 SCREEN = 8192  # candidate pairs screened at once (temporaries of a few MB)
 IN_FLIGHT = 64  # batches submitted to an executor and not yet collected
 BATCH = 64  # at most this many tasks per batch
-FAST = True  # the plain-Python paths for small jobs (same answers; False: numpy throughout, for checking)
+FAST = True  # the fast paths of small jobs: plain-Python sweep, C screens (same answers; False: numpy throughout)
 FLOAT_BATCH = True  # pairs decided by the batched float search (.floatpairs; same answers; False: per pair)
 
 
@@ -56,9 +56,9 @@ class Job:
         self._small_screens = None
 
     def _small(self):
-        """The plain-Python screens (:class:`.screen.SmallScreens`) for a small job, else None."""
+        """The C screens of a small job (:class:`.screen.SmallScreens`), else None (the array screens)."""
         if self._small_screens is None:
-            use = self.small and self.arrays is not None and len(self.curves) <= SMALL
+            use = self.small and self.arrays is not None and len(self.curves) <= SMALL and SmallScreens.available()
             self._small_screens = SmallScreens(self.arrays) if use else False
         return self._small_screens or None
 

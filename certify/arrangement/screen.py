@@ -28,7 +28,8 @@ Each screen answers "proved" or "not proved", and a proof gives exactly the answ
 NaN and infinities (coordinates beyond the float range) make every comparison false: not proved.
 
 A job of a few curves (a glyph) runs :func:`apart`, :func:`monotone` and :func:`joins_h1` as
-:class:`SmallScreens`: the same float operations in plain Python, where numpy's cost per call dominates.
+:class:`SmallScreens`: the same float operations in C (``certify/kernel/c/screen.c``), where numpy's cost per
+call dominates; :class:`CurveArrays` reads its rows there too.
 """
 from __future__ import annotations
 
@@ -322,189 +323,41 @@ def joins_h1(ca: CurveArrays, i: np.ndarray, j: np.ndarray) -> np.ndarray:
     return _half_plane(*both) & ca.poly[i] & ca.poly[j] & ca.ok[i] & ca.ok[j]
 
 
-# -- the same screens for a few curves, in plain Python --------------------------------------------------
-# A small job pays for numpy's per-call cost, not for arithmetic. These functions answer exactly what the
-# array screens above answer: the same float operations in the same order on the same floats (Python
-# floats round to nearest like numpy's float64 ufuncs; sums left to right, as numpy's reductions over a
-# row of at most 8; the unit vectors and norms from numpy's hypot, computed once per job by
-# :class:`SmallScreens`), and a NaN wherever numpy has one makes the same comparison false. A test checks
-# them against the array screens.
-
-from math import inf as _PINF, nextafter as _nextafter  # noqa: E402
-
-
-def _lo_dot(dx: float, dy: float, vx: float, vxr: float, vy: float, vyr: float) -> float:
-    """ball_lo of :func:`_project` for one direction and one point ball (``up`` written out)."""
-    px = dx * vx
-    pr = ((((abs(dx) * vxr + 0.0) + 0.0) + (U * abs(px) + ETA)) + UP_C) * UP_K
-    qx = dy * vy
-    qr = ((((abs(dy) * vyr + 0.0) + 0.0) + (U * abs(qx) + ETA)) + UP_C) * UP_K
-    m = px + qx
-    r = (((pr + qr) + U * abs(m)) + UP_C) * UP_K
-    return _nextafter(m - r, -_PINF)
-
-
-def _range(dx: float, dy: float, xs, xr, ys, yr, exact: bool = False):
-    """(min of ball_lo, max of ball_hi) of :func:`_project` over the points of a row; None on a NaN.
-    ``exact``: the radii are 0 (then, for a finite direction, |d| * 0 + 0 + 0 = 0 and the radius of each
-    product is up(u |m| + eta), the same floats)."""
-    lo = hi = None
-    if exact and abs(dx) < _PINF and abs(dy) < _PINF:
-        for k in range(PAD):
-            px = dx * xs[k]
-            qx = dy * ys[k]
-            m = px + qx
-            r = (((((U * abs(px) + ETA) + UP_C) * UP_K + ((U * abs(qx) + ETA) + UP_C) * UP_K) + U * abs(m))
-                 + UP_C) * UP_K
-            a, b = _nextafter(m - r, -_PINF), _nextafter(m + r, _PINF)
-            if a != a or b != b:
-                return None
-            if lo is None:
-                lo, hi = a, b
-            else:
-                if a < lo:
-                    lo = a
-                if b > hi:
-                    hi = b
-        return lo, hi
-    for k in range(PAD):
-        px = dx * xs[k]
-        pr = ((((abs(dx) * xr[k] + 0.0) + 0.0) + (U * abs(px) + ETA)) + UP_C) * UP_K
-        qx = dy * ys[k]
-        qr = ((((abs(dy) * yr[k] + 0.0) + 0.0) + (U * abs(qx) + ETA)) + UP_C) * UP_K
-        m = px + qx
-        r = (((pr + qr) + U * abs(m)) + UP_C) * UP_K
-        a, b = _nextafter(m - r, -_PINF), _nextafter(m + r, _PINF)
-        if a != a or b != b:
-            return None
-        if lo is None:
-            lo, hi = a, b
-        else:
-            if a < lo:
-                lo = a
-            if b > hi:
-                hi = b
-    return lo, hi
+# -- the same screens for a few curves, in C ------------------------------------------------------------
+# A small job (a glyph) pays for numpy's per-call cost, not for arithmetic: ``certify/kernel/c/screen.c``
+# answers exactly what the array screens above answer, with the same float operations in the same order on
+# the same floats (C doubles round to nearest like numpy's float64 ufuncs, no fused multiply-add; sums left
+# to right, as numpy's reductions over a row of at most 8; hypot from the C library, which numpy's is), and
+# a NaN wherever numpy has one makes the same comparison false. Tests check it against the array screens,
+# also on NaN, infinite and subnormal data. Without the compiled kernel, small jobs use the array screens.
 
 
 class SmallScreens:
-    """:func:`apart`, :func:`monotone` and :func:`joins_h1` for the few curves of a small job, in plain
-    Python (see above) or, when it is built, in C (``certify/kernel/c/screen.c``, the same operations;
-    ``kernel=False`` forces Python); each returns a list of bools equal to the array screen's answer."""
+    """:func:`apart`, :func:`monotone` and :func:`joins_h1` for the few curves of a small job, in C; each
+    returns a list of bools equal to the array screen's answer. ``kernel``: the compiled module (default:
+    :data:`certify.kernel.backend.screen_kernel`, which must be built: see :meth:`available`)."""
 
     def __init__(self, ca: CurveArrays, kernel=None):
-        self.ca = ca
         if kernel is None:
             from ..kernel.backend import screen_kernel as kernel
-        self.kernel = kernel
-        if kernel:  # the C screens read the arrays themselves (kernel/c/screen.c, the same float operations)
-            c = np.ascontiguousarray
-            self._c = (c(ca.xm), c(ca.xr), c(ca.ym), c(ca.yr), c(ca.deg, dtype=np.int64), c(ca.poly, dtype=bool),
-                       c(ca.ok, dtype=bool), ca.n)
-            return
-        self._python(ca)
+        if kernel is None:
+            raise RuntimeError("the C screens are not built (certify.kernel._cscreen)")
+        self.ca, self.kernel = ca, kernel
+        c = np.ascontiguousarray
+        self._c = (c(ca.xm), c(ca.xr), c(ca.ym), c(ca.yr), c(ca.deg, dtype=np.int64), c(ca.poly, dtype=bool),
+                   c(ca.ok, dtype=bool), ca.n)
 
-    @_QUIET
-    def _python(self, ca: CurveArrays) -> None:
-        xm, xr, ym, yr = ca.xm, ca.xr, ca.ym, ca.yr
-        vx, vxr = bsub(xm[:, 1:], xr[:, 1:], xm[:, :-1], xr[:, :-1])
-        vy, vyr = bsub(ym[:, 1:], yr[:, 1:], ym[:, :-1], yr[:, :-1])
-        with np.errstate(invalid="ignore", divide="ignore"):
-            norm = np.hypot(vx, vy)
-            ux, uy = vx / norm, vy / norm
-        self.pts = list(zip(xm.tolist(), xr.tolist(), ym.tolist(), yr.tolist()))
-        self.deg = ca.deg.tolist()
-        self.hx, self.hxr, self.hy, self.hyr = vx.tolist(), vxr.tolist(), vy.tolist(), vyr.tolist()
-        self.ux, self.uy = ux.tolist(), uy.tolist()
-        self.poly = ca.poly.tolist()
-        self.ok = ca.ok.tolist()
-        self.exact = ca.exact.tolist()
+    @staticmethod
+    def available() -> bool:
+        from ..kernel.backend import screen_kernel
 
-    def _half_plane(self, ids) -> bool:
-        """:func:`_half_plane` on the row made of the hodographs of the curves ``ids`` one after the other
-        (each PAD - 1 entries; the unreal ones, k >= degree, are 0.0 in the sums and pass the test)."""
-        deg, hx, hxr, hy, hyr = self.deg, self.hx, self.hxr, self.hy, self.hyr
-        for sx, sy in ((self.ux, self.uy), (hx, hy)):  # the sum of the unit vectors, then of the vectors
-            dx = dy = None
-            for i in ids:
-                real, xs, ys = deg[i], sx[i], sy[i]
-                for k in range(PAD - 1):
-                    x, y = (xs[k], ys[k]) if k < real else (0.0, 0.0)
-                    if dx is None:
-                        dx, dy = x, y
-                    else:
-                        dx, dy = dx + x, dy + y
-            ok = True
-            for i in ids:
-                xs, xr, ys, yr = hx[i], hxr[i], hy[i], hyr[i]
-                for k in range(min(deg[i], PAD - 1)):
-                    vx, vy = xs[k], ys[k]
-                    px = dx * vx
-                    pr = ((((abs(dx) * xr[k] + 0.0) + 0.0) + (U * abs(px) + ETA)) + UP_C) * UP_K
-                    qx = dy * vy
-                    qr = ((((abs(dy) * yr[k] + 0.0) + 0.0) + (U * abs(qx) + ETA)) + UP_C) * UP_K
-                    m = px + qx
-                    r = (((pr + qr) + U * abs(m)) + UP_C) * UP_K
-                    if not _nextafter(m - r, -_PINF) > 0:  # _lo_dot, written out
-                        ok = False
-                        break
-                if not ok:
-                    break
-            if ok:
-                return True
-        return False
+        return screen_kernel is not None
 
     def monotone(self, idx) -> list:
-        if self.kernel:
-            return self.kernel.monotone(self._c, idx)
-        out = []
-        for i in idx:
-            d = self.deg[i]
-            if not (self.poly[i] and 2 <= d <= PAD - 1):
-                out.append(False)
-                continue
-            out.append(self._half_plane((i,)))
-        return out
+        return self.kernel.monotone(self._c, idx)
 
     def joins_h1(self, ii, jj) -> list:
-        if self.kernel:
-            return self.kernel.joins_h1(self._c, ii, jj)
-        out = []
-        for i, j in zip(ii, jj):
-            if not (self.poly[i] and self.poly[j] and self.ok[i] and self.ok[j]):
-                out.append(False)
-                continue
-            out.append(self._half_plane((i, j)))
-        return out
+        return self.kernel.joins_h1(self._c, ii, jj)
 
     def apart(self, ii, jj) -> list:
-        if self.kernel:
-            return self.kernel.apart(self._c, ii, jj)
-        out = []
-        for i, j in zip(ii, jj):
-            out.append(self.ok[i] and self.ok[j] and self._apart(i, j))
-        return out
-
-    def _apart(self, i: int, j: int) -> bool:
-        """:func:`apart` for one pair: whether one of its axes separates (the centroid direction first, which
-        separates most pairs; the answer does not depend on the order)."""
-        xa, ra, ya, sa = self.pts[i]
-        xb, rb, yb, sb = self.pts[j]
-        ea_, eb_ = self.exact[i], self.exact[j]
-        cx = (((xb[0] + xb[1]) + xb[2]) + xb[3]) / 4 - (((xa[0] + xa[1]) + xa[2]) + xa[3]) / 4
-        cy = (((yb[0] + yb[1]) + yb[2]) + yb[3]) / 4 - (((ya[0] + ya[1]) + ya[2]) + ya[3]) / 4
-        axes = [(cx, cy)]
-        for xs, ys in ((xa, ya), (xb, yb)):
-            for k in range(PAD):
-                n = (k + 1) % PAD
-                axes.append((-(ys[n] - ys[k]), xs[n] - xs[k]))
-        for nx, ny in axes:
-            ea = _range(nx, ny, xa, ra, ya, sa, ea_)
-            if ea is None:
-                continue
-            eb = _range(nx, ny, xb, rb, yb, sb, eb_)
-            if eb is None:
-                continue
-            if ea[1] < eb[0] or eb[1] < ea[0]:
-                return True
-        return False
+        return self.kernel.apart(self._c, ii, jj)

@@ -1,8 +1,9 @@
-"""The plain-Python paths of small arrange jobs (``certify.arrangement.job.FAST``): the screens of
-:class:`certify.arrangement.screen.SmallScreens` answer exactly what the numpy screens answer, the small
-sweep gives the numpy sweep's pairs in its order, the float arrays are the ones built coordinate by
-coordinate, and arrange gives the same answer and the same counts with the fast paths on and off, on glyphs
-of the fonts matplotlib ships and on random small inputs."""
+"""The fast paths of small arrange jobs (``certify.arrangement.job.FAST``): the C screens of
+:class:`certify.arrangement.screen.SmallScreens` answer exactly what the numpy screens answer (on glyphs, random
+curves, arbitrary float balls and at the eta terms' edge), the C rows are the float arrays built coordinate by
+coordinate, the small sweep gives the numpy sweep's pairs in its order, and arrange gives the same answer and
+the same counts with the fast paths on and off, on glyphs of the fonts matplotlib ships and on random small
+inputs."""
 from __future__ import annotations
 
 import json
@@ -50,14 +51,16 @@ def _glyphs(name: str, step: int) -> list:
     return out
 
 
+needs_c = pytest.mark.skipif(screen_kernel is None, reason="the C screens are not built")
+
+
 def _same_screens(curves) -> int:
-    """Every screen of SmallScreens, in C (when built) and in Python, against the numpy one on all curves,
-    all consecutive pairs and all pairs whose boxes meet; returns how many answers were proved."""
+    """Every screen of SmallScreens (C) against the numpy one on all curves, all consecutive pairs and all
+    pairs whose boxes meet; returns how many answers were proved (0 without the C kernel)."""
+    if screen_kernel is None:
+        return 0
     ca = CurveArrays(curves)
-    proved = _same_screens_by(curves, ca, SmallScreens(ca, kernel=False))
-    if screen_kernel is not None:
-        assert _same_screens_by(curves, ca, SmallScreens(ca, kernel=screen_kernel)) == proved
-    return proved
+    return _same_screens_by(curves, ca, SmallScreens(ca))
 
 
 def _same_screens_by(curves, ca, small) -> int:
@@ -268,32 +271,37 @@ _FLOATS = st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.floats(-1
 _RADII = st.one_of(st.just(0.0), st.floats(0, 1e300), st.sampled_from([5e-324, math.inf, math.nan]))
 
 
-@R.PROFILE
-@given(st.tuples(_FLOATS, _FLOATS), st.lists(st.tuples(_FLOATS, _RADII, _FLOATS, _RADII), min_size=4, max_size=4),
-       st.booleans())
-@example((5e-324, 1.0), [(1.0, 0.0, 5e-324, 0.0), (-2.0, 0.0, 1e-310, 0.0), (3.0, 0.0, 0.0, 0.0), (0.0, 0.0, 1.0, 0.0)],
-         True)  # subnormal products: the eta terms show
-def test_small_projections_are_the_array_projections_bit_for_bit(d, pts, exact):
-    """The float steps of the plain-Python screens (one projection's lower end; a row's range, also by its
-    shortcut for radii 0) against the array functions they copy, compared as bit patterns (NaN where numpy
-    has NaN)."""
-    from certify.arrangement.screen import _lo_dot, _project, _range, ball_hi, ball_lo
+def _arrays_of(rows, degs, polys) -> CurveArrays:
+    """A CurveArrays holding the given float balls as they are (rows: per curve 4 points (xm, xr, ym, yr))."""
+    ca = object.__new__(CurveArrays)
+    ca.n = len(rows)
+    ca.xm, ca.xr, ca.ym, ca.yr = (np.array([[p[k] for p in row] for row in rows], dtype=float) for k in range(4))
+    ca.deg = np.array(degs, dtype=np.int64)
+    ca.ok = ca.deg <= 3
+    ca.poly = np.array(polys, dtype=bool)
+    ca.exact = np.zeros(ca.n, dtype=bool)
+    return ca
 
-    dx, dy = d
-    xs, xr, ys, yr = (np.array(v) for v in zip(*pts))
-    if exact:
-        xr, yr = np.zeros(4), np.zeros(4)
+
+@needs_c
+@R.PROFILE
+@given(st.lists(st.tuples(st.lists(st.tuples(_FLOATS, _RADII, _FLOATS, _RADII), min_size=4, max_size=4),
+                          st.sampled_from([1, 2, 3, 3, 4]), st.booleans()), min_size=2, max_size=5))
+@example([([(1.0, 0.0, 5e-324, 0.0), (-2.0, 0.0, 1e-310, 0.0), (3.0, 0.0, 0.0, 0.0), (0.0, 0.0, 1.0, 0.0)], 3, True),
+          ([(5e-324, 0.0, 1.0, 0.0), (1e-310, 0.0, -2.0, 0.0), (0.0, 0.0, 3.0, 0.0), (1.0, 0.0, 0.0, 0.0)], 3, True)])
+def test_c_screens_are_the_array_screens_on_any_floats(curves):
+    """The C screens against the array screens on arbitrary float balls — NaN, infinities, subnormals (where
+    the eta terms show), huge radii — every curve and every ordered pair: the same answers."""
+    rows, degs, polys = zip(*curves)
+    ca = _arrays_of(rows, degs, polys)
+    small = SmallScreens(ca)
+    n = ca.n
+    idx = np.arange(n)
     with np.errstate(all="ignore"):
-        m, r = _project(np.array([[dx]]), np.array([[dy]]), xs[None, :], xr[None, :], ys[None, :], yr[None, :])
-        lo, hi = ball_lo(m, r)[0], ball_hi(m, r)[0]
-    px, pxr, py, pyr = xs.tolist(), xr.tolist(), ys.tolist(), yr.tolist()  # Python floats, as the screens get
-    for k in range(4):
-        got = _lo_dot(dx, dy, px[k], pxr[k], py[k], pyr[k])
-        assert np.array([got]).tobytes() == lo[k:k + 1].tobytes() or (math.isnan(got) and math.isnan(lo[k]))
-    want = None if np.isnan(lo).any() or np.isnan(hi).any() else (lo.min(), hi.max())
-    assert _range(dx, dy, px, pxr, py, pyr) == want
-    if exact:
-        assert _range(dx, dy, px, pxr, py, pyr, True) == want
+        assert small.monotone(idx.tolist()) == monotone(ca, idx).tolist()
+        ii, jj = (np.array(x, dtype=np.int64) for x in zip(*[(i, j) for i in range(n) for j in range(n) if i != j]))
+        assert small.apart(ii.tolist(), jj.tolist()) == apart(ca, ii, jj).tolist()
+        assert small.joins_h1(ii.tolist(), jj.tolist()) == joins_h1(ca, ii, jj).tolist()
 
 
 @pytest.mark.parametrize("scale", [10 ** 300, 10 ** 307, 2 ** 1020, 10 ** 400])
@@ -307,7 +315,7 @@ def test_small_screens_agree_near_the_float_range(scale):
     _same_screens(curves)
 
 
-@pytest.mark.skipif(screen_kernel is None, reason="the C screens are not built")
+@needs_c
 def test_c_rows_reuse_a_shared_joint_point_with_its_own_exactness():
     """Consecutive segments sharing their joint point object (as the readers make them): the C rows read it
     once and keep its floats and exactness; the next segment's own points still count. Against the Python
@@ -343,3 +351,27 @@ def test_a_drawings_joins_are_the_joins_found_from_its_curves():
         assert got.to_dict()["intersections"] == want.to_dict()["intersections"]
         assert got.stats["joins"] == want.stats["joins"] == len(d.joins()) > 3
         assert got.stats["joins_proved"] == want.stats["joins_proved"]
+
+
+@needs_c
+def test_c_screens_keep_every_eta_term_at_the_edge_of_the_subnormals():
+    """Hodographs of a few units of 2^-1074 around 2^-1058 (where the radii's eta terms decide whether a
+    projection is proved positive): the C screens against the array screens, vector by vector."""
+    from certify.arrangement.screen import UP_C
+
+    eta = 2.0 ** -1074
+    rows, degs = [], []
+    for k in range(-24, 25):
+        for c in (2, 3, 4, 5, 6):
+            x = c * UP_C + k * eta
+            rows.append([(0.0, 0.0, 0.0, 0.0), (x, 0.0, 0.0, 0.0), (2 * x, 0.0, x, 0.0), (2 * x, 0.0, x, 0.0)])
+            degs.append(2)
+            rows.append([(0.0, 0.0, 0.0, 0.0), (x, 0.0, 0.0, 0.0), (x, 0.0, x, 0.0), (x, 0.0, x, 0.0)])
+            degs.append(2)
+    ca = _arrays_of(rows, degs, [True] * len(rows))
+    idx = np.arange(ca.n)
+    want = monotone(ca, idx).tolist()
+    assert SmallScreens(ca).monotone(idx.tolist()) == want
+    assert 0 < sum(want) < len(want)  # the edge is inside the range
+    ii, jj = idx[:-1], idx[1:]
+    assert SmallScreens(ca).joins_h1(ii.tolist(), jj.tolist()) == joins_h1(ca, ii, jj).tolist()
