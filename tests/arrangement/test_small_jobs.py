@@ -375,3 +375,17 @@ def test_c_screens_keep_every_eta_term_at_the_edge_of_the_subnormals():
     assert 0 < sum(want) < len(want)  # the edge is inside the range
     ii, jj = idx[:-1], idx[1:]
     assert SmallScreens(ca).joins_h1(ii.tolist(), jj.tolist()) == joins_h1(ca, ii, jj).tolist()
+
+
+def test_without_the_c_screens_small_jobs_give_the_same_answer(monkeypatch):
+    """No compiled screen kernel (a machine without a C compiler): small jobs run the array screens and Python
+    rows, with the same answers and counts."""
+    from certify.kernel import backend
+
+    glyphs = _glyphs("DejaVuSans", 97)
+    want = [arrange(d) for d in glyphs]
+    monkeypatch.setattr(backend, "screen_kernel", None)
+    for d, w in zip(glyphs, want):
+        got = arrange(d)
+        assert got.to_dict()["intersections"] == w.to_dict()["intersections"]
+        assert got.stats["screened"] == w.stats["screened"]
