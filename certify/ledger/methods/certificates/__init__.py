@@ -134,9 +134,14 @@ def prove_text(text: dict, lemmas: dict, seconds: float, negate: bool = False) -
         if pt is None:
             return None, [], "no point of the domain found (non-vacuity)"
         proof["nonempty"] = pt
+    tried = []
     try:
-        for use in ([], sorted(lemmas)) if lemmas else ([],):
+        for use in (sorted(lemmas), []) if lemmas else ([],):  # the lemmas first: see Search.prove_case
             _, _, _, cases = C.reduce_claim(text, {k: lemmas[k] for k in use}, negate)
+            shape = [[f[:3] for f in st.facts] for _, st, _ in cases]
+            if shape in tried:  # without lemmas, the same cases: prove_case already tried them directly
+                continue
+            tried.append(shape)
             proofs = []
             for aux, state, lem in cases:
                 pr = search.prove_case(aux, state, lem)

@@ -19,6 +19,9 @@ class OutOfTime(Exception):
     pass
 
 
+LEMMA_SHARE = 0.6  # of a case's time left, for the proof by the claim's lemmas before the direct search
+
+
 def atoms(facts):
     """``(inequalities, equalities)``: ``(index, poly, strict)`` and ``(index, poly)``."""
     ge, eq = [], []
@@ -233,6 +236,13 @@ def nest(cuts, final):
     return final
 
 
+def sign_key(facts, poly, lin):
+    """What a proof of :meth:`Search.sign_of` depends on: the polynomial and the linear facts by index (its
+    only other fact is the negated sign, the state's next one)."""
+    return (tuple(sorted(poly.items())),
+            tuple((i, tuple(sorted(facts[i][1].items())), facts[i][2]) for i in sorted(lin)))
+
+
 class Search:
     """Find a proof that a state is contradictory, within ``seconds`` of CPU time."""
 
@@ -241,6 +251,7 @@ class Search:
         self.lemmas = lemmas or {}
         self.sos = sos
         self.equal_tried: set = set()
+        self.signs: dict = {}  # sign_of's answers by the denominator and the linear facts it may use
 
     def left(self):
         return self.deadline - time.process_time()
@@ -249,16 +260,39 @@ class Search:
         if self.left() <= 0:
             raise OutOfTime()
 
+    def within(self, seconds, fn, *args):
+        """``fn(*args)`` with at most ``seconds`` of the budget: None if that share runs out (the search goes
+        on with the rest; :class:`OutOfTime` still ends it once the whole budget is spent)."""
+        outer = self.deadline
+        self.deadline = min(outer, time.process_time() + seconds)
+        try:
+            return fn(*args)
+        except OutOfTime:
+            if time.process_time() >= outer:
+                raise
+            return None
+        finally:
+            self.deadline = outer
+
     def prove_case(self, aux, state, lemmas):
-        """A proof of one case: directly, else after using (in order) every lemma whose hypothesis is proved."""
+        """A proof of one case: by its lemmas first (at most ``LEMMA_SHARE`` of the time left: a chain of
+        lemmas is what such a claim is written for, and the direct search may eat the whole budget), else
+        directly."""
         self.equal_tried = set()
-        got = self.close(state, aux)
-        if got is not None or not lemmas:
-            return got
+        if lemmas:
+            got = self.within(LEMMA_SHARE * self.left(), self.by_lemmas, aux, state, lemmas)
+            if got is not None:
+                return got
+            self.equal_tried = set()
+        return self.close(state, aux)
+
+    def by_lemmas(self, aux, state, lemmas):
+        """Use (in order) every lemma whose hypothesis is proved, then refute the state with their formulas.
+        Each hypothesis gets a share of the time (they are usually the claim's own facts)."""
         steps, cur = [], state
-        for lid, (hyp, form) in lemmas.items():
+        for k, (lid, (hyp, form)) in enumerate(lemmas.items()):
             by, then = C.lemma_states(cur, aux, hyp, form)
-            p = self.close(by, aux)
+            p = self.within(self.left() / (2 * (len(lemmas) - k)), self.close, by, aux)
             if p is not None:
                 steps.append((lid, p))
                 cur = then
@@ -275,6 +309,25 @@ class Search:
     def sign_of(self, state, poly, active):
         """A proof that ``poly > 0`` (``(1, proof)``) or ``< 0`` (``(-1, proof)``) in ``state``, or None."""
         lin = [i for i in active if state.facts[i][0] == "a" and degree(state.facts[i][1]) <= 1]
+        key = sign_key(state.facts, poly, lin)
+        if key in self.signs:  # the same question in another state with the same linear facts
+            hit = self.signs[key]
+            return None if hit is None else (hit[0], _reindex(hit[1], hit[2], len(state.facts)))
+        got = self._sign_of(state, poly, lin)
+        self.signs[key] = None if got is None else (got[0], got[1], len(state.facts))
+        return got
+
+    def _sign_of(self, state, poly, lin):
+        """The facts in the polynomial's variables first (a small LP / SDP), then all linear facts."""
+        vs = C.pvars(poly)
+        own = [i for i in lin if C.pvars(state.facts[i][1]) <= vs]
+        for facts in ([own, lin] if own and len(own) < len(lin) else [lin]):
+            got = self._sign_with(state, poly, facts)
+            if got is not None:
+                return got
+        return None
+
+    def _sign_with(self, state, poly, lin):
         for sign in (1, -1):
             p = C.pscale(poly, sign)
             s2 = state.extend([("a", C.pscale(p, -1), ">=")])
@@ -283,7 +336,11 @@ class Search:
             got = trivial([s2.facts[k]]) or lp_try(cols, min(5.0, max(0.1, self.left())))
             if got is None and self.sos and degree(poly) <= 6:
                 view = [s2.facts[i] if i in set(lin) | {k} else ("done",) for i in range(len(s2.facts))]
-                got = sos_close(view, min(10.0, max(0.1, self.left())), extra=cols, multipliers=False)
+                for products in (0, None):  # one square sum first: multiplied ones may only be 0 (singular)
+                    got = sos_close(view, min(10.0, max(0.1, self.left())), extra=cols, multipliers=False,
+                                    products=products)
+                    if got is not None:
+                        break
             if got is not None:
                 return sign, got
             self.tick()
@@ -420,10 +477,11 @@ def _without(state, i):
     return s
 
 
-def sos_close(facts, time_limit=20.0, max_basis=60, extra=None, multipliers=True):
+def sos_close(facts, time_limit=20.0, max_basis=60, extra=None, multipliers=True, products=None):
     """A Positivstellensatz identity with a sum of squares, square-sum multiples of single facts (when
     ``multipliers``), nonnegative multiples of single facts and of the ``extra`` LP columns (e.g. Handelman
-    products), and ideal multiples."""
+    products), and ideal multiples.  ``products``: at most that many linear facts in a square sum's
+    multiplier (default: by their number)."""
     from . import sdp
     from .polys import var_degrees
 
@@ -451,6 +509,7 @@ def sos_close(facts, time_limit=20.0, max_basis=60, extra=None, multipliers=True
         single = [(i, p) for i, p in lin if len(C.pvars(p)) == 1]
         lin = single if single else lin
     size = len(lin) if len(lin) <= 6 else (3 if len(lin) <= 8 else 2)
+    size = size if products is None else min(size, products)
     mults = []
     for k in range(0, size + 1):
         for combo in itertools.combinations(lin, k):
