@@ -229,6 +229,19 @@ def lp_try(cols, seconds):
     return psatz_proof(cols, sol)
 
 
+def quick_close(facts, left):
+    """A false constant fact, or a combination of single facts: nonnegative multiples of the inequalities and
+    of 1, constant multiples of the equalities (a small LP, at most 2 s)."""
+    got = trivial(facts)
+    if got is not None:
+        return got
+    ge, eq = atoms(facts)
+    cols = [lp.Column(C.pconst(1), True, True, ("term", ()))]
+    cols += [lp.Column(p, True, s, ("term", ((i, 1),))) for i, p, s in ge]
+    cols += [lp.Column(h, False, False, ("ideal", (i, ()))) for i, h in eq]
+    return lp_try(cols, min(2.0, max(0.05, left)))
+
+
 def nest(cuts, final):
     """``cuts``: [(poly text, op, proof of it)] applied in order before ``final``."""
     for q, op, by in reversed(cuts):
@@ -292,7 +305,7 @@ class Search:
         steps, cur = [], state
         for k, (lid, (hyp, form)) in enumerate(lemmas.items()):
             by, then = C.lemma_states(cur, aux, hyp, form)
-            p = self.within(self.left() / (2 * (len(lemmas) - k)), self.close, by, aux)
+            p = self.within(self.left() / (2 * (len(lemmas) - k)), self.hypothesis, by, aux)
             if p is not None:
                 steps.append((lid, p))
                 cur = then
@@ -304,6 +317,31 @@ class Search:
         for lid, p in reversed(steps):
             final = {"lemma": lid, "by": p, "then": final}
         return final
+
+    def hypothesis(self, state, aux):
+        """Refute a lemma's ``by`` state, whose last fact is the negated hypothesis: a disjunction of the
+        negated items, split first (the full search splits disjunctions last, after its costly tactics on the
+        other facts).  An alternative is mostly the negation of one of the claim's own facts: a nonnegative
+        combination of single facts (an LP of level 1) refutes it; the full search takes the others."""
+        i = len(state.facts) - 1
+        if state.facts[i][0] != "or":
+            return quick_close(state.facts, self.left()) or self.quick_normalized(state) or self.close(state, aux)
+        each = []
+        for alt in state.facts[i][1]:
+            ext = _without(state, i).extend(alt)
+            got = quick_close(ext.facts, self.left()) or self.quick_normalized(ext) or self.close(ext, aux)
+            if got is None:
+                return None
+            each.append(got)
+        return {"cases": i, "each": each}
+
+    def quick_normalized(self, state):
+        """:func:`quick_close` after the denominators' signs are cut (e.g. ``D = 0`` against ``D > 0``)."""
+        cuts, st, act = self.normalize(state, {i for i, f in enumerate(state.facts) if f[0] == "a"})
+        if not cuts:
+            return None
+        got = quick_close([f if i in act else ("done",) for i, f in enumerate(st.facts)], self.left())
+        return None if got is None else nest(cuts, got)
 
     # -- signs of denominators -----------------------------------------------------------------------------
     def sign_of(self, state, poly, active):
