@@ -62,3 +62,25 @@ def is_zero(p: dict) -> bool:
 
 
 __all__ = ["pstr", "degree", "var_degrees", "monomials_upto", "mono_poly", "is_zero", "C"]
+
+
+def group_degrees(p: dict, group) -> set:
+    """The degrees of ``p``'s terms in the variables of ``group`` (one value: ``p`` is homogeneous in them)."""
+    return {sum(e for v, e in m if v in group) for m in p}
+
+
+def homogeneous_group(polys: list, within=None) -> frozenset:
+    """The largest set of variables (of ``within``, default all; at most 10 of them are tried) in which
+    every polynomial is homogeneous and some has a positive degree, or the empty set."""
+    import itertools
+
+    vs = sorted(within if within is not None else set().union(*(C.pvars(p) for p in polys)))
+    if len(vs) > 10:
+        return frozenset()
+    for k in range(len(vs), 0, -1):
+        for group in itertools.combinations(vs, k):
+            g = set(group)
+            degs = [group_degrees(p, g) for p in polys]
+            if all(len(d) <= 1 for d in degs) and any(d and max(d) > 0 for d in degs):
+                return frozenset(g)
+    return frozenset()

@@ -12,7 +12,8 @@ from fractions import Fraction
 
 from .... import check as C
 from . import lp
-from .polys import canon, degree, monomials_upto, pstr
+from .polys import canon, degree, group_degrees, homogeneous_group, monomials_upto, pstr
+from .squares import square_lp_close
 
 
 class OutOfTime(Exception):
@@ -387,6 +388,10 @@ class Search:
                 if got:
                     return got
             self.tick()
+        if goal is not None:  # Handelman products times fixed squares (curves of zeros)
+            got = square_lp_close(view, active, goal, min(5.0, max(0.05, self.left())))
+            if got:
+                return got
         if depth < 6 and any(v.startswith("_") for i in active for v in C.pvars(facts[i][1])):
             got = self.root_refute(state, aux, active, depth) or self.root_equal(state, aux, active, depth)
             if got:
@@ -420,10 +425,11 @@ def _without(state, i):
     return s
 
 
-def sos_close(facts, time_limit=20.0, max_basis=60, extra=None, multipliers=True):
+def sos_close(facts, time_limit=20.0, max_basis=60, extra=None, multipliers=True, group=None):
     """A Positivstellensatz identity with a sum of squares, square-sum multiples of single facts (when
     ``multipliers``), nonnegative multiples of single facts and of the ``extra`` LP columns (e.g. Handelman
-    products), and ideal multiples."""
+    products), and ideal multiples.  ``group``: variables in which every fact is homogeneous (default: the
+    largest such set is tried first, then none); the bases are then forms of the matching degree in them."""
     from . import sdp
     from .polys import var_degrees
 
@@ -442,6 +448,16 @@ def sos_close(facts, time_limit=20.0, max_basis=60, extra=None, multipliers=True
     blocks = []
     homog = all(len({sum(e for _, e in m) for m in p}) <= 1 for p in allp)
     exact = max(degree(p) for p in allp)  # the degree of a homogeneous problem
+    if group is None:  # homogeneous in some variables only: bases of forms in them first, then the full ones
+        sub = frozenset() if homog else homogeneous_group(allp)
+        if sub:
+            t0 = time.process_time()
+            got = sos_close(facts, time_limit, max_basis, extra, multipliers, sub)
+            time_limit -= time.process_time() - t0
+            if got is not None or time_limit <= 0.05:
+                return got
+        group = frozenset()
+    gtop = max(max(group_degrees(p, group), default=0) for p in allp) if group else 0
     lin, seen_lin = [], set()
     for i, p, _ in ge:
         if degree(p) == 1 and canon(p) not in seen_lin:
@@ -470,6 +486,11 @@ def sos_close(facts, time_limit=20.0, max_basis=60, extra=None, multipliers=True
             if degree(g) > top:
                 continue
             basis = monomials_upto(vs, (top - degree(g)) // 2, half)
+            if group:  # parity and degree in the group as for a form
+                rest = gtop - max(group_degrees(g, group), default=0)
+                if rest < 0 or rest % 2:
+                    continue
+                basis = [m for m in basis if group_degrees({m: 1}, group) == {rest // 2}]
         if 0 < len(basis) <= max_basis:
             blocks.append(sdp.Block(g, factors, basis))
     if not blocks:
@@ -994,9 +1015,10 @@ def _factor_split(self, state, aux, active, depth):
             else:
                 even = C.pmul(even, C.ppow(qp, e))
         ok = True
-        for qp in odd:  # a factor's sign: try >= 0, then <= 0 (each a cut)
+        for k, qp in enumerate(odd):  # a factor's sign: try >= 0, then <= 0 (each a cut)
             got = None
-            for sign in (1, -1):
+            lead = 1 if coef * _prod(signs) > 0 else -1
+            for sign in (1, -1) if k < len(odd) - 1 else (lead,):  # the last sign must make coef > 0
                 trial = self.cuts(state, aux, active, [(C.pscale(qp, sign), ">=" if strict else ">")], depth)
                 if trial is not None:
                     got = (sign, trial)
@@ -1034,6 +1056,13 @@ def _factor_split(self, state, aux, active, depth):
             continue
         return nest(cuts, final)
     return None
+
+
+def _prod(signs):
+    out = 1
+    for s in signs:
+        out *= s
+    return out
 
 
 def _reindex(proof, base, new):
