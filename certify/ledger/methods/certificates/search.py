@@ -13,6 +13,8 @@ from fractions import Fraction
 from .... import check as C
 from . import lp
 from .polys import canon, degree, group_degrees, homogeneous_group, monomials_upto, pstr
+from .auxsign import positive_roots
+from .binomial import binomial_close
 from .squares import square_lp_close
 
 
@@ -302,6 +304,10 @@ class Search:
                     if e % 2:
                         factors.setdefault(g, None)
         cuts, cur, act = [], state, set(active)
+        for q, op, by in positive_roots(state, act, [dict(g) for g in factors]):  # r > 0 first
+            cuts.append((q, op, by))
+            cur = cur.extend([("a", C.poly(q), op)])
+            act.add(len(cur.facts) - 1)
         signs = {}
         for g in factors:
             got = self.sign_of(cur, dict(g), act)
@@ -366,6 +372,11 @@ class Search:
             got = self.factor_split(state, aux, active, depth)
             if got:
                 return got
+        for i in sorted(active, reverse=True):  # e.g. (1 - x)*(1 + x + x**2) = -(x**3 - 1) for x = u**3 = 1
+            if facts[i][0] == "a" and facts[i][2] != "=" and any(v.startswith("_") for v in C.pvars(facts[i][1])):
+                got = binomial_close(view, active, i, min(2.0, max(0.05, self.left())))
+                if got:
+                    return got
         for level in (1, 2):
             got = lp_close(view, level, min(5.0, max(0.05, self.left())))
             if got:
@@ -393,6 +404,9 @@ class Search:
             if got:
                 return got
         if depth < 6 and any(v.startswith("_") for i in active for v in C.pvars(facts[i][1])):
+            got = lp_close(view, 3, min(3.0, max(0.05, self.left())))
+            if got:
+                return got
             got = self.root_refute(state, aux, active, depth) or self.root_equal(state, aux, active, depth)
             if got:
                 return got

@@ -1,0 +1,57 @@
+"""Strict signs of root auxiliaries: a cut ``r > 0`` for an auxiliary ``r`` (facts ``r >= 0`` and an
+equation ``D*r**k - N = 0``, proofs/CERTIFICATES.md "Facts") where ``r = 0`` contradicts the facts, e.g.
+``W0*r**3 - W3 = 0`` with ``W3 > 0``.  A denominator such as ``s + r*(1 - s)`` is then positive by a
+Handelman product (``r*(v - s)`` strict), which the sign search needs.
+
+The cut's by-branch refutes ``-r >= 0`` with an LP over products of the facts that mention ``r`` and of
+the facts in the variables of its equations; nothing here is trusted (the checker re-checks the cut).
+"""
+from __future__ import annotations
+
+from fractions import Fraction
+
+from .... import check as C
+from .polys import pstr
+
+
+def _aux_nonneg(facts, active):
+    """``{r: index}`` of the active facts ``c*r >= 0`` (``c > 0``) of auxiliaries ``r``."""
+    out = {}
+    for i in sorted(active):
+        f = facts[i]
+        if f[0] == "a" and f[2] in (">=", ">") and len(f[1]) == 1:
+            (m, c), = f[1].items()
+            if len(m) == 1 and m[0][1] == 1 and m[0][0].startswith("_") and c > 0:
+                if f[2] == ">":
+                    out[m[0][0]] = None  # already strict
+                else:
+                    out.setdefault(m[0][0], i)
+    return {r: i for r, i in out.items() if i is not None}
+
+
+def positive_roots(state, active, polys, seconds=1.0):
+    """Cuts ``(text, ">", proof)`` of ``r > 0`` for the auxiliaries in ``polys`` whose positivity an LP
+    proves; each cut's by-branch state is ``state`` plus the cuts before it plus ``-r >= 0``."""
+    from .search import lp_close
+
+    wanted = set().union(*(C.pvars(p) for p in polys)) if polys else set()
+    cur, cuts = state, []
+    for r, i in sorted(_aux_nonneg(state.facts, active).items()):
+        if r not in wanted:
+            continue
+        facts = cur.facts
+        eqs = [j for j in active if facts[j][0] == "a" and facts[j][2] == "=" and r in C.pvars(facts[j][1])]
+        if not eqs:
+            continue
+        vs = set().union(*(C.pvars(facts[j][1]) for j in eqs))
+        keep = {i, *eqs} | {j for j in active if facts[j][0] == "a" and facts[j][2] != "="
+                            and C.pvars(facts[j][1]) <= vs}
+        s2 = cur.extend([("a", {((r, 1),): Fraction(-1)}, ">=")])
+        view = [f if j in keep or j == len(facts) else ("done",) for j, f in enumerate(s2.facts)]
+        by = lp_close(view, 3, seconds)
+        if by is None:
+            continue
+        q = {((r, 1),): Fraction(1)}
+        cuts.append((pstr(q), ">", by))
+        cur = cur.extend([("a", q, ">")])
+    return cuts
