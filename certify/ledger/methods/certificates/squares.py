@@ -13,7 +13,6 @@ decide).  Nothing here is trusted.
 """
 from __future__ import annotations
 
-import itertools
 import time
 from fractions import Fraction
 
@@ -127,5 +126,3 @@ def square_lp_close(facts, active, goal, time_limit=5.0, centres=None):
             return psatz_proof(cols, sol)
     return None
 
-
-__all__ = ["square_columns", "square_lp_close", "grid_centres", "itertools"]

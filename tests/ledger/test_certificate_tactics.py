@@ -1,0 +1,153 @@
+"""Tactics of the certificate search (certify/ledger/methods/certificates/): each on a small state where
+the search's other families fail, each proof re-checked by the trusted checker, and a mutated proof rejected."""
+from __future__ import annotations
+
+import copy
+from fractions import Fraction
+
+import pytest
+
+from certify import check as C
+from certify.ledger.methods.certificates import search as S
+from certify.ledger.methods.certificates.auxsign import positive_roots
+from certify.ledger.methods.certificates.binomial import binomial_close
+from certify.ledger.methods.certificates.polys import homogeneous_group
+from certify.ledger.methods.certificates.squares import square_lp_close
+
+
+def _case(formula, domain, k=0):
+    _, _, _, cases = C.reduce_claim({"kind": "forall", "formula": formula, "domain": domain})
+    aux, state, _ = cases[k]
+    return aux, state
+
+
+def _domain(domain):
+    """The facts of a domain alone (the negated formula ``0 <= 1``, the last fact, dropped)."""
+    aux, state = _case("0 <= 1", domain)
+    assert state.facts[-1][1] == {(): Fraction(-1)}
+    return aux, C.State(state.facts[:-1], set(state.present))
+
+
+def _active(state):
+    return {i for i, f in enumerate(state.facts) if f[0] == "a"}
+
+
+def _mutated(proof):
+    """The first term coefficient of the (first) psatz step changed."""
+    bad = copy.deepcopy(proof)
+    step = bad
+    while "psatz" not in step:
+        step = step.get("then") or step.get("each", [None])[0]
+    step["psatz"][0]["c"] = str(C.frac(step["psatz"][0].get("c", "1")) + 1)
+    return bad
+
+
+def _old_families_fail(facts, active, goal):
+    """The LP families the search tried before: products of facts (levels 1, 2), Handelman products."""
+    view = [f if i in active else ("done",) for i, f in enumerate(facts)]
+    lin = [i for i in active if facts[i][0] == "a" and S.degree(facts[i][1]) <= 1]
+    nonlin = [i for i in active if facts[i][0] == "a" and facts[i][2] != "=" and S.degree(facts[i][1]) > 1]
+    assert S.lp_close(view, 1) is None and S.lp_close(view, 2) is None
+    for elevate in (0, 1, 2):
+        cols = S.handelman(view, [goal], lin, elevate, mult=[i for i in nonlin if i != goal])
+        assert S.lp_try(cols, 5.0) is None
+
+
+# eq (7) of the paper, case d1 >= d2: the certificate f + 3*d1*(t - 1/2)**2 + 3*t**2*(1-t)*(d1 - d2) = 0
+# vanishes on the whole line t = 1/2, d1 = d2 (the SDP's rounding fails there).
+EQ7 = ("3*d1*t*(1-t)**2 + 3*d2*t**2*(1-t) <= 3/4*Max(d1, d2)", ["0 <= t", "t <= 1", "d1 >= 0", "d2 >= 0"])
+
+
+def test_handelman_times_squares_proves_a_bound_whose_zeros_are_a_line():
+    aux, state = _case(*EQ7)
+    facts, active = state.facts, _active(state)
+    goal = len(facts) - 1
+    _old_families_fail(facts, active, goal)
+    proof = square_lp_close(facts, active, goal)
+    assert proof is not None and any("sq" in t for t in proof["psatz"])
+    C.prove(proof, state, aux, {})
+    with pytest.raises(C.Reject):
+        C.prove(_mutated(proof), state, aux, {})
+
+
+def test_handelman_times_squares_does_not_prove_a_false_bound():
+    aux, state = _case("3*d1*t*(1-t)**2 + 3*d2*t**2*(1-t) <= 7/10*Max(d1, d2)", EQ7[1])  # false at t = 1/2
+    facts = state.facts
+    assert square_lp_close(facts, _active(state), len(facts) - 1) is None
+
+
+def test_binomial_equation_x_cubed_one_gives_x_equal_one():
+    # r = cube root of 1/(W0**3 c**3): W0*c*r = 1, so W1*(1 - W0*c*r) > 0 is impossible
+    aux, state = _case("W1*(1 - W0*c*r) <= 0", ["W0 > 0", "W1 > 0", "c > 0", "r >= 0", "Eq(W0**3*c**3*r**3, 1)"])
+    facts, active = state.facts, _active(state)
+    goal = len(facts) - 1
+    _old_families_fail(facts, active, goal)
+    proof = binomial_close(facts, active, goal)
+    assert proof is not None
+    C.prove(proof, state, aux, {})
+    with pytest.raises(C.Reject):
+        C.prove(_mutated(proof), state, aux, {})
+
+
+def test_binomial_tactic_does_not_prove_a_false_equality():
+    # x**2 = 1 with x = W0*r >= 0 gives x = 1, but nothing bounds W1*(2 - x) below 0
+    aux, state = _case("W1*(2 - W0*r) <= 0", ["W0 > 0", "W1 > 0", "r >= 0", "Eq(W0**2*r**2, 1)"])
+    assert binomial_close(state.facts, _active(state), len(state.facts) - 1) is None
+
+
+def test_root_auxiliary_is_cut_positive_so_a_denominator_gets_its_sign():
+    # r = root(W3/W0, 3) > 0 since W3 > 0; then s + r > 0 for s >= 0
+    aux, state = _domain(["0 <= s", "W0 > 0", "W3 > 0", "root(W3/W0, 3) >= 0"])
+    facts, active = state.facts, _active(state)
+    r = next(v for f in facts if f[0] == "a" for v in C.pvars(f[1]) if v.startswith("_"))
+    den = C.poly(f"s + {r}")
+    search = S.Search(20, sos=False)
+    assert search.sign_of(state, den, active) is None  # no sign without r > 0
+    cuts = positive_roots(state, active, [den])
+    assert [c[:2] for c in cuts] == [(r, ">")]
+    q, op, by = cuts[0]
+    C.prove(by, state.extend([("a", C.pscale(C.poly(q), -1), ">=")]), aux, {})
+    with pytest.raises(C.Reject):
+        C.prove(_mutated(by), state.extend([("a", C.pscale(C.poly(q), -1), ">=")]), aux, {})
+    after = state.extend([("a", C.poly(q), ">")])
+    got = search.sign_of(after, den, _active(after))
+    assert got is not None and got[0] == 1
+    C.prove(got[1], after.extend([("a", C.pscale(den, -1), ">=")]), aux, {})
+
+
+def test_factor_split_takes_the_sign_that_makes_the_identity():
+    # -g = c * m**2 * h with c < 0 and h < 0 on [0, 1]; in this (contradictory) state h >= 0 is provable
+    # too, and taking that first sign made the identity's coefficient negative: the last sign is forced.
+    h = C.poly("343*t**8 - 1372*t**7 + 2254*t**6 - 1960*t**5 + 889*t**4 - 112*t**3 - 30*t**2 - 12*t - 1")
+    m = C.poly("7*t**4 - 14*t**3 + 13*t**2 - 6*t + 1")
+    g = C.pscale(C.pmul(C.ppow(m, 2), h), Fraction(-16, 16807))
+    aux, base = _domain(["0 <= t", "t <= 1"])
+    state = base.extend([("a", C.pscale(g, -1), ">")])
+    search = S.Search(20)
+    active = {i for i, f in enumerate(state.facts) if f[0] == "a" and C.pvars(f[1]) <= {"t"}}
+    assert search.cuts(state, aux, active, [(h, ">=")], 1) is not None  # the wrong sign is provable here
+    proof = search.factor_split(state, aux, active, 1)
+    assert proof is not None
+    C.prove(proof, state, aux, {})
+
+
+def test_homogeneous_group_is_the_largest_set_of_variables_of_forms():
+    polys = [C.poly("t"), C.poly("1 - t"), C.poly("w1"), C.poly("w1**2*t**3 + w2**2 - w1*w2*t")]
+    assert homogeneous_group(polys) == {"w1", "w2"}
+    assert homogeneous_group([C.poly("1 - t"), C.poly("t + 1")]) == frozenset()
+
+
+@pytest.mark.slow  # about 2.5 s of SDP
+def test_sos_with_forms_in_the_homogeneous_variables_proves_a_cauchy_step():
+    # the square-root step of the corrected (18): B**2*(14*w1**2 + 21*w2**2 + 14*w3**2) >= a**2
+    b = "2*t**4 - 4*t**3 + 6*t**2 - 4*t + 1"
+    a = "4*t**4*w1 - 6*t**4*w2 + 4*t**4*w3 - 12*t**3*w1 + 12*t**3*w2 - 4*t**3*w3 + 12*t**2*w1 - 6*t**2*w2 - 4*t*w1"
+    aux, state = _case(f"({a})**2 <= ({b})**2*(14*w1**2 + 21*w2**2 + 14*w3**2)",
+                       ["0 <= t", "t <= 1", "w1 > 0", "w2 > 0", "w3 > 0"])
+    view = list(state.facts)
+    assert S.sos_close(view, 20, group=frozenset()) is None  # full bases only
+    proof = S.sos_close(view, 20)
+    assert proof is not None
+    C.prove(proof, state, aux, {})
+    with pytest.raises(C.Reject):
+        C.prove(_mutated(proof), state, aux, {})
