@@ -12,9 +12,9 @@ from fractions import Fraction
 
 from .... import check as C
 from . import lp
-from .polys import canon, degree, group_degrees, homogeneous_group, monomials_upto, pstr
 from .auxsign import positive_roots
 from .binomial import binomial_close
+from .polys import canon, degree, group_degrees, homogeneous_group, monomials_upto, pstr
 from .squares import square_lp_close
 
 
@@ -390,6 +390,12 @@ class Search:
         if self.sos and homog and goal is not None and degree(facts[goal][1]) >= 3:  # forms: squares first
             got = sos_close(view, min(30.0, max(0.05, self.left())),
                             extra=handelman(view, [goal], lin, 0, mult=[i for i in nonlin if i != goal]))
+            if got:
+                return got
+        box = box_linear(facts, active)
+        if goal is not None and box and len(box) < len(lin):  # products of the box's sides only: fewer, deeper
+            got = lp_try(handelman(view, [goal], box, 0, mult=[i for i in nonlin if i != goal]),
+                         min(5.0, max(0.05, self.left())))
             if got:
                 return got
         for elevate in (0, 1, 2):
@@ -941,6 +947,14 @@ def box_of(facts, active, vs):
         elif c < 0:
             hi[x] = min(hi.get(x, k / -c), k / -c)
     return {x: (lo[x], hi[x]) for x in vs if x in lo and x in hi and lo[x] < hi[x]}
+
+
+def box_linear(facts, active):
+    """The active facts ``x - lo >= 0`` and ``hi - x >= 0`` of the variables bounded on both sides."""
+    vs = sorted({v for i in active if facts[i][0] == "a" for v in C.pvars(facts[i][1])})
+    box = box_of(facts, active, vs)
+    return [i for i in sorted(active) if facts[i][0] == "a" and facts[i][2] != "=" and degree(facts[i][1]) == 1
+            and len(C.pvars(facts[i][1])) == 1 and next(iter(C.pvars(facts[i][1]))) in box]
 
 
 def bernstein_close(facts, active, max_boxes=256):
