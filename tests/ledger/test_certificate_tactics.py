@@ -71,7 +71,7 @@ def test_handelman_times_squares_proves_a_bound_whose_zeros_are_a_line():
 
 
 def test_handelman_times_squares_does_not_prove_a_false_bound():
-    aux, state = _case("3*d1*t*(1-t)**2 + 3*d2*t**2*(1-t) <= 7/10*Max(d1, d2)", EQ7[1])  # false at t = 1/2
+    _, state = _case("3*d1*t*(1-t)**2 + 3*d2*t**2*(1-t) <= 7/10*Max(d1, d2)", EQ7[1])  # false at t = 1/2
     facts = state.facts
     assert square_lp_close(facts, _active(state), len(facts) - 1) is None
 
@@ -91,7 +91,7 @@ def test_binomial_equation_x_cubed_one_gives_x_equal_one():
 
 def test_binomial_tactic_does_not_prove_a_false_equality():
     # x**2 = 1 with x = W0*r >= 0 gives x = 1, but nothing bounds W1*(2 - x) below 0
-    aux, state = _case("W1*(2 - W0*r) <= 0", ["W0 > 0", "W1 > 0", "r >= 0", "Eq(W0**2*r**2, 1)"])
+    _, state = _case("W1*(2 - W0*r) <= 0", ["W0 > 0", "W1 > 0", "r >= 0", "Eq(W0**2*r**2, 1)"])
     assert binomial_close(state.facts, _active(state), len(state.facts) - 1) is None
 
 
@@ -105,7 +105,7 @@ def test_root_auxiliary_is_cut_positive_so_a_denominator_gets_its_sign():
     assert search.sign_of(state, den, active) is None  # no sign without r > 0
     cuts = positive_roots(state, active, [den])
     assert [c[:2] for c in cuts] == [(r, ">")]
-    q, op, by = cuts[0]
+    q, _, by = cuts[0]
     C.prove(by, state.extend([("a", C.pscale(C.poly(q), -1), ">=")]), aux, {})
     with pytest.raises(C.Reject):
         C.prove(_mutated(by), state.extend([("a", C.pscale(C.poly(q), -1), ">=")]), aux, {})
@@ -151,3 +151,42 @@ def test_sos_with_forms_in_the_homogeneous_variables_proves_a_cauchy_step():
     C.prove(proof, state, aux, {})
     with pytest.raises(C.Reject):
         C.prove(_mutated(proof), state, aux, {})
+
+
+def test_handelman_over_the_box_sides_reaches_the_degree_all_linear_facts_do_not():
+    # N <= M*X of the general-n bound, n = 5, case w1*d1 the largest: the products t**i*(1-t)**(5-i) times
+    # (w1*d1 - wi*di); with the eight sign facts of w and d as well the products stop at the column limit.
+    n = ("5*t*(1-t)**4*w1*d1 + 10*t**2*(1-t)**3*w2*d2 + 10*t**3*(1-t)**2*w3*d3 + 5*t**4*(1-t)*w4*d4")
+    dom = ["0 <= t", "t <= 1"] + [f"w{i} > 0" for i in range(1, 5)] + [f"d{i} >= 0" for i in range(1, 5)]
+    dom += [f"w1*d1 >= w{i}*d{i}" for i in range(2, 5)]
+    aux, state = _case(f"{n} <= w1*d1*(1 - t**5 - (1-t)**5)", dom)
+    facts, active = state.facts, _active(state)
+    goal = len(facts) - 1
+    lin = [i for i in active if S.degree(facts[i][1]) <= 1]
+    nonlin = [i for i in active if S.degree(facts[i][1]) > 1 and i != goal]
+    assert S.lp_try(S.handelman(facts, [goal], lin, 0, mult=nonlin), 5.0) is None
+    box = S.box_linear(facts, active)
+    assert sorted(C.pvars(facts[i][1]) for i in box) == [{"t"}, {"t"}]
+    proof = S.lp_try(S.handelman(facts, [goal], box, 0, mult=nonlin), 5.0)
+    assert proof is not None
+    C.prove(proof, state, aux, {})
+    with pytest.raises(C.Reject):
+        C.prove(_mutated(proof), state, aux, {})
+
+
+def test_denominator_sign_by_polya_elevation_on_the_box():
+    # (1-t)**3 + 3*w1*t*(1-t)**2 + 3*w1*t**2*(1-t) + t**3 > 0: its Bernstein coefficients in t are 0 in the
+    # middle at degree 3 (no strict Handelman term); elevated twice more they are all positive
+    aux, state = _domain(["0 <= t", "t <= 1", "w1 > 0"])
+    t, u, w1 = C.pvar("t"), C.poly("1 - t"), C.pvar("w1")
+    den = C.padd(C.padd(C.ppow(u, 3), C.ppow(t, 3)),
+                 C.pscale(C.pmul(C.pmul(w1, C.pmul(t, u)), C.padd(t, u)), 3))
+    s2 = state.extend([("a", C.pscale(den, -1), ">=")])
+    k = len(s2.facts) - 1
+    lin = [i for i in _active(state) if S.degree(state.facts[i][1]) <= 1]
+    assert S.lp_try(S.handelman(s2.facts, [k], lin, 1), 5.0) is None  # the elevation sign_of had
+    got = S.Search(20, sos=False).sign_of(state, den, _active(state))
+    assert got is not None and got[0] == 1
+    C.prove(got[1], s2, aux, {})
+    with pytest.raises(C.Reject):
+        C.prove(_mutated(got[1]), s2, aux, {})

@@ -284,6 +284,12 @@ class Search:
             k = len(s2.facts) - 1
             cols = handelman(s2.facts, [k], lin, 1)
             got = trivial([s2.facts[k]]) or lp_try(cols, min(5.0, max(0.1, self.left())))
+            box = box_linear(s2.facts, active)
+            for elevate in (2, 3, 4) if box and got is None else ():  # Polya: the box's sides, deeper
+                other = [i for i in lin if i not in box]
+                got = lp_try(handelman(s2.facts, [k], box, elevate, mult=other), min(2.0, max(0.1, self.left())))
+                if got is not None:
+                    break
             if got is None and self.sos and degree(poly) <= 6:
                 view = [s2.facts[i] if i in set(lin) | {k} else ("done",) for i in range(len(s2.facts))]
                 got = sos_close(view, min(10.0, max(0.1, self.left())), extra=cols, multipliers=False)
