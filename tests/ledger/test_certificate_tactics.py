@@ -103,7 +103,7 @@ def test_root_auxiliary_is_cut_positive_so_a_denominator_gets_its_sign():
     den = C.poly(f"s + {r}")
     search = S.Search(20, sos=False)
     assert search.sign_of(state, den, active) is None  # no sign without r > 0
-    cuts = positive_roots(state, active, [den])
+    cuts = positive_roots(state, active, [den], S.lp_close)
     assert [c[:2] for c in cuts] == [(r, ">")]
     q, _, by = cuts[0]
     C.prove(by, state.extend([("a", C.pscale(C.poly(q), -1), ">=")]), aux, {})

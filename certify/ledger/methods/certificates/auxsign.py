@@ -29,11 +29,10 @@ def _aux_nonneg(facts, active):
     return {r: i for r, i in out.items() if i is not None}
 
 
-def positive_roots(state, active, polys, seconds=1.0):
-    """Cuts ``(text, ">", proof)`` of ``r > 0`` for the auxiliaries in ``polys`` whose positivity an LP
-    proves; each cut's by-branch state is ``state`` plus the cuts before it plus ``-r >= 0``."""
-    from .search import lp_close
-
+def positive_roots(state, active, polys, lp_close, seconds=1.0):
+    """Cuts ``(text, ">", proof)`` of ``r > 0`` for the auxiliaries in ``polys`` whose positivity
+    ``lp_close(view, level, seconds)`` (the search's LP over products of facts) proves; each cut's by-branch
+    state is ``state`` plus the cuts before it plus ``-r >= 0``."""
     wanted = set().union(*(C.pvars(p) for p in polys)) if polys else set()
     cur, cuts = state, []
     for r, i in sorted(_aux_nonneg(state.facts, active).items()):

@@ -99,12 +99,10 @@ def _divide(m, d):
 
 def binomial_close(facts, active, goal, time_limit=2.0):
     """A psatz proof refuting ``goal`` with :func:`binomial_columns`, or None."""
-    from .search import psatz_proof
-
     cols = binomial_columns(facts, active, goal)
     if len(cols) < 2:
         return None
     sol = lp.solve(cols, time_limit)
     if sol is None or not lp.check_identity(cols, sol):
         return None
-    return psatz_proof(cols, sol)
+    return lp.psatz_proof(cols, sol)

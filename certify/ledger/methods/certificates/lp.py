@@ -17,6 +17,9 @@ from flint import fmpq, fmpq_mat
 from scipy.optimize import linprog
 from scipy.sparse import coo_matrix
 
+from .... import check as C
+from .polys import pstr
+
 
 @dataclass
 class Column:
@@ -136,4 +139,26 @@ def check_identity(columns: list[Column], sol: list[Fraction]) -> bool:
     return not total
 
 
-__all__ = ["Column", "solve", "check_identity", "time"]
+def psatz_proof(columns, sol):
+    terms, ideal = [], {}
+    for col, c in zip(columns, sol):
+        if not c:
+            continue
+        kind, data = col.data
+        if kind == "term":
+            t = {"c": str(c)}
+            if data:
+                t["f"] = [[i, e] for i, e in data]
+            terms.append(t)
+        elif kind == "sq":
+            terms.append({"c": str(c), **data})
+        else:
+            idx, mono = data
+            ideal[idx] = C.padd(ideal.get(idx, {}), {mono: c})
+    out = {"psatz": terms}
+    if ideal:
+        out["ideal"] = [[i, pstr(q)] for i, q in sorted(ideal.items()) if q]
+    return out
+
+
+__all__ = ["Column", "check_identity", "psatz_proof", "solve", "time"]

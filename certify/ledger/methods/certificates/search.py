@@ -14,6 +14,7 @@ from .... import check as C
 from . import lp
 from .auxsign import positive_roots
 from .binomial import binomial_close
+from .lp import psatz_proof
 from .polys import canon, degree, group_degrees, homogeneous_group, monomials_upto, pstr
 from .squares import square_lp_close
 
@@ -58,28 +59,6 @@ def _neg_const(i, c):
     if c == 0:
         return {"psatz": [{"f": [[i, 1]]}]}
     return {"psatz": [{"f": [[i, 1]]}, {"c": str(-c)}]}
-
-
-def psatz_proof(columns, sol):
-    terms, ideal = [], {}
-    for col, c in zip(columns, sol):
-        if not c:
-            continue
-        kind, data = col.data
-        if kind == "term":
-            t = {"c": str(c)}
-            if data:
-                t["f"] = [[i, e] for i, e in data]
-            terms.append(t)
-        elif kind == "sq":
-            terms.append({"c": str(c), **data})
-        else:
-            idx, mono = data
-            ideal[idx] = C.padd(ideal.get(idx, {}), {mono: c})
-    out = {"psatz": terms}
-    if ideal:
-        out["ideal"] = [[i, pstr(q)] for i, q in sorted(ideal.items()) if q]
-    return out
 
 
 def product(facts, factors):
@@ -310,7 +289,7 @@ class Search:
                     if e % 2:
                         factors.setdefault(g, None)
         cuts, cur, act = [], state, set(active)
-        for q, op, by in positive_roots(state, act, [dict(g) for g in factors]):  # r > 0 first
+        for q, op, by in positive_roots(state, act, [dict(g) for g in factors], lp_close):  # r > 0 first
             cuts.append((q, op, by))
             cur = cur.extend([("a", C.poly(q), op)])
             act.add(len(cur.facts) - 1)

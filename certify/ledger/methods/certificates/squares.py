@@ -112,8 +112,6 @@ def grid_centres(facts, goal):
 
 def square_lp_close(facts, active, goal, time_limit=5.0, centres=None):
     """A psatz proof refuting ``goal`` with the columns of :func:`square_columns`, or None."""
-    from .search import psatz_proof
-
     t0 = time.process_time()
     centres = centres if centres is not None else grid_centres(facts, goal)
     for elevate in (0, 1):
@@ -123,6 +121,6 @@ def square_lp_close(facts, active, goal, time_limit=5.0, centres=None):
         cols = square_columns(facts, goal, active, centres, elevate)
         sol = lp.solve(cols, left)
         if sol is not None and lp.check_identity(cols, sol):
-            return psatz_proof(cols, sol)
+            return lp.psatz_proof(cols, sol)
     return None
 
