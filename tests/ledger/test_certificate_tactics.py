@@ -190,3 +190,19 @@ def test_denominator_sign_by_polya_elevation_on_the_box():
     C.prove(got[1], s2, aux, {})
     with pytest.raises(C.Reject):
         C.prove(_mutated(got[1]), s2, aux, {})
+
+
+def test_handelman_over_the_box_sides_with_products_of_three_other_facts():
+    # the shape of the p. 13 bound's numerator: w1*d1*(w2 - w1) times products of the box's sides
+    aux, state = _case("w1*d1*(w2 - w1)*t*(1-t)**2 + d1*w2*t**3 >= 0",
+                       ["0 <= t", "t <= 1", "w1 > 0", "w1 <= w2", "d1 >= 0"])
+    facts, active = state.facts, _active(state)
+    goal = len(facts) - 1
+    box = S.box_linear(facts, active)
+    other = [i for i in active if S.degree(facts[i][1]) == 1 and i not in box]
+    assert S.lp_try(S.handelman(facts, [goal], box, 1, mult=other, depth=2), 5.0) is None
+    proof = S.lp_try(S.handelman(facts, [goal], box, 1, mult=other, depth=3), 5.0)
+    assert proof is not None
+    C.prove(proof, state, aux, {})
+    with pytest.raises(C.Reject):
+        C.prove(_mutated(proof), state, aux, {})

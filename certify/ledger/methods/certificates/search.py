@@ -141,10 +141,10 @@ def lp_close(facts, level, time_limit=5.0):
     return psatz_proof(cols, sol)
 
 
-def handelman(facts, targets, linear, elevate=1, limit=2500, mult=()):
+def handelman(facts, targets, linear, elevate=1, limit=2500, mult=(), depth=2):
     """LP columns: each target fact (index) alone, the constant 1, and products of the linear facts times
-    1, one or two of the ``mult`` facts, up to the targets' degree (+ ``elevate``), each variable's degree
-    at most its degree in the targets + ``elevate``."""
+    1 or products of up to ``depth`` of the ``mult`` facts, up to the targets' degree (+ ``elevate``), each
+    variable's degree at most its degree in the targets + ``elevate``."""
     from .polys import var_degrees
 
     cols, seen = [], set()
@@ -160,9 +160,10 @@ def handelman(facts, targets, linear, elevate=1, limit=2500, mult=()):
     bases = [((), {}, 0, C.pconst(1))]
     for i in mult:
         bases.append((((i, 1),), var_degrees(facts[i][1]), degree(facts[i][1]), facts[i][1]))
-    for i, j in itertools.combinations_with_replacement(mult, 2):
-        pij = C.pmul(facts[i][1], facts[j][1])
-        bases.append(((((i, 2),) if i == j else ((i, 1), (j, 1))), var_degrees(pij), degree(pij), pij))
+    for k in range(2, depth + 1):
+        for combo in itertools.combinations_with_replacement(mult, k):
+            pij = product(facts, _counts(combo))
+            bases.append((_counts(combo), var_degrees(pij), degree(pij), pij))
     bases = [b for b in bases if b[2] <= tdeg and all(e <= vdeg.get(v, 0) for v, e in b[1].items())]
     lvars = {i: var_degrees(facts[i][1]) for i in lin}
     monos = [((), {}, C.pconst(1))]  # products of linear facts, each with its variable degrees and polynomial
@@ -199,6 +200,14 @@ def handelman(facts, targets, linear, elevate=1, limit=2500, mult=()):
             if len(cols) > limit:
                 return cols
     return cols
+
+
+def _counts(indices):
+    """``((index, exponent), ...)`` of a multiset of fact indices."""
+    out: dict = {}
+    for i in indices:
+        out[i] = out.get(i, 0) + 1
+    return tuple(sorted(out.items()))
 
 
 def lp_try(cols, seconds):
@@ -379,10 +388,11 @@ class Search:
                 return got
         box = box_linear(facts, active)
         if goal is not None and box and len(box) < len(lin):  # products of the box's sides only: fewer, deeper
-            got = lp_try(handelman(view, [goal], box, 0, mult=[i for i in nonlin if i != goal]),
-                         min(5.0, max(0.05, self.left())))
-            if got:
-                return got
+            mult, other = [i for i in nonlin if i != goal], [i for i in lin if i not in box]
+            for elevate, ms, dep in ((0, mult, 2), (1, other + mult, 3)):  # times products of up to dep others
+                got = lp_try(handelman(view, [goal], box, elevate, mult=ms, depth=dep), min(5.0, max(0.05, self.left())))
+                if got:
+                    return got
         for elevate in (0, 1, 2):
             if goal is not None:
                 cols = handelman(view, [goal], lin, elevate, mult=[i for i in nonlin if i != goal])
