@@ -77,10 +77,10 @@ def homogeneous_group(polys: list, within=None) -> frozenset:
     vs = sorted(within if within is not None else set().union(*(C.pvars(p) for p in polys)))
     if len(vs) > 10:
         return frozenset()
+    polys = sorted(polys, key=len)  # small ones reject a set first
     for k in range(len(vs), 0, -1):
         for group in itertools.combinations(vs, k):
             g = set(group)
-            degs = [group_degrees(p, g) for p in polys]
-            if all(len(d) <= 1 for d in degs) and any(d and max(d) > 0 for d in degs):
+            if all(len(group_degrees(p, g)) <= 1 for p in polys) and any(group_degrees(p, g) != {0} for p in polys):
                 return frozenset(g)
     return frozenset()
