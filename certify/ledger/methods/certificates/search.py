@@ -12,7 +12,11 @@ from fractions import Fraction
 
 from .... import check as C
 from . import lp
-from .polys import canon, degree, monomials_upto, pstr
+from .auxsign import positive_roots
+from .binomial import binomial_close
+from .lp import psatz_proof
+from .polys import canon, degree, group_degrees, homogeneous_group, monomials_upto, pstr
+from .squares import square_lp_close
 
 
 class OutOfTime(Exception):
@@ -58,28 +62,6 @@ def _neg_const(i, c):
     if c == 0:
         return {"psatz": [{"f": [[i, 1]]}]}
     return {"psatz": [{"f": [[i, 1]]}, {"c": str(-c)}]}
-
-
-def psatz_proof(columns, sol):
-    terms, ideal = [], {}
-    for col, c in zip(columns, sol):
-        if not c:
-            continue
-        kind, data = col.data
-        if kind == "term":
-            t = {"c": str(c)}
-            if data:
-                t["f"] = [[i, e] for i, e in data]
-            terms.append(t)
-        elif kind == "sq":
-            terms.append({"c": str(c), **data})
-        else:
-            idx, mono = data
-            ideal[idx] = C.padd(ideal.get(idx, {}), {mono: c})
-    out = {"psatz": terms}
-    if ideal:
-        out["ideal"] = [[i, pstr(q)] for i, q in sorted(ideal.items()) if q]
-    return out
 
 
 def product(facts, factors):
@@ -162,10 +144,10 @@ def lp_close(facts, level, time_limit=5.0):
     return psatz_proof(cols, sol)
 
 
-def handelman(facts, targets, linear, elevate=1, limit=2500, mult=()):
+def handelman(facts, targets, linear, elevate=1, limit=2500, mult=(), depth=2):
     """LP columns: each target fact (index) alone, the constant 1, and products of the linear facts times
-    1, one or two of the ``mult`` facts, up to the targets' degree (+ ``elevate``), each variable's degree
-    at most its degree in the targets + ``elevate``."""
+    1 or products of up to ``depth`` of the ``mult`` facts, up to the targets' degree (+ ``elevate``), each
+    variable's degree at most its degree in the targets + ``elevate``."""
     from .polys import var_degrees
 
     cols, seen = [], set()
@@ -181,9 +163,10 @@ def handelman(facts, targets, linear, elevate=1, limit=2500, mult=()):
     bases = [((), {}, 0, C.pconst(1))]
     for i in mult:
         bases.append((((i, 1),), var_degrees(facts[i][1]), degree(facts[i][1]), facts[i][1]))
-    for i, j in itertools.combinations_with_replacement(mult, 2):
-        pij = C.pmul(facts[i][1], facts[j][1])
-        bases.append(((((i, 2),) if i == j else ((i, 1), (j, 1))), var_degrees(pij), degree(pij), pij))
+    for k in range(2, depth + 1):
+        for combo in itertools.combinations_with_replacement(mult, k):
+            pij = product(facts, _counts(combo))
+            bases.append((_counts(combo), var_degrees(pij), degree(pij), pij))
     bases = [b for b in bases if b[2] <= tdeg and all(e <= vdeg.get(v, 0) for v, e in b[1].items())]
     lvars = {i: var_degrees(facts[i][1]) for i in lin}
     monos = [((), {}, C.pconst(1))]  # products of linear facts, each with its variable degrees and polynomial
@@ -220,6 +203,14 @@ def handelman(facts, targets, linear, elevate=1, limit=2500, mult=()):
             if len(cols) > limit:
                 return cols
     return cols
+
+
+def _counts(indices):
+    """``((index, exponent), ...)`` of a multiset of fact indices."""
+    out: dict = {}
+    for i in indices:
+        out[i] = out.get(i, 0) + 1
+    return tuple(sorted(out.items()))
 
 
 def lp_try(cols, seconds):
@@ -372,6 +363,12 @@ class Search:
             k = len(s2.facts) - 1
             cols = handelman(s2.facts, [k], lin, 1)
             got = trivial([s2.facts[k]]) or lp_try(cols, min(5.0, max(0.1, self.left())))
+            box = box_linear(s2.facts, lin)
+            for elevate in (2, 3, 4) if box and got is None else ():  # Polya: the box's sides, deeper
+                other = [i for i in lin if i not in box]
+                got = lp_try(handelman(s2.facts, [k], box, elevate, mult=other), min(2.0, max(0.1, self.left())))
+                if got is not None:
+                    break
             if got is None and self.sos and degree(poly) <= 6:
                 view = [s2.facts[i] if i in set(lin) | {k} else ("done",) for i in range(len(s2.facts))]
                 for products in (0, None):  # one square sum first: multiplied ones may only be 0 (singular)
@@ -396,6 +393,10 @@ class Search:
                     if e % 2:
                         factors.setdefault(g, None)
         cuts, cur, act = [], state, set(active)
+        for q, op, by in positive_roots(state, act, [dict(g) for g in factors], lp_close):  # r > 0 first
+            cuts.append((q, op, by))
+            cur = cur.extend([("a", C.poly(q), op)])
+            act.add(len(cur.facts) - 1)
         signs = {}
         for g in factors:
             got = self.sign_of(cur, dict(g), act)
@@ -460,6 +461,11 @@ class Search:
             got = self.factor_split(state, aux, active, depth)
             if got:
                 return got
+        for i in sorted(active, reverse=True):  # e.g. (1 - x)*(1 + x + x**2) = -(x**3 - 1) for x = u**3 = 1
+            if facts[i][0] == "a" and facts[i][2] != "=" and any(v.startswith("_") for v in C.pvars(facts[i][1])):
+                got = binomial_close(view, active, i, min(2.0, max(0.05, self.left())))
+                if got:
+                    return got
         for level in (1, 2):
             got = lp_close(view, level, min(5.0, max(0.05, self.left())))
             if got:
@@ -475,6 +481,13 @@ class Search:
                             extra=handelman(view, [goal], lin, 0, mult=[i for i in nonlin if i != goal]))
             if got:
                 return got
+        box = box_linear(facts, active)
+        if goal is not None and box and len(box) < len(lin):  # products of the box's sides only: fewer, deeper
+            mult, other = [i for i in nonlin if i != goal], [i for i in lin if i not in box]
+            for elevate, ms, dep in ((0, mult, 2), (1, other + mult, 3)):  # times products of up to dep others
+                got = lp_try(handelman(view, [goal], box, elevate, mult=ms, depth=dep), min(5.0, max(0.05, self.left())))
+                if got:
+                    return got
         for elevate in (0, 1, 2):
             if goal is not None:
                 cols = handelman(view, [goal], lin, elevate, mult=[i for i in nonlin if i != goal])
@@ -482,7 +495,14 @@ class Search:
                 if got:
                     return got
             self.tick()
+        if goal is not None:  # Handelman products times fixed squares (curves of zeros)
+            got = square_lp_close(view, active, goal, min(5.0, max(0.05, self.left())))
+            if got:
+                return got
         if depth < 6 and any(v.startswith("_") for i in active for v in C.pvars(facts[i][1])):
+            got = lp_close(view, 3, min(3.0, max(0.05, self.left())))
+            if got:
+                return got
             got = self.root_refute(state, aux, active, depth) or self.root_equal(state, aux, active, depth)
             if got:
                 return got
@@ -515,11 +535,13 @@ def _without(state, i):
     return s
 
 
-def sos_close(facts, time_limit=20.0, max_basis=60, extra=None, multipliers=True, products=None):
+def sos_close(facts, time_limit=20.0, max_basis=60, extra=None, multipliers=True, products=None, group=None):
     """A Positivstellensatz identity with a sum of squares, square-sum multiples of single facts (when
     ``multipliers``), nonnegative multiples of single facts and of the ``extra`` LP columns (e.g. Handelman
     products), and ideal multiples.  ``products``: at most that many linear facts in a square sum's
-    multiplier (default: by their number)."""
+    multiplier (default: by their number).  ``group``: variables in which every fact is homogeneous
+    (default: the largest such set is tried first, then none); the bases are then forms of the matching
+    degree in them."""
     from . import sdp
     from .polys import var_degrees
 
@@ -538,6 +560,16 @@ def sos_close(facts, time_limit=20.0, max_basis=60, extra=None, multipliers=True
     blocks = []
     homog = all(len({sum(e for _, e in m) for m in p}) <= 1 for p in allp)
     exact = max(degree(p) for p in allp)  # the degree of a homogeneous problem
+    if group is None:  # homogeneous in some variables only: bases of forms in them first, then the full ones
+        sub = frozenset() if homog else homogeneous_group(allp)
+        if sub:
+            t0 = time.process_time()
+            got = sos_close(facts, time_limit, max_basis, extra, multipliers, products=products, group=sub)
+            time_limit -= time.process_time() - t0
+            if got is not None or time_limit <= 0.05:
+                return got
+        group = frozenset()
+    gtop = max(max(group_degrees(p, group), default=0) for p in allp) if group else 0
     lin, seen_lin = [], set()
     for i, p, _ in ge:
         if degree(p) == 1 and canon(p) not in seen_lin:
@@ -567,6 +599,11 @@ def sos_close(facts, time_limit=20.0, max_basis=60, extra=None, multipliers=True
             if degree(g) > top:
                 continue
             basis = monomials_upto(vs, (top - degree(g)) // 2, half)
+            if group:  # parity and degree in the group as for a form
+                rest = gtop - max(group_degrees(g, group), default=0)
+                if rest < 0 or rest % 2:
+                    continue
+                basis = [m for m in basis if group_degrees({m: 1}, group) == {rest // 2}]
         if 0 < len(basis) <= max_basis:
             blocks.append(sdp.Block(g, factors, basis))
     if not blocks:
@@ -1005,6 +1042,14 @@ def box_of(facts, active, vs):
     return {x: (lo[x], hi[x]) for x in vs if x in lo and x in hi and lo[x] < hi[x]}
 
 
+def box_linear(facts, active):
+    """The active facts ``x - lo >= 0`` and ``hi - x >= 0`` of the variables bounded on both sides."""
+    vs = sorted({v for i in active if facts[i][0] == "a" for v in C.pvars(facts[i][1])})
+    box = box_of(facts, active, vs)
+    return [i for i in sorted(active) if facts[i][0] == "a" and facts[i][2] != "=" and degree(facts[i][1]) == 1
+            and len(C.pvars(facts[i][1])) == 1 and next(iter(C.pvars(facts[i][1]))) in box]
+
+
 def bernstein_close(facts, active, max_boxes=256):
     """Refute an active fact on a box of the facts by Bernstein coefficients, bisecting the widest side."""
     for i in sorted(active, reverse=True):
@@ -1091,9 +1136,10 @@ def _factor_split(self, state, aux, active, depth):
             else:
                 even = C.pmul(even, C.ppow(qp, e))
         ok = True
-        for qp in odd:  # a factor's sign: try >= 0, then <= 0 (each a cut)
+        for k, qp in enumerate(odd):  # a factor's sign: try >= 0, then <= 0 (each a cut)
             got = None
-            for sign in (1, -1):
+            lead = 1 if coef * _prod(signs) > 0 else -1
+            for sign in (1, -1) if k < len(odd) - 1 else (lead,):  # the last sign must make coef > 0
                 trial = self.cuts(state, aux, active, [(C.pscale(qp, sign), ">=" if strict else ">")], depth)
                 if trial is not None:
                     got = (sign, trial)
@@ -1131,6 +1177,13 @@ def _factor_split(self, state, aux, active, depth):
             continue
         return nest(cuts, final)
     return None
+
+
+def _prod(signs):
+    out = 1
+    for s in signs:
+        out *= s
+    return out
 
 
 def _reindex(proof, base, new):
