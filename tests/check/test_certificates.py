@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import copy
 import json
+import shutil
 import subprocess
 import sys
 from fractions import Fraction
@@ -32,26 +33,54 @@ def index():
     return json.loads((SHIPPED / "index.json").read_text())
 
 
-@pytest.fixture(scope="module")
-def standalone_check():
-    """`certify check proofs/certificates --ledger proofs/claims --json` run once by the checker alone: a
-    Python without site-packages (-S) in which z3, sympy, flint, numpy, scipy and cvxpy cannot be imported."""
+SMALL = 16_000  # bytes: the default run checks the certificates below this size (and their lemmas' closure)
+
+
+def _small_closed() -> set:
+    """The shipped certificates under SMALL bytes whose lemmas (transitively) are all such: a directory of
+    them checks on its own (164 of 177 files, a third of the checking time; `-m slow` checks every file)."""
+    certs = shipped()
+    keep = {k for k in certs if (SHIPPED / f"{k}.json").stat().st_size < SMALL}
+    changed = True
+    while changed:
+        uses = {k: set(certs[k].get("uses", [])) | {u for r in ("correction", "condition")
+                                                    for u in certs[k].get(r, {}).get("uses", [])} for k in keep}
+        drop = {k for k in keep if not uses[k] <= keep}
+        keep -= drop
+        changed = bool(drop)
+    return keep
+
+
+@pytest.fixture(scope="module", params=[pytest.param("small"), pytest.param("all", marks=pytest.mark.slow)])
+def standalone_check(request, tmp_path_factory):
+    """`certify check DIR --ledger proofs/claims --json` run once by the checker alone: a Python without
+    site-packages (-S) in which z3, sympy, flint, numpy, scipy and cvxpy cannot be imported. DIR: the shipped
+    directory (``all``) or a copy of its small certificates (``small``). Returns (result, the ids in DIR)."""
+    if request.param == "all":
+        directory, ids = SHIPPED, set(shipped())
+    else:
+        directory, ids = tmp_path_factory.mktemp("small_certificates"), _small_closed()
+        for k in ids:
+            shutil.copy(SHIPPED / f"{k}.json", directory / f"{k}.json")
     code = ("import sys\n"
             "for m in ('z3', 'sympy', 'flint', 'numpy', 'scipy', 'cvxpy'):\n"
             "    sys.modules[m] = None\n"
             "from certify.cli import main\n"
-            "sys.exit(main(['check', 'proofs/certificates', '--ledger', 'proofs/claims', '--json']))\n")
+            f"sys.exit(main(['check', {str(directory)!r}, '--ledger', 'proofs/claims', '--json']))\n")
     return subprocess.run([sys.executable, "-S", "-c", code], cwd=ROOT, capture_output=True, text=True,
-                          env={"PYTHONPATH": str(ROOT)}, timeout=600)
+                          env={"PYTHONPATH": str(ROOT)}, timeout=600), ids
 
 
 def test_shipped_certificates_are_checked_against_the_ledger(standalone_check):
     led = C.load_ledger(str(LEDGER))
     # texts, verdict and sha256 of each file against its entry, by the checker alone
-    results = json.loads(standalone_check.stdout)["results"]
+    run, ids = standalone_check
+    results = json.loads(run.stdout)["results"]
     bad = {k: v for k, v in results.items() if v != "checked"}
     assert not bad, bad
-    assert set(results) == {k for k, v in index()["claims"].items() if v["status"] == "certified"}
+    assert set(results) == ids
+    assert ids <= {k for k, v in index()["claims"].items() if v["status"] == "certified"}
+    assert len(ids) > 100  # the small ones are most of them
     for cid, cert in shipped().items():  # refutations ship their counterexample, errata their correction
         if cert["verdict"] in ("refuted", "erratum", "conditional") and cert["claim"]["kind"] != "exists":
             assert "counterexample" in cert, cid
@@ -169,10 +198,10 @@ def test_shipped_wrong_verdict_and_stale_hash_are_rejected():
 
 
 def test_certify_check_on_the_shipped_directory_without_third_party_packages(standalone_check):
-    r = standalone_check
+    r, ids = standalone_check
     assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
     doc = json.loads(r.stdout)
-    assert doc["ok"] is True and len(doc["results"]) == len(shipped())
+    assert doc["ok"] is True and len(doc["results"]) == len(ids)
 
 
 def test_verify_writes_certificates_that_check_accepts(tmp_path):
