@@ -38,7 +38,7 @@ SMALL = 16_000  # bytes: the default run checks the certificates below this size
 
 def _small_closed() -> set:
     """The shipped certificates under SMALL bytes whose lemmas (transitively) are all such: a directory of
-    them checks on its own (164 of 177 files, a third of the checking time; `-m slow` checks every file)."""
+    them checks on its own (most files, a third of the checking time; `-m slow` checks every file)."""
     certs = shipped()
     keep = {k for k in certs if (SHIPPED / f"{k}.json").stat().st_size < SMALL}
     changed = True
