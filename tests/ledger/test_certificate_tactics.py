@@ -206,3 +206,72 @@ def test_handelman_over_the_box_sides_with_products_of_three_other_facts():
     C.prove(proof, state, aux, {})
     with pytest.raises(C.Reject):
         C.prove(_mutated(proof), state, aux, {})
+
+
+# sqrt(t**2/(1 + w*t)**2): the auxiliary r has r**2*(1 + w*t)**2 - t**2 = 0, a square root of a quotient
+ROOT_OF_QUOTIENT = ("sqrt(t**2/(1 + w*t)**2) <= t", ["0 <= t", "t <= 1", "w > 0"])
+
+
+def test_root_denominators_are_what_root_facts_needs_to_see_a_root_of_a_quotient():
+    _, state = _case(*ROOT_OF_QUOTIENT)
+    d = C.poly("t*w + 1")
+    assert S.root_denominators(state.facts, _active(state)) == [d]
+    assert S.root_facts(state.facts) == {}  # without D > 0 the quotient's root is not seen
+    st = state.extend([("a", d, ">")])
+    (rec,) = S.root_facts(st.facts).values()
+    assert rec.D == d and rec.iD == len(state.facts)
+    assert S.root_denominators(st.facts, _active(st)) == []
+
+
+@pytest.mark.slow
+def test_root_denominator_is_cut_positive_so_the_root_tactic_proves_the_bound():
+    aux, state = _case(*ROOT_OF_QUOTIENT)
+    search = S.Search(10.0)
+    cuts, st, act = search.normalize(state, _active(state))
+    assert ("t*w + 1", ">") in [c[:2] for c in cuts]
+    proof = search.root_refute(st, aux, act, 0)
+    assert proof is not None
+    proof = S.nest(cuts, proof)
+    C.prove(proof, state, aux, {})
+    with pytest.raises(C.Reject):
+        C.prove(_mutated(proof), state, aux, {})
+
+
+@pytest.mark.slow
+def test_root_denominator_cut_does_not_prove_a_false_bound():
+    # sqrt(t**2/(1 + w*t)**2) = t/(1 + w*t) > t/2 at t = 1, w = 1/2: false
+    aux, state = _case("sqrt(t**2/(1 + w*t)**2) <= t/2", ROOT_OF_QUOTIENT[1])
+    search = S.Search(3.0)
+    try:
+        cuts, st, act = search.normalize(state, _active(state))
+        assert S.root_facts(st.facts)
+        got = search.root_refute(st, aux, act, 0)
+    except S.OutOfTime:
+        got = None
+    assert got is None
+
+
+def test_square_of_a_positive_root_denominator_gets_its_sign_from_it():
+    _, state = _case(*ROOT_OF_QUOTIENT)
+    q = C.poly("t*w + 1")
+    k = len(state.facts)
+    st = state.extend([("a", q, ">")])
+    g = C.pscale(C.pmul(q, q), Fraction(3))
+    sign, proof = S._square_sign(st, g, {S.canon(C.pmul(q, q)): (q, k)})
+    assert sign == 1
+    C.prove(proof, st.extend([("a", C.pscale(g, -1), ">=")]), {}, {})
+    assert S._square_sign(st, C.pscale(g, -1), {S.canon(C.pmul(q, q)): (q, k)}) is None  # -3*q**2 < 0
+
+
+def test_bernstein_subdivision_stops_at_the_deadline_and_remembers_failures():
+    # t**2 - t + 1/8 >= 0 holds near t = 0 and t = 1: no subdivision refutes it
+    _, state = _case("t**2 - t + 1/8 < 0", ["0 <= t", "t <= 1"])
+    facts, active = state.facts, _active(state)
+    with pytest.raises(S.OutOfTime):
+        S.bernstein_close(facts, active, deadline=0.0)
+    failed: set = set()
+    assert S.bernstein_close(facts, active, max_boxes=16, failed=failed) is None
+    assert len(failed) == 1
+    with pytest.raises(S.OutOfTime):  # a remembered failure is not subdivided again, the others are
+        S.bernstein_close(facts, active, max_boxes=32, deadline=0.0, failed=failed)
+    assert S.bernstein_close(facts, active, max_boxes=16, deadline=0.0, failed=failed) is None

@@ -14,6 +14,7 @@ from .... import check as C
 from . import lp
 from .auxsign import positive_roots
 from .binomial import binomial_close
+from .chain import chain_close
 from .lp import psatz_proof
 from .polys import canon, degree, group_degrees, homogeneous_group, monomials_upto, pstr
 from .squares import square_lp_close
@@ -256,6 +257,7 @@ class Search:
         self.sos = sos
         self.equal_tried: set = set()
         self.signs: dict = {}  # sign_of's answers by the denominator and the linear facts it may use
+        self.bern_failed: set = set()  # (fact, box) pairs Bernstein subdivision could not refute
 
     def left(self):
         return self.deadline - time.process_time()
@@ -397,9 +399,19 @@ class Search:
             cuts.append((q, op, by))
             cur = cur.extend([("a", C.poly(q), op)])
             act.add(len(cur.facts) - 1)
-        signs = {}
+        signs, squares = {}, {}
+        for D in root_denominators(cur.facts, act):  # D > 0 makes r = sqrt(N/c)/D a root of root_facts
+            got = self.sign_of(cur, D, act)
+            if got is None:
+                continue
+            sign, proof = got
+            q = C.pscale(D, sign)
+            cuts.append((pstr(q), ">", proof))
+            cur = cur.extend([("a", q, ">")])
+            act.add(len(cur.facts) - 1)
+            squares[canon(C.pmul(D, D))] = (q, len(cur.facts) - 1)
         for g in factors:
-            got = self.sign_of(cur, dict(g), act)
+            got = _square_sign(cur, dict(g), squares) or self.sign_of(cur, dict(g), act)
             if got is None:
                 continue
             sign, proof = got
@@ -454,7 +466,7 @@ class Search:
             got = self.close(st, aux, depth, new, True)
             return None if got is None else nest(eq_cuts, got)
         view = [f if i in active else ("done",) for i, f in enumerate(facts)]
-        got = factor_close(facts, active) or bernstein_close(facts, active)
+        got = factor_close(facts, active) or bernstein_close(facts, active, deadline=self.deadline, failed=self.bern_failed)
         if got:
             return got
         if depth < 4:
@@ -471,6 +483,9 @@ class Search:
             if got:
                 return got
         self.tick()
+        got = chain_close(facts, active, min(5.0, max(0.05, self.left())))  # a lemma chain's last step
+        if got:
+            return got
         lin = [i for i in active if facts[i][0] == "a" and degree(facts[i][1]) <= 1]
         nonlin = [i for i in active if facts[i][0] == "a" and facts[i][2] != "=" and degree(facts[i][1]) > 1]
         goals = [i for i in nonlin if len(facts[i]) <= 3 or facts[i][3][0] != "Ne"] or nonlin
@@ -718,6 +733,48 @@ def root_facts(facts):
             rec.c = c
             out[r] = rec
     return out
+
+
+def root_denominators(facts, active):
+    """The polynomials ``D`` (primitive, non-constant) of the active root equations ``c*D**2*r**2 - N = 0``
+    (``r`` an auxiliary with a fact ``r >= 0``) without a fact ``D > 0`` yet: the sign of ``D`` is what
+    :func:`root_facts` needs to see ``r*D`` as a square root of ``N/c`` (a root of a quotient)."""
+    have = {canon(f[1]) for i, f in enumerate(facts) if f[0] == "a" and f[2] == ">" and f[1]}
+    aux = {next(iter(C.pvars(f[1]))) for i, f in enumerate(facts) if i in active and f[0] == "a" and f[2] != "="
+           and len(f[1]) == 1 and all(v.startswith("_") for v in C.pvars(f[1])) and len(C.pvars(f[1])) == 1}
+    out, seen = [], set()
+    for i in sorted(active):
+        f = facts[i]
+        if f[0] != "a" or f[2] != "=":
+            continue
+        for r in sorted(aux & C.pvars(f[1])):
+            by = _by_power(f[1], r)
+            if set(by) != {0, 2} or r in C.pvars(by[2]) or degree(by[2]) == 0:
+                continue
+            D = _sqrt_poly(dict(C.primitive(by[2])[1]))
+            if D is None or degree(D) == 0:
+                continue
+            key = canon(D)
+            if key not in seen and key not in have:
+                seen.add(key)
+                out.append(dict(key))
+    return out
+
+
+def _square_sign(state, g, squares):
+    """``(1, proof)`` of ``g > 0`` for ``g = lam * q**2`` (``lam > 0``) with a fact ``q > 0`` in ``squares``
+    (``{canon(q**2): (q, index)}``): the negation ``-g >= 0`` plus ``lam * q**2`` is 0.  Else None."""
+    hit = squares.get(canon(g))
+    if hit is None:
+        return None
+    q, k = hit
+    q2 = C.pmul(q, q)
+    m = next(iter(q2))
+    lam = g[m] / q2[m]
+    if lam <= 0:
+        return None
+    neg = len(state.facts)
+    return 1, {"psatz": [{"f": [[neg, 1]]}, {"c": str(lam), "f": [[k, 2]]}]}
 
 
 def _by_power(p, r):
@@ -1050,8 +1107,12 @@ def box_linear(facts, active):
             and len(C.pvars(facts[i][1])) == 1 and next(iter(C.pvars(facts[i][1]))) in box]
 
 
-def bernstein_close(facts, active, max_boxes=256):
-    """Refute an active fact on a box of the facts by Bernstein coefficients, bisecting the widest side."""
+def bernstein_close(facts, active, max_boxes=256, deadline=None, failed=None):
+    """Refute an active fact on a box of the facts by Bernstein coefficients, bisecting the widest side.
+
+    :class:`OutOfTime` once ``deadline`` (CPU seconds, ``time.process_time``) passes; ``failed``: a set of
+    ``(fact, box)`` keys that ran out of boxes before (skipped, and the new ones added), as the same fact on
+    the same box recurs in the sub-searches of cuts."""
     for i in sorted(active, reverse=True):
         f = facts[i]
         if f[0] != "a" or not f[1] or degree(f[1]) < 2:
@@ -1062,12 +1123,17 @@ def bernstein_close(facts, active, max_boxes=256):
         box = box_of(facts, active, vs)
         if len(box) != len(vs):
             continue
+        key = (tuple(sorted(f[1].items())), f[2], tuple(sorted(box.items())), max_boxes)
+        if failed is not None and key in failed:
+            continue
         todo, done = [[box[x] for x in vs]], []
         want = (lambda cs: all(c < 0 for c in cs)) if f[2] == ">=" else \
             (lambda cs: all(c <= 0 for c in cs)) if f[2] == ">" else \
             (lambda cs: all(c > 0 for c in cs) or all(c < 0 for c in cs))
         ok = True
         while todo:
+            if deadline is not None and time.process_time() > deadline:
+                raise OutOfTime()
             b = todo.pop()
             if want(C.bernstein_coefficients(f[1], vs, b)):
                 done.append(b)
@@ -1081,6 +1147,8 @@ def bernstein_close(facts, active, max_boxes=256):
             todo.append(b[:k] + [(mid, b[k][1])] + b[k + 1:])
         if ok:
             return {"bernstein": i, "boxes": [{x: [str(lo), str(hi)] for x, (lo, hi) in zip(vs, b)} for b in done]}
+        if failed is not None:
+            failed.add(key)
     return None
 
 
