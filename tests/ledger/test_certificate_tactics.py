@@ -275,3 +275,54 @@ def test_bernstein_subdivision_stops_at_the_deadline_and_remembers_failures():
     with pytest.raises(S.OutOfTime):  # a remembered failure is not subdivided again, the others are
         S.bernstein_close(facts, active, max_boxes=32, deadline=0.0, failed=failed)
     assert S.bernstein_close(facts, active, max_boxes=16, deadline=0.0, failed=failed) is None
+
+
+# a lemma chain's last step: y <= X*d*w and X <= 1/2 (X = t/(1 + t)) give y <= d*w/2 by
+# d*w*(1/2 - X) + (X*d*w - y) + (y - d*w/2) = 0: over the common denominator, three facts times (1 + t)**k
+CHAIN = ["0 <= t", "t <= 1", "d >= 0", "w >= 0", "y <= t/(1 + t)*d*w", "t/(1 + t) <= 1/2"]
+
+
+def _normalized(formula, domain):
+    aux, state = _case(formula, domain)
+    cuts, st, act = S.Search(10.0).normalize(state, _active(state))
+    return aux, state, cuts, st, act
+
+
+def test_chain_close_combines_the_facts_as_rational_functions():
+    from certify.ledger.methods.certificates.chain import chain_close
+
+    aux, state, cuts, st, act = _normalized("y <= d*w/2", CHAIN)
+    view = [f if i in act else ("done",) for i, f in enumerate(st.facts)]
+    assert S.lp_close(view, 1) is None and S.lp_close(view, 2) is None  # the products tried before it
+    proof = chain_close(st.facts, act)
+    assert proof is not None
+    proof = S.nest(cuts, proof)
+    C.prove(proof, state, aux, {})
+    with pytest.raises(C.Reject):
+        C.prove(_mutated(proof), state, aux, {})
+
+
+def test_chain_close_does_not_prove_a_false_chain():
+    from certify.ledger.methods.certificates.chain import chain_close
+
+    _, _, _, st, act = _normalized("y <= d*w/3", CHAIN)  # false at t = 1, d = w = 1, y = 1/2
+    assert chain_close(st.facts, act) is None
+
+
+def test_sign_of_ignores_repeated_linear_facts_and_reuses_its_answer():
+    # a lemma's instantiation repeats the domain's facts: the sign proof and its cache key stay the same
+    _, state = _domain(["0 <= t", "t <= 1", "w > 0"])
+    facts = state.facts
+    lin = S.distinct_linear(facts, _active(state))
+    again = state.extend([facts[i] for i in lin] + [("a", C.pscale(facts[lin[0]][1], 2), facts[lin[0]][2])])
+    assert S.distinct_linear(again.facts, _active(again)) == lin
+    neg = state.extend([("a", C.pscale(facts[lin[0]][1], -1), ">=")])  # -p >= 0 is not p >= 0
+    assert len(S.distinct_linear(neg.facts, _active(neg))) == len(lin) + 1
+    search = S.Search(10.0)
+    d = C.poly("t**2 - t + 1 + t*w")
+    first = search.sign_of(state, d, _active(state))
+    second = search.sign_of(again, d, _active(again))
+    assert first is not None and second is not None and len(search.signs) == 1
+    for st, (sign, proof) in ((state, first), (again, second)):
+        assert sign == 1
+        C.prove(proof, st.extend([("a", C.pscale(d, -1), ">=")]), {}, {})

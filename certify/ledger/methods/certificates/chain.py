@@ -94,11 +94,11 @@ def chain_columns(facts, active, deadline=None, pairs=2, limit=1500):
     return cols
 
 
-def chain_close(facts, active, time_limit=5.0):
+def chain_close(facts, active, time_limit=5.0, pairs=2):
     """A psatz proof from :func:`chain_columns`, or None (also when building the columns takes the time)."""
     t0 = time.process_time()
     try:
-        cols = chain_columns(facts, active, t0 + time_limit)
+        cols = chain_columns(facts, active, t0 + time_limit, pairs)
     except TimeoutError:
         return None
     if len(cols) < 2:

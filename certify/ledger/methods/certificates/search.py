@@ -241,6 +241,22 @@ def nest(cuts, final):
     return final
 
 
+def distinct_linear(facts, active):
+    """The active facts of degree <= 1, one per polynomial up to a positive factor and relation (the first):
+    a lemma's instantiation repeats the claim's domain, and repeated facts only enlarge the LP columns
+    (past their cap) and change the key of the sign cache."""
+    out, seen = [], set()
+    for i in sorted(active):
+        f = facts[i]
+        if f[0] == "a" and degree(f[1]) <= 1:
+            c, q = C.primitive(f[1]) if f[1] else (Fraction(1), ())
+            key = (q, c > 0, f[2])
+            if key not in seen:
+                seen.add(key)
+                out.append(i)
+    return out
+
+
 def sign_key(facts, poly, lin):
     """What a proof of :meth:`Search.sign_of` depends on: the polynomial and the linear facts by index (its
     only other fact is the negated sign, the state's next one)."""
@@ -339,7 +355,7 @@ class Search:
     # -- signs of denominators -----------------------------------------------------------------------------
     def sign_of(self, state, poly, active):
         """A proof that ``poly > 0`` (``(1, proof)``) or ``< 0`` (``(-1, proof)``) in ``state``, or None."""
-        lin = [i for i in active if state.facts[i][0] == "a" and degree(state.facts[i][1]) <= 1]
+        lin = distinct_linear(state.facts, active)
         key = sign_key(state.facts, poly, lin)
         if key in self.signs:  # the same question in another state with the same linear facts
             hit = self.signs[key]
@@ -466,6 +482,9 @@ class Search:
             got = self.close(st, aux, depth, new, True)
             return None if got is None else nest(eq_cuts, got)
         view = [f if i in active else ("done",) for i, f in enumerate(facts)]
+        got = chain_close(facts, active, min(2.0, max(0.05, self.left())), pairs=0)  # h <= A, A <= B, h > B
+        if got:
+            return got
         got = factor_close(facts, active) or bernstein_close(facts, active, deadline=self.deadline, failed=self.bern_failed)
         if got:
             return got
