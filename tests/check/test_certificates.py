@@ -310,3 +310,25 @@ def test_search_of_former_crashes_ends_with_a_reason(cid):
     raw = C.load_ledger(str(LEDGER))[cid]
     cert, why = build(raw, raw["expected"], seconds=12.0)  # crashed in the SDP rounding before
     assert cert is not None or why
+
+
+@pytest.mark.parametrize("cid", ["eq5", pytest.param("eq13", marks=pytest.mark.slow)])
+def test_shipped_lemma_chain_with_its_last_step_changed_or_a_lemma_undeclared_is_rejected(cid):
+    certs = shipped()
+    if cid not in certs:
+        pytest.skip(f"{cid} has no shipped certificate")
+    c = certs[cid]
+    C.check_certificate(copy.deepcopy(c), _lemma_texts(c))
+    m = copy.deepcopy(c)
+    step = m["proof"]["cases"][0]
+    assert "lemma" in json.dumps(step)
+    while "psatz" not in step:  # the refutation after the lemmas' formulas (and the denominators' cuts)
+        step = step["then"]
+    t = step["psatz"][0]
+    t["c"] = str(C.frac(t.get("c", "1")) + Fraction(1, 7))
+    with pytest.raises(C.Reject):
+        C.check_certificate(m, _lemma_texts(c))
+    m = copy.deepcopy(c)
+    m["uses"] = m["uses"][1:]
+    with pytest.raises(C.Reject):
+        C.check_certificate(m, _lemma_texts(c))

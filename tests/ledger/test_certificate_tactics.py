@@ -243,7 +243,7 @@ def test_root_denominator_cut_does_not_prove_a_false_bound():
     aux, state = _case("sqrt(t**2/(1 + w*t)**2) <= t/2", ROOT_OF_QUOTIENT[1])
     search = S.Search(3.0)
     try:
-        cuts, st, act = search.normalize(state, _active(state))
+        _, st, act = search.normalize(state, _active(state))
         assert S.root_facts(st.facts)
         got = search.root_refute(st, aux, act, 0)
     except S.OutOfTime:
