@@ -322,8 +322,10 @@ def test_interrupt_prints_results_so_far_and_leaves_no_process(tmp_path, jobs, s
     rows = {line.split()[0]: line for line in out.splitlines() if line.strip()}
     for k in range(3):
         assert "proved" in rows[f"quick{k}"]
-    assert "not run" in rows["after"] or "interrupted" in rows["after"]
-    assert "interrupted" in rows["hang.a"]
+    # a worker takes the claims it parsed first, so "after" may have run before both hanging claims started
+    assert any(w in rows["after"] for w in ("proved", "not run", "interrupted")), rows["after"]
+    hangs = [rows["hang.a"], rows["hang.b"]]
+    assert all("interrupted" in h or "not run" in h for h in hangs) and any("interrupted" in h for h in hangs)
     assert f"interrupted by {signal.Signals(sig).name}" in out
 
 
@@ -337,10 +339,14 @@ def test_interrupt_with_json_marks_the_rest_not_run(tmp_path):
     assert len(by_id) == 6
     for cid, e in by_id.items():  # finished claims have their verdicts, the others are open and say why
         assert (e["verdict"] == "proved" and "reason" not in e) or e["reason"] in ("not run", "interrupted"), e
-    assert by_id["after"]["verdict"] == "open" and by_id["after"]["reason"] in ("not run", "interrupted")
-    assert by_id["hang.a"]["reason"] == "interrupted"
+    # "after" may have run before both hanging claims started (a worker takes the claims it parsed first)
+    assert by_id["after"]["verdict"] == "proved" or by_id["after"]["reason"] in ("not run", "interrupted")
+    assert {by_id[h]["verdict"] for h in ("hang.a", "hang.b")} == {"open"}
+    assert "interrupted" in {by_id[h]["reason"] for h in ("hang.a", "hang.b")}
     assert data["summary"]["interrupted"] == "SIGTERM" and data["summary"]["ok"] is False
-    assert "after" in data["summary"]["not_run"] and data["summary"]["mismatches"] == []
+    assert set(data["summary"]["not_run"]) == {k for k, e in by_id.items()
+                                               if e.get("reason") in ("not run", "interrupted")}
+    assert data["summary"]["mismatches"] == []
 
 
 @needs_proc
