@@ -202,8 +202,9 @@ def test_close_crossings_property(name, k, e, shift, wa, wb, how, method):
     check_result(res, sols, f"{name} 1e-{k} x 1e{e} {how} w=({wa}, {wb}) {method}", all_unique=method == "exact")
 
 
-@pytest.mark.xfail(strict=True, reason="known gap: three crossings 1e-186 apart on a weighted, shifted cubic against "
-                                       "a segment come back as one sound cluster from subdivision (exact: unique)")
+@pytest.mark.xfail(strict=True, reason="known gap: three crossings 1e-186 apart on a weighted, shifted cubic "
+                                       "against a segment come back as one sound cluster from subdivision "
+                                       "(exact: unique)")
 def test_known_cluster_on_weighted_close_crossings():
     a, b = transformed("cubic-segment", 186, "as given")
     a, b = _moebius(_affine(a, F(1), (F(0), F(1))), 2), _moebius(_affine(b, F(1), (F(0), F(1))), 1)
