@@ -94,12 +94,7 @@ def find_joins(curves: list, contours=None, joins=None, checked=()) -> tuple[dic
     inexact = 0
     n = len(curves)
     for i, j in checked:
-        if i == j:
-            out[(i, i)] = {"closed"}
-        elif i < j:
-            out.setdefault((i, j), set()).add(END_START)
-        else:
-            out.setdefault((j, i), set()).add(START_END)
+        _add_join(out, i, j)
     steps = _join_pairs(contours)
     for pair in joins or ():
         if isinstance(pair, (str, bytes)) or not isinstance(pair, Iterable) or len(tuple(pair)) != 2:
@@ -113,13 +108,18 @@ def find_joins(curves: list, contours=None, joins=None, checked=()) -> tuple[dic
         if curves[i].points[-1] != curves[j].points[0]:
             inexact += 1
             continue
-        if i == j:
-            out[(i, i)] = {"closed"}
-        elif i < j:
-            out.setdefault((i, j), set()).add(END_START)
-        else:
-            out.setdefault((j, i), set()).add(START_END)
+        _add_join(out, i, j)
     return out, inexact
+
+
+def _add_join(out: dict, i: int, j: int) -> None:
+    """Record that curve i ends where curve j starts (exactly): under (min, max), its kind."""
+    if i == j:
+        out[(i, i)] = {"closed"}
+    elif i < j:
+        out.setdefault((i, j), set()).add(END_START)
+    else:
+        out.setdefault((j, i), set()).add(START_END)
 
 
 def _from_drawing(curves, joins, labels):
