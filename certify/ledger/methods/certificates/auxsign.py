@@ -11,22 +11,13 @@ from __future__ import annotations
 from fractions import Fraction
 
 from .... import check as C
-from .polys import pstr
+from .polys import pstr, variable_sign_facts
 
 
 def _aux_nonneg(facts, active):
     """``{r: index}`` of the active facts ``c*r >= 0`` (``c > 0``) of auxiliaries ``r``."""
-    out = {}
-    for i in sorted(active):
-        f = facts[i]
-        if f[0] == "a" and f[2] in (">=", ">") and len(f[1]) == 1:
-            (m, c), = f[1].items()
-            if len(m) == 1 and m[0][1] == 1 and m[0][0].startswith("_") and c > 0:
-                if f[2] == ">":
-                    out[m[0][0]] = None  # already strict
-                else:
-                    out.setdefault(m[0][0], i)
-    return {r: i for r, i in out.items() if i is not None}
+    return {r: fs[0][0] for r, fs in variable_sign_facts(facts, active).items()
+            if r.startswith("_") and not any(strict for _, strict in fs)}  # a strict one: nothing to cut
 
 
 def positive_roots(state, active, polys, lp_close, seconds=1.0):

@@ -14,6 +14,7 @@ from fractions import Fraction
 
 from .... import check as C
 from . import lp
+from .polys import variable_sign_facts
 
 
 def _monomial_root(m, k):
@@ -25,14 +26,7 @@ def _monomial_root(m, k):
 
 def _nonneg_vars(facts, active):
     """``{x: index}`` of active facts ``c*x >= 0`` or ``> 0`` (``c > 0``)."""
-    out = {}
-    for i in sorted(active):
-        f = facts[i]
-        if f[0] == "a" and f[2] in (">=", ">") and len(f[1]) == 1:
-            (m, c), = f[1].items()
-            if len(m) == 1 and m[0][1] == 1 and c > 0:
-                out.setdefault(m[0][0], i)
-    return out
+    return {x: fs[0][0] for x, fs in variable_sign_facts(facts, active).items()}
 
 
 def binomials(facts, active):

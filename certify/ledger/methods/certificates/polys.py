@@ -84,3 +84,50 @@ def homogeneous_group(polys: list, within=None) -> frozenset:
             if all(len(group_degrees(p, g)) <= 1 for p in polys) and any(group_degrees(p, g) != {0} for p in polys):
                 return frozenset(g)
     return frozenset()
+
+
+def fact_counts(indices) -> tuple:
+    """``((index, exponent), ...)`` of a multiset of fact indices."""
+    out: dict = {}
+    for i in indices:
+        out[i] = out.get(i, 0) + 1
+    return tuple(sorted(out.items()))
+
+
+def linear_products(lin, facts, dmax: int, caps: dict, limit: int) -> list:
+    """Products of the linear facts ``lin`` (indices, each product a sorted multiset) of total degree <= ``dmax``
+    and each variable's degree <= ``caps``: ``[(factors, variable degrees, polynomial)]``, the empty product
+    first; grown degree by degree, stopping after the degree at which more than ``limit`` are made."""
+    out = [((), {}, C.pconst(1))]
+    frontier = list(out)
+    lv = {i: var_degrees(facts[i][1]) for i in lin}
+    for _ in range(dmax):
+        nxt = []
+        for fac, vd, poly in frontier:
+            last = fac[-1] if fac else -1
+            for i in lin:
+                if i < last:
+                    continue
+                nv = dict(vd)
+                for v, e in lv[i].items():
+                    nv[v] = nv.get(v, 0) + e
+                if all(nv[v] <= caps.get(v, 0) for v in lv[i]):
+                    nxt.append((fac + (i,), nv, C.pmul(poly, facts[i][1])))
+        out.extend(nxt)
+        frontier = nxt
+        if len(out) > limit:
+            break
+    return out
+
+
+def variable_sign_facts(facts, active) -> dict:
+    """``{x: [(index, strict), ...]}``: the active facts ``c*x >= 0`` or ``c*x > 0`` (``c > 0``, ``x`` a variable),
+    in index order."""
+    out: dict = {}
+    for i in sorted(active):
+        f = facts[i]
+        if f[0] == "a" and f[2] in (">=", ">") and len(f[1]) == 1:
+            (m, c), = f[1].items()
+            if len(m) == 1 and m[0][1] == 1 and c > 0:
+                out.setdefault(m[0][0], []).append((i, f[2] == ">"))
+    return out

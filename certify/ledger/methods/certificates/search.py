@@ -16,7 +16,8 @@ from .auxsign import positive_roots
 from .binomial import binomial_close
 from .chain import chain_close
 from .lp import psatz_proof
-from .polys import canon, degree, group_degrees, homogeneous_group, monomials_upto, pstr
+from .polys import (canon, degree, fact_counts, group_degrees, homogeneous_group, linear_products, monomials_upto,
+                    pstr)
 from .squares import square_lp_close
 
 
@@ -166,28 +167,10 @@ def handelman(facts, targets, linear, elevate=1, limit=2500, mult=(), depth=2):
         bases.append((((i, 1),), var_degrees(facts[i][1]), degree(facts[i][1]), facts[i][1]))
     for k in range(2, depth + 1):
         for combo in itertools.combinations_with_replacement(mult, k):
-            pij = product(facts, _counts(combo))
-            bases.append((_counts(combo), var_degrees(pij), degree(pij), pij))
+            pij = product(facts, fact_counts(combo))
+            bases.append((fact_counts(combo), var_degrees(pij), degree(pij), pij))
     bases = [b for b in bases if b[2] <= tdeg and all(e <= vdeg.get(v, 0) for v, e in b[1].items())]
-    lvars = {i: var_degrees(facts[i][1]) for i in lin}
-    monos = [((), {}, C.pconst(1))]  # products of linear facts, each with its variable degrees and polynomial
-    frontier = list(monos)
-    for _ in range(tdeg):
-        nxt = []
-        for fac, vd, poly in frontier:
-            last = fac[-1] if fac else -1
-            for i in lin:
-                if i < last:
-                    continue
-                nv = dict(vd)
-                for v, e in lvars[i].items():
-                    nv[v] = nv.get(v, 0) + e
-                if all(nv[v] <= vdeg.get(v, 0) for v in lvars[i]):
-                    nxt.append((fac + (i,), nv, C.pmul(poly, facts[i][1])))
-        monos.extend(nxt)
-        frontier = nxt
-        if len(monos) > limit:
-            break
+    monos = linear_products(lin, facts, tdeg, vdeg, limit)
     for base, bvd, bdeg, bpoly in bases:
         for fac, vd, poly in monos:
             if bdeg + len(fac) > tdeg or any(vd.get(v, 0) + e > vdeg.get(v, 0) for v, e in bvd.items()):
@@ -204,14 +187,6 @@ def handelman(facts, targets, linear, elevate=1, limit=2500, mult=(), depth=2):
             if len(cols) > limit:
                 return cols
     return cols
-
-
-def _counts(indices):
-    """``((index, exponent), ...)`` of a multiset of fact indices."""
-    out: dict = {}
-    for i in indices:
-        out[i] = out.get(i, 0) + 1
-    return tuple(sorted(out.items()))
 
 
 def lp_try(cols, seconds):

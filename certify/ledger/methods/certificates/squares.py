@@ -18,42 +18,10 @@ from fractions import Fraction
 
 from .... import check as C
 from . import lp
-from .polys import canon, degree, monomials_upto, pstr, var_degrees
+from .polys import canon, degree, fact_counts, linear_products, monomials_upto, pstr, var_degrees
 
 GRID = (Fraction(0), Fraction(1), Fraction(1, 2), Fraction(1, 3), Fraction(2, 3), Fraction(1, 4), Fraction(3, 4))
 MAX_COLUMNS = 6000
-
-
-def _products(lin, facts, dmax, caps):
-    """Products of the linear facts ``lin`` (indices) of total degree <= ``dmax`` and each variable's degree
-    <= ``caps``: ``[(factors, variable degrees, polynomial)]``, the empty product first."""
-    out = [((), {}, C.pconst(1))]
-    frontier = list(out)
-    lv = {i: var_degrees(facts[i][1]) for i in lin}
-    for _ in range(dmax):
-        nxt = []
-        for fac, vd, poly in frontier:
-            last = fac[-1] if fac else -1
-            for i in lin:
-                if i < last:
-                    continue
-                nv = dict(vd)
-                for v, e in lv[i].items():
-                    nv[v] = nv.get(v, 0) + e
-                if all(nv[v] <= caps.get(v, 0) for v in lv[i]):
-                    nxt.append((fac + (i,), nv, C.pmul(poly, facts[i][1])))
-        out.extend(nxt)
-        frontier = nxt
-        if len(out) > MAX_COLUMNS:
-            break
-    return out
-
-
-def _factors(fac):
-    counts: dict = {}
-    for i in fac:
-        counts[i] = counts.get(i, 0) + 1
-    return tuple(sorted(counts.items()))
 
 
 def square_columns(facts, goal, active, centres, elevate=0):
@@ -70,10 +38,10 @@ def square_columns(facts, goal, active, centres, elevate=0):
             seen_lin.add(canon(f[1]))
             lin.append(i)
     cols = [lp.Column(g, True, facts[goal][2] == ">", ("term", ((goal, 1),)))]
-    prods = _products(lin, facts, top, caps)
+    prods = linear_products(lin, facts, top, caps, MAX_COLUMNS)
     seen = set()
     for fac, _, poly in prods:
-        key = _factors(fac)
+        key = fact_counts(fac)
         if key in seen:
             continue
         seen.add(key)
@@ -92,7 +60,7 @@ def square_columns(facts, goal, active, centres, elevate=0):
                     continue
                 data = {"sq": [["1", pstr(s)]]}
                 if fac:
-                    data["f"] = [[i, e] for i, e in _factors(fac)]
+                    data["f"] = [[i, e] for i, e in fact_counts(fac)]
                 cols.append(lp.Column(C.pmul(poly, sq), True, False, ("sq", data), 2.0 + len(fac)))
                 if len(cols) > MAX_COLUMNS:
                     return cols
