@@ -28,7 +28,10 @@ up(|fl(K.m - m)| + K.r) < r in each coordinate. Intervals from balls are rounded
 
 :func:`prove` proves a claim box, then tightens the enclosure of its zero: by one proved step on a box of
 radius 2^-40 around the float seed (inside the enclosure, so it holds that same zero), then by
-X <- K(X) intersected with X while it shrinks (no proof needed: every zero of X stays in it).
+X <- K(X) intersected with X while it shrinks (no proof needed: every zero of X stays in it), with both curves
+moved by one float vector near the zero (:meth:`BallCurve.moved`): F is the same function, but its balls are
+rounded at the size of the coordinates about that point, so the enclosure shrinks to what the coefficients'
+errors allow rather than what coordinates of size |a(t)| allow.
 """
 from __future__ import annotations
 
@@ -51,12 +54,12 @@ class BallPoly:
 
     __slots__ = ("n", "c", "dd")
 
-    def __init__(self, coeffs: list, e: float):
+    def __init__(self, coeffs: list, e: float | None = None):
+        """From float coefficients within ``e`` of the exact ones, or (``e`` None) from coefficient balls."""
         n = len(coeffs) - 1
         self.n = n
-        self.c = [(v, e) for v in coeffs]
+        self.c = c = coeffs if e is None else [(v, e) for v in coeffs]
         k = (float(n * (n - 1)), 0.0)
-        c = self.c
         self.dd = [bmul(k, bsub(bsub(c[i + 2], c[i + 1]), bsub(c[i + 1], c[i]))) for i in range(n - 1)]
 
     def at(self, m: float, r: float):
@@ -93,6 +96,19 @@ class BallCurve:
 
     def __init__(self, X: list, Y: list, W: list | None, exy: float, ew: float):
         self.polys = (BallPoly(X, exy), BallPoly(Y, exy), None if W is None else BallPoly(W, ew))
+
+    def moved(self, cx: float, cy: float) -> "BallCurve":
+        """The curve moved by (-cx, -cy): the balls of X_i - cx W_i and Y_i - cy W_i hold the exact
+        coefficients of the moved curve (W unchanged). Two curves moved by the same vector have the same F."""
+        px, py, pw = self.polys
+        out = BallCurve.__new__(BallCurve)
+        if pw is None:
+            sx, sy = [bsub(b, (cx, 0.0)) for b in px.c], [bsub(b, (cy, 0.0)) for b in py.c]
+        else:
+            sx = [bsub(b, bmul((cx, 0.0), w)) for b, w in zip(px.c, pw.c)]
+            sy = [bsub(b, bmul((cy, 0.0), w)) for b, w in zip(py.c, pw.c)]
+        out.polys = (BallPoly(sx), BallPoly(sy), pw)
+        return out
 
     def at(self, m: float, r: float):
         """((x, y, w) at m, (x', y', w') at m, (X, Y, W) over T, (X', Y', W') over T)."""
@@ -134,6 +150,16 @@ def _meet(lo: float, hi: float, k) -> tuple[float, float]:
     return (klo if klo > lo else lo), (khi if khi < hi else hi)
 
 
+def _near(A: BallCurve, B: BallCurve, t: float):
+    """Both curves moved by the float point c of a at t, near their zero: the balls of F are then rounded at
+    the size of the curves' coordinates about c rather than about the origin (F itself is unchanged)."""
+    (x, y, w), _, _, _ = A.at(t, 0.0)
+    cx, cy = x[0] / w[0], y[0] / w[0]
+    if not (cx - cx == 0.0 and cy - cy == 0.0):
+        return A, B
+    return A.moved(cx, cy), B.moved(cx, cy)
+
+
 def inverse(J) -> tuple | None:
     """A float approximation of J^-1 (the preconditioner), or None when J is near-singular (same test
     as :func:`.krawczyk._inverse`)."""
@@ -171,9 +197,10 @@ def prove(A: BallCurve, B: BallCurve, jacobian, claim):
             if ok:
                 elo, ehi = _meet(ball_lo(jt), ball_hi(jt), kt)
                 flo, fhi = _meet(ball_lo(js), ball_hi(js), ks)
+    An, Bn = _near(A, B, ball_of(elo, ehi)[0])
     for _ in range(TIGHTEN):
         bt, bs = ball_of(elo, ehi), ball_of(flo, fhi)
-        _, kt, ks = kstep(A, B, bt[0], bt[1], bs[0], bs[1], Y)
+        _, kt, ks = kstep(An, Bn, bt[0], bt[1], bs[0], bs[1], Y)
         if not _finite(kt, ks):
             break
         nlo, nhi = _meet(elo, ehi, kt)

@@ -16,11 +16,12 @@ import numpy as np
 
 from ..kernel.backend import intersect_kernel as _kernel
 from ..kernel.bernstein import horner_tables
-from ..kernel.fp import ETA, GAMMA2, SAFE, U, exponent, nearest, scaled_nearest
+from ..kernel.fp import ETA, GAMMA2, SAFE, U, exponent, ratio, scaled_nearest
 from .percurve import per_curve
 
 _LOW, _HIGH = 2.0 ** -500, 2.0 ** 500  # the fast conversion is used inside this magnitude range (so that
 # products w_i x_i stay normal floats)
+_EXACT, _EXACT_DEN = 2 ** 53, 2 ** 62  # a / d with |a| <= 2^53 and d a power of two <= 2^62 is a float
 
 
 def _fast_data(curve):
@@ -32,13 +33,17 @@ def _fast_data(curve):
     w0 = ws[0]
     poly = all(ws[i] == w0 for i in range(1, m))
     xs, ys, fw = [], [], []
+    exact = poly
     for i in range(m):
         p = pts[i]
         for c, out in ((p[0], xs), (p[1], ys)) + (() if poly else ((ws[i], fw),)):
+            a, d = ratio(c)
             try:
-                v = nearest(c)
+                v = a / d  # correctly rounded
             except OverflowError:
                 return None
+            if exact and not (-_EXACT <= a <= _EXACT and d <= _EXACT_DEN and not d & (d - 1)):
+                exact = False
             if v != 0.0:
                 if not _LOW <= (v if v > 0.0 else -v) <= _HIGH:
                     return None
@@ -52,7 +57,7 @@ def _fast_data(curve):
     if poly:
         xl = [ldexp(v, -e) for v in xs]
         yl = [ldexp(v, -e) for v in ys]
-        rel = 4 * U
+        rel = 0.0 if exact else 4 * U
     else:
         f = math.frexp(max(fw))[1]
         k = -(e + f)
@@ -101,7 +106,9 @@ class FloatCurve:
     * fast (magnitudes in [2^-500, 2^500], :func:`_fast_data`, or the same in C): x_i, w_i converted to
       floats (each within 4 u of itself), X_i = fl(w_i x_i) scaled by a power of two (exact, or one more
       rounding below 2^-1022): within (10 u M + 2 eta) SAFE, M the largest |entry|, and W_i within
-      (4 u max W + 2 eta) SAFE (for a polynomial curve X_i = x_i 2^-e: (4 u M + 2 eta) SAFE);
+      (4 u max W + 2 eta) SAFE (for a polynomial curve X_i = x_i 2^-e: (4 u M + 2 eta) SAFE, and
+      2 eta SAFE when every coordinate is a float — n / d with |n| <= 2^53, d a power of two <= 2^62 — so
+      that the conversion is exact: data read from floats, as SVG, fonts and numpy give them);
     * exact (otherwise): each entry is the exact scaled rational rounded once (integer arithmetic): within
       (u |v| + 2 eta) SAFE."""
 

@@ -65,7 +65,7 @@ def next_down(x: float) -> float:
 
 
 # -- exact rationals and floats ---------------------------------------------------------------------------
-def _ratio(q) -> tuple[int, int]:
+def ratio(q) -> tuple[int, int]:
     """(p, d), d > 0, for an fmpq, Fraction or int."""
     if isinstance(q, int):
         return q, 1
@@ -78,7 +78,7 @@ def _ratio(q) -> tuple[int, int]:
 def nearest(q) -> float:
     """The float nearest to the rational q (Python's int / int is correctly rounded); raises OverflowError
     beyond the float range."""
-    p, d = _ratio(q)
+    p, d = ratio(q)
     return p / d
 
 
@@ -90,7 +90,7 @@ def _le(x: float, p: int, d: int) -> bool:
 
 def float_down(q) -> float:
     """The largest float <= the rational q (-inf below the float range)."""
-    p, d = _ratio(q)
+    p, d = ratio(q)
     try:
         x = p / d
     except OverflowError:
@@ -100,7 +100,7 @@ def float_down(q) -> float:
 
 def float_up(q) -> float:
     """The smallest float >= the rational q (+inf above the float range)."""
-    p, d = _ratio(q)
+    p, d = ratio(q)
     try:
         x = p / d
     except OverflowError:
@@ -111,7 +111,7 @@ def float_up(q) -> float:
 def scaled_nearest(q, e: int) -> float:
     """The float nearest to q * 2^-e (exact integer arithmetic, one rounding); OverflowError beyond the float
     range."""
-    p, d = _ratio(q)
+    p, d = ratio(q)
     if e >= 0:
         d <<= e
     else:
@@ -121,7 +121,7 @@ def scaled_nearest(q, e: int) -> float:
 
 def exponent(q) -> int:
     """An integer e with |q| < 2^e (q != 0), from the exact integer sizes."""
-    p, d = _ratio(q)
+    p, d = ratio(q)
     return abs(p).bit_length() - d.bit_length() + 1
 
 

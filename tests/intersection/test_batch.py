@@ -162,3 +162,20 @@ def test_a_corrupted_proof_is_caught(monkeypatch):
     assert (status == CROSSINGS).sum() > 0
     with pytest.raises(AssertionError):
         check_with_oracle(pairs, status, zeros)
+
+
+def test_tightening_on_curves_moved_apart_is_caught(monkeypatch):
+    """The tightening steps move both curves by one vector (F unchanged). Without the jump step (so that the
+    tightening starts from the claim's wide enclosure) the boxes still hold the exact crossings; moving only one
+    curve (by 1e-13: F's zero moves, still inside the enclosure) makes them miss the crossings: the oracle
+    comparison fails."""
+    pairs = _oracle_pairs()
+    monkeypatch.setattr(floatproof, "JUMP", 1.0)
+    status, zeros = _run(pairs, backend="numpy")
+    assert (status == CROSSINGS).sum() >= 8
+    check_with_oracle(pairs, status, zeros)
+    monkeypatch.setattr(floatproof, "_near", lambda A, B, t: (A.moved(1e-13, 0.0), B))
+    status, zeros = _run(pairs, backend="numpy")
+    assert (status == CROSSINGS).sum() > 0
+    with pytest.raises(AssertionError):
+        check_with_oracle(pairs, status, zeros)

@@ -8,6 +8,7 @@
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
 #include "fp.h"
+#include "exact.h"
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -449,6 +450,37 @@ static int inverse(const double *J, double *Y) {
     return 1;
 }
 
+/* the curve moved by (-cx, -cy) (floatproof.BallCurve.moved): balls of X_i - cx W_i, Y_i - cy W_i; only the
+ * fields ballcurve_at reads are set */
+static void moved(const Curve *c, double cx, double cy, Curve *out) {
+    int i, k, n = c->n;
+    double v[2] = {cx, cy};
+    Ball kk = mkball((double)(n * (n - 1)), 0.0);
+    out->n = n;
+    out->poly = c->poly;
+    if (!c->poly) out->bp[2] = c->bp[2];
+    for (k = 0; k < 2; k++) {
+        BallPoly *P = &out->bp[k];
+        P->n = n;
+        for (i = 0; i <= n; i++)
+            P->c[i] = c->poly ? bsub(c->bp[k].c[i], mkball(v[k], 0.0))
+                              : bsub(c->bp[k].c[i], bmul(mkball(v[k], 0.0), c->bp[2].c[i]));
+        for (i = 0; i + 2 <= n; i++)
+            P->dd[i] = bmul(kk, bsub(bsub(P->c[i + 2], P->c[i + 1]), bsub(P->c[i + 1], P->c[i])));
+    }
+}
+
+/* both curves moved by the float point of A at t (floatproof._near); 0 (not moved) when it is not finite */
+static int near(const Curve *A, const Curve *B, double t, Curve *An, Curve *Bn) {
+    Ball pt[3], box[3], dbox[3];
+    ballcurve_at(A, t, 0.0, pt, box, dbox);
+    double cx = pt[0].m / pt[2].m, cy = pt[1].m / pt[2].m;
+    if (!(isfinite(cx) && isfinite(cy))) return 0;
+    moved(A, cx, cy, An);
+    moved(B, cx, cy, Bn);
+    return 1;
+}
+
 /* prove the claim box; out: 16 floats (see floatproof.prove). 1 when proved. */
 static int prove(const Curve *A, const Curve *B, const Claim *C, double *out) {
     double J[4], Y[4], t = C->t, s = C->s, a1, a2, rt, rs, elo, ehi, flo, fhi;
@@ -472,10 +504,13 @@ static int prove(const Curve *A, const Curve *B, const Claim *C, double *out) {
             }
         }
     }
+    Curve An, Bn;
+    const Curve *A1 = A, *B1 = B;
+    if (near(A, B, ball_of(elo, ehi).m, &An, &Bn)) { A1 = &An; B1 = &Bn; }
     for (k = 0; k < TIGHTEN; k++) {
         Ball bt = ball_of(elo, ehi), bs = ball_of(flo, fhi);
         double nlo, nhi, mlo, mhi;
-        kstep(A, B, bt.m, bt.r, bs.m, bs.r, Y, &kt, &ks);
+        kstep(A1, B1, bt.m, bt.r, bs.m, bs.r, Y, &kt, &ks);
         if (!(isfinite(kt.m) && isfinite(kt.r) && isfinite(ks.m) && isfinite(ks.r))) break;
         meet(elo, ehi, kt, &nlo, &nhi);
         meet(flo, fhi, ks, &mlo, &mhi);
@@ -969,6 +1004,8 @@ fail:
 /* floats.FloatCurve's fast path: prepare(points, weights) -> (n, poly, e, f, X, Y, W or None,
  * exy, ew, dxy, dw), or None when the fast path does not apply (a value outside [2^-500, 2^500], an overflow, a
  * float 0 of a nonzero rational). The same operations as floats._fast_data, in the same order. */
+static PyObject *S_NUM, *S_DEN; /* interned attribute names */
+
 static PyObject *py_prepare(PyObject *self, PyObject *args) {
     (void)self;
     PyObject *pts, *ws, *res = NULL, *lx = NULL, *ly = NULL, *lw = NULL;
@@ -976,7 +1013,7 @@ static PyObject *py_prepare(PyObject *self, PyObject *args) {
     double xs[NMAX + 1], ys[NMAX + 1], fw[NMAX + 1], xl[NMAX + 1], yl[NMAX + 1], wl[NMAX + 1];
     const double LOW = 0x1p-500, HIGH = 0x1p500;
     Py_ssize_t m, i;
-    int poly = 1, e = 0, f = 0, k;
+    int poly = 1, e = 0, f = 0, k, exact;
     if (!PyArg_ParseTuple(args, "O!O!", &PyTuple_Type, &pts, &PyTuple_Type, &ws)) return NULL;
     m = PyTuple_GET_SIZE(ws);
     if (m < 2 || m > NMAX + 1 || PyTuple_GET_SIZE(pts) != m) Py_RETURN_NONE;
@@ -985,6 +1022,7 @@ static PyObject *py_prepare(PyObject *self, PyObject *args) {
         if (eq < 0) return NULL;
         if (!eq) { poly = 0; break; }
     }
+    exact = poly;
     for (i = 0; i < m; i++) {
         PyObject *p = PyTuple_GET_ITEM(pts, i);
         int c;
@@ -999,6 +1037,16 @@ static PyObject *py_prepare(PyObject *self, PyObject *args) {
             }
             v = PyFloat_AS_DOUBLE(fl);
             Py_DECREF(fl);
+            if (exact) {
+                double w;
+                int r = exact_float(q, S_NUM, S_DEN, &w);
+                if (r < 0) {
+                    if (!PyErr_ExceptionMatches(PyExc_AttributeError)) return NULL;
+                    PyErr_Clear();
+                    r = 0;
+                }
+                exact = r;
+            }
             if (v != 0.0) {
                 double a = v > 0.0 ? v : -v;
                 if (!(LOW <= a && a <= HIGH)) Py_RETURN_NONE;
@@ -1028,7 +1076,7 @@ static PyObject *py_prepare(PyObject *self, PyObject *args) {
         }
         if (poly) {
             for (i = 0; i < m; i++) { xl[i] = ldexp(xs[i], -e); yl[i] = ldexp(ys[i], -e); }
-            rel = 4 * u;
+            rel = exact ? 0.0 : 4 * u;
         } else {
             double wmax = fw[0];
             for (i = 1; i < m; i++) if (fw[i] > wmax) wmax = fw[i];
@@ -1170,4 +1218,9 @@ static PyMethodDef methods[] = {
 
 static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_cintersect", "Compiled float filter.", -1, methods};
 
-PyMODINIT_FUNC PyInit__cintersect(void) { return PyModule_Create(&module); }
+PyMODINIT_FUNC PyInit__cintersect(void) {
+    S_NUM = PyUnicode_InternFromString("numerator");
+    S_DEN = PyUnicode_InternFromString("denominator");
+    if (!S_NUM || !S_DEN) return NULL;
+    return PyModule_Create(&module);
+}

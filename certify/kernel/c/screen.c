@@ -7,6 +7,7 @@
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
 #include "fp.h"
+#include "exact.h"
 #include <math.h>
 
 #define PAD 4 /* control points per curve row (certify.arrangement.screen.PAD) */
@@ -308,23 +309,7 @@ static PyObject *py_joins(PyObject *self, PyObject *args) { return pairs(args, 1
  * quotient is then exact), 0 when the fast path does not apply, -1 on an error */
 static PyObject *S_P, *S_Q, *S_POINTS, *S_WEIGHTS; /* interned attribute names */
 
-static int coordinate(PyObject *x, double *v) {
-    PyObject *p = PyObject_GetAttr(x, S_P), *q = p ? PyObject_GetAttr(x, S_Q) : NULL;
-    int out = -1;
-    if (p && q) {
-        int of1 = 0, of2 = 0;
-        long long n = PyLong_AsLongLongAndOverflow(p, &of1), d = PyLong_AsLongLongAndOverflow(q, &of2);
-        if (PyErr_Occurred()) out = -1;
-        else if (of1 || of2) out = 0;
-        else if (d > 0 && d <= (1LL << 62) && !(d & (d - 1)) && n >= -(1LL << 53) && n <= (1LL << 53)) {
-            *v = (double)n / (double)d;
-            out = 1;
-        } else out = 0;
-    }
-    Py_XDECREF(p);
-    Py_XDECREF(q);
-    return out;
-}
+static int coordinate(PyObject *x, double *v) { return exact_float(x, S_P, S_Q, v); }
 
 /* An exact float v (at most 53 significant bits, as every float) as Arb normalises it: v = m 2^e with m odd
  * (m = e = 0 for v = 0): the state of arb(v) at 53 bits (certify.kernel.balls.state). */
