@@ -14,7 +14,7 @@ import numpy as np
 
 from .broad import SMALL, control_box, sweep_chunks, sweep_small
 from .floatpairs import FloatPairs
-from .screen import CurveArrays, SmallScreens, apart, hulls_meet, joins_h1, monotone
+from .screen import CurveArrays, SmallScreens, apart, hulls_meet, joins_h1, monotone, no_loop
 from .tasks import join_records, make_batches, run_batch, run_task
 
 CHUNK = 1 << 18  # x-overlapping pairs examined per chunk of the sweep
@@ -40,7 +40,7 @@ class Job:
         self.reason: str | None = None
         self.counters = {"intersect_calls": 0, "pieces": 0, "joins_proved": 0, "hulls_disjoint": 0,
                          "closed_form": 0, "cpu_seconds": 0.0}
-        self.screened = {"apart": 0, "injective": 0, "joins": 0, "hulls_meet": 0, "float_apart": 0,
+        self.screened = {"apart": 0, "injective": 0, "no_loop": 0, "joins": 0, "hulls_meet": 0, "float_apart": 0,
                          "float_crossings": 0}
         self.found = 0  # records other than joins
         self.done = self.total = 0
@@ -110,8 +110,16 @@ class Job:
             small = self._small()
             got = np.array(small.monotone(idx.tolist()), dtype=bool) if small else monotone(self.arrays, idx)
             skip = got & ~closed
+            self.screened["injective"] += int(skip.sum())
+            if not small:  # a few curves: the closed form costs less than numpy's calls
+                rest = np.flatnonzero(~skip & ~closed)
+                free = np.zeros(len(idx), dtype=bool)
+                free[rest] = no_loop(self.arrays, idx[rest])
+                n_free = int(free.sum())
+                self.screened["no_loop"] += n_free
+                self.counters["closed_form"] += n_free  # what the exact closed form would have settled
+                skip |= free
         n_skip = int(skip.sum())
-        self.screened["injective"] += n_skip
         self.counters["pieces"] += n_skip  # the exact path keeps each as one piece
         self.done += n_skip
         rest = [("self", int(i), bool(c)) for i, c in zip(idx[~skip], closed[~skip])]

@@ -21,6 +21,9 @@ Each screen answers "proved" or "not proved", and a proof gives exactly the answ
   have d . v > 0 for one direction d: d . P is strictly increasing, the curve is injective. The exact path
   (:mod:`.selfx`) then keeps [0, 1] as one good piece (for degree <= 3, D = g E with E of degree <= 1 or
   g = 1, so the Bernstein coefficients of sign(g) E lie in the same half-plane) and reports nothing.
+* :func:`no_loop` — a polynomial cubic whose closed form (:mod:`.loop`: the one possible double point's
+  parameters sigma -+ sqrt(D) over 2) is proved in float balls to give no self-intersection: D < 0, or the
+  double point's parameters not both in (0, 1); the exact closed form then returns no box either.
 * :func:`joins_h1` — consecutive polynomial segments of degree <= 3 whose hodograph coefficients *together*
   lie in one open half-plane: the path through the join is injective, so the two segments meet only at the
   join, which :func:`certify.arrangement.pairs.prove_join` proves with h = 1 (no intersect call).
@@ -309,6 +312,66 @@ def monotone(ca: CurveArrays, idx: np.ndarray) -> np.ndarray:
     vx, vxr, vy, vyr, real = _hodograph(ca, idx)
     d = ca.deg[idx]
     return _half_plane(vx, vxr, vy, vyr, real) & ca.poly[idx] & (d >= 2) & (d <= PAD - 1)
+
+
+def _sign(b) -> np.ndarray:
+    """+1 / -1 where the ball b certainly lies above / below 0, else 0."""
+    return (ball_lo(*b) > 0).astype(np.int8) - (ball_hi(*b) < 0).astype(np.int8)
+
+
+@_QUIET
+def no_loop(ca: CurveArrays, idx: np.ndarray) -> np.ndarray:
+    """For each curve idx[k]: True when it is a polynomial cubic whose closed form (:mod:`.loop`) is proved to
+    say "no self-intersection" in float balls: :func:`.loop.cubic_loop` returns [] for it.
+
+    With the power form B = a t^3 + b t^2 + c t + d and the lemma's sigma, pi, D (loop.py (3)), for
+    a x b != 0 the signs of D, pi, sigma, 2 - sigma and q = 1 - sigma + pi are those of the polynomials
+    D (a x b)^2 |a|^2 = -3 (a x c)^2 |a|^2 + 4 (a . b)(a x c)(a x b) - 4 (a . c)(a x b)^2,
+    pi (a x b)^2 |a|^2 = (a x c)^2 |a|^2 - (a . b)(a x c)(a x b) + (a . c)(a x b)^2,
+    sigma (a x b)^2 = -(a x c)(a x b),  (2 - sigma) (a x b)^2 = 2 (a x b)^2 + (a x c)(a x b),
+    q (a x b)^2 |a|^2 = (a x b)^2 |a|^2 + (a x c)(a x b) |a|^2 + pi (a x b)^2 |a|^2,
+    evaluated in ball arithmetic from the coordinate balls. Proved: a x b != 0 and either D < 0, or D > 0,
+    pi != 0, q != 0 and one of pi, sigma, 2 - sigma, q < 0 — the cases where cubic_loop returns []."""
+    if len(idx) == 0:
+        return np.zeros(0, dtype=bool)
+    P = [(ca.xm[idx, k], ca.xr[idx, k], ca.ym[idx, k], ca.yr[idx, k]) for k in range(PAD)]
+
+    def coords(f):  # a 2-vector of balls from f(u0, u1, u2, u3) applied to each coordinate
+        return tuple(f(*[(p[2 * c], p[2 * c + 1]) for p in P]) for c in (0, 1))
+
+    def add(u, v):
+        return badd(*u, *v)
+
+    def sub(u, v):
+        return bsub(*u, *v)
+
+    def mul(u, v):
+        return bmul(*u, *v)
+
+    def times(k, u):
+        return bmul_exact(k, *u)
+
+    a = coords(lambda p0, p1, p2, p3: add(sub(p3, p0), times(3.0, sub(p1, p2))))
+    b = coords(lambda p0, p1, p2, p3: times(3.0, add(sub(p0, p1), sub(p2, p1))))
+    c = coords(lambda p0, p1, p2, p3: times(3.0, sub(p1, p0)))
+
+    def cross(u, v):
+        return sub(mul(u[0], v[1]), mul(u[1], v[0]))
+
+    def dot(u, v):
+        return add(mul(u[0], v[0]), mul(u[1], v[1]))
+
+    ab, ac, aa, adb, adc = cross(a, b), cross(a, c), dot(a, a), dot(a, b), dot(a, c)
+    ab2, acab, ac2aa = mul(ab, ab), mul(ac, ab), mul(mul(ac, ac), aa)
+    d_n = sub(add(times(-3.0, ac2aa), times(4.0, mul(adb, acab))), times(4.0, mul(adc, ab2)))
+    pi_n = add(sub(ac2aa, mul(adb, acab)), mul(adc, ab2))
+    sigma_n = (-acab[0], acab[1])
+    two_n = add(times(2.0, ab2), acab)
+    q_n = add(add(mul(ab2, aa), mul(acab, aa)), pi_n)
+    sd, sp, sq = _sign(d_n), _sign(pi_n), _sign(q_n)
+    outside = (sp < 0) | (_sign(sigma_n) < 0) | (_sign(two_n) < 0) | (sq < 0)
+    proved = (_sign(ab) != 0) & ((sd < 0) | ((sd > 0) & (sp != 0) & (sq != 0) & outside))
+    return proved & ca.poly[idx] & (ca.deg[idx] == 3)
 
 
 @_QUIET

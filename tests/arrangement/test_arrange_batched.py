@@ -91,6 +91,17 @@ def test_screens_give_the_exact_path_s_answer(curves):
     assert fast.stats["intersect_calls"] <= slow.stats["intersect_calls"]
 
 
+def test_the_no_loop_screen_in_a_job_gives_the_exact_path_s_answer():
+    """A job beyond the small-job size screens cubics with the float closed form (screen.no_loop): the same
+    self-intersections as the exact path, and the curves it settles counted as closed-form ones."""
+    rng = np.random.default_rng(5)
+    curves = [RationalBezier(c) for c in rng.random((150, 1, 2)) + rng.uniform(-0.08, 0.08, (150, 4, 2))]
+    fast, slow = arrange(curves), arrange(curves, screen=False)
+    assert _answer(fast) == _answer(slow) and fast.self_intersections
+    assert fast.stats["screened"]["no_loop"] > 20
+    assert fast.stats["self_closed_form"] + fast.stats["screened"]["injective"] == slow.stats["self_closed_form"]
+
+
 def test_screens_on_contours_with_joins():
     segs = _polyline(30, 5)
     contour = [(list(range(len(segs))), segs[-1].points[-1] == segs[0].points[0])]

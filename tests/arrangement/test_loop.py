@@ -334,3 +334,44 @@ def test_arrange_same_records_with_and_without_the_closed_form(monkeypatch):
 def test_arrange_same_records_with_truth(seed, monkeypatch):
     on, off = _on_and_off(short_cubics(1000, seed=10 + seed), monkeypatch)
     _same_records(on, off, with_truth=True)
+
+
+# -- the float screen of the closed form (certify.arrangement.screen.no_loop) ---------------------------------
+DESIGNED = [("0.6", "0.08"), ("1.1", "0.3"), ("0.5", "1e-12"), ("0.5", "-1e-12"), ("1.5", "0.5000000000001"),
+            ("1.5", "0.4999999999999"), ("1", "0.2499999999999999999999"), ("1", "0.2500000000000000000001"),
+            ("0.5", "0.3"), ("3", "2.5"), ("0.7", "0"), ("1.3", "0.3"), ("-0.5", "0.01"), ("2.5", "1.4"),
+            ("1", "0.26")]
+
+
+def _screen_cases() -> list:
+    rnd = random.Random(17)
+    rng = __import__("numpy").random.default_rng(17)
+    curves = [from_roots(s, p) for s, p in DESIGNED]
+    curves += [RationalBezier([[rnd.randint(-9, 9), rnd.randint(-9, 9)] for _ in range(4)]) for _ in range(150)]
+    curves += [RationalBezier(c) for c in rng.random((150, 1, 2)) + rng.uniform(-0.1, 0.1, (150, 4, 2))]
+    curves += [RationalBezier([[0, 0], [1, 1], [0, 1], [1, 0]]), RationalBezier([[0, 0], [2, 0], [1, 0], [3, 0]]),
+               RationalBezier([[0, 0], [1, 2], [2, 2], [3, 0]]), RationalBezier([[0, 0], [1, 2], [3, 1], [4, 4]],
+                                                                                   [1, 2, 1, 1])]
+    return curves
+
+
+def test_the_no_loop_screen_proves_only_what_the_closed_form_says():
+    """Every curve no_loop proves gets [] from cubic_loop (no loop, not left to the general path); it proves
+    most of the loop-free ones and none of the loops, the cusps, the roots at 0 or 1, the degenerate or
+    rational cubics."""
+    import numpy as np
+
+    from certify.arrangement.screen import CurveArrays, no_loop
+
+    curves = _screen_cases()
+    got = no_loop(CurveArrays(curves), np.arange(len(curves), dtype=np.int64))
+    answers = [cubic_loop(c, TOLQ) for c in curves]
+    kinds = {"none": 0, "loop": 0, "fallback": 0}
+    for c, g, ans in zip(curves, got.tolist(), answers):
+        kind = "fallback" if ans is None else ("loop" if ans else "none")
+        kinds[kind] += 1
+        if g:
+            assert ans == [], (c, ans)
+    assert kinds["loop"] >= 10 and kinds["fallback"] >= 6, kinds
+    assert got.sum() >= 0.9 * kinds["none"], (int(got.sum()), kinds)
+    assert not got[:3].any() and got[3]  # designed: two loops, one loop 2e-12 from t = 0; just outside: proved
