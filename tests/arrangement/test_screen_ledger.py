@@ -1,6 +1,6 @@
 """The ledger claims of arrange's float screens (proofs/claims/intersect.toml, ``intersect.screen.*``) hold,
 and their mutants — the conversion radius without the underflow term, hulls that only touch, a coefficient
-allowed to vanish, orientations of one sign — are refuted with confirmed counterexamples."""
+allowed to vanish, orientations of one sign, a wrong discriminant — are refuted with confirmed counterexamples."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -20,7 +20,7 @@ def claims():
 
 def test_the_screen_claims_are_proved(claims):
     assert set(claims) == {"intersect.screen.point", "intersect.screen.separated", "intersect.screen.monotone",
-                           "intersect.screen.crossing"}
+                           "intersect.screen.crossing", "intersect.screen.no_loop"}
     for c in claims.values():
         assert verify_claim(c, opts=FAST).verdict == "proved", c.id
 
@@ -30,6 +30,7 @@ MUTANTS = [  # (claim, domain text, its replacement)
     ("intersect.screen.separated", "H < L", "H <= L"),  # hulls that touch
     ("intersect.screen.monotone", "c1 > 0", "c1 >= 0"),  # a coefficient that may vanish
     ("intersect.screen.crossing", "o2 < 0", "o2 > 0"),  # orientations of one sign
+    ("intersect.screen.no_loop", "Eq(D, sigma**2 - 4*p)", "Eq(D, sigma**2 - 3*p)"),  # a wrong discriminant
 ]
 
 

@@ -27,6 +27,7 @@ def test_file_covers_the_float_arguments(claims):
     ids = set(claims)
     for needed in ("intersect.fp.up.lemma", "intersect.fp.ball.add", "intersect.fp.ball.mul", "intersect.fp.ball.ends",
                    "intersect.fp.ball.of", "intersect.floats.exy.fast", "intersect.floats.exy.fast_rational",
+                   "intersect.floats.exy.fast_float_data", "intersect.floatproof.moved", "intersect.screen.no_loop",
                    "intersect.floats.exy.exact", "intersect.floats.bound_rounding", "intersect.floats.rescale",
                    "intersect.floatsearch.casteljau_step", "intersect.floatsearch.levels",
                    "intersect.floatsearch.levels.cap", "intersect.floatsearch.point_error",
