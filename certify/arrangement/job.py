@@ -22,7 +22,7 @@ SELF_CHUNK = 4096  # self-intersection tasks per chunk
 SCREEN = 8192  # candidate pairs screened at once (temporaries of a few MB)
 IN_FLIGHT = 64  # batches submitted to an executor and not yet collected
 BATCH = 64  # at most this many tasks per batch
-FAST = True  # the fast paths of small jobs: plain-Python sweep, C screens (same answers; False: numpy throughout)
+FAST = True  # the fast paths: plain-Python sweep of small jobs, C screens (same answers; False: numpy throughout)
 FLOAT_BATCH = True  # pairs decided by the batched float search (.floatpairs; same answers; False: per pair)
 
 
@@ -56,9 +56,10 @@ class Job:
         self._small_screens = None
 
     def _small(self):
-        """The C screens of a small job (:class:`.screen.SmallScreens`), else None (the array screens)."""
+        """The C screens (:class:`.screen.SmallScreens`: for a glyph numpy's per-call cost dominates, and on a
+        large job the C loop is faster too), else None (the array screens)."""
         if self._small_screens is None:
-            use = self.small and self.arrays is not None and len(self.curves) <= SMALL and SmallScreens.available()
+            use = self.small and self.arrays is not None and SmallScreens.available()
             self._small_screens = SmallScreens(self.arrays) if use else False
         return self._small_screens or None
 
@@ -111,7 +112,7 @@ class Job:
             got = np.array(small.monotone(idx.tolist()), dtype=bool) if small else monotone(self.arrays, idx)
             skip = got & ~closed
             self.screened["injective"] += int(skip.sum())
-            if not small:  # a few curves: the closed form costs less than numpy's calls
+            if len(self.curves) > SMALL:  # a few curves: the closed form costs less than numpy's calls
                 rest = np.flatnonzero(~skip & ~closed)
                 free = np.zeros(len(idx), dtype=bool)
                 free[rest] = no_loop(self.arrays, idx[rest])

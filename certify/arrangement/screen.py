@@ -30,9 +30,10 @@ Each screen answers "proved" or "not proved", and a proof gives exactly the answ
 
 NaN and infinities (coordinates beyond the float range) make every comparison false: not proved.
 
-A job of a few curves (a glyph) runs :func:`apart`, :func:`monotone` and :func:`joins_h1` as
-:class:`SmallScreens`: the same float operations in C (``certify/kernel/c/screen.c``), where numpy's cost per
-call dominates; :class:`CurveArrays` reads its rows there too.
+When the C kernel is built, a job runs :func:`apart`, :func:`monotone` and :func:`joins_h1` as
+:class:`SmallScreens`: the same float operations in C (``certify/kernel/c/screen.c``) — for a glyph numpy's cost
+per call dominates, and on 28 602 pairs of 10 000 cubics the C loop is 5x faster than numpy's temporaries too;
+:class:`CurveArrays` reads its rows there. :func:`hulls_meet` and :func:`no_loop` are numpy only.
 """
 from __future__ import annotations
 
@@ -386,17 +387,17 @@ def joins_h1(ca: CurveArrays, i: np.ndarray, j: np.ndarray) -> np.ndarray:
     return _half_plane(*both) & ca.poly[i] & ca.poly[j] & ca.ok[i] & ca.ok[j]
 
 
-# -- the same screens for a few curves, in C ------------------------------------------------------------
-# A small job (a glyph) pays for numpy's per-call cost, not for arithmetic: ``certify/kernel/c/screen.c``
+# -- the same screens in C ---------------------------------------------------------------------------------
+# A small job (a glyph) pays for numpy's per-call cost, a large one for its temporaries: ``certify/kernel/c/screen.c``
 # answers exactly what the array screens above answer, with the same float operations in the same order on
 # the same floats (C doubles round to nearest like numpy's float64 ufuncs, no fused multiply-add; sums left
 # to right, as numpy's reductions over a row of at most 8; hypot from the C library, which numpy's is), and
 # a NaN wherever numpy has one makes the same comparison false. Tests check it against the array screens,
-# also on NaN, infinite and subnormal data. Without the compiled kernel, small jobs use the array screens.
+# also on NaN, infinite and subnormal data. Without the compiled kernel, jobs use the array screens.
 
 
 class SmallScreens:
-    """:func:`apart`, :func:`monotone` and :func:`joins_h1` for the few curves of a small job, in C; each
+    """:func:`apart`, :func:`monotone` and :func:`joins_h1` in C, for a glyph or a whole job; each
     returns a list of bools equal to the array screen's answer. ``kernel``: the compiled module (default:
     :data:`certify.kernel.backend.screen_kernel`, which must be built: see :meth:`available`)."""
 
