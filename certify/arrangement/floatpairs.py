@@ -14,7 +14,9 @@ from __future__ import annotations
 import numpy as np
 from flint import ctx
 
-from ..intersection.batch import APART, CROSSINGS, decide, eligible
+from ..intersection.batch import APART, CROSSINGS, decide_floats, eligible, zeros_of
+from ..intersection.proved import float_enclosure, point_floats
+from ..kernel.balls import float_state
 from .pieces import Box
 from .result import UNIQUE
 from .tasks import _records
@@ -49,7 +51,8 @@ class FloatPairs:
         km = np.flatnonzero(m)
         idx, inv = np.unique(np.concatenate([a[km], b[km]]), return_inverse=True)
         la, lb = inv[:len(km)], inv[len(km):]
-        status, zeros = decide([self.curves[i] for i in idx.tolist()], la, lb, self.tol)
+        tol = self.tol
+        status, found, es = decide_floats([self.curves[i] for i in idx.tolist()], la, lb, tol)
         records: list = []
         n_apart = n_cross = 0
         with ctx.workprec(53):  # as run_task
@@ -58,7 +61,11 @@ class FloatPairs:
                     rest[k] = False
                     n_apart += 1
                 elif st == CROSSINGS:
-                    recs = self._records(int(a[k]), int(b[k]), zeros[pos])
+                    i, j, (claims, proofs), e = int(a[k]), int(b[k]), found[pos], int(es[pos])
+                    recs = direct_records(i, j, claims, proofs, e, tol)
+                    if recs is None:
+                        zeros = zeros_of(claims, proofs, e, tol)
+                        recs = None if zeros is None else self._records(i, j, zeros)
                     if recs is not None:
                         rest[k] = False
                         n_cross += 1
@@ -79,3 +86,42 @@ class FloatPairs:
             if any(x.meets(y) for y in boxes[n + 1:]):
                 return None
         return _records(i, j, boxes, [])[0]
+
+
+_TWICE = 2.0000001  # 2 (1 + 2^-27) rounded up, and more: a float ball's radius is below the float radius times
+# 1 + 2^-28 (certify.kernel.balls.float_state)
+
+
+def direct_records(i: int, j: int, claims, proofs, e: int, tol: float) -> list | None:
+    """The records :meth:`FloatPairs._records` makes of :func:`certify.intersection.batch.zeros_of` for a
+    CROSSINGS pair — the same states — from the proof floats alone (the balls are
+    :func:`certify.kernel.balls.float_state`'s, as :func:`.proved.float_balls` and ``float_point`` build them);
+    None where deciding that takes the Arb path: a point exponent e != 0 (the point is scaled in Arb), weights
+    other than exactly 1, a ball box the float test of :func:`.regions.holds` does not place in its claim box,
+    enclosures whose floats meet, a parameter ball not inside [0, 1] by its floats (``tasks._clip`` would cut
+    it), a radius near or above tol / 2, a point that is not finite."""
+    if e != 0:
+        return None
+    out, outs = [], []
+    for claim, proof in zip(claims, proofs):
+        elo, ehi, flo, fhi = proof[:4]
+        if not (elo > 0.0 and ehi < 1.0 and flo > 0.0 and fhi < 1.0):
+            continue  # its zero lies outside the domain
+        (mt, rt), (ms, rs), outer = float_enclosure(proof)
+        if not (claim[2] <= outer[0] and outer[1] <= claim[3] and claim[4] <= outer[2] and outer[3] <= claim[5]):
+            return None
+        if not (outer[0] >= 0.0 and outer[1] <= 1.0 and outer[2] >= 0.0 and outer[3] <= 1.0):
+            return None
+        if not (rt * _TWICE < tol and rs * _TWICE < tol):
+            return None
+        for o in outs:
+            if not (outer[1] < o[0] or o[1] < outer[0] or outer[3] < o[2] or o[3] < outer[2]):
+                return None
+        outs.append(outer)
+        point = []
+        for m, r, wm, wr in point_floats(proof):
+            if not (wm == 1.0 and wr == 0.0 and m - m == 0.0 and r - r == 0.0):
+                return None
+            point.append(float_state(m, r))
+        out.append((i, j, float_state(mt, rt), float_state(ms, rs), point[0], point[1], UNIQUE, False))
+    return out

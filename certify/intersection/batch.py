@@ -118,29 +118,45 @@ def _zeros(claims, proofs, scale) -> list | None:
     return [g[:3] for g in got]
 
 
-def decide(curves: list, ia, ib, tol: float, backend: str | None = None) -> tuple[np.ndarray, dict]:
-    """For each pair (curves[ia[k]], curves[ib[k]]) of eligible curves (:func:`eligible`; ``tol`` checked as
-    intersect checks it): (status, zeros) — status[k] one of APART, CROSSINGS, UNDECIDED (module docstring),
-    zeros[k] for a CROSSINGS pair the list of (t, s, point) balls of its zeros, as intersect(a, b, tol=tol)
-    returns them. ``backend``: "numpy" for the Python path (default: the C kernel when built)."""
+def decide_floats(curves: list, ia, ib, tol: float, backend: str | None = None) -> tuple:
+    """The float part of :func:`decide`: (status, found, exponents) — status[k] APART, CROSSINGS (before the
+    balls are built) or UNDECIDED; found[k] = (claims, proofs) of a CROSSINGS pair; exponents[k] the pair's
+    point exponent (points of the float data are the curves' scaled by 2^-e)."""
     ia, ib = np.asarray(ia, dtype=np.int64), np.asarray(ib, dtype=np.int64)
     st = settings(tol)
     data = [_scaled(c) for c in curves]
     es = np.array([fc.e for fc, _ in data], dtype=np.int64)
     same = es[ia] == es[ib]  # one point exponent (else intersect rescales: left to it)
     status = np.full(len(ia), UNDECIDED, dtype=np.uint8)
-    zeros: dict = {}
+    found: dict = {}
     k_same = np.flatnonzero(same)
     if not len(k_same):
-        return status, zeros
-    got, found = _search_all(data, ia[k_same], ib[k_same], st, backend)
+        return status, found, es[ia]
+    got, raw = _search_all(data, ia[k_same], ib[k_same], st, backend)
     status[k_same] = got
-    with ctx.workprec(st["prec"]):
-        for k, (claims, proofs) in found.items():
-            kk = int(k_same[k])
-            z = _zeros(claims, proofs, point_scale(int(es[ia[kk]])))
-            if z is None:
-                status[kk] = UNDECIDED
-            else:
-                zeros[kk] = z
+    for k, v in raw.items():
+        found[int(k_same[k])] = v
+    return status, found, es[ia]
+
+
+def zeros_of(claims, proofs, e: int, tol: float) -> list | None:
+    """The (t, s, point) balls of a CROSSINGS pair's zeros, as intersect(a, b, tol=tol) returns them, or None
+    where it would do more (:func:`_zeros`)."""
+    with ctx.workprec(settings(tol)["prec"]):
+        return _zeros(claims, proofs, point_scale(e))
+
+
+def decide(curves: list, ia, ib, tol: float, backend: str | None = None) -> tuple[np.ndarray, dict]:
+    """For each pair (curves[ia[k]], curves[ib[k]]) of eligible curves (:func:`eligible`; ``tol`` checked as
+    intersect checks it): (status, zeros) — status[k] one of APART, CROSSINGS, UNDECIDED (module docstring),
+    zeros[k] for a CROSSINGS pair the list of (t, s, point) balls of its zeros, as intersect(a, b, tol=tol)
+    returns them. ``backend``: "numpy" for the Python path (default: the C kernel when built)."""
+    status, found, es = decide_floats(curves, ia, ib, tol, backend)
+    zeros: dict = {}
+    for k, (claims, proofs) in found.items():
+        z = zeros_of(claims, proofs, int(es[k]), tol)
+        if z is None:
+            status[k] = UNDECIDED
+        else:
+            zeros[k] = z
     return status, zeros

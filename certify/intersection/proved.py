@@ -14,7 +14,7 @@ from math import inf as _INF, nextafter as _nextafter
 
 from flint import arb, ctx
 
-from ..kernel.balls import float_down, float_up
+from ..kernel.balls import float_ball, float_down, float_up
 from ..kernel.fp import ball_of
 from .boxindex import BoxIndex
 from .endpoints import UNKNOWN, hit_in
@@ -24,7 +24,8 @@ from .result import CLUSTER, UNIQUE, Intersection, boxes_meet, float_hull, stabl
 from .stats import phase
 
 FLOAT_BOX = 2.0 ** -4  # a float-proved unique box is kept when at most tol * FLOAT_BOX wide (else Arb)
-_MAG = 1.0 + 2.0 ** -25  # an Arb radius is the float radius rounded up to 30 bits: at most this factor
+_MAG = 1.0 + 2.0 ** -25  # a float ball's radius is the float radius rounded up to 29 bits: at most this factor
+_UNSET = object()
 
 
 def shrink(system, kt: arb, ks: arb) -> tuple[arb, arb]:
@@ -86,26 +87,46 @@ def fit1(X: arb, polys) -> arb:
 
 
 def float_balls(proof) -> tuple:
-    """The Arb balls kt, ks of a float proof's enclosure (:func:`.floatproof.prove`: its first four floats) and
-    floats around them and around their pickled form (an Arb radius is the float rounded up to 30 bits;
-    :func:`.result.float_hull`)."""
+    """The Arb balls kt, ks of a float proof's enclosure (:func:`.floatproof.prove`: its first four floats; as
+    :func:`certify.kernel.balls.float_ball`, which a pickle rebuilds exactly) and floats around them (their
+    radii are the float radii rounded up to 29 bits; :func:`.result.float_hull`)."""
+    (mt, rt), (ms, rs), outer = float_enclosure(proof)
+    return float_ball(mt, rt), float_ball(ms, rs), outer
+
+
+def float_enclosure(proof) -> tuple:
+    """((mt, rt), (ms, rs), outer): the float balls of :func:`float_balls` and the floats around them."""
     elo, ehi, flo, fhi = proof[:4]
     (mt, rt), (ms, rs) = ball_of(elo, ehi), ball_of(flo, fhi)
-    kt, ks = arb(mt, rt), arb(ms, rs)
     wt, ws = rt * _MAG, rs * _MAG
     outer = (_nextafter(mt - wt, -_INF), _nextafter(mt + wt, _INF), _nextafter(ms - ws, -_INF),
              _nextafter(ms + ws, _INF))
-    return kt, ks, outer
+    return (mt, rt), (ms, rs), outer
 
 
-def point_scale(e: int) -> arb:
-    """2^e as an Arb number (points of the float data are the curves' scaled by 2^-e)."""
+def point_scale(e: int) -> arb | None:
+    """2^e as an Arb number (points of the float data are the curves' scaled by 2^-e); None for e = 0 (Arb's
+    product with an exact 1 would widen a radius by its last bit)."""
+    if e == 0:
+        return None
     return arb(2.0 ** e) if -1000 < e < 1000 else arb(2) ** e
 
 
-def float_point(proof, scale: arb) -> tuple:
-    """The point enclosure from a float proof's balls of X, Y, W (scaled: x = X / W 2^e, ``scale`` = 2^e):
-    per coordinate a's or b's (the narrower, judged in floats; either encloses the point)."""
+def float_point(proof, scale: arb | None) -> tuple:
+    """The point enclosure from a float proof's balls of X, Y, W (scaled: x = X / W 2^e, ``scale`` = 2^e, None
+    for 1): per coordinate a's or b's (the narrower, judged in floats; either encloses the point)."""
+    out = []
+    for m, r, wm, wr in point_floats(proof):
+        v = float_ball(m, r)
+        if wr != 0.0 or wm != 1.0:
+            v = v / arb(wm, wr)
+        out.append(v if scale is None else v * scale)
+    return tuple(out)
+
+
+def point_floats(proof) -> tuple:
+    """Per coordinate the balls (m, r) of X and (wm, wr) of W that :func:`float_point` divides: a's or b's, the
+    narrower judged in floats."""
     out = []
     for k in (0, 2):
         best = None
@@ -117,11 +138,7 @@ def float_point(proof, scale: arb) -> tuple:
                     best = (width, m, r, wm, wr)
         if best is None:  # cannot happen: proved boxes have positive weights
             raise AssertionError("a float proof without positive weights")
-        _, m, r, wm, wr = best
-        v = arb(m, r)
-        if wr != 0.0 or wm != 1.0:
-            v = v / arb(wm, wr)
-        out.append(v * scale)
+        out.append(best[1:])
     return tuple(out)
 
 
@@ -137,7 +154,7 @@ class Proved:
         # (intersection, its proved Krawczyk box as inward floats, its enclosure as outward floats, its region)
         self.unique: list[tuple[Intersection, tuple, tuple, tuple]] = []
         self.index = BoxIndex()  # the enclosures of :attr:`unique` (key: position)
-        self._point_scale = None
+        self._point_scale = _UNSET
 
     # -- Krawczyk boxes ---------------------------------------------------------------------------------
     @staticmethod
@@ -361,7 +378,7 @@ class Proved:
     def float_point(self, proof) -> tuple:
         """:func:`float_point` at the pair's point exponent."""
         scale = self._point_scale
-        if scale is None:
+        if scale is _UNSET:
             scale = self._point_scale = point_scale(self.s.seeding.point_exponent)
         return float_point(proof, scale)
 

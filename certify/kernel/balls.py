@@ -90,6 +90,40 @@ def rational_state(x: fmpq) -> BallState:
         return state(arb(x))
 
 
+_RAD_BITS = 29  # below Arb's 30-bit radius mantissa: such a radius converts exactly (see :func:`stable`)
+
+
+def _odd(man: int, exp: int) -> tuple[int, int]:
+    """man 2^exp with man odd (0, 0 for 0), as Arb normalises a dyadic number."""
+    if man == 0:
+        return 0, 0
+    v = (man & -man).bit_length() - 1
+    return man >> v, exp + v
+
+
+def float_state(m: float, r: float) -> BallState:
+    """The state of a ball that holds [m - r, m + r] (m, r finite floats, r >= 0): midpoint m exactly, radius
+    r rounded up to 29 significant bits — so :func:`from_state` rebuilds it exactly and :func:`stable` keeps it
+    (its radius is within a factor 1 + 2^-28 of r)."""
+    a, b = m.as_integer_ratio()
+    mid = _odd(a, 1 - b.bit_length())
+    if r == 0.0:
+        return mid + (0, 0)
+    f, k = math.frexp(r)  # r = f 2^k, 1/2 <= f < 1
+    x = math.ldexp(f, _RAD_BITS)  # exact: a float times a power of two
+    man = int(x)
+    if man != x:
+        man += 1
+    return mid + _odd(man, k - _RAD_BITS)
+
+
+def float_ball(m: float, r: float) -> arb:
+    """The ball of :func:`float_state` (for finite m, r >= 0; otherwise ``arb(m, r)``)."""
+    if m - m == 0.0 and r - r == 0.0 and r >= 0.0:
+        return from_state(float_state(m, r))
+    return arb(m, r)
+
+
 def from_state(s: BallState) -> arb:
     """The ball of :func:`state`: the midpoint exactly, the radius exactly or rounded up (Arb's 30-bit radius
     mantissa), so the ball contains the original."""
