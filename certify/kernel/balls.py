@@ -90,6 +90,7 @@ def rational_state(x: fmpq) -> BallState:
         return state(arb(x))
 
 
+_frexp, _ldexp = math.frexp, math.ldexp
 _RAD_BITS = 29  # below Arb's 30-bit radius mantissa: such a radius converts exactly (see :func:`stable`)
 
 
@@ -105,16 +106,17 @@ def float_state(m: float, r: float) -> BallState:
     """The state of a ball that holds [m - r, m + r] (m, r finite floats, r >= 0): midpoint m exactly, radius
     r rounded up to 29 significant bits — so :func:`from_state` rebuilds it exactly and :func:`stable` keeps it
     (its radius is within a factor 1 + 2^-28 of r)."""
-    a, b = m.as_integer_ratio()
-    mid = _odd(a, 1 - b.bit_length())
+    a, b = m.as_integer_ratio()  # lowest terms: a is odd when b > 1
+    mid = (a, 1 - b.bit_length()) if b > 1 else _odd(a, 0)
     if r == 0.0:
         return mid + (0, 0)
-    f, k = math.frexp(r)  # r = f 2^k, 1/2 <= f < 1
-    x = math.ldexp(f, _RAD_BITS)  # exact: a float times a power of two
+    f, k = _frexp(r)  # r = f 2^k, 1/2 <= f < 1
+    x = _ldexp(f, _RAD_BITS)  # exact: a float times a power of two
     man = int(x)
     if man != x:
         man += 1
-    return mid + _odd(man, k - _RAD_BITS)
+    v = (man & -man).bit_length() - 1
+    return mid + (man >> v, k - _RAD_BITS + v)
 
 
 def float_ball(m: float, r: float) -> arb:
