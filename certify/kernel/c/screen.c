@@ -182,9 +182,19 @@ static int take(PyObject *arrays, Args *A) {
     R->deg = A->b[4].buf;
     R->poly = A->b[5].buf; R->ok = A->b[6].buf;
     double *hx = A->scratch, *hxr = hx + m, *hy = hxr + m, *hyr = hy + m, *ux = hyr + m, *uy = ux + m;
-    /* screen.SmallScreens: the hodograph balls by bsub (m = a - b, r = up((ar + br) + U |m|)) and the unit
-     * vectors v / hypot(v) of their midpoints (numpy's hypot is the C library's) */
-    for (Py_ssize_t i = 0; i < n; i++) {
+    R->hx = hx; R->hxr = hxr; R->hy = hy; R->hyr = hyr; R->ux = ux; R->uy = uy;
+    return 1;
+}
+
+/* screen.SmallScreens: the hodograph balls by bsub (m = a - b, r = up((ar + br) + U |m|)) and the unit vectors
+ * v / hypot(v) of their midpoints (numpy's hypot is the C library's), for the curves ids[0..m-1] only (a call
+ * on a few pairs of a large job does not pay for all its curves) */
+static void hodographs(Args *A, const Py_ssize_t *ids, Py_ssize_t m) {
+    const Rows *R = &A->R;
+    Py_ssize_t z = R->n * (PAD - 1);
+    double *hx = A->scratch, *hxr = hx + z, *hy = hxr + z, *hyr = hy + z, *ux = hyr + z, *uy = ux + z;
+    for (Py_ssize_t k = 0; k < m; k++) {
+        Py_ssize_t i = ids[k];
         for (int j = 0; j < PAD - 1; j++) {
             Py_ssize_t o = i * PAD + j, h = i * (PAD - 1) + j;
             double vx = R->xm[o + 1] - R->xm[o], vy = R->ym[o + 1] - R->ym[o];
@@ -197,8 +207,6 @@ static int take(PyObject *arrays, Args *A) {
             uy[h] = vy / norm;
         }
     }
-    R->hx = hx; R->hxr = hxr; R->hy = hy; R->hyr = hyr; R->ux = ux; R->uy = uy;
-    return 1;
 }
 
 /* a list of curve indices, each in range */
@@ -251,6 +259,7 @@ static PyObject *py_monotone(PyObject *self, PyObject *args) {
     if (ii) {
         char *v = PyMem_Malloc(m ? m : 1);
         if (v) {
+            hodographs(&A, ii, m);
             for (Py_ssize_t k = 0; k < m; k++) {
                 Py_ssize_t i = ii[k];
                 long long d = A.R.deg[i];
@@ -279,6 +288,10 @@ static PyObject *pairs(PyObject *args, int which) {
         char *v = PyMem_Malloc(m ? m : 1);
         if (v) {
             const Rows *R = &A.R;
+            if (which == 1) {
+                hodographs(&A, ii, m);
+                hodographs(&A, jj, m);
+            }
             for (Py_ssize_t k = 0; k < m; k++) {
                 Py_ssize_t i = ii[k], j = jj[k];
                 if (which == 0) {
