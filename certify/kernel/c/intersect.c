@@ -1029,23 +1029,25 @@ static PyObject *py_prepare(PyObject *self, PyObject *args) {
         if (!PyTuple_Check(p) || PyTuple_GET_SIZE(p) != 2) Py_RETURN_NONE;
         for (c = 0; c < 2 + (poly ? 0 : 1); c++) {
             PyObject *q = c < 2 ? PyTuple_GET_ITEM(p, c) : PyTuple_GET_ITEM(ws, i);
-            PyObject *fl = PyNumber_Float(q);
             double v;
-            if (!fl) {
-                if (PyErr_ExceptionMatches(PyExc_OverflowError)) { PyErr_Clear(); Py_RETURN_NONE; }
-                return NULL;
-            }
-            v = PyFloat_AS_DOUBLE(fl);
-            Py_DECREF(fl);
-            if (exact) {
-                double w;
-                int r = exact_float(q, S_NUM, S_DEN, &w);
+            int r = 0;
+            if (exact) { /* a float exactly: v is that float */
+                r = exact_float(q, S_NUM, S_DEN, &v);
                 if (r < 0) {
                     if (!PyErr_ExceptionMatches(PyExc_AttributeError)) return NULL;
                     PyErr_Clear();
                     r = 0;
                 }
                 exact = r;
+            }
+            if (!r) {
+                PyObject *fl = PyNumber_Float(q);
+                if (!fl) {
+                    if (PyErr_ExceptionMatches(PyExc_OverflowError)) { PyErr_Clear(); Py_RETURN_NONE; }
+                    return NULL;
+                }
+                v = PyFloat_AS_DOUBLE(fl);
+                Py_DECREF(fl);
             }
             if (v != 0.0) {
                 double a = v > 0.0 ? v : -v;
