@@ -36,7 +36,7 @@ from ..curve import RationalBezier
 from ..errors import InvalidCurveError
 from .broad import brute_pairs, strtree_pairs, sweep_pairs
 from .pairs import END_START, START_END
-from .result import Arrangement, CurveIntersection, CurveOverlap, state_key
+from .result import Arrangement, CurveIntersection, CurveOverlap
 
 __all__ = ["arrange", "Arrangement", "CurveIntersection", "CurveOverlap", "BROAD_PHASES"]
 
@@ -143,9 +143,22 @@ def _sorted(states: list) -> list:
         m = k + 1
         while m < len(states) and states[m][0] == states[k][0] and states[m][1] == states[k][1]:
             m += 1
-        out += states[k:m] if m == k + 1 else sorted(states[k:m], key=state_key)
+        out += states[k:m] if m == k + 1 else _sorted_run(states[k:m])
         k = m
     return out
+
+
+def _sorted_run(run: list) -> list:
+    """The records of one pair of curves sorted by :func:`.result.state_key` (mid t, mid s, lower t, lower s):
+    the same order, keyed by exact integers on the run's smallest binary exponent instead of rationals."""
+    low = min(min(st[k][1], st[k][3]) for st in run for k in (2, 3))
+
+    def key(st):
+        (tm, te, tr, tf), (sm, se, sr, sf) = st[2], st[3]
+        t, s = tm << (te - low), sm << (se - low)
+        return t, s, t - (tr << (tf - low)), s - (sr << (sf - low))
+
+    return sorted(run, key=key)
 
 
 def _check_limit(max_crossings):

@@ -71,3 +71,20 @@ def test_direct_records_are_the_arb_path_s_records():
                 direct += 1
                 assert got == old, (i, j)
     assert direct >= 40 and scaled >= 3, (direct, scaled)
+
+
+_BALLS = st.tuples(st.integers(-2 ** 60, 2 ** 60) | st.sampled_from([1, 3, 6]), st.integers(-1100, 60) | st.just(-2),
+                   st.integers(0, 2 ** 30) | st.sampled_from([0, 1, 5]), st.integers(-1100, 60) | st.just(-4))
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.tuples(_BALLS, _BALLS), min_size=2, max_size=8))
+def test_records_of_one_pair_sort_as_by_their_exact_key(balls):
+    """arrange's integer sort key of the records of one pair of curves gives the order of result.state_key
+    (exact rationals), ties kept in place."""
+    from certify.arrangement import _sorted_run
+    from certify.arrangement.result import state_key
+
+    run = [(3, 5, t, s, (1, 0, 0, 0), (1, 0, 0, 0), "unique", False) for t, s in balls]
+    run += run[:1]  # a tie
+    assert _sorted_run(run) == sorted(run, key=state_key)
