@@ -13,6 +13,7 @@ import time
 import numpy as np
 
 from .broad import SMALL, control_box, sweep_chunks, sweep_small
+from . import selfx
 from .floatpairs import FloatPairs
 from .screen import CurveArrays, SmallScreens, apart, hulls_meet, joins_h1, monotone, no_loop
 from .tasks import join_records, make_batches, run_batch, run_task
@@ -112,7 +113,7 @@ class Job:
             got = np.array(small.monotone(idx.tolist()), dtype=bool) if small else monotone(self.arrays, idx)
             skip = got & ~closed
             self.screened["injective"] += int(skip.sum())
-            if len(self.curves) > SMALL:  # a few curves: the closed form costs less than numpy's calls
+            if selfx.CLOSED_FORM and len(self.curves) > SMALL:  # (a few curves: the exact closed form is cheaper)
                 rest = np.flatnonzero(~skip & ~closed)
                 free = np.zeros(len(idx), dtype=bool)
                 free[rest] = no_loop(self.arrays, idx[rest])

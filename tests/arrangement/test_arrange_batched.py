@@ -19,6 +19,7 @@ from certify.arrangement.broad import brute_pairs, control_box, hulls_disjoint, 
 from certify.arrangement.monotone import Hodograph
 from certify.arrangement.pairs import prove_join
 from certify.arrangement.screen import CurveArrays, apart, hulls_meet, joins_h1, monotone
+from certify.arrangement import selfx
 from certify.arrangement.selfx import self_intersections
 from certify.kernel.balls import exact
 from processes import cpu_seconds
@@ -91,7 +92,7 @@ def test_screens_give_the_exact_path_s_answer(curves):
     assert fast.stats["intersect_calls"] <= slow.stats["intersect_calls"]
 
 
-def test_the_no_loop_screen_in_a_job_gives_the_exact_path_s_answer():
+def test_the_no_loop_screen_in_a_job_gives_the_exact_path_s_answer(monkeypatch):
     """A job beyond the small-job size screens cubics with the float closed form (screen.no_loop): the same
     self-intersections as the exact path, and the curves it settles counted as closed-form ones."""
     rng = np.random.default_rng(5)
@@ -100,6 +101,9 @@ def test_the_no_loop_screen_in_a_job_gives_the_exact_path_s_answer():
     assert _answer(fast) == _answer(slow) and fast.self_intersections
     assert fast.stats["screened"]["no_loop"] > 20
     assert fast.stats["self_closed_form"] + fast.stats["screened"]["injective"] == slow.stats["self_closed_form"]
+    monkeypatch.setattr(selfx, "CLOSED_FORM", False)  # the general path only: no closed form, in floats either
+    general = arrange(curves)
+    assert general.stats["screened"]["no_loop"] == 0 == general.stats["self_closed_form"]
 
 
 def test_screens_on_contours_with_joins():
