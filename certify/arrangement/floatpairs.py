@@ -52,7 +52,7 @@ class FloatPairs:
         idx, inv = np.unique(np.concatenate([a[km], b[km]]), return_inverse=True)
         la, lb = inv[:len(km)], inv[len(km):]
         tol = self.tol
-        status, found, es = decide_floats([self.curves[i] for i in idx.tolist()], la, lb, tol)
+        status, found, es, direct = decide_floats([self.curves[i] for i in idx.tolist()], la, lb, tol)
         records: list = []
         n_apart = n_cross = 0
         with ctx.workprec(53):  # as run_task
@@ -62,7 +62,11 @@ class FloatPairs:
                     n_apart += 1
                 elif st == CROSSINGS:
                     i, j, (claims, proofs), e = int(a[k]), int(b[k]), found[pos], int(es[pos])
-                    recs = direct_records(i, j, claims, proofs, e, tol)
+                    if pos in direct:  # the C kernel's direct_records
+                        states = direct[pos] if e == 0 else None
+                        recs = None if states is None else [(i, j) + z + (UNIQUE, False) for z in states]
+                    else:
+                        recs = direct_records(i, j, claims, proofs, e, tol)
                     if recs is None:
                         zeros = zeros_of(claims, proofs, e, tol)
                         recs = None if zeros is None else self._records(i, j, zeros)

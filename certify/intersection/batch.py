@@ -52,7 +52,7 @@ def settings(tol: float) -> dict:
     if min(leaf, cap) > SHALLOW_DEPTH:
         leaf, cap = SHALLOW_DEPTH, SHALLOW_DEPTH
     return {"leaf_w": 2.0 ** -leaf, "cap": cap, "max_alive": ELIMINATE_FLOAT_ALIVE,
-            "float_box": tol * FLOAT_BOX, "prec": max(128, check_max_depth(None, tol)[1] + 80)}
+            "float_box": tol * FLOAT_BOX, "prec": max(128, check_max_depth(None, tol)[1] + 80), "tol": tol}
 
 
 def _scaled(curve):
@@ -80,13 +80,16 @@ def classify(out, float_box: float) -> int:
 
 
 def _search_all(data: list, ia, ib, st: dict, backend: str | None) -> tuple:
-    """(status per pair, {k: (claims, proofs)} of the CROSSINGS pairs) from the float searches."""
+    """(status per pair, {k: (claims, proofs)} of the CROSSINGS pairs, {k: direct states} where the C kernel
+    computed them: ``arrangement.floatpairs.direct_records`` without the curve numbers) from the float
+    searches."""
     if backend != "numpy" and _kernel is not None:
         specs = [sc.spec for _fc, sc in data]
         status, found = _kernel.batch(specs, np.ascontiguousarray(ia, dtype=np.int64),
                                       np.ascontiguousarray(ib, dtype=np.int64), st["leaf_w"], st["cap"], FLAT,
-                                      FLOAT_MIN_WIDTH, _RESOLVE, st["max_alive"], 1.0, st["float_box"])
-        return np.frombuffer(status, dtype=np.uint8).copy(), {k: (c, p) for k, c, p in found}
+                                      FLOAT_MIN_WIDTH, _RESOLVE, st["max_alive"], 1.0, st["float_box"], st["tol"])
+        return (np.frombuffer(status, dtype=np.uint8).copy(), {k: (c, p) for k, c, p, _ in found},
+                {k: d for k, _, _, d in found})
     status = np.empty(len(ia), dtype=np.uint8)
     found = {}
     for k, (i, j) in enumerate(zip(ia.tolist(), ib.tolist())):
@@ -97,7 +100,7 @@ def _search_all(data: list, ia, ib, st: dict, backend: str | None) -> tuple:
         status[k] = classify(out, st["float_box"])
         if status[k] == CROSSINGS:
             found[k] = (out.claims, out.proofs)
-    return status, found
+    return status, found, {}
 
 
 def _zeros(claims, proofs, scale) -> list | None:
@@ -119,9 +122,11 @@ def _zeros(claims, proofs, scale) -> list | None:
 
 
 def decide_floats(curves: list, ia, ib, tol: float, backend: str | None = None) -> tuple:
-    """The float part of :func:`decide`: (status, found, exponents) — status[k] APART, CROSSINGS (before the
-    balls are built) or UNDECIDED; found[k] = (claims, proofs) of a CROSSINGS pair; exponents[k] the pair's
-    point exponent (points of the float data are the curves' scaled by 2^-e)."""
+    """The float part of :func:`decide`: (status, found, exponents, direct) — status[k] APART, CROSSINGS (before
+    the balls are built) or UNDECIDED; found[k] = (claims, proofs) of a CROSSINGS pair; exponents[k] the pair's
+    point exponent (points of the float data are the curves' scaled by 2^-e); direct[k], where the C kernel
+    gives it, the record states of ``arrangement.floatpairs.direct_records`` (without the curve numbers) or
+    None."""
     ia, ib = np.asarray(ia, dtype=np.int64), np.asarray(ib, dtype=np.int64)
     st = settings(tol)
     data = [_scaled(c) for c in curves]
@@ -129,14 +134,17 @@ def decide_floats(curves: list, ia, ib, tol: float, backend: str | None = None) 
     same = es[ia] == es[ib]  # one point exponent (else intersect rescales: left to it)
     status = np.full(len(ia), UNDECIDED, dtype=np.uint8)
     found: dict = {}
+    direct: dict = {}
     k_same = np.flatnonzero(same)
     if not len(k_same):
-        return status, found, es[ia]
-    got, raw = _search_all(data, ia[k_same], ib[k_same], st, backend)
+        return status, found, es[ia], direct
+    got, raw, states = _search_all(data, ia[k_same], ib[k_same], st, backend)
     status[k_same] = got
     for k, v in raw.items():
         found[int(k_same[k])] = v
-    return status, found, es[ia]
+    for k, v in states.items():
+        direct[int(k_same[k])] = v
+    return status, found, es[ia], direct
 
 
 def zeros_of(claims, proofs, e: int, tol: float) -> list | None:
@@ -151,7 +159,7 @@ def decide(curves: list, ia, ib, tol: float, backend: str | None = None) -> tupl
     intersect checks it): (status, zeros) — status[k] one of APART, CROSSINGS, UNDECIDED (module docstring),
     zeros[k] for a CROSSINGS pair the list of (t, s, point) balls of its zeros, as intersect(a, b, tol=tol)
     returns them. ``backend``: "numpy" for the Python path (default: the C kernel when built)."""
-    status, found, es = decide_floats(curves, ia, ib, tol, backend)
+    status, found, es, _ = decide_floats(curves, ia, ib, tol, backend)
     zeros: dict = {}
     for k, (claims, proofs) in found.items():
         z = zeros_of(claims, proofs, int(es[k]), tol)

@@ -56,8 +56,8 @@ def test_direct_records_are_the_arb_path_s_records():
     fp = FloatPairs(curves, TOL)
     ok = fp.eligible()[pairs[:, 0]] & fp.eligible()[pairs[:, 1]]
     ia, ib = pairs[ok, 0], pairs[ok, 1]
-    status, found, es = decide_floats(curves, ia, ib, TOL)
-    direct = scaled = 0
+    status, found, es, direct = decide_floats(curves, ia, ib, TOL)
+    n_direct = scaled = n_c = 0
     with ctx.workprec(53):
         for k in np.flatnonzero(status == CROSSINGS).tolist():
             i, j, (claims, proofs), e = int(ia[k]), int(ib[k]), found[k], int(es[k])
@@ -68,9 +68,14 @@ def test_direct_records_are_the_arb_path_s_records():
                 scaled += 1
                 assert got is None  # the point is scaled in Arb: left to the Arb path
             elif got is not None:
-                direct += 1
+                n_direct += 1
                 assert got == old, (i, j)
-    assert direct >= 40 and scaled >= 3, (direct, scaled)
+            if k in direct:  # the C kernel's states: the same
+                want = None if got is None else [r[2:6] for r in got]
+                assert (direct[k] if e == 0 else None) == want, (i, j)
+                n_c += 1
+    assert n_direct >= 40 and scaled >= 3, (n_direct, scaled)
+    assert n_c == 0 or n_c >= n_direct  # the C kernel's states compared for every pair when it is built
 
 
 _BALLS = st.tuples(st.integers(-2 ** 60, 2 ** 60) | st.sampled_from([1, 3, 6]), st.integers(-1100, 60) | st.just(-2),

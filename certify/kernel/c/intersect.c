@@ -889,14 +889,66 @@ done:
     return res;
 }
 
-/* batch(specs, ia, ib, leaf_w, cap, flat, min_width, resolve, max_alive, claim_scale, float_box) -> (status, found):
+/* floatpairs.direct_records without the record's curve numbers (the same float tests, in the same order): the
+ * states (t, s, x, y) of each inner zero of a CROSSINGS pair (certify.kernel.balls.float_state of its
+ * proved.float_enclosure balls and of its proved.point_floats point), or None where those records need the Arb
+ * path. A new reference, NULL on an error. */
+static const double MAG = 1.0 + 0x1p-25, TWICE = 2.0000001;
+
+static PyObject *direct_states(const Claim *C, double (*outs)[16], long nc, double tol) {
+    PyObject *out = PyList_New(0);
+    double (*seen)[4] = malloc((size_t)(nc ? nc : 1) * sizeof *seen);
+    long q, ns = 0;
+    if (!out || !seen) { Py_XDECREF(out); free(seen); return PyErr_NoMemory(); }
+    for (q = 0; q < nc; q++) {
+        const double *o = outs[q];
+        if (!(o[0] > 0.0 && o[1] < 1.0 && o[2] > 0.0 && o[3] < 1.0)) continue;
+        Ball bt = ball_of(o[0], o[1]), bs = ball_of(o[2], o[3]);
+        double wt = bt.r * MAG, ws = bs.r * MAG;
+        double e[4] = {nextafter(bt.m - wt, -INFINITY), nextafter(bt.m + wt, INFINITY),
+                       nextafter(bs.m - ws, -INFINITY), nextafter(bs.m + ws, INFINITY)};
+        int ok = C[q].tlo <= e[0] && e[1] <= C[q].thi && C[q].slo <= e[2] && e[3] <= C[q].shi;
+        ok = ok && e[0] >= 0.0 && e[1] <= 1.0 && e[2] >= 0.0 && e[3] <= 1.0;
+        ok = ok && bt.r * TWICE < tol && bs.r * TWICE < tol;
+        for (long u = 0; ok && u < ns; u++)
+            ok = e[1] < seen[u][0] || seen[u][1] < e[0] || e[3] < seen[u][2] || seen[u][3] < e[2];
+        long long st[16];
+        float_state(bt.m, bt.r, st);
+        float_state(bs.m, bs.r, st + 4);
+        for (int c = 0; ok && c < 2; c++) { /* proved.point_floats: a's or b's ball, the narrower in floats */
+            int kk = 2 * c, have = 0;
+            double bw = 0, bm = 0, br = 0, bwm = 0, bwr = 0;
+            for (int side = 0; side < 2; side++) {
+                const double *p = o + 4 + 6 * side;
+                double m = p[kk], r = p[kk + 1], wm = p[4], wr = p[5];
+                if (wm > wr) {
+                    double width = (r + fabs(m) * wr / (wm - wr)) / (wm - wr);
+                    if (!have || width < bw) { have = 1; bw = width; bm = m; br = r; bwm = wm; bwr = wr; }
+                }
+            }
+            ok = have && bwm == 1.0 && bwr == 0.0 && isfinite(bm) && isfinite(br);
+            if (ok) float_state(bm, br, st + 8 + 4 * c);
+        }
+        if (!ok) { Py_DECREF(out); free(seen); Py_RETURN_NONE; }
+        memcpy(seen[ns++], e, sizeof e);
+        PyObject *z = Py_BuildValue("((LLLL)(LLLL)(LLLL)(LLLL))", st[0], st[1], st[2], st[3], st[4], st[5], st[6],
+                                    st[7], st[8], st[9], st[10], st[11], st[12], st[13], st[14], st[15]);
+        if (!z || PyList_Append(out, z)) { Py_XDECREF(z); Py_DECREF(out); free(seen); return NULL; }
+        Py_DECREF(z);
+    }
+    free(seen);
+    return out;
+}
+
+/* batch(specs, ia, ib, leaf_w, cap, flat, min_width, resolve, max_alive, claim_scale, float_box[, tol]) -> (status, found):
  * the float search with proofs (py_search with prove, no exclusions) of every pair (specs[ia[k]], specs[ib[k]]),
  * ia, ib int64 buffers, each pair decided at once. status (bytes, one per pair): 0 "apart" (every pair of pieces
  * pruned, by the rigorous float enclosures, and every claim proved to hold its only zero outside [0, 1]^2);
  * 1 "crossings" (no stubborn or leftover pair, the budget not hit, every claim proved, its zero's enclosure
  * inside (0, 1)^2 and at most float_box wide, or outside [0, 1]^2: as Proved.take_proof accepts it without Arb);
- * 2 "undecided" (anything else: the caller's per-pair path decides). found: (k, claims, proofs) of the pairs
- * of status 1, as py_search returns them. */
+ * 2 "undecided" (anything else: the caller's per-pair path decides). found: (k, claims, proofs, direct) of the
+ * pairs of status 1, claims and proofs as py_search returns them, direct the pair's direct_states when the
+ * optional last argument tol is given (> 0), else None. */
 static PyObject *py_batch(PyObject *self, PyObject *args) {
     (void)self;
     PyObject *specs, *seq = NULL, *status = NULL, *found = NULL, *res = NULL, *cl = NULL, *pr = NULL;
@@ -908,8 +960,9 @@ static PyObject *py_batch(PyObject *self, PyObject *args) {
     long capc = 0, lastA = -1, lastB = -1, k, n, nspec;
     memset(&TA, 0, sizeof TA);
     memset(&TB, 0, sizeof TB);
-    if (!PyArg_ParseTuple(args, "Oy*y*didddldd", &specs, &ba, &bb, &leaf_w, &cap, &P_FLAT, &P_MINW, &P_RESOLVE,
-                          &P_MAXALIVE, &P_CLAIM, &float_box))
+    double tol = 0.0; /* > 0: also the direct record states of each CROSSINGS pair (direct_states) */
+    if (!PyArg_ParseTuple(args, "Oy*y*didddldd|d", &specs, &ba, &bb, &leaf_w, &cap, &P_FLAT, &P_MINW, &P_RESOLVE,
+                          &P_MAXALIVE, &P_CLAIM, &float_box, &tol))
         return NULL;
     if (ba.len != bb.len || ba.len % 8) {
         PyErr_SetString(PyExc_ValueError, "ia, ib: int64 buffers of one length");
@@ -978,7 +1031,9 @@ static PyObject *py_batch(PyObject *self, PyObject *args) {
                 double v[6] = {C[q].t, C[q].s, C[q].tlo, C[q].thi, C[q].slo, C[q].shi};
                 if (append_tuple(cl, 6, v) || append_tuple(pr, 16, outs[q])) { free(outs); goto fail; }
             }
-            PyObject *item = Py_BuildValue("(lOO)", k, cl, pr);
+            PyObject *direct = tol > 0.0 ? direct_states(C, outs, nc, tol) : (Py_INCREF(Py_None), Py_None);
+            if (!direct) { free(outs); goto fail; }
+            PyObject *item = Py_BuildValue("(lOON)", k, cl, pr, direct);
             Py_CLEAR(cl);
             Py_CLEAR(pr);
             if (!item || PyList_Append(found, item)) { Py_XDECREF(item); free(outs); goto fail; }

@@ -324,22 +324,6 @@ static PyObject *S_P, *S_Q, *S_POINTS, *S_WEIGHTS; /* interned attribute names *
 
 static int coordinate(PyObject *x, double *v) { return exact_float(x, S_P, S_Q, v); }
 
-/* An exact float v (at most 53 significant bits, as every float) as Arb normalises it: v = m 2^e with m odd
- * (m = e = 0 for v = 0): the state of arb(v) at 53 bits (certify.kernel.balls.state). */
-static void mantissa_exponent(double v, long long *m, long long *e) {
-    if (v == 0.0) {
-        *m = 0;
-        *e = 0;
-        return;
-    }
-    int k;
-    double f = frexp(v, &k); /* v = f 2^k, 1/2 <= |f| < 1 */
-    long long man = (long long)ldexp(f, 53);
-    long long exp = (long long)k - 53;
-    int tz = __builtin_ctzll((unsigned long long)(man < 0 ? -man : man));
-    *m = man / (1LL << tz);
-    *e = exp + tz;
-}
 
 /* rows(curves, point) -> (deg, poly, exact, xm, xr, ym, yr, ends): per curve its degree, whether its weights
  * are all equal, whether every coordinate is exact, the (n, PAD) arrays of CurveArrays: the coordinates
