@@ -4,7 +4,9 @@ Find ``sum_j c_j * T_j + sum_k q_k * h_k == 0`` with ``c_j >= 0`` for given prod
 facts, free coefficients for the given multiples ``m * h_k`` of equality facts, and the coefficients of the
 strictly positive terms summing to 1 (so one is positive): scipy's HiGHS finds a floating-point solution,
 then the exact system restricted to its support is solved in rationals (python-flint ``fmpq_mat``) with
-the free variables rounded; the result is only returned when it satisfies everything exactly.
+the free variables rounded; the result is only returned when it satisfies everything exactly.  A small LP
+whose coefficients span more than ``WIDE_BITS`` binary orders of magnitude (floating point would drop or
+flush its smallest constants, e.g. ``2**-1074``) is solved in exact rationals instead (:mod:`.exactlp`).
 """
 from __future__ import annotations
 
@@ -18,7 +20,11 @@ from scipy.optimize import linprog
 from scipy.sparse import coo_matrix
 
 from .... import check as C
+from .exactlp import feasible
 from .polys import pstr
+
+WIDE_BITS = 200  # coefficients' binary range beyond which the LP is solved exactly
+EXACT_SIZE = 40000  # at most (rows x columns) for the exact LP
 
 
 @dataclass
@@ -43,6 +49,8 @@ def solve(columns: list[Column], time_limit: float = 10.0) -> list[Fraction] | N
             ci.append(j)
             vals.append(float(v))
     norm = len(rows)
+    if len(columns) * (norm + 1) <= EXACT_SIZE and wide(columns):
+        return exact_solve(columns, rows, time_limit)
     for j, col in enumerate(columns):
         if col.strict:
             ri.append(norm)
@@ -62,6 +70,30 @@ def solve(columns: list[Column], time_limit: float = 10.0) -> list[Fraction] | N
     if res.status != 0 or res.x is None:
         return None
     return exact(columns, res.x, rows)
+
+
+def wide(columns: list[Column]) -> bool:
+    """Whether the non-zero coefficients' magnitudes span more than ``WIDE_BITS`` binary orders."""
+    lo = hi = None
+    for col in columns:
+        for v in col.poly.values():
+            e = abs(v.numerator).bit_length() - abs(v.denominator).bit_length()
+            lo = e if lo is None or e < lo else lo
+            hi = e if hi is None or e > hi else hi
+    return lo is not None and hi - lo > WIDE_BITS
+
+
+def exact_solve(columns: list[Column], rows: dict, time_limit: float) -> list[Fraction] | None:
+    """The LP of :func:`solve` (its monomial rows ``rows``) in exact rationals."""
+    eqs = [dict() for _ in range(len(rows) + 1)]
+    for j, col in enumerate(columns):
+        for m, v in col.poly.items():
+            eqs[rows[m]][j] = v
+        if col.strict:
+            eqs[-1][j] = Fraction(1)
+    b = [0] * len(rows) + [1]
+    free = {j for j, col in enumerate(columns) if not col.nonneg}
+    return feasible(eqs, b, free, len(columns), time.process_time() + max(0.05, time_limit))
 
 
 def exact(columns: list[Column], x, rows: dict) -> list[Fraction] | None:
