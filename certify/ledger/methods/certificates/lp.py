@@ -5,8 +5,10 @@ facts, free coefficients for the given multiples ``m * h_k`` of equality facts, 
 strictly positive terms summing to 1 (so one is positive): scipy's HiGHS finds a floating-point solution,
 then the exact system restricted to its support is solved in rationals (python-flint ``fmpq_mat``) with
 the free variables rounded; the result is only returned when it satisfies everything exactly.  A small LP
-whose coefficients span more than ``WIDE_BITS`` binary orders of magnitude (floating point would drop or
-flush its smallest constants, e.g. ``2**-1074``) is solved in exact rationals instead (:mod:`.exactlp`).
+whose coefficients are finer than HiGHS's tolerances (``1e-9``) resolve — their magnitudes span more than
+``FLOAT_BITS`` binary orders, or one has more significant bits (the float error model's ``1 - 2**-53``,
+``2**-1074``: its certificates' coefficients are such numbers, and ``float(2**-1075) == 0``) — is solved in
+exact rationals instead (:mod:`.exactlp`).
 """
 from __future__ import annotations
 
@@ -23,7 +25,7 @@ from .... import check as C
 from .exactlp import feasible
 from .polys import pstr
 
-WIDE_BITS = 200  # coefficients' binary range beyond which the LP is solved exactly
+FLOAT_BITS = 30  # coefficients' binary range or precision beyond which the LP is solved exactly
 EXACT_SIZE = 40000  # at most (rows x columns) for the exact LP
 
 
@@ -73,14 +75,17 @@ def solve(columns: list[Column], time_limit: float = 10.0) -> list[Fraction] | N
 
 
 def wide(columns: list[Column]) -> bool:
-    """Whether the non-zero coefficients' magnitudes span more than ``WIDE_BITS`` binary orders."""
+    """Whether the non-zero coefficients' magnitudes span more than ``FLOAT_BITS`` binary orders, or one has a
+    numerator or denominator of more than ``FLOAT_BITS`` bits."""
     lo = hi = None
     for col in columns:
         for v in col.poly.values():
-            e = abs(v.numerator).bit_length() - abs(v.denominator).bit_length()
-            lo = e if lo is None or e < lo else lo
-            hi = e if hi is None or e > hi else hi
-    return lo is not None and hi - lo > WIDE_BITS
+            a, d = abs(v.numerator).bit_length(), v.denominator.bit_length()
+            if a > FLOAT_BITS or d > FLOAT_BITS:
+                return True
+            lo = a - d if lo is None or a - d < lo else lo
+            hi = a - d if hi is None or a - d > hi else hi
+    return lo is not None and hi - lo > FLOAT_BITS
 
 
 def exact_solve(columns: list[Column], rows: dict, time_limit: float) -> list[Fraction] | None:
