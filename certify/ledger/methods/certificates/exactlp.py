@@ -17,6 +17,47 @@ def feasible(rows: list[dict], b: list, free: set, n: int, deadline: float | Non
     """A rational ``x`` (length ``n``) with ``sum_j rows[r][j] * x[j] == b[r]`` for every row ``r``, ``x[j] >= 0``
     for ``j`` not in ``free``; ``rows[r]`` maps column indices to rationals (``Fraction``).  ``None`` if there is
     none, or once ``deadline`` (``time.process_time``) passes."""
+    zero = _forced_zero(rows, b, free)
+    keep = [j for j in range(n) if j not in zero]
+    at = {j: k for k, j in enumerate(keep)}
+    sub_rows, sub_b = [], []
+    for row, rhs in zip(rows, b):
+        r = {at[j]: v for j, v in row.items() if j not in zero and v}
+        if r:
+            sub_rows.append(r)
+            sub_b.append(rhs)
+        elif rhs:
+            return None  # 0 = rhs != 0
+    got = _phase1(sub_rows, sub_b, {at[j] for j in free if j in at}, len(keep), deadline)
+    if got is None:
+        return None
+    x = [Fraction(0)] * n
+    for k, j in enumerate(keep):
+        x[j] = got[k]
+    return x
+
+
+def _forced_zero(rows, b, free) -> set:
+    """Columns that are 0 in every solution (presolve): in a row with right-hand side 0, the last column not yet
+    forced 0, or all of them if they are sign-bounded with coefficients of one sign; repeated until nothing
+    changes."""
+    zero: set = set()
+    changed = True
+    while changed:
+        changed = False
+        for row, rhs in zip(rows, b):
+            if rhs:
+                continue
+            live = [(j, v) for j, v in row.items() if v and j not in zero]
+            one_signed = all(j not in free for j, _ in live) and len({v > 0 for _, v in live}) == 1
+            if live and (len(live) == 1 or one_signed):
+                zero.update(j for j, _ in live)
+                changed = True
+    return zero
+
+
+def _phase1(rows: list[dict], b: list, free: set, n: int, deadline: float | None) -> list[Fraction] | None:
+    """:func:`feasible` without the presolve."""
     # x = x+ - x- for a free column: tableau columns 0..n-1 are x (or x+), n.. the x- of the free ones, then
     # one artificial per row (phase 1 minimizes their sum, from the basis of artificials with b >= 0)
     neg = {j: n + k for k, j in enumerate(sorted(free))}
