@@ -4,6 +4,11 @@ with Bland's rule (which terminates: no basis repeats), over python-flint ``fmpq
 For the LP of :mod:`.lp` when its coefficients span too many orders of magnitude for floating point
 (the float error model's ``u = 2**-53``, ``eta = 2**-1074``: ``float(2**-1075) == 0``).  A point returned
 satisfies ``A x = b`` and the sign bounds exactly; ``None`` means infeasible or out of time.
+
+Why not a library: SymPy's exact simplex (``sympy.solvers.simplex.linprog``, 1.14) returns the point (1, 0) for
+x0 - x1 = 1, x1 - x0 = 2**-1074 - 1 (inconsistent by 2**-1074), and pycddlib's GMP LP does not build without the
+system cddlib; HiGHS and the other PyPI solvers are floating point. Whatever this returns is re-checked exactly,
+and every certificate by :mod:`certify.check`.
 """
 from __future__ import annotations
 
