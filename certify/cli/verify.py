@@ -254,16 +254,19 @@ def _certificates(args, claims, results) -> dict:
                                 f"pip install -e \".[sos]\"") from None
 
     say = (lambda cid, out: None) if (args.quiet or args.json) else \
-        (lambda cid, out: print(f"certify verify: certificate {cid}: "
-                                f"{'written' if out[0] == 'ok' else 'none (' + out[1] + ')'}", file=sys.stderr))
+        (lambda cid, out: print(f"certify verify: certificate {cid}: " + {
+            "ok": "written", "kept": "kept (none found now; the file there states this claim)"}.get(
+                out[0], f"none ({out[1]})"), file=sys.stderr))
     done = write_all(claims, results, args.certificates, jobs=args.jobs, seconds=args.certificate_seconds,
                      progress=say)
     written = sorted(k for k, v in done.items() if v[0] == "ok")
-    missing = {k: v[1] for k, v in sorted(done.items()) if v[0] != "ok"}
+    kept = sorted(k for k, v in done.items() if v[0] == "kept")
+    missing = {k: v[1] for k, v in sorted(done.items()) if v[0] not in ("ok", "kept")}
     if not args.json:
-        print(f"certify verify: {len(written)} certificates written to {args.certificates}, "
-              f"{len(missing)} decided claims without one", file=sys.stderr)
-    return {"directory": args.certificates, "written": written, "missing": missing}
+        print(f"certify verify: {len(written)} certificates written to {args.certificates}"
+              + (f", {len(kept)} kept" if kept else "") + f", {len(missing)} decided claims without one",
+              file=sys.stderr)
+    return {"directory": args.certificates, "written": written, "kept": kept, "missing": missing}
 
 
 def smt_module():

@@ -247,6 +247,29 @@ expected = "proved"
     assert "u.false: checked" in r.stdout
 
 
+def test_a_certificate_of_the_same_claim_is_kept_when_the_search_finds_none(tmp_path, monkeypatch):
+    """write_all keeps a file that states the claim as it is (found earlier, with more time) when the search now
+    finds nothing — as the claim's certificate and its index entry — and removes one of another text."""
+    from certify.ledger.methods import certificates as CE
+    from certify.ledger.methods.certificates import run
+
+    raw = {"id": "u.kept", "where": "t", "statement": "t", "formula": "x**2 - 2*x + 1 >= 0", "domain": [],
+           "variables": ["x"], "expected": "proved"}
+    c = claim_from_dict(raw)
+    r = verify_claim(c, {}, Options(samples=0))
+    cert, _why = CE.build(c.raw, r.verdict, None, None, {}, 20)
+    assert cert is not None
+    path = CE.write(cert, str(tmp_path))
+    monkeypatch.setattr(run, "build", lambda *a: (None, "the search is switched off"))
+    done = run.write_all([c], [r], str(tmp_path), seconds=5)
+    assert done["u.kept"][0] == "kept" and Path(path).exists()
+    assert json.loads((tmp_path / "index.json").read_text())["claims"]["u.kept"]["status"] == "certified"
+    assert C.check_dir(str(tmp_path))  # the kept file checks
+    other = claim_from_dict(raw | {"formula": "x**2 - 2*x + 2 >= 0"})  # the same id, another text
+    done = run.write_all([other], [verify_claim(other, {}, Options(samples=0))], str(tmp_path), seconds=5)
+    assert done["u.kept"][0] == "no" and not Path(path).exists()
+
+
 def _sos(formula, domain, seconds=60.0, variables=None):
     raw = {"id": "s.test", "where": "t", "statement": "t", "formula": formula, "domain": domain,
            "expected": "proved", "methods": ["sos"], "timeout": seconds}

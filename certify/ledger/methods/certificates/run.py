@@ -11,6 +11,7 @@ import signal
 import time
 from multiprocessing.connection import wait
 
+from .... import check as C
 from . import build, write
 
 
@@ -44,7 +45,10 @@ def _witness(result):
 
 def write_all(claims, results, directory: str, jobs: int = 1, seconds: float = 60.0, progress=None) -> dict:
     """Certificates of every decided claim into ``directory``: ``{id: (status, detail, bytes)}`` with status
-    ``"ok"`` (detail: the file) or ``"no"`` (detail: why).  A stale file of a claim that gets none is removed."""
+    ``"ok"`` (detail: the file), ``"kept"`` or ``"no"`` (detail: why).  When the search finds none for a claim, a
+    file already there that states this very claim (its ``sha256`` is the claim's entry hash: found earlier,
+    with more time) is kept (``"kept"``, detail: the file) and serves as its certificate and as a lemma —
+    ``certify check`` still decides it; a stale file (of another text of the claim) is removed."""
     os.makedirs(directory, exist_ok=True)
     by_id = {c.id: c for c in claims}
     todo = [(c, r) for c, r in zip(claims, results) if r.verdict in ("proved", "refuted", "erratum", "conditional")]
@@ -59,7 +63,7 @@ def write_all(claims, results, directory: str, jobs: int = 1, seconds: float = 6
         while ready and len(running) < max(1, jobs):
             c, r = ready.pop(0)
             pending.remove((c, r))
-            lemmas = {u: by_id[u].raw for u in deps[c.id] if done.get(u, ("no",))[0] == "ok"}
+            lemmas = {u: by_id[u].raw for u in deps[c.id] if done.get(u, ("no",))[0] in ("ok", "kept")}
             parent, child = ctx.Pipe(duplex=False)
             p = ctx.Process(target=_task, args=(child, c.raw, r.verdict, r.counterexample, _witness(r), lemmas,
                                                 seconds, directory), daemon=True)
@@ -86,15 +90,26 @@ def write_all(claims, results, directory: str, jobs: int = 1, seconds: float = 6
                 p.join(1)
                 conn.close()
                 del running[cid]
-                done[cid] = out
                 if out[0] != "ok":
-                    stale = os.path.join(directory, cid + ".json")
-                    if os.path.exists(stale):
-                        os.remove(stale)
+                    old = os.path.join(directory, cid + ".json")
+                    if _states(old, by_id[cid].raw):
+                        out = ("kept", old, os.path.getsize(old))
+                    elif os.path.exists(old):
+                        os.remove(old)
+                done[cid] = out
                 if progress:
                     progress(cid, out)
     write_index(directory, claims, results, done)
     return done
+
+
+def _states(path: str, raw: dict) -> bool:
+    """The certificate file at ``path`` states the claim ``raw`` as the ledger has it now."""
+    try:
+        with open(path, encoding="utf-8") as fh:
+            return json.load(fh)["claim"]["sha256"] == C.entry_hash(raw)
+    except (OSError, ValueError, KeyError, TypeError):
+        return False
 
 
 def write_index(directory, claims, results, done) -> None:
@@ -108,7 +123,7 @@ def write_index(directory, claims, results, done) -> None:
     for c, r in zip(claims, results):
         if c.id in done:
             st, detail, size = done[c.id]
-            old[c.id] = ({"status": "certified", "verdict": r.verdict, "bytes": size} if st == "ok" else
+            old[c.id] = ({"status": "certified", "verdict": r.verdict, "bytes": size} if st in ("ok", "kept") else
                          {"status": "not certified", "verdict": r.verdict, "reason": detail})
         elif r.verdict not in ("proved", "refuted", "erratum", "conditional"):
             old[c.id] = {"status": "not certified", "verdict": r.verdict, "reason": f"verdict {r.verdict}"}
