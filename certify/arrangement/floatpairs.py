@@ -16,6 +16,7 @@ from flint import ctx
 
 from ..intersection.batch import APART, CROSSINGS, decide_floats, eligible, zeros_of
 from ..intersection.proved import float_enclosure, point_floats
+from ..intersection.regions import disjoint, inside
 from ..kernel.balls import float_state
 from .pieces import Box
 from .result import UNIQUE
@@ -92,6 +93,7 @@ class FloatPairs:
         return _records(i, j, boxes, [])[0]
 
 
+_UNIT = (0.0, 1.0, 0.0, 1.0)
 _TWICE = 2.0000001  # 2 (1 + 2^-27) rounded up, and more: a float ball's radius is below the float radius times
 # 1 + 2^-28 (certify.kernel.balls.float_state)
 
@@ -112,15 +114,12 @@ def direct_records(i: int, j: int, claims, proofs, e: int, tol: float) -> list |
         if not (elo > 0.0 and ehi < 1.0 and flo > 0.0 and fhi < 1.0):
             continue  # its zero lies outside the domain
         (mt, rt), (ms, rs), outer = float_enclosure(proof)
-        if not (claim[2] <= outer[0] and outer[1] <= claim[3] and claim[4] <= outer[2] and outer[3] <= claim[5]):
-            return None
-        if not (outer[0] >= 0.0 and outer[1] <= 1.0 and outer[2] >= 0.0 and outer[3] <= 1.0):
+        if not (inside(outer, claim[2:]) and inside(outer, _UNIT)):
             return None
         if not (rt * _TWICE < tol and rs * _TWICE < tol):
             return None
-        for o in outs:
-            if not (outer[1] < o[0] or o[1] < outer[0] or outer[3] < o[2] or o[3] < outer[2]):
-                return None
+        if not all(disjoint(outer, o) for o in outs):
+            return None
         outs.append(outer)
         point = []
         for m, r, wm, wr in point_floats(proof):

@@ -12,8 +12,8 @@ import time
 
 import numpy as np
 
-from .broad import SMALL, control_box, sweep_chunks, sweep_small
 from . import selfx
+from .broad import SMALL, control_box, sweep_chunks, sweep_small
 from .floatpairs import FloatPairs
 from .screen import CurveArrays, SmallScreens, apart, hulls_meet, joins_h1, monotone, no_loop
 from .tasks import join_records, make_batches, run_batch, run_task

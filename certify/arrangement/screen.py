@@ -39,7 +39,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..kernel.fp import ETA, U, UP_C, UP_K
+from ..kernel.fp import ETA, U, UP_C, UP_K, exact_ratio
 
 _QUIET = np.errstate(over="ignore", invalid="ignore")  # NaN and inf are expected (module docstring)
 PAD = 4  # control points per curve in the arrays (degree <= 3; higher degrees are never screened)
@@ -90,7 +90,6 @@ def _nearest(n: int, d: int) -> float:
         return np.nan
 
 
-_EXACT = 2 ** 53
 _BIG = 2 ** 900
 
 
@@ -200,7 +199,7 @@ def _point(p) -> tuple:
         if fx is not None and abs(fx) < _HALF_EXACT and abs(fy) < _HALF_EXACT:
             return fx, fy, True
     row = [(int(v.p), int(v.q)) for v in p]
-    ok = all(-_EXACT <= n <= _EXACT and not d & (d - 1) and d <= _BIG for n, d in row)
+    ok = all(exact_ratio(n, d, _BIG) for n, d in row)
     if ok:  # exact: a 53-bit integer over a power of two
         return row[0][0] / row[0][1], row[1][0] / row[1][1], True
     return _nearest(*row[0]), _nearest(*row[1]), False

@@ -32,7 +32,7 @@ from .criteria import effective_criterion
 from .floats import float_curve
 from .floatsearch import FLAT, FLOAT_MIN_WIDTH, _RESOLVE, pair_data, scaled, search as float_search
 from .proved import FLOAT_BOX, float_balls, float_point, point_scale
-from .regions import holds
+from .regions import disjoint, holds
 from .seeding import ELIMINATE_FLOAT_ALIVE, SHALLOW_DEPTH
 from .validate import check_max_depth
 
@@ -114,9 +114,8 @@ def _zeros(claims, proofs, scale) -> list | None:
         kt, ks, outer = float_balls(proof)
         if not holds((claim[2:], None, None, claim), kt, ks, outer):
             return None
-        for _t, _s, _p, o in got:
-            if not (outer[1] < o[0] or o[1] < outer[0] or outer[3] < o[2] or o[3] < outer[2]):
-                return None
+        if not all(disjoint(outer, o) for _t, _s, _p, o in got):
+            return None
         got.append((kt, ks, float_point(proof, scale), outer))
     return [g[:3] for g in got]
 

@@ -16,12 +16,12 @@ import numpy as np
 
 from ..kernel.backend import intersect_kernel as _kernel
 from ..kernel.bernstein import horner_tables
-from ..kernel.fp import ETA, GAMMA2, SAFE, U, exponent, ratio, scaled_nearest
+from ..kernel.fp import ETA, GAMMA2, SAFE, U, exact_ratio, exponent, ratio, scaled_nearest
 from .percurve import per_curve
 
 _LOW, _HIGH = 2.0 ** -500, 2.0 ** 500  # the fast conversion is used inside this magnitude range (so that
 # products w_i x_i stay normal floats)
-_EXACT, _EXACT_DEN = 2 ** 53, 2 ** 62  # a / d with |a| <= 2^53 and d a power of two <= 2^62 is a float
+_EXACT_DEN = 2 ** 62  # the largest denominator of a coordinate held exactly (the C kernel's 64-bit integers)
 
 
 def _fast_data(curve):
@@ -42,7 +42,7 @@ def _fast_data(curve):
                 v = a / d  # correctly rounded
             except OverflowError:
                 return None
-            if exact and not (-_EXACT <= a <= _EXACT and d <= _EXACT_DEN and not d & (d - 1)):
+            if exact and not exact_ratio(a, d, _EXACT_DEN):
                 exact = False
             if v != 0.0:
                 if not _LOW <= (v if v > 0.0 else -v) <= _HIGH:

@@ -66,12 +66,21 @@ def region_ends(reg: tuple) -> tuple:
     return t - rt, t + rt, s - rs, s + rs
 
 
+def inside(enc: tuple, box: tuple) -> bool:
+    """The float box ``enc`` lies in the float box ``box`` (both (t_lo, t_hi, s_lo, s_hi))."""
+    return box[0] <= enc[0] and enc[1] <= box[1] and box[2] <= enc[2] and enc[3] <= box[3]
+
+
+def disjoint(x: tuple, y: tuple) -> bool:
+    """The float boxes x and y ((t_lo, t_hi, s_lo, s_hi)) have no common point."""
+    return x[1] < y[0] or y[1] < x[0] or x[3] < y[2] or y[3] < x[2]
+
+
 def holds(reg: tuple, t: arb, s: arb, enc: tuple | None = None) -> bool:
     """The ball box t x s lies in the region (``enc``: floats around it, if known)."""
-    b = reg[0]
     if enc is None:
         enc = (float_down(t), float_up(t), float_down(s), float_up(s))
-    if b[0] <= enc[0] and enc[1] <= b[1] and b[2] <= enc[2] and enc[3] <= b[3]:
+    if inside(enc, reg[0]):
         return True
     r = region_ends(reg)
     tl, th = endpoints(t)

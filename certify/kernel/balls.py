@@ -76,30 +76,27 @@ def state(x: arb) -> BallState:
 _M53 = 1 << 53
 
 
-def rational_state(x: fmpq) -> BallState:
-    """``state(arb(x))`` at 53 bits. A dyadic rational whose numerator has at most 53 bits is exact there
-    (radius 0): its state comes from the integers alone (the odd mantissa and its exponent, as Arb
-    normalises them); any other ``x`` is the ball arb(x) at 53 bits."""
-    p, q = int(x.p), int(x.q)
-    if not q & (q - 1) and -_M53 <= p <= _M53:
-        if p == 0:
-            return (0, 0, 0, 0)
-        v = (p & -p).bit_length() - 1
-        return (p >> v, v - q.bit_length() + 1, 0, 0)
-    with ctx.workprec(53):
-        return state(arb(x))
-
-
-_frexp, _ldexp = math.frexp, math.ldexp
-_RAD_BITS = 29  # below Arb's 30-bit radius mantissa: such a radius converts exactly (see :func:`stable`)
-
-
 def _odd(man: int, exp: int) -> tuple[int, int]:
     """man 2^exp with man odd (0, 0 for 0), as Arb normalises a dyadic number."""
     if man == 0:
         return 0, 0
     v = (man & -man).bit_length() - 1
     return man >> v, exp + v
+
+
+def rational_state(x: fmpq) -> BallState:
+    """``state(arb(x))`` at 53 bits. A dyadic rational whose numerator has at most 53 bits is exact there
+    (radius 0): its state comes from the integers alone (the odd mantissa and its exponent, as Arb
+    normalises them); any other ``x`` is the ball arb(x) at 53 bits."""
+    p, q = int(x.p), int(x.q)
+    if not q & (q - 1) and -_M53 <= p <= _M53:
+        return _odd(p, 1 - q.bit_length()) + (0, 0)
+    with ctx.workprec(53):
+        return state(arb(x))
+
+
+_frexp, _ldexp = math.frexp, math.ldexp
+_RAD_BITS = 29  # below Arb's 30-bit radius mantissa: such a radius converts exactly (see :func:`stable`)
 
 
 def float_state(m: float, r: float) -> BallState:
@@ -115,8 +112,7 @@ def float_state(m: float, r: float) -> BallState:
     man = int(x)
     if man != x:
         man += 1
-    v = (man & -man).bit_length() - 1
-    return mid + (man >> v, k - _RAD_BITS + v)
+    return mid + _odd(man, k - _RAD_BITS)
 
 
 def float_ball(m: float, r: float) -> arb:

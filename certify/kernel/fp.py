@@ -75,6 +75,15 @@ def ratio(q) -> tuple[int, int]:
     return q.numerator, q.denominator
 
 
+def exact_ratio(p: int, d: int, max_den: int) -> bool:
+    """p / d (d > 0) is a float exactly, judged from the integers: |p| <= 2^53 and d a power of two at most
+    ``max_den`` (<= 2^1000, so that the quotient is a normal float or 0)."""
+    return -_M53 <= p <= _M53 and d <= max_den and not d & (d - 1)
+
+
+_M53 = 1 << 53
+
+
 def nearest(q) -> float:
     """The float nearest to the rational q (Python's int / int is correctly rounded); raises OverflowError
     beyond the float range."""
